@@ -1,0 +1,33 @@
+# One SDK module per folder: every .cpp in it, one static library, one job.
+# Globbing (CONFIGURE_DEPENDS) keeps a new algorithm file from needing a CMake edit.
+function(mlod_add_module name)
+  cmake_parse_arguments(M "" "" "DIRS;DEPS;PRIVATE_DEPS" ${ARGN})
+  set(sources)
+  foreach(dir IN LISTS M_DIRS)
+    file(GLOB found CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
+    list(APPEND sources ${found})
+  endforeach()
+  if(NOT sources)
+    # A module still being written: link-through only, so the rest configures.
+    add_library(mlod_${name} INTERFACE)
+    add_library(mlod::${name} ALIAS mlod_${name})
+    target_link_libraries(mlod_${name} INTERFACE ${M_DEPS})
+    return()
+  endif()
+  add_library(mlod_${name} STATIC ${sources})
+  add_library(mlod::${name} ALIAS mlod_${name})
+  target_include_directories(mlod_${name} PUBLIC
+    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/sdk/include>
+    $<INSTALL_INTERFACE:include>
+    PRIVATE ${PROJECT_SOURCE_DIR}/sdk/src)
+  target_link_libraries(mlod_${name} PUBLIC ${M_DEPS} PRIVATE ${M_PRIVATE_DEPS})
+  mlod_warnings(mlod_${name})
+  set_target_properties(mlod_${name} PROPERTIES
+    CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+endfunction()
+
+function(mlod_warnings target)
+  if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+    target_compile_options(${target} PRIVATE -Wall -Wextra -Wshadow -Wno-missing-field-initializers)
+  endif()
+endfunction()

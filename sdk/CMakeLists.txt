@@ -1,0 +1,28 @@
+# The SDK: one static module per folder (cmake/MlodModule.cmake); mlod::core gathers
+# them for the C ABI, the CLI, the tests and the benchmarks.
+#   base      model, arena, logging, math, reference pose and skinning (sdk/src/core)
+#   gltf/bvh  importers; io dispatches on the extension
+#   skeleton  labeling, joint energy, multiresolution skeletal graph, reduced skeletons
+#   mesh      BindGraphMesh, collapse records, Power Skinning, per-character mesh state
+#   motion    multiresolution motion tree and its sampler
+#   runtime   LoD control and the crowd context (per frame: no allocation)
+
+mlod_add_module(base DIRS src/core DEPS glm::glm)
+mlod_add_module(gltf DIRS src/io/gltf DEPS mlod::base PRIVATE_DEPS TinyGLTF::TinyGLTF)
+mlod_add_module(bvh DIRS src/io/bvh DEPS mlod::base)
+mlod_add_module(io DIRS src/io DEPS mlod::gltf mlod::bvh)
+mlod_add_module(skeleton DIRS src/skeleton DEPS mlod::base)
+mlod_add_module(mesh DIRS src/mesh DEPS mlod::base)
+mlod_add_module(motion DIRS src/motion DEPS mlod::skeleton)
+mlod_add_module(simd DIRS src/simd DEPS mlod::base)
+mlod_add_module(runtime DIRS src/runtime DEPS mlod::skeleton mlod::mesh mlod::motion mlod::simd)
+
+set(MLOD_MODULES base gltf bvh io skeleton mesh motion simd runtime)
+add_library(mlod_core INTERFACE)
+add_library(mlod::core ALIAS mlod_core)
+foreach(m IN LISTS MLOD_MODULES)
+  target_link_libraries(mlod_core INTERFACE mlod::${m})
+endforeach()
+set(MLOD_MODULES ${MLOD_MODULES} PARENT_SCOPE)
+
+add_subdirectory(cli)

@@ -1,0 +1,36 @@
+# Catch2 (Debian's 2.13) suites, one binary per area so each layer builds and fails alone.
+include(Catch)
+
+add_library(mlod_catch_main OBJECT support/catch_main.cpp)
+target_link_libraries(mlod_catch_main PUBLIC Catch2::Catch2)
+
+file(GLOB support_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
+list(FILTER support_sources EXCLUDE REGEX "catch_main\\.cpp$")
+add_library(mlod_test_support STATIC ${support_sources})
+target_include_directories(mlod_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(mlod_test_support PUBLIC mlod::core)
+target_compile_definitions(mlod_test_support PUBLIC
+  MLOD_ASSET_DIR="${PROJECT_SOURCE_DIR}/samples/assets"
+  MLOD_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+mlod_warnings(mlod_test_support)
+
+function(mlod_add_test_suite area)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/*.cpp)
+  if(NOT sources)
+    return()
+  endif()
+  add_executable(mlod_tests_${area} ${sources})
+  target_link_libraries(mlod_tests_${area} PRIVATE mlod_catch_main mlod_test_support ${ARGN})
+  mlod_warnings(mlod_tests_${area})
+  catch_discover_tests(mlod_tests_${area} TEST_PREFIX "${area}: ")
+endfunction()
+
+foreach(area IN ITEMS core io skeleton mesh motion runtime fidelity)
+  mlod_add_test_suite(${area})
+endforeach()
+
+foreach(dir IN ITEMS capi abi package cli)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()

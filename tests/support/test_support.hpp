@@ -1,0 +1,29 @@
+// Helpers shared by the test suites: asset paths and a logger that records messages.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "mlod/core/log.hpp"
+#include "mlod/core/model.hpp"
+
+namespace mlod::test {
+
+// Path of a bundled asset, e.g. assetPath("cesium-man/CesiumMan.glb").
+std::string assetPath(const std::string& relative);
+// Path under tests/data, e.g. dataPath("bad/empty.glb").
+std::string dataPath(const std::string& relative);
+
+// Collects every message; `logger()` hands out a Logger bound to this object.
+struct CapturedLog {
+    struct Entry {
+        LogLevel level;
+        std::string text;
+    };
+    std::vector<Entry> entries;
+    Logger logger();
+    bool contains(const std::string& needle) const;
+    size_t count(LogLevel level) const;
+    std::string joined() const;  // every message, one per line (for failure output)
+};
+
+}  // namespace mlod::test
