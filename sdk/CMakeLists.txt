@@ -5,6 +5,8 @@
 #   skeleton  labeling, joint energy, multiresolution skeletal graph, reduced skeletons
 #   mesh      BindGraphMesh, collapse records, Power Skinning, per-character mesh state
 #   motion    multiresolution motion tree and its sampler
+#   fidelity  pose-space error between two skinned characters (ALGORITHMS.md 6)
+#   export    glTF writer (LoD levels chained with MSFT_lod)
 #   runtime   LoD control and the crowd context (per frame: no allocation)
 
 mlod_add_module(base DIRS src/core DEPS glm::glm)
@@ -15,9 +17,12 @@ mlod_add_module(skeleton DIRS src/skeleton DEPS mlod::base)
 mlod_add_module(mesh DIRS src/mesh DEPS mlod::base)
 mlod_add_module(motion DIRS src/motion DEPS mlod::skeleton)
 mlod_add_module(simd DIRS src/simd DEPS mlod::base)
+include(${CMAKE_CURRENT_SOURCE_DIR}/src/simd/simd.cmake)
+mlod_add_module(fidelity DIRS src/fidelity DEPS mlod::base)
+mlod_add_module(export DIRS src/io/export DEPS mlod::base PRIVATE_DEPS TinyGLTF::TinyGLTF)
 mlod_add_module(runtime DIRS src/runtime DEPS mlod::skeleton mlod::mesh mlod::motion mlod::simd)
 
-set(MLOD_MODULES base gltf bvh io skeleton mesh motion simd runtime)
+set(MLOD_MODULES base gltf bvh io skeleton mesh motion simd fidelity export runtime)
 add_library(mlod_core INTERFACE)
 add_library(mlod::core ALIAS mlod_core)
 foreach(m IN LISTS MLOD_MODULES)

@@ -29,8 +29,14 @@ foreach(area IN ITEMS core io skeleton mesh motion runtime fidelity)
   mlod_add_test_suite(${area})
 endforeach()
 
-foreach(dir IN ITEMS capi abi package cli)
+foreach(dir IN ITEMS capi abi package cli export)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()
 endforeach()
+
+# The glTF importer tests read raw node transforms and positions through tinygltf as an
+# independent reference for rigid-attachment placement.
+if(TARGET mlod_tests_io)
+  target_link_libraries(mlod_tests_io PRIVATE TinyGLTF::TinyGLTF)
+endif()

@@ -26,5 +26,9 @@ struct Args {
 bool parseArgs(int argc, char** argv, int first, const std::vector<std::string>& valued, Args& out);
 
 int runInfo(const Args& args);
+int runSkeleton(const Args& args);
+int runEval(const Args& args);
+int runBake(const Args& args);
+int runMotion(const Args& args);
 
 }  // namespace mlod::cli

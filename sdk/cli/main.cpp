@@ -15,6 +15,12 @@ struct Command {
 
 const Command kCommands[] = {
     {"info", "info FILE [--json]            joints, mesh and clips as the file stores them", {}, mlod::cli::runInfo},
+    {"skeleton", "skeleton FILE [--clip NAME] [--threshold T] [--json]  skeleton LoD: labels, energies, kept joints",
+     {"--clip", "--threshold"}, mlod::cli::runSkeleton},
+    {"eval", "eval ORIGINAL CANDIDATE [--clip NAME] [--mesh N] [--frames N] [--samples N] [--json]  pose-space error", {"--clip", "--mesh", "--frames", "--samples"}, mlod::cli::runEval},
+    {"bake", "bake IN -o OUT.glb --ratio R [--ratio R ...]  full mesh + one simplified level per ratio (MSFT_lod)", {"-o", "--ratio"}, mlod::cli::runBake},
+    {"motion", "motion FILE [--clip NAME] [--cost pair|deviation|model] [--json]  motion LoD: keys and error per level",
+     {"--clip", "--cost"}, mlod::cli::runMotion},
 };
 
 void usage() {

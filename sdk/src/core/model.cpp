@@ -29,6 +29,22 @@ int32_t Asset::findClip(const char* name) const noexcept {
     return -1;
 }
 
+void clearAsset(Asset& a) {
+    a.source_path.clear();
+    a.skeleton.names.clear();
+    a.skeleton.parents.clear();
+    a.skeleton.bind_local.clear();
+    a.skeleton.inverse_bind.clear();
+    a.skeleton.rotation_range.clear();
+    a.mesh.resizeVertices(0, false, false);
+    a.mesh.indices.clear();
+    a.mesh.materials.clear();
+    a.mesh.max_influences = 0;
+    a.clips.clear();
+    a.source = SourceStats{};
+}
+
+
 void bindModelMatrices(const Skeleton& skeleton, Mat4* out) {
     for (uint32_t j = 0; j < skeleton.jointCount(); ++j) {
         const Mat4 local = toMatrix(skeleton.bind_local[j]);
@@ -71,6 +87,8 @@ Result normalizeInfluences(SkinnedMesh& mesh, uint32_t joint_count, const char* 
         }
         if (n == 0 || !(sum > 0.0f))
             return fail(log, Result::InvalidData, "%s: vertex %u has all-zero weights", context, v);
+        if (!isFinite(sum))  // each weight finite, their sum not: 1 / sum would zero them all
+            return fail(log, Result::InvalidData, "%s: vertex %u has weights too large to sum", context, v);
         if (std::fabs(sum - 1.0f) > 1e-3f) ++off_count;
         // Insertion sort: largest weight first, ties by joint index (deterministic).
         for (uint32_t i = 1; i < n; ++i) {
@@ -143,6 +161,10 @@ Result validateMesh(const SkinnedMesh& m, uint32_t joint_count, const char* cont
             const uint16_t j = m.joints[static_cast<size_t>(v) * kMaxInfluences + s];
             if (!isFinite(w) || w < 0.0f)
                 return fail(log, Result::InvalidData, "%s: vertex %u has a negative or non-finite weight", context, v);
+            // skinMesh stops at the first zero slot: the order is an invariant, not a nicety.
+            if (s > 0 && w > m.weights[static_cast<size_t>(v) * kMaxInfluences + s - 1])
+                return fail(log, Result::InvalidData, "%s: vertex %u has influences that are not sorted (largest first)",
+                            context, v);
             if (j >= joint_count)
                 return fail(log, Result::InvalidData, "%s: vertex %u uses joint %u but there are %u joints", context, v,
                             j, joint_count);

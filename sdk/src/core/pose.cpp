@@ -1,36 +1,49 @@
 #include "mlod/core/pose.hpp"
 
+#include <algorithm>
+#include <cfloat>
 #include <cmath>
 
 namespace mlod {
 
-void sampleClip(const Clip& clip, uint32_t joint_count, float time, bool loop, Transform* out) noexcept {
+ClipSamplePoint clipSamplePoint(const Clip& clip, float time, bool loop) noexcept {
+    ClipSamplePoint p;
     const uint32_t n = clip.key_count;
-    if (n == 0) return;
+    if (n <= 1) return p;
     if (loop && clip.duration > 0.0f) {
         time = std::fmod(time, clip.duration);
         if (time < 0.0f) time += clip.duration;
     }
-    const float u = (time - clip.first_key_time) * clip.sample_rate;
-    if (!(u > 0.0f) || n == 1) {  // also catches NaN
-        for (uint32_t j = 0; j < joint_count; ++j) out[j] = clip.key(0, j, joint_count);
+    float u = (time - clip.first_key_time) * clip.sample_rate;
+    // keyTime(k) * rate comes back as k only up to rounding: snap it, so key times return keys exactly.
+    const float whole = std::nearbyint(u);
+    if (std::fabs(u - whole) <= 4.0f * FLT_EPSILON * std::max(1.0f, std::fabs(whole))) u = whole;
+    if (!(u > 0.0f)) return p;  // also catches NaN
+    if (u >= static_cast<float>(n - 1)) {
+        p.k0 = n - 1;
+        return p;
+    }
+    p.k0 = static_cast<uint32_t>(u);
+    p.f = u - static_cast<float>(p.k0);
+    return p;
+}
+
+void sampleClip(const Clip& clip, uint32_t joint_count, float time, bool loop, Transform* out) noexcept {
+    if (clip.key_count == 0) return;
+    const ClipSamplePoint p = clipSamplePoint(clip, time, loop);
+    if (p.f == 0.0f) {  // on a key (or held at an end): the key itself, bit for bit
+        for (uint32_t j = 0; j < joint_count; ++j) out[j] = clip.key(p.k0, j, joint_count);
         return;
     }
-    const uint32_t k0 = u >= static_cast<float>(n - 1) ? n - 1 : static_cast<uint32_t>(u);
-    if (k0 == n - 1) {
-        for (uint32_t j = 0; j < joint_count; ++j) out[j] = clip.key(n - 1, j, joint_count);
-        return;
-    }
-    const float f = u - static_cast<float>(k0);
     for (uint32_t j = 0; j < joint_count; ++j) {
-        const Transform& a = clip.key(k0, j, joint_count);
-        const Transform& b = clip.key(k0 + 1, j, joint_count);
+        const Transform& a = clip.key(p.k0, j, joint_count);
+        const Transform& b = clip.key(p.k0 + 1, j, joint_count);
         Transform& o = out[j];
-        o.translation = glm::mix(a.translation, b.translation, f);
-        o.scale = glm::mix(a.scale, b.scale, f);
+        o.translation = glm::mix(a.translation, b.translation, p.f);
+        o.scale = glm::mix(a.scale, b.scale, p.f);
         Quat qb = b.rotation;
         if (glm::dot(a.rotation, qb) < 0.0f) qb = -qb;
-        o.rotation = glm::normalize(glm::slerp(a.rotation, qb, f));
+        o.rotation = glm::normalize(glm::slerp(a.rotation, qb, p.f));
     }
 }
 

@@ -17,21 +17,6 @@ bool endsWith(const char* path, const char* suffix) {
 
 }  // namespace
 
-void clearAsset(Asset& a) {
-    a.source_path.clear();
-    a.skeleton.names.clear();
-    a.skeleton.parents.clear();
-    a.skeleton.bind_local.clear();
-    a.skeleton.inverse_bind.clear();
-    a.skeleton.rotation_range.clear();
-    a.mesh.resizeVertices(0, false, false);
-    a.mesh.indices.clear();
-    a.mesh.materials.clear();
-    a.mesh.max_influences = 0;
-    a.clips.clear();
-    a.source = SourceStats{};
-}
-
 Result loadAsset(const char* path, const ImportOptions& options, const Logger& log, Asset& out) {
     clearAsset(out);
     if (!path || !*path) return fail(log, Result::InvalidArgument, "(no path): a file path is required");

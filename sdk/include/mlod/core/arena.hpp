@@ -24,6 +24,7 @@ public:
 
     template <class T>
     T* allocateArray(std::size_t count) noexcept {
+        if (count > SIZE_MAX / sizeof(T)) return nullptr;  // sizeof(T) * count would wrap
         void* p = allocate(sizeof(T) * count, alignof(T));
         return p ? static_cast<T*>(p) : nullptr;
     }

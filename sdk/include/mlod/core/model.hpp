@@ -117,6 +117,9 @@ Result validateAsset(const Asset& asset, const char* context, const Logger& log)
 Result normalizeInfluences(SkinnedMesh& mesh, uint32_t joint_count, const char* context,
                            const Logger& log, uint32_t* renormalized);
 
+// Empties every array of the asset (keeps its memory resource): what a failed import leaves.
+void clearAsset(Asset& asset);
+
 // Model-space bind matrices of every joint (parents first).
 void bindModelMatrices(const Skeleton& skeleton, Mat4* out);
 

@@ -5,9 +5,19 @@
 
 namespace mlod {
 
+// Where sampleClip reads `time`: between key k0 and k0 + 1 at fraction f in [0, 1); f == 0 means
+// key k0 itself (on a key, before the first or past the last). Looping wraps time into
+// [0, duration) when the duration is positive; a position within 4 float epsilons of a whole
+// key snaps to it, so clip.keyTime(k) lands on key k. LoD samplers use it to stay bit-equal.
+struct ClipSamplePoint {
+    uint32_t k0 = 0;
+    float f = 0.0f;
+};
+ClipSamplePoint clipSamplePoint(const Clip& clip, float time, bool loop) noexcept;
+
 // Samples every joint of `clip` at `time` seconds: translations and scales lerp,
-// rotations slerp on the shortest arc. Times outside [0, duration] wrap when `loop`,
-// clamp otherwise; before the first key the first key holds.
+// rotations slerp on the shortest arc; at a key (f == 0) the key is copied exactly.
+// Times wrap into [0, duration) when `loop`, clamp otherwise; before the first key the first key holds.
 void sampleClip(const Clip& clip, uint32_t joint_count, float time, bool loop, Transform* out_locals) noexcept;
 
 // Local joint transforms to model space (parents first).

@@ -1,0 +1,238 @@
+// Skinned-mesh LoD: the paper's Table 1 (BindGraphMesh + whole collapse sequence) on the
+// bundled characters, on RiggedFigure refined to the paper's sizes (982, 3928, 7186
+// triangles), and on a 100k-triangle tube; meshoptimizer's simplifier to the same final
+// triangle count side by side; and the run-time cost of applying or undoing 10 collapses.
+//   build/mesh-rel/benchmarks/bench_mesh --benchmark_counters_tabular=true
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "mlod/io/import.hpp"
+#include "mlod/mesh/mesh_lod.hpp"
+#include "mlod/mesh/mesh_lod_state.hpp"
+#include "mlod/mesh/power_skinning.hpp"
+#include "support/generated_rigs.hpp"
+#include "support/test_support.hpp"
+
+#if MLOD_HAVE_MESHOPTIMIZER
+#include <meshoptimizer.h>
+#endif
+
+namespace {
+
+using namespace mlod;
+
+void copyAsset(const Asset& src, Asset& out) {
+    out.skeleton.names = src.skeleton.names;
+    out.skeleton.parents = src.skeleton.parents;
+    out.skeleton.bind_local = src.skeleton.bind_local;
+    out.skeleton.inverse_bind = src.skeleton.inverse_bind;
+    out.skeleton.rotation_range = src.skeleton.rotation_range;
+    out.mesh.positions = src.mesh.positions;
+    out.mesh.normals = src.mesh.normals;
+    out.mesh.uv0 = src.mesh.uv0;
+    out.mesh.joints = src.mesh.joints;
+    out.mesh.weights = src.mesh.weights;
+    out.mesh.indices = src.mesh.indices;
+    out.mesh.materials = src.mesh.materials;
+    out.mesh.max_influences = src.mesh.max_influences;
+    for (const Clip& c : src.clips) out.clips.push_back(c);
+}
+
+// Longest-edge bisection of a real asset up to exactly `target` triangles (closed mesh:
+// +2 per split). The midpoint of each split edge gets the averaged attributes and the
+// 50/50 blend of the endpoints' influences; seam copies of an edge get one midpoint each
+// (at the same position), so the welded surface stays closed.
+void refineToTriangleCount(const Asset& src, uint32_t target, Asset& out) {
+    copyAsset(src, out);
+    SkinnedMesh& m = out.mesh;
+    std::vector<uint32_t> weld(m.vertexCount());
+    for (uint32_t v = 0; v < m.vertexCount(); ++v) {
+        weld[v] = v;
+        for (uint32_t u = 0; u < v; ++u)
+            if (m.positions[u] == m.positions[v]) {
+                weld[v] = weld[u];
+                break;
+            }
+    }
+    while (m.triangleCount() + 2 <= target) {
+        float best = -1.0f;
+        uint32_t bp = 0, bq = 0;
+        for (uint32_t t = 0; t < m.triangleCount(); ++t)
+            for (uint32_t i = 0; i < 3; ++i) {
+                const uint32_t a = m.indices[t * 3 + i], b = m.indices[t * 3 + (i + 1) % 3];
+                const float len = glm::length(m.positions[a] - m.positions[b]);
+                if (len > best) {
+                    best = len;
+                    bp = weld[a];
+                    bq = weld[b];
+                }
+            }
+        std::map<std::pair<uint32_t, uint32_t>, uint32_t> mids;
+        const uint32_t count = m.triangleCount();
+        for (uint32_t t = 0; t < count; ++t)
+            for (uint32_t i = 0; i < 3; ++i) {
+                const uint32_t a = m.indices[t * 3 + i], b = m.indices[t * 3 + (i + 1) % 3];
+                if (!((weld[a] == bp && weld[b] == bq) || (weld[a] == bq && weld[b] == bp))) continue;
+                const auto key = std::make_pair(std::min(a, b), std::max(a, b));
+                uint32_t mid;
+                auto it = mids.find(key);
+                if (it != mids.end()) {
+                    mid = it->second;
+                } else {
+                    mid = m.vertexCount();
+                    const uint32_t lo = key.first, hi = key.second;
+                    m.positions.push_back((m.positions[lo] + m.positions[hi]) * 0.5f);
+                    if (m.hasNormals()) m.normals.push_back(glm::normalize(m.normals[lo] + m.normals[hi]));
+                    if (m.hasUv0()) m.uv0.push_back((m.uv0[lo] + m.uv0[hi]) * 0.5f);
+                    const uint16_t* sj[2] = {&m.joints[lo * kMaxInfluences], &m.joints[hi * kMaxInfluences]};
+                    const float* sw[2] = {&m.weights[lo * kMaxInfluences], &m.weights[hi * kMaxInfluences]};
+                    const float half[2] = {0.5f, 0.5f};
+                    uint16_t j[kMaxInfluences];
+                    float w[kMaxInfluences];
+                    blendInfluences(sj, sw, half, 2, kMaxInfluences, j, w);
+                    m.joints.insert(m.joints.end(), j, j + kMaxInfluences);
+                    m.weights.insert(m.weights.end(), w, w + kMaxInfluences);
+                    weld.push_back(mid);
+                    for (uint32_t u = 0; u < mid; ++u)  // weld with the other seam copy's midpoint
+                        if (m.positions[u] == m.positions[mid]) {
+                            weld[mid] = weld[u];
+                            break;
+                        }
+                    mids[key] = mid;
+                }
+                const uint32_t c = m.indices[t * 3 + (i + 2) % 3];
+                m.indices[t * 3] = a;
+                m.indices[t * 3 + 1] = mid;
+                m.indices[t * 3 + 2] = c;
+                m.indices.insert(m.indices.end(), {mid, b, c});
+                break;
+            }
+    }
+    if (m.materials.size() == 1) m.materials[0].triangle_count = m.triangleCount();
+    normalizeInfluences(m, out.skeleton.jointCount(), "refined", Logger{}, nullptr);
+}
+
+struct Row {
+    std::string name;
+    std::unique_ptr<Asset> asset;
+};
+
+const char* const kBundled[][2] = {
+    {"CesiumMan", "cesium-man/CesiumMan.glb"},       {"RiggedFigure", "rigged-figure/RiggedFigure.glb"},
+    {"RiggedSimple", "rigged-simple/RiggedSimple.glb"}, {"Fox", "fox/Fox.glb"},
+    {"SimpleSkin", "simple-skin/SimpleSkin.gltf"},   {"RobotExpressive", "robot-expressive/RobotExpressive.glb"},
+    {"Wizard", "quaternius-wizard/Wizard.glb"},      {"male_base_mesh", "male-base-mesh/male_base_mesh.glb"},
+};
+
+std::vector<Row>& rows() {
+    static std::vector<Row> all;  // benchmark fixture data, built once
+    if (!all.empty()) return all;
+    for (const auto& b : kBundled) {
+        auto a = std::make_unique<Asset>();
+        if (!ok(loadAsset(test::assetPath(b[1]).c_str(), ImportOptions{}, Logger{}, *a))) continue;
+        all.push_back({b[0], std::move(a)});
+    }
+    const Asset* figure = nullptr;
+    for (const Row& r : all)
+        if (r.name == "RiggedFigure") figure = r.asset.get();
+    if (figure)
+        for (uint32_t n : {982u, 3928u, 7186u}) {
+            auto a = std::make_unique<Asset>();
+            refineToTriangleCount(*figure, n, *a);
+            all.push_back({"RiggedFigure" + std::to_string(n), std::move(a)});
+        }
+    auto tube = std::make_unique<Asset>();
+    test::makeTube(*tube, 16, 100000);
+    all.push_back({"Tube100k", std::move(tube)});
+    return all;
+}
+
+void BM_MeshBuild(benchmark::State& state, const Asset* asset, CollapseCost cost) {
+    MeshLodOptions o;
+    o.cost = cost;
+    uint32_t final_triangles = 0, records = 0;
+    MeshLodMemory mem;
+    for (auto _ : state) {
+        MeshLod lod;
+        buildMeshLod(*asset, o, "bench", Logger{}, lod);
+        final_triangles = lod.triangleCountAtLevel(lod.recordCount());
+        records = lod.recordCount();
+        mem = meshLodMemory(lod);
+        benchmark::DoNotOptimize(lod.records.data());
+    }
+    state.counters["tris"] = asset->mesh.triangleCount();
+    state.counters["final_tris"] = final_triangles;
+    state.counters["records"] = records;
+    state.counters["lod_bytes"] = static_cast<double>(mem.record_bytes + mem.new_vertex_bytes);
+    state.counters["source_bytes"] = static_cast<double>(mem.source_bytes);
+    state.counters["bytes_ratio"] = static_cast<double>(mem.record_bytes + mem.new_vertex_bytes) / mem.source_bytes;
+}
+
+#if MLOD_HAVE_MESHOPTIMIZER
+void BM_MeshoptSimplify(benchmark::State& state, const Asset* asset) {
+    MeshLod lod;  // the final triangle count to match: BM_MeshBuild's (the paper's compactness order)
+    MeshLodOptions o;
+    o.cost = CollapseCost::Compactness;
+    buildMeshLod(*asset, o, "bench", Logger{}, lod);
+    const size_t target = static_cast<size_t>(lod.triangleCountAtLevel(lod.recordCount())) * 3;
+    const SkinnedMesh& m = asset->mesh;
+    std::vector<uint32_t> dst(m.indices.size());
+    size_t result = 0;
+    for (auto _ : state) {
+        result = meshopt_simplify(dst.data(), m.indices.data(), m.indices.size(), &m.positions[0].x, m.vertexCount(),
+                                  sizeof(Vec3), target, 1.0f, 0, nullptr);
+        benchmark::DoNotOptimize(dst.data());
+    }
+    state.counters["tris"] = m.triangleCount();
+    state.counters["final_tris"] = static_cast<double>(result / 3);
+}
+#endif
+
+// Apply 10 records, then undo them, on alternate iterations (each iteration moves 10 levels).
+void BM_MeshApplyUndo10(benchmark::State& state) {
+    Asset a;
+    test::makeTube(a, 8, static_cast<uint32_t>(state.range(0)));
+    MeshLodOptions o;
+    o.cost = CollapseCost::Compactness;
+    MeshLod lod;
+    buildMeshLod(a, o, "bench", Logger{}, lod);
+    MeshLodState s;
+    s.init(lod);
+    const uint32_t mid = lod.recordCount() / 2;
+    s.setLevel(mid);
+    bool up = true;
+    for (auto _ : state) {
+        s.setLevel(up ? mid + 10 : mid);
+        up = !up;
+        benchmark::DoNotOptimize(s.triangleCount());
+    }
+    state.counters["tris"] = a.mesh.triangleCount();
+    state.counters["records"] = lod.recordCount();
+}
+BENCHMARK(BM_MeshApplyUndo10)->Arg(1000)->Arg(10000)->Arg(100000)->Unit(benchmark::kNanosecond);
+
+[[maybe_unused]] const int kRegistered = [] {
+    for (const Row& r : rows()) {
+        const Asset* a = r.asset.get();
+        benchmark::RegisterBenchmark(("BM_MeshBuild/" + r.name).c_str(), BM_MeshBuild, a, CollapseCost::Compactness)
+            ->Unit(benchmark::kMillisecond);
+#if MLOD_HAVE_MESHOPTIMIZER
+        benchmark::RegisterBenchmark(("BM_MeshoptSimplify/" + r.name).c_str(), BM_MeshoptSimplify, a)
+            ->Unit(benchmark::kMillisecond);
+#endif
+        benchmark::RegisterBenchmark(("BM_MeshBuildQuadric/" + r.name).c_str(), BM_MeshBuild, a,
+                                     CollapseCost::PoseQuadric)
+            ->Unit(benchmark::kMillisecond);
+    }
+    return 0;
+}();
+
+}  // namespace
+
+BENCHMARK_MAIN();

@@ -1,0 +1,82 @@
+// mlod_asset_load / mlod_asset_destroy, and the handle's own allocation.
+#include <new>
+
+#include "asset_handle.hpp"
+#include "boundary.hpp"
+#include "mlod/io/import.hpp"
+
+namespace mlod::capi {
+
+mlod_asset* newAsset(const mlod_allocator& allocator, const mlod_logger& logger) noexcept {
+    void* memory = allocateBytes(allocator, sizeof(mlod_asset), alignof(mlod_asset));
+    return memory ? new (memory) mlod_asset(allocator, logger) : nullptr;
+}
+
+void deleteAsset(mlod_asset* a) noexcept {
+    if (!a) return;
+    const mlod_allocator allocator = a->resource.allocator();
+    a->magic = 0;
+    a->~mlod_asset();
+    freeBytes(allocator, a, sizeof(mlod_asset));
+}
+
+namespace {
+
+constexpr const char* kLoad = "mlod_asset_load";
+
+Result loadInto(const mlod_asset_load_desc* in, mlod_asset** out_asset, const Logger& caller_log) {
+    mlod_asset_load_desc desc{};
+    MLOD_READ_FIELD(in, in->struct_size, desc, path);
+    MLOD_READ_FIELD(in, in->struct_size, desc, resample_rate);
+    MLOD_READ_FIELD(in, in->struct_size, desc, allocator);
+    MLOD_READ_FIELD(in, in->struct_size, desc, logger);
+    if (!desc.path) return fail(caller_log, Result::InvalidArgument, "%s: desc->path is NULL", kLoad);
+    if (!isFinite(desc.resample_rate) || desc.resample_rate < 0.0f)
+        return fail(caller_log, Result::InvalidArgument, "%s: %s: resample_rate %g is not a rate (>= 0; 0 -> automatic)",
+                    kLoad, desc.path, desc.resample_rate);
+    mlod_allocator allocator{};
+    if (!resolveAllocator(desc.allocator, caller_log, kLoad, allocator)) return Result::InvalidArgument;
+
+    AssetGuard handle(newAsset(allocator, desc.logger));
+    if (!handle.get()) return fail(caller_log, Result::OutOfMemory, "%s: %s: out of memory for the asset", kLoad, desc.path);
+    ImportOptions options;
+    options.resample_rate = desc.resample_rate;
+    const Result r = loadAsset(desc.path, options, handle.get()->log, handle.get()->asset);
+    if (!ok(r)) return r;
+    *out_asset = handle.release();
+    return Result::Ok;
+}
+
+}  // namespace
+}  // namespace mlod::capi
+
+extern "C" {
+
+MLOD_API mlod_result MLOD_CALL mlod_asset_load(const mlod_asset_load_desc* desc, uint32_t header_version,
+                                               mlod_asset** out_asset) {
+    using namespace mlod;
+    using namespace mlod::capi;
+    if (!desc || !out_asset) return MLOD_ERROR_INVALID_ARGUMENT;  // no desc, so no logger to tell
+    // Another major may lay the desc out differently: not even its logger can be trusted.
+    if (!sameMajorVersion(header_version)) return MLOD_ERROR_VERSION_MISMATCH;
+    mlod_logger host_logger{};
+    readPrefixField(desc, desc->struct_size, offsetof(mlod_asset_load_desc, logger), host_logger);
+    const Logger log = coreLogger(&host_logger);
+    return guarded(log, kLoad, [&]() -> Result {
+        if (desc->struct_size < MLOD_PREFIX_END(mlod_asset_load_desc, path))
+            return fail(log, Result::InvalidArgument, "%s: desc->struct_size is %u (at least %zu; use MLOD_INIT)", kLoad,
+                        desc->struct_size, MLOD_PREFIX_END(mlod_asset_load_desc, path));
+        const Result v = checkHeaderVersion(header_version, log, kLoad);
+        if (!ok(v)) return v;
+        return loadInto(desc, out_asset, log);
+    });
+}
+
+MLOD_API mlod_result MLOD_CALL mlod_asset_destroy(mlod_asset* asset) {
+    if (!asset) return MLOD_OK;
+    if (!mlod::capi::liveAsset(asset)) return MLOD_ERROR_INVALID_HANDLE;
+    mlod::capi::deleteAsset(asset);
+    return MLOD_OK;
+}
+
+}  // extern "C"

@@ -1,0 +1,118 @@
+// `mlod bake IN -o OUT.glb --ratio R [--ratio R ...]`: simplifies the asset's mesh with the
+// mesh layer's collapse records and writes a glTF holding the full mesh plus one coarser
+// level per ratio, chained with MSFT_lod (docs/export.md), with the skin and every clip.
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include "cli.hpp"
+#include "mlod/io/export.hpp"
+#include "mlod/io/import.hpp"
+#include "mlod/mesh/mesh_lod.hpp"
+
+namespace mlod::cli {
+namespace {
+
+// Parses a ratio in (0, 1]; false (with a message) on anything else, NaN included.
+bool parseRatio(const std::string& text, float* out) {
+    char* end = nullptr;
+    const float r = std::strtof(text.c_str(), &end);
+    if (text.empty() || *end != '\0' || !(r > 0.0f && r <= 1.0f)) {
+        std::fprintf(stderr, "mlod bake: --ratio '%s' is not a number in (0, 1]\n", text.c_str());
+        return false;
+    }
+    *out = r;
+    return true;
+}
+
+}  // namespace
+
+int runBake(const Args& args) {
+    if (args.positional.size() != 1) {
+        std::fprintf(stderr, "mlod bake: expected one input file (mlod bake IN -o OUT.glb --ratio R ...)\n");
+        return kExitUsage;
+    }
+    const std::string* out_path = args.get("-o");
+    if (!out_path || out_path->empty()) {
+        std::fprintf(stderr, "mlod bake: -o OUT.glb (or OUT.gltf) is required\n");
+        return kExitUsage;
+    }
+    const std::string ext = out_path->substr(out_path->find_last_of('.') == std::string::npos ? out_path->size()
+                                                                                               : out_path->find_last_of('.'));
+    std::string lower_ext = ext;
+    for (char& ch : lower_ext) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+    if (lower_ext != ".glb" && lower_ext != ".gltf") {
+        std::fprintf(stderr, "mlod bake: -o %s: the output must end in .glb or .gltf\n", out_path->c_str());
+        return kExitInput;
+    }
+    const std::vector<std::string> ratio_args = args.all("--ratio");
+    if (ratio_args.empty()) {
+        std::fprintf(stderr, "mlod bake: at least one --ratio R in (0, 1] is required\n");
+        return kExitUsage;
+    }
+    std::vector<float> ratios;
+    for (const std::string& text : ratio_args) {
+        float r = 0.0f;
+        if (!parseRatio(text, &r)) return kExitInput;
+        ratios.push_back(r);
+    }
+    // Level 0 is always the full mesh (MSFT_lod's top node); the ratios add coarser levels.
+    ratios.push_back(1.0f);
+    std::sort(ratios.begin(), ratios.end(), [](float a, float b) { return a > b; });
+    ratios.erase(std::unique(ratios.begin(), ratios.end()), ratios.end());
+
+    const Logger log = stderrLogger();
+    const char* in_path = args.positional[0].c_str();
+    Asset asset;
+    if (!ok(loadAsset(in_path, ImportOptions{}, log, asset))) return kExitInput;
+    if (!asset.hasMesh()) {
+        std::fprintf(stderr, "mlod bake: %s: has no skinned mesh to simplify\n", in_path);
+        return kExitInput;
+    }
+    MeshLod lod(asset.resource);
+    if (!ok(buildMeshLod(asset, MeshLodOptions{}, in_path, log, lod))) return kExitInput;
+
+    LodExportData data(asset.resource);
+    const uint32_t truncated = fillExportVertices(lod.vertices, data);
+    if (truncated > 0)
+        logf(log, LogLevel::Warning, "%s: %u vertices had more than 4 influences: kept the 4 largest", in_path,
+             truncated);
+    uint32_t previous_level = 0;
+    for (size_t i = 0; i < ratios.size(); ++i) {
+        uint32_t level = 0;
+        if (!ok(lod.levelForTriangleRatio(ratios[i], &level))) return kExitInput;
+        const float achieved = static_cast<float>(lod.triangleCountAtLevel(level)) /
+                               static_cast<float>(lod.source_triangle_count);
+        if (i > 0 && level == previous_level) {
+            logf(log, LogLevel::Warning, "%s: ratio %g reaches no coarser mesh than ratio %g (%.3f): level dropped",
+                 in_path, static_cast<double>(ratios[i]), static_cast<double>(ratios[i - 1]),
+                 static_cast<double>(achieved));
+            continue;
+        }
+        if (achieved > ratios[i] + 0.01f)
+            logf(log, LogLevel::Warning, "%s: ratio %g is below what the mesh allows: the level keeps %.3f", in_path,
+                 static_cast<double>(ratios[i]), static_cast<double>(achieved));
+        LodExportLevel out(asset.resource);
+        extractLevelIndices(lod, level, out.indices, out.materials);
+        out.ratio = achieved;
+        data.levels.push_back(std::move(out));
+        previous_level = level;
+    }
+    // Switch to a level when the character's screen coverage falls to that level's triangle
+    // ratio (triangles per covered pixel stay about level 0's); the coarsest is never culled.
+    for (size_t i = 0; i < data.levels.size(); ++i)
+        data.levels[i].screen_coverage = i + 1 < data.levels.size() ? data.levels[i + 1].ratio : 0.0f;
+
+    if (!ok(exportLodGltf(out_path->c_str(), asset, data, ExportOptions{}, log))) return kExitInput;
+    std::printf("%s: %zu levels (", out_path->c_str(), data.levels.size());
+    for (size_t i = 0; i < data.levels.size(); ++i)
+        std::printf("%s%zu triangles", i ? ", " : "", data.levels[i].indices.size() / 3);
+    std::printf("), %u joints, %zu clips\n", asset.skeleton.jointCount(), asset.clips.size());
+    return kExitOk;
+}
+
+}  // namespace mlod::cli

@@ -1,0 +1,97 @@
+// `mlod skeleton FILE [--clip NAME] [--threshold T] [--json]`: the skeleton LoD at one
+// threshold: every joint's label, energy, kept flag and new parent.
+#include <cerrno>
+#include <cstdio>
+#include <cstdlib>
+
+#include "cli.hpp"
+#include "json_writer.hpp"
+#include "mlod/io/import.hpp"
+#include "mlod/skeleton/skeleton_lod.hpp"
+
+namespace mlod::cli {
+namespace {
+
+constexpr const char* kUsage = "usage: mlod skeleton FILE [--clip NAME] [--threshold T] [--json]\n";
+
+bool parseThreshold(const std::string& text, float& out) {
+    if (text.empty()) return false;
+    char* end = nullptr;
+    errno = 0;
+    out = std::strtof(text.c_str(), &end);
+    return errno == 0 && end && *end == '\0';
+}
+
+const char* parentName(const Asset& a, const ReducedSkeleton& r, uint32_t joint) {
+    if (!r.isKept(joint)) return nullptr;
+    const int32_t p = r.parentOriginal(r.compact[joint]);
+    return p == kNoParent ? nullptr : a.skeleton.names[p].c_str();
+}
+
+void printJson(const Asset& a, const SkeletonLod& lod, int32_t clip, const ReducedSkeleton& r) {
+    const float* energy = lod.clipEnergies(clip);
+    JsonWriter w(stdout);
+    w.beginObject();
+    w.key("kept"); w.value(r.kept_count);
+    w.key("total"); w.value(a.skeleton.jointCount());
+    w.key("joints");
+    w.beginArray();
+    for (uint32_t j = 0; j < a.skeleton.jointCount(); ++j) {
+        w.beginObject();
+        w.key("name"); w.value(a.skeleton.names[j].c_str());
+        w.key("label"); w.value(jointLabelName(lod.graph().label(j)));
+        w.key("energy"); w.value(static_cast<double>(energy[j]));
+        w.key("kept"); w.value(r.isKept(j));
+        w.key("parent"); w.value(parentName(a, r, j));  // null for roots and removed joints
+        w.endObject();
+    }
+    w.endArray();
+    w.endObject();
+    w.finish();
+}
+
+void printText(const Asset& a, const SkeletonLod& lod, int32_t clip, float threshold, const ReducedSkeleton& r) {
+    const float* energy = lod.clipEnergies(clip);
+    std::printf("%-28s %-13s %12s  %-4s  %s\n", "joint", "label", "energy", "kept", "parent");
+    for (uint32_t j = 0; j < a.skeleton.jointCount(); ++j) {
+        const char* parent = parentName(a, r, j);
+        std::printf("%-28s %-13s %12.6f  %-4s  %s\n", a.skeleton.names[j].c_str(),
+                    jointLabelName(lod.graph().label(j)), static_cast<double>(energy[j]), r.isKept(j) ? "yes" : "no",
+                    r.isKept(j) ? (parent ? parent : "(root)") : "-");
+    }
+    std::printf("kept %u of %u joints at threshold %g (energy: %s)\n", r.kept_count, a.skeleton.jointCount(),
+                static_cast<double>(threshold), clip == kAllClips ? "max over all clips" : a.clips[clip].name.c_str());
+}
+
+}  // namespace
+
+int runSkeleton(const Args& args) {
+    if (args.positional.size() != 1) {
+        std::fprintf(stderr, "%s", kUsage);
+        return kExitUsage;
+    }
+    const Logger log = stderrLogger();
+    float threshold = 0.5f;
+    if (const std::string* t = args.get("--threshold")) {
+        if (!parseThreshold(*t, threshold)) {
+            std::fprintf(stderr, "mlod: error: --threshold '%s' is not a number (expected a value in [0, 1])\n",
+                         t->c_str());
+            return kExitInput;
+        }
+    }
+    Asset asset;
+    if (!ok(loadAsset(args.positional[0].c_str(), ImportOptions{}, log, asset))) return kExitInput;
+    int32_t clip = kAllClips;
+    if (const std::string* name = args.get("--clip"))
+        if (!ok(SkeletonLod::findClip(asset, name->c_str(), log, clip))) return kExitInput;
+    SkeletonLod lod;
+    if (!ok(lod.build(asset, log))) return kExitInput;
+    ReducedSkeleton reduced;
+    reduced.resize(asset.skeleton.jointCount());
+    if (!ok(lod.extract(clip, threshold, reduced, log))) return kExitInput;
+    if (args.has("--json")) printJson(asset, lod, clip, reduced);
+    else printText(asset, lod, clip, threshold, reduced);
+    return kExitOk;
+}
+
+}  // namespace mlod::cli

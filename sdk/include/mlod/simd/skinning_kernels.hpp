@@ -1,0 +1,74 @@
+// CPU linear blend skinning of a SkinningStream: a scalar reference and SSE4.1 / AVX2+FMA / AVX-512F
+// kernels, picked once by cpuid into a table the caller owns (no global state).
+// Kernels never allocate: the caller provides the palette scratch and the output buffers.
+#pragma once
+#include <cstddef>
+#include <cstdint>
+
+#include "mlod/core/log.hpp"
+#include "mlod/core/math.hpp"
+#include "mlod/simd/skinning_stream.hpp"
+
+namespace mlod {
+
+enum class Isa : uint32_t { Scalar = 0, Sse41 = 1, Avx2 = 2, Avx512 = 3 };
+constexpr uint32_t kIsaCount = 4;
+// "scalar", "sse41", "avx2", "avx512" (the benchmark names).
+const char* isaName(Isa isa) noexcept;
+// True when this build has the kernel and this CPU runs it (always true for Scalar).
+bool isaAvailable(Isa isa) noexcept;
+
+enum class IsaPreference : uint32_t {
+    Best = 0,     // the fastest available kernel (AVX2 when present: AVX-512 measured no faster)
+    Scalar = 1,   // force the reference (tests, benchmarks, debugging)
+    Sse41 = 2,    // force one ISA: if unavailable, the best available below it
+    Avx2 = 3,
+    Avx512 = 4,
+};
+
+// Floats of palette scratch per joint: rows 0..2 of the 3x4 matrix, then 4 of padding
+// (one 64-byte line per joint).
+constexpr uint32_t kPaletteRowFloats = 16;
+
+// Where the kernels write. Strides are in bytes (12 for packed xyz; larger to write
+// straight into interleaved vertex buffers); normals may be null.
+struct SkinningOutput {
+    float* positions = nullptr;
+    size_t position_stride = 3 * sizeof(float);
+    float* normals = nullptr;
+    size_t normal_stride = 3 * sizeof(float);
+    SkinOutputOrder order = SkinOutputOrder::Original;
+};
+
+struct SkinningJob {
+    const SkinningStream* stream = nullptr;
+    const Mat4* palette = nullptr;      // model-space skinning matrices (core/pose.hpp skinningPalette)
+    uint32_t palette_size = 0;          // at least stream->jointCount()
+    float* palette_scratch = nullptr;   // paletteScratchFloats(*stream) floats, 16-byte aligned
+    SkinningOutput output;
+};
+
+inline size_t paletteScratchFloats(const SkinningStream& stream) noexcept {
+    return static_cast<size_t>(stream.jointCount()) * kPaletteRowFloats;
+}
+
+// A kernel: job already validated (skinWith does it).
+using SkinKernelFn = void (*)(const SkinningJob& job) noexcept;
+
+struct SkinningKernels {
+    Isa isa = Isa::Scalar;
+    SkinKernelFn skin = nullptr;
+};
+
+// Chosen once (e.g. at context creation); a plain value, copy it where it is needed.
+SkinningKernels selectKernels(IsaPreference preference = IsaPreference::Best) noexcept;
+
+// Checks the job (null pointers, palette size, strides, alignment, normals without
+// source normals); logs the problem and returns InvalidArgument.
+Result validateSkinningJob(const SkinningJob& job, const Logger& log) noexcept;
+
+// Validates, then runs kernels.skin. Positions and (if requested) normals of every vertex
+// are written; nothing else in the output buffers is touched.
+Result skinWith(const SkinningKernels& kernels, const SkinningJob& job, const Logger& log) noexcept;
+
+}  // namespace mlod

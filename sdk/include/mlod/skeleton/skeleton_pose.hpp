@@ -1,0 +1,41 @@
+// Pose evaluation on the kept joints of a ReducedSkeleton, the full-size skinning palette
+// it drives (GPU path: weights unchanged) and the influence remap (CPU path: a vertex's
+// influences on joints that now share a matrix are merged). Per frame: no allocation.
+#pragma once
+#include <cstdint>
+
+#include "mlod/core/model.hpp"
+#include "mlod/skeleton/reduced_skeleton.hpp"
+#include "mlod/skeleton/skeletal_graph.hpp"
+
+namespace mlod {
+
+// Samples `clip` at `time` for the kept joints only, with exactly core sampleClip's
+// arithmetic (same results, bit for bit). out_locals has joint_count entries, indexed by
+// original joint; entries of removed joints are left untouched.
+void sampleKeptJoints(const Clip& clip, const ReducedSkeleton& reduced, float time, bool loop,
+                      Transform* out_locals) noexcept;
+
+// Model matrices of the kept joints: out_model[k] for kept[k] (kept_count entries).
+// locals is indexed by original joint; only kept joints' entries are read.
+void reducedLocalToModel(const SkeletalGraph& graph, const ReducedSkeleton& reduced, const Transform* locals,
+                         Mat4* out_model) noexcept;
+
+// Palette for ALL original joints: kept[k] gets model[k] * inverse_bind, a removed joint
+// its kept ancestor's matrix (bitwise the same), so the original weights skin unchanged.
+void reducedSkinningPalette(const Skeleton& skeleton, const ReducedSkeleton& reduced, const Mat4* model,
+                            Mat4* out_palette) noexcept;
+
+// Remaps one vertex's kMaxInfluences slots (sorted, zero-padded) through reduced.remap,
+// merges slots that land on one joint, and writes them back sorted by weight (ties:
+// lower joint first), zero-padded. Weights still sum to what they summed to. Returns the
+// number of non-zero slots. In and out may alias.
+uint32_t remapInfluences(const ReducedSkeleton& reduced, const uint16_t* joints, const float* weights,
+                         uint16_t* out_joints, float* out_weights) noexcept;
+
+// remapInfluences over every vertex; out arrays have vertexCount() * kMaxInfluences entries.
+// Returns the largest influence count of a vertex after merging.
+uint32_t remapMeshInfluences(const SkinnedMesh& mesh, const ReducedSkeleton& reduced, uint16_t* out_joints,
+                             float* out_weights) noexcept;
+
+}  // namespace mlod

@@ -1,0 +1,243 @@
+#include "mlod/mesh/bind_graph_mesh.hpp"
+
+#include <algorithm>
+#include <cstring>
+#include <vector>
+
+namespace mlod {
+namespace {
+
+uint32_t floatBits(float f) {
+    if (f == 0.0f) f = 0.0f;  // -0 welds with +0
+    uint32_t u;
+    std::memcpy(&u, &f, sizeof u);
+    return u;
+}
+
+uint32_t hashPosition(const uint32_t k[3]) {
+    uint32_t h = k[0] * 73856093u ^ k[1] * 19349663u ^ k[2] * 83492791u;
+    h ^= h >> 15;
+    h *= 0x2c1b3c6dU;
+    h ^= h >> 12;
+    return h;
+}
+
+// Welds by exact position with an open-addressing table; welded ids follow first occurrence.
+void weldPositions(const SkinnedMesh& mesh, BindGraphMesh& out) {
+    const uint32_t nv = mesh.vertexCount();
+    uint32_t capacity = 16;
+    while (capacity < nv * 2) capacity *= 2;
+    std::vector<uint32_t> table(capacity, kNoTriangle);
+    out.welded_of_source.resize(nv);
+    out.positions.clear();
+    for (uint32_t v = 0; v < nv; ++v) {
+        const Vec3 p = mesh.positions[v];
+        const uint32_t key[3] = {floatBits(p.x), floatBits(p.y), floatBits(p.z)};
+        uint32_t slot = hashPosition(key) & (capacity - 1);
+        for (;;) {
+            const uint32_t w = table[slot];
+            if (w == kNoTriangle) {
+                table[slot] = out.weldedCount();
+                out.welded_of_source[v] = out.weldedCount();
+                out.positions.push_back(p);
+                break;
+            }
+            if (out.positions[w] == p) {
+                out.welded_of_source[v] = w;
+                break;
+            }
+            slot = (slot + 1) & (capacity - 1);
+        }
+    }
+}
+
+// Counting sort of `items` by key into CSR (first has keys + 1 entries).
+void buildCsr(uint32_t keys, uint32_t item_count, const uint32_t* key_of, const uint32_t* item_of, Array<uint32_t>& first,
+              Array<uint32_t>& items) {
+    first.assign(keys + 1, 0);
+    for (uint32_t i = 0; i < item_count; ++i)
+        if (key_of[i] != kNoTriangle) ++first[key_of[i] + 1];
+    for (uint32_t k = 0; k < keys; ++k) first[k + 1] += first[k];
+    items.resize(first[keys]);
+    std::vector<uint32_t> fill(first.begin(), first.end() - 1);
+    for (uint32_t i = 0; i < item_count; ++i)
+        if (key_of[i] != kNoTriangle) items[fill[key_of[i]]++] = item_of ? item_of[i] : i;
+}
+
+bool sameAttributes(const SkinnedMesh& m, uint32_t a, uint32_t b) {
+    if (a == b) return true;
+    if (m.hasNormals() && std::memcmp(&m.normals[a], &m.normals[b], sizeof(Vec3)) != 0) return false;
+    if (m.hasUv0() && std::memcmp(&m.uv0[a], &m.uv0[b], sizeof(Vec2)) != 0) return false;
+    const size_t sa = static_cast<size_t>(a) * kMaxInfluences, sb = static_cast<size_t>(b) * kMaxInfluences;
+    return std::memcmp(&m.joints[sa], &m.joints[sb], sizeof(uint16_t) * kMaxInfluences) == 0 &&
+           std::memcmp(&m.weights[sa], &m.weights[sb], sizeof(float) * kMaxInfluences) == 0;
+}
+
+uint32_t cornerOf(const uint32_t* tri, uint32_t w) {
+    for (uint32_t i = 0; i < 3; ++i)
+        if (tri[i] == w) return i;
+    return 3;
+}
+
+}  // namespace
+
+Result buildBindGraphMesh(const SkinnedMesh& mesh, const char* context, const Logger& log, BindGraphMesh& out) {
+    const uint32_t nv = mesh.vertexCount();
+    const uint32_t nt = mesh.triangleCount();
+    if (nv == 0 || nt == 0) return fail(log, Result::InvalidData, "%s: the mesh has no triangles", context);
+
+    weldPositions(mesh, out);
+    const uint32_t nw = out.weldedCount();
+    buildCsr(nw, nv, out.welded_of_source.data(), nullptr, out.wedge_first, out.wedges);
+
+    out.triangle_material.assign(nt, 0);
+    for (uint32_t r = 0; r < mesh.materials.size(); ++r)
+        for (uint32_t t = 0; t < mesh.materials[r].triangle_count; ++t)
+            out.triangle_material[mesh.materials[r].first_triangle + t] = r;
+
+    out.welded_indices.resize(static_cast<size_t>(nt) * 3);
+    out.vertex_flags.assign(nw, 0);
+    out.degenerate_triangles = 0;
+    std::vector<uint32_t> corner_key(static_cast<size_t>(nt) * 3), corner_tri(static_cast<size_t>(nt) * 3);
+    for (uint32_t t = 0; t < nt; ++t) {
+        uint32_t* w = &out.welded_indices[static_cast<size_t>(t) * 3];
+        for (uint32_t i = 0; i < 3; ++i) w[i] = out.welded_of_source[mesh.indices[static_cast<size_t>(t) * 3 + i]];
+        const bool degenerate = w[0] == w[1] || w[1] == w[2] || w[2] == w[0];
+        for (uint32_t i = 0; i < 3; ++i) {
+            corner_key[t * 3 + i] = degenerate ? kNoTriangle : w[i];
+            corner_tri[t * 3 + i] = t;
+            if (degenerate) out.vertex_flags[w[i]] |= kVertexNonManifold;
+        }
+        out.degenerate_triangles += degenerate;
+    }
+    buildCsr(nw, nt * 3, corner_key.data(), corner_tri.data(), out.fan_first, out.fan);
+
+    // Dual graph and edge classes, from the fans (no global edge sort).
+    out.adjacency.assign(static_cast<size_t>(nt) * 3, kNoTriangle);
+    out.edge_flags.assign(static_cast<size_t>(nt) * 3, 0);
+    out.boundary_edges = out.seam_edges = out.material_border_edges = out.non_manifold_edges = 0;
+    for (uint32_t t = 0; t < nt; ++t) {
+        const uint32_t* w = &out.welded_indices[static_cast<size_t>(t) * 3];
+        if (corner_key[t * 3] == kNoTriangle) continue;
+        for (uint32_t i = 0; i < 3; ++i) {
+            const uint32_t p = w[i], q = w[(i + 1) % 3];
+            uint32_t matches = 0, other = kNoTriangle, smallest = t;
+            for (uint32_t f = out.fan_first[p]; f < out.fan_first[p + 1]; ++f) {
+                const uint32_t u = out.fan[f];
+                if (u == t || cornerOf(&out.welded_indices[static_cast<size_t>(u) * 3], q) == 3) continue;
+                ++matches;
+                other = u;
+                smallest = std::min(smallest, u);
+            }
+            uint8_t flags = 0;
+            if (matches == 0) {
+                flags = kEdgeBoundary;
+                ++out.boundary_edges;
+            } else if (matches > 1) {
+                flags = kEdgeNonManifold;
+                out.non_manifold_edges += smallest == t;
+            } else {
+                const uint32_t* wu = &out.welded_indices[static_cast<size_t>(other) * 3];
+                const uint32_t cp = cornerOf(wu, p), cq = cornerOf(wu, q);
+                if ((cq + 1) % 3 != cp) {  // same direction in both: orientation flips here
+                    flags = kEdgeNonManifold;
+                    out.non_manifold_edges += t < other;
+                } else {
+                    out.adjacency[t * 3 + i] = other;
+                    const uint32_t sp = mesh.indices[t * 3 + i], sq = mesh.indices[t * 3 + (i + 1) % 3];
+                    const uint32_t up = mesh.indices[other * 3 + cp], uq = mesh.indices[other * 3 + cq];
+                    if (!sameAttributes(mesh, sp, up) || !sameAttributes(mesh, sq, uq)) {
+                        flags |= kEdgeSeam;
+                        out.seam_edges += t < other;
+                    }
+                    if (out.triangle_material[t] != out.triangle_material[other]) {
+                        flags |= kEdgeMaterialBorder;
+                        out.material_border_edges += t < other;
+                    }
+                }
+            }
+            out.edge_flags[t * 3 + i] = flags;
+            uint8_t vflags = 0;
+            if (flags & kEdgeBoundary) vflags |= kVertexBoundary;
+            if (flags & kEdgeNonManifold) vflags |= kVertexNonManifold;
+            if (flags & kEdgeSeam) vflags |= kVertexSeam;
+            if (flags & kEdgeMaterialBorder) vflags |= kVertexMaterialBorder;
+            out.vertex_flags[p] |= vflags;
+            out.vertex_flags[q] |= vflags;
+        }
+    }
+
+    // Vertex classes: differing wedges, mixed materials, and fans that are not one disk (bow-ties).
+    std::vector<uint32_t> stamp(nt, kNoTriangle), stack;
+    out.non_manifold_vertices = 0;
+    for (uint32_t w = 0; w < nw; ++w) {
+        for (uint32_t k = out.wedge_first[w] + 1; k < out.wedge_first[w + 1]; ++k)
+            if (!sameAttributes(mesh, out.wedges[out.wedge_first[w]], out.wedges[k])) out.vertex_flags[w] |= kVertexSeam;
+        const uint32_t f0 = out.fan_first[w], f1 = out.fan_first[w + 1];
+        if (f0 == f1) continue;
+        for (uint32_t f = f0 + 1; f < f1; ++f)
+            if (out.triangle_material[out.fan[f]] != out.triangle_material[out.fan[f0]])
+                out.vertex_flags[w] |= kVertexMaterialBorder;
+        uint32_t reached = 1;
+        stack.assign(1, out.fan[f0]);
+        stamp[out.fan[f0]] = w;
+        while (!stack.empty()) {
+            const uint32_t t = stack.back();
+            stack.pop_back();
+            for (uint32_t i = 0; i < 3; ++i) {
+                const uint32_t u = out.adjacency[t * 3 + i];
+                const uint32_t* wt = &out.welded_indices[static_cast<size_t>(t) * 3];
+                if (u == kNoTriangle || stamp[u] == w || (wt[i] != w && wt[(i + 1) % 3] != w)) continue;
+                stamp[u] = w;
+                ++reached;
+                stack.push_back(u);
+            }
+        }
+        if (reached != f1 - f0) out.vertex_flags[w] |= kVertexNonManifold;
+        out.non_manifold_vertices += (out.vertex_flags[w] & kVertexNonManifold) != 0;
+    }
+
+    // Influence set per welded vertex (first wedge; differing wedges already lock it as a seam).
+    out.influence_first.assign(nw + 1, 0);
+    out.influence_joints.clear();
+    out.influence_weights.clear();
+    for (uint32_t w = 0; w < nw; ++w) {
+        const size_t base = static_cast<size_t>(out.wedges[out.wedge_first[w]]) * kMaxInfluences;
+        for (uint32_t s = 0; s < kMaxInfluences && mesh.weights[base + s] > 0.0f; ++s) {
+            out.influence_joints.push_back(mesh.joints[base + s]);
+            out.influence_weights.push_back(mesh.weights[base + s]);
+        }
+        out.influence_first[w + 1] = static_cast<uint32_t>(out.influence_joints.size());
+    }
+
+    if (out.non_manifold_edges || out.non_manifold_vertices || out.degenerate_triangles)
+        logf(log, LogLevel::Warning,
+             "%s: non-manifold mesh (%u non-manifold edges, %u non-manifold vertices, %u degenerate triangles); "
+             "their vertices are locked",
+             context, out.non_manifold_edges, out.non_manifold_vertices, out.degenerate_triangles);
+    return Result::Ok;
+}
+
+uint32_t countBoundaryEdges(const uint32_t* indices, uint32_t triangle_count, const uint32_t* welded_of) {
+    std::vector<uint64_t> edges;
+    edges.reserve(static_cast<size_t>(triangle_count) * 3);
+    for (uint32_t t = 0; t < triangle_count; ++t) {
+        const uint64_t w[3] = {welded_of[indices[t * 3]], welded_of[indices[t * 3 + 1]], welded_of[indices[t * 3 + 2]]};
+        if (w[0] == w[1] || w[1] == w[2] || w[2] == w[0]) continue;  // degenerate: no edges (as in the BindGraphMesh)
+        for (uint32_t i = 0; i < 3; ++i) {
+            const uint64_t a = w[i], b = w[(i + 1) % 3];
+            edges.push_back(a < b ? (a << 32 | b) : (b << 32 | a));
+        }
+    }
+    std::sort(edges.begin(), edges.end());
+    uint32_t boundary = 0;
+    for (size_t i = 0; i < edges.size();) {
+        size_t j = i;
+        while (j < edges.size() && edges[j] == edges[i]) ++j;
+        boundary += j - i == 1;
+        i = j;
+    }
+    return boundary;
+}
+
+}  // namespace mlod

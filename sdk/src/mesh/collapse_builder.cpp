@@ -1,0 +1,564 @@
+// buildMeshLod: the triangle-collapse sequence (ALGORITHMS.md 2.3) over the BindGraphMesh,
+// ordered by compactness or by pose-space quadric error, with Power-Skinned new vertices.
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <vector>
+
+#include "mesh/pose_quadrics.hpp"
+#include "mlod/mesh/bind_graph_mesh.hpp"
+#include "mlod/mesh/mesh_lod.hpp"
+#include "mlod/mesh/power_skinning.hpp"
+
+namespace mlod {
+namespace {
+
+constexpr uint32_t kNone = 0xFFFFFFFFu;
+
+float compactness(const Vec3& a, const Vec3& b, const Vec3& c) {
+    const float l = glm::dot(b - a, b - a) + glm::dot(c - b, c - b) + glm::dot(a - c, a - c);
+    if (!(l > 0.0f)) return 0.0f;
+    return 4.0f * std::sqrt(3.0f) * 0.5f * glm::length(glm::cross(b - a, c - a)) / l;
+}
+
+Result checkOptions(const MeshLodOptions& o, const char* context, const Logger& log) {
+    if (static_cast<uint32_t>(o.cost) > 1)
+        return fail(log, Result::InvalidArgument, "%s: unknown collapse cost mode %u", context,
+                    static_cast<uint32_t>(o.cost));
+    if (static_cast<uint32_t>(o.eligibility) > 2)
+        return fail(log, Result::InvalidArgument, "%s: unknown eligibility rule %u", context,
+                    static_cast<uint32_t>(o.eligibility));
+    if (!(o.tau > 0.0f) || !isFinite(o.tau))
+        return fail(log, Result::InvalidArgument, "%s: tau must be a positive finite number (got %g)", context, o.tau);
+    if (o.max_influences < 1 || o.max_influences > kMaxInfluences)
+        return fail(log, Result::InvalidArgument, "%s: max_influences must be in 1..%u (got %u)", context,
+                    kMaxInfluences, o.max_influences);
+    if (!(o.max_normal_change_degrees > 0.0f && o.max_normal_change_degrees <= 180.0f))
+        return fail(log, Result::InvalidArgument, "%s: max_normal_change_degrees must be in (0, 180] (got %g)", context,
+                    o.max_normal_change_degrees);
+    if (o.cost == CollapseCost::PoseQuadric && (o.pose_samples < 1 || o.pose_samples > 4096))
+        return fail(log, Result::InvalidArgument, "%s: pose_samples must be in 1..4096 (got %u)", context,
+                    o.pose_samples);
+    return Result::Ok;
+}
+
+class CollapseBuilder {
+public:
+    CollapseBuilder(const Asset& asset, const BindGraphMesh& bgm, const MeshLodOptions& options, MeshLod& out)
+        : asset_(asset), bgm_(bgm), options_(options), out_(out) {}
+
+    void run();
+
+private:
+    // Key bits (non-negative floats order like their bit patterns) above the triangle id:
+    // one integer compare orders by key, ties by triangle id (deterministic).
+    using Candidate = uint64_t;
+
+    const uint32_t* tri(uint32_t t) const { return &out_.triangles[static_cast<size_t>(t) * 3]; }
+    uint32_t node(uint32_t vertex) const { return out_.welded_of_vertex[vertex]; }
+    void setupNodes();
+    void pushCandidate(uint32_t t);
+    bool tryCollapse(uint32_t t);
+    bool ringIsOneCycle(uint32_t merged_a, uint32_t merged_b, uint32_t merged_c);
+    bool groupWedgesByChart(uint32_t na, uint32_t nb, uint32_t nc);
+    uint32_t localWedge(uint32_t vertex);
+    uint32_t findWedge(uint32_t i);
+    void mergedInfluences(const uint32_t* corners, const Vec3& p, float* w, uint16_t* joints, float* weights) const;
+    void commit(uint32_t t, const Vec3& p);
+
+    const Asset& asset_;
+    const BindGraphMesh& bgm_;
+    const MeshLodOptions& options_;
+    MeshLod& out_;
+    PoseQuadrics quadrics_;
+
+    // Nodes: the welded source vertices, then one per new vertex.
+    std::vector<Vec3> node_position_;
+    std::vector<uint8_t> node_free_;
+    std::vector<uint32_t> fan_first_, fan_count_, fan_pool_;
+    std::vector<uint32_t> out_stamp_, in_stamp_, next_node_;
+    uint32_t node_stamp_ = 0;
+
+    std::vector<uint8_t> alive_;
+    std::vector<uint32_t> creator_;
+    std::vector<uint32_t> tri_stamp_;
+    uint32_t stamp_ = 0;
+    std::vector<Candidate> heap_;
+    bool heap_ready_ = false;  // false while the initial candidates are gathered (heapified at once)
+    std::vector<uint32_t> patch_, degenerate_, remapped_, ring_, parents_;
+    // Wedges of the merged vertices met in the patch, grouped into charts (union-find).
+    std::vector<uint32_t> wedge_vertex_, wedge_parent_, wedge_new_vertex_;
+    float area_epsilon_ = 0.0f;
+    float cos_limit_ = 0.0f;
+};
+
+void CollapseBuilder::setupNodes() {
+    const SkinnedMesh& mesh = asset_.mesh;
+    const uint32_t nw = bgm_.weldedCount();
+    std::vector<uint8_t> eligible_source(mesh.vertexCount());
+    sourceEligibility(mesh, asset_.skeleton.jointCount(), options_.eligibility, options_.tau, eligible_source.data());
+    node_position_.assign(bgm_.positions.begin(), bgm_.positions.end());
+    node_free_.assign(nw, 0);
+    MeshLodStats& st = out_.stats;
+    for (uint32_t w = 0; w < nw; ++w) {
+        bool eligible = true;
+        for (uint32_t k = bgm_.wedge_first[w]; k < bgm_.wedge_first[w + 1]; ++k) eligible &= eligible_source[bgm_.wedges[k]] != 0;
+        // Seams may merge (one new wedge per chart) unless their wedges differ in weights,
+        // which would tear the seam open under animation.
+        uint8_t blocking = bgm_.vertex_flags[w] & static_cast<uint8_t>(~kVertexSeam);
+        if (options_.lock_seams) blocking |= bgm_.vertex_flags[w] & kVertexSeam;
+        const size_t w0 = static_cast<size_t>(bgm_.wedges[bgm_.wedge_first[w]]) * kMaxInfluences;
+        for (uint32_t k = bgm_.wedge_first[w] + 1; k < bgm_.wedge_first[w + 1]; ++k) {
+            const size_t wk = static_cast<size_t>(bgm_.wedges[k]) * kMaxInfluences;
+            if (std::memcmp(&mesh.joints[w0], &mesh.joints[wk], sizeof(uint16_t) * kMaxInfluences) != 0 ||
+                std::memcmp(&mesh.weights[w0], &mesh.weights[wk], sizeof(float) * kMaxInfluences) != 0)
+                blocking |= kVertexSeam;
+        }
+        if (!eligible) ++st.locked_by_rule;
+        else if (blocking) ++st.locked_by_topology;
+        else node_free_[w] = 1;
+        st.eligible_vertices += node_free_[w];
+    }
+    fan_first_.assign(bgm_.fan_first.begin(), bgm_.fan_first.end() - 1);
+    fan_count_.resize(nw);
+    for (uint32_t w = 0; w < nw; ++w) fan_count_[w] = bgm_.fan_first[w + 1] - bgm_.fan_first[w];
+    fan_pool_.assign(bgm_.fan.begin(), bgm_.fan.end());
+
+    Vec3 lo(INFINITY), hi(-INFINITY);
+    for (const Vec3& p : bgm_.positions) {
+        lo = glm::min(lo, p);
+        hi = glm::max(hi, p);
+    }
+    const float diag = glm::length(hi - lo);
+    area_epsilon_ = 1e-10f * diag * diag;
+    cos_limit_ = std::cos(options_.max_normal_change_degrees * kPi / 180.0f);
+}
+
+void CollapseBuilder::mergedInfluences(const uint32_t* corners, const Vec3& p, float* w, uint16_t* joints,
+                                       float* weights) const {
+    const Vec3 src[3] = {node_position_[node(corners[0])], node_position_[node(corners[1])],
+                         node_position_[node(corners[2])]};
+    powerWeights(p, src, 3, w);
+    const SkinnedMesh& v = out_.vertices;
+    const uint16_t* sj[3];
+    const float* sw[3];
+    for (uint32_t i = 0; i < 3; ++i) {
+        sj[i] = &v.joints[static_cast<size_t>(corners[i]) * kMaxInfluences];
+        sw[i] = &v.weights[static_cast<size_t>(corners[i]) * kMaxInfluences];
+    }
+    blendInfluences(sj, sw, w, 3, options_.max_influences, joints, weights);
+}
+
+void CollapseBuilder::pushCandidate(uint32_t t) {
+    const uint32_t* c = tri(t);
+    const uint32_t a = node(c[0]), b = node(c[1]), d = node(c[2]);
+    if (!node_free_[a] || !node_free_[b] || !node_free_[d]) return;
+    // The new vertex would get fan(a) + fan(b) + fan(c) - 9 neighbours: skip hopeless candidates.
+    if (options_.max_valence && fan_count_[a] + fan_count_[b] + fan_count_[d] > options_.max_valence + 9) {
+        ++out_.stats.refused_valence;
+        return;
+    }
+    float key;
+    if (options_.cost == CollapseCost::Compactness) {
+        key = compactness(node_position_[a], node_position_[b], node_position_[d]);
+    } else {
+        const Vec3 p = (node_position_[a] + node_position_[b] + node_position_[d]) / 3.0f;
+        float w[3], weights[kMaxInfluences];
+        uint16_t joints[kMaxInfluences];
+        mergedInfluences(c, p, w, joints, weights);
+        key = static_cast<float>(quadrics_.mergeCost(a, b, d, p, joints, weights));
+    }
+    uint32_t bits;
+    key = key > 0.0f ? key : 0.0f;  // also maps NaN to 0
+    std::memcpy(&bits, &key, sizeof bits);
+    heap_.push_back(static_cast<uint64_t>(bits) << 32 | t);
+    if (heap_ready_) std::push_heap(heap_.begin(), heap_.end(), std::greater<Candidate>());
+}
+
+// Every remapped triangle (x, y, z) with x merged adds the directed edge y -> z around the
+// new vertex; the result is manifold iff these edges form exactly one cycle of length >= 3.
+bool CollapseBuilder::ringIsOneCycle(uint32_t a, uint32_t b, uint32_t c) {
+    ++node_stamp_;
+    ring_.clear();
+    for (uint32_t u : remapped_) {
+        const uint32_t* k = tri(u);
+        uint32_t m = 0;
+        while (m < 3) {
+            const uint32_t n = node(k[m]);
+            if (n == a || n == b || n == c) break;
+            ++m;
+        }
+        const uint32_t y = node(k[(m + 1) % 3]), z = node(k[(m + 2) % 3]);
+        if (out_stamp_[y] == node_stamp_ || in_stamp_[z] == node_stamp_) return false;
+        out_stamp_[y] = in_stamp_[z] = node_stamp_;
+        next_node_[y] = z;
+        ring_.push_back(y);
+    }
+    if (ring_.size() < 3) return false;
+    uint32_t cur = ring_[0];
+    size_t steps = 0;
+    do {
+        if (out_stamp_[cur] != node_stamp_ || ++steps > ring_.size()) return false;
+        cur = next_node_[cur];
+    } while (cur != ring_[0]);
+    return steps == ring_.size();
+}
+
+uint32_t CollapseBuilder::localWedge(uint32_t vertex) {
+    for (uint32_t i = 0; i < wedge_vertex_.size(); ++i)
+        if (wedge_vertex_[i] == vertex) return i;
+    wedge_vertex_.push_back(vertex);
+    wedge_parent_.push_back(static_cast<uint32_t>(wedge_parent_.size()));
+    return static_cast<uint32_t>(wedge_vertex_.size() - 1);
+}
+
+uint32_t CollapseBuilder::findWedge(uint32_t i) {
+    while (wedge_parent_[i] != i) i = wedge_parent_[i] = wedge_parent_[wedge_parent_[i]];
+    return i;
+}
+
+// Charts around the new vertex: t's three corner wedges are one chart, and so are the two
+// merged corners of each removed edge neighbour. Refused when one chart would join two
+// wedges of the same vertex whose normal or uv differ (that would erase a seam).
+bool CollapseBuilder::groupWedgesByChart(uint32_t na, uint32_t nb, uint32_t nc) {
+    wedge_vertex_.clear();
+    wedge_parent_.clear();
+    for (uint32_t u : degenerate_) {
+        const uint32_t* k = tri(u);
+        uint32_t first = kNone;
+        for (uint32_t i = 0; i < 3; ++i) {
+            const uint32_t n = node(k[i]);
+            if (n != na && n != nb && n != nc) continue;
+            const uint32_t l = localWedge(k[i]);
+            if (first == kNone) first = l;
+            else wedge_parent_[findWedge(l)] = findWedge(first);
+        }
+    }
+    for (uint32_t u : remapped_) {
+        const uint32_t* k = tri(u);
+        for (uint32_t i = 0; i < 3; ++i) {
+            const uint32_t n = node(k[i]);
+            if (n == na || n == nb || n == nc) localWedge(k[i]);
+        }
+    }
+    const SkinnedMesh& v = out_.vertices;
+    for (uint32_t i = 0; i < wedge_vertex_.size(); ++i)
+        for (uint32_t j = i + 1; j < wedge_vertex_.size(); ++j) {
+            const uint32_t a = wedge_vertex_[i], b = wedge_vertex_[j];
+            if (node(a) != node(b) || findWedge(i) != findWedge(j)) continue;
+            if ((v.hasNormals() && std::memcmp(&v.normals[a], &v.normals[b], sizeof(Vec3)) != 0) ||
+                (v.hasUv0() && std::memcmp(&v.uv0[a], &v.uv0[b], sizeof(Vec2)) != 0))
+                return false;
+        }
+    return true;
+}
+
+bool CollapseBuilder::tryCollapse(uint32_t t) {
+    const uint32_t* k = tri(t);
+    const uint32_t na = node(k[0]), nb = node(k[1]), nc = node(k[2]);
+    ++stamp_;
+    patch_.clear();
+    for (uint32_t n : {na, nb, nc})
+        for (uint32_t f = fan_first_[n]; f < fan_first_[n] + fan_count_[n]; ++f) {
+            const uint32_t u = fan_pool_[f];
+            if (tri_stamp_[u] != stamp_) {
+                tri_stamp_[u] = stamp_;
+                patch_.push_back(u);
+            }
+        }
+    degenerate_.clear();
+    remapped_.clear();
+    for (uint32_t u : patch_) {
+        const uint32_t* ku = tri(u);
+        uint32_t hits = 0;
+        for (uint32_t i = 0; i < 3; ++i) {
+            const uint32_t n = node(ku[i]);
+            hits += n == na || n == nb || n == nc;
+        }
+        (hits >= 2 ? degenerate_ : remapped_).push_back(u);
+    }
+    if (options_.max_valence && remapped_.size() > options_.max_valence) {
+        ++out_.stats.refused_valence;
+        return false;
+    }
+    if (degenerate_.size() != 4 || !ringIsOneCycle(na, nb, nc)) {
+        ++out_.stats.refused_topology;
+        return false;
+    }
+    if (!groupWedgesByChart(na, nb, nc)) {
+        ++out_.stats.refused_seam;
+        return false;
+    }
+    const Vec3 p = (node_position_[na] + node_position_[nb] + node_position_[nc]) / 3.0f;
+    for (uint32_t u : remapped_) {
+        const uint32_t* ku = tri(u);
+        Vec3 q[3], r[3];
+        for (uint32_t i = 0; i < 3; ++i) {
+            const uint32_t n = node(ku[i]);
+            q[i] = node_position_[n];
+            r[i] = (n == na || n == nb || n == nc) ? p : q[i];
+        }
+        const Vec3 before = glm::cross(q[1] - q[0], q[2] - q[0]);
+        const Vec3 after = glm::cross(r[1] - r[0], r[2] - r[0]);
+        const float len_after = glm::length(after);
+        if (!(len_after > area_epsilon_)) {
+            ++out_.stats.refused_area;
+            return false;
+        }
+        const float len_before = glm::length(before);
+        if (len_before > area_epsilon_ && glm::dot(before, after) < cos_limit_ * len_before * len_after) {
+            ++out_.stats.refused_normal;
+            return false;
+        }
+    }
+    commit(t, p);
+    return true;
+}
+
+void CollapseBuilder::commit(uint32_t t, const Vec3& p) {
+    SkinnedMesh& v = out_.vertices;
+    const uint32_t record = out_.recordCount();
+    const uint32_t new_node = static_cast<uint32_t>(node_position_.size());
+    const uint32_t corners[3] = {tri(t)[0], tri(t)[1], tri(t)[2]};
+    const uint32_t na = node(corners[0]), nb = node(corners[1]), nc = node(corners[2]);
+
+    // The new vertex: barycenter and Power-Skinned weights (shared by every wedge: the merged
+    // vertices' wedges agree on weights), normal and uv blended with the same W per chart.
+    float w[3], weights[kMaxInfluences];
+    uint16_t joints[kMaxInfluences];
+    mergedInfluences(corners, p, w, joints, weights);
+    const uint32_t vertex_first = v.vertexCount();
+    wedge_new_vertex_.assign(wedge_vertex_.size(), kNone);
+    for (uint32_t u : remapped_) {
+        const uint32_t* k = tri(u);
+        for (uint32_t i = 0; i < 3; ++i) {
+            const uint32_t n = node(k[i]);
+            if (n != na && n != nb && n != nc) continue;
+            const uint32_t root = findWedge(localWedge(k[i]));
+            if (wedge_new_vertex_[root] != kNone) continue;
+            wedge_new_vertex_[root] = v.vertexCount();
+            // Members of this chart: at most one attribute set per merged vertex.
+            float share = 0.0f;
+            Vec3 normal(0.0f);
+            Vec2 uv(0.0f);
+            for (uint32_t m = 0; m < 3; ++m) {
+                const uint32_t merged = m == 0 ? na : m == 1 ? nb : nc;
+                for (uint32_t l = 0; l < wedge_vertex_.size(); ++l) {
+                    const uint32_t src = wedge_vertex_[l];
+                    if (node(src) != merged || findWedge(l) != root) continue;
+                    share += w[m];
+                    if (v.hasNormals()) normal += v.normals[src] * w[m];
+                    if (v.hasUv0()) uv += v.uv0[src] * w[m];
+                    break;
+                }
+            }
+            v.positions.push_back(p);
+            if (v.hasNormals()) {
+                const float len = glm::length(normal);
+                v.normals.push_back(len > 0.0f ? normal / len : v.normals[k[i]]);
+            }
+            if (v.hasUv0()) v.uv0.push_back(share > 0.0f ? uv / share : v.uv0[k[i]]);
+            v.joints.insert(v.joints.end(), joints, joints + kMaxInfluences);
+            v.weights.insert(v.weights.end(), weights, weights + kMaxInfluences);
+            out_.welded_of_vertex.push_back(new_node);
+        }
+    }
+
+    CollapseRecord rec;
+    rec.vertex_first = vertex_first;
+    rec.vertex_count = v.vertexCount() - vertex_first;
+    rec.removed_first = static_cast<uint32_t>(out_.removed_triangles.size());
+    rec.removed_count = static_cast<uint32_t>(patch_.size());
+    rec.added_first = out_.totalTriangleCount();
+    rec.added_count = static_cast<uint32_t>(remapped_.size());
+    rec.parents_first = static_cast<uint32_t>(parents_.size());
+
+    // Bounds of the patch for view-dependent selection.
+    RecordBounds bounds;
+    Vec3 normal_sum(0.0f), centroid(0.0f);
+    for (uint32_t u : patch_) {
+        out_.removed_triangles.push_back(u);
+        alive_[u] = 0;
+        const uint32_t c = creator_[u];
+        if (c != kNone && std::find(parents_.begin() + rec.parents_first, parents_.end(), c) == parents_.end())
+            parents_.push_back(c);
+        const uint32_t* k = tri(u);
+        const Vec3 q0 = node_position_[node(k[0])], q1 = node_position_[node(k[1])], q2 = node_position_[node(k[2])];
+        normal_sum += glm::cross(q1 - q0, q2 - q0);
+        centroid += q0 + q1 + q2;
+    }
+    rec.parents_count = static_cast<uint32_t>(parents_.size()) - rec.parents_first;
+    bounds.center = centroid / (3.0f * static_cast<float>(patch_.size()));
+    const float axis_len = glm::length(normal_sum);
+    float min_cos = 1.0f, radius2 = 0.0f;
+    for (uint32_t u : patch_) {
+        const uint32_t* k = tri(u);
+        const Vec3 q0 = node_position_[node(k[0])], q1 = node_position_[node(k[1])], q2 = node_position_[node(k[2])];
+        for (const Vec3& q : {q0, q1, q2}) radius2 = std::max(radius2, glm::dot(q - bounds.center, q - bounds.center));
+        const Vec3 n = glm::cross(q1 - q0, q2 - q0);
+        const float len = glm::length(n);
+        if (len > 0.0f && axis_len > 0.0f) min_cos = std::min(min_cos, glm::dot(n, normal_sum) / (len * axis_len));
+    }
+    bounds.radius = std::sqrt(radius2);
+    if (axis_len > 0.0f && min_cos > 0.0f) {
+        bounds.cone_axis = normal_sum / axis_len;
+        bounds.cone_sin = std::sqrt(std::max(0.0f, 1.0f - min_cos * min_cos));
+    }
+    out_.bounds.push_back(bounds);
+
+    // Added triangles: the patch rebuilt around the new vertex.
+    for (uint32_t u : remapped_) {
+        uint32_t k[3] = {tri(u)[0], tri(u)[1], tri(u)[2]};
+        for (uint32_t& c : k) {
+            const uint32_t n = node(c);
+            if (n == na || n == nb || n == nc) c = wedge_new_vertex_[findWedge(localWedge(c))];
+        }
+        out_.triangles.insert(out_.triangles.end(), k, k + 3);
+        const uint32_t material = out_.triangle_material[u];
+        out_.triangle_material.push_back(material);
+        alive_.push_back(1);
+        creator_.push_back(record);
+        tri_stamp_.push_back(0);
+    }
+    out_.records.push_back(rec);
+
+    // Fans: ring nodes drop their dead triangles, then take the new ones (they never grow).
+    for (uint32_t y : ring_) {
+        uint32_t* f = &fan_pool_[fan_first_[y]];
+        uint32_t kept = 0;
+        for (uint32_t i = 0; i < fan_count_[y]; ++i)
+            if (alive_[f[i]]) f[kept++] = f[i];
+        fan_count_[y] = kept;
+    }
+    node_position_.push_back(p);
+    node_free_.push_back(1);
+    fan_first_.push_back(static_cast<uint32_t>(fan_pool_.size()));
+    fan_count_.push_back(rec.added_count);
+    for (uint32_t i = 0; i < rec.added_count; ++i) {
+        const uint32_t nt = rec.added_first + i;
+        fan_pool_.push_back(nt);
+        for (uint32_t c : {tri(nt)[0], tri(nt)[1], tri(nt)[2]}) {
+            const uint32_t n = node(c);
+            if (n != new_node) fan_pool_[fan_first_[n] + fan_count_[n]++] = nt;
+        }
+    }
+    if (options_.cost == CollapseCost::PoseQuadric) quadrics_.addMergedNode(new_node, na, nb, nc);
+    for (uint32_t i = 0; i < rec.added_count; ++i) pushCandidate(rec.added_first + i);
+}
+
+void CollapseBuilder::run() {
+    const SkinnedMesh& mesh = asset_.mesh;
+    const uint32_t nt = mesh.triangleCount();
+    const uint32_t nw = bgm_.weldedCount();
+    const uint32_t max_records = options_.max_records ? std::min(options_.max_records, nt / 4) : nt / 4;
+    setupNodes();
+    const uint32_t node_capacity = nw + max_records + 1;
+    out_stamp_.assign(node_capacity, 0);
+    in_stamp_.assign(node_capacity, 0);
+    next_node_.assign(node_capacity, 0);
+    node_position_.reserve(node_capacity);
+    alive_.assign(nt, 1);
+    creator_.assign(nt, kNone);
+    tri_stamp_.assign(nt, 0);
+    if (options_.cost == CollapseCost::PoseQuadric)
+        quadrics_.init(asset_, bgm_, options_.pose_samples, node_capacity);
+    for (uint32_t t = 0; t < nt; ++t) {
+        const uint32_t* w = &bgm_.welded_indices[static_cast<size_t>(t) * 3];
+        if (w[0] != w[1] && w[1] != w[2] && w[2] != w[0]) pushCandidate(t);
+    }
+    std::make_heap(heap_.begin(), heap_.end(), std::greater<Candidate>());
+    heap_ready_ = true;
+    while (!heap_.empty() && out_.recordCount() < max_records) {
+        std::pop_heap(heap_.begin(), heap_.end(), std::greater<Candidate>());
+        const uint32_t t = static_cast<uint32_t>(heap_.back());
+        heap_.pop_back();
+        if (alive_[t]) tryCollapse(t);
+    }
+
+    // Children: the inverse of the parent lists; dependencies = parents then children.
+    const uint32_t nr = out_.recordCount();
+    std::vector<uint32_t> child_count(nr + 1, 0);
+    for (uint32_t p : parents_) ++child_count[p + 1];
+    for (uint32_t r = 0; r < nr; ++r) child_count[r + 1] += child_count[r];
+    const uint32_t base = static_cast<uint32_t>(parents_.size());
+    out_.dependencies.assign(parents_.begin(), parents_.end());
+    out_.dependencies.resize(static_cast<size_t>(base) * 2);
+    std::vector<uint32_t> fill(child_count.begin(), child_count.end() - 1);
+    for (uint32_t r = 0; r < nr; ++r) {
+        CollapseRecord& rec = out_.records[r];
+        rec.children_first = base + child_count[r];
+        rec.children_count = child_count[r + 1] - child_count[r];
+        for (uint32_t i = 0; i < rec.parents_count; ++i) {
+            const uint32_t p = parents_[rec.parents_first + i];
+            out_.dependencies[base + fill[p]++] = r;
+        }
+    }
+}
+
+}  // namespace
+
+Result buildMeshLod(const Asset& asset, const MeshLodOptions& options, const char* context, const Logger& log,
+                    MeshLod& out) {
+    if (!context) context = "(mesh)";
+    Result r = checkOptions(options, context, log);
+    if (!ok(r)) return r;
+    const SkinnedMesh& mesh = asset.mesh;
+    MemoryResource* res = out.records.get_allocator().resource();
+    BindGraphMesh bgm(res);
+    r = buildBindGraphMesh(mesh, context, log, bgm);
+    if (!ok(r)) return r;
+
+    out.options = options;
+    out.stats = MeshLodStats{};
+    out.stats.welded_vertices = bgm.weldedCount();
+    out.stats.boundary_edges = bgm.boundary_edges;
+    out.stats.non_manifold_edges = bgm.non_manifold_edges;
+    out.source_vertex_count = mesh.vertexCount();
+    out.source_triangle_count = mesh.triangleCount();
+    const uint32_t reserve_records = mesh.triangleCount() / 4;
+    SkinnedMesh& v = out.vertices;
+    v.positions.assign(mesh.positions.begin(), mesh.positions.end());
+    v.normals.assign(mesh.normals.begin(), mesh.normals.end());
+    v.uv0.assign(mesh.uv0.begin(), mesh.uv0.end());
+    v.joints.assign(mesh.joints.begin(), mesh.joints.end());
+    v.weights.assign(mesh.weights.begin(), mesh.weights.end());
+    v.indices.clear();
+    v.materials.clear();
+    v.positions.reserve(mesh.vertexCount() + reserve_records);
+    v.normals.reserve(mesh.hasNormals() ? mesh.vertexCount() + reserve_records : 0);
+    v.uv0.reserve(mesh.hasUv0() ? mesh.vertexCount() + reserve_records : 0);
+    v.joints.reserve((static_cast<size_t>(mesh.vertexCount()) + reserve_records) * kMaxInfluences);
+    v.weights.reserve((static_cast<size_t>(mesh.vertexCount()) + reserve_records) * kMaxInfluences);
+    out.welded_of_vertex.assign(bgm.welded_of_source.begin(), bgm.welded_of_source.end());
+    out.triangles.assign(mesh.indices.begin(), mesh.indices.end());
+    out.triangles.reserve(mesh.indices.size() * 3);
+    out.triangle_material.assign(bgm.triangle_material.begin(), bgm.triangle_material.end());
+    out.materials.assign(mesh.materials.begin(), mesh.materials.end());
+    out.records.clear();
+    out.records.reserve(reserve_records);
+    out.removed_triangles.clear();
+    out.dependencies.clear();
+    out.bounds.clear();
+    out.bounds.reserve(reserve_records);
+
+    CollapseBuilder builder(asset, bgm, options, out);
+    builder.run();
+    uint32_t widest = 0;
+    for (uint32_t i = 0; i < v.vertexCount(); ++i) {
+        uint32_t n = 0;
+        while (n < kMaxInfluences && v.weights[static_cast<size_t>(i) * kMaxInfluences + n] > 0.0f) ++n;
+        widest = std::max(widest, n);
+    }
+    v.max_influences = widest;
+
+    if (out.stats.eligible_vertices == 0)
+        logf(log, LogLevel::Warning, "%s: no vertex is eligible for collapse (rule %u, tau %g): the mesh LoD has one level",
+             context, static_cast<uint32_t>(options.eligibility), options.tau);
+    logf(log, LogLevel::Info,
+         "%s: mesh LoD: %u collapses, %u -> %u triangles (%.1f%%); %u of %u welded vertices free", context,
+         out.recordCount(), out.source_triangle_count, out.triangleCountAtLevel(out.recordCount()),
+         100.0 * out.reachableRatio(), out.stats.eligible_vertices, out.stats.welded_vertices);
+    return Result::Ok;
+}
+
+}  // namespace mlod

@@ -1,0 +1,103 @@
+#include "mesh/pose_quadrics.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "mlod/core/pose.hpp"
+
+namespace mlod {
+
+void PoseQuadrics::init(const Asset& asset, const BindGraphMesh& bgm, uint32_t pose_samples, uint32_t node_capacity) {
+    const SkinnedMesh& mesh = asset.mesh;
+    joint_count_ = asset.skeleton.jointCount();
+    const uint32_t clip_count = static_cast<uint32_t>(asset.clips.size());
+    pose_count_ = 1 + (clip_count ? pose_samples : 0);
+    palettes_.assign(static_cast<size_t>(pose_count_) * joint_count_, Mat4(1.0f));
+
+    // Poses: sample s goes to clip s % clip_count, spread evenly over that clip's duration.
+    std::vector<Transform> locals(joint_count_);
+    std::vector<Mat4> model(joint_count_);
+    for (uint32_t s = 0; s + 1 < pose_count_; ++s) {
+        const Clip& clip = asset.clips[s % clip_count];
+        const uint32_t per_clip = (pose_samples + clip_count - 1 - s % clip_count) / clip_count;
+        const float time = clip.duration * (static_cast<float>(s / clip_count) + 0.5f) / static_cast<float>(per_clip);
+        sampleClip(clip, joint_count_, time, false, locals.data());
+        localToModel(asset.skeleton, locals.data(), model.data());
+        skinningPalette(asset.skeleton, model.data(), &palettes_[static_cast<size_t>(s + 1) * joint_count_]);
+    }
+
+    // Normalized coordinates keep float quadrics well conditioned.
+    Vec3 lo(INFINITY), hi(-INFINITY);
+    for (const Vec3& p : bgm.positions) {
+        lo = glm::min(lo, p);
+        hi = glm::max(hi, p);
+    }
+    center_ = (lo + hi) * 0.5f;
+    const float diag = glm::length(hi - lo);
+    inv_scale_ = diag > 0.0f ? 1.0f / diag : 1.0f;
+
+    quadrics_.assign(static_cast<size_t>(node_capacity) * pose_count_ * kTerms, 0.0f);
+    std::vector<Vec3> skinned(mesh.vertexCount());
+    for (uint32_t p = 0; p < pose_count_; ++p) {
+        if (p == 0) {
+            skinned.assign(mesh.positions.begin(), mesh.positions.end());
+        } else {
+            skinMesh(mesh, &palettes_[static_cast<size_t>(p) * joint_count_], skinned.data(), nullptr);
+        }
+        for (uint32_t t = 0; t < bgm.triangleCount(); ++t) {
+            const uint32_t* w = &bgm.welded_indices[static_cast<size_t>(t) * 3];
+            if (w[0] == w[1] || w[1] == w[2] || w[2] == w[0]) continue;
+            Vec3 q[3];
+            for (uint32_t i = 0; i < 3; ++i) q[i] = (skinned[mesh.indices[t * 3 + i]] - center_) * inv_scale_;
+            const Vec3 cr = glm::cross(q[1] - q[0], q[2] - q[0]);
+            const float len = glm::length(cr);
+            if (!(len > 0.0f)) continue;
+            const Vec3 n = cr / len;
+            const float d = -glm::dot(n, q[0]);
+            const float area = 0.5f * len;
+            const float terms[kTerms] = {n.x * n.x, n.x * n.y, n.x * n.z, n.y * n.y, n.y * n.z,
+                                         n.z * n.z, n.x * d,   n.y * d,   n.z * d,   d * d};
+            for (uint32_t i = 0; i < 3; ++i) {
+                float* dst = quadric(w[i], p);
+                for (uint32_t k = 0; k < kTerms; ++k) dst[k] += area * terms[k];
+            }
+        }
+    }
+}
+
+void PoseQuadrics::addMergedNode(uint32_t node, uint32_t a, uint32_t b, uint32_t c) {
+    const size_t need = (static_cast<size_t>(node) + 1) * pose_count_ * kTerms;
+    if (quadrics_.size() < need) quadrics_.resize(std::max(need, quadrics_.size() * 2), 0.0f);
+    for (uint32_t p = 0; p < pose_count_; ++p) {
+        float* dst = quadric(node, p);
+        const float *qa = quadric(a, p), *qb = quadric(b, p), *qc = quadric(c, p);
+        for (uint32_t k = 0; k < kTerms; ++k) dst[k] = qa[k] + qb[k] + qc[k];
+    }
+}
+
+double PoseQuadrics::mergeCost(uint32_t a, uint32_t b, uint32_t c, const Vec3& bind_position, const uint16_t* joints,
+                               const float* weights) const noexcept {
+    double total = 0.0;
+    const Vec4 x(bind_position, 1.0f);
+    for (uint32_t p = 0; p < pose_count_; ++p) {
+        Vec3 y;
+        if (p == 0) {
+            y = bind_position;
+        } else {
+            const Mat4* palette = &palettes_[static_cast<size_t>(p) * joint_count_];
+            Vec4 acc(0.0f);
+            for (uint32_t s = 0; s < kMaxInfluences && weights[s] > 0.0f; ++s) acc += (palette[joints[s]] * x) * weights[s];
+            y = Vec3(acc);
+        }
+        const Vec3 v = (y - center_) * inv_scale_;
+        const float *qa = quadric(a, p), *qb = quadric(b, p), *qc = quadric(c, p);
+        double q[kTerms];
+        for (uint32_t k = 0; k < kTerms; ++k) q[k] = static_cast<double>(qa[k]) + qb[k] + qc[k];
+        const double vx = v.x, vy = v.y, vz = v.z;
+        total += q[0] * vx * vx + 2.0 * q[1] * vx * vy + 2.0 * q[2] * vx * vz + q[3] * vy * vy + 2.0 * q[4] * vy * vz +
+                 q[5] * vz * vz + 2.0 * (q[6] * vx + q[7] * vy + q[8] * vz) + q[9];
+    }
+    return total > 0.0 ? total : 0.0;
+}
+
+}  // namespace mlod

@@ -1,0 +1,46 @@
+// Deformation-sensitive quadrics (Mohr & Gleicher 2003): per welded vertex and per sampled
+// pose, the area-weighted plane quadrics of its incident triangles in that skinned pose.
+// The cost of merging vertices into a new one is the sum, over poses, of their summed
+// quadric evaluated at the new vertex's own skinned position (its Power-Skinned weights).
+// Internal to the mesh module (the collapse builder's PoseQuadric cost).
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "mlod/core/model.hpp"
+#include "mlod/mesh/bind_graph_mesh.hpp"
+
+namespace mlod {
+
+class PoseQuadrics {
+public:
+    // Samples `pose_samples` poses spread over every clip of the asset (none when it has no
+    // clip) plus the bind pose, and accumulates the quadrics of the welded source vertices.
+    // Room is reserved for `node_capacity` vertices (source welded + new).
+    void init(const Asset& asset, const BindGraphMesh& bgm, uint32_t pose_samples, uint32_t node_capacity);
+
+    uint32_t poseCount() const noexcept { return pose_count_; }
+    // Quadric of new node `node` = the sum of the merged nodes' quadrics.
+    void addMergedNode(uint32_t node, uint32_t a, uint32_t b, uint32_t c);
+    // Summed quadric of nodes a, b, c over every pose, at the position that `bind_position`
+    // with these influences takes in each pose.
+    double mergeCost(uint32_t a, uint32_t b, uint32_t c, const Vec3& bind_position, const uint16_t* joints,
+                     const float* weights) const noexcept;
+
+private:
+    static constexpr uint32_t kTerms = 10;  // a11 a12 a13 a22 a23 a33 b1 b2 b3 c
+    float* quadric(uint32_t node, uint32_t pose) noexcept {
+        return &quadrics_[(static_cast<size_t>(node) * pose_count_ + pose) * kTerms];
+    }
+    const float* quadric(uint32_t node, uint32_t pose) const noexcept {
+        return &quadrics_[(static_cast<size_t>(node) * pose_count_ + pose) * kTerms];
+    }
+    uint32_t pose_count_ = 0;
+    uint32_t joint_count_ = 0;
+    Vec3 center_{0.0f};
+    float inv_scale_ = 1.0f;
+    std::vector<Mat4> palettes_;  // pose-major, joint_count_ each; pose 0 is the bind pose
+    std::vector<float> quadrics_;
+};
+
+}  // namespace mlod

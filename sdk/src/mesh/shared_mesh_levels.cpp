@@ -1,0 +1,47 @@
+// Precomputed progressive levels shared by every character of an asset.
+#include "mlod/mesh/shared_mesh_levels.hpp"
+
+#include <cmath>
+
+namespace mlod {
+
+Result buildSharedMeshLevels(const MeshLod& lod, uint32_t level_count, const Logger& log, SharedMeshLevels& out) {
+    if (level_count == 0)
+        return fail(log, Result::InvalidArgument, "shared mesh levels: level_count must be at least 1");
+    out.indices.clear();
+    out.level_first.assign(1, 0);
+    out.record_level.clear();
+    out.ranges.clear();
+    out.materials_per_level = static_cast<uint32_t>(lod.materials.size());
+    const float lowest = lod.reachableRatio();
+    MemoryResource* res = out.indices.get_allocator().resource();
+    Array<uint32_t> indices(res);
+    Array<MaterialRange> ranges(res);
+    for (uint32_t l = 0; l < level_count; ++l) {
+        const float t = level_count > 1 ? static_cast<float>(l) / static_cast<float>(level_count - 1) : 0.0f;
+        const float ratio = 1.0f + (lowest - 1.0f) * t;
+        uint32_t level = lod.recordCount();
+        if (l + 1 < level_count && !ok(lod.levelForTriangleRatio(ratio, &level))) level = lod.recordCount();
+        extractLevelIndices(lod, level, indices, ranges);
+        out.indices.insert(out.indices.end(), indices.begin(), indices.end());
+        out.level_first.push_back(static_cast<uint32_t>(out.indices.size()));
+        out.record_level.push_back(level);
+        out.ranges.insert(out.ranges.end(), ranges.begin(), ranges.end());
+    }
+    return Result::Ok;
+}
+
+Result SharedMeshLevels::levelForRatio(float ratio, uint32_t* out_level) const noexcept {
+    if (!(ratio > 0.0f && ratio <= 1.0f) || levelCount() == 0) return Result::InvalidArgument;
+    const double target = std::floor(static_cast<double>(ratio) * levelTriangleCount(0) + 0.5);
+    uint32_t level = levelCount() - 1;
+    for (uint32_t l = 0; l < levelCount(); ++l)
+        if (levelTriangleCount(l) <= target) {
+            level = l;
+            break;
+        }
+    *out_level = level;
+    return Result::Ok;
+}
+
+}  // namespace mlod

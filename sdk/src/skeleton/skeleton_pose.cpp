@@ -1,0 +1,129 @@
+#include "mlod/skeleton/skeleton_pose.hpp"
+
+#include <cmath>
+
+#include "mlod/core/pose.hpp"
+
+namespace mlod {
+namespace {
+
+// Core sampleClip's interpolation for one joint (kept in step with sdk/src/core/pose.cpp;
+// a test compares the two bit for bit).
+inline void interpolate(const Transform& a, const Transform& b, float f, Transform& o) noexcept {
+    o.translation = glm::mix(a.translation, b.translation, f);
+    o.scale = glm::mix(a.scale, b.scale, f);
+    Quat qb = b.rotation;
+    if (glm::dot(a.rotation, qb) < 0.0f) qb = -qb;
+    o.rotation = glm::normalize(glm::slerp(a.rotation, qb, f));
+}
+
+}  // namespace
+
+void sampleKeptJoints(const Clip& clip, const ReducedSkeleton& reduced, float time, bool loop,
+                      Transform* out) noexcept {
+    if (clip.key_count == 0) return;
+    const uint32_t nj = reduced.joint_count;
+    const uint16_t* kept = reduced.kept.data();
+    const uint32_t kc = reduced.kept_count;
+    const ClipSamplePoint at = clipSamplePoint(clip, time, loop);  // core's rule, so results stay bit-equal
+    const Transform* row_a = clip.keys.data() + static_cast<size_t>(at.k0) * nj;
+    if (at.f == 0.0f) {
+        for (uint32_t k = 0; k < kc; ++k) out[kept[k]] = row_a[kept[k]];
+        return;
+    }
+    const Transform* row_b = row_a + nj;
+    for (uint32_t k = 0; k < kc; ++k) {
+        const uint32_t j = kept[k];
+        interpolate(row_a[j], row_b[j], at.f, out[j]);
+    }
+}
+
+void reducedLocalToModel(const SkeletalGraph& graph, const ReducedSkeleton& reduced, const Transform* locals,
+                         Mat4* out_model) noexcept {
+    for (uint32_t k = 0; k < reduced.kept_count; ++k) {
+        const Transform& l = locals[reduced.kept[k]];
+        const int32_t fold = reduced.kept_fold[k];
+        Mat4 local;
+        if (fold < 0) {
+            local = toMatrix(l);
+        } else if (graph.foldIsSimilarity(static_cast<uint32_t>(fold))) {
+            // (T_f R_f s_f) * (T R S) = (T_f + s_f R_f T) (R_f R) (s_f S): no extra matrix product.
+            // The translation goes through the fold's matrix (cheaper than rotating by a quaternion).
+            const uint32_t e = static_cast<uint32_t>(fold);
+            const Transform& f = graph.foldTransform(e);
+            Transform c;
+            c.rotation = f.rotation * l.rotation;
+            c.scale = f.scale.x * l.scale;
+            local = toMatrix(c);
+            local[3] = graph.fold(e) * Vec4(l.translation, 1.0f);
+        } else {
+            local = graph.fold(static_cast<uint32_t>(fold)) * toMatrix(l);
+        }
+        const int32_t p = reduced.kept_parent[k];
+        out_model[k] = p == kNoParent ? local : out_model[p] * local;
+    }
+}
+
+void reducedSkinningPalette(const Skeleton& skeleton, const ReducedSkeleton& reduced, const Mat4* model,
+                            Mat4* out_palette) noexcept {
+    for (uint32_t k = 0; k < reduced.kept_count; ++k) {
+        const uint32_t j = reduced.kept[k];
+        out_palette[j] = model[k] * skeleton.inverse_bind[j];
+    }
+    const uint32_t gone = reduced.joint_count - reduced.kept_count;
+    for (uint32_t i = 0; i < gone; ++i) {
+        const uint32_t r = reduced.removed[i];
+        out_palette[r] = out_palette[reduced.remap[r]];  // the ancestor is kept, so already written
+    }
+}
+
+uint32_t remapInfluences(const ReducedSkeleton& reduced, const uint16_t* joints, const float* weights,
+                         uint16_t* out_joints, float* out_weights) noexcept {
+    uint16_t j[kMaxInfluences];
+    float w[kMaxInfluences];
+    uint32_t count = 0;
+    for (uint32_t s = 0; s < kMaxInfluences; ++s) {
+        if (weights[s] == 0.0f) continue;
+        const uint16_t target = reduced.remap[joints[s]];
+        uint32_t i = 0;
+        while (i < count && j[i] != target) ++i;
+        if (i == count) {
+            j[count] = target;
+            w[count++] = weights[s];
+        } else {
+            w[i] += weights[s];
+        }
+    }
+    // Insertion sort: at most kMaxInfluences entries, deterministic order.
+    for (uint32_t a = 1; a < count; ++a) {
+        const uint16_t jj = j[a];
+        const float ww = w[a];
+        uint32_t b = a;
+        while (b > 0 && (w[b - 1] < ww || (w[b - 1] == ww && j[b - 1] > jj))) {
+            j[b] = j[b - 1];
+            w[b] = w[b - 1];
+            --b;
+        }
+        j[b] = jj;
+        w[b] = ww;
+    }
+    for (uint32_t s = 0; s < kMaxInfluences; ++s) {
+        out_joints[s] = s < count ? j[s] : 0;
+        out_weights[s] = s < count ? w[s] : 0.0f;
+    }
+    return count;
+}
+
+uint32_t remapMeshInfluences(const SkinnedMesh& mesh, const ReducedSkeleton& reduced, uint16_t* out_joints,
+                             float* out_weights) noexcept {
+    uint32_t most = 0;
+    for (uint32_t v = 0; v < mesh.vertexCount(); ++v) {
+        const size_t base = static_cast<size_t>(v) * kMaxInfluences;
+        const uint32_t c = remapInfluences(reduced, mesh.joints.data() + base, mesh.weights.data() + base,
+                                           out_joints + base, out_weights + base);
+        if (c > most) most = c;
+    }
+    return most;
+}
+
+}  // namespace mlod

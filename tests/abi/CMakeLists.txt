@@ -1,0 +1,27 @@
+# ABI checks: the exported symbol set (nm -D vs mlod.sym, mlod.def and mlod.h) and the
+# frozen layout of every public struct (C99), plus mlod.h compiled as C++.
+find_package(Python3 COMPONENTS Interpreter)
+if(CMAKE_NM)
+  set(MLOD_NM ${CMAKE_NM})
+else()
+  find_program(MLOD_NM NAMES nm)
+endif()
+if(Python3_Interpreter_FOUND AND MLOD_NM AND NOT WIN32 AND NOT APPLE)
+  add_test(NAME "abi: exported symbols"
+    COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/check_exports.py
+      --nm ${MLOD_NM} --library $<TARGET_FILE:mlod>
+      --sym ${PROJECT_SOURCE_DIR}/capi/mlod.sym --def ${PROJECT_SOURCE_DIR}/capi/mlod.def
+      --header ${PROJECT_SOURCE_DIR}/capi/include/mlod/mlod.h)
+endif()
+
+add_executable(mlod_test_abi_layout test_layout.c)
+target_link_libraries(mlod_test_abi_layout PRIVATE mlod::mlod)
+set_target_properties(mlod_test_abi_layout PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+add_executable(mlod_test_abi_header_cxx header_cxx.cpp)
+target_link_libraries(mlod_test_abi_header_cxx PRIVATE mlod::mlod)
+if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang")
+  target_compile_options(mlod_test_abi_layout PRIVATE -std=c99 -pedantic -Wall -Wextra -Werror)
+  target_compile_options(mlod_test_abi_header_cxx PRIVATE -pedantic -Wall -Wextra -Werror)
+endif()
+add_test(NAME "abi: struct layout" COMMAND mlod_test_abi_layout)
+add_test(NAME "abi: mlod.h as C++" COMMAND mlod_test_abi_header_cxx)

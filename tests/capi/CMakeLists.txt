@@ -1,0 +1,30 @@
+# C tests of the ABI: C99, mlod.h only, linked against the shared library.
+add_executable(mlod_test_capi test_capi.c test_capi_create.c capi_test_util.c)
+target_link_libraries(mlod_test_capi PRIVATE mlod::mlod)
+if(NOT WIN32)
+  target_link_libraries(mlod_test_capi PRIVATE m)
+endif()
+set_target_properties(mlod_test_capi PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang")
+  target_compile_options(mlod_test_capi PRIVATE -std=c99 -pedantic -Wall -Wextra -Werror)
+endif()
+set(capi_tmp_dir ${CMAKE_CURRENT_BINARY_DIR}/tmp)
+file(MAKE_DIRECTORY ${capi_tmp_dir})
+target_compile_definitions(mlod_test_capi PRIVATE
+  MLOD_TEST_ASSET_DIR="${PROJECT_SOURCE_DIR}/samples/assets"
+  MLOD_TEST_TMP_DIR="${capi_tmp_dir}")
+
+set(capi_tests version result_strings load_cesium_man too_small_buffers missing_file bad_files
+    version_mismatch struct_size invalid_handles default_allocator load_out_of_memory
+    host_data_round_trip host_data_rejected host_data_out_of_memory host_data_wide_influences)
+foreach(name IN LISTS capi_tests)
+  add_test(NAME "capi: ${name}" COMMAND mlod_test_capi ${name})
+endforeach()
+
+# Every file of tests/data/bad must fail to load with a message naming it.
+file(GLOB bad_files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/data/bad/*.gltf
+  ${PROJECT_SOURCE_DIR}/tests/data/bad/*.glb ${PROJECT_SOURCE_DIR}/tests/data/bad/*.bvh)
+foreach(path IN LISTS bad_files)
+  get_filename_component(bad_name ${path} NAME)
+  add_test(NAME "capi: bad file ${bad_name}" COMMAND mlod_test_capi bad_file ${path})
+endforeach()

@@ -1,0 +1,89 @@
+#include "capi_test_util.h"
+
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+/* Header stored just before each block: where malloc's block starts, and the size. */
+typedef struct block_header {
+    void* raw;
+    size_t size;
+} block_header;
+
+static void* MLOD_CALL heap_alloc(size_t size, size_t alignment, void* user_data) {
+    counting_heap* heap = (counting_heap*)user_data;
+    unsigned char* raw;
+    uintptr_t start;
+    block_header* header;
+    if (alignment == 0 || (alignment & (alignment - 1)) != 0) {
+        ++heap->misaligned;
+        return NULL;
+    }
+    if (heap->fail_after >= 0 && heap->total_allocs >= heap->fail_after) return NULL;
+    if (alignment < sizeof(void*)) alignment = sizeof(void*);
+    raw = (unsigned char*)malloc(size + alignment + sizeof(block_header));
+    if (!raw) return NULL;
+    start = ((uintptr_t)(raw + sizeof(block_header)) + alignment - 1) & ~(uintptr_t)(alignment - 1);
+    header = (block_header*)start - 1;
+    header->raw = raw;
+    header->size = size;
+    ++heap->total_allocs;
+    ++heap->live_blocks;
+    heap->live_bytes += size;
+    return (void*)start;
+}
+
+static void MLOD_CALL heap_free(void* ptr, size_t size, void* user_data) {
+    counting_heap* heap = (counting_heap*)user_data;
+    block_header* header;
+    if (!ptr) return;
+    header = (block_header*)ptr - 1;
+    if (header->size != size) ++heap->size_mismatches;
+    --heap->live_blocks;
+    heap->live_bytes -= header->size;
+    free(header->raw);
+}
+
+void counting_heap_init(counting_heap* heap) {
+    memset(heap, 0, sizeof(*heap));
+    heap->fail_after = -1;
+}
+
+mlod_allocator counting_allocator(counting_heap* heap) {
+    mlod_allocator a;
+    a.alloc = heap_alloc;
+    a.free = heap_free;
+    a.user_data = heap;
+    return a;
+}
+
+static void MLOD_CALL log_capture(mlod_log_level level, const char* message, void* user_data) {
+    captured_log* log = (captured_log*)user_data;
+    const size_t used = strlen(log->all);
+    ++log->messages;
+    if (level == MLOD_LOG_ERROR) ++log->errors;
+    if (used + strlen(message) + 2 < sizeof(log->all)) {
+        strcat(log->all, message);
+        strcat(log->all, "\n");
+    }
+}
+
+void captured_log_init(captured_log* log) { memset(log, 0, sizeof(*log)); }
+
+mlod_logger capturing_logger(captured_log* log) {
+    mlod_logger l;
+    l.log = log_capture;
+    l.user_data = log;
+    return l;
+}
+
+int captured_log_contains(const captured_log* log, const char* needle) { return strstr(log->all, needle) != NULL; }
+
+int write_file(const char* path, const void* bytes, size_t size) {
+    FILE* f = fopen(path, "wb");
+    size_t written;
+    if (!f) return -1;
+    written = size ? fwrite(bytes, 1, size, f) : 0;
+    return fclose(f) == 0 && written == size ? 0 : -1;
+}

@@ -1,0 +1,67 @@
+/* Helpers for the C ABI tests: a check macro that counts failures, a counting (and
+ * optionally failing) allocator, and a logger that records what it is told. C99, mlod.h only. */
+#ifndef MLOD_CAPI_TEST_UTIL_H
+#define MLOD_CAPI_TEST_UTIL_H
+
+#include <stddef.h>
+
+#include "mlod/mlod.h"
+
+typedef struct test_state {
+    int checks;
+    int failures;
+} test_state;
+
+#define CHECK(t, cond)                                                              \
+    do {                                                                            \
+        ++(t)->checks;                                                              \
+        if (!(cond)) {                                                              \
+            ++(t)->failures;                                                        \
+            fprintf(stderr, "%s:%d: CHECK failed: %s\n", __FILE__, __LINE__, #cond); \
+        }                                                                           \
+    } while (0)
+
+#define CHECK_RESULT(t, call, expected)                                                              \
+    do {                                                                                             \
+        const mlod_result check_result_ = (call);                                                    \
+        ++(t)->checks;                                                                               \
+        if (check_result_ != (expected)) {                                                           \
+            ++(t)->failures;                                                                         \
+            fprintf(stderr, "%s:%d: %s returned %d (%s), expected %s\n", __FILE__, __LINE__, #call, \
+                    (int)check_result_, mlod_result_string(check_result_), #expected);               \
+        }                                                                                            \
+    } while (0)
+
+/* Every block is tracked; free checks that it is told the size alloc was asked for. */
+typedef struct counting_heap {
+    long live_blocks;
+    size_t live_bytes;
+    long total_allocs;
+    long size_mismatches;   /* free told a size other than the allocated one */
+    long misaligned;        /* alignment not a power of two */
+    long fail_after;        /* allocations that succeed before every later one fails; < 0: never */
+} counting_heap;
+
+void counting_heap_init(counting_heap* heap);
+mlod_allocator counting_allocator(counting_heap* heap);
+
+typedef struct captured_log {
+    int messages;
+    int errors;
+    char all[16384]; /* every message, one per line (truncated) */
+} captured_log;
+
+void captured_log_init(captured_log* log);
+mlod_logger capturing_logger(captured_log* log);
+int captured_log_contains(const captured_log* log, const char* needle);
+
+/* Writes `size` bytes of `bytes` to `path`; returns 0 on success. */
+int write_file(const char* path, const void* bytes, size_t size);
+
+/* Test groups, each in its own file. */
+void test_host_data_round_trip(test_state* t);
+void test_host_data_rejected(test_state* t);
+void test_host_data_out_of_memory(test_state* t);
+void test_host_data_wide_influences(test_state* t);
+
+#endif

@@ -1,0 +1,13 @@
+# The `mlod` CLI against samples/assets/MANIFEST.json and against bad inputs (Python 3, stdlib).
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME "cli: mlod info matches the manifest; bad inputs exit 2"
+    COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/test_cli_info.py
+      $<TARGET_FILE:mlod_cli> ${PROJECT_SOURCE_DIR}/samples/assets ${PROJECT_SOURCE_DIR}/tests/data/bad
+      ${CMAKE_CURRENT_BINARY_DIR}/tmp)
+endif()
+if(Python3_Interpreter_FOUND)
+  add_test(NAME "cli: mlod motion reports levels; bad inputs exit 2"
+    COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/test_cli_motion.py
+      $<TARGET_FILE:mlod_cli> ${PROJECT_SOURCE_DIR}/samples/assets)
+endif()
