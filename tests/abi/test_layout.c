@@ -38,6 +38,11 @@ STATIC_CHECK(MLOD_ERROR_UNSUPPORTED == -9 && MLOD_ERROR_NOT_FOUND == -10 && MLOD
 STATIC_CHECK(MLOD_LOG_ERROR == 0 && MLOD_LOG_WARNING == 1 && MLOD_LOG_INFO == 2);
 STATIC_CHECK(MLOD_ASSET_HAS_MESH == 1u && MLOD_ASSET_HAS_NORMALS == 2u && MLOD_ASSET_HAS_UV0 == 4u);
 STATIC_CHECK(MLOD_MAKE_VERSION(1, 2, 3) == ((1u << 22) | (2u << 12) | 3u));
+STATIC_CHECK(sizeof(mlod_joint_label) == 4 && sizeof(mlod_motion_cost) == 4 && MLOD_ALL_CLIPS == -1);
+STATIC_CHECK(MLOD_LABEL_ROOT == 0u && MLOD_LABEL_END_EFFECTOR == 1u && MLOD_LABEL_MAJOR == 2u);
+STATIC_CHECK(MLOD_LABEL_EXTREME == 3u && MLOD_LABEL_MINOR == 4u);
+STATIC_CHECK(MLOD_SAMPLE_LOOP == 1u && MLOD_SAMPLE_CLAMP == 2u && MLOD_SAMPLE_NLERP == 4u);
+STATIC_CHECK(MLOD_MOTION_COST_MODEL_SPACE == 0u && MLOD_MOTION_COST_PAIR_ENERGY == 1u && MLOD_MOTION_COST_DEVIATION == 2u);
 
 #define CHECK_SIZE(T, n) STATIC_CHECK(sizeof(T) == (n))
 #define CHECK_OFFSET(T, f, n) STATIC_CHECK(offsetof(T, f) == (n))
@@ -107,6 +112,22 @@ STATIC_CHECK(MLOD_MAKE_VERSION(1, 2, 3) == ((1u << 22) | (2u << 12) | 3u));
     CHECK_OFFSET(mlod_clip_info, duration, 16);
     CHECK_OFFSET(mlod_clip_info, sample_rate, 20);
     CHECK_OFFSET(mlod_clip_info, first_key_time, 24);
+    CHECK_SIZE(mlod_skeleton_lod_desc, 48);
+    CHECK_OFFSET(mlod_skeleton_lod_desc, struct_size, 0);
+    CHECK_OFFSET(mlod_skeleton_lod_desc, allocator, 8);
+    CHECK_OFFSET(mlod_skeleton_lod_desc, logger, 32);
+    CHECK_SIZE(mlod_motion_lod_desc, 64);
+    CHECK_OFFSET(mlod_motion_lod_desc, struct_size, 0);
+    CHECK_OFFSET(mlod_motion_lod_desc, clip_index, 4);
+    CHECK_OFFSET(mlod_motion_lod_desc, cost, 8);
+    CHECK_OFFSET(mlod_motion_lod_desc, point_distance, 12);
+    CHECK_OFFSET(mlod_motion_lod_desc, materialized_levels, 16);
+    CHECK_OFFSET(mlod_motion_lod_desc, allocator, 24);
+    CHECK_OFFSET(mlod_motion_lod_desc, logger, 48);
+    CHECK_SIZE(mlod_motion_level_info, 12);
+    CHECK_OFFSET(mlod_motion_level_info, struct_size, 0);
+    CHECK_OFFSET(mlod_motion_level_info, key_count, 4);
+    CHECK_OFFSET(mlod_motion_level_info, tree_level, 8);
 #else
     CHECK_SIZE(mlod_allocator, 12);
     CHECK_OFFSET(mlod_allocator, alloc, 0);
@@ -173,6 +194,22 @@ STATIC_CHECK(MLOD_MAKE_VERSION(1, 2, 3) == ((1u << 22) | (2u << 12) | 3u));
     CHECK_OFFSET(mlod_clip_info, duration, 12);
     CHECK_OFFSET(mlod_clip_info, sample_rate, 16);
     CHECK_OFFSET(mlod_clip_info, first_key_time, 20);
+    CHECK_SIZE(mlod_skeleton_lod_desc, 24);
+    CHECK_OFFSET(mlod_skeleton_lod_desc, struct_size, 0);
+    CHECK_OFFSET(mlod_skeleton_lod_desc, allocator, 4);
+    CHECK_OFFSET(mlod_skeleton_lod_desc, logger, 16);
+    CHECK_SIZE(mlod_motion_lod_desc, 40);
+    CHECK_OFFSET(mlod_motion_lod_desc, struct_size, 0);
+    CHECK_OFFSET(mlod_motion_lod_desc, clip_index, 4);
+    CHECK_OFFSET(mlod_motion_lod_desc, cost, 8);
+    CHECK_OFFSET(mlod_motion_lod_desc, point_distance, 12);
+    CHECK_OFFSET(mlod_motion_lod_desc, materialized_levels, 16);
+    CHECK_OFFSET(mlod_motion_lod_desc, allocator, 20);
+    CHECK_OFFSET(mlod_motion_lod_desc, logger, 32);
+    CHECK_SIZE(mlod_motion_level_info, 12);
+    CHECK_OFFSET(mlod_motion_level_info, struct_size, 0);
+    CHECK_OFFSET(mlod_motion_level_info, key_count, 4);
+    CHECK_OFFSET(mlod_motion_level_info, tree_level, 8);
 #endif
 #undef CHECK_SIZE
 #undef CHECK_OFFSET
@@ -250,6 +287,22 @@ int main(void) {
     CHECK_OFFSET(mlod_clip_info, duration, 16);
     CHECK_OFFSET(mlod_clip_info, sample_rate, 20);
     CHECK_OFFSET(mlod_clip_info, first_key_time, 24);
+    CHECK_SIZE(mlod_skeleton_lod_desc, 48);
+    CHECK_OFFSET(mlod_skeleton_lod_desc, struct_size, 0);
+    CHECK_OFFSET(mlod_skeleton_lod_desc, allocator, 8);
+    CHECK_OFFSET(mlod_skeleton_lod_desc, logger, 32);
+    CHECK_SIZE(mlod_motion_lod_desc, 64);
+    CHECK_OFFSET(mlod_motion_lod_desc, struct_size, 0);
+    CHECK_OFFSET(mlod_motion_lod_desc, clip_index, 4);
+    CHECK_OFFSET(mlod_motion_lod_desc, cost, 8);
+    CHECK_OFFSET(mlod_motion_lod_desc, point_distance, 12);
+    CHECK_OFFSET(mlod_motion_lod_desc, materialized_levels, 16);
+    CHECK_OFFSET(mlod_motion_lod_desc, allocator, 24);
+    CHECK_OFFSET(mlod_motion_lod_desc, logger, 48);
+    CHECK_SIZE(mlod_motion_level_info, 12);
+    CHECK_OFFSET(mlod_motion_level_info, struct_size, 0);
+    CHECK_OFFSET(mlod_motion_level_info, key_count, 4);
+    CHECK_OFFSET(mlod_motion_level_info, tree_level, 8);
 #else
     CHECK_SIZE(mlod_allocator, 12);
     CHECK_OFFSET(mlod_allocator, alloc, 0);
@@ -316,6 +369,22 @@ int main(void) {
     CHECK_OFFSET(mlod_clip_info, duration, 12);
     CHECK_OFFSET(mlod_clip_info, sample_rate, 16);
     CHECK_OFFSET(mlod_clip_info, first_key_time, 20);
+    CHECK_SIZE(mlod_skeleton_lod_desc, 24);
+    CHECK_OFFSET(mlod_skeleton_lod_desc, struct_size, 0);
+    CHECK_OFFSET(mlod_skeleton_lod_desc, allocator, 4);
+    CHECK_OFFSET(mlod_skeleton_lod_desc, logger, 16);
+    CHECK_SIZE(mlod_motion_lod_desc, 40);
+    CHECK_OFFSET(mlod_motion_lod_desc, struct_size, 0);
+    CHECK_OFFSET(mlod_motion_lod_desc, clip_index, 4);
+    CHECK_OFFSET(mlod_motion_lod_desc, cost, 8);
+    CHECK_OFFSET(mlod_motion_lod_desc, point_distance, 12);
+    CHECK_OFFSET(mlod_motion_lod_desc, materialized_levels, 16);
+    CHECK_OFFSET(mlod_motion_lod_desc, allocator, 20);
+    CHECK_OFFSET(mlod_motion_lod_desc, logger, 32);
+    CHECK_SIZE(mlod_motion_level_info, 12);
+    CHECK_OFFSET(mlod_motion_level_info, struct_size, 0);
+    CHECK_OFFSET(mlod_motion_level_info, key_count, 4);
+    CHECK_OFFSET(mlod_motion_level_info, tree_level, 8);
 #endif
     /* MLOD_INIT zeroes everything and sets struct_size. */
     memset(&desc, 0xFF, sizeof(desc));

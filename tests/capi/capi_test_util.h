@@ -63,5 +63,13 @@ void test_host_data_round_trip(test_state* t);
 void test_host_data_rejected(test_state* t);
 void test_host_data_out_of_memory(test_state* t);
 void test_host_data_wide_influences(test_state* t);
+void test_skeleton_sweep(test_state* t);
+void test_skeleton_palette(test_state* t);
+void test_skeleton_bad_arguments(test_state* t);
+void test_skeleton_out_of_memory(test_state* t);
+void test_motion_levels(test_state* t);
+void test_motion_cursor(test_state* t);
+void test_motion_bad_arguments(test_state* t);
+void test_motion_out_of_memory(test_state* t);
 
 #endif

@@ -517,6 +517,14 @@ static const named_test kTests[] = {
     {"host_data_rejected", test_host_data_rejected},
     {"host_data_out_of_memory", test_host_data_out_of_memory},
     {"host_data_wide_influences", test_host_data_wide_influences},
+    {"skeleton_sweep", test_skeleton_sweep},
+    {"skeleton_palette", test_skeleton_palette},
+    {"skeleton_bad_arguments", test_skeleton_bad_arguments},
+    {"skeleton_out_of_memory", test_skeleton_out_of_memory},
+    {"motion_levels", test_motion_levels},
+    {"motion_cursor", test_motion_cursor},
+    {"motion_bad_arguments", test_motion_bad_arguments},
+    {"motion_out_of_memory", test_motion_out_of_memory},
 };
 
 int main(int argc, char** argv) {

@@ -11,3 +11,8 @@ if(Python3_Interpreter_FOUND)
     COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/test_cli_motion.py
       $<TARGET_FILE:mlod_cli> ${PROJECT_SOURCE_DIR}/samples/assets)
 endif()
+if(Python3_Interpreter_FOUND)
+  add_test(NAME "cli: mlod skeleton keeps trees, hubs and nesting; bad inputs exit 2"
+    COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/test_cli_skeleton.py
+      $<TARGET_FILE:mlod_cli> ${PROJECT_SOURCE_DIR}/samples/assets)
+endif()

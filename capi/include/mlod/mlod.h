@@ -449,6 +449,263 @@ MLOD_API mlod_result MLOD_CALL mlod_asset_find_clip(const mlod_asset* asset, con
 MLOD_API mlod_result MLOD_CALL mlod_asset_get_clip_keys(const mlod_asset* asset, uint32_t clip_index,
                                                         float* out_keys, uint32_t key_capacity);
 
+/* ==== Skeleton LoD layer (docs/skeleton_lod.md) ========================================
+ * Per asset, once: mlod_skeleton_lod (joint labels, energies, skeletal graph, one drop
+ * order per clip plus one for the max over all clips). Per character: an
+ * mlod_reduced_skeleton (sized once), refilled by mlod_reduced_skeleton_extract for a
+ * (clip, threshold) without allocating, read back with mlod_reduced_skeleton_get_joints
+ * and turned into a full-size skinning palette by mlod_reduced_skeleton_evaluate_palette.
+ * A threshold t in [0, 1] removes the MINOR joints whose normalized energy is <= t (t = 0
+ * keeps every joint, t = 1 keeps exactly the non-MINOR ones; kept sets are nested in t).
+ */
+
+typedef struct mlod_skeleton_lod mlod_skeleton_lod;
+typedef struct mlod_reduced_skeleton mlod_reduced_skeleton;
+
+/* Clip index meaning "the max energy over every clip" (extraction and energies). */
+#define MLOD_ALL_CLIPS (-1)
+
+/* Joint labels (ALGORITHMS.md 1.1). Only MINOR joints are ever removed. */
+typedef uint32_t mlod_joint_label;
+#define MLOD_LABEL_ROOT 0u
+#define MLOD_LABEL_END_EFFECTOR 1u
+#define MLOD_LABEL_MAJOR 2u
+#define MLOD_LABEL_EXTREME 3u
+#define MLOD_LABEL_MINOR 4u
+
+/* Sampling flags (palette evaluation and motion sampling). 0 -> MLOD_SAMPLE_LOOP, slerp. */
+#define MLOD_SAMPLE_LOOP 0x1u  /* times outside [0, duration] wrap */
+#define MLOD_SAMPLE_CLAMP 0x2u /* times outside [0, duration] clamp to the ends (not with LOOP) */
+#define MLOD_SAMPLE_NLERP 0x4u /* motion sampling only: normalized lerp instead of slerp */
+
+typedef struct mlod_skeleton_lod_desc {
+    uint32_t struct_size;     /* MLOD_INIT; minimal prefix: struct_size */
+    mlod_allocator allocator; /* all zero -> malloc/free; also serves the reduced skeletons */
+    mlod_logger logger;       /* all zero -> the asset's logger */
+} mlod_skeleton_lod_desc;
+
+/**
+ * Build the skeleton layer of an asset: labels, energies of every clip, the skeletal
+ * graph and the drop orders. The asset must outlive the result (it is read, not copied).
+ * An asset without clips gets zero energies (warning logged) and still reduces.
+ * Returns:       MLOD_OK; MLOD_ERROR_INVALID_HANDLE for a NULL or foreign asset;
+ *                MLOD_ERROR_VERSION_MISMATCH; MLOD_ERROR_INVALID_ARGUMENT for a NULL
+ *                desc/out_lod, a zero struct_size or a half-set allocator;
+ *                MLOD_ERROR_OUT_OF_MEMORY. On failure nothing is left allocated.
+ * Thread safety: safe from any thread; the result is immutable and shareable.
+ * Allocation:    the object, from desc->allocator.   Since: 0.1.0
+ */
+MLOD_API mlod_result MLOD_CALL mlod_skeleton_lod_create(const mlod_asset* asset, const mlod_skeleton_lod_desc* desc,
+                                                        uint32_t header_version, mlod_skeleton_lod** out_lod);
+
+/**
+ * Destroy a skeleton LoD. NULL does nothing. Its reduced skeletons must be destroyed first.
+ * Returns:       MLOD_OK (also for NULL); MLOD_ERROR_INVALID_HANDLE for a pointer that is
+ *                not a live skeleton LoD (best effort: a tag is checked and cleared).
+ * Thread safety: no other call may use the object during or after this call.
+ * Allocation:    frees.   Since: 0.1.0
+ */
+MLOD_API mlod_result MLOD_CALL mlod_skeleton_lod_destroy(mlod_skeleton_lod* lod);
+
+/**
+ * The label of every joint (MLOD_LABEL_*); out_labels holds joint_capacity entries.
+ * Returns:       MLOD_OK; MLOD_ERROR_INVALID_HANDLE for a NULL or foreign lod;
+ *                MLOD_ERROR_INVALID_ARGUMENT for a NULL output or a capacity below the
+ *                joint count (logged).
+ * Thread safety: safe from any thread, concurrently.
+ * Allocation:    none.   Since: 0.1.0
+ */
+MLOD_API mlod_result MLOD_CALL mlod_skeleton_lod_get_labels(const mlod_skeleton_lod* lod, mlod_joint_label* out_labels,
+                                                            uint32_t joint_capacity);
+
+/**
+ * The energy of every joint for clip `clip` (MLOD_ALL_CLIPS: the max over every clip),
+ * before normalization; out_energies holds joint_capacity entries.
+ * Returns:       MLOD_OK; MLOD_ERROR_INVALID_HANDLE; MLOD_ERROR_NOT_FOUND for a clip index
+ *                the asset does not have; MLOD_ERROR_INVALID_ARGUMENT for a NULL output or a
+ *                capacity below the joint count (each logged).
+ * Thread safety: safe from any thread, concurrently.
+ * Allocation:    none.   Since: 0.1.0
+ */
+MLOD_API mlod_result MLOD_CALL mlod_skeleton_lod_get_energies(const mlod_skeleton_lod* lod, int32_t clip,
+                                                              float* out_energies, uint32_t joint_capacity);
+
+/**
+ * The number of distinct levels (kept sets) of clip `clip`'s drop order, level 0
+ * keeping every joint.
+ * Returns:       MLOD_OK; MLOD_ERROR_INVALID_HANDLE; MLOD_ERROR_NOT_FOUND for an unknown
+ *                clip; MLOD_ERROR_INVALID_ARGUMENT for a NULL output (logged).
+ * Thread safety: safe from any thread, concurrently.
+ * Allocation:    none.   Since: 0.1.0
+ */
+MLOD_API mlod_result MLOD_CALL mlod_skeleton_lod_get_level_count(const mlod_skeleton_lod* lod, int32_t clip,
+                                                                 uint32_t* out_level_count);
+
+/**
+ * Per-character storage for one reduced skeleton of `lod` (plus the scratch that palette
+ * evaluation needs), sized once for the joint count. Starts as level 0 (every joint kept).
+ * Returns:       MLOD_OK; MLOD_ERROR_INVALID_HANDLE for a NULL or foreign lod;
+ *                MLOD_ERROR_VERSION_MISMATCH; MLOD_ERROR_INVALID_ARGUMENT for a NULL
+ *                out_reduced; MLOD_ERROR_OUT_OF_MEMORY.
+ * Thread safety: safe from any thread (the lod is only read).
+ * Allocation:    from the lod's allocator.   Since: 0.1.0
+ */
+MLOD_API mlod_result MLOD_CALL mlod_reduced_skeleton_create(const mlod_skeleton_lod* lod, uint32_t header_version,
+                                                            mlod_reduced_skeleton** out_reduced);
+
+/**
+ * Destroy a reduced skeleton. NULL does nothing.
+ * Returns:       MLOD_OK (also for NULL); MLOD_ERROR_INVALID_HANDLE for a foreign pointer.
+ * Thread safety: no other call may use the object during or after this call.
+ * Allocation:    frees.   Since: 0.1.0
+ */
+MLOD_API mlod_result MLOD_CALL mlod_reduced_skeleton_destroy(mlod_reduced_skeleton* reduced);
+
+/**
+ * Extract the reduced skeleton of (clip, threshold) into `reduced`: clip is a clip index
+ * or MLOD_ALL_CLIPS, threshold in [0, 1]. On failure `reduced` keeps its previous content.
+ * Returns:       MLOD_OK; MLOD_ERROR_INVALID_HANDLE; MLOD_ERROR_NOT_FOUND for an unknown
+ *                clip; MLOD_ERROR_INVALID_ARGUMENT for a threshold outside [0, 1] or NaN
+ *                (each logged).
+ * Thread safety: one thread at a time per reduced skeleton; the lod is only read.
+ * Allocation:    none.   Since: 0.1.0
+ */
+MLOD_API mlod_result MLOD_CALL mlod_reduced_skeleton_extract(mlod_reduced_skeleton* reduced, int32_t clip,
+                                                             float threshold);
+
+/**
+ * Copy the current reduced skeleton into caller memory. Each array holds joint_capacity
+ * entries (>= the asset's joint count) and may be NULL to skip it:
+ *   out_kept_joints[k], k < kept_count: original index of kept joint k, ascending;
+ *   out_kept_parents[k]: original index of its new parent (its nearest kept ancestor), -1 for roots;
+ *   out_remap[j], every joint j: the original index of the kept joint that carries it (itself when kept).
+ * out_kept_count and out_level (the drop-order level) may be NULL too.
+ * Returns:       MLOD_OK; MLOD_ERROR_INVALID_HANDLE; MLOD_ERROR_INVALID_ARGUMENT for a
+ *                capacity below the joint count with a non-NULL array (logged).
+ * Thread safety: one thread at a time per reduced skeleton.
+ * Allocation:    none.   Since: 0.1.0
+ */
+MLOD_API mlod_result MLOD_CALL mlod_reduced_skeleton_get_joints(const mlod_reduced_skeleton* reduced,
+                                                                uint32_t joint_capacity, uint16_t* out_kept_joints,
+                                                                int32_t* out_kept_parents, uint16_t* out_remap,
+                                                                uint32_t* out_kept_count, uint32_t* out_level);
+
+/**
+ * The full-size skinning palette (joint_count column-major 4x4 matrices, model[j] *
+ * inverse_bind[j]) of clip `clip_index` sampled at `time` seconds on the kept joints of
+ * `reduced`; a removed joint gets its kept ancestor's matrix, so the original weights skin
+ * unchanged. At level 0 it equals the full-skeleton palette. flags: 0, MLOD_SAMPLE_LOOP
+ * or MLOD_SAMPLE_CLAMP. out_palette holds joint_capacity * 16 floats.
+ * Returns:       MLOD_OK; MLOD_ERROR_INVALID_HANDLE; MLOD_ERROR_NOT_FOUND for an unknown
+ *                clip; MLOD_ERROR_INVALID_ARGUMENT for a NaN or infinite time, unknown or
+ *                conflicting flags, a NULL output or a capacity below the joint count (logged).
+ * Thread safety: one thread at a time per reduced skeleton (it holds the scratch).
+ * Allocation:    none.   Since: 0.1.0
+ */
+MLOD_API mlod_result MLOD_CALL mlod_reduced_skeleton_evaluate_palette(mlod_reduced_skeleton* reduced,
+                                                                      uint32_t clip_index, float time, uint32_t flags,
+                                                                      float* out_palette, uint32_t joint_capacity);
+
+/* ==== Motion LoD layer (docs/motion_lod.md) ============================================
+ * Per clip, once: mlod_motion_lod (the multiresolution motion tree and a few levels
+ * materialized as compact key arrays, finest first; level 0 is the full clip). Per
+ * character per frame: pick a level with mlod_motion_lod_level_for_alpha and sample it
+ * with mlod_motion_lod_sample, keeping one uint32_t cursor per character.
+ */
+
+typedef struct mlod_motion_lod mlod_motion_lod;
+
+/* What orders the key removals (MergeCost). 0 is the default. */
+typedef uint32_t mlod_motion_cost;
+#define MLOD_MOTION_COST_MODEL_SPACE 0u /* virtual-vertex deviation in model space (default) */
+#define MLOD_MOTION_COST_PAIR_ENERGY 1u /* the paper's greedy merge of the lowest-energy pair */
+#define MLOD_MOTION_COST_DEVIATION 2u   /* deviation in joint-energy space */
+
+typedef struct mlod_motion_lod_desc {
+    uint32_t struct_size;          /* MLOD_INIT; minimal prefix: through clip_index */
+    uint32_t clip_index;           /* the asset's clip */
+    mlod_motion_cost cost;         /* MLOD_MOTION_COST_*; 0 -> model space */
+    float point_distance;          /* model-space cost: virtual-vertex distance in the asset's units; 0 -> 0.03 */
+    uint32_t materialized_levels;  /* levels kept as key arrays; 0 -> 6 */
+    mlod_allocator allocator;      /* all zero -> malloc/free */
+    mlod_logger logger;            /* all zero -> the asset's logger */
+} mlod_motion_lod_desc;
+
+typedef struct mlod_motion_level_info {
+    uint32_t struct_size; /* MLOD_INIT; minimal prefix: through key_count */
+    uint32_t key_count;   /* keys of this level (level 0: the clip's) */
+    uint32_t tree_level;  /* keys removed from the clip to get here */
+} mlod_motion_level_info;
+
+/**
+ * Build the motion LoD of one clip of an asset. The asset must outlive the result.
+ * Returns:       MLOD_OK; MLOD_ERROR_INVALID_HANDLE for a NULL or foreign asset;
+ *                MLOD_ERROR_VERSION_MISMATCH; MLOD_ERROR_NOT_FOUND for a clip index the asset
+ *                does not have; MLOD_ERROR_INVALID_ARGUMENT for a NULL desc/out_lod, a short
+ *                struct_size, an unknown cost, a negative or non-finite point_distance or a
+ *                half-set allocator; MLOD_ERROR_OUT_OF_MEMORY (each logged). On failure
+ *                nothing is left allocated.
+ * Thread safety: safe from any thread; the result is immutable and shareable.
+ * Allocation:    the object, from desc->allocator.   Since: 0.1.0
+ */
+MLOD_API mlod_result MLOD_CALL mlod_motion_lod_create(const mlod_asset* asset, const mlod_motion_lod_desc* desc,
+                                                      uint32_t header_version, mlod_motion_lod** out_lod);
+
+/**
+ * Destroy a motion LoD. NULL does nothing.
+ * Returns:       MLOD_OK (also for NULL); MLOD_ERROR_INVALID_HANDLE for a foreign pointer.
+ * Thread safety: no other call may use the object during or after this call.
+ * Allocation:    frees.   Since: 0.1.0
+ */
+MLOD_API mlod_result MLOD_CALL mlod_motion_lod_destroy(mlod_motion_lod* lod);
+
+/**
+ * The number of materialized levels (>= 1; level 0 is the full clip, later ones coarser).
+ * Returns:       MLOD_OK; MLOD_ERROR_INVALID_HANDLE; MLOD_ERROR_INVALID_ARGUMENT for a NULL output.
+ * Thread safety: safe from any thread, concurrently.
+ * Allocation:    none.   Since: 0.1.0
+ */
+MLOD_API mlod_result MLOD_CALL mlod_motion_lod_get_level_count(const mlod_motion_lod* lod, uint32_t* out_level_count);
+
+/**
+ * Description of materialized level `level`; writes the fields that fit in struct_size.
+ * Returns:       MLOD_OK; MLOD_ERROR_INVALID_HANDLE; MLOD_ERROR_INVALID_ARGUMENT for a NULL
+ *                output, a short struct_size or a level out of range (logged).
+ * Thread safety: safe from any thread, concurrently.
+ * Allocation:    none.   Since: 0.1.0
+ */
+MLOD_API mlod_result MLOD_CALL mlod_motion_lod_get_level_info(const mlod_motion_lod* lod, uint32_t level,
+                                                              mlod_motion_level_info* out_info);
+
+/**
+ * The materialized level for detail alpha (0: full detail, 1: coarsest; outside [0, 1]
+ * clamps): the one with the fewest keys that still has at least keys(alpha) keys.
+ * Monotone in alpha.
+ * Returns:       MLOD_OK; MLOD_ERROR_INVALID_HANDLE; MLOD_ERROR_INVALID_ARGUMENT for a NaN
+ *                alpha or a NULL output (logged).
+ * Thread safety: safe from any thread, concurrently.
+ * Allocation:    none.   Since: 0.1.0
+ */
+MLOD_API mlod_result MLOD_CALL mlod_motion_lod_level_for_alpha(const mlod_motion_lod* lod, float alpha,
+                                                               uint32_t* out_level);
+
+/**
+ * Sample every joint of materialized level `level` at `time` seconds into out_trs
+ * (joint_capacity * 10 floats, t xyz, r xyzw, s xyz; joint_count transforms written).
+ * flags: 0 or MLOD_SAMPLE_LOOP (wrap), MLOD_SAMPLE_CLAMP, optionally | MLOD_SAMPLE_NLERP.
+ * inout_cursor: one uint32_t per character (start at 0), or NULL for random access; any
+ * value is safe and the result does not depend on it. At a source key time the result is
+ * that key, bit for bit.
+ * Returns:       MLOD_OK; MLOD_ERROR_INVALID_HANDLE; MLOD_ERROR_INVALID_ARGUMENT for a NaN or
+ *                infinite time, a level out of range, unknown or conflicting flags, a NULL
+ *                output or a capacity below the joint count (logged; outputs untouched).
+ * Thread safety: safe from any thread, concurrently (each caller owns its cursor).
+ * Allocation:    none.   Since: 0.1.0
+ */
+MLOD_API mlod_result MLOD_CALL mlod_motion_lod_sample(const mlod_motion_lod* lod, uint32_t level, float time,
+                                                      uint32_t flags, uint32_t* inout_cursor, float* out_trs,
+                                                      uint32_t joint_capacity);
+
 #ifdef __cplusplus
 } /* extern "C" */
 #endif

@@ -44,6 +44,9 @@ Result checkInputs(const SkinnedMesh& mesh, uint32_t joint_count, const Skinning
                    const char* context, const Logger& log) {
     const uint32_t n = mesh.vertexCount();
     if (n == 0) return fail(log, Result::InvalidArgument, "%s: skinning stream: the mesh has no vertices", context);
+    // Output indices must stay clear of kSkinPaddingLane for the kernels' run test.
+    if (n > (1u << 31))
+        return fail(log, Result::InvalidArgument, "%s: skinning stream: %u vertices (at most 2^31)", context, n);
     if (joint_count == 0 || joint_count > 65536)
         return fail(log, Result::InvalidArgument, "%s: skinning stream: joint count %u outside 1..65536", context,
                     joint_count);

@@ -1,0 +1,72 @@
+// Shared by the layer handles (skeleton LoD, motion LoD): allocating a handle object
+// from the host's allocator, the "zero logger -> the asset's" default, sample flags.
+#pragma once
+#include <cstdint>
+#include <new>
+#include <utility>
+
+#include "host_hooks.hpp"
+#include "mlod/core/log.hpp"
+#include "mlod/mlod.h"
+
+namespace mlod::capi {
+
+// Allocates and constructs a T from `allocator` (resolved); null on OOM. The constructor
+// must not throw (handles build their contents after construction).
+template <class T, class... Args>
+T* newHandle(const mlod_allocator& allocator, Args&&... args) noexcept {
+    void* memory = allocateBytes(allocator, sizeof(T), alignof(T));
+    return memory ? new (memory) T(std::forward<Args>(args)...) : nullptr;
+}
+
+// Clears the tag, destroys and frees a handle made by newHandle (its allocator is
+// copied first: the object holds it). Null does nothing.
+template <class T>
+void deleteHandle(T* h) noexcept {
+    if (!h) return;
+    const mlod_allocator allocator = h->resource.allocator();
+    h->magic = 0;
+    h->~T();
+    freeBytes(allocator, h, sizeof(T));
+}
+
+// Owns a handle under construction; deletes it unless released.
+template <class T>
+class HandleGuard {
+public:
+    explicit HandleGuard(T* h) noexcept : h_(h) {}
+    ~HandleGuard() { deleteHandle(h_); }
+    HandleGuard(const HandleGuard&) = delete;
+    HandleGuard& operator=(const HandleGuard&) = delete;
+    T* get() const noexcept { return h_; }
+    T* release() noexcept {
+        T* h = h_;
+        h_ = nullptr;
+        return h;
+    }
+
+private:
+    T* h_;
+};
+
+// A desc's logger, or `fallback` (the asset's) when the desc's is all zero.
+inline mlod_logger loggerOrFallback(const mlod_logger& desc_logger, const mlod_logger& fallback) noexcept {
+    return desc_logger.log ? desc_logger : fallback;
+}
+
+// MLOD_SAMPLE_* flags -> loop / nlerp. False (logged, naming `function`) for unknown bits,
+// LOOP with CLAMP, or NLERP where `allow_nlerp` is false.
+inline bool parseSampleFlags(uint32_t flags, bool allow_nlerp, const Logger& log, const char* function, bool& loop,
+                             bool& nlerp) noexcept {
+    const uint32_t known = MLOD_SAMPLE_LOOP | MLOD_SAMPLE_CLAMP | (allow_nlerp ? MLOD_SAMPLE_NLERP : 0u);
+    if ((flags & ~known) != 0u || (flags & MLOD_SAMPLE_LOOP && flags & MLOD_SAMPLE_CLAMP)) {
+        logf(log, LogLevel::Error, "%s: flags 0x%x are unknown or conflicting (LOOP or CLAMP%s)", function, flags,
+             allow_nlerp ? ", optionally | NLERP" : "");
+        return false;
+    }
+    loop = (flags & MLOD_SAMPLE_CLAMP) == 0u;
+    nlerp = (flags & MLOD_SAMPLE_NLERP) != 0u;
+    return true;
+}
+
+}  // namespace mlod::capi

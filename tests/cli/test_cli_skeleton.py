@@ -1,0 +1,82 @@
+#!/usr/bin/env python3
+"""`mlod skeleton --json` on every bundled asset and BVH file (stdlib only).
+
+For each file and a sweep of thresholds: the JSON has the documented shape, `kept` counts
+the kept joints, every kept joint's parent is a kept joint (or null for a root), hubs and
+end effectors are always kept, minor joints only drop as the threshold rises, t=0 keeps every
+joint and t=1 keeps exactly the non-minor ones. Bad thresholds and unknown clips exit 2.
+
+usage: test_cli_skeleton.py MLOD_EXE ASSET_DIR
+"""
+import json
+import os
+import subprocess
+import sys
+
+LABELS = {"root", "end_effector", "major", "extreme", "minor"}
+THRESHOLDS = ["0", "0.1", "0.25", "0.5", "0.75", "1"]
+
+
+def run(exe, *args):
+    return subprocess.run([exe, "skeleton", *args], capture_output=True, text=True, timeout=120)
+
+
+def main():
+    exe, asset_dir = sys.argv[1], sys.argv[2]
+    files = sorted(os.path.join(d, f) for d, _, fs in os.walk(asset_dir) for f in fs
+                   if f.endswith((".glb", ".gltf", ".bvh")))
+    passed, failures = 0, []
+
+    def check(ok, what):
+        nonlocal passed
+        if ok:
+            passed += 1
+        else:
+            failures.append(what)
+
+    for path in files:
+        name = os.path.relpath(path, asset_dir)
+        previous_kept = None
+        for t in THRESHOLDS:
+            r = run(exe, path, "--threshold", t, "--json")
+            check(r.returncode == 0, f"{name} t={t}: exit {r.returncode}: {r.stderr.strip()}")
+            if r.returncode != 0:
+                break
+            doc = json.loads(r.stdout)
+            joints = doc["joints"]
+            check(doc["total"] == len(joints), f"{name} t={t}: total {doc['total']} != {len(joints)} joints")
+            kept = {j["name"] for j in joints if j["kept"]}
+            check(doc["kept"] == len(kept), f"{name} t={t}: kept {doc['kept']} != {len(kept)}")
+            for j in joints:
+                check(j["label"] in LABELS, f"{name}: label {j['label']!r}")
+                if j["label"] != "minor":
+                    check(j["kept"], f"{name} t={t}: non-minor {j['name']} dropped")
+                if j["kept"]:
+                    check(j["parent"] is None or j["parent"] in kept,
+                          f"{name} t={t}: parent {j['parent']} of {j['name']} is not kept")
+                    check(j["parent"] is not None or j["label"] == "root" or j["label"] != "minor",
+                          f"{name} t={t}: kept minor {j['name']} has no parent")
+            if t == "0":
+                check(len(kept) == len(joints), f"{name}: t=0 keeps {len(kept)} of {len(joints)}")
+            if t == "1":
+                non_minor = {j["name"] for j in joints if j["label"] != "minor"}
+                check(kept == non_minor, f"{name}: t=1 keeps {len(kept)}, non-minor {len(non_minor)}")
+            if previous_kept is not None:
+                check(kept <= previous_kept, f"{name} t={t}: kept set grew")
+            previous_kept = kept
+
+    some = os.path.join(asset_dir, "cesium-man", "CesiumMan.glb")
+    for bad in (["--threshold", "1.5"], ["--threshold", "-0.1"], ["--threshold", "nan"], ["--clip", "NoSuchClip"]):
+        r = run(exe, some, *bad)
+        check(r.returncode == 2 and r.stderr.strip() != "", f"{' '.join(bad)}: exit {r.returncode}, stderr {r.stderr!r}")
+    r = run(exe, some, "--clip", "NoSuchClip")
+    check("NoSuchClip" in r.stderr, "an unknown clip is named in the message")
+
+    for f in failures:
+        print("FAIL:", f)
+    print(f"{passed} passed, {len(failures)} failed")
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
