@@ -1,7 +1,7 @@
 # One SDK module per folder: every .cpp in it, one static library, one job.
 # Globbing (CONFIGURE_DEPENDS) keeps a new algorithm file from needing a CMake edit.
 function(mlod_add_module name)
-  cmake_parse_arguments(M "" "" "DIRS;DEPS;PRIVATE_DEPS" ${ARGN})
+  cmake_parse_arguments(M "" "" "DIRS;DEPS;PRIVATE_DEPS;PRECOMPILE" ${ARGN})
   set(sources)
   foreach(dir IN LISTS M_DIRS)
     file(GLOB found CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
@@ -22,6 +22,10 @@ function(mlod_add_module name)
     PRIVATE ${PROJECT_SOURCE_DIR}/sdk/src)
   target_link_libraries(mlod_${name} PUBLIC ${M_DEPS} PRIVATE ${M_PRIVATE_DEPS})
   mlod_warnings(mlod_${name})
+  # Heavy third-party headers (tinygltf pulls in nlohmann/json) are parsed once per module.
+  if(M_PRECOMPILE)
+    target_precompile_headers(mlod_${name} PRIVATE ${M_PRECOMPILE})
+  endif()
   set_target_properties(mlod_${name} PROPERTIES
     CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 endfunction()

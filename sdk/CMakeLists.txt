@@ -10,7 +10,7 @@
 #   runtime   LoD control and the crowd context (per frame: no allocation)
 
 mlod_add_module(base DIRS src/core DEPS glm::glm)
-mlod_add_module(gltf DIRS src/io/gltf DEPS mlod::base PRIVATE_DEPS TinyGLTF::TinyGLTF)
+mlod_add_module(gltf DIRS src/io/gltf DEPS mlod::base PRIVATE_DEPS TinyGLTF::TinyGLTF PRECOMPILE <tiny_gltf.h>)
 mlod_add_module(bvh DIRS src/io/bvh DEPS mlod::base)
 mlod_add_module(io DIRS src/io DEPS mlod::gltf mlod::bvh)
 mlod_add_module(skeleton DIRS src/skeleton DEPS mlod::base)
@@ -19,7 +19,7 @@ mlod_add_module(motion DIRS src/motion DEPS mlod::skeleton)
 mlod_add_module(simd DIRS src/simd DEPS mlod::base)
 include(${CMAKE_CURRENT_SOURCE_DIR}/src/simd/simd.cmake)
 mlod_add_module(fidelity DIRS src/fidelity DEPS mlod::base)
-mlod_add_module(export DIRS src/io/export DEPS mlod::base PRIVATE_DEPS TinyGLTF::TinyGLTF)
+mlod_add_module(export DIRS src/io/export DEPS mlod::base PRIVATE_DEPS TinyGLTF::TinyGLTF PRECOMPILE <tiny_gltf.h>)
 mlod_add_module(runtime DIRS src/runtime DEPS mlod::skeleton mlod::mesh mlod::motion mlod::simd)
 
 set(MLOD_MODULES base gltf bvh io skeleton mesh motion simd fidelity export runtime)

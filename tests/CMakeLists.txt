@@ -21,6 +21,8 @@ function(mlod_add_test_suite area)
   endif()
   add_executable(mlod_tests_${area} ${sources})
   target_link_libraries(mlod_tests_${area} PRIVATE mlod_catch_main mlod_test_support ${ARGN})
+  # Catch2's single header is the bulk of every test file's compile time.
+  target_precompile_headers(mlod_tests_${area} PRIVATE <catch2/catch.hpp>)
   mlod_warnings(mlod_tests_${area})
   catch_discover_tests(mlod_tests_${area} TEST_PREFIX "${area}: ")
 endfunction()

@@ -1,4 +1,5 @@
-// `mlod bake IN -o OUT.glb --ratio R [--ratio R ...]`: simplifies the asset's mesh with the
+// `mlod bake IN -o OUT.glb --ratio R [--ratio R ...] [--cost compactness|quadric]
+// [--eligibility literal|blend|all] [--tau X]`: simplifies the asset's mesh with the
 // mesh layer's collapse records and writes a glTF holding the full mesh plus one coarser
 // level per ratio, chained with MSFT_lod (docs/export.md), with the skin and every clip.
 #include <algorithm>
@@ -26,6 +27,37 @@ bool parseRatio(const std::string& text, float* out) {
         return false;
     }
     *out = r;
+    return true;
+}
+
+// Reads the mesh-layer options that bake exposes; unset ones keep MeshLodOptions' defaults.
+bool parseMeshOptions(const Args& args, MeshLodOptions* out) {
+    if (const std::string* cost = args.get("--cost")) {
+        if (*cost == "compactness") out->cost = CollapseCost::Compactness;
+        else if (*cost == "quadric") out->cost = CollapseCost::PoseQuadric;
+        else {
+            std::fprintf(stderr, "mlod bake: --cost '%s' is not compactness or quadric\n", cost->c_str());
+            return false;
+        }
+    }
+    if (const std::string* rule = args.get("--eligibility")) {
+        if (*rule == "literal") out->eligibility = EligibilityRule::PaperLiteral;
+        else if (*rule == "blend") out->eligibility = EligibilityRule::BlendZoneLock;
+        else if (*rule == "all") out->eligibility = EligibilityRule::All;
+        else {
+            std::fprintf(stderr, "mlod bake: --eligibility '%s' is not literal, blend or all\n", rule->c_str());
+            return false;
+        }
+    }
+    if (const std::string* tau = args.get("--tau")) {
+        char* end = nullptr;
+        const float t = std::strtof(tau->c_str(), &end);
+        if (tau->empty() || *end != '\0' || !(t > 0.0f) || !std::isfinite(t)) {
+            std::fprintf(stderr, "mlod bake: --tau '%s' is not a finite number > 0\n", tau->c_str());
+            return false;
+        }
+        out->tau = t;
+    }
     return true;
 }
 
@@ -60,6 +92,8 @@ int runBake(const Args& args) {
         if (!parseRatio(text, &r)) return kExitInput;
         ratios.push_back(r);
     }
+    MeshLodOptions mesh_options;
+    if (!parseMeshOptions(args, &mesh_options)) return kExitInput;
     // Level 0 is always the full mesh (MSFT_lod's top node); the ratios add coarser levels.
     ratios.push_back(1.0f);
     std::sort(ratios.begin(), ratios.end(), [](float a, float b) { return a > b; });
@@ -74,7 +108,7 @@ int runBake(const Args& args) {
         return kExitInput;
     }
     MeshLod lod(asset.resource);
-    if (!ok(buildMeshLod(asset, MeshLodOptions{}, in_path, log, lod))) return kExitInput;
+    if (!ok(buildMeshLod(asset, mesh_options, in_path, log, lod))) return kExitInput;
 
     LodExportData data(asset.resource);
     const uint32_t truncated = fillExportVertices(lod.vertices, data);

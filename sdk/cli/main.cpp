@@ -18,7 +18,8 @@ const Command kCommands[] = {
     {"skeleton", "skeleton FILE [--clip NAME] [--threshold T] [--json]  skeleton LoD: labels, energies, kept joints",
      {"--clip", "--threshold"}, mlod::cli::runSkeleton},
     {"eval", "eval ORIGINAL CANDIDATE [--clip NAME] [--mesh N] [--frames N] [--samples N] [--json]  pose-space error", {"--clip", "--mesh", "--frames", "--samples"}, mlod::cli::runEval},
-    {"bake", "bake IN -o OUT.glb --ratio R [--ratio R ...]  full mesh + one simplified level per ratio (MSFT_lod)", {"-o", "--ratio"}, mlod::cli::runBake},
+    {"bake", "bake IN -o OUT.glb --ratio R [--ratio R ...] [--cost compactness|quadric] [--eligibility literal|blend|all] [--tau X]  full mesh + one simplified level per ratio (MSFT_lod)",
+     {"-o", "--ratio", "--cost", "--eligibility", "--tau"}, mlod::cli::runBake},
     {"motion", "motion FILE [--clip NAME] [--cost pair|deviation|model] [--json]  motion LoD: keys and error per level",
      {"--clip", "--cost"}, mlod::cli::runMotion},
 };

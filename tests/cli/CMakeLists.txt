@@ -16,3 +16,8 @@ if(Python3_Interpreter_FOUND)
     COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/test_cli_skeleton.py
       $<TARGET_FILE:mlod_cli> ${PROJECT_SOURCE_DIR}/samples/assets)
 endif()
+if(Python3_Interpreter_FOUND)
+  add_test(NAME "cli: mlod bake passes --cost/--eligibility/--tau to the mesh layer; bad values exit 2"
+    COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/test_cli_bake.py
+      $<TARGET_FILE:mlod_cli> ${PROJECT_SOURCE_DIR}/samples/assets ${CMAKE_CURRENT_BINARY_DIR}/tmp_bake)
+endif()
