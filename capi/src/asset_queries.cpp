@@ -2,6 +2,7 @@
 // caller memory after checking the handle, the output pointer and the capacity.
 #include <cstring>
 
+#include "influence_copy.hpp"
 #include "asset_handle.hpp"
 #include "boundary.hpp"
 
@@ -34,7 +35,7 @@ Result checkIndex(const mlod_asset& h, const char* function, uint32_t index, siz
 }
 
 Result checkInfluences(const mlod_asset& h, const char* function, uint32_t influences) {
-    if (influences == 4 || influences == kMaxInfluences) return Result::Ok;
+    if (validInfluenceWidth(influences)) return Result::Ok;
     return fail(h.log, Result::InvalidArgument, "%s: %s: influences is %u (4 or 8)", function, h.context(), influences);
 }
 
@@ -205,9 +206,7 @@ MLOD_API mlod_result MLOD_CALL mlod_asset_get_mesh_joints(const mlod_asset* asse
         if (!ok(r)) return r;
         r = checkOutput(h, fn, out_joints, "vertex_capacity", vertex_capacity, m.vertexCount(), "vertices");
         if (!ok(r)) return r;
-        // Slots are sorted largest first, so the first `influences` are the ones to keep.
-        for (size_t v = 0; v < m.vertexCount(); ++v)
-            std::memcpy(out_joints + v * influences, &m.joints[v * kMaxInfluences], influences * sizeof(uint16_t));
+        copyInfluenceJoints(m, influences, out_joints);
         return Result::Ok;
     });
 }
@@ -221,14 +220,7 @@ MLOD_API mlod_result MLOD_CALL mlod_asset_get_mesh_weights(const mlod_asset* ass
         if (!ok(r)) return r;
         r = checkOutput(h, fn, out_weights, "vertex_capacity", vertex_capacity, m.vertexCount(), "vertices");
         if (!ok(r)) return r;
-        for (size_t v = 0; v < m.vertexCount(); ++v) {
-            const float* w = &m.weights[v * kMaxInfluences];
-            float kept = 0.0f;
-            for (uint32_t s = 0; s < influences; ++s) kept += w[s];
-            // Dropped slots (only when influences < max_influences) are folded back into the kept ones.
-            const float scale = influences < kMaxInfluences && w[influences] > 0.0f ? 1.0f / kept : 1.0f;
-            for (uint32_t s = 0; s < influences; ++s) out_weights[v * influences + s] = w[s] * scale;
-        }
+        copyInfluenceWeights(m, influences, out_weights);
         return Result::Ok;
     });
 }

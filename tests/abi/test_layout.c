@@ -43,6 +43,10 @@ STATIC_CHECK(MLOD_LABEL_ROOT == 0u && MLOD_LABEL_END_EFFECTOR == 1u && MLOD_LABE
 STATIC_CHECK(MLOD_LABEL_EXTREME == 3u && MLOD_LABEL_MINOR == 4u);
 STATIC_CHECK(MLOD_SAMPLE_LOOP == 1u && MLOD_SAMPLE_CLAMP == 2u && MLOD_SAMPLE_NLERP == 4u);
 STATIC_CHECK(MLOD_MOTION_COST_MODEL_SPACE == 0u && MLOD_MOTION_COST_PAIR_ENERGY == 1u && MLOD_MOTION_COST_DEVIATION == 2u);
+STATIC_CHECK(sizeof(mlod_mesh_cost) == 4 && sizeof(mlod_mesh_eligibility) == 4 && MLOD_MESH_LOCK_SEAMS == 1u);
+STATIC_CHECK(MLOD_MESH_COST_POSE_QUADRIC == 0u && MLOD_MESH_COST_COMPACTNESS == 1u);
+STATIC_CHECK(MLOD_MESH_ELIGIBILITY_BLEND_ZONE_LOCK == 0u && MLOD_MESH_ELIGIBILITY_PAPER_LITERAL == 1u);
+STATIC_CHECK(MLOD_MESH_ELIGIBILITY_ALL == 2u);
 
 #define CHECK_SIZE(T, n) STATIC_CHECK(sizeof(T) == (n))
 #define CHECK_OFFSET(T, f, n) STATIC_CHECK(offsetof(T, f) == (n))
@@ -128,6 +132,26 @@ STATIC_CHECK(MLOD_MOTION_COST_MODEL_SPACE == 0u && MLOD_MOTION_COST_PAIR_ENERGY 
     CHECK_OFFSET(mlod_motion_level_info, struct_size, 0);
     CHECK_OFFSET(mlod_motion_level_info, key_count, 4);
     CHECK_OFFSET(mlod_motion_level_info, tree_level, 8);
+    CHECK_SIZE(mlod_mesh_lod_desc, 80);
+    CHECK_OFFSET(mlod_mesh_lod_desc, struct_size, 0);
+    CHECK_OFFSET(mlod_mesh_lod_desc, cost, 4);
+    CHECK_OFFSET(mlod_mesh_lod_desc, eligibility, 8);
+    CHECK_OFFSET(mlod_mesh_lod_desc, tau, 12);
+    CHECK_OFFSET(mlod_mesh_lod_desc, max_influences, 16);
+    CHECK_OFFSET(mlod_mesh_lod_desc, max_normal_change_degrees, 20);
+    CHECK_OFFSET(mlod_mesh_lod_desc, max_valence, 24);
+    CHECK_OFFSET(mlod_mesh_lod_desc, flags, 28);
+    CHECK_OFFSET(mlod_mesh_lod_desc, pose_samples, 32);
+    CHECK_OFFSET(mlod_mesh_lod_desc, max_records, 36);
+    CHECK_OFFSET(mlod_mesh_lod_desc, allocator, 40);
+    CHECK_OFFSET(mlod_mesh_lod_desc, logger, 64);
+    CHECK_SIZE(mlod_mesh_lod_info, 24);
+    CHECK_OFFSET(mlod_mesh_lod_info, struct_size, 0);
+    CHECK_OFFSET(mlod_mesh_lod_info, vertex_count, 4);
+    CHECK_OFFSET(mlod_mesh_lod_info, source_vertex_count, 8);
+    CHECK_OFFSET(mlod_mesh_lod_info, source_triangle_count, 12);
+    CHECK_OFFSET(mlod_mesh_lod_info, record_count, 16);
+    CHECK_OFFSET(mlod_mesh_lod_info, min_triangle_count, 20);
 #else
     CHECK_SIZE(mlod_allocator, 12);
     CHECK_OFFSET(mlod_allocator, alloc, 0);
@@ -210,6 +234,26 @@ STATIC_CHECK(MLOD_MOTION_COST_MODEL_SPACE == 0u && MLOD_MOTION_COST_PAIR_ENERGY 
     CHECK_OFFSET(mlod_motion_level_info, struct_size, 0);
     CHECK_OFFSET(mlod_motion_level_info, key_count, 4);
     CHECK_OFFSET(mlod_motion_level_info, tree_level, 8);
+    CHECK_SIZE(mlod_mesh_lod_desc, 60);
+    CHECK_OFFSET(mlod_mesh_lod_desc, struct_size, 0);
+    CHECK_OFFSET(mlod_mesh_lod_desc, cost, 4);
+    CHECK_OFFSET(mlod_mesh_lod_desc, eligibility, 8);
+    CHECK_OFFSET(mlod_mesh_lod_desc, tau, 12);
+    CHECK_OFFSET(mlod_mesh_lod_desc, max_influences, 16);
+    CHECK_OFFSET(mlod_mesh_lod_desc, max_normal_change_degrees, 20);
+    CHECK_OFFSET(mlod_mesh_lod_desc, max_valence, 24);
+    CHECK_OFFSET(mlod_mesh_lod_desc, flags, 28);
+    CHECK_OFFSET(mlod_mesh_lod_desc, pose_samples, 32);
+    CHECK_OFFSET(mlod_mesh_lod_desc, max_records, 36);
+    CHECK_OFFSET(mlod_mesh_lod_desc, allocator, 40);
+    CHECK_OFFSET(mlod_mesh_lod_desc, logger, 52);
+    CHECK_SIZE(mlod_mesh_lod_info, 24);
+    CHECK_OFFSET(mlod_mesh_lod_info, struct_size, 0);
+    CHECK_OFFSET(mlod_mesh_lod_info, vertex_count, 4);
+    CHECK_OFFSET(mlod_mesh_lod_info, source_vertex_count, 8);
+    CHECK_OFFSET(mlod_mesh_lod_info, source_triangle_count, 12);
+    CHECK_OFFSET(mlod_mesh_lod_info, record_count, 16);
+    CHECK_OFFSET(mlod_mesh_lod_info, min_triangle_count, 20);
 #endif
 #undef CHECK_SIZE
 #undef CHECK_OFFSET
@@ -303,6 +347,26 @@ int main(void) {
     CHECK_OFFSET(mlod_motion_level_info, struct_size, 0);
     CHECK_OFFSET(mlod_motion_level_info, key_count, 4);
     CHECK_OFFSET(mlod_motion_level_info, tree_level, 8);
+    CHECK_SIZE(mlod_mesh_lod_desc, 80);
+    CHECK_OFFSET(mlod_mesh_lod_desc, struct_size, 0);
+    CHECK_OFFSET(mlod_mesh_lod_desc, cost, 4);
+    CHECK_OFFSET(mlod_mesh_lod_desc, eligibility, 8);
+    CHECK_OFFSET(mlod_mesh_lod_desc, tau, 12);
+    CHECK_OFFSET(mlod_mesh_lod_desc, max_influences, 16);
+    CHECK_OFFSET(mlod_mesh_lod_desc, max_normal_change_degrees, 20);
+    CHECK_OFFSET(mlod_mesh_lod_desc, max_valence, 24);
+    CHECK_OFFSET(mlod_mesh_lod_desc, flags, 28);
+    CHECK_OFFSET(mlod_mesh_lod_desc, pose_samples, 32);
+    CHECK_OFFSET(mlod_mesh_lod_desc, max_records, 36);
+    CHECK_OFFSET(mlod_mesh_lod_desc, allocator, 40);
+    CHECK_OFFSET(mlod_mesh_lod_desc, logger, 64);
+    CHECK_SIZE(mlod_mesh_lod_info, 24);
+    CHECK_OFFSET(mlod_mesh_lod_info, struct_size, 0);
+    CHECK_OFFSET(mlod_mesh_lod_info, vertex_count, 4);
+    CHECK_OFFSET(mlod_mesh_lod_info, source_vertex_count, 8);
+    CHECK_OFFSET(mlod_mesh_lod_info, source_triangle_count, 12);
+    CHECK_OFFSET(mlod_mesh_lod_info, record_count, 16);
+    CHECK_OFFSET(mlod_mesh_lod_info, min_triangle_count, 20);
 #else
     CHECK_SIZE(mlod_allocator, 12);
     CHECK_OFFSET(mlod_allocator, alloc, 0);
@@ -385,6 +449,26 @@ int main(void) {
     CHECK_OFFSET(mlod_motion_level_info, struct_size, 0);
     CHECK_OFFSET(mlod_motion_level_info, key_count, 4);
     CHECK_OFFSET(mlod_motion_level_info, tree_level, 8);
+    CHECK_SIZE(mlod_mesh_lod_desc, 60);
+    CHECK_OFFSET(mlod_mesh_lod_desc, struct_size, 0);
+    CHECK_OFFSET(mlod_mesh_lod_desc, cost, 4);
+    CHECK_OFFSET(mlod_mesh_lod_desc, eligibility, 8);
+    CHECK_OFFSET(mlod_mesh_lod_desc, tau, 12);
+    CHECK_OFFSET(mlod_mesh_lod_desc, max_influences, 16);
+    CHECK_OFFSET(mlod_mesh_lod_desc, max_normal_change_degrees, 20);
+    CHECK_OFFSET(mlod_mesh_lod_desc, max_valence, 24);
+    CHECK_OFFSET(mlod_mesh_lod_desc, flags, 28);
+    CHECK_OFFSET(mlod_mesh_lod_desc, pose_samples, 32);
+    CHECK_OFFSET(mlod_mesh_lod_desc, max_records, 36);
+    CHECK_OFFSET(mlod_mesh_lod_desc, allocator, 40);
+    CHECK_OFFSET(mlod_mesh_lod_desc, logger, 52);
+    CHECK_SIZE(mlod_mesh_lod_info, 24);
+    CHECK_OFFSET(mlod_mesh_lod_info, struct_size, 0);
+    CHECK_OFFSET(mlod_mesh_lod_info, vertex_count, 4);
+    CHECK_OFFSET(mlod_mesh_lod_info, source_vertex_count, 8);
+    CHECK_OFFSET(mlod_mesh_lod_info, source_triangle_count, 12);
+    CHECK_OFFSET(mlod_mesh_lod_info, record_count, 16);
+    CHECK_OFFSET(mlod_mesh_lod_info, min_triangle_count, 20);
 #endif
     /* MLOD_INIT zeroes everything and sets struct_size. */
     memset(&desc, 0xFF, sizeof(desc));

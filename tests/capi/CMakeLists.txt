@@ -1,6 +1,6 @@
 # C tests of the ABI: C99, mlod.h only, linked against the shared library.
 add_executable(mlod_test_capi test_capi.c test_capi_create.c test_capi_skeleton.c test_capi_motion.c
-  capi_test_util.c)
+  test_capi_mesh.c capi_test_util.c)
 target_link_libraries(mlod_test_capi PRIVATE mlod::mlod)
 if(NOT WIN32)
   target_link_libraries(mlod_test_capi PRIVATE m)
@@ -19,7 +19,8 @@ set(capi_tests version result_strings load_cesium_man too_small_buffers missing_
     version_mismatch struct_size invalid_handles default_allocator load_out_of_memory
     host_data_round_trip host_data_rejected host_data_out_of_memory host_data_wide_influences
     skeleton_sweep skeleton_palette skeleton_bad_arguments skeleton_out_of_memory
-    motion_levels motion_cursor motion_bad_arguments motion_out_of_memory)
+    motion_levels motion_cursor motion_bad_arguments motion_out_of_memory
+    mesh_levels mesh_vertex_buffer mesh_bad_arguments mesh_out_of_memory)
 foreach(name IN LISTS capi_tests)
   add_test(NAME "capi: ${name}" COMMAND mlod_test_capi ${name})
 endforeach()

@@ -706,6 +706,188 @@ MLOD_API mlod_result MLOD_CALL mlod_motion_lod_sample(const mlod_motion_lod* lod
                                                       uint32_t flags, uint32_t* inout_cursor, float* out_trs,
                                                       uint32_t joint_capacity);
 
+/* ==== Mesh LoD layer (docs/mesh_lod.md) ==============================================
+ * Per asset, once: mlod_mesh_lod (a sequence of triangle collapses with Power-Skinned new
+ * vertices over ONE vertex buffer: the source vertices as stored, ids 0 ..
+ * source_vertex_count - 1, then the vertices the collapses create). Upload that buffer
+ * once (mlod_mesh_lod_get_positions, _normals, _uv0, _joints, _weights). Per character:
+ * an mlod_mesh_state (sized once) moved to a triangle ratio or count by applying or
+ * undoing only the collapses in between, without allocating; read its index buffer with
+ * mlod_mesh_state_write_indices. Going back to ratio 1 restores the source indices exactly.
+ */
+
+typedef struct mlod_mesh_lod mlod_mesh_lod;
+typedef struct mlod_mesh_state mlod_mesh_state;
+
+/* What orders the collapses. 0 is the default. */
+typedef uint32_t mlod_mesh_cost;
+#define MLOD_MESH_COST_POSE_QUADRIC 0u /* quadric error summed over poses sampled from the clips (default) */
+#define MLOD_MESH_COST_COMPACTNESS 1u  /* the paper's triangle compactness in the bind pose */
+
+/* Which vertices a collapse may merge (docs/mesh_lod.md, eligibility). 0 is the default. */
+typedef uint32_t mlod_mesh_eligibility;
+#define MLOD_MESH_ELIGIBILITY_BLEND_ZONE_LOCK 0u /* lock the blend zones around joints (default) */
+#define MLOD_MESH_ELIGIBILITY_PAPER_LITERAL 1u   /* the paper's rule read literally */
+#define MLOD_MESH_ELIGIBILITY_ALL 2u             /* every vertex (ignores the skeleton) */
+
+/* mlod_mesh_lod_desc.flags */
+#define MLOD_MESH_LOCK_SEAMS 0x1u /* never merge a UV/normal seam vertex */
+
+typedef struct mlod_mesh_lod_desc {
+    uint32_t struct_size;              /* MLOD_INIT; minimal prefix: struct_size */
+    mlod_mesh_cost cost;               /* MLOD_MESH_COST_*; 0 -> pose quadric */
+    mlod_mesh_eligibility eligibility; /* MLOD_MESH_ELIGIBILITY_*; 0 -> blend-zone lock */
+    float tau;                         /* eligibility threshold factor, > 0; 0 -> 1 */
+    uint32_t max_influences;           /* K, influences of a new vertex, 1..8; 0 -> 4 */
+    float max_normal_change_degrees;   /* refuse collapses turning a normal more, (0, 180]; 0 -> 60 */
+    uint32_t max_valence;              /* refuse collapses giving the new vertex more neighbours; 0 -> 12 */
+    uint32_t flags;                    /* MLOD_MESH_LOCK_SEAMS; 0 -> none */
+    uint32_t pose_samples;             /* pose quadric: poses sampled over all clips, 1..4096; 0 -> 8 */
+    uint32_t max_records;              /* stop after this many collapses; 0 -> until none is possible */
+    mlod_allocator allocator;          /* all zero -> malloc/free; also serves the mesh states */
+    mlod_logger logger;                /* all zero -> the asset's logger */
+} mlod_mesh_lod_desc;
+
+typedef struct mlod_mesh_lod_info {
+    uint32_t struct_size;           /* MLOD_INIT; minimal prefix: through vertex_count */
+    uint32_t vertex_count;          /* the build's vertex buffer: source vertices, then new ones */
+    uint32_t source_vertex_count;   /* the asset's vertices (ids 0 .. source_vertex_count - 1) */
+    uint32_t source_triangle_count; /* triangles at ratio 1 */
+    uint32_t record_count;          /* collapses */
+    uint32_t min_triangle_count;    /* triangles with every collapse applied (the coarsest reachable) */
+} mlod_mesh_lod_info;
+
+/**
+ * Build the mesh LoD of an asset's skinned mesh (allocates; seconds on large meshes).
+ * The asset must outlive the result.
+ * Returns:       MLOD_OK; MLOD_ERROR_INVALID_HANDLE for a NULL or foreign asset;
+ *                MLOD_ERROR_VERSION_MISMATCH; MLOD_ERROR_NOT_FOUND when the asset has no
+ *                mesh; MLOD_ERROR_INVALID_ARGUMENT for a NULL desc/out_lod, a zero
+ *                struct_size, an unknown cost, eligibility or flag, a field outside its
+ *                documented range or a half-set allocator; MLOD_ERROR_OUT_OF_MEMORY (each
+ *                logged). On failure nothing is left allocated.
+ * Thread safety: safe from any thread; the result is immutable and shareable.
+ * Allocation:    the object, from desc->allocator.   Since: 0.1.0
+ */
+MLOD_API mlod_result MLOD_CALL mlod_mesh_lod_create(const mlod_asset* asset, const mlod_mesh_lod_desc* desc,
+                                                    uint32_t header_version, mlod_mesh_lod** out_lod);
+
+/**
+ * Destroy a mesh LoD. NULL does nothing. Its mesh states must be destroyed first.
+ * Returns:       MLOD_OK (also for NULL); MLOD_ERROR_INVALID_HANDLE for a foreign pointer.
+ * Thread safety: no other call may use the object during or after this call.
+ * Allocation:    frees.   Since: 0.1.0
+ */
+MLOD_API mlod_result MLOD_CALL mlod_mesh_lod_destroy(mlod_mesh_lod* lod);
+
+/**
+ * Counts of the build; writes the fields that fit in struct_size.
+ * Returns:       MLOD_OK; MLOD_ERROR_INVALID_HANDLE; MLOD_ERROR_INVALID_ARGUMENT for a NULL
+ *                output or a short struct_size (logged).
+ * Thread safety: safe from any thread, concurrently.
+ * Allocation:    none.   Since: 0.1.0
+ */
+MLOD_API mlod_result MLOD_CALL mlod_mesh_lod_get_info(const mlod_mesh_lod* lod, mlod_mesh_lod_info* out_info);
+
+/**
+ * The build's vertex buffer (info.vertex_count vertices; the first source_vertex_count are
+ * the asset's, bit for bit), into caller memory of vertex_capacity vertices:
+ * positions and normals 3 floats per vertex, uv0 2, joints and weights `influences` (4 or
+ * 8) per vertex, largest weight first, unused slots joint 0 weight 0; with 4 and a vertex
+ * that has more, the four largest are kept and renormalized (weights sum to 1).
+ * Returns:       MLOD_OK; MLOD_ERROR_INVALID_HANDLE; MLOD_ERROR_NOT_FOUND for normals / uv0
+ *                the mesh does not have; MLOD_ERROR_INVALID_ARGUMENT for a NULL output, a
+ *                capacity below the vertex count or influences other than 4 or 8 (logged).
+ * Thread safety: safe from any thread, concurrently.
+ * Allocation:    none.   Since: 0.1.0
+ */
+MLOD_API mlod_result MLOD_CALL mlod_mesh_lod_get_positions(const mlod_mesh_lod* lod, float* out_positions,
+                                                           uint32_t vertex_capacity);
+MLOD_API mlod_result MLOD_CALL mlod_mesh_lod_get_normals(const mlod_mesh_lod* lod, float* out_normals,
+                                                         uint32_t vertex_capacity);
+MLOD_API mlod_result MLOD_CALL mlod_mesh_lod_get_uv0(const mlod_mesh_lod* lod, float* out_uv0,
+                                                     uint32_t vertex_capacity);
+MLOD_API mlod_result MLOD_CALL mlod_mesh_lod_get_joints(const mlod_mesh_lod* lod, uint32_t influences,
+                                                        uint16_t* out_joints, uint32_t vertex_capacity);
+MLOD_API mlod_result MLOD_CALL mlod_mesh_lod_get_weights(const mlod_mesh_lod* lod, uint32_t influences,
+                                                         float* out_weights, uint32_t vertex_capacity);
+
+/**
+ * Per-character mesh state of `lod`, sized once; starts at ratio 1 (the source mesh).
+ * Returns:       MLOD_OK; MLOD_ERROR_INVALID_HANDLE for a NULL or foreign lod;
+ *                MLOD_ERROR_VERSION_MISMATCH; MLOD_ERROR_INVALID_ARGUMENT for a NULL
+ *                out_state; MLOD_ERROR_OUT_OF_MEMORY.
+ * Thread safety: safe from any thread (the lod is only read).
+ * Allocation:    from the lod's allocator (O(triangles + vertices)).   Since: 0.1.0
+ */
+MLOD_API mlod_result MLOD_CALL mlod_mesh_state_create(const mlod_mesh_lod* lod, uint32_t header_version,
+                                                      mlod_mesh_state** out_state);
+
+/**
+ * Destroy a mesh state. NULL does nothing.
+ * Returns:       MLOD_OK (also for NULL); MLOD_ERROR_INVALID_HANDLE for a foreign pointer.
+ * Thread safety: no other call may use the object during or after this call.
+ * Allocation:    frees.   Since: 0.1.0
+ */
+MLOD_API mlod_result MLOD_CALL mlod_mesh_state_destroy(mlod_mesh_state* state);
+
+/**
+ * Move to the finest level with at most round(ratio * source triangles) triangles
+ * (the coarsest reachable when none is that small), 0 < ratio <= 1, by applying or
+ * undoing only the collapses in between. On failure the state is unchanged.
+ * Returns:       MLOD_OK; MLOD_ERROR_INVALID_HANDLE; MLOD_ERROR_INVALID_ARGUMENT for a
+ *                ratio <= 0, > 1 or NaN (logged).
+ * Thread safety: one thread at a time per state; the lod is only read.
+ * Allocation:    none.   Since: 0.1.0
+ */
+MLOD_API mlod_result MLOD_CALL mlod_mesh_state_set_triangle_ratio(mlod_mesh_state* state, float ratio);
+
+/**
+ * Same with a triangle count: the finest level with at most `triangle_count` triangles
+ * (the coarsest reachable when none is that small; any count is valid).
+ * Returns:       MLOD_OK; MLOD_ERROR_INVALID_HANDLE.
+ * Thread safety: one thread at a time per state.
+ * Allocation:    none.   Since: 0.1.0
+ */
+MLOD_API mlod_result MLOD_CALL mlod_mesh_state_set_triangle_count(mlod_mesh_state* state, uint32_t triangle_count);
+
+/**
+ * Triangles of the current level.
+ * Returns:       MLOD_OK; MLOD_ERROR_INVALID_HANDLE; MLOD_ERROR_INVALID_ARGUMENT for a NULL output.
+ * Thread safety: one thread at a time per state (reads may share it).
+ * Allocation:    none.   Since: 0.1.0
+ */
+MLOD_API mlod_result MLOD_CALL mlod_mesh_state_get_triangle_count(const mlod_mesh_state* state,
+                                                                  uint32_t* out_triangle_count);
+
+/**
+ * The current index buffer over the build's vertex buffer (triangle list, 3 * triangle
+ * count entries) into `out_indices` of index_capacity entries of index_size bytes:
+ * 4 (uint32_t) or 2 (uint16_t, only when the build's vertex count is at most 65536).
+ * At ratio 1 it is the asset's index buffer exactly. out_index_count may be NULL.
+ * Returns:       MLOD_OK; MLOD_ERROR_INVALID_HANDLE; MLOD_ERROR_INVALID_ARGUMENT for a NULL
+ *                output, a capacity below the count, an index_size other than 2 or 4, or 2
+ *                when the vertex buffer does not fit 16 bits (logged; outputs untouched).
+ * Thread safety: one thread at a time per state (reads may share it).
+ * Allocation:    none.   Since: 0.1.0
+ */
+MLOD_API mlod_result MLOD_CALL mlod_mesh_state_write_indices(const mlod_mesh_state* state, void* out_indices,
+                                                             uint32_t index_size, uint32_t index_capacity,
+                                                             uint32_t* out_index_count);
+
+/**
+ * The vertices the current level uses (ids into the build's vertex buffer, each once, in
+ * no particular but deterministic order) into out_vertices of vertex_capacity entries.
+ * out_vertices may be NULL to read only the count; out_vertex_count may be NULL.
+ * Returns:       MLOD_OK; MLOD_ERROR_INVALID_HANDLE; MLOD_ERROR_INVALID_ARGUMENT for a
+ *                capacity below the count with a non-NULL output (logged).
+ * Thread safety: one thread at a time per state (reads may share it).
+ * Allocation:    none.   Since: 0.1.0
+ */
+MLOD_API mlod_result MLOD_CALL mlod_mesh_state_get_active_vertices(const mlod_mesh_state* state,
+                                                                   uint32_t* out_vertices, uint32_t vertex_capacity,
+                                                                   uint32_t* out_vertex_count);
+
 #ifdef __cplusplus
 } /* extern "C" */
 #endif

@@ -1,0 +1,364 @@
+// The mesh LoD layer behind the C ABI: mlod_mesh_lod (one per asset, immutable) wraps
+// MeshLod and its one vertex buffer; mlod_mesh_state (one per character) wraps a
+// MeshLodState, sized at creation so level changes and index writes never allocate.
+#include <cstring>
+
+#include "influence_copy.hpp"
+#include "asset_handle.hpp"
+#include "boundary.hpp"
+#include "layer_common.hpp"
+#include "mlod/mesh/mesh_lod.hpp"
+#include "mlod/mesh/mesh_lod_state.hpp"
+
+namespace mlod::capi {
+
+constexpr uint32_t kMeshLodMagic = 0x4D4C4D45u;    // "MLME"
+constexpr uint32_t kMeshStateMagic = 0x4D4C4D53u;  // "MLMS"
+
+}  // namespace mlod::capi
+
+struct mlod_mesh_lod {
+    mlod_mesh_lod(const mlod_asset* a, const mlod_allocator& allocator, const mlod_logger& logger) noexcept
+        : asset(a), host_logger(logger), log(mlod::capi::coreLogger(&host_logger)), resource(allocator), lod(&resource) {}
+    mlod_mesh_lod(const mlod_mesh_lod&) = delete;
+    mlod_mesh_lod& operator=(const mlod_mesh_lod&) = delete;
+
+    uint32_t magic = mlod::capi::kMeshLodMagic;
+    const mlod_asset* asset;  // names the file in messages; must outlive this object
+    mlod_logger host_logger;
+    mlod::Logger log;
+    mlod::capi::HostMemoryResource resource;
+    mlod::MeshLod lod;
+};
+
+struct mlod_mesh_state {
+    mlod_mesh_state(const mlod_mesh_lod* l, const mlod_allocator& allocator) noexcept
+        : lod(l), resource(allocator), state(&resource) {}
+    mlod_mesh_state(const mlod_mesh_state&) = delete;
+    mlod_mesh_state& operator=(const mlod_mesh_state&) = delete;
+
+    uint32_t magic = mlod::capi::kMeshStateMagic;
+    const mlod_mesh_lod* lod;
+    mlod::capi::HostMemoryResource resource;
+    mlod::MeshLodState state;
+};
+
+namespace mlod::capi {
+namespace {
+
+constexpr const char* kCreate = "mlod_mesh_lod_create";
+
+const mlod_mesh_lod* liveLod(const mlod_mesh_lod* l) noexcept {
+    return l && l->magic == kMeshLodMagic ? l : nullptr;
+}
+mlod_mesh_state* liveState(mlod_mesh_state* s) noexcept {
+    return s && s->magic == kMeshStateMagic && liveLod(s->lod) ? s : nullptr;
+}
+const mlod_mesh_state* liveState(const mlod_mesh_state* s) noexcept {
+    return liveState(const_cast<mlod_mesh_state*>(s));
+}
+
+const char* context(const mlod_mesh_lod& l) noexcept { return l.asset->context(); }
+
+template <class Body>
+mlod_result lodQuery(const mlod_mesh_lod* lod, const char* function, Body&& body) noexcept {
+    const mlod_mesh_lod* l = liveLod(lod);
+    if (!l) return MLOD_ERROR_INVALID_HANDLE;
+    return guarded(l->log, function, [&]() -> Result { return body(*l); });
+}
+
+template <class State, class Body>
+mlod_result stateCall(State* state, const char* function, Body&& body) noexcept {
+    State* s = liveState(state);
+    if (!s) return MLOD_ERROR_INVALID_HANDLE;
+    return guarded(s->lod->log, function, [&]() -> Result { return body(*s, *s->lod); });
+}
+
+// A non-null output with room for every vertex of the build's buffer.
+Result checkVertexOutput(const mlod_mesh_lod& l, const char* function, const void* out, uint32_t capacity) {
+    if (!out) return fail(l.log, Result::InvalidArgument, "%s: %s: the output pointer is NULL", function, context(l));
+    if (capacity < l.lod.vertexCount())
+        return fail(l.log, Result::InvalidArgument, "%s: %s: vertex_capacity is %u but the mesh LoD has %u vertices",
+                    function, context(l), capacity, l.lod.vertexCount());
+    return Result::Ok;
+}
+
+Result checkInfluences(const mlod_mesh_lod& l, const char* function, uint32_t influences) {
+    if (validInfluenceWidth(influences)) return Result::Ok;
+    return fail(l.log, Result::InvalidArgument, "%s: %s: influences is %u (4 or 8)", function, context(l), influences);
+}
+
+template <int N, class V>
+void copyVectors(const Array<V>& in, float* out) noexcept {
+    for (size_t v = 0; v < in.size(); ++v)
+        for (int c = 0; c < N; ++c) out[v * N + c] = in[v][c];
+}
+
+// Desc fields -> MeshLodOptions (zero -> the C++ default); InvalidArgument (logged) for
+// values the C layer owns (cost, flags). Ranges are checked by buildMeshLod, which logs.
+Result readOptions(const mlod_asset& asset, const mlod_mesh_lod_desc& desc, const Logger& log,
+                   MeshLodOptions& options) {
+    if (desc.cost > MLOD_MESH_COST_COMPACTNESS)
+        return fail(log, Result::InvalidArgument, "%s: %s: cost %u is not an MLOD_MESH_COST_* value", kCreate,
+                    asset.context(), desc.cost);
+    if (desc.eligibility > MLOD_MESH_ELIGIBILITY_ALL)
+        return fail(log, Result::InvalidArgument, "%s: %s: eligibility %u is not an MLOD_MESH_ELIGIBILITY_* value",
+                    kCreate, asset.context(), desc.eligibility);
+    if ((desc.flags & ~MLOD_MESH_LOCK_SEAMS) != 0u)
+        return fail(log, Result::InvalidArgument, "%s: %s: flags 0x%x has unknown bits (MLOD_MESH_LOCK_SEAMS only)",
+                    kCreate, asset.context(), desc.flags);
+    options.cost = desc.cost == MLOD_MESH_COST_COMPACTNESS ? CollapseCost::Compactness : CollapseCost::PoseQuadric;
+    options.eligibility = static_cast<EligibilityRule>(desc.eligibility);
+    if (desc.tau != 0.0f) options.tau = desc.tau;
+    if (desc.max_influences != 0u) options.max_influences = desc.max_influences;
+    if (desc.max_normal_change_degrees != 0.0f) options.max_normal_change_degrees = desc.max_normal_change_degrees;
+    if (desc.max_valence != 0u) options.max_valence = desc.max_valence;
+    options.lock_seams = (desc.flags & MLOD_MESH_LOCK_SEAMS) != 0u;
+    if (desc.pose_samples != 0u) options.pose_samples = desc.pose_samples;
+    options.max_records = desc.max_records;
+    return Result::Ok;
+}
+
+Result createLod(const mlod_asset& asset, const mlod_mesh_lod_desc* in, mlod_mesh_lod** out_lod, const Logger& log) {
+    mlod_mesh_lod_desc desc{};
+    MLOD_READ_FIELD(in, in->struct_size, desc, cost);
+    MLOD_READ_FIELD(in, in->struct_size, desc, eligibility);
+    MLOD_READ_FIELD(in, in->struct_size, desc, tau);
+    MLOD_READ_FIELD(in, in->struct_size, desc, max_influences);
+    MLOD_READ_FIELD(in, in->struct_size, desc, max_normal_change_degrees);
+    MLOD_READ_FIELD(in, in->struct_size, desc, max_valence);
+    MLOD_READ_FIELD(in, in->struct_size, desc, flags);
+    MLOD_READ_FIELD(in, in->struct_size, desc, pose_samples);
+    MLOD_READ_FIELD(in, in->struct_size, desc, max_records);
+    MLOD_READ_FIELD(in, in->struct_size, desc, allocator);
+    MLOD_READ_FIELD(in, in->struct_size, desc, logger);
+    if (!asset.asset.hasMesh())
+        return fail(log, Result::NotFound, "%s: %s: the asset has no mesh", kCreate, asset.context());
+    MeshLodOptions options;
+    Result r = readOptions(asset, desc, log, options);
+    if (!ok(r)) return r;
+    mlod_allocator allocator{};
+    if (!resolveAllocator(desc.allocator, log, kCreate, allocator)) return Result::InvalidArgument;
+    HandleGuard<mlod_mesh_lod> handle(
+        newHandle<mlod_mesh_lod>(allocator, &asset, allocator, loggerOrFallback(desc.logger, asset.host_logger)));
+    if (!handle.get())
+        return fail(log, Result::OutOfMemory, "%s: %s: out of memory for the mesh LoD", kCreate, asset.context());
+    r = buildMeshLod(asset.asset, options, asset.context(), handle.get()->log, handle.get()->lod);
+    if (!ok(r)) return r;
+    *out_lod = handle.release();
+    return Result::Ok;
+}
+
+}  // namespace
+}  // namespace mlod::capi
+
+using namespace mlod;
+using namespace mlod::capi;
+
+extern "C" {
+
+MLOD_API mlod_result MLOD_CALL mlod_mesh_lod_create(const mlod_asset* asset, const mlod_mesh_lod_desc* desc,
+                                                    uint32_t header_version, mlod_mesh_lod** out_lod) {
+    const mlod_asset* a = liveAsset(asset);
+    if (!a) return MLOD_ERROR_INVALID_HANDLE;
+    if (!desc || !out_lod) {
+        logf(a->log, LogLevel::Error, "%s: %s is NULL", kCreate, desc ? "out_lod" : "desc");
+        return MLOD_ERROR_INVALID_ARGUMENT;
+    }
+    if (!sameMajorVersion(header_version)) return MLOD_ERROR_VERSION_MISMATCH;
+    mlod_logger host_logger{};
+    readPrefixField(desc, desc->struct_size, offsetof(mlod_mesh_lod_desc, logger), host_logger);
+    const Logger log = coreLogger(host_logger.log ? &host_logger : &a->host_logger);
+    return guarded(log, kCreate, [&]() -> Result {
+        if (desc->struct_size < sizeof(uint32_t))
+            return fail(log, Result::InvalidArgument, "%s: desc->struct_size is %u (use MLOD_INIT)", kCreate,
+                        desc->struct_size);
+        const Result v = checkHeaderVersion(header_version, log, kCreate);
+        if (!ok(v)) return v;
+        return createLod(*a, desc, out_lod, log);
+    });
+}
+
+MLOD_API mlod_result MLOD_CALL mlod_mesh_lod_destroy(mlod_mesh_lod* lod) {
+    if (!lod) return MLOD_OK;
+    if (!liveLod(lod)) return MLOD_ERROR_INVALID_HANDLE;
+    deleteHandle(lod);
+    return MLOD_OK;
+}
+
+MLOD_API mlod_result MLOD_CALL mlod_mesh_lod_get_info(const mlod_mesh_lod* lod, mlod_mesh_lod_info* out_info) {
+    constexpr const char* fn = "mlod_mesh_lod_get_info";
+    return lodQuery(lod, fn, [&](const mlod_mesh_lod& l) -> Result {
+        if (!out_info) return fail(l.log, Result::InvalidArgument, "%s: out_info is NULL", fn);
+        if (out_info->struct_size < MLOD_PREFIX_END(mlod_mesh_lod_info, vertex_count))
+            return fail(l.log, Result::InvalidArgument, "%s: out_info->struct_size is %u (at least %zu; use MLOD_INIT)",
+                        fn, out_info->struct_size, MLOD_PREFIX_END(mlod_mesh_lod_info, vertex_count));
+        const MeshLod& m = l.lod;
+        MLOD_WRITE_FIELD(out_info, vertex_count, m.vertexCount());
+        MLOD_WRITE_FIELD(out_info, source_vertex_count, m.source_vertex_count);
+        MLOD_WRITE_FIELD(out_info, source_triangle_count, m.source_triangle_count);
+        MLOD_WRITE_FIELD(out_info, record_count, m.recordCount());
+        MLOD_WRITE_FIELD(out_info, min_triangle_count, m.triangleCountAtLevel(m.recordCount()));
+        return Result::Ok;
+    });
+}
+
+MLOD_API mlod_result MLOD_CALL mlod_mesh_lod_get_positions(const mlod_mesh_lod* lod, float* out_positions,
+                                                           uint32_t vertex_capacity) {
+    constexpr const char* fn = "mlod_mesh_lod_get_positions";
+    return lodQuery(lod, fn, [&](const mlod_mesh_lod& l) -> Result {
+        const Result r = checkVertexOutput(l, fn, out_positions, vertex_capacity);
+        if (!ok(r)) return r;
+        copyVectors<3>(l.lod.vertices.positions, out_positions);
+        return Result::Ok;
+    });
+}
+
+MLOD_API mlod_result MLOD_CALL mlod_mesh_lod_get_normals(const mlod_mesh_lod* lod, float* out_normals,
+                                                         uint32_t vertex_capacity) {
+    constexpr const char* fn = "mlod_mesh_lod_get_normals";
+    return lodQuery(lod, fn, [&](const mlod_mesh_lod& l) -> Result {
+        if (!l.lod.vertices.hasNormals())
+            return fail(l.log, Result::NotFound, "%s: %s: the mesh has no normals", fn, context(l));
+        const Result r = checkVertexOutput(l, fn, out_normals, vertex_capacity);
+        if (!ok(r)) return r;
+        copyVectors<3>(l.lod.vertices.normals, out_normals);
+        return Result::Ok;
+    });
+}
+
+MLOD_API mlod_result MLOD_CALL mlod_mesh_lod_get_uv0(const mlod_mesh_lod* lod, float* out_uv0,
+                                                     uint32_t vertex_capacity) {
+    constexpr const char* fn = "mlod_mesh_lod_get_uv0";
+    return lodQuery(lod, fn, [&](const mlod_mesh_lod& l) -> Result {
+        if (!l.lod.vertices.hasUv0())
+            return fail(l.log, Result::NotFound, "%s: %s: the mesh has no texture coordinates", fn, context(l));
+        const Result r = checkVertexOutput(l, fn, out_uv0, vertex_capacity);
+        if (!ok(r)) return r;
+        copyVectors<2>(l.lod.vertices.uv0, out_uv0);
+        return Result::Ok;
+    });
+}
+
+MLOD_API mlod_result MLOD_CALL mlod_mesh_lod_get_joints(const mlod_mesh_lod* lod, uint32_t influences,
+                                                        uint16_t* out_joints, uint32_t vertex_capacity) {
+    constexpr const char* fn = "mlod_mesh_lod_get_joints";
+    return lodQuery(lod, fn, [&](const mlod_mesh_lod& l) -> Result {
+        Result r = checkInfluences(l, fn, influences);
+        if (ok(r)) r = checkVertexOutput(l, fn, out_joints, vertex_capacity);
+        if (!ok(r)) return r;
+        const SkinnedMesh& m = l.lod.vertices;
+        copyInfluenceJoints(m, influences, out_joints);
+        return Result::Ok;
+    });
+}
+
+MLOD_API mlod_result MLOD_CALL mlod_mesh_lod_get_weights(const mlod_mesh_lod* lod, uint32_t influences,
+                                                         float* out_weights, uint32_t vertex_capacity) {
+    constexpr const char* fn = "mlod_mesh_lod_get_weights";
+    return lodQuery(lod, fn, [&](const mlod_mesh_lod& l) -> Result {
+        Result r = checkInfluences(l, fn, influences);
+        if (ok(r)) r = checkVertexOutput(l, fn, out_weights, vertex_capacity);
+        if (!ok(r)) return r;
+        const SkinnedMesh& m = l.lod.vertices;
+        copyInfluenceWeights(m, influences, out_weights);
+        return Result::Ok;
+    });
+}
+
+MLOD_API mlod_result MLOD_CALL mlod_mesh_state_create(const mlod_mesh_lod* lod, uint32_t header_version,
+                                                      mlod_mesh_state** out_state) {
+    constexpr const char* fn = "mlod_mesh_state_create";
+    return lodQuery(lod, fn, [&](const mlod_mesh_lod& l) -> Result {
+        if (!out_state) return fail(l.log, Result::InvalidArgument, "%s: out_state is NULL", fn);
+        if (!sameMajorVersion(header_version)) return Result::VersionMismatch;
+        const Result v = checkHeaderVersion(header_version, l.log, fn);
+        if (!ok(v)) return v;
+        HandleGuard<mlod_mesh_state> handle(newHandle<mlod_mesh_state>(l.resource.allocator(), &l,
+                                                                       l.resource.allocator()));
+        if (!handle.get()) return fail(l.log, Result::OutOfMemory, "%s: %s: out of memory", fn, context(l));
+        handle.get()->state.init(l.lod);  // level 0: the source mesh
+        *out_state = handle.release();
+        return Result::Ok;
+    });
+}
+
+MLOD_API mlod_result MLOD_CALL mlod_mesh_state_destroy(mlod_mesh_state* state) {
+    if (!state) return MLOD_OK;
+    if (state->magic != kMeshStateMagic) return MLOD_ERROR_INVALID_HANDLE;
+    deleteHandle(state);
+    return MLOD_OK;
+}
+
+MLOD_API mlod_result MLOD_CALL mlod_mesh_state_set_triangle_ratio(mlod_mesh_state* state, float ratio) {
+    constexpr const char* fn = "mlod_mesh_state_set_triangle_ratio";
+    return stateCall(state, fn, [&](mlod_mesh_state& s, const mlod_mesh_lod& l) -> Result {
+        if (!(ratio > 0.0f && ratio <= 1.0f))
+            return fail(l.log, Result::InvalidArgument, "%s: %s: ratio %g is outside (0, 1]", fn, context(l),
+                        static_cast<double>(ratio));
+        return s.state.setTriangleRatio(ratio);
+    });
+}
+
+MLOD_API mlod_result MLOD_CALL mlod_mesh_state_set_triangle_count(mlod_mesh_state* state, uint32_t triangle_count) {
+    constexpr const char* fn = "mlod_mesh_state_set_triangle_count";
+    return stateCall(state, fn, [&](mlod_mesh_state& s, const mlod_mesh_lod&) -> Result {
+        return s.state.setTriangleCount(triangle_count);
+    });
+}
+
+MLOD_API mlod_result MLOD_CALL mlod_mesh_state_get_triangle_count(const mlod_mesh_state* state,
+                                                                  uint32_t* out_triangle_count) {
+    constexpr const char* fn = "mlod_mesh_state_get_triangle_count";
+    return stateCall(state, fn, [&](const mlod_mesh_state& s, const mlod_mesh_lod& l) -> Result {
+        if (!out_triangle_count) return fail(l.log, Result::InvalidArgument, "%s: out_triangle_count is NULL", fn);
+        *out_triangle_count = s.state.triangleCount();
+        return Result::Ok;
+    });
+}
+
+MLOD_API mlod_result MLOD_CALL mlod_mesh_state_write_indices(const mlod_mesh_state* state, void* out_indices,
+                                                             uint32_t index_size, uint32_t index_capacity,
+                                                             uint32_t* out_index_count) {
+    constexpr const char* fn = "mlod_mesh_state_write_indices";
+    return stateCall(state, fn, [&](const mlod_mesh_state& s, const mlod_mesh_lod& l) -> Result {
+        if (index_size != 2 && index_size != 4)
+            return fail(l.log, Result::InvalidArgument, "%s: %s: index_size is %u (2 or 4 bytes)", fn, context(l),
+                        index_size);
+        // Decided by the whole buffer, not the current level, so a size that works works at every level.
+        if (index_size == 2 && l.lod.vertexCount() > 0x10000u)
+            return fail(l.log, Result::InvalidArgument,
+                        "%s: %s: 16-bit indices cannot address the %u vertices of the mesh LoD (use 4)", fn,
+                        context(l), l.lod.vertexCount());
+        if (!out_indices) return fail(l.log, Result::InvalidArgument, "%s: out_indices is NULL", fn);
+        const uint32_t need = s.state.triangleCount() * 3u;
+        if (index_capacity < need)
+            return fail(l.log, Result::InvalidArgument, "%s: %s: index_capacity is %u but the level has %u indices", fn,
+                        context(l), index_capacity, need);
+        size_t written = 0;
+        const Result r = index_size == 4
+                             ? s.state.writeIndices(static_cast<uint32_t*>(out_indices), index_capacity, &written)
+                             : s.state.writeIndices(static_cast<uint16_t*>(out_indices), index_capacity, &written);
+        if (!ok(r)) return fail(l.log, Result::Internal, "%s: %s: writing the index buffer failed", fn, context(l));
+        if (out_index_count) *out_index_count = static_cast<uint32_t>(written);
+        return Result::Ok;
+    });
+}
+
+MLOD_API mlod_result MLOD_CALL mlod_mesh_state_get_active_vertices(const mlod_mesh_state* state,
+                                                                   uint32_t* out_vertices, uint32_t vertex_capacity,
+                                                                   uint32_t* out_vertex_count) {
+    constexpr const char* fn = "mlod_mesh_state_get_active_vertices";
+    return stateCall(state, fn, [&](const mlod_mesh_state& s, const mlod_mesh_lod& l) -> Result {
+        const uint32_t count = s.state.vertexCount();
+        if (out_vertices && vertex_capacity < count)
+            return fail(l.log, Result::InvalidArgument,
+                        "%s: %s: vertex_capacity is %u but the level uses %u vertices", fn, context(l),
+                        vertex_capacity, count);
+        if (out_vertices && count > 0) std::memcpy(out_vertices, s.state.activeVertices(), sizeof(uint32_t) * count);
+        if (out_vertex_count) *out_vertex_count = count;
+        return Result::Ok;
+    });
+}
+
+}  // extern "C"
