@@ -5,6 +5,10 @@
 #include <new>
 #include <utility>
 
+#include <cstddef>
+
+#include "asset_handle.hpp"
+#include "boundary.hpp"
 #include "host_hooks.hpp"
 #include "mlod/core/log.hpp"
 #include "mlod/mlod.h"
@@ -67,6 +71,33 @@ inline bool parseSampleFlags(uint32_t flags, bool allow_nlerp, const Logger& log
     loop = (flags & MLOD_SAMPLE_CLAMP) == 0u;
     nlerp = (flags & MLOD_SAMPLE_NLERP) != 0u;
     return true;
+}
+
+
+// The front every layer's *_create(asset, desc, header_version, out) shares: handle and NULL
+// checks, the major version, the desc's logger (else the asset's), a struct_size of at least
+// `min_struct_size`, the full version check; then `build(asset, log)` inside the boundary guard.
+template <class Desc, class Out, class Build>
+mlod_result createFromAsset(const mlod_asset* asset, const Desc* desc, uint32_t header_version, Out** out,
+                            const char* function, size_t min_struct_size, Build&& build) noexcept {
+    const mlod_asset* a = liveAsset(asset);
+    if (!a) return MLOD_ERROR_INVALID_HANDLE;
+    if (!desc || !out) {
+        logf(a->log, LogLevel::Error, "%s: %s is NULL", function, desc ? "out_lod" : "desc");
+        return MLOD_ERROR_INVALID_ARGUMENT;
+    }
+    if (!sameMajorVersion(header_version)) return MLOD_ERROR_VERSION_MISMATCH;
+    mlod_logger host_logger{};
+    readPrefixField(desc, desc->struct_size, offsetof(Desc, logger), host_logger);
+    const Logger log = coreLogger(host_logger.log ? &host_logger : &a->host_logger);
+    return guarded(log, function, [&]() -> Result {
+        if (desc->struct_size < min_struct_size)
+            return fail(log, Result::InvalidArgument, "%s: desc->struct_size is %u (at least %zu; use MLOD_INIT)",
+                        function, desc->struct_size, min_struct_size);
+        const Result v = checkHeaderVersion(header_version, log, function);
+        if (!ok(v)) return v;
+        return build(*a, log);
+    });
 }
 
 }  // namespace mlod::capi

@@ -102,24 +102,9 @@ extern "C" {
 
 MLOD_API mlod_result MLOD_CALL mlod_motion_lod_create(const mlod_asset* asset, const mlod_motion_lod_desc* desc,
                                                       uint32_t header_version, mlod_motion_lod** out_lod) {
-    const mlod_asset* a = liveAsset(asset);
-    if (!a) return MLOD_ERROR_INVALID_HANDLE;
-    if (!desc || !out_lod) {
-        logf(a->log, LogLevel::Error, "%s: %s is NULL", kCreate, desc ? "out_lod" : "desc");
-        return MLOD_ERROR_INVALID_ARGUMENT;
-    }
-    if (!sameMajorVersion(header_version)) return MLOD_ERROR_VERSION_MISMATCH;
-    mlod_logger host_logger{};
-    readPrefixField(desc, desc->struct_size, offsetof(mlod_motion_lod_desc, logger), host_logger);
-    const Logger log = coreLogger(host_logger.log ? &host_logger : &a->host_logger);
-    return guarded(log, kCreate, [&]() -> Result {
-        if (desc->struct_size < MLOD_PREFIX_END(mlod_motion_lod_desc, clip_index))
-            return fail(log, Result::InvalidArgument, "%s: desc->struct_size is %u (at least %zu; use MLOD_INIT)",
-                        kCreate, desc->struct_size, MLOD_PREFIX_END(mlod_motion_lod_desc, clip_index));
-        const Result v = checkHeaderVersion(header_version, log, kCreate);
-        if (!ok(v)) return v;
-        return createLod(*a, desc, out_lod, log);
-    });
+    return createFromAsset(asset, desc, header_version, out_lod, kCreate,
+                           MLOD_PREFIX_END(mlod_motion_lod_desc, clip_index),
+                           [&](const mlod_asset& a, const Logger& log) { return createLod(a, desc, out_lod, log); });
 }
 
 MLOD_API mlod_result MLOD_CALL mlod_motion_lod_destroy(mlod_motion_lod* lod) {

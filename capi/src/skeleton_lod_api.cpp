@@ -120,24 +120,8 @@ extern "C" {
 
 MLOD_API mlod_result MLOD_CALL mlod_skeleton_lod_create(const mlod_asset* asset, const mlod_skeleton_lod_desc* desc,
                                                         uint32_t header_version, mlod_skeleton_lod** out_lod) {
-    const mlod_asset* a = liveAsset(asset);
-    if (!a) return MLOD_ERROR_INVALID_HANDLE;
-    if (!desc || !out_lod) {
-        logf(a->log, LogLevel::Error, "%s: %s is NULL", kCreate, desc ? "out_lod" : "desc");
-        return MLOD_ERROR_INVALID_ARGUMENT;
-    }
-    if (!sameMajorVersion(header_version)) return MLOD_ERROR_VERSION_MISMATCH;
-    mlod_logger host_logger{};
-    readPrefixField(desc, desc->struct_size, offsetof(mlod_skeleton_lod_desc, logger), host_logger);
-    const Logger log = coreLogger(host_logger.log ? &host_logger : &a->host_logger);
-    return guarded(log, kCreate, [&]() -> Result {
-        if (desc->struct_size < sizeof(uint32_t))
-            return fail(log, Result::InvalidArgument, "%s: desc->struct_size is %u (use MLOD_INIT)", kCreate,
-                        desc->struct_size);
-        const Result v = checkHeaderVersion(header_version, log, kCreate);
-        if (!ok(v)) return v;
-        return createLod(*a, desc, out_lod, log);
-    });
+    return createFromAsset(asset, desc, header_version, out_lod, kCreate, sizeof(uint32_t),
+                           [&](const mlod_asset& a, const Logger& log) { return createLod(a, desc, out_lod, log); });
 }
 
 MLOD_API mlod_result MLOD_CALL mlod_skeleton_lod_destroy(mlod_skeleton_lod* lod) {
