@@ -74,6 +74,21 @@ inline bool parseSampleFlags(uint32_t flags, bool allow_nlerp, const Logger& log
 }
 
 
+// Resolves a layer desc's allocator and allocates the layer handle over `asset` from it.
+// Null when that fails (logged, naming `what`); `result` then says why.
+template <class H>
+H* newLayerHandle(const mlod_asset& asset, const mlod_allocator& desc_allocator, const mlod_logger& desc_logger,
+                  const Logger& log, const char* function, const char* what, Result& result) noexcept {
+    mlod_allocator allocator{};
+    if (!resolveAllocator(desc_allocator, log, function, allocator)) {
+        result = Result::InvalidArgument;
+        return nullptr;
+    }
+    H* h = newHandle<H>(allocator, &asset, allocator, loggerOrFallback(desc_logger, asset.host_logger));
+    if (!h) result = fail(log, Result::OutOfMemory, "%s: %s: out of memory for the %s", function, asset.context(), what);
+    return h;
+}
+
 // The front every layer's *_create(asset, desc, header_version, out) shares: handle and NULL
 // checks, the major version, the desc's logger (else the asset's), a struct_size of at least
 // `min_struct_size`, the full version check; then `build(asset, log)` inside the boundary guard.

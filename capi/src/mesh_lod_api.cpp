@@ -137,12 +137,10 @@ Result createLod(const mlod_asset& asset, const mlod_mesh_lod_desc* in, mlod_mes
     MeshLodOptions options;
     Result r = readOptions(asset, desc, log, options);
     if (!ok(r)) return r;
-    mlod_allocator allocator{};
-    if (!resolveAllocator(desc.allocator, log, kCreate, allocator)) return Result::InvalidArgument;
+    Result failure = Result::Ok;
     HandleGuard<mlod_mesh_lod> handle(
-        newHandle<mlod_mesh_lod>(allocator, &asset, allocator, loggerOrFallback(desc.logger, asset.host_logger)));
-    if (!handle.get())
-        return fail(log, Result::OutOfMemory, "%s: %s: out of memory for the mesh LoD", kCreate, asset.context());
+        newLayerHandle<mlod_mesh_lod>(asset, desc.allocator, desc.logger, log, kCreate, "mesh LoD", failure));
+    if (!handle.get()) return failure;
     r = buildMeshLod(asset.asset, options, asset.context(), handle.get()->log, handle.get()->lod);
     if (!ok(r)) return r;
     *out_lod = handle.release();

@@ -74,12 +74,10 @@ Result createLod(const mlod_asset& asset, const mlod_motion_lod_desc* in, mlod_m
     if (!isFinite(desc.point_distance) || desc.point_distance < 0.0f)
         return fail(log, Result::InvalidArgument, "%s: %s: point_distance %g is not a distance (>= 0; 0 -> 0.03)",
                     kCreate, asset.context(), static_cast<double>(desc.point_distance));
-    mlod_allocator allocator{};
-    if (!resolveAllocator(desc.allocator, log, kCreate, allocator)) return Result::InvalidArgument;
+    Result failure = Result::Ok;
     HandleGuard<mlod_motion_lod> handle(
-        newHandle<mlod_motion_lod>(allocator, &asset, allocator, loggerOrFallback(desc.logger, asset.host_logger)));
-    if (!handle.get())
-        return fail(log, Result::OutOfMemory, "%s: %s: out of memory for the motion LoD", kCreate, asset.context());
+        newLayerHandle<mlod_motion_lod>(asset, desc.allocator, desc.logger, log, kCreate, "motion LoD", failure));
+    if (!handle.get()) return failure;
     mlod_motion_lod& h = *handle.get();
     h.clip = desc.clip_index;
     MotionLodOptions options;

@@ -98,12 +98,10 @@ Result createLod(const mlod_asset& asset, const mlod_skeleton_lod_desc* in, mlod
     mlod_skeleton_lod_desc desc{};
     MLOD_READ_FIELD(in, in->struct_size, desc, allocator);
     MLOD_READ_FIELD(in, in->struct_size, desc, logger);
-    mlod_allocator allocator{};
-    if (!resolveAllocator(desc.allocator, log, kCreate, allocator)) return Result::InvalidArgument;
+    Result failure = Result::Ok;
     HandleGuard<mlod_skeleton_lod> handle(
-        newHandle<mlod_skeleton_lod>(allocator, &asset, allocator, loggerOrFallback(desc.logger, asset.host_logger)));
-    if (!handle.get())
-        return fail(log, Result::OutOfMemory, "%s: %s: out of memory for the skeleton LoD", kCreate, asset.context());
+        newLayerHandle<mlod_skeleton_lod>(asset, desc.allocator, desc.logger, log, kCreate, "skeleton LoD", failure));
+    if (!handle.get()) return failure;
     const Result r = handle.get()->lod.build(asset.asset, handle.get()->log);
     if (!ok(r)) return r;
     *out_lod = handle.release();

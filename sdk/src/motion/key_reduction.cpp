@@ -138,4 +138,15 @@ void reduceKeys(const FrameDistance& distance, bool per_track, MergeCost cost, M
     Reducer(distance, per_track, cost, r).run(out);
 }
 
+Result validateMergeOptions(const MotionTreeOptions& options, const Clip& clip, const char* what, const Logger& log) {
+    if (options.cost != MergeCost::PairEnergy && options.cost != MergeCost::Deviation &&
+        options.cost != MergeCost::ModelSpace)
+        return fail(log, Result::InvalidArgument, "%s of clip '%s': unknown merge cost %u", what, clip.name.c_str(),
+                    static_cast<unsigned>(options.cost));
+    if (options.cost == MergeCost::ModelSpace && !(options.point_distance >= 0.0f && isFinite(options.point_distance)))
+        return fail(log, Result::InvalidArgument, "%s of clip '%s': point distance %g is negative or not finite", what,
+                    clip.name.c_str(), static_cast<double>(options.point_distance));
+    return Result::Ok;
+}
+
 }  // namespace mlod::motion_detail

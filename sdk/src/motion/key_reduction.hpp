@@ -20,4 +20,13 @@ struct Removal {
 void reduceKeys(const FrameDistance& distance, bool per_track, MergeCost cost, MemoryResource* r,
                 Array<Removal>& out);
 
+// The option checks the tree and per-track selection share; `what` names the caller in the
+// message ("motion tree", "track keys").
+Result validateMergeOptions(const MotionTreeOptions& options, const Clip& clip, const char* what, const Logger& log);
+
+// The virtual-point distance the model-space cost uses (0 means the 3 cm default).
+inline float mergePointDistance(const MotionTreeOptions& options) {
+    return options.point_distance > 0.0f ? options.point_distance : 0.03f;
+}
+
 }  // namespace mlod::motion_detail

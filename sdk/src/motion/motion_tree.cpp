@@ -13,19 +13,14 @@ Result buildMotionTree(const Skeleton& skeleton, const Clip& clip, const MotionT
     if (clip.keys.size() != static_cast<size_t>(clip.key_count) * joints)
         return fail(log, Result::InvalidArgument, "motion tree of clip '%s': %zu keys do not match %u keys x %u joints",
                     clip.name.c_str(), clip.keys.size(), clip.key_count, joints);
-    if (options.cost != MergeCost::PairEnergy && options.cost != MergeCost::Deviation &&
-        options.cost != MergeCost::ModelSpace)
-        return fail(log, Result::InvalidArgument, "motion tree of clip '%s': unknown merge cost %u", clip.name.c_str(),
-                    static_cast<unsigned>(options.cost));
-
-    if (options.cost == MergeCost::ModelSpace && !(options.point_distance >= 0.0f && isFinite(options.point_distance)))
-        return fail(log, Result::InvalidArgument, "motion tree of clip '%s': point distance %g is negative or not finite", clip.name.c_str(),
-                    static_cast<double>(options.point_distance));
+    const Result checked = motion_detail::validateMergeOptions(options, clip, "motion tree", log);
+    if (!ok(checked)) return checked;
     MemoryResource* r = out.removal_order.get_allocator().resource();
     motion_detail::FrameDistance distance(r);
     const Result built = distance.build(skeleton, clip, log);
     if (!ok(built)) return built;
-    if (options.cost == MergeCost::ModelSpace) distance.buildModelPoints(skeleton, clip, options.point_distance > 0.0f ? options.point_distance : 0.03f);
+    if (options.cost == MergeCost::ModelSpace)
+        distance.buildModelPoints(skeleton, clip, motion_detail::mergePointDistance(options));
     Array<motion_detail::Removal> removals(r);
     motion_detail::reduceKeys(distance, false, options.cost, r, removals);
 

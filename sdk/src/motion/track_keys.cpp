@@ -13,18 +13,14 @@ Result buildTrackKeyTree(const Skeleton& skeleton, const Clip& clip, const Motio
     if (clip.key_count == 0 || clip.keys.size() != static_cast<size_t>(clip.key_count) * joints)
         return fail(log, Result::InvalidArgument, "track keys of clip '%s': the clip has no keys or does not match %u joints",
                     clip.name.c_str(), joints);
-    if (options.cost != MergeCost::PairEnergy && options.cost != MergeCost::Deviation &&
-        options.cost != MergeCost::ModelSpace)
-        return fail(log, Result::InvalidArgument, "track keys of clip '%s': unknown merge cost %u", clip.name.c_str(),
-                    static_cast<unsigned>(options.cost));
-    if (options.cost == MergeCost::ModelSpace && !(options.point_distance >= 0.0f && isFinite(options.point_distance)))
-        return fail(log, Result::InvalidArgument, "track keys of clip '%s': point distance %g is negative or not finite", clip.name.c_str(),
-                    static_cast<double>(options.point_distance));
+    const Result checked = motion_detail::validateMergeOptions(options, clip, "track keys", log);
+    if (!ok(checked)) return checked;
     MemoryResource* r = out.removal_key.get_allocator().resource();
     motion_detail::FrameDistance distance(r);
     const Result built = distance.build(skeleton, clip, log);
     if (!ok(built)) return built;
-    if (options.cost == MergeCost::ModelSpace) distance.buildLocalPoints(skeleton, clip, options.point_distance > 0.0f ? options.point_distance : 0.03f);
+    if (options.cost == MergeCost::ModelSpace)
+        distance.buildLocalPoints(skeleton, clip, motion_detail::mergePointDistance(options));
     Array<motion_detail::Removal> removals(r);
     motion_detail::reduceKeys(distance, true, options.cost, r, removals);
     out.key_count = clip.key_count;
