@@ -7,7 +7,7 @@
 //                                      ceiling for BM_SkinningCrowd's bytes/s
 // Every available ISA is registered by name, so ratios come from one run, e.g.
 //   build/simd-rel/benchmarks/bench_runtime --benchmark_filter='BM_Skinning/'
-// Other parts (crowd context) register from main() alongside registerSkinningBenchmarks().
+// Crowd frames: crowd_benchmarks.hpp (BM_Crowd, BM_CrowdLayer), registered from main().
 #include <benchmark/benchmark.h>
 
 #include <unistd.h>
@@ -23,6 +23,7 @@
 #include "mlod/io/import.hpp"
 #include "mlod/simd/skinning_kernels.hpp"
 #include "support/test_support.hpp"
+#include "crowd_benchmarks.hpp"
 
 using namespace mlod;
 
@@ -206,6 +207,7 @@ int main(int argc, char** argv) {
     benchmark::Initialize(&argc, argv);
     if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
     registerSkinningBenchmarks();
+    mlod::bench::registerCrowdBenchmarks();
     benchmark::RunSpecifiedBenchmarks();
     benchmark::Shutdown();
     return 0;

@@ -1,78 +1,21 @@
-// The mesh LoD layer behind the C ABI: mlod_mesh_lod (one per asset, immutable) wraps
-// MeshLod and its one vertex buffer; mlod_mesh_state (one per character) wraps a
-// MeshLodState, sized at creation so level changes and index writes never allocate.
+// The mesh LoD layer behind the C ABI: creation, the vertex buffer and the progressive
+// state calls. mlod_mesh_lod (one per asset, immutable) wraps MeshLod, its one vertex buffer
+// and the optional shared levels; mlod_mesh_state (one per character) wraps a MeshLodState,
+// sized at creation so level changes and index writes never allocate (mesh_lod_handle.hpp).
+// Selective / view-dependent calls: mesh_selective_api.cpp; shared levels: mesh_shared_levels_api.cpp.
 #include <cstring>
 
 #include "influence_copy.hpp"
 #include "asset_handle.hpp"
 #include "boundary.hpp"
 #include "layer_common.hpp"
-#include "mlod/mesh/mesh_lod.hpp"
-#include "mlod/mesh/mesh_lod_state.hpp"
-
-namespace mlod::capi {
-
-constexpr uint32_t kMeshLodMagic = 0x4D4C4D45u;    // "MLME"
-constexpr uint32_t kMeshStateMagic = 0x4D4C4D53u;  // "MLMS"
-
-}  // namespace mlod::capi
-
-struct mlod_mesh_lod {
-    mlod_mesh_lod(const mlod_asset* a, const mlod_allocator& allocator, const mlod_logger& logger) noexcept
-        : asset(a), host_logger(logger), log(mlod::capi::coreLogger(&host_logger)), resource(allocator), lod(&resource) {}
-    mlod_mesh_lod(const mlod_mesh_lod&) = delete;
-    mlod_mesh_lod& operator=(const mlod_mesh_lod&) = delete;
-
-    uint32_t magic = mlod::capi::kMeshLodMagic;
-    const mlod_asset* asset;  // names the file in messages; must outlive this object
-    mlod_logger host_logger;
-    mlod::Logger log;
-    mlod::capi::HostMemoryResource resource;
-    mlod::MeshLod lod;
-};
-
-struct mlod_mesh_state {
-    mlod_mesh_state(const mlod_mesh_lod* l, const mlod_allocator& allocator) noexcept
-        : lod(l), resource(allocator), state(&resource) {}
-    mlod_mesh_state(const mlod_mesh_state&) = delete;
-    mlod_mesh_state& operator=(const mlod_mesh_state&) = delete;
-
-    uint32_t magic = mlod::capi::kMeshStateMagic;
-    const mlod_mesh_lod* lod;
-    mlod::capi::HostMemoryResource resource;
-    mlod::MeshLodState state;
-};
+#include "mesh_lod_handle.hpp"
 
 namespace mlod::capi {
 namespace {
 
 constexpr const char* kCreate = "mlod_mesh_lod_create";
-
-const mlod_mesh_lod* liveLod(const mlod_mesh_lod* l) noexcept {
-    return l && l->magic == kMeshLodMagic ? l : nullptr;
-}
-mlod_mesh_state* liveState(mlod_mesh_state* s) noexcept {
-    return s && s->magic == kMeshStateMagic && liveLod(s->lod) ? s : nullptr;
-}
-const mlod_mesh_state* liveState(const mlod_mesh_state* s) noexcept {
-    return liveState(const_cast<mlod_mesh_state*>(s));
-}
-
-const char* context(const mlod_mesh_lod& l) noexcept { return l.asset->context(); }
-
-template <class Body>
-mlod_result lodQuery(const mlod_mesh_lod* lod, const char* function, Body&& body) noexcept {
-    const mlod_mesh_lod* l = liveLod(lod);
-    if (!l) return MLOD_ERROR_INVALID_HANDLE;
-    return guarded(l->log, function, [&]() -> Result { return body(*l); });
-}
-
-template <class State, class Body>
-mlod_result stateCall(State* state, const char* function, Body&& body) noexcept {
-    State* s = liveState(state);
-    if (!s) return MLOD_ERROR_INVALID_HANDLE;
-    return guarded(s->lod->log, function, [&]() -> Result { return body(*s, *s->lod); });
-}
+constexpr uint32_t kMaxSharedLevels = 256;  // each level is an index buffer of up to the source's size
 
 // A non-null output with room for every vertex of the build's buffer.
 Result checkVertexOutput(const mlod_mesh_lod& l, const char* function, const void* out, uint32_t capacity) {
@@ -132,17 +75,25 @@ Result createLod(const mlod_asset& asset, const mlod_mesh_lod_desc* in, mlod_mes
     MLOD_READ_FIELD(in, in->struct_size, desc, max_records);
     MLOD_READ_FIELD(in, in->struct_size, desc, allocator);
     MLOD_READ_FIELD(in, in->struct_size, desc, logger);
+    MLOD_READ_FIELD(in, in->struct_size, desc, shared_level_count);
     if (!asset.asset.hasMesh())
         return fail(log, Result::NotFound, "%s: %s: the asset has no mesh", kCreate, asset.context());
     MeshLodOptions options;
     Result r = readOptions(asset, desc, log, options);
     if (!ok(r)) return r;
+    if (desc.shared_level_count > kMaxSharedLevels)
+        return fail(log, Result::InvalidArgument, "%s: %s: shared_level_count is %u (at most %u)", kCreate,
+                    asset.context(), desc.shared_level_count, kMaxSharedLevels);
     Result failure = Result::Ok;
     HandleGuard<mlod_mesh_lod> handle(
         newLayerHandle<mlod_mesh_lod>(asset, desc.allocator, desc.logger, log, kCreate, "mesh LoD", failure));
     if (!handle.get()) return failure;
     r = buildMeshLod(asset.asset, options, asset.context(), handle.get()->log, handle.get()->lod);
     if (!ok(r)) return r;
+    if (desc.shared_level_count > 0) {
+        r = buildSharedMeshLevels(handle.get()->lod, desc.shared_level_count, handle.get()->log, handle.get()->shared);
+        if (!ok(r)) return r;
+    }
     *out_lod = handle.release();
     return Result::Ok;
 }
@@ -304,19 +255,9 @@ MLOD_API mlod_result MLOD_CALL mlod_mesh_state_write_indices(const mlod_mesh_sta
                                                              uint32_t* out_index_count) {
     constexpr const char* fn = "mlod_mesh_state_write_indices";
     return stateCall(state, fn, [&](const mlod_mesh_state& s, const mlod_mesh_lod& l) -> Result {
-        if (index_size != 2 && index_size != 4)
-            return fail(l.log, Result::InvalidArgument, "%s: %s: index_size is %u (2 or 4 bytes)", fn, context(l),
-                        index_size);
-        // Decided by the whole buffer, not the current level, so a size that works works at every level.
-        if (index_size == 2 && l.lod.vertexCount() > 0x10000u)
-            return fail(l.log, Result::InvalidArgument,
-                        "%s: %s: 16-bit indices cannot address the %u vertices of the mesh LoD (use 4)", fn,
-                        context(l), l.lod.vertexCount());
-        if (!out_indices) return fail(l.log, Result::InvalidArgument, "%s: out_indices is NULL", fn);
-        const uint32_t need = s.state.triangleCount() * 3u;
-        if (index_capacity < need)
-            return fail(l.log, Result::InvalidArgument, "%s: %s: index_capacity is %u but the level has %u indices", fn,
-                        context(l), index_capacity, need);
+        const Result check =
+            checkIndexOutput(l, fn, out_indices, index_size, index_capacity, s.state.triangleCount() * 3u);
+        if (!ok(check)) return check;
         size_t written = 0;
         const Result r = index_size == 4
                              ? s.state.writeIndices(static_cast<uint32_t*>(out_indices), index_capacity, &written)

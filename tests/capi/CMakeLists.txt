@@ -1,6 +1,6 @@
 # C tests of the ABI: C99, mlod.h only, linked against the shared library.
 add_executable(mlod_test_capi test_capi.c test_capi_create.c test_capi_skeleton.c test_capi_motion.c
-  test_capi_mesh.c capi_test_util.c)
+  test_capi_mesh.c test_capi_mesh_selective.c capi_test_util.c)
 target_link_libraries(mlod_test_capi PRIVATE mlod::mlod)
 if(NOT WIN32)
   target_link_libraries(mlod_test_capi PRIVATE m)
@@ -20,7 +20,9 @@ set(capi_tests version result_strings load_cesium_man too_small_buffers missing_
     host_data_round_trip host_data_rejected host_data_out_of_memory host_data_wide_influences
     skeleton_sweep skeleton_palette skeleton_bad_arguments skeleton_out_of_memory
     motion_levels motion_cursor motion_bad_arguments motion_out_of_memory
-    mesh_levels mesh_vertex_buffer mesh_bad_arguments mesh_out_of_memory)
+    mesh_levels mesh_vertex_buffer mesh_bad_arguments mesh_out_of_memory
+    mesh_records mesh_selective mesh_view_dependent mesh_shared_levels mesh_selective_bad_arguments
+    mesh_shared_levels_out_of_memory)
 foreach(name IN LISTS capi_tests)
   add_test(NAME "capi: ${name}" COMMAND mlod_test_capi ${name})
 endforeach()
@@ -31,4 +33,20 @@ file(GLOB bad_files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/data/bad/*.glt
 foreach(path IN LISTS bad_files)
   get_filename_component(bad_name ${path} NAME)
   add_test(NAME "capi: bad file ${bad_name}" COMMAND mlod_test_capi bad_file ${path})
+endforeach()
+
+# The crowd context: its own binary (same rules: C99, mlod.h only).
+add_executable(mlod_test_capi_context test_capi_context.c capi_test_util.c)
+target_link_libraries(mlod_test_capi_context PRIVATE mlod::mlod)
+if(NOT WIN32)
+  target_link_libraries(mlod_test_capi_context PRIVATE m)
+endif()
+set_target_properties(mlod_test_capi_context PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang")
+  target_compile_options(mlod_test_capi_context PRIVATE -std=c99 -pedantic -Wall -Wextra -Werror)
+endif()
+target_compile_definitions(mlod_test_capi_context PRIVATE MLOD_TEST_ASSET_DIR="${PROJECT_SOURCE_DIR}/samples/assets"
+  MLOD_TEST_TMP_DIR="${capi_tmp_dir}")
+foreach(name context_crowd context_budget context_ids context_bad_arguments context_out_of_memory)
+  add_test(NAME "capi: ${name}" COMMAND mlod_test_capi_context ${name})
 endforeach()

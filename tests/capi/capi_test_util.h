@@ -75,5 +75,11 @@ void test_mesh_levels(test_state* t);
 void test_mesh_vertex_buffer(test_state* t);
 void test_mesh_bad_arguments(test_state* t);
 void test_mesh_out_of_memory(test_state* t);
+void test_mesh_records(test_state* t);
+void test_mesh_selective(test_state* t);
+void test_mesh_view_dependent(test_state* t);
+void test_mesh_shared_levels(test_state* t);
+void test_mesh_selective_bad_arguments(test_state* t);
+void test_mesh_shared_levels_out_of_memory(test_state* t);
 
 #endif

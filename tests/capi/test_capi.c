@@ -529,6 +529,12 @@ static const named_test kTests[] = {
     {"mesh_vertex_buffer", test_mesh_vertex_buffer},
     {"mesh_bad_arguments", test_mesh_bad_arguments},
     {"mesh_out_of_memory", test_mesh_out_of_memory},
+    {"mesh_records", test_mesh_records},
+    {"mesh_selective", test_mesh_selective},
+    {"mesh_view_dependent", test_mesh_view_dependent},
+    {"mesh_shared_levels", test_mesh_shared_levels},
+    {"mesh_selective_bad_arguments", test_mesh_selective_bad_arguments},
+    {"mesh_shared_levels_out_of_memory", test_mesh_shared_levels_out_of_memory},
 };
 
 int main(int argc, char** argv) {

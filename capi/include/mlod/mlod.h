@@ -713,7 +713,8 @@ MLOD_API mlod_result MLOD_CALL mlod_motion_lod_sample(const mlod_motion_lod* lod
  * once (mlod_mesh_lod_get_positions, _normals, _uv0, _joints, _weights). Per character:
  * an mlod_mesh_state (sized once) moved to a triangle ratio or count by applying or
  * undoing only the collapses in between, without allocating; read its index buffer with
- * mlod_mesh_state_write_indices. Going back to ratio 1 restores the source indices exactly.
+ * mlod_mesh_state_write_indices. Going back to ratio 1 restores the source indices exactly
+ * (after selective calls, below, that undo out of order: the same triangles, maybe reordered).
  */
 
 typedef struct mlod_mesh_lod mlod_mesh_lod;
@@ -746,6 +747,7 @@ typedef struct mlod_mesh_lod_desc {
     uint32_t max_records;              /* stop after this many collapses; 0 -> until none is possible */
     mlod_allocator allocator;          /* all zero -> malloc/free; also serves the mesh states */
     mlod_logger logger;                /* all zero -> the asset's logger */
+    uint32_t shared_level_count;       /* shared levels (mlod_mesh_lod_get_shared_level), 0..256; 0 -> none */
 } mlod_mesh_lod_desc;
 
 typedef struct mlod_mesh_lod_info {
@@ -864,7 +866,8 @@ MLOD_API mlod_result MLOD_CALL mlod_mesh_state_get_triangle_count(const mlod_mes
  * The current index buffer over the build's vertex buffer (triangle list, 3 * triangle
  * count entries) into `out_indices` of index_capacity entries of index_size bytes:
  * 4 (uint32_t) or 2 (uint16_t, only when the build's vertex count is at most 65536).
- * At ratio 1 it is the asset's index buffer exactly. out_index_count may be NULL.
+ * At ratio 1 it is the asset's index buffer exactly (the same triangles, maybe reordered,
+ * once selective calls undid records out of order). out_index_count may be NULL.
  * Returns:       MLOD_OK; MLOD_ERROR_INVALID_HANDLE; MLOD_ERROR_INVALID_ARGUMENT for a NULL
  *                output, a capacity below the count, an index_size other than 2 or 4, or 2
  *                when the vertex buffer does not fit 16 bits (logged; outputs untouched).
@@ -887,6 +890,502 @@ MLOD_API mlod_result MLOD_CALL mlod_mesh_state_write_indices(const mlod_mesh_sta
 MLOD_API mlod_result MLOD_CALL mlod_mesh_state_get_active_vertices(const mlod_mesh_state* state,
                                                                    uint32_t* out_vertices, uint32_t vertex_capacity,
                                                                    uint32_t* out_vertex_count);
+
+/* ---- Mesh LoD: selective and view-dependent LoD ------------------------------------
+ * Records (collapses) are numbered 0 .. record_count - 1 in build order. Besides the
+ * progressive levels (the first L records applied), any set of applied records closed
+ * under the dependencies (a record's parents applied before it, its children undone
+ * before it) is a crack-free mesh: apply and undo single records, or let
+ * mlod_mesh_state_set_view_dependent pick them for an eye. Records depend only on
+ * smaller ids (parents < record < children).
+ */
+
+typedef struct mlod_mesh_record_info {
+    uint32_t struct_size;            /* MLOD_INIT; minimal prefix: through added_triangle_count */
+    uint32_t removed_triangle_count; /* triangles the collapse removes */
+    uint32_t added_triangle_count;   /* triangles it adds (removed - 4 for an interior collapse) */
+    uint32_t vertex_first;           /* its new vertex's wedges: ids [vertex_first, vertex_first + vertex_count) */
+    uint32_t vertex_count;
+    uint32_t parent_count;           /* records that must be applied before this one */
+    uint32_t child_count;            /* records that must be undone before this one */
+} mlod_mesh_record_info;
+
+/**
+ * Description of record `record`; writes the fields that fit in struct_size.
+ * Returns:       MLOD_OK; MLOD_ERROR_INVALID_HANDLE; MLOD_ERROR_INVALID_ARGUMENT for a NULL
+ *                output, a short struct_size or a record out of range (logged).
+ * Thread safety: safe from any thread, concurrently.
+ * Allocation:    none.   Since: 0.1.0
+ */
+MLOD_API mlod_result MLOD_CALL mlod_mesh_lod_get_record(const mlod_mesh_lod* lod, uint32_t record,
+                                                        mlod_mesh_record_info* out_info);
+
+/**
+ * The parents and children of record `record` (record ids, each once, parents smaller and
+ * children larger than `record`) into caller arrays of parent_capacity / child_capacity
+ * entries (the counts are in mlod_mesh_record_info). Either array may be NULL to skip it.
+ * Returns:       MLOD_OK; MLOD_ERROR_INVALID_HANDLE; MLOD_ERROR_INVALID_ARGUMENT for a record
+ *                out of range or a capacity below the count with a non-NULL array (logged;
+ *                outputs untouched).
+ * Thread safety: safe from any thread, concurrently.
+ * Allocation:    none.   Since: 0.1.0
+ */
+MLOD_API mlod_result MLOD_CALL mlod_mesh_lod_get_record_dependencies(const mlod_mesh_lod* lod, uint32_t record,
+                                                                     uint32_t* out_parents, uint32_t parent_capacity,
+                                                                     uint32_t* out_children, uint32_t child_capacity);
+
+/* mlod_mesh_state_get_record_status bits */
+#define MLOD_MESH_RECORD_APPLIED 0x1u   /* the record is applied */
+#define MLOD_MESH_RECORD_CAN_APPLY 0x2u /* not applied and every parent applied */
+#define MLOD_MESH_RECORD_CAN_UNDO 0x4u  /* applied and no child applied */
+
+/**
+ * Apply one record (collapse its patch). On failure the state is unchanged.
+ * Returns:       MLOD_OK; MLOD_ERROR_INVALID_HANDLE; MLOD_ERROR_INVALID_ARGUMENT for a record
+ *                out of range, already applied, or with a parent not applied (logged,
+ *                naming the record and the parent).
+ * Thread safety: one thread at a time per state; the lod is only read.
+ * Allocation:    none.   Since: 0.1.0
+ */
+MLOD_API mlod_result MLOD_CALL mlod_mesh_state_apply_record(mlod_mesh_state* state, uint32_t record);
+
+/**
+ * Undo one record (refine its patch). Undoing records in the reverse order of applying them
+ * restores the index buffer exactly. On failure the state is unchanged.
+ * Returns:       MLOD_OK; MLOD_ERROR_INVALID_HANDLE; MLOD_ERROR_INVALID_ARGUMENT for a record
+ *                out of range, not applied, or with a child still applied (logged).
+ * Thread safety: one thread at a time per state; the lod is only read.
+ * Allocation:    none.   Since: 0.1.0
+ */
+MLOD_API mlod_result MLOD_CALL mlod_mesh_state_undo_record(mlod_mesh_state* state, uint32_t record);
+
+/**
+ * MLOD_MESH_RECORD_* bits of record `record` in this state.
+ * Returns:       MLOD_OK; MLOD_ERROR_INVALID_HANDLE; MLOD_ERROR_INVALID_ARGUMENT for a NULL
+ *                output or a record out of range (logged).
+ * Thread safety: one thread at a time per state (reads may share it).
+ * Allocation:    none.   Since: 0.1.0
+ */
+MLOD_API mlod_result MLOD_CALL mlod_mesh_state_get_record_status(const mlod_mesh_state* state, uint32_t record,
+                                                                 uint32_t* out_status);
+
+/**
+ * Move to progressive level `level` (the first `level` records applied), 0..record_count,
+ * from any state (a selective one included), applying or undoing only what differs.
+ * Returns:       MLOD_OK; MLOD_ERROR_INVALID_HANDLE; MLOD_ERROR_INVALID_ARGUMENT for a level
+ *                above record_count (logged; state unchanged).
+ * Thread safety: one thread at a time per state.
+ * Allocation:    none.   Since: 0.1.0
+ */
+MLOD_API mlod_result MLOD_CALL mlod_mesh_state_set_level(mlod_mesh_state* state, uint32_t level);
+
+typedef struct mlod_mesh_state_level {
+    uint32_t struct_size;    /* MLOD_INIT; minimal prefix: through level */
+    uint32_t level;          /* progressive level: the length of the applied prefix of the build order */
+    uint32_t applied_count;  /* records applied (== level when progressive) */
+    uint32_t progressive;    /* 1 when the applied records are exactly the first `level`, else 0 */
+    uint32_t triangle_count; /* active triangles */
+    uint32_t vertex_count;   /* active vertices */
+} mlod_mesh_state_level;
+
+/**
+ * Where the state is; writes the fields that fit in struct_size.
+ * Returns:       MLOD_OK; MLOD_ERROR_INVALID_HANDLE; MLOD_ERROR_INVALID_ARGUMENT for a NULL
+ *                output or a short struct_size (logged).
+ * Thread safety: one thread at a time per state (reads may share it).
+ * Allocation:    none.   Since: 0.1.0
+ */
+MLOD_API mlod_result MLOD_CALL mlod_mesh_state_get_level(const mlod_mesh_state* state,
+                                                         mlod_mesh_state_level* out_level);
+
+/* mlod_mesh_view.flags */
+#define MLOD_MESH_VIEW_FRUSTUM 0x1u /* cull by the six planes too */
+
+/*
+ * A view in the mesh's bind (model) space: transform the camera by the inverse of the
+ * character's model matrix first.
+ */
+typedef struct mlod_mesh_view {
+    uint32_t struct_size; /* MLOD_INIT; minimal prefix: through eye (through planes with the frustum flag) */
+    uint32_t flags;       /* MLOD_MESH_VIEW_FRUSTUM; 0 -> eye only */
+    float eye[3];         /* camera position */
+    float planes[24];     /* with MLOD_MESH_VIEW_FRUSTUM: 6 planes (a, b, c, d), inside: a*x + b*y + c*z + d >= 0 */
+} mlod_mesh_view;
+
+/**
+ * View-dependent selection: reach at most `triangle_count` triangles (as close as the
+ * records allow; the coarsest reachable when it is below that), collapsing first the
+ * patches outside the frustum or back-facing, then those turned away from the eye, then
+ * the rest; patches facing the eye are refined first. Starts from the current state (no
+ * need to reset between frames). On failure the state is unchanged.
+ * Returns:       MLOD_OK; MLOD_ERROR_INVALID_HANDLE; MLOD_ERROR_INVALID_ARGUMENT for a NULL
+ *                view, a short struct_size, unknown flag bits, a NaN or infinite eye or
+ *                plane (logged).
+ * Thread safety: one thread at a time per state; the lod is only read.
+ * Allocation:    none (O(record_count) per call).   Since: 0.1.0
+ */
+MLOD_API mlod_result MLOD_CALL mlod_mesh_state_set_view_dependent(mlod_mesh_state* state, uint32_t triangle_count,
+                                                                  const mlod_mesh_view* view);
+
+/* ---- Mesh LoD: shared levels for crowds ------------------------------------------------
+ * With desc.shared_level_count = N > 0 the build also precomputes N progressive levels,
+ * triangle ratios spaced evenly from 1 (level 0, the source mesh) down to the coarsest
+ * reachable (level N - 1). Each is an index buffer over the build's vertex buffer, grouped
+ * by material range; every character of the asset draws them, so a character's mesh
+ * state is one level number and needs no mlod_mesh_state.
+ */
+
+typedef struct mlod_mesh_shared_level {
+    uint32_t struct_size;    /* MLOD_INIT; minimal prefix: through triangle_count */
+    uint32_t triangle_count; /* triangles of this level */
+    uint32_t record_level;   /* the progressive level it equals (mlod_mesh_state_set_level) */
+} mlod_mesh_shared_level;
+
+/**
+ * The number of shared levels (desc.shared_level_count; 0 when none were built).
+ * Returns:       MLOD_OK; MLOD_ERROR_INVALID_HANDLE; MLOD_ERROR_INVALID_ARGUMENT for a NULL output.
+ * Thread safety: safe from any thread, concurrently.
+ * Allocation:    none.   Since: 0.1.0
+ */
+MLOD_API mlod_result MLOD_CALL mlod_mesh_lod_get_shared_level_count(const mlod_mesh_lod* lod,
+                                                                    uint32_t* out_level_count);
+
+/**
+ * Description of shared level `level`; writes the fields that fit in struct_size.
+ * Returns:       MLOD_OK; MLOD_ERROR_INVALID_HANDLE; MLOD_ERROR_INVALID_ARGUMENT for a NULL
+ *                output, a short struct_size or a level out of range (logged).
+ * Thread safety: safe from any thread, concurrently.
+ * Allocation:    none.   Since: 0.1.0
+ */
+MLOD_API mlod_result MLOD_CALL mlod_mesh_lod_get_shared_level(const mlod_mesh_lod* lod, uint32_t level,
+                                                              mlod_mesh_shared_level* out_level);
+
+/**
+ * The index buffer of shared level `level` (3 * triangle_count entries, triangles grouped
+ * by material range; level 0 is the asset's index buffer exactly), with the rules of
+ * mlod_mesh_state_write_indices: index_size 4, or 2 when the build's vertex count is at
+ * most 65536; out_index_count may be NULL.
+ * Returns:       MLOD_OK; MLOD_ERROR_INVALID_HANDLE; MLOD_ERROR_INVALID_ARGUMENT for a level
+ *                out of range, a NULL output, a capacity below the count or a bad index_size
+ *                (logged; outputs untouched).
+ * Thread safety: safe from any thread, concurrently.
+ * Allocation:    none.   Since: 0.1.0
+ */
+MLOD_API mlod_result MLOD_CALL mlod_mesh_lod_write_shared_level_indices(const mlod_mesh_lod* lod, uint32_t level,
+                                                                        void* out_indices, uint32_t index_size,
+                                                                        uint32_t index_capacity,
+                                                                        uint32_t* out_index_count);
+
+/**
+ * The finest shared level with at most round(ratio * source triangles) triangles (the
+ * coarsest when none is that small), 0 < ratio <= 1. O(shared levels).
+ * Returns:       MLOD_OK; MLOD_ERROR_INVALID_HANDLE; MLOD_ERROR_INVALID_ARGUMENT for a ratio
+ *                <= 0, > 1 or NaN, a NULL output, or a lod built without shared levels (logged).
+ * Thread safety: safe from any thread, concurrently.
+ * Allocation:    none.   Since: 0.1.0
+ */
+MLOD_API mlod_result MLOD_CALL mlod_mesh_lod_shared_level_for_ratio(const mlod_mesh_lod* lod, float ratio,
+                                                                    uint32_t* out_level);
+
+/* ===== Crowd context (mlod_context): characters, camera, one frame across all layers ===== */
+
+/*
+ * A context holds a crowd of characters of one asset: it builds every layer of the asset
+ * once (skeleton levels per clip, motion trees, the mesh LoD with shared level index
+ * buffers, CPU skinning streams), reserves a pool of max_characters, and runs frames:
+ *
+ *   mlod_context_begin_frame   one thread: camera, dt -> playback times, LoD per layer
+ *   mlod_context_update_range  any threads, disjoint slot ranges: motion at its level on
+ *                              the kept joints, reduced skeleton, palette, mesh level
+ *   outputs                    mlod_character_get_palette / _write_indices / _skin,
+ *                              mlod_context_get_stats / _get_level_histogram
+ *
+ * Nothing after mlod_context_create allocates. Characters are ids (slot + generation):
+ * a destroyed or forged id is refused with MLOD_ERROR_INVALID_HANDLE.
+ * docs/crowd.md has the data flow, the memory per character and the threading rules.
+ */
+
+typedef struct mlod_context mlod_context;
+typedef uint64_t mlod_character_id;
+#define MLOD_CHARACTER_NONE 0u /* never a valid id */
+
+/* LoD layers, as indices into the per-layer arrays below. */
+#define MLOD_LAYER_SKELETON 0u
+#define MLOD_LAYER_MESH 1u
+#define MLOD_LAYER_MOTION 2u
+#define MLOD_LAYER_COUNT 3u
+
+typedef uint32_t mlod_crowd_mesh_mode;
+#define MLOD_CROWD_MESH_SHARED_LEVELS 0u /* one of the asset's shared index buffers: O(1) per character (default) */
+#define MLOD_CROWD_MESH_INCREMENTAL 1u   /* per-character collapse/undo, continuous and view-dependent */
+
+typedef uint32_t mlod_lod_metric;
+#define MLOD_LOD_DISTANCE 0u    /* ranges in scene units, near < far (default) */
+#define MLOD_LOD_SCREEN_SIZE 1u /* ranges in pixels of projected height, near > far */
+
+typedef uint32_t mlod_budget_kind;
+#define MLOD_BUDGET_NONE 0u
+#define MLOD_BUDGET_JOINTS 1u           /* kept joints across the crowd (demotes skeleton levels) */
+#define MLOD_BUDGET_TRIANGLES 2u        /* triangles (demotes mesh levels) */
+#define MLOD_BUDGET_SKINNED_VERTICES 3u /* vertices of the current mesh levels (demotes mesh levels) */
+
+/* mlod_context_desc.isa */
+#define MLOD_ISA_BEST 0u
+#define MLOD_ISA_SCALAR 1u
+#define MLOD_ISA_SSE41 2u
+#define MLOD_ISA_AVX2 3u
+#define MLOD_ISA_AVX512 4u
+
+typedef struct mlod_context_desc {
+    uint32_t struct_size;                     /* MLOD_INIT; minimal prefix: struct_size */
+    uint32_t max_characters;                  /* pool size, 1..2^24; 0 -> 1024 */
+    mlod_crowd_mesh_mode mesh_mode;           /* MLOD_CROWD_MESH_*; 0 -> shared levels */
+    mlod_lod_metric metric;                   /* MLOD_LOD_*; 0 -> distance */
+    float range_near[MLOD_LAYER_COUNT];       /* per layer, alpha 0 at near and 1 at far; near == far == 0 -> */
+    float range_far[MLOD_LAYER_COUNT];        /*   5-60, 5-80, 10-100 m (distance), 400-50, 400-40, 300-30 px */
+    uint32_t level_count[MLOD_LAYER_COUNT];   /* discrete levels per layer, 1..255; 0 -> 4 */
+    float hysteresis;                         /* alpha margin (margin * levels < 0.5); 0 -> 0.02, < 0 -> none */
+    uint32_t full_detail_layers;              /* bit (1 << MLOD_LAYER_*): held at full detail; 0 -> none */
+    uint32_t flags;                           /* MLOD_SAMPLE_NLERP for cheaper rotations; 0 -> slerp */
+    uint32_t isa;                             /* MLOD_ISA_*; 0 -> the fastest this CPU runs */
+    uint32_t max_update_interval;             /* update-rate LoD: frames between re-posings at the coarsest
+                                                 motion level, 1..255 (1 = every frame); 0 -> 4 */
+    const mlod_mesh_lod_desc* mesh;           /* mesh build options (its allocator/logger unused); NULL -> defaults */
+    mlod_allocator allocator;                 /* all zero -> malloc/free */
+    mlod_logger logger;                       /* all zero -> the asset's logger */
+} mlod_context_desc;
+
+typedef struct mlod_context_info {
+    uint32_t struct_size;                   /* MLOD_INIT; minimal prefix: through scratch_size */
+    uint32_t max_characters;
+    uint32_t live_characters;
+    uint32_t joint_count;                   /* palette matrices per character */
+    uint32_t vertex_buffer_size;            /* the build's vertex buffer (source vertices, then new ones) */
+    uint32_t max_index_count;               /* an index buffer of any level fits this many indices */
+    uint32_t scratch_size;                  /* bytes of scratch per calling thread (update_range, skin) */
+    uint32_t level_count[MLOD_LAYER_COUNT];
+    uint32_t state_bytes_per_character;     /* pool memory per character (the mesh mode decides) */
+    uint32_t palette_bytes_per_character;   /* the palette output kept per character */
+    uint32_t isa;                           /* the skinning kernel chosen: MLOD_ISA_SCALAR.. */
+} mlod_context_info;
+
+/* mlod_character_desc.flags */
+#define MLOD_CHARACTER_CLAMP 0x1u          /* play once and hold the last pose (default: loop) */
+#define MLOD_CHARACTER_PAUSED 0x2u         /* playback time does not advance */
+#define MLOD_CHARACTER_VIEW_DEPENDENT 0x4u /* incremental mesh mode: patches facing away collapse first */
+
+typedef struct mlod_character_desc {
+    uint32_t struct_size; /* MLOD_INIT; minimal prefix: struct_size */
+    uint32_t clip;        /* clip index of the asset */
+    float time;           /* playback time, seconds */
+    float speed;          /* playback rate, finite; 0 -> 1 (MLOD_CHARACTER_PAUSED holds the pose) */
+    float position[3];    /* world position the LoD distance is measured from */
+    float yaw;            /* radians about +Y from bind space to world (view-dependent selection) */
+    float radius;         /* bounding sphere for screen-size LoD, > 0; 0 -> 1 */
+    float lod_bias;       /* distance * 2^bias; |bias| <= 16 */
+    uint32_t flags;       /* MLOD_CHARACTER_* */
+} mlod_character_desc;
+
+typedef struct mlod_frame_desc {
+    uint32_t struct_size;    /* MLOD_INIT; minimal prefix: through dt */
+    float eye[3];            /* camera position */
+    float dt;                /* seconds since the last frame, finite, >= 0 */
+    float vertical_fov;      /* radians in (0, pi), screen-size metric only; 0 -> 1.0 */
+    float viewport_height;   /* pixels, screen-size metric only; 0 -> 1080 */
+    mlod_budget_kind budget; /* MLOD_BUDGET_*; 0 -> none */
+    uint32_t reserved;       /* 0 */
+    uint64_t budget_limit;   /* the budget's total across the crowd */
+} mlod_frame_desc;
+
+typedef struct mlod_character_lod {
+    uint32_t struct_size;              /* MLOD_INIT; minimal prefix: through level */
+    uint32_t level[MLOD_LAYER_COUNT];  /* after hysteresis and budget, 0 = full detail */
+    float alpha[MLOD_LAYER_COUNT];     /* the controller's continuous value per layer, 0..1 */
+    uint32_t kept_joints;
+    uint32_t triangles;
+    uint32_t vertices;                 /* used by the current mesh level (what skinning writes) */
+    uint32_t motion_keys;              /* keys of the motion level sampled */
+    uint32_t mesh_records;             /* collapses applied */
+    uint32_t update_interval;          /* frames between re-posings (update-rate LoD) */
+    uint32_t updated;                  /* 1: re-posed by the last update; 0: its palette and mesh are
+                                          last time's, so the host may keep its skinned output */
+} mlod_character_lod;
+
+typedef struct mlod_frame_stats {
+    uint32_t struct_size;     /* MLOD_INIT; minimal prefix: through characters */
+    uint32_t characters;      /* live characters */
+    uint32_t updated;         /* characters re-posed this frame (update-rate LoD skips the others) */
+    uint64_t joints, full_joints;          /* joints evaluated (re-posed characters only) / every joint of every character */
+    /* triangles: drawn at the current levels; vertices: skinned (re-posed characters only) */
+    uint64_t triangles, full_triangles;
+    uint64_t vertices, full_vertices;
+    uint32_t budget_feasible; /* 0: even the coarsest levels exceed the budget */
+    uint32_t budget_demoted;  /* characters the budget made coarser than their distance asks */
+} mlod_frame_stats;
+
+/**
+ * Create a crowd context for `asset`: builds every layer (allocates; a fraction of a second
+ * for a game character) and reserves the pool. The asset must outlive the context.
+ * Returns:       MLOD_OK; MLOD_ERROR_INVALID_HANDLE for a NULL or foreign asset;
+ *                MLOD_ERROR_VERSION_MISMATCH; MLOD_ERROR_NOT_FOUND when the asset has no mesh
+ *                or no clip; MLOD_ERROR_INVALID_ARGUMENT for a NULL desc/out_context, a zero
+ *                struct_size, an unknown mode/metric/flag/isa, ranges out of order, a level
+ *                count or hysteresis out of range; MLOD_ERROR_OUT_OF_MEMORY (each logged).
+ * Thread safety: safe from any thread; the asset is only read.
+ * Allocation:    everything the context will ever use, from desc->allocator.   Since: 0.1.0
+ */
+MLOD_API mlod_result MLOD_CALL mlod_context_create(const mlod_asset* asset, const mlod_context_desc* desc,
+                                                   uint32_t header_version, mlod_context** out_context);
+
+/**
+ * Destroy a context and every character in it. NULL does nothing.
+ * Returns:       MLOD_OK (also for NULL); MLOD_ERROR_INVALID_HANDLE for a foreign pointer.
+ * Thread safety: no other call may use the context during or after this call.
+ * Allocation:    frees.   Since: 0.1.0
+ */
+MLOD_API mlod_result MLOD_CALL mlod_context_destroy(mlod_context* context);
+
+/**
+ * Sizes and counts of the context; writes the fields that fit in struct_size.
+ * Returns:       MLOD_OK; MLOD_ERROR_INVALID_HANDLE; MLOD_ERROR_INVALID_ARGUMENT (NULL, short struct_size).
+ * Thread safety: safe concurrently with other reads, not with create/destroy of characters.
+ * Allocation:    none.   Since: 0.1.0
+ */
+MLOD_API mlod_result MLOD_CALL mlod_context_get_info(const mlod_context* context, mlod_context_info* out_info);
+
+/**
+ * Add a character to the crowd (full detail until the next frame).
+ * Returns:       MLOD_OK; MLOD_ERROR_INVALID_HANDLE; MLOD_ERROR_INVALID_ARGUMENT for a NULL
+ *                desc/out_id, a clip out of range, a non-finite field, a radius <= 0, a bias
+ *                beyond 16, unknown flags, or a full pool (logged; nothing changes).
+ * Thread safety: one thread, not during begin_frame or update_range.
+ * Allocation:    none (a slot of the pool).   Since: 0.1.0
+ */
+MLOD_API mlod_result MLOD_CALL mlod_character_create(mlod_context* context, const mlod_character_desc* desc,
+                                                     mlod_character_id* out_id);
+
+/**
+ * Remove a character; its id (and every copy of it) becomes stale.
+ * Returns:       MLOD_OK; MLOD_ERROR_INVALID_HANDLE for a bad context or a stale/forged id.
+ * Thread safety: as mlod_character_create.   Allocation: none.   Since: 0.1.0
+ */
+MLOD_API mlod_result MLOD_CALL mlod_character_destroy(mlod_context* context, mlod_character_id id);
+
+/**
+ * Replace a character's desc (move it, change its clip, time, speed, bias, flags). A clip
+ * change restarts the motion cursor; LoD history (hysteresis) is kept.
+ * Returns:       as mlod_character_create, plus MLOD_ERROR_INVALID_HANDLE for a stale id.
+ * Thread safety: as mlod_character_create.   Allocation: none.   Since: 0.1.0
+ */
+MLOD_API mlod_result MLOD_CALL mlod_character_set(mlod_context* context, mlod_character_id id,
+                                                  const mlod_character_desc* desc);
+
+/**
+ * Start a frame: advance every character's playback by dt * speed, compute its alpha and
+ * level per layer (with hysteresis), and hand out the budget if one is set.
+ * Returns:       MLOD_OK (also when the budget cannot be met: see mlod_frame_stats);
+ *                MLOD_ERROR_INVALID_HANDLE; MLOD_ERROR_INVALID_ARGUMENT for a NULL desc, a
+ *                short struct_size, a non-finite eye, a negative or non-finite dt, a bad
+ *                fov/viewport (screen size) or an unknown budget kind (logged; nothing changes).
+ * Thread safety: one thread; no other call on the context meanwhile.
+ * Allocation:    none.   Since: 0.1.0
+ */
+MLOD_API mlod_result MLOD_CALL mlod_context_begin_frame(mlod_context* context, const mlod_frame_desc* desc);
+
+/**
+ * Update the characters in slots [first, first + count) of [0, max_characters) (free
+ * slots are skipped): sample each one's motion level on its reduced skeleton, write its
+ * palette, move its mesh to its level. `scratch` is the calling thread's, at least
+ * info.scratch_size bytes, any alignment. Results do not depend on how slots are split.
+ * Returns:       MLOD_OK; MLOD_ERROR_INVALID_HANDLE; MLOD_ERROR_INVALID_ARGUMENT for a range
+ *                beyond the pool or a NULL/short scratch (logged; nothing updated).
+ * Thread safety: calls on disjoint ranges may run on different threads at the same time
+ *                (after begin_frame returned); nothing else on the context meanwhile.
+ * Allocation:    none.   Since: 0.1.0
+ */
+MLOD_API mlod_result MLOD_CALL mlod_context_update_range(mlod_context* context, uint32_t first, uint32_t count,
+                                                         void* scratch, uint32_t scratch_size);
+
+/**
+ * A character's levels and costs after the last update.
+ * Returns:       MLOD_OK; MLOD_ERROR_INVALID_HANDLE (context or id); MLOD_ERROR_INVALID_ARGUMENT
+ *                for a NULL output or a short struct_size.
+ * Thread safety: reads; safe concurrently with other reads.   Allocation: none.   Since: 0.1.0
+ */
+MLOD_API mlod_result MLOD_CALL mlod_character_get_lod(const mlod_context* context, mlod_character_id id,
+                                                      mlod_character_lod* out_lod);
+
+/**
+ * The character's skinning palette: joint_count column-major 4x4 matrices (model-space
+ * joint matrix times inverse bind; a joint the skeleton layer removed carries its kept
+ * ancestor's matrix, so the original weights skin unchanged on the GPU).
+ * Returns:       MLOD_OK; MLOD_ERROR_INVALID_HANDLE; MLOD_ERROR_INVALID_ARGUMENT for a NULL
+ *                output or joint_capacity below the joint count.
+ * Thread safety: reads.   Allocation: none.   Since: 0.1.0
+ */
+MLOD_API mlod_result MLOD_CALL mlod_character_get_palette(const mlod_context* context, mlod_character_id id,
+                                                          float* out_matrices, uint32_t joint_capacity);
+
+/**
+ * The index buffer of the character's current mesh level over the build's vertex buffer
+ * (mlod_context_get_vertex_buffer), index_size 2 or 4 bytes. out_index_count may be NULL.
+ * Returns:       MLOD_OK; MLOD_ERROR_INVALID_HANDLE; MLOD_ERROR_INVALID_ARGUMENT for a NULL
+ *                output, a short capacity, a bad index size or 16 bits too small (logged).
+ * Thread safety: reads.   Allocation: none.   Since: 0.1.0
+ */
+MLOD_API mlod_result MLOD_CALL mlod_character_write_indices(const mlod_context* context, mlod_character_id id,
+                                                            uint32_t index_size, void* out_indices,
+                                                            uint32_t index_capacity, uint32_t* out_index_count);
+
+/**
+ * Power-Skinned positions (and normals, if out_normals is not NULL) of the vertices the
+ * character's mesh level uses, written at their ids in the build's vertex buffer (so the
+ * level's index buffer applies); other entries are left untouched. Strides are in bytes
+ * (>= 12; e.g. an interleaved vertex). Uses the SIMD kernel chosen at creation.
+ * Returns:       MLOD_OK; MLOD_ERROR_INVALID_HANDLE; MLOD_ERROR_INVALID_ARGUMENT for a NULL
+ *                or short scratch, NULL positions, a stride below 12 or not a multiple of 4,
+ *                vertex_capacity below info.vertex_buffer_size, normals the mesh does not have.
+ * Thread safety: reads the context; calls for different characters (or the same) may run on
+ *                several threads with their own scratch and outputs.
+ * Allocation:    none.   Since: 0.1.0
+ */
+MLOD_API mlod_result MLOD_CALL mlod_character_skin(const mlod_context* context, mlod_character_id id,
+                                                   void* scratch, uint32_t scratch_size, float* out_positions,
+                                                   uint32_t position_stride, float* out_normals,
+                                                   uint32_t normal_stride, uint32_t vertex_capacity);
+
+/**
+ * The build's vertex buffer every index buffer refers to, for GPU skinning (upload once):
+ * positions 3 floats, normals 3 (zero when the mesh has none), uv0 2 (zero when none),
+ * joints 4 uint16 and weights 4 floats per vertex (largest first, renormalized). Any
+ * output may be NULL to skip it.
+ * Returns:       MLOD_OK; MLOD_ERROR_INVALID_HANDLE; MLOD_ERROR_INVALID_ARGUMENT for a
+ *                vertex_capacity below info.vertex_buffer_size (logged).
+ * Thread safety: reads.   Allocation: none.   Since: 0.1.0
+ */
+MLOD_API mlod_result MLOD_CALL mlod_context_get_vertex_buffer(const mlod_context* context, float* out_positions,
+                                                              float* out_normals, float* out_uv0,
+                                                              uint16_t* out_joints, float* out_weights,
+                                                              uint32_t vertex_capacity);
+
+/**
+ * Totals over the live characters after the last update against full detail (every
+ * character re-posed with every joint and every vertex, every frame): joints evaluated,
+ * triangles drawn, vertices to skin, and how the budget went.
+ * Returns:       MLOD_OK; MLOD_ERROR_INVALID_HANDLE; MLOD_ERROR_INVALID_ARGUMENT (NULL, short struct_size).
+ * Thread safety: reads.   Allocation: none.   Since: 0.1.0
+ */
+MLOD_API mlod_result MLOD_CALL mlod_context_get_stats(const mlod_context* context, mlod_frame_stats* out_stats);
+
+/**
+ * Characters per level of `layer` (MLOD_LAYER_*): out_counts[level] for level 0 ..
+ * info.level_count[layer] - 1.
+ * Returns:       MLOD_OK; MLOD_ERROR_INVALID_HANDLE; MLOD_ERROR_INVALID_ARGUMENT for an
+ *                unknown layer, a NULL output or a capacity below the level count.
+ * Thread safety: reads.   Allocation: none.   Since: 0.1.0
+ */
+MLOD_API mlod_result MLOD_CALL mlod_context_get_level_histogram(const mlod_context* context, uint32_t layer,
+                                                                uint32_t* out_counts, uint32_t capacity);
 
 #ifdef __cplusplus
 } /* extern "C" */

@@ -73,11 +73,8 @@ bool sameAttributes(const SkinnedMesh& m, uint32_t a, uint32_t b) {
            std::memcmp(&m.weights[sa], &m.weights[sb], sizeof(float) * kMaxInfluences) == 0;
 }
 
-uint32_t cornerOf(const uint32_t* tri, uint32_t w) {
-    for (uint32_t i = 0; i < 3; ++i)
-        if (tri[i] == w) return i;
-    return 3;
-}
+constexpr uint32_t kNextCorner[3] = {1, 2, 0};
+constexpr uint32_t kPrevCorner[3] = {2, 0, 1};
 
 }  // namespace
 
@@ -98,53 +95,91 @@ Result buildBindGraphMesh(const SkinnedMesh& mesh, const char* context, const Lo
     out.welded_indices.resize(static_cast<size_t>(nt) * 3);
     out.vertex_flags.assign(nw, 0);
     out.degenerate_triangles = 0;
-    std::vector<uint32_t> corner_key(static_cast<size_t>(nt) * 3), corner_tri(static_cast<size_t>(nt) * 3);
+    std::vector<uint32_t> corner_key(static_cast<size_t>(nt) * 3);
     for (uint32_t t = 0; t < nt; ++t) {
         uint32_t* w = &out.welded_indices[static_cast<size_t>(t) * 3];
         for (uint32_t i = 0; i < 3; ++i) w[i] = out.welded_of_source[mesh.indices[static_cast<size_t>(t) * 3 + i]];
         const bool degenerate = w[0] == w[1] || w[1] == w[2] || w[2] == w[0];
         for (uint32_t i = 0; i < 3; ++i) {
             corner_key[t * 3 + i] = degenerate ? kNoTriangle : w[i];
-            corner_tri[t * 3 + i] = t;
             if (degenerate) out.vertex_flags[w[i]] |= kVertexNonManifold;
         }
         out.degenerate_triangles += degenerate;
     }
-    buildCsr(nw, nt * 3, corner_key.data(), corner_tri.data(), out.fan_first, out.fan);
+    // Fans of corner ids (t * 3 + corner), ascending, then split into the triangle and, per
+    // fan entry, the welded vertices after and before the fan's vertex in that triangle.
+    buildCsr(nw, nt * 3, corner_key.data(), nullptr, out.fan_first, out.fan);
+    const size_t fan_size = out.fan.size();
+    std::vector<uint32_t> fan_next(fan_size), fan_prev(fan_size);
+    std::vector<uint8_t> fan_corner(fan_size);
+    for (size_t f = 0; f < fan_size; ++f) {
+        const uint32_t corner_id = out.fan[f];
+        const uint32_t t = corner_id / 3, c = corner_id % 3;
+        const uint32_t* w = &out.welded_indices[static_cast<size_t>(t) * 3];
+        fan_next[f] = w[kNextCorner[c]];
+        fan_prev[f] = w[kPrevCorner[c]];
+        fan_corner[f] = static_cast<uint8_t>(c);
+        out.fan[f] = t;
+    }
 
-    // Dual graph and edge classes, from the fans (no global edge sort).
+    // Dual graph and edge classes, from the fans (no global edge sort): edge i of t runs
+    // from p = w[i] to q = w[i + 1]; the other triangles of p's fan that contain q share it.
+    // Per p, each q met in its fan gets the count and the sum of the fan entries holding it
+    // (count 2: the other entry is the sum minus this one). The links also give the fan's
+    // connected pieces (union-find over its entries): more than one is a bow-tie.
     out.adjacency.assign(static_cast<size_t>(nt) * 3, kNoTriangle);
     out.edge_flags.assign(static_cast<size_t>(nt) * 3, 0);
     out.boundary_edges = out.seam_edges = out.material_border_edges = out.non_manifold_edges = 0;
-    for (uint32_t t = 0; t < nt; ++t) {
-        const uint32_t* w = &out.welded_indices[static_cast<size_t>(t) * 3];
-        if (corner_key[t * 3] == kNoTriangle) continue;
-        for (uint32_t i = 0; i < 3; ++i) {
-            const uint32_t p = w[i], q = w[(i + 1) % 3];
-            uint32_t matches = 0, other = kNoTriangle, smallest = t;
-            for (uint32_t f = out.fan_first[p]; f < out.fan_first[p + 1]; ++f) {
-                const uint32_t u = out.fan[f];
-                if (u == t || cornerOf(&out.welded_indices[static_cast<size_t>(u) * 3], q) == 3) continue;
-                ++matches;
-                other = u;
-                smallest = std::min(smallest, u);
+    std::vector<uint32_t> q_owner(nw, kNoTriangle), q_count(nw), q_sum(nw), piece;
+    for (uint32_t p = 0; p < nw; ++p) {
+        const uint32_t f0 = out.fan_first[p], f1 = out.fan_first[p + 1];
+        if (f0 == f1) continue;
+        for (uint32_t f = f0; f < f1; ++f)
+            for (const uint32_t q : {fan_next[f], fan_prev[f]}) {
+                if (q_owner[q] != p) {
+                    q_owner[q] = p;
+                    q_count[q] = q_sum[q] = 0;
+                }
+                ++q_count[q];
+                q_sum[q] += f;
             }
+        piece.resize(f1 - f0);
+        for (uint32_t k = 0; k < f1 - f0; ++k) piece[k] = k;
+        const auto root = [&](uint32_t k) {
+            while (piece[k] != k) k = piece[k] = piece[piece[k]];
+            return k;
+        };
+        uint32_t pieces = f1 - f0;
+        bool mixed_material = false;
+        for (uint32_t e = f0; e < f1; ++e) {
+            const uint32_t t = out.fan[e], i = fan_corner[e], q = fan_next[e];
+            mixed_material |= out.triangle_material[t] != out.triangle_material[out.fan[f0]];
+            const uint32_t matches = q_count[q] - 1;  // t itself holds q once
             uint8_t flags = 0;
             if (matches == 0) {
                 flags = kEdgeBoundary;
                 ++out.boundary_edges;
             } else if (matches > 1) {
                 flags = kEdgeNonManifold;
+                uint32_t smallest = t;
+                for (uint32_t f = f0; f < f1; ++f)
+                    if (f != e && (fan_next[f] == q || fan_prev[f] == q)) smallest = std::min(smallest, out.fan[f]);
                 out.non_manifold_edges += smallest == t;
             } else {
-                const uint32_t* wu = &out.welded_indices[static_cast<size_t>(other) * 3];
-                const uint32_t cp = cornerOf(wu, p), cq = cornerOf(wu, q);
-                if ((cq + 1) % 3 != cp) {  // same direction in both: orientation flips here
+                const uint32_t other_entry = q_sum[q] - e;
+                const uint32_t other = out.fan[other_entry];
+                if (fan_prev[other_entry] != q) {  // same direction in both: orientation flips here
                     flags = kEdgeNonManifold;
                     out.non_manifold_edges += t < other;
                 } else {
+                    const uint32_t cp = fan_corner[other_entry], cq = kPrevCorner[cp];
                     out.adjacency[t * 3 + i] = other;
-                    const uint32_t sp = mesh.indices[t * 3 + i], sq = mesh.indices[t * 3 + (i + 1) % 3];
+                    const uint32_t ra = root(e - f0), rb = root(other_entry - f0);
+                    if (ra != rb) {
+                        piece[ra] = rb;
+                        --pieces;
+                    }
+                    const uint32_t sp = mesh.indices[t * 3 + i], sq = mesh.indices[t * 3 + kNextCorner[i]];
                     const uint32_t up = mesh.indices[other * 3 + cp], uq = mesh.indices[other * 3 + cq];
                     if (!sameAttributes(mesh, sp, up) || !sameAttributes(mesh, sq, uq)) {
                         flags |= kEdgeSeam;
@@ -165,35 +200,16 @@ Result buildBindGraphMesh(const SkinnedMesh& mesh, const char* context, const Lo
             out.vertex_flags[p] |= vflags;
             out.vertex_flags[q] |= vflags;
         }
+        if (mixed_material) out.vertex_flags[p] |= kVertexMaterialBorder;
+        if (pieces != 1) out.vertex_flags[p] |= kVertexNonManifold;  // not one disk (bow-tie)
     }
 
-    // Vertex classes: differing wedges, mixed materials, and fans that are not one disk (bow-ties).
-    std::vector<uint32_t> stamp(nt, kNoTriangle), stack;
+    // Vertex classes: differing wedges (mixed materials and bow-ties are flagged above).
     out.non_manifold_vertices = 0;
     for (uint32_t w = 0; w < nw; ++w) {
         for (uint32_t k = out.wedge_first[w] + 1; k < out.wedge_first[w + 1]; ++k)
             if (!sameAttributes(mesh, out.wedges[out.wedge_first[w]], out.wedges[k])) out.vertex_flags[w] |= kVertexSeam;
-        const uint32_t f0 = out.fan_first[w], f1 = out.fan_first[w + 1];
-        if (f0 == f1) continue;
-        for (uint32_t f = f0 + 1; f < f1; ++f)
-            if (out.triangle_material[out.fan[f]] != out.triangle_material[out.fan[f0]])
-                out.vertex_flags[w] |= kVertexMaterialBorder;
-        uint32_t reached = 1;
-        stack.assign(1, out.fan[f0]);
-        stamp[out.fan[f0]] = w;
-        while (!stack.empty()) {
-            const uint32_t t = stack.back();
-            stack.pop_back();
-            for (uint32_t i = 0; i < 3; ++i) {
-                const uint32_t u = out.adjacency[t * 3 + i];
-                const uint32_t* wt = &out.welded_indices[static_cast<size_t>(t) * 3];
-                if (u == kNoTriangle || stamp[u] == w || (wt[i] != w && wt[(i + 1) % 3] != w)) continue;
-                stamp[u] = w;
-                ++reached;
-                stack.push_back(u);
-            }
-        }
-        if (reached != f1 - f0) out.vertex_flags[w] |= kVertexNonManifold;
+        if (out.fan_first[w] == out.fan_first[w + 1]) continue;
         out.non_manifold_vertices += (out.vertex_flags[w] & kVertexNonManifold) != 0;
     }
 

@@ -5,6 +5,7 @@
 #include <cstring>
 #include <vector>
 
+#include "mesh/candidate_heap.hpp"
 #include "mesh/pose_quadrics.hpp"
 #include "mlod/mesh/bind_graph_mesh.hpp"
 #include "mlod/mesh/mesh_lod.hpp"
@@ -42,6 +43,9 @@ Result checkOptions(const MeshLodOptions& o, const char* context, const Logger& 
     return Result::Ok;
 }
 
+constexpr uint32_t kNextCorner[3] = {1, 2, 0};
+constexpr uint32_t kPrevCorner[3] = {2, 0, 1};
+
 class CollapseBuilder {
 public:
     CollapseBuilder(const Asset& asset, const BindGraphMesh& bgm, const MeshLodOptions& options, MeshLod& out)
@@ -55,16 +59,23 @@ private:
     using Candidate = uint64_t;
 
     const uint32_t* tri(uint32_t t) const { return &out_.triangles[static_cast<size_t>(t) * 3]; }
-    uint32_t node(uint32_t vertex) const { return out_.welded_of_vertex[vertex]; }
+    // The welded node of each corner, kept beside the triangles (saves the vertex -> node hop).
+    const uint32_t* triNodes(uint32_t t) const { return &tri_nodes_[static_cast<size_t>(t) * 3]; }
+    // True for the three nodes of the collapse being tried.
+    uint32_t isMerged(uint32_t n) const { return node_mark_[n] == stamp_; }
     void setupNodes();
     void pushCandidate(uint32_t t);
     bool tryCollapse(uint32_t t);
-    bool ringIsOneCycle(uint32_t merged_a, uint32_t merged_b, uint32_t merged_c);
-    bool groupWedgesByChart(uint32_t na, uint32_t nb, uint32_t nc);
-    uint32_t localWedge(uint32_t vertex);
+    bool ringIsOneCycle();
+    bool groupWedgesByChart();
+    uint32_t localWedge(uint32_t vertex, uint32_t vertex_node);
+    uint32_t wedgeOf(uint32_t vertex) const { return vertex_wedge_[vertex]; }
     uint32_t findWedge(uint32_t i);
-    void mergedInfluences(const uint32_t* corners, const Vec3& p, float* w, uint16_t* joints, float* weights) const;
+    void mergedInfluences(const uint32_t* corners, const uint32_t* nodes, const Vec3& p, float* w, uint16_t* joints,
+                          float* weights) const;
     void commit(uint32_t t, const Vec3& p);
+    void addNewVertices(const uint32_t* corners, const uint32_t* nodes, const Vec3& p);
+    void addBounds(CollapseRecord& rec);
 
     const Asset& asset_;
     const BindGraphMesh& bgm_;
@@ -75,19 +86,27 @@ private:
     // Nodes: the welded source vertices, then one per new vertex.
     std::vector<Vec3> node_position_;
     std::vector<uint8_t> node_free_;
+    std::vector<uint32_t> node_vertex_count_;  // vertices welded to the node (1: no seam can meet there)
     std::vector<uint32_t> fan_first_, fan_count_, fan_pool_;
-    std::vector<uint32_t> out_stamp_, in_stamp_, next_node_;
+    std::vector<uint32_t> out_stamp_, in_stamp_, next_node_, node_mark_;
     uint32_t node_stamp_ = 0;
 
+    std::vector<uint32_t> tri_nodes_;
     std::vector<uint8_t> alive_;
     std::vector<uint32_t> creator_;
     std::vector<uint32_t> tri_stamp_;
     uint32_t stamp_ = 0;
-    std::vector<Candidate> heap_;
+    CandidateHeap heap_;
     bool heap_ready_ = false;  // false while the initial candidates are gathered (heapified at once)
     std::vector<uint32_t> patch_, degenerate_, remapped_, ring_, parents_;
-    // Wedges of the merged vertices met in the patch, grouped into charts (union-find).
-    std::vector<uint32_t> wedge_vertex_, wedge_parent_, wedge_new_vertex_;
+    std::vector<uint8_t> remapped_corner_;  // per remapped triangle: its one merged corner
+    std::vector<Vec3> patch_cross_;
+    // Wedges of the merged vertices met in the patch (in the order met), grouped into
+    // charts (union-find); skipped when every merged node has one vertex (one chart: t's
+    // corners). Per vertex: its wedge index, valid while its stamp is the current one.
+    bool single_chart_ = false;
+    std::vector<uint32_t> wedge_vertex_, wedge_node_, wedge_parent_, wedge_root_, wedge_new_vertex_;
+    std::vector<uint32_t> vertex_wedge_, vertex_wedge_stamp_;
     float area_epsilon_ = 0.0f;
     float cos_limit_ = 0.0f;
 };
@@ -99,8 +118,10 @@ void CollapseBuilder::setupNodes() {
     sourceEligibility(mesh, asset_.skeleton.jointCount(), options_.eligibility, options_.tau, eligible_source.data());
     node_position_.assign(bgm_.positions.begin(), bgm_.positions.end());
     node_free_.assign(nw, 0);
+    node_vertex_count_.resize(nw);
     MeshLodStats& st = out_.stats;
     for (uint32_t w = 0; w < nw; ++w) {
+        node_vertex_count_[w] = bgm_.wedge_first[w + 1] - bgm_.wedge_first[w];
         bool eligible = true;
         for (uint32_t k = bgm_.wedge_first[w]; k < bgm_.wedge_first[w + 1]; ++k) eligible &= eligible_source[bgm_.wedges[k]] != 0;
         // Seams may merge (one new wedge per chart) unless their wedges differ in weights,
@@ -134,10 +155,9 @@ void CollapseBuilder::setupNodes() {
     cos_limit_ = std::cos(options_.max_normal_change_degrees * kPi / 180.0f);
 }
 
-void CollapseBuilder::mergedInfluences(const uint32_t* corners, const Vec3& p, float* w, uint16_t* joints,
-                                       float* weights) const {
-    const Vec3 src[3] = {node_position_[node(corners[0])], node_position_[node(corners[1])],
-                         node_position_[node(corners[2])]};
+void CollapseBuilder::mergedInfluences(const uint32_t* corners, const uint32_t* nodes, const Vec3& p, float* w,
+                                       uint16_t* joints, float* weights) const {
+    const Vec3 src[3] = {node_position_[nodes[0]], node_position_[nodes[1]], node_position_[nodes[2]]};
     powerWeights(p, src, 3, w);
     const SkinnedMesh& v = out_.vertices;
     const uint16_t* sj[3];
@@ -150,9 +170,9 @@ void CollapseBuilder::mergedInfluences(const uint32_t* corners, const Vec3& p, f
 }
 
 void CollapseBuilder::pushCandidate(uint32_t t) {
-    const uint32_t* c = tri(t);
-    const uint32_t a = node(c[0]), b = node(c[1]), d = node(c[2]);
-    if (!node_free_[a] || !node_free_[b] || !node_free_[d]) return;
+    const uint32_t* n = triNodes(t);
+    const uint32_t a = n[0], b = n[1], d = n[2];
+    if (!(node_free_[a] & node_free_[b] & node_free_[d])) return;
     // The new vertex would get fan(a) + fan(b) + fan(c) - 9 neighbours: skip hopeless candidates.
     if (options_.max_valence && fan_count_[a] + fan_count_[b] + fan_count_[d] > options_.max_valence + 9) {
         ++out_.stats.refused_valence;
@@ -165,30 +185,26 @@ void CollapseBuilder::pushCandidate(uint32_t t) {
         const Vec3 p = (node_position_[a] + node_position_[b] + node_position_[d]) / 3.0f;
         float w[3], weights[kMaxInfluences];
         uint16_t joints[kMaxInfluences];
-        mergedInfluences(c, p, w, joints, weights);
+        mergedInfluences(tri(t), n, p, w, joints, weights);
         key = static_cast<float>(quadrics_.mergeCost(a, b, d, p, joints, weights));
     }
     uint32_t bits;
     key = key > 0.0f ? key : 0.0f;  // also maps NaN to 0
     std::memcpy(&bits, &key, sizeof bits);
-    heap_.push_back(static_cast<uint64_t>(bits) << 32 | t);
-    if (heap_ready_) std::push_heap(heap_.begin(), heap_.end(), std::greater<Candidate>());
+    const Candidate c = static_cast<uint64_t>(bits) << 32 | t;
+    if (heap_ready_) heap_.push(c);
+    else heap_.pushUnordered(c);
 }
 
 // Every remapped triangle (x, y, z) with x merged adds the directed edge y -> z around the
 // new vertex; the result is manifold iff these edges form exactly one cycle of length >= 3.
-bool CollapseBuilder::ringIsOneCycle(uint32_t a, uint32_t b, uint32_t c) {
+bool CollapseBuilder::ringIsOneCycle() {
     ++node_stamp_;
     ring_.clear();
-    for (uint32_t u : remapped_) {
-        const uint32_t* k = tri(u);
-        uint32_t m = 0;
-        while (m < 3) {
-            const uint32_t n = node(k[m]);
-            if (n == a || n == b || n == c) break;
-            ++m;
-        }
-        const uint32_t y = node(k[(m + 1) % 3]), z = node(k[(m + 2) % 3]);
+    for (size_t i = 0; i < remapped_.size(); ++i) {
+        const uint32_t* k = triNodes(remapped_[i]);
+        const uint32_t m = remapped_corner_[i];
+        const uint32_t y = k[kNextCorner[m]], z = k[kPrevCorner[m]];
         if (out_stamp_[y] == node_stamp_ || in_stamp_[z] == node_stamp_) return false;
         out_stamp_[y] = in_stamp_[z] = node_stamp_;
         next_node_[y] = z;
@@ -204,12 +220,15 @@ bool CollapseBuilder::ringIsOneCycle(uint32_t a, uint32_t b, uint32_t c) {
     return steps == ring_.size();
 }
 
-uint32_t CollapseBuilder::localWedge(uint32_t vertex) {
-    for (uint32_t i = 0; i < wedge_vertex_.size(); ++i)
-        if (wedge_vertex_[i] == vertex) return i;
+uint32_t CollapseBuilder::localWedge(uint32_t vertex, uint32_t vertex_node) {
+    if (vertex_wedge_stamp_[vertex] == stamp_) return vertex_wedge_[vertex];
+    const uint32_t l = static_cast<uint32_t>(wedge_vertex_.size());
+    vertex_wedge_stamp_[vertex] = stamp_;
+    vertex_wedge_[vertex] = l;
     wedge_vertex_.push_back(vertex);
-    wedge_parent_.push_back(static_cast<uint32_t>(wedge_parent_.size()));
-    return static_cast<uint32_t>(wedge_vertex_.size() - 1);
+    wedge_node_.push_back(vertex_node);
+    wedge_parent_.push_back(l);
+    return l;
 }
 
 uint32_t CollapseBuilder::findWedge(uint32_t i) {
@@ -220,32 +239,33 @@ uint32_t CollapseBuilder::findWedge(uint32_t i) {
 // Charts around the new vertex: t's three corner wedges are one chart, and so are the two
 // merged corners of each removed edge neighbour. Refused when one chart would join two
 // wedges of the same vertex whose normal or uv differ (that would erase a seam).
-bool CollapseBuilder::groupWedgesByChart(uint32_t na, uint32_t nb, uint32_t nc) {
+bool CollapseBuilder::groupWedgesByChart() {
     wedge_vertex_.clear();
+    wedge_node_.clear();
     wedge_parent_.clear();
     for (uint32_t u : degenerate_) {
         const uint32_t* k = tri(u);
+        const uint32_t* kn = triNodes(u);
         uint32_t first = kNone;
         for (uint32_t i = 0; i < 3; ++i) {
-            const uint32_t n = node(k[i]);
-            if (n != na && n != nb && n != nc) continue;
-            const uint32_t l = localWedge(k[i]);
+            if (!isMerged(kn[i])) continue;
+            const uint32_t l = localWedge(k[i], kn[i]);
             if (first == kNone) first = l;
             else wedge_parent_[findWedge(l)] = findWedge(first);
         }
     }
-    for (uint32_t u : remapped_) {
-        const uint32_t* k = tri(u);
-        for (uint32_t i = 0; i < 3; ++i) {
-            const uint32_t n = node(k[i]);
-            if (n == na || n == nb || n == nc) localWedge(k[i]);
-        }
+    for (size_t r = 0; r < remapped_.size(); ++r) {
+        const uint32_t m = remapped_corner_[r];
+        localWedge(tri(remapped_[r])[m], triNodes(remapped_[r])[m]);
     }
+    const uint32_t nw = static_cast<uint32_t>(wedge_vertex_.size());
+    wedge_root_.resize(nw);
+    for (uint32_t i = 0; i < nw; ++i) wedge_root_[i] = findWedge(i);
     const SkinnedMesh& v = out_.vertices;
-    for (uint32_t i = 0; i < wedge_vertex_.size(); ++i)
-        for (uint32_t j = i + 1; j < wedge_vertex_.size(); ++j) {
+    for (uint32_t i = 0; i < nw; ++i)
+        for (uint32_t j = i + 1; j < nw; ++j) {
             const uint32_t a = wedge_vertex_[i], b = wedge_vertex_[j];
-            if (node(a) != node(b) || findWedge(i) != findWedge(j)) continue;
+            if (wedge_node_[i] != wedge_node_[j] || wedge_root_[i] != wedge_root_[j]) continue;
             if ((v.hasNormals() && std::memcmp(&v.normals[a], &v.normals[b], sizeof(Vec3)) != 0) ||
                 (v.hasUv0() && std::memcmp(&v.uv0[a], &v.uv0[b], sizeof(Vec2)) != 0))
                 return false;
@@ -254,9 +274,10 @@ bool CollapseBuilder::groupWedgesByChart(uint32_t na, uint32_t nb, uint32_t nc) 
 }
 
 bool CollapseBuilder::tryCollapse(uint32_t t) {
-    const uint32_t* k = tri(t);
-    const uint32_t na = node(k[0]), nb = node(k[1]), nc = node(k[2]);
+    const uint32_t* kt = triNodes(t);
+    const uint32_t na = kt[0], nb = kt[1], nc = kt[2];
     ++stamp_;
+    node_mark_[na] = node_mark_[nb] = node_mark_[nc] = stamp_;
     patch_.clear();
     for (uint32_t n : {na, nb, nc})
         for (uint32_t f = fan_first_[n]; f < fan_first_[n] + fan_count_[n]; ++f) {
@@ -266,40 +287,47 @@ bool CollapseBuilder::tryCollapse(uint32_t t) {
                 patch_.push_back(u);
             }
         }
-    degenerate_.clear();
-    remapped_.clear();
+    // Two or more merged corners: removed with t (t and its edge neighbours); one: rebuilt
+    // around the new vertex. Written to both lists, kept by the count (no branch).
+    const size_t np = patch_.size();
+    degenerate_.resize(np);
+    remapped_.resize(np);
+    remapped_corner_.resize(np);
+    size_t nd = 0, nr = 0;
     for (uint32_t u : patch_) {
-        const uint32_t* ku = tri(u);
-        uint32_t hits = 0;
-        for (uint32_t i = 0; i < 3; ++i) {
-            const uint32_t n = node(ku[i]);
-            hits += n == na || n == nb || n == nc;
-        }
-        (hits >= 2 ? degenerate_ : remapped_).push_back(u);
+        const uint32_t* ku = triNodes(u);
+        const uint32_t m0 = isMerged(ku[0]), m1 = isMerged(ku[1]), m2 = isMerged(ku[2]);
+        const uint32_t hits = m0 + m1 + m2;
+        degenerate_[nd] = u;
+        remapped_[nr] = u;
+        remapped_corner_[nr] = static_cast<uint8_t>(m0 ? 0 : m1 ? 1 : 2);
+        nd += hits >= 2;
+        nr += hits < 2;
     }
-    if (options_.max_valence && remapped_.size() > options_.max_valence) {
+    degenerate_.resize(nd);
+    remapped_.resize(nr);
+    remapped_corner_.resize(nr);
+    if (options_.max_valence && nr > options_.max_valence) {
         ++out_.stats.refused_valence;
         return false;
     }
-    if (degenerate_.size() != 4 || !ringIsOneCycle(na, nb, nc)) {
+    if (nd != 4 || !ringIsOneCycle()) {
         ++out_.stats.refused_topology;
         return false;
     }
-    if (!groupWedgesByChart(na, nb, nc)) {
+    single_chart_ = node_vertex_count_[na] == 1 && node_vertex_count_[nb] == 1 && node_vertex_count_[nc] == 1;
+    if (!single_chart_ && !groupWedgesByChart()) {
         ++out_.stats.refused_seam;
         return false;
     }
     const Vec3 p = (node_position_[na] + node_position_[nb] + node_position_[nc]) / 3.0f;
-    for (uint32_t u : remapped_) {
-        const uint32_t* ku = tri(u);
-        Vec3 q[3], r[3];
-        for (uint32_t i = 0; i < 3; ++i) {
-            const uint32_t n = node(ku[i]);
-            q[i] = node_position_[n];
-            r[i] = (n == na || n == nb || n == nc) ? p : q[i];
-        }
-        const Vec3 before = glm::cross(q[1] - q[0], q[2] - q[0]);
-        const Vec3 after = glm::cross(r[1] - r[0], r[2] - r[0]);
+    for (size_t i = 0; i < nr; ++i) {
+        const uint32_t* ku = triNodes(remapped_[i]);
+        const Vec3* q[3] = {&node_position_[ku[0]], &node_position_[ku[1]], &node_position_[ku[2]]};
+        const Vec3* r[3] = {q[0], q[1], q[2]};
+        r[remapped_corner_[i]] = &p;
+        const Vec3 before = glm::cross(*q[1] - *q[0], *q[2] - *q[0]);
+        const Vec3 after = glm::cross(*r[1] - *r[0], *r[2] - *r[0]);
         const float len_after = glm::length(after);
         if (!(len_after > area_epsilon_)) {
             ++out_.stats.refused_area;
@@ -315,87 +343,96 @@ bool CollapseBuilder::tryCollapse(uint32_t t) {
     return true;
 }
 
-void CollapseBuilder::commit(uint32_t t, const Vec3& p) {
+// The new vertex: barycenter and Power-Skinned weights (shared by every wedge: the merged
+// vertices' wedges agree on weights), normal and uv blended with the same W per chart.
+// One wedge per chart, created in the order the remapped triangles meet the charts.
+void CollapseBuilder::addNewVertices(const uint32_t* corners, const uint32_t* nodes, const Vec3& p) {
     SkinnedMesh& v = out_.vertices;
-    const uint32_t record = out_.recordCount();
     const uint32_t new_node = static_cast<uint32_t>(node_position_.size());
-    const uint32_t corners[3] = {tri(t)[0], tri(t)[1], tri(t)[2]};
-    const uint32_t na = node(corners[0]), nb = node(corners[1]), nc = node(corners[2]);
-
-    // The new vertex: barycenter and Power-Skinned weights (shared by every wedge: the merged
-    // vertices' wedges agree on weights), normal and uv blended with the same W per chart.
     float w[3], weights[kMaxInfluences];
     uint16_t joints[kMaxInfluences];
-    mergedInfluences(corners, p, w, joints, weights);
-    const uint32_t vertex_first = v.vertexCount();
-    wedge_new_vertex_.assign(wedge_vertex_.size(), kNone);
-    for (uint32_t u : remapped_) {
-        const uint32_t* k = tri(u);
-        for (uint32_t i = 0; i < 3; ++i) {
-            const uint32_t n = node(k[i]);
-            if (n != na && n != nb && n != nc) continue;
-            const uint32_t root = findWedge(localWedge(k[i]));
-            if (wedge_new_vertex_[root] != kNone) continue;
-            wedge_new_vertex_[root] = v.vertexCount();
-            // Members of this chart: at most one attribute set per merged vertex.
-            float share = 0.0f;
-            Vec3 normal(0.0f);
-            Vec2 uv(0.0f);
-            for (uint32_t m = 0; m < 3; ++m) {
-                const uint32_t merged = m == 0 ? na : m == 1 ? nb : nc;
-                for (uint32_t l = 0; l < wedge_vertex_.size(); ++l) {
-                    const uint32_t src = wedge_vertex_[l];
-                    if (node(src) != merged || findWedge(l) != root) continue;
-                    share += w[m];
-                    if (v.hasNormals()) normal += v.normals[src] * w[m];
-                    if (v.hasUv0()) uv += v.uv0[src] * w[m];
-                    break;
-                }
-            }
-            v.positions.push_back(p);
-            if (v.hasNormals()) {
-                const float len = glm::length(normal);
-                v.normals.push_back(len > 0.0f ? normal / len : v.normals[k[i]]);
-            }
-            if (v.hasUv0()) v.uv0.push_back(share > 0.0f ? uv / share : v.uv0[k[i]]);
-            v.joints.insert(v.joints.end(), joints, joints + kMaxInfluences);
-            v.weights.insert(v.weights.end(), weights, weights + kMaxInfluences);
-            out_.welded_of_vertex.push_back(new_node);
+    mergedInfluences(corners, nodes, p, w, joints, weights);
+    const auto addWedge = [&](float share, const Vec3& normal, const Vec2& uv, uint32_t fallback) {
+        v.positions.push_back(p);
+        if (v.hasNormals()) {
+            const float len = glm::length(normal);
+            v.normals.push_back(len > 0.0f ? normal / len : v.normals[fallback]);
         }
+        if (v.hasUv0()) v.uv0.push_back(share > 0.0f ? uv / share : v.uv0[fallback]);
+        v.joints.insert(v.joints.end(), joints, joints + kMaxInfluences);
+        v.weights.insert(v.weights.end(), weights, weights + kMaxInfluences);
+        out_.welded_of_vertex.push_back(new_node);
+        vertex_wedge_.push_back(0);
+        vertex_wedge_stamp_.push_back(0);
+    };
+    if (single_chart_) {  // each merged node's one vertex is t's corner
+        float share = 0.0f;
+        Vec3 normal(0.0f);
+        Vec2 uv(0.0f);
+        for (uint32_t m = 0; m < 3; ++m) {
+            share += w[m];
+            if (v.hasNormals()) normal += v.normals[corners[m]] * w[m];
+            if (v.hasUv0()) uv += v.uv0[corners[m]] * w[m];
+        }
+        addWedge(share, normal, uv, tri(remapped_[0])[remapped_corner_[0]]);
+        return;
     }
+    wedge_new_vertex_.assign(wedge_vertex_.size(), kNone);
+    for (size_t r = 0; r < remapped_.size(); ++r) {
+        const uint32_t corner = tri(remapped_[r])[remapped_corner_[r]];
+        const uint32_t root = wedge_root_[wedgeOf(corner)];
+        if (wedge_new_vertex_[root] != kNone) continue;
+        wedge_new_vertex_[root] = v.vertexCount();
+        // Members of this chart: at most one attribute set per merged vertex.
+        float share = 0.0f;
+        Vec3 normal(0.0f);
+        Vec2 uv(0.0f);
+        for (uint32_t m = 0; m < 3; ++m) {
+            for (uint32_t l = 0; l < wedge_vertex_.size(); ++l) {
+                if (wedge_node_[l] != nodes[m] || wedge_root_[l] != root) continue;
+                const uint32_t src = wedge_vertex_[l];
+                share += w[m];
+                if (v.hasNormals()) normal += v.normals[src] * w[m];
+                if (v.hasUv0()) uv += v.uv0[src] * w[m];
+                break;
+            }
+        }
+        addWedge(share, normal, uv, corner);
+    }
+}
 
-    CollapseRecord rec;
-    rec.vertex_first = vertex_first;
-    rec.vertex_count = v.vertexCount() - vertex_first;
-    rec.removed_first = static_cast<uint32_t>(out_.removed_triangles.size());
-    rec.removed_count = static_cast<uint32_t>(patch_.size());
-    rec.added_first = out_.totalTriangleCount();
-    rec.added_count = static_cast<uint32_t>(remapped_.size());
-    rec.parents_first = static_cast<uint32_t>(parents_.size());
-
-    // Bounds of the patch for view-dependent selection.
+// Bounds of the patch for view-dependent selection; also retires the patch triangles.
+void CollapseBuilder::addBounds(CollapseRecord& rec) {
     RecordBounds bounds;
     Vec3 normal_sum(0.0f), centroid(0.0f);
-    for (uint32_t u : patch_) {
+    const size_t np = patch_.size();
+    patch_cross_.resize(np);
+    for (size_t i = 0; i < np; ++i) {
+        const uint32_t u = patch_[i];
         out_.removed_triangles.push_back(u);
         alive_[u] = 0;
         const uint32_t c = creator_[u];
         if (c != kNone && std::find(parents_.begin() + rec.parents_first, parents_.end(), c) == parents_.end())
             parents_.push_back(c);
-        const uint32_t* k = tri(u);
-        const Vec3 q0 = node_position_[node(k[0])], q1 = node_position_[node(k[1])], q2 = node_position_[node(k[2])];
-        normal_sum += glm::cross(q1 - q0, q2 - q0);
+        // References, not copies: copied Vec3s go through the stack and stall on reload.
+        const uint32_t* k = triNodes(u);
+        const Vec3 &q0 = node_position_[k[0]], &q1 = node_position_[k[1]], &q2 = node_position_[k[2]];
+        const Vec3 cross = glm::cross(q1 - q0, q2 - q0);
+        patch_cross_[i] = cross;
+        normal_sum += cross;
         centroid += q0 + q1 + q2;
     }
     rec.parents_count = static_cast<uint32_t>(parents_.size()) - rec.parents_first;
-    bounds.center = centroid / (3.0f * static_cast<float>(patch_.size()));
+    bounds.center = centroid / (3.0f * static_cast<float>(np));
     const float axis_len = glm::length(normal_sum);
     float min_cos = 1.0f, radius2 = 0.0f;
-    for (uint32_t u : patch_) {
-        const uint32_t* k = tri(u);
-        const Vec3 q0 = node_position_[node(k[0])], q1 = node_position_[node(k[1])], q2 = node_position_[node(k[2])];
-        for (const Vec3& q : {q0, q1, q2}) radius2 = std::max(radius2, glm::dot(q - bounds.center, q - bounds.center));
-        const Vec3 n = glm::cross(q1 - q0, q2 - q0);
+    for (size_t i = 0; i < np; ++i) {
+        const uint32_t* k = triNodes(patch_[i]);
+        for (uint32_t j = 0; j < 3; ++j) {
+            const Vec3& q = node_position_[k[j]];
+            radius2 = std::max(radius2, glm::dot(q - bounds.center, q - bounds.center));
+        }
+        const Vec3& n = patch_cross_[i];
         const float len = glm::length(n);
         if (len > 0.0f && axis_len > 0.0f) min_cos = std::min(min_cos, glm::dot(n, normal_sum) / (len * axis_len));
     }
@@ -405,15 +442,38 @@ void CollapseBuilder::commit(uint32_t t, const Vec3& p) {
         bounds.cone_sin = std::sqrt(std::max(0.0f, 1.0f - min_cos * min_cos));
     }
     out_.bounds.push_back(bounds);
+}
+
+void CollapseBuilder::commit(uint32_t t, const Vec3& p) {
+    SkinnedMesh& v = out_.vertices;
+    const uint32_t record = out_.recordCount();
+    const uint32_t new_node = static_cast<uint32_t>(node_position_.size());
+    const uint32_t corners[3] = {tri(t)[0], tri(t)[1], tri(t)[2]};
+    const uint32_t nodes[3] = {triNodes(t)[0], triNodes(t)[1], triNodes(t)[2]};
+
+    const uint32_t vertex_first = v.vertexCount();
+    addNewVertices(corners, nodes, p);
+
+    CollapseRecord rec;
+    rec.vertex_first = vertex_first;
+    rec.vertex_count = v.vertexCount() - vertex_first;
+    rec.removed_first = static_cast<uint32_t>(out_.removed_triangles.size());
+    rec.removed_count = static_cast<uint32_t>(patch_.size());
+    rec.added_first = out_.totalTriangleCount();
+    rec.added_count = static_cast<uint32_t>(remapped_.size());
+    rec.parents_first = static_cast<uint32_t>(parents_.size());
+    addBounds(rec);
 
     // Added triangles: the patch rebuilt around the new vertex.
-    for (uint32_t u : remapped_) {
+    for (size_t r = 0; r < remapped_.size(); ++r) {
+        const uint32_t u = remapped_[r];
+        const uint32_t m = remapped_corner_[r];
         uint32_t k[3] = {tri(u)[0], tri(u)[1], tri(u)[2]};
-        for (uint32_t& c : k) {
-            const uint32_t n = node(c);
-            if (n == na || n == nb || n == nc) c = wedge_new_vertex_[findWedge(localWedge(c))];
-        }
+        uint32_t kn[3] = {triNodes(u)[0], triNodes(u)[1], triNodes(u)[2]};
+        k[m] = single_chart_ ? vertex_first : wedge_new_vertex_[wedge_root_[wedgeOf(k[m])]];
+        kn[m] = new_node;
         out_.triangles.insert(out_.triangles.end(), k, k + 3);
+        tri_nodes_.insert(tri_nodes_.end(), kn, kn + 3);
         const uint32_t material = out_.triangle_material[u];
         out_.triangle_material.push_back(material);
         alive_.push_back(1);
@@ -425,24 +485,29 @@ void CollapseBuilder::commit(uint32_t t, const Vec3& p) {
     // Fans: ring nodes drop their dead triangles, then take the new ones (they never grow).
     for (uint32_t y : ring_) {
         uint32_t* f = &fan_pool_[fan_first_[y]];
+        const uint32_t count = fan_count_[y];
         uint32_t kept = 0;
-        for (uint32_t i = 0; i < fan_count_[y]; ++i)
-            if (alive_[f[i]]) f[kept++] = f[i];
+        for (uint32_t i = 0; i < count; ++i) {
+            const uint32_t u = f[i];
+            f[kept] = u;
+            kept += alive_[u];
+        }
         fan_count_[y] = kept;
     }
     node_position_.push_back(p);
     node_free_.push_back(1);
+    node_vertex_count_.push_back(rec.vertex_count);
     fan_first_.push_back(static_cast<uint32_t>(fan_pool_.size()));
     fan_count_.push_back(rec.added_count);
     for (uint32_t i = 0; i < rec.added_count; ++i) {
         const uint32_t nt = rec.added_first + i;
         fan_pool_.push_back(nt);
-        for (uint32_t c : {tri(nt)[0], tri(nt)[1], tri(nt)[2]}) {
-            const uint32_t n = node(c);
+        for (uint32_t j = 0; j < 3; ++j) {
+            const uint32_t n = triNodes(nt)[j];
             if (n != new_node) fan_pool_[fan_first_[n] + fan_count_[n]++] = nt;
         }
     }
-    if (options_.cost == CollapseCost::PoseQuadric) quadrics_.addMergedNode(new_node, na, nb, nc);
+    if (options_.cost == CollapseCost::PoseQuadric) quadrics_.addMergedNode(new_node, nodes[0], nodes[1], nodes[2]);
     for (uint32_t i = 0; i < rec.added_count; ++i) pushCandidate(rec.added_first + i);
 }
 
@@ -456,22 +521,39 @@ void CollapseBuilder::run() {
     out_stamp_.assign(node_capacity, 0);
     in_stamp_.assign(node_capacity, 0);
     next_node_.assign(node_capacity, 0);
+    node_mark_.assign(node_capacity, 0);
+    vertex_wedge_.reserve(mesh.vertexCount() + static_cast<size_t>(max_records) * 2);
+    vertex_wedge_.assign(mesh.vertexCount(), 0);
+    vertex_wedge_stamp_.reserve(vertex_wedge_.capacity());
+    vertex_wedge_stamp_.assign(mesh.vertexCount(), 0);
     node_position_.reserve(node_capacity);
+    node_free_.reserve(node_capacity);
+    node_vertex_count_.reserve(node_capacity);
+    fan_first_.reserve(node_capacity);
+    fan_count_.reserve(node_capacity);
+    // Every record adds fewer triangles than it removes from the current level, and the
+    // total is about 3 nt on real meshes: reserve that once rather than regrow.
+    const size_t triangle_guess = static_cast<size_t>(nt) * 3;
+    fan_pool_.reserve(fan_pool_.size() + triangle_guess - nt);
+    tri_nodes_.reserve(triangle_guess * 3);
+    tri_nodes_.assign(bgm_.welded_indices.begin(), bgm_.welded_indices.end());
+    alive_.reserve(triangle_guess);
     alive_.assign(nt, 1);
+    creator_.reserve(triangle_guess);
     creator_.assign(nt, kNone);
+    tri_stamp_.reserve(triangle_guess);
     tri_stamp_.assign(nt, 0);
+    heap_.reserve(triangle_guess);
     if (options_.cost == CollapseCost::PoseQuadric)
         quadrics_.init(asset_, bgm_, options_.pose_samples, node_capacity);
     for (uint32_t t = 0; t < nt; ++t) {
         const uint32_t* w = &bgm_.welded_indices[static_cast<size_t>(t) * 3];
         if (w[0] != w[1] && w[1] != w[2] && w[2] != w[0]) pushCandidate(t);
     }
-    std::make_heap(heap_.begin(), heap_.end(), std::greater<Candidate>());
+    heap_.heapify();
     heap_ready_ = true;
     while (!heap_.empty() && out_.recordCount() < max_records) {
-        std::pop_heap(heap_.begin(), heap_.end(), std::greater<Candidate>());
-        const uint32_t t = static_cast<uint32_t>(heap_.back());
-        heap_.pop_back();
+        const uint32_t t = static_cast<uint32_t>(heap_.pop());
         if (alive_[t]) tryCollapse(t);
     }
 

@@ -42,4 +42,28 @@ Result sampleMotion(const MotionKeys& keys, float time, const MotionSampleOption
     return Result::Ok;
 }
 
+void sampleMotionJoints(const MotionKeys& keys, float time, const MotionSampleOptions& options, MotionCursor* cursor,
+                        const uint16_t* joints, uint32_t joint_list_count, Transform* out_locals) noexcept {
+    const uint32_t count = keys.keyCount();
+    const float u = motion_detail::keyPosition(time, keys.first_key_time, keys.sample_rate, keys.duration, options.loop);
+    uint32_t local_hint = 0;
+    uint32_t& hint = cursor ? cursor->segment : local_hint;
+    const float* pos = keys.positions.data();
+    const motion_detail::SegmentKind kind = motion_detail::findSegment(pos, count, u, hint);
+    const uint32_t row = kind == motion_detail::SegmentKind::First ? 0u
+                         : kind == motion_detail::SegmentKind::Last ? count - 1 : hint;
+    const Transform* a = keys.row(row);
+    const float f = kind == motion_detail::SegmentKind::Between ? (u - pos[row]) / (pos[row + 1] - pos[row]) : 0.0f;
+    if (f == 0.0f) {
+        for (uint32_t i = 0; i < joint_list_count; ++i) out_locals[joints[i]] = a[joints[i]];
+        return;
+    }
+    const Transform* b = keys.row(row + 1);
+    const bool nlerp = options.rotation == RotationBlend::Nlerp;
+    for (uint32_t i = 0; i < joint_list_count; ++i) {
+        const uint32_t j = joints[i];
+        motion_detail::blendOne(a[j], b[j], f, nlerp, out_locals[j]);
+    }
+}
+
 }  // namespace mlod

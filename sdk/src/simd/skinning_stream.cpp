@@ -77,6 +77,18 @@ Result checkInputs(const SkinnedMesh& mesh, uint32_t joint_count, const Skinning
                 return fail(log, Result::InvalidArgument, "%s: skinning stream: joint remap sends joint %u to %u of %u",
                             context, j, options.joint_remap[j], joint_count);
     }
+    if (options.vertex_subset) {
+        if (options.vertex_subset_count == 0)
+            return fail(log, Result::InvalidArgument, "%s: skinning stream: the vertex subset is empty", context);
+        Array<uint8_t> seen(n, 0, mesh.positions.get_allocator().resource());
+        for (uint32_t i = 0; i < options.vertex_subset_count; ++i) {
+            const uint32_t v = options.vertex_subset[i];
+            if (v >= n || seen[v])
+                return fail(log, Result::InvalidArgument, "%s: skinning stream: subset entry %u (vertex %u) is %s", context,
+                            i, v, v >= n ? "out of range" : "repeated");
+            seen[v] = 1;
+        }
+    }
     return Result::Ok;
 }
 
@@ -110,17 +122,21 @@ Result SkinningStream::build(const SkinnedMesh& mesh, uint32_t joint_count, cons
     const Result checked = checkInputs(mesh, joint_count, options, context, log);
     if (!ok(checked)) return checked;
 
-    const uint32_t n = mesh.vertexCount();
+    // Lane inputs: every mesh vertex, or the subset; vertexAt(i) is the mesh vertex of input i.
+    const uint32_t n = options.vertex_subset ? options.vertex_subset_count : mesh.vertexCount();
+    const auto vertexAt = [&](uint32_t i) { return options.vertex_subset ? options.vertex_subset[i] : i; };
     const uint32_t k = options.influence_limit;
     MemoryResource* r = attributes_.get_allocator().resource();
     Array<Influence> kept(static_cast<size_t>(n) * kMaxInfluences, r);
     Array<uint8_t> counts(n, r);
     uint32_t per_count[kMaxInfluences + 1] = {};
-    for (uint32_t v = 0; v < n; ++v) {
-        counts[v] = static_cast<uint8_t>(keptInfluences(mesh, v, options, &kept[static_cast<size_t>(v) * kMaxInfluences]));
-        if (counts[v] == 0)
-            return fail(log, Result::InvalidArgument, "%s: skinning stream: vertex %u has no influence", context, v);
-        ++per_count[counts[v]];
+    for (uint32_t i = 0; i < n; ++i) {
+        counts[i] = static_cast<uint8_t>(
+            keptInfluences(mesh, vertexAt(i), options, &kept[static_cast<size_t>(i) * kMaxInfluences]));
+        if (counts[i] == 0)
+            return fail(log, Result::InvalidArgument, "%s: skinning stream: vertex %u has no influence", context,
+                        vertexAt(i));
+        ++per_count[counts[i]];
     }
 
     // Group layout: influence counts ascending, each padded to whole blocks.
@@ -150,8 +166,9 @@ Result SkinningStream::build(const SkinnedMesh& mesh, uint32_t joint_count, cons
     for (uint32_t gi = 0; gi < group_count_; ++gi) {
         const SkinningGroup& g = groups_[gi];
         uint32_t lane_in_group = 0;
-        for (uint32_t v = 0; v < n; ++v) {
-            if (counts[v] != g.influences) continue;
+        for (uint32_t i = 0; i < n; ++i) {
+            if (counts[i] != g.influences) continue;
+            const uint32_t v = vertexAt(i);
             const uint32_t block = g.first_block + lane_in_group / kSkinBlock;
             const uint32_t lane = lane_in_group % kSkinBlock;
             float* attr = &attributes_[static_cast<size_t>(block) * kSkinBlockAttributeFloats];
@@ -161,7 +178,7 @@ Result SkinningStream::build(const SkinnedMesh& mesh, uint32_t joint_count, cons
             }
             const size_t infl = g.influence_offset +
                                 static_cast<size_t>(lane_in_group / kSkinBlock) * g.influences * kSkinBlock;
-            const Influence* in = &kept[static_cast<size_t>(v) * kMaxInfluences];
+            const Influence* in = &kept[static_cast<size_t>(i) * kMaxInfluences];
             for (uint32_t s = 0; s < g.influences; ++s) {
                 joints_[infl + s * kSkinBlock + lane] = static_cast<uint16_t>(in[s].joint);
                 weights_[infl + s * kSkinBlock + lane] = in[s].weight;

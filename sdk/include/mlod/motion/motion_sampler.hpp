@@ -37,4 +37,12 @@ struct MotionCursor {
 Result sampleMotion(const MotionKeys& keys, float time, const MotionSampleOptions& options, MotionCursor* cursor,
                     Transform* out, uint32_t out_count, const Logger& log) noexcept;
 
+// The crowd run-time's variant: samples only `joints` (original joint indices, e.g. the
+// kept joints of a reduced skeleton) into out_locals indexed by original joint; other
+// entries are untouched. Same arithmetic as sampleMotion (bit-identical per joint).
+// No validation (the context checks its levels once at build): keys must be non-empty,
+// every listed joint below keys.joint_count and time finite. Allocation: none.
+void sampleMotionJoints(const MotionKeys& keys, float time, const MotionSampleOptions& options, MotionCursor* cursor,
+                        const uint16_t* joints, uint32_t joint_list_count, Transform* out_locals) noexcept;
+
 }  // namespace mlod

@@ -38,6 +38,11 @@ struct SkinningStreamOptions {
     // same kept joint are merged, so a vertex may drop to fewer influences.
     const uint32_t* joint_remap = nullptr;
     uint32_t joint_remap_size = 0;  // must equal the skeleton's joint count when joint_remap is set
+    // Optional: only these mesh vertices (each at most once) enter the stream, e.g. the
+    // vertices one LoD level uses out of the build's vertex buffer. Original-order output
+    // still goes to output[v] for mesh vertex v; vertexCount() is then the subset's size.
+    const uint32_t* vertex_subset = nullptr;
+    uint32_t vertex_subset_count = 0;
 };
 
 // Which index the kernels write lane output to.

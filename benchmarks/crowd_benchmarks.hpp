@@ -1,0 +1,165 @@
+// Crowd frames (bench_runtime.cpp registers them):
+//   BM_Crowd/<full|lod>/<count>[/threads:2]   CesiumMan characters spread evenly in distance from
+//        1 to 200 m around the camera. One frame = beginFrame + updateRange over every slot +
+//        CPU skinning (positions and normals) of every character into a host buffer; "full" holds
+//        every layer at level 0, "lod" drives all three. threads:2 splits updateRange and the
+//        skinning over two threads (the host's job system), one frame at a time (real time).
+//   BM_CrowdLayer/<skeleton|mesh|motion>/1000  one layer driven, the others at full detail:
+//        each layer's own gain against BM_Crowd/full/1000.
+#pragma once
+#include <benchmark/benchmark.h>
+
+#include <atomic>
+#include <cmath>
+#include <memory>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "mlod/io/import.hpp"
+#include "mlod/runtime/crowd_context.hpp"
+#include "support/test_support.hpp"
+
+namespace mlod::bench {
+
+struct CrowdAssetFixture {
+    Asset asset;
+    CrowdAsset crowd;
+    bool ok = false;
+};
+
+inline CrowdAssetFixture* crowdAsset() {
+    static std::unique_ptr<CrowdAssetFixture> fixture;  // benchmark-only: built once per process
+    if (!fixture) {
+        fixture = std::make_unique<CrowdAssetFixture>();
+        fixture->ok = ok(loadAsset(test::assetPath("cesium-man/CesiumMan.glb").c_str(), ImportOptions{}, Logger{},
+                                   fixture->asset)) &&
+                      ok(fixture->crowd.build(fixture->asset, CrowdAssetOptions{}, "CesiumMan.glb", Logger{}));
+    }
+    return fixture.get();
+}
+
+// A worker that runs one job per frame in step with the benchmark's thread (spin handshake:
+// no allocation, no kernel call inside the timed loop).
+class FrameWorker {
+public:
+    template <class Job>
+    explicit FrameWorker(Job job) : thread_([this, job] {
+          uint64_t seen = 0;
+          for (;;) {
+              uint64_t g;
+              while ((g = go_.load(std::memory_order_acquire)) == seen) std::this_thread::yield();
+              if (g == kStop) return;
+              seen = g;
+              job();
+              done_.store(g, std::memory_order_release);
+          }
+      }) {}
+    ~FrameWorker() {
+        go_.store(kStop, std::memory_order_release);
+        thread_.join();
+    }
+    void start() { go_.store(++generation_, std::memory_order_release); }
+    void wait() {
+        while (done_.load(std::memory_order_acquire) != generation_) std::this_thread::yield();
+    }
+
+private:
+    static constexpr uint64_t kStop = ~0ull;
+    std::atomic<uint64_t> go_{0}, done_{0};
+    uint64_t generation_ = 0;
+    std::thread thread_;
+};
+
+struct CrowdRun {
+    CrowdContext ctx;
+    std::vector<CharacterId> ids;
+    CrowdFrame frame;
+
+    bool setUp(const CrowdAssetFixture& fx, uint32_t count, uint32_t layers) {
+        CrowdContextOptions o;
+        o.max_characters = count;
+        o.lod_layers = layers;
+        if (!ok(ctx.create(fx.crowd, o, Logger{}))) return false;
+        ids.resize(count);
+        for (uint32_t i = 0; i < count; ++i) {
+            CharacterDesc d;
+            const float distance = count > 1 ? 1.0f + 199.0f * static_cast<float>(i) / static_cast<float>(count - 1) : 1.0f;
+            const float angle = 2.39996323f * static_cast<float>(i);  // golden angle: no two in line
+            d.position = Vec3(distance * std::cos(angle), 0.0f, distance * std::sin(angle));
+            d.time = 0.013f * static_cast<float>(i);
+            d.yaw = angle;
+            if (!ok(ctx.spawn(d, &ids[i]))) return false;
+        }
+        frame.camera.eye = Vec3(0.0f, 1.7f, 0.0f);
+        frame.dt = 1.0f / 60.0f;
+        return true;
+    }
+
+    // updateRange and skinning of slots [first, first + n) with one thread's buffers.
+    void work(uint32_t first, uint32_t n, std::vector<unsigned char>& scratch, std::vector<float>& out) {
+        ctx.updateRange(first, n, scratch.data(), scratch.size());
+        SkinningOutput o;
+        o.positions = out.data();
+        o.position_stride = 6 * sizeof(float);
+        o.normals = out.data() + 3;
+        o.normal_stride = 6 * sizeof(float);
+        for (uint32_t i = first; i < first + n; ++i) {
+            CharacterLod lod;
+            ctx.characterLod(ids[i], &lod);
+            if (lod.updated) ctx.skin(ids[i], scratch.data(), scratch.size(), o, ctx.vertexBufferSize());
+        }
+    }
+};
+
+inline void crowdFrames(benchmark::State& state, uint32_t count, uint32_t layers, uint32_t threads) {
+    CrowdAssetFixture* fx = crowdAsset();
+    auto run = std::make_unique<CrowdRun>();
+    if (!fx->ok || !run->setUp(*fx, count, layers)) {
+        state.SkipWithError("CesiumMan crowd set-up failed");
+        return;
+    }
+    const size_t out_floats = 6 * static_cast<size_t>(run->ctx.vertexBufferSize());
+    std::vector<unsigned char> scratch0(run->ctx.scratchBytes()), scratch1(run->ctx.scratchBytes());
+    std::vector<float> out0(out_floats), out1(out_floats);
+    const uint32_t half = threads > 1 ? count / 2 : count;
+    std::unique_ptr<FrameWorker> worker;
+    if (threads > 1) worker = std::make_unique<FrameWorker>([&] { run->work(half, count - half, scratch1, out1); });
+    for (auto _ : state) {
+        run->ctx.beginFrame(run->frame);
+        if (worker) worker->start();
+        run->work(0, half, scratch0, out0);
+        if (worker) worker->wait();
+        benchmark::DoNotOptimize(out0.data());
+        benchmark::ClobberMemory();
+    }
+    const CrowdStats st = run->ctx.stats();
+    state.counters["joints%"] = 100.0 * static_cast<double>(st.joints) / static_cast<double>(st.full_joints);
+    state.counters["tris%"] = 100.0 * static_cast<double>(st.triangles) / static_cast<double>(st.full_triangles);
+    state.counters["verts%"] = 100.0 * static_cast<double>(st.vertices) / static_cast<double>(st.full_vertices);
+    state.counters["chars/s"] =
+        benchmark::Counter(static_cast<double>(count) * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+
+inline void registerCrowdBenchmarks() {
+    for (uint32_t count : {50u, 250u, 1000u, 10000u})
+        for (const char* mode : {"full", "lod"}) {
+            const uint32_t layers = std::string(mode) == "lod" ? kLodLayerMaskAll : 0u;
+            const std::string name = std::string("BM_Crowd/") + mode + "/" + std::to_string(count);
+            benchmark::RegisterBenchmark(name.c_str(), [count, layers](benchmark::State& s) { crowdFrames(s, count, layers, 1); })
+                ->Unit(benchmark::kMillisecond)
+                ->UseRealTime();
+            benchmark::RegisterBenchmark((name + "/threads:2").c_str(),
+                                         [count, layers](benchmark::State& s) { crowdFrames(s, count, layers, 2); })
+                ->Unit(benchmark::kMillisecond)
+                ->UseRealTime();
+        }
+    const char* layer_names[kLodLayerCount] = {"skeleton", "mesh", "motion"};
+    for (uint32_t l = 0; l < kLodLayerCount; ++l)
+        benchmark::RegisterBenchmark((std::string("BM_CrowdLayer/") + layer_names[l] + "/1000").c_str(),
+                                     [l](benchmark::State& s) { crowdFrames(s, 1000, 1u << l, 1); })
+            ->Unit(benchmark::kMillisecond)
+            ->UseRealTime();
+}
+
+}  // namespace mlod::bench

@@ -1,0 +1,156 @@
+// Characters of a crowd context behind the C ABI: the pool (create, destroy, set) and the
+// per-character outputs (LoD, palette, index buffer, CPU skinning).
+#include <cmath>
+#include <cstring>
+
+#include "context_handle.hpp"
+
+namespace mlod::capi {
+namespace {
+
+constexpr uint32_t kKnownCharacterFlags = MLOD_CHARACTER_CLAMP | MLOD_CHARACTER_PAUSED | MLOD_CHARACTER_VIEW_DEPENDENT;
+
+// C desc -> CharacterDesc (zero -> default for speed and radius); field ranges are checked
+// by the context, which logs.
+Result readCharacterDesc(const mlod_context& c, const mlod_character_desc* in, const char* function,
+                         CharacterDesc& out) {
+    if (!in) return fail(c.log, Result::InvalidArgument, "%s: desc is NULL", function);
+    if (in->struct_size < sizeof(uint32_t))
+        return fail(c.log, Result::InvalidArgument, "%s: desc->struct_size is %u (use MLOD_INIT)", function,
+                    in->struct_size);
+    mlod_character_desc d{};
+    MLOD_READ_FIELD(in, in->struct_size, d, clip);
+    MLOD_READ_FIELD(in, in->struct_size, d, time);
+    MLOD_READ_FIELD(in, in->struct_size, d, speed);
+    MLOD_READ_FIELD(in, in->struct_size, d, position);
+    MLOD_READ_FIELD(in, in->struct_size, d, yaw);
+    MLOD_READ_FIELD(in, in->struct_size, d, radius);
+    MLOD_READ_FIELD(in, in->struct_size, d, lod_bias);
+    MLOD_READ_FIELD(in, in->struct_size, d, flags);
+    if ((d.flags & ~kKnownCharacterFlags) != 0u)
+        return fail(c.log, Result::InvalidArgument, "%s: flags 0x%x has unknown bits (MLOD_CHARACTER_* only)",
+                    function, d.flags);
+    out.clip = d.clip;
+    out.time = d.time;
+    out.speed = (d.flags & MLOD_CHARACTER_PAUSED) ? 0.0f : (d.speed == 0.0f ? 1.0f : d.speed);
+    out.loop = (d.flags & MLOD_CHARACTER_CLAMP) == 0u;
+    out.position = Vec3(d.position[0], d.position[1], d.position[2]);
+    out.yaw = d.yaw;
+    out.radius = d.radius == 0.0f ? 1.0f : d.radius;
+    out.bias = d.lod_bias;
+    out.view_dependent = (d.flags & MLOD_CHARACTER_VIEW_DEPENDENT) != 0u;
+    return Result::Ok;
+}
+
+}  // namespace
+}  // namespace mlod::capi
+
+using namespace mlod;
+using namespace mlod::capi;
+
+extern "C" {
+
+MLOD_API mlod_result MLOD_CALL mlod_character_create(mlod_context* context, const mlod_character_desc* desc,
+                                                     mlod_character_id* out_id) {
+    constexpr const char* fn = "mlod_character_create";
+    return contextCall(context, fn, [&](mlod_context& c) -> Result {
+        if (!out_id) return fail(c.log, Result::InvalidArgument, "%s: out_id is NULL", fn);
+        CharacterDesc d;
+        const Result r = readCharacterDesc(c, desc, fn, d);
+        if (!ok(r)) return r;
+        return c.context.spawn(d, out_id);
+    });
+}
+
+MLOD_API mlod_result MLOD_CALL mlod_character_destroy(mlod_context* context, mlod_character_id id) {
+    return contextCall(context, "mlod_character_destroy", [&](mlod_context& c) { return c.context.despawn(id); });
+}
+
+MLOD_API mlod_result MLOD_CALL mlod_character_set(mlod_context* context, mlod_character_id id,
+                                                  const mlod_character_desc* desc) {
+    constexpr const char* fn = "mlod_character_set";
+    return contextCall(context, fn, [&](mlod_context& c) -> Result {
+        CharacterDesc d;
+        const Result r = readCharacterDesc(c, desc, fn, d);
+        if (!ok(r)) return r;
+        return c.context.setCharacter(id, d);
+    });
+}
+
+MLOD_API mlod_result MLOD_CALL mlod_character_get_lod(const mlod_context* context, mlod_character_id id,
+                                                      mlod_character_lod* out_lod) {
+    constexpr const char* fn = "mlod_character_get_lod";
+    return contextCall(context, fn, [&](const mlod_context& c) -> Result {
+        CharacterLod lod;
+        Result r = c.context.characterLod(id, &lod);
+        if (!ok(r)) return r;
+        if (!out_lod) return fail(c.log, Result::InvalidArgument, "%s: out_lod is NULL", fn);
+        if (out_lod->struct_size < MLOD_PREFIX_END(mlod_character_lod, level))
+            return fail(c.log, Result::InvalidArgument, "%s: out_lod->struct_size is %u (at least %zu; use MLOD_INIT)",
+                        fn, out_lod->struct_size, MLOD_PREFIX_END(mlod_character_lod, level));
+        for (uint32_t l = 0; l < kLodLayerCount; ++l) out_lod->level[l] = lod.level[l];
+        if (out_lod->struct_size >= MLOD_PREFIX_END(mlod_character_lod, alpha))
+            for (uint32_t l = 0; l < kLodLayerCount; ++l) out_lod->alpha[l] = lod.alpha[l];
+        MLOD_WRITE_FIELD(out_lod, kept_joints, lod.kept_joints);
+        MLOD_WRITE_FIELD(out_lod, triangles, lod.triangles);
+        MLOD_WRITE_FIELD(out_lod, vertices, lod.vertices);
+        MLOD_WRITE_FIELD(out_lod, motion_keys, lod.motion_keys);
+        MLOD_WRITE_FIELD(out_lod, mesh_records, lod.mesh_records);
+        MLOD_WRITE_FIELD(out_lod, update_interval, lod.update_interval);
+        MLOD_WRITE_FIELD(out_lod, updated, lod.updated ? 1u : 0u);
+        return Result::Ok;
+    });
+}
+
+MLOD_API mlod_result MLOD_CALL mlod_character_get_palette(const mlod_context* context, mlod_character_id id,
+                                                          float* out_matrices, uint32_t joint_capacity) {
+    constexpr const char* fn = "mlod_character_get_palette";
+    return contextCall(context, fn, [&](const mlod_context& c) -> Result {
+        const Mat4* palette = nullptr;
+        Result r = c.context.palette(id, &palette);
+        if (!ok(r)) return r;
+        if (!out_matrices || joint_capacity < c.context.jointCount())
+            return fail(c.log, Result::InvalidArgument, "%s: %s: output is NULL or joint_capacity %u is below %u joints",
+                        fn, c.asset->context(), joint_capacity, c.context.jointCount());
+        std::memcpy(out_matrices, palette, sizeof(Mat4) * c.context.jointCount());  // glm: column-major floats
+        return Result::Ok;
+    });
+}
+
+MLOD_API mlod_result MLOD_CALL mlod_character_write_indices(const mlod_context* context, mlod_character_id id,
+                                                            uint32_t index_size, void* out_indices,
+                                                            uint32_t index_capacity, uint32_t* out_index_count) {
+    constexpr const char* fn = "mlod_character_write_indices";
+    return contextCall(context, fn, [&](const mlod_context& c) -> Result {
+        if (index_size != 2 && index_size != 4)
+            return fail(c.log, Result::InvalidArgument, "%s: index_size is %u (2 or 4)", fn, index_size);
+        if (!out_indices) return fail(c.log, Result::InvalidArgument, "%s: out_indices is NULL", fn);
+        size_t written = 0;
+        const Result r = index_size == 4
+                             ? c.context.writeIndices(id, static_cast<uint32_t*>(out_indices), index_capacity, &written)
+                             : c.context.writeIndices(id, static_cast<uint16_t*>(out_indices), index_capacity, &written);
+        if (ok(r) && out_index_count) *out_index_count = static_cast<uint32_t>(written);
+        return r;
+    });
+}
+
+MLOD_API mlod_result MLOD_CALL mlod_character_skin(const mlod_context* context, mlod_character_id id,
+                                                   void* scratch, uint32_t scratch_size, float* out_positions,
+                                                   uint32_t position_stride, float* out_normals,
+                                                   uint32_t normal_stride, uint32_t vertex_capacity) {
+    constexpr const char* fn = "mlod_character_skin";
+    return contextCall(context, fn, [&](const mlod_context& c) -> Result {
+        SkinningOutput out;
+        out.positions = out_positions;
+        out.position_stride = position_stride;
+        out.normals = out_normals;
+        out.normal_stride = out_normals ? normal_stride : 3 * sizeof(float);
+        if (!out_positions) return fail(c.log, Result::InvalidArgument, "%s: out_positions is NULL", fn);
+        if (position_stride < 12 || position_stride % 4 != 0 || (out_normals && (normal_stride < 12 || normal_stride % 4)))
+            return fail(c.log, Result::InvalidArgument, "%s: strides %u/%u (at least 12, multiples of 4)", fn,
+                        position_stride, normal_stride);
+        return c.context.skin(id, scratch, scratch_size, out, vertex_capacity);
+    });
+}
+
+}  // extern "C"

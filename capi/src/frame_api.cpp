@@ -1,0 +1,105 @@
+// Crowd frames behind the C ABI: begin_frame, update_range, and the crowd-wide outputs
+// (the build's vertex buffer, totals, level histograms).
+#include "context_handle.hpp"
+#include "influence_copy.hpp"
+
+using namespace mlod;
+using namespace mlod::capi;
+
+extern "C" {
+
+MLOD_API mlod_result MLOD_CALL mlod_context_begin_frame(mlod_context* context, const mlod_frame_desc* desc) {
+    constexpr const char* fn = "mlod_context_begin_frame";
+    return contextCall(context, fn, [&](mlod_context& c) -> Result {
+        if (!desc) return fail(c.log, Result::InvalidArgument, "%s: desc is NULL", fn);
+        if (desc->struct_size < MLOD_PREFIX_END(mlod_frame_desc, dt))
+            return fail(c.log, Result::InvalidArgument, "%s: desc->struct_size is %u (at least %zu; use MLOD_INIT)", fn,
+                        desc->struct_size, MLOD_PREFIX_END(mlod_frame_desc, dt));
+        mlod_frame_desc d{};
+        MLOD_READ_FIELD(desc, desc->struct_size, d, eye);
+        MLOD_READ_FIELD(desc, desc->struct_size, d, dt);
+        MLOD_READ_FIELD(desc, desc->struct_size, d, vertical_fov);
+        MLOD_READ_FIELD(desc, desc->struct_size, d, viewport_height);
+        MLOD_READ_FIELD(desc, desc->struct_size, d, budget);
+        MLOD_READ_FIELD(desc, desc->struct_size, d, budget_limit);
+        CrowdFrame frame;
+        frame.camera.eye = Vec3(d.eye[0], d.eye[1], d.eye[2]);
+        if (d.vertical_fov != 0.0f) frame.camera.vertical_fov = d.vertical_fov;
+        if (d.viewport_height != 0.0f) frame.camera.viewport_height = d.viewport_height;
+        frame.dt = d.dt;
+        frame.budget = static_cast<CrowdBudget>(d.budget);
+        frame.budget_limit = d.budget_limit;
+        return c.context.beginFrame(frame);
+    });
+}
+
+MLOD_API mlod_result MLOD_CALL mlod_context_update_range(mlod_context* context, uint32_t first, uint32_t count,
+                                                         void* scratch, uint32_t scratch_size) {
+    return contextCall(context, "mlod_context_update_range", [&](mlod_context& c) {
+        return c.context.updateRange(first, count, scratch, scratch_size);
+    });
+}
+
+MLOD_API mlod_result MLOD_CALL mlod_context_get_vertex_buffer(const mlod_context* context, float* out_positions,
+                                                              float* out_normals, float* out_uv0,
+                                                              uint16_t* out_joints, float* out_weights,
+                                                              uint32_t vertex_capacity) {
+    constexpr const char* fn = "mlod_context_get_vertex_buffer";
+    return contextCall(context, fn, [&](const mlod_context& c) -> Result {
+        const SkinnedMesh& m = c.crowd.mesh().vertices;
+        const uint32_t n = m.vertexCount();
+        if (vertex_capacity < n)
+            return fail(c.log, Result::InvalidArgument, "%s: %s: vertex_capacity is %u but the vertex buffer has %u",
+                        fn, c.asset->context(), vertex_capacity, n);
+        for (uint32_t v = 0; v < n; ++v) {
+            if (out_positions)
+                for (int k = 0; k < 3; ++k) out_positions[3 * v + k] = m.positions[v][k];
+            if (out_normals)
+                for (int k = 0; k < 3; ++k) out_normals[3 * v + k] = m.hasNormals() ? m.normals[v][k] : 0.0f;
+            if (out_uv0)
+                for (int k = 0; k < 2; ++k) out_uv0[2 * v + k] = m.hasUv0() ? m.uv0[v][k] : 0.0f;
+        }
+        if (out_joints) copyInfluenceJoints(m, 4, out_joints);
+        if (out_weights) copyInfluenceWeights(m, 4, out_weights);
+        return Result::Ok;
+    });
+}
+
+MLOD_API mlod_result MLOD_CALL mlod_context_get_stats(const mlod_context* context, mlod_frame_stats* out_stats) {
+    constexpr const char* fn = "mlod_context_get_stats";
+    return contextCall(context, fn, [&](const mlod_context& c) -> Result {
+        if (!out_stats) return fail(c.log, Result::InvalidArgument, "%s: out_stats is NULL", fn);
+        if (out_stats->struct_size < MLOD_PREFIX_END(mlod_frame_stats, characters))
+            return fail(c.log, Result::InvalidArgument, "%s: out_stats->struct_size is %u (at least %zu; use MLOD_INIT)",
+                        fn, out_stats->struct_size, MLOD_PREFIX_END(mlod_frame_stats, characters));
+        const CrowdStats s = c.context.stats();
+        MLOD_WRITE_FIELD(out_stats, characters, s.characters);
+        MLOD_WRITE_FIELD(out_stats, updated, s.updated);
+        MLOD_WRITE_FIELD(out_stats, joints, s.joints);
+        MLOD_WRITE_FIELD(out_stats, full_joints, s.full_joints);
+        MLOD_WRITE_FIELD(out_stats, triangles, s.triangles);
+        MLOD_WRITE_FIELD(out_stats, full_triangles, s.full_triangles);
+        MLOD_WRITE_FIELD(out_stats, vertices, s.vertices);
+        MLOD_WRITE_FIELD(out_stats, full_vertices, s.full_vertices);
+        MLOD_WRITE_FIELD(out_stats, budget_feasible, s.budget_feasible ? 1u : 0u);
+        MLOD_WRITE_FIELD(out_stats, budget_demoted, s.budget_demoted);
+        return Result::Ok;
+    });
+}
+
+MLOD_API mlod_result MLOD_CALL mlod_context_get_level_histogram(const mlod_context* context, uint32_t layer,
+                                                                uint32_t* out_counts, uint32_t capacity) {
+    constexpr const char* fn = "mlod_context_get_level_histogram";
+    return contextCall(context, fn, [&](const mlod_context& c) -> Result {
+        if (layer >= kLodLayerCount)
+            return fail(c.log, Result::InvalidArgument, "%s: layer %u is not an MLOD_LAYER_* value", fn, layer);
+        const uint32_t levels = c.context.levelCount(static_cast<LodLayer>(layer));
+        if (!out_counts || capacity < levels)
+            return fail(c.log, Result::InvalidArgument, "%s: output is NULL or capacity %u is below %u levels", fn,
+                        capacity, levels);
+        c.context.levelHistogram(static_cast<LodLayer>(layer), out_counts);
+        return Result::Ok;
+    });
+}
+
+}  // extern "C"

@@ -1,0 +1,42 @@
+#include "mesh_options.hpp"
+
+#include "boundary.hpp"
+
+namespace mlod::capi {
+
+Result readMeshLodOptions(const mlod_mesh_lod_desc* in, const char* function, const char* context, const Logger& log,
+                          MeshLodOptions& options) {
+    mlod_mesh_lod_desc desc{};
+    if (in) {
+        MLOD_READ_FIELD(in, in->struct_size, desc, cost);
+        MLOD_READ_FIELD(in, in->struct_size, desc, eligibility);
+        MLOD_READ_FIELD(in, in->struct_size, desc, tau);
+        MLOD_READ_FIELD(in, in->struct_size, desc, max_influences);
+        MLOD_READ_FIELD(in, in->struct_size, desc, max_normal_change_degrees);
+        MLOD_READ_FIELD(in, in->struct_size, desc, max_valence);
+        MLOD_READ_FIELD(in, in->struct_size, desc, flags);
+        MLOD_READ_FIELD(in, in->struct_size, desc, pose_samples);
+        MLOD_READ_FIELD(in, in->struct_size, desc, max_records);
+    }
+    if (desc.cost > MLOD_MESH_COST_COMPACTNESS)
+        return fail(log, Result::InvalidArgument, "%s: %s: cost %u is not an MLOD_MESH_COST_* value", function, context,
+                    desc.cost);
+    if (desc.eligibility > MLOD_MESH_ELIGIBILITY_ALL)
+        return fail(log, Result::InvalidArgument, "%s: %s: eligibility %u is not an MLOD_MESH_ELIGIBILITY_* value",
+                    function, context, desc.eligibility);
+    if ((desc.flags & ~MLOD_MESH_LOCK_SEAMS) != 0u)
+        return fail(log, Result::InvalidArgument, "%s: %s: flags 0x%x has unknown bits (MLOD_MESH_LOCK_SEAMS only)",
+                    function, context, desc.flags);
+    options.cost = desc.cost == MLOD_MESH_COST_COMPACTNESS ? CollapseCost::Compactness : CollapseCost::PoseQuadric;
+    options.eligibility = static_cast<EligibilityRule>(desc.eligibility);
+    if (desc.tau != 0.0f) options.tau = desc.tau;
+    if (desc.max_influences != 0u) options.max_influences = desc.max_influences;
+    if (desc.max_normal_change_degrees != 0.0f) options.max_normal_change_degrees = desc.max_normal_change_degrees;
+    if (desc.max_valence != 0u) options.max_valence = desc.max_valence;
+    options.lock_seams = (desc.flags & MLOD_MESH_LOCK_SEAMS) != 0u;
+    if (desc.pose_samples != 0u) options.pose_samples = desc.pose_samples;
+    options.max_records = desc.max_records;
+    return Result::Ok;
+}
+
+}  // namespace mlod::capi

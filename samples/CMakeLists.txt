@@ -1,0 +1,2 @@
+# Sample hosts: they integrate through mlod.h (the shared library) only.
+add_subdirectory(host_c)

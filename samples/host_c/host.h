@@ -1,0 +1,37 @@
+/* The sample host's pieces: command-line options, the crowd run, the report. C99. */
+#ifndef MLOD_HOST_C_HOST_H
+#define MLOD_HOST_C_HOST_H
+
+#include <stdint.h>
+
+#include "mlod/mlod.h"
+
+typedef struct host_options {
+    const char* asset_path;
+    uint32_t characters;  /* spread on a grid from about 1 to 200 m from the camera's start */
+    uint32_t frames;
+    uint32_t jobs;        /* update_range calls per frame, as an engine splits work over its workers */
+    int skin;             /* CPU Power-Skinned output for every character every frame */
+    int incremental;      /* per-character incremental mesh collapse/undo instead of shared levels */
+    int compare;          /* also run the same frames at full detail and print the speed-up */
+    int quiet;            /* no per-frame lines */
+} host_options;
+
+/* 0 on success; prints usage or the problem and returns non-zero otherwise. */
+int host_parse_options(int argc, char** argv, host_options* out);
+
+/* What one run measured, summed over its frames. */
+typedef struct host_totals {
+    double seconds;      /* CPU time of begin_frame + update_range + outputs */
+    double joints, full_joints;
+    double triangles, full_triangles;
+    double vertices, full_vertices;
+    uint32_t frames;
+    uint32_t histogram[MLOD_LAYER_COUNT][16]; /* characters per level on the last frame */
+    uint32_t level_count[MLOD_LAYER_COUNT];
+} host_totals;
+
+void host_print_frame(uint32_t frame, double seconds, const mlod_frame_stats* stats);
+void host_print_report(const host_options* options, const host_totals* lod, const host_totals* full);
+
+#endif

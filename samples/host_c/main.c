@@ -1,0 +1,177 @@
+/* mlod_host_c: the first host and the smoke test. An engine-like frame loop in C99 that
+ * uses only mlod.h: load a character, spawn a crowd on a grid, walk a camera through it,
+ * and each frame call begin_frame, update_range (split in jobs, as a job system would)
+ * and the outputs (index buffer for the GPU, CPU Power-Skinned vertices). Prints per-frame
+ * times and the LoD table; --compare runs the same frames at full detail as well. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include "host.h"
+
+static void MLOD_CALL log_to_stderr(mlod_log_level level, const char* message, void* user_data) {
+    (void)user_data;
+    if (level == MLOD_LOG_INFO) return; /* build summaries: not what the smoke test shows */
+    fprintf(stderr, "mlod %s: %s\n", level == MLOD_LOG_ERROR ? "error" : level == MLOD_LOG_WARNING ? "warning" : "info",
+            message);
+}
+
+static mlod_logger stderr_logger(void) {
+    mlod_logger logger;
+    logger.log = log_to_stderr;
+    logger.user_data = NULL;
+    return logger;
+}
+
+#define TRY(call)                                                                                 \
+    do {                                                                                          \
+        const mlod_result try_result_ = (call);                                                   \
+        if (try_result_ != MLOD_OK) {                                                             \
+            fprintf(stderr, "mlod_host_c: %s failed: %s\n", #call, mlod_result_string(try_result_)); \
+            goto fail;                                                                            \
+        }                                                                                         \
+    } while (0)
+
+/* The host's per-frame buffers, sized once from the context's info. */
+typedef struct host_buffers {
+    void* scratch;
+    uint32_t scratch_size;
+    uint32_t* indices;
+    float* vertices; /* interleaved position + normal, 6 floats */
+} host_buffers;
+
+/* One run of `frames` frames over a fresh context; full_detail holds every layer at level 0. */
+static int run_crowd(const host_options* o, const mlod_asset* asset, int full_detail, host_totals* totals) {
+    mlod_context_desc desc;
+    mlod_context_info info;
+    mlod_context* ctx = NULL;
+    mlod_character_id* ids = NULL;
+    uint32_t* mesh_records = NULL; /* per character: the mesh its index buffer was written for */
+    host_buffers buffers;
+    uint32_t i, frame, layer, side;
+    int status = 1;
+    memset(&buffers, 0, sizeof(buffers));
+    memset(totals, 0, sizeof(*totals));
+    MLOD_INIT(&desc);
+    desc.max_characters = o->characters;
+    desc.mesh_mode = o->incremental ? MLOD_CROWD_MESH_INCREMENTAL : MLOD_CROWD_MESH_SHARED_LEVELS;
+    desc.full_detail_layers = full_detail ? 0x7u : 0u;
+    desc.logger = stderr_logger();
+    TRY(mlod_context_create(asset, &desc, MLOD_HEADER_VERSION, &ctx));
+    MLOD_INIT(&info);
+    TRY(mlod_context_get_info(ctx, &info));
+    buffers.scratch_size = info.scratch_size;
+    buffers.scratch = malloc(info.scratch_size);
+    buffers.indices = (uint32_t*)malloc(sizeof(uint32_t) * info.max_index_count);
+    buffers.vertices = (float*)malloc(sizeof(float) * 6 * info.vertex_buffer_size);
+    ids = (mlod_character_id*)malloc(sizeof(mlod_character_id) * o->characters);
+    mesh_records = (uint32_t*)calloc(o->characters, sizeof(uint32_t));
+    if (!buffers.scratch || !buffers.indices || !buffers.vertices || !ids || !mesh_records) {
+        fprintf(stderr, "mlod_host_c: out of memory for the host buffers\n");
+        goto fail;
+    }
+
+    /* A square grid from x, z = 1 to about 141 m: the far corner is 200 m from the origin. */
+    side = (uint32_t)ceil(sqrt((double)o->characters));
+    for (i = 0; i < o->characters; ++i) {
+        mlod_character_desc c;
+        const float step = side > 1 ? 140.0f / (float)(side - 1) : 0.0f;
+        MLOD_INIT(&c);
+        c.position[0] = 1.0f + step * (float)(i % side);
+        c.position[2] = 1.0f + step * (float)(i / side);
+        c.time = 0.013f * (float)i;            /* not all in step */
+        c.speed = 0.9f + 0.002f * (float)(i % 100);
+        c.yaw = 0.7f * (float)i;
+        TRY(mlod_character_create(ctx, &c, &ids[i]));
+    }
+
+    for (frame = 0; frame < o->frames; ++frame) {
+        mlod_frame_desc f;
+        mlod_frame_stats stats;
+        const float s = o->frames > 1 ? (float)frame / (float)(o->frames - 1) : 0.0f;
+        const uint32_t per_job = (o->characters + o->jobs - 1) / o->jobs;
+        clock_t start;
+        double seconds;
+        MLOD_INIT(&f);
+        /* The camera walks from the near corner halfway into the crowd and looks around. */
+        f.eye[0] = 70.0f * s + 5.0f * sinf(6.0f * s);
+        f.eye[1] = 1.7f;
+        f.eye[2] = 70.0f * s;
+        f.dt = 1.0f / 60.0f;
+        start = clock();
+        TRY(mlod_context_begin_frame(ctx, &f));
+        for (i = 0; i < o->jobs; ++i) {
+            const uint32_t first = i * per_job;
+            if (first >= info.max_characters) break;
+            TRY(mlod_context_update_range(ctx, first,
+                                          first + per_job > info.max_characters ? info.max_characters - first : per_job,
+                                          buffers.scratch, buffers.scratch_size));
+        }
+        for (i = 0; i < o->characters; ++i) {
+            /* Outputs, as an engine takes them: a new index buffer only when the mesh changed
+             * (shared levels: a level number), skinning only for re-posed characters (the
+             * others keep last frame's vertex buffer: update-rate LoD). */
+            mlod_character_lod lod;
+            MLOD_INIT(&lod);
+            TRY(mlod_character_get_lod(ctx, ids[i], &lod));
+            if (lod.mesh_records != mesh_records[i] || frame == 0) {
+                uint32_t index_count = 0;
+                TRY(mlod_character_write_indices(ctx, ids[i], 4, buffers.indices, info.max_index_count, &index_count));
+                mesh_records[i] = lod.mesh_records;
+            }
+            if (o->skin && lod.updated)
+                TRY(mlod_character_skin(ctx, ids[i], buffers.scratch, buffers.scratch_size, buffers.vertices,
+                                        6 * sizeof(float), buffers.vertices + 3, 6 * sizeof(float),
+                                        info.vertex_buffer_size));
+        }
+        seconds = (double)(clock() - start) / CLOCKS_PER_SEC;
+        MLOD_INIT(&stats);
+        TRY(mlod_context_get_stats(ctx, &stats));
+        totals->seconds += seconds;
+        totals->joints += (double)stats.joints;
+        totals->full_joints += (double)stats.full_joints;
+        totals->triangles += (double)stats.triangles;
+        totals->full_triangles += (double)stats.full_triangles;
+        totals->vertices += (double)stats.vertices;
+        totals->full_vertices += (double)stats.full_vertices;
+        ++totals->frames;
+        if (!o->quiet && !full_detail && (frame % 50 == 0 || frame + 1 == o->frames))
+            host_print_frame(frame, seconds, &stats);
+    }
+    for (layer = 0; layer < MLOD_LAYER_COUNT; ++layer) {
+        totals->level_count[layer] = info.level_count[layer] < 16 ? info.level_count[layer] : 16;
+        if (info.level_count[layer] <= 16)
+            TRY(mlod_context_get_level_histogram(ctx, layer, totals->histogram[layer], 16));
+    }
+    status = 0;
+fail:
+    free(ids);
+    free(mesh_records);
+    free(buffers.scratch);
+    free(buffers.indices);
+    free(buffers.vertices);
+    mlod_context_destroy(ctx);
+    return status;
+}
+
+int main(int argc, char** argv) {
+    host_options o;
+    mlod_asset_load_desc load;
+    mlod_asset* asset = NULL;
+    host_totals lod, full;
+    int status = 1;
+    if (host_parse_options(argc, argv, &o) != 0) return 2;
+    MLOD_INIT(&load);
+    load.path = o.asset_path;
+    load.logger = stderr_logger();
+    TRY(mlod_asset_load(&load, MLOD_HEADER_VERSION, &asset));
+    if (run_crowd(&o, asset, 0, &lod) != 0) goto fail;
+    if (o.compare && run_crowd(&o, asset, 1, &full) != 0) goto fail;
+    host_print_report(&o, &lod, o.compare ? &full : NULL);
+    status = 0;
+fail:
+    mlod_asset_destroy(asset);
+    return status;
+}

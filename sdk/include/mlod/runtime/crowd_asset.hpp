@@ -1,0 +1,82 @@
+// Everything the crowd run-time reads about one character type, built once at context
+// creation and immutable afterwards: the skeleton layer with a few reduced skeletons per
+// clip, the motion tree of every clip with its materialized levels, the mesh LoD with its
+// shared level index buffers, and one CPU skinning stream per shared mesh level.
+#pragma once
+#include <cstdint>
+
+#include "mlod/core/log.hpp"
+#include "mlod/core/model.hpp"
+#include "mlod/mesh/mesh_lod.hpp"
+#include "mlod/mesh/shared_mesh_levels.hpp"
+#include "mlod/motion/motion_level.hpp"
+#include "mlod/simd/skinning_stream.hpp"
+#include "mlod/skeleton/skeleton_lod.hpp"
+
+namespace mlod {
+
+struct CrowdAssetOptions {
+    uint32_t skeleton_levels = 4;  // reduced skeletons per clip at thresholds i / (n - 1); 1..255
+    uint32_t motion_levels = 4;    // materialized motion levels per clip; 1..255
+    uint32_t mesh_levels = 4;      // shared mesh levels (ratios 1 .. the coarsest reachable); 1..255
+    uint32_t influence_limit = kDefaultInfluenceLimit;  // K of the CPU skinning streams
+    MotionTreeOptions motion_tree;
+    MeshLodOptions mesh;
+};
+
+class CrowdAsset {
+public:
+    explicit CrowdAsset(MemoryResource* r = std::pmr::get_default_resource());
+    CrowdAsset(const CrowdAsset&) = delete;
+    CrowdAsset& operator=(const CrowdAsset&) = delete;
+
+    // Builds every layer of `asset` (which must pass validateAsset, have at least one clip
+    // and a mesh, and outlive this object). Allocates. `context` names the asset in messages.
+    Result build(const Asset& asset, const CrowdAssetOptions& options, const char* context, const Logger& log);
+
+    const Asset& asset() const noexcept { return *asset_; }
+    const CrowdAssetOptions& options() const noexcept { return options_; }
+    uint32_t jointCount() const noexcept { return asset_->skeleton.jointCount(); }
+    uint32_t clipCount() const noexcept { return static_cast<uint32_t>(motion_.size()); }
+
+    const SkeletonLod& skeletonLod() const noexcept { return skeleton_; }
+    const ReducedSkeleton& reducedSkeleton(uint32_t clip, uint32_t level) const noexcept {
+        return reduced_[static_cast<size_t>(clip) * options_.skeleton_levels + level];
+    }
+    const ClipMotionLod& motion(uint32_t clip) const noexcept { return motion_[clip]; }
+    // The materialized keys of controller motion level `level` (0 .. levelCount(Motion) - 1)
+    // of `clip`: the fewest keys that still honour the level's detail (short clips repeat).
+    const MotionKeys& motionKeys(uint32_t clip, uint32_t level) const noexcept {
+        return motion_[clip].levels[motion_map_[static_cast<size_t>(clip) * options_.motion_levels + level]];
+    }
+    const MeshLod& mesh() const noexcept { return mesh_; }
+    const SharedMeshLevels& sharedLevels() const noexcept { return shared_; }
+    // The CPU skinning stream of a shared mesh level's vertices with the influences of the
+    // joints that skeleton level of `clip` removed merged onto their kept ancestors (the
+    // skeleton layer's CPU path: fewer influences per vertex, same result).
+    const SkinningStream& levelStream(uint32_t clip, uint32_t skeleton_level, uint32_t mesh_level) const noexcept {
+        const uint32_t merge = stream_merge_[static_cast<size_t>(clip) * options_.skeleton_levels + skeleton_level];
+        return streams_[static_cast<size_t>(merge) * options_.mesh_levels + mesh_level];
+    }
+    uint32_t streamCount() const noexcept { return static_cast<uint32_t>(streams_.size()); }
+    // Vertices of each shared mesh level (ids into mesh().vertices).
+    uint32_t levelVertexCount(uint32_t mesh_level) const noexcept { return streams_[mesh_level].vertexCount(); }
+
+    // Levels per layer, indexed by LodLayer (skeleton, mesh, motion).
+    uint32_t levelCount(uint32_t layer) const noexcept { return level_count_[layer]; }
+
+private:
+    const Asset* asset_ = nullptr;
+    CrowdAssetOptions options_;
+    SkeletonLod skeleton_;
+    Array<ReducedSkeleton> reduced_;  // clip-major: [clip * skeleton_levels + level]
+    Array<ClipMotionLod> motion_;
+    Array<uint8_t> motion_map_;       // clip-major: controller level -> index into motion_[clip].levels
+    MeshLod mesh_;
+    SharedMeshLevels shared_;
+    Array<SkinningStream> streams_;   // [merge * mesh_levels + mesh level]; merge 0 = no joint removed
+    Array<uint32_t> stream_merge_;    // clip-major: skeleton level -> its distinct joint merge
+    uint32_t level_count_[3] = {1, 1, 1};
+};
+
+}  // namespace mlod

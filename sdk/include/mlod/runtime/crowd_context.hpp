@@ -1,0 +1,217 @@
+// The crowd run-time (ALGORITHMS.md 4, ARCHITECTURE.md): a pool of characters of one
+// CrowdAsset, a camera, per-layer LoD ranges, and one frame across all three layers:
+//
+//   beginFrame(camera, dt)          one thread: advances playback, computes every character's
+//                                   alpha and level per layer (hysteresis, optional budget)
+//   updateRange(first, count, ...)  any threads, disjoint slot ranges: samples the motion
+//                                   level on the kept joints, evaluates the reduced skeleton,
+//                                   writes the full-size palette, moves the mesh to its level
+//   outputs                         palette(), writeIndices(), skin() (Power-Skinned CPU
+//                                   positions/normals into host buffers), stats()
+//
+// create() reserves everything; no other call allocates. Ids carry a slot and a
+// generation, so a stale or forged id is refused (InvalidHandle), never undefined.
+#pragma once
+#include <cstddef>
+#include <cstdint>
+
+#include "mlod/core/log.hpp"
+#include "mlod/mesh/mesh_lod_state.hpp"
+#include "mlod/motion/motion_sampler.hpp"
+#include "mlod/runtime/crowd_asset.hpp"
+#include "mlod/runtime/lod_control.hpp"
+#include "mlod/simd/skinning_kernels.hpp"
+
+namespace mlod {
+
+// (generation << 32) | slot; generations start at 1, so 0 is never an id.
+using CharacterId = uint64_t;
+constexpr CharacterId kNoCharacter = 0;
+constexpr uint32_t kMaxCrowdCharacters = 1u << 24;
+
+enum class CrowdMeshMode : uint32_t {
+    SharedLevels = 0,  // a character picks one of the asset's shared level index buffers: O(1) state
+    Incremental = 1,   // a MeshLodState per character: continuous, per-record collapse/undo, view-dependent
+};
+
+enum class CrowdBudget : uint32_t {
+    None = 0,
+    Joints = 1,           // kept joints across the crowd (demotes skeleton levels)
+    Triangles = 2,        // triangles (demotes mesh levels)
+    SkinnedVertices = 3,  // vertices of the current mesh levels (demotes mesh levels)
+};
+
+constexpr uint32_t kLodLayerMaskAll = 7u;  // bit (1 << LodLayer): the controller drives that layer
+
+struct CrowdContextOptions {
+    uint32_t max_characters = 1024;
+    CrowdMeshMode mesh_mode = CrowdMeshMode::SharedLevels;
+    LodMetric metric = LodMetric::Distance;
+    // [near, far] per layer (skeleton, mesh, motion), in scene units or pixels (ScreenSize).
+    LodRange range[kLodLayerCount] = {{5.0f, 60.0f}, {5.0f, 80.0f}, {10.0f, 100.0f}};
+    float hysteresis = 0.02f;            // alpha margin; margin * levels < 0.5
+    uint32_t lod_layers = kLodLayerMaskAll;  // layers outside the mask stay at full detail
+    RotationBlend rotation = RotationBlend::Slerp;
+    IsaPreference isa = IsaPreference::Best;
+    // Update-rate LoD (beyond the paper, as engines' animation budgets do): a character at
+    // motion level l is re-posed every 1 + l * (max - 1) / (levels - 1) frames (rounded),
+    // staggered by slot; in between it keeps its palette and mesh, and its time still
+    // advances. 1 re-poses every character every frame.
+    uint32_t max_update_interval = 4;
+};
+
+struct CharacterDesc {
+    uint32_t clip = 0;
+    float time = 0.0f;   // playback time, seconds
+    float speed = 1.0f;  // playback rate, finite
+    bool loop = true;
+    Vec3 position{0.0f};  // where the controller measures the distance from (the root's world position)
+    float yaw = 0.0f;     // radians about +Y: the bind space's facing, for view-dependent mesh selection
+    float radius = 1.0f;  // bounding sphere, > 0 (screen-size mode)
+    float bias = 0.0f;    // LoD bias, |bias| <= 16: distance * 2^bias
+    bool view_dependent = false;  // Incremental mode: patches facing away collapse first
+};
+
+struct CrowdFrame {
+    LodCamera camera;
+    float dt = 0.0f;  // seconds since the previous frame, >= 0 and finite
+    CrowdBudget budget = CrowdBudget::None;
+    uint64_t budget_limit = 0;
+};
+
+// What one character costs this frame.
+struct CharacterLod {
+    uint8_t level[kLodLayerCount] = {};  // per LodLayer, after hysteresis and budget
+    float alpha[kLodLayerCount] = {};
+    uint32_t kept_joints = 0;
+    uint32_t triangles = 0;
+    uint32_t vertices = 0;     // of the current mesh level (what CPU skinning writes)
+    uint32_t motion_keys = 0;  // keys of the motion level sampled
+    uint32_t mesh_records = 0; // collapses applied
+    uint32_t update_interval = 1;  // frames between re-posings (update-rate LoD)
+    bool updated = false;      // re-posed by the last updateRange: skin it again (else its last output holds)
+};
+
+// Work of the last frame against full detail (every character re-posed with every joint and
+// skinned with every vertex, every frame). joints and vertices count only the characters
+// re-posed this frame (update-rate LoD skips the others); triangles count what is drawn.
+struct CrowdStats {
+    uint32_t characters = 0;
+    uint32_t updated = 0;  // characters re-posed this frame
+    uint64_t joints = 0, full_joints = 0;
+    uint64_t triangles = 0, full_triangles = 0;
+    uint64_t vertices = 0, full_vertices = 0;
+    bool budget_feasible = true;  // false: even the coarsest levels exceed the budget
+    uint32_t budget_demoted = 0;  // characters the budget made coarser than their distance asks
+};
+
+class CrowdContext {
+public:
+    explicit CrowdContext(MemoryResource* r = std::pmr::get_default_resource());
+    CrowdContext(const CrowdContext&) = delete;
+    CrowdContext& operator=(const CrowdContext&) = delete;
+
+    // Reserves everything for options.max_characters characters of `asset` (which must
+    // outlive the context). Allocates; the only call that does.
+    Result create(const CrowdAsset& asset, const CrowdContextOptions& options, const Logger& log);
+
+    // Pool (one thread, not during updateRange). InvalidArgument: bad desc, pool full.
+    Result spawn(const CharacterDesc& desc, CharacterId* out_id) noexcept;
+    Result despawn(CharacterId id) noexcept;
+    Result setCharacter(CharacterId id, const CharacterDesc& desc) noexcept;
+    Result character(CharacterId id, CharacterDesc* out_desc) const noexcept;
+
+    Result beginFrame(const CrowdFrame& frame) noexcept;
+    // Per-thread scratch updateRange and skin need (any alignment).
+    size_t scratchBytes() const noexcept { return scratch_bytes_; }
+    // Slots [first, first + count) of [0, slotCount()); free slots are skipped. Disjoint
+    // ranges may run on different threads at once; the result does not depend on the split.
+    Result updateRange(uint32_t first, uint32_t count, void* scratch, size_t scratch_bytes) noexcept;
+
+    // Outputs of the last updateRange that covered the character.
+    Result characterLod(CharacterId id, CharacterLod* out) const noexcept;
+    // jointCount() model-space skinning matrices (removed joints carry their kept ancestor's).
+    Result palette(CharacterId id, const Mat4** out_palette) const noexcept;
+    // Index buffer of the current mesh level over asset.mesh().vertices.
+    Result writeIndices(CharacterId id, uint32_t* out, size_t capacity, size_t* out_written) const noexcept;
+    Result writeIndices(CharacterId id, uint16_t* out, size_t capacity, size_t* out_written) const noexcept;
+    // Power-Skinned positions (and normals) of the current level's vertices, written at
+    // their ids in the build's vertex buffer (capacity >= vertexBufferSize()); others untouched.
+    Result skin(CharacterId id, void* scratch, size_t scratch_bytes, const SkinningOutput& output,
+                uint32_t vertex_capacity) const noexcept;
+
+    CrowdStats stats() const noexcept;
+    // Characters per level of `layer`: out has levelCount(layer) entries.
+    void levelHistogram(LodLayer layer, uint32_t* out_counts) const noexcept;
+
+    uint32_t slotCount() const noexcept { return static_cast<uint32_t>(slots_.size()); }
+    uint32_t liveCount() const noexcept { return live_count_; }
+    uint32_t jointCount() const noexcept { return joint_count_; }
+    uint32_t vertexBufferSize() const noexcept { return asset_ ? asset_->mesh().vertexCount() : 0; }
+    uint32_t levelCount(LodLayer layer) const noexcept { return settings_.level_count[static_cast<uint32_t>(layer)]; }
+    Isa isa() const noexcept { return kernels_.isa; }
+    const CrowdAsset* asset() const noexcept { return asset_; }
+    // Bytes of per-character state, and of the per-character outputs the context holds.
+    size_t stateBytesPerCharacter() const noexcept;
+    size_t paletteBytesPerCharacter() const noexcept { return static_cast<size_t>(joint_count_) * sizeof(Mat4); }
+
+    // The per-slot record (public for the stats and layout tests; 128 bytes or less).
+    struct Slot {
+        uint32_t generation = 1;
+        uint8_t alive = 0;
+        uint8_t loop = 1;
+        uint8_t view_dependent = 0;
+        uint8_t updated = 0;                     // re-posed by the last updateRange
+        uint32_t clip = 0;
+        float time = 0.0f;
+        float speed = 1.0f;
+        Vec3 position{0.0f};
+        float yaw = 0.0f;
+        float radius = 1.0f;
+        float bias = 0.0f;
+        LodState hysteresis;                     // previous raw levels per layer
+        uint8_t level[kLodLayerCount] = {};      // after the budget
+        uint8_t posed_level[kLodLayerCount] = {};  // the levels the palette and mesh were made at
+        uint8_t interval = 1;                    // frames between re-posings
+        uint8_t needs_update = 1;                // spawned, changed or re-levelled since the last posing
+        float alpha[kLodLayerCount] = {};
+        MotionCursor cursor;
+        uint32_t mesh_records = 0;               // Incremental: target progressive level
+        uint32_t triangles = 0;
+        uint32_t vertices = 0;
+    };
+
+private:
+    Result slotOf(CharacterId id, uint32_t* out_slot) const noexcept;
+    Result checkDesc(const CharacterDesc& desc) const noexcept;
+    void storeDesc(Slot& slot, const CharacterDesc& desc) noexcept;
+    void applyBudget(const CrowdFrame& frame) noexcept;
+    void updateCharacter(uint32_t slot, Transform* locals, Mat4* model) noexcept;
+
+    MemoryResource* resource_;
+    const CrowdAsset* asset_ = nullptr;
+    CrowdContextOptions options_;
+    LodControlSettings settings_;
+    Logger log_;
+    SkinningKernels kernels_;
+    uint32_t joint_count_ = 0;
+    uint32_t live_count_ = 0;
+    uint32_t frame_index_ = 0;  // beginFrame count: the update-rate stagger
+    size_t scratch_bytes_ = 0;
+    Vec3 frame_eye_{0.0f};
+    Array<Slot> slots_;
+    Array<uint32_t> free_slots_;  // a stack; the lowest slot on top first
+    Array<Mat4> palettes_;        // slot-major, joint_count_ each
+    Array<MeshLodState> mesh_states_;  // Incremental mode only, one per slot
+    // beginFrame's budget scratch, sized at create.
+    Array<uint32_t> budget_live_;
+    Array<float> budget_significance_;
+    Array<uint32_t> budget_costs_;
+    Array<uint8_t> budget_requested_;
+    Array<uint8_t> budget_levels_;
+    Array<uint32_t> budget_order_;
+    bool budget_feasible_ = true;
+    uint32_t budget_demoted_ = 0;
+};
+
+}  // namespace mlod

@@ -1,0 +1,67 @@
+// Min-heap of 64-bit collapse candidates with four children per node: half the levels of
+// a binary heap and the four children share a cache line. The keys are unique, so it pops
+// in exactly the order of any other exact min-heap. Internal to the mesh module.
+#pragma once
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace mlod {
+
+class CandidateHeap {
+public:
+    void reserve(size_t n) { items_.reserve(n); }
+    bool empty() const noexcept { return items_.empty(); }
+    // Before heapify(): gathers without ordering.
+    void pushUnordered(uint64_t key) { items_.push_back(key); }
+    void heapify() {
+        const size_t n = items_.size();
+        if (n < 2) return;
+        for (size_t i = (n - 2) / kArity + 1; i-- > 0;) siftDown(i, items_[i]);
+    }
+    void push(uint64_t key) {
+        size_t i = items_.size();
+        items_.push_back(key);
+        uint64_t* h = items_.data();
+        while (i > 0) {
+            const size_t parent = (i - 1) / kArity;
+            if (h[parent] <= key) break;
+            h[i] = h[parent];
+            i = parent;
+        }
+        h[i] = key;
+    }
+    uint64_t pop() {
+        const uint64_t top = items_[0];
+        const uint64_t last = items_.back();
+        items_.pop_back();
+        if (!items_.empty()) siftDown(0, last);
+        return top;
+    }
+
+private:
+    static constexpr size_t kArity = 4;
+    void siftDown(size_t i, uint64_t key) {
+        uint64_t* h = items_.data();
+        const size_t n = items_.size();
+        for (;;) {
+            const size_t first = kArity * i + 1;
+            if (first >= n) break;
+            size_t best = first;
+            uint64_t best_key = h[first];
+            const size_t end = first + kArity < n ? first + kArity : n;
+            for (size_t c = first + 1; c < end; ++c) {
+                const bool smaller = h[c] < best_key;
+                best = smaller ? c : best;
+                best_key = smaller ? h[c] : best_key;
+            }
+            if (key <= best_key) break;
+            h[i] = best_key;
+            i = best;
+        }
+        h[i] = key;
+    }
+    std::vector<uint64_t> items_;
+};
+
+}  // namespace mlod

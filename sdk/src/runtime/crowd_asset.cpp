@@ -1,0 +1,139 @@
+// Build of the crowd run-time's per-asset data: everything a frame reads, made once.
+#include "mlod/runtime/crowd_asset.hpp"
+
+#include <algorithm>
+
+#include "mlod/runtime/lod_control.hpp"
+
+namespace mlod {
+
+namespace {
+
+Result checkOptions(const CrowdAssetOptions& o, const char* context, const Logger& log) {
+    const uint32_t levels[3] = {o.skeleton_levels, o.motion_levels, o.mesh_levels};
+    const char* names[3] = {"skeleton", "motion", "mesh"};
+    for (uint32_t i = 0; i < 3; ++i)
+        if (levels[i] < 1 || levels[i] > kMaxLodLevels)
+            return fail(log, Result::InvalidArgument, "%s: crowd: %s level count %u outside 1..%u", context, names[i],
+                        levels[i], kMaxLodLevels);
+    if (o.influence_limit < 1 || o.influence_limit > kMaxInfluences)
+        return fail(log, Result::InvalidArgument, "%s: crowd: influence limit %u outside 1..%u", context,
+                    o.influence_limit, kMaxInfluences);
+    return Result::Ok;
+}
+
+// Ascending ids of the vertices a shared level's index buffer uses.
+void levelVertices(const SharedMeshLevels& shared, uint32_t level, uint32_t vertex_count, Array<uint8_t>& used,
+                   Array<uint32_t>& out) {
+    used.assign(vertex_count, 0);
+    const uint32_t* idx = shared.levelIndices(level);
+    const size_t n = static_cast<size_t>(shared.levelTriangleCount(level)) * 3;
+    for (size_t i = 0; i < n; ++i) used[idx[i]] = 1;
+    out.clear();
+    for (uint32_t v = 0; v < vertex_count; ++v)
+        if (used[v]) out.push_back(v);
+}
+
+}  // namespace
+
+CrowdAsset::CrowdAsset(MemoryResource* r)
+    : skeleton_(r), reduced_(r), motion_(r), motion_map_(r), mesh_(r), shared_(r), streams_(r), stream_merge_(r) {}
+
+Result CrowdAsset::build(const Asset& asset, const CrowdAssetOptions& options, const char* context,
+                         const Logger& log) {
+    if (!context) context = "asset";
+    Result res = checkOptions(options, context, log);
+    if (!ok(res)) return res;
+    if (asset.clips.empty())
+        return fail(log, Result::InvalidArgument, "%s: crowd: the asset has no clip to play", context);
+    if (asset.mesh.vertexCount() == 0 || asset.mesh.indices.empty())
+        return fail(log, Result::InvalidArgument, "%s: crowd: the asset has no skinned mesh", context);
+    MemoryResource* r = reduced_.get_allocator().resource();
+    asset_ = &asset;
+    options_ = options;
+
+    res = skeleton_.build(asset, log);
+    if (!ok(res)) return res;
+    const uint32_t joints = asset.skeleton.jointCount();
+    const uint32_t clips = static_cast<uint32_t>(asset.clips.size());
+    reduced_.clear();
+    reduced_.reserve(static_cast<size_t>(clips) * options.skeleton_levels);
+    for (uint32_t c = 0; c < clips; ++c)
+        for (uint32_t l = 0; l < options.skeleton_levels; ++l) {
+            reduced_.emplace_back(r);
+            reduced_.back().resize(joints);
+            const float t = options.skeleton_levels > 1
+                                ? static_cast<float>(l) / static_cast<float>(options.skeleton_levels - 1)
+                                : 0.0f;
+            res = skeleton_.extract(static_cast<int32_t>(c), t, reduced_.back(), log);
+            if (!ok(res)) return res;
+        }
+
+    motion_.clear();
+    motion_.reserve(clips);
+    motion_map_.assign(static_cast<size_t>(clips) * options.motion_levels, 0);
+    MotionLodOptions motion_options;
+    motion_options.tree = options.motion_tree;
+    motion_options.materialized_levels = options.motion_levels;
+    for (uint32_t c = 0; c < clips; ++c) {
+        motion_.emplace_back(r);
+        res = buildClipMotionLod(asset.skeleton, asset.clips[c], motion_options, log, motion_.back());
+        if (!ok(res)) return res;
+        for (uint32_t l = 0; l < options.motion_levels; ++l) {
+            const float alpha = options.motion_levels > 1
+                                    ? static_cast<float>(l) / static_cast<float>(options.motion_levels - 1)
+                                    : 0.0f;
+            motion_map_[static_cast<size_t>(c) * options.motion_levels + l] =
+                static_cast<uint8_t>(materializedLevelForAlpha(motion_.back(), alpha));
+        }
+    }
+
+    res = buildMeshLod(asset, options.mesh, context, log, mesh_);
+    if (!ok(res)) return res;
+    res = buildSharedMeshLevels(mesh_, options.mesh_levels, log, shared_);
+    if (!ok(res)) return res;
+    // Distinct joint merges over every (clip, skeleton level): levels that keep the same
+    // joints share their streams. Merge 0 is the identity (full skeleton).
+    Array<uint32_t> merges(r);  // distinct remaps, joints entries each
+    merges.resize(joints);
+    for (uint32_t j = 0; j < joints; ++j) merges[j] = j;
+    stream_merge_.assign(reduced_.size(), 0);
+    for (size_t i = 0; i < reduced_.size(); ++i) {
+        const ReducedSkeleton& rs = reduced_[i];
+        uint32_t found = static_cast<uint32_t>(merges.size() / joints);
+        for (uint32_t m = 0; m < merges.size() / joints; ++m)
+            if (std::equal(rs.remap.begin(), rs.remap.end(), merges.begin() + static_cast<std::ptrdiff_t>(m) * joints,
+                           [](uint16_t a, uint32_t b) { return a == b; })) {
+                found = m;
+                break;
+            }
+        if (found == merges.size() / joints) merges.insert(merges.end(), rs.remap.begin(), rs.remap.end());
+        stream_merge_[i] = found;
+    }
+    const uint32_t merge_count = static_cast<uint32_t>(merges.size() / joints);
+    streams_.clear();
+    streams_.reserve(static_cast<size_t>(merge_count) * options.mesh_levels);
+    Array<uint8_t> used(r);
+    Array<uint32_t> subset(r);
+    for (uint32_t m = 0; m < merge_count; ++m)
+        for (uint32_t l = 0; l < options.mesh_levels; ++l) {
+            levelVertices(shared_, l, mesh_.vertexCount(), used, subset);
+            SkinningStreamOptions stream_options;
+            stream_options.influence_limit = options.influence_limit;
+            stream_options.vertex_subset = subset.data();
+            stream_options.vertex_subset_count = static_cast<uint32_t>(subset.size());
+            if (m > 0) {
+                stream_options.joint_remap = &merges[static_cast<size_t>(m) * joints];
+                stream_options.joint_remap_size = joints;
+            }
+            streams_.emplace_back(r);
+            res = streams_.back().build(mesh_.vertices, joints, stream_options, context, log);
+            if (!ok(res)) return res;
+        }
+    level_count_[static_cast<uint32_t>(LodLayer::Skeleton)] = options.skeleton_levels;
+    level_count_[static_cast<uint32_t>(LodLayer::Mesh)] = options.mesh_levels;
+    level_count_[static_cast<uint32_t>(LodLayer::Motion)] = options.motion_levels;
+    return Result::Ok;
+}
+
+}  // namespace mlod

@@ -1,0 +1,204 @@
+// The crowd context's creation and character pool: every allocation the run-time makes
+// happens in create(); spawn/despawn only move slots between the free stack and the crowd.
+#include "mlod/runtime/crowd_context.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace mlod {
+
+namespace {
+
+constexpr uint32_t kSlotBits = 32;
+
+CharacterId makeId(uint32_t slot, uint32_t generation) noexcept {
+    return (static_cast<uint64_t>(generation) << kSlotBits) | slot;
+}
+
+size_t alignUp(size_t n, size_t a) noexcept { return (n + a - 1) / a * a; }
+
+}  // namespace
+
+CrowdContext::CrowdContext(MemoryResource* r)
+    : resource_(r), slots_(r), free_slots_(r), palettes_(r), mesh_states_(r), budget_live_(r),
+      budget_significance_(r), budget_costs_(r), budget_requested_(r), budget_levels_(r), budget_order_(r) {}
+
+Result CrowdContext::create(const CrowdAsset& asset, const CrowdContextOptions& options, const Logger& log) {
+    log_ = log;
+    if (options.max_characters < 1 || options.max_characters > kMaxCrowdCharacters)
+        return fail(log, Result::InvalidArgument, "crowd context: max_characters %u outside 1..%u",
+                    options.max_characters, kMaxCrowdCharacters);
+    if (options.mesh_mode != CrowdMeshMode::SharedLevels && options.mesh_mode != CrowdMeshMode::Incremental)
+        return fail(log, Result::InvalidArgument, "crowd context: unknown mesh mode %u",
+                    static_cast<uint32_t>(options.mesh_mode));
+    if (options.lod_layers > kLodLayerMaskAll)
+        return fail(log, Result::InvalidArgument, "crowd context: layer mask 0x%x has unknown bits", options.lod_layers);
+    if (options.max_update_interval < 1 || options.max_update_interval > 255)
+        return fail(log, Result::InvalidArgument, "crowd context: max_update_interval %u outside 1..255",
+                    options.max_update_interval);
+    if (options.rotation != RotationBlend::Slerp && options.rotation != RotationBlend::Nlerp)
+        return fail(log, Result::InvalidArgument, "crowd context: unknown rotation blend %u",
+                    static_cast<uint32_t>(options.rotation));
+    LodControlSettings settings;
+    settings.metric = options.metric;
+    settings.hysteresis = options.hysteresis;
+    for (uint32_t l = 0; l < kLodLayerCount; ++l) {
+        settings.range[l] = options.range[l];
+        settings.level_count[l] = asset.levelCount(l);
+    }
+    Result res = validateLodSettings(settings, log);
+    if (!ok(res)) return res;
+
+    asset_ = &asset;
+    options_ = options;
+    settings_ = settings;
+    kernels_ = selectKernels(options.isa);
+    joint_count_ = asset.jointCount();
+    const uint32_t n = options.max_characters;
+    slots_.assign(n, Slot{});
+    free_slots_.resize(n);
+    for (uint32_t i = 0; i < n; ++i) free_slots_[i] = n - 1 - i;  // slot 0 on top
+    live_count_ = 0;
+    palettes_.assign(static_cast<size_t>(n) * joint_count_, Mat4(1.0f));
+    mesh_states_.clear();
+    if (options.mesh_mode == CrowdMeshMode::Incremental) {
+        mesh_states_.reserve(n);
+        for (uint32_t i = 0; i < n; ++i) {
+            mesh_states_.emplace_back(resource_);
+            mesh_states_.back().init(asset.mesh());
+        }
+    }
+    uint32_t max_levels = 1;
+    for (uint32_t l = 0; l < kLodLayerCount; ++l) max_levels = std::max(max_levels, settings.level_count[l]);
+    budget_live_.resize(n);
+    budget_significance_.resize(n);
+    budget_costs_.resize(static_cast<size_t>(n) * max_levels);
+    budget_requested_.resize(n);
+    budget_levels_.resize(n);
+    budget_order_.resize(n);
+
+    // updateRange: locals + model matrices; skin: the kernels' palette rows. Aligned inside.
+    const size_t update = alignUp(sizeof(Transform) * joint_count_, 64) + sizeof(Mat4) * joint_count_;
+    size_t skin = 0;
+    for (uint32_t l = 0; l < asset.levelCount(static_cast<uint32_t>(LodLayer::Mesh)); ++l)
+        skin = std::max(skin, paletteScratchFloats(asset.levelStream(0, 0, l)) * sizeof(float));  // every stream: all joints
+    scratch_bytes_ = std::max(update, skin) + 64;
+    return Result::Ok;
+}
+
+size_t CrowdContext::stateBytesPerCharacter() const noexcept {
+    size_t bytes = sizeof(Slot) + sizeof(uint32_t);  // the slot and its free-stack entry
+    if (options_.mesh_mode == CrowdMeshMode::Incremental && asset_) {
+        const MeshLod& lod = asset_->mesh();
+        // MeshLodState: applied flags, active/slot triangle arrays, active/slot/ref vertex arrays.
+        bytes += sizeof(MeshLodState) + lod.recordCount() + 2 * sizeof(uint32_t) * lod.totalTriangleCount() +
+                 3 * sizeof(uint32_t) * lod.vertexCount();
+    }
+    return bytes;
+}
+
+Result CrowdContext::slotOf(CharacterId id, uint32_t* out_slot) const noexcept {
+    const uint32_t slot = static_cast<uint32_t>(id & 0xFFFFFFFFu);
+    const uint32_t generation = static_cast<uint32_t>(id >> kSlotBits);
+    if (!asset_) return fail(log_, Result::InvalidHandle, "crowd context: not created");
+    if (id == kNoCharacter || slot >= slots_.size() || !slots_[slot].alive || slots_[slot].generation != generation)
+        return fail(log_, Result::InvalidHandle, "crowd context: character id 0x%llx is stale or not from this context",
+                    static_cast<unsigned long long>(id));
+    *out_slot = slot;
+    return Result::Ok;
+}
+
+Result CrowdContext::checkDesc(const CharacterDesc& d) const noexcept {
+    if (d.clip >= asset_->clipCount())
+        return fail(log_, Result::InvalidArgument, "crowd context: clip %u of %u", d.clip, asset_->clipCount());
+    const float values[] = {d.time, d.speed, d.position.x, d.position.y, d.position.z, d.yaw, d.radius, d.bias};
+    const char* names[] = {"time", "speed", "position.x", "position.y", "position.z", "yaw", "radius", "bias"};
+    for (size_t i = 0; i < sizeof(values) / sizeof(values[0]); ++i)
+        if (!std::isfinite(values[i]))
+            return fail(log_, Result::InvalidArgument, "crowd context: character %s is not finite", names[i]);
+    if (!(d.radius > 0.0f))
+        return fail(log_, Result::InvalidArgument, "crowd context: character radius %g must be positive",
+                    static_cast<double>(d.radius));
+    if (std::fabs(d.bias) > kMaxLodBias)
+        return fail(log_, Result::InvalidArgument, "crowd context: character bias %g outside [-%g, %g]",
+                    static_cast<double>(d.bias), static_cast<double>(kMaxLodBias), static_cast<double>(kMaxLodBias));
+    return Result::Ok;
+}
+
+void CrowdContext::storeDesc(Slot& s, const CharacterDesc& d) noexcept {
+    if (s.clip != d.clip) s.cursor = MotionCursor{};
+    s.clip = d.clip;
+    s.time = d.time;
+    s.speed = d.speed;
+    s.loop = d.loop ? 1 : 0;
+    s.position = d.position;
+    s.yaw = d.yaw;
+    s.radius = d.radius;
+    s.bias = d.bias;
+    s.view_dependent = d.view_dependent ? 1 : 0;
+    s.needs_update = 1;
+}
+
+Result CrowdContext::spawn(const CharacterDesc& desc, CharacterId* out_id) noexcept {
+    if (!asset_) return fail(log_, Result::InvalidHandle, "crowd context: not created");
+    if (!out_id) return fail(log_, Result::InvalidArgument, "crowd context: spawn: out_id is null");
+    Result res = checkDesc(desc);
+    if (!ok(res)) return res;
+    if (free_slots_.empty())
+        return fail(log_, Result::InvalidArgument, "crowd context: the pool is full (%u characters)", slotCount());
+    const uint32_t slot = free_slots_.back();
+    free_slots_.pop_back();  // never reallocates: capacity was reserved at create
+    Slot& s = slots_[slot];
+    const uint32_t generation = s.generation;
+    s = Slot{};
+    s.generation = generation;
+    s.alive = 1;
+    s.clip = desc.clip;
+    storeDesc(s, desc);
+    if (!mesh_states_.empty()) mesh_states_[slot].setLevel(0);
+    ++live_count_;
+    *out_id = makeId(slot, generation);
+    return Result::Ok;
+}
+
+Result CrowdContext::despawn(CharacterId id) noexcept {
+    uint32_t slot = 0;
+    Result res = slotOf(id, &slot);
+    if (!ok(res)) return res;
+    Slot& s = slots_[slot];
+    s.alive = 0;
+    s.generation = s.generation == 0xFFFFFFFFu ? 1u : s.generation + 1u;  // 0 stays reserved for "no id"
+    free_slots_.push_back(slot);
+    --live_count_;
+    return Result::Ok;
+}
+
+Result CrowdContext::setCharacter(CharacterId id, const CharacterDesc& desc) noexcept {
+    uint32_t slot = 0;
+    Result res = slotOf(id, &slot);
+    if (!ok(res)) return res;
+    res = checkDesc(desc);
+    if (!ok(res)) return res;
+    storeDesc(slots_[slot], desc);
+    return Result::Ok;
+}
+
+Result CrowdContext::character(CharacterId id, CharacterDesc* out) const noexcept {
+    uint32_t slot = 0;
+    Result res = slotOf(id, &slot);
+    if (!ok(res)) return res;
+    if (!out) return fail(log_, Result::InvalidArgument, "crowd context: character: output is null");
+    const Slot& s = slots_[slot];
+    out->clip = s.clip;
+    out->time = s.time;
+    out->speed = s.speed;
+    out->loop = s.loop != 0;
+    out->position = s.position;
+    out->yaw = s.yaw;
+    out->radius = s.radius;
+    out->bias = s.bias;
+    out->view_dependent = s.view_dependent != 0;
+    return Result::Ok;
+}
+
+}  // namespace mlod

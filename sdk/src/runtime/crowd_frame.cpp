@@ -1,0 +1,188 @@
+// One crowd frame: beginFrame (controller, playback, budget: one thread) and updateRange
+// (motion, reduced skeleton, palette, mesh level: any thread, disjoint slots). No allocation.
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+#include "mlod/runtime/crowd_context.hpp"
+#include "mlod/skeleton/skeleton_pose.hpp"
+
+namespace mlod {
+
+namespace {
+
+constexpr uint32_t kSkeleton = static_cast<uint32_t>(LodLayer::Skeleton);
+constexpr uint32_t kMesh = static_cast<uint32_t>(LodLayer::Mesh);
+constexpr uint32_t kMotion = static_cast<uint32_t>(LodLayer::Motion);
+
+void* alignPointer(void* p, size_t a) noexcept {
+    const uintptr_t u = reinterpret_cast<uintptr_t>(p);
+    return reinterpret_cast<void*>((u + a - 1) / a * a);
+}
+
+float advanceTime(float time, float step, float duration, bool loop) noexcept {
+    time += step;
+    // Looping keeps the time inside one cycle so float precision does not erode over hours.
+    if (loop && duration > 0.0f) {
+        time = std::fmod(time, duration);
+        if (time < 0.0f) time += duration;
+    }
+    return time;
+}
+
+}  // namespace
+
+Result CrowdContext::beginFrame(const CrowdFrame& frame) noexcept {
+    if (!asset_) return fail(log_, Result::InvalidHandle, "crowd context: not created");
+    Result res = validateLodCamera(frame.camera, settings_.metric, log_);
+    if (!ok(res)) return res;
+    if (!(frame.dt >= 0.0f) || !std::isfinite(frame.dt))
+        return fail(log_, Result::InvalidArgument, "crowd frame: dt %g must be finite and >= 0",
+                    static_cast<double>(frame.dt));
+    if (static_cast<uint32_t>(frame.budget) > static_cast<uint32_t>(CrowdBudget::SkinnedVertices))
+        return fail(log_, Result::InvalidArgument, "crowd frame: unknown budget kind %u",
+                    static_cast<uint32_t>(frame.budget));
+    frame_eye_ = frame.camera.eye;
+    ++frame_index_;
+    const uint32_t motion_levels = settings_.level_count[kMotion];
+    const uint32_t max_interval = std::max(1u, std::min(options_.max_update_interval, 255u));
+    const Asset& asset = asset_->asset();
+    for (Slot& s : slots_) {
+        if (!s.alive) continue;
+        s.time = advanceTime(s.time, frame.dt * s.speed, asset.clips[s.clip].duration, s.loop != 0);
+        const LodAlphas alphas = computeLodAlphas(settings_, frame.camera, LodCharacter{s.position, s.radius, s.bias});
+        for (uint32_t l = 0; l < kLodLayerCount; ++l) {
+            const bool driven = (options_.lod_layers >> l) & 1u;
+            const float alpha = driven ? alphas.alpha[l] : 0.0f;
+            const uint32_t level =
+                driven ? lodLevelWithHysteresis(alpha, settings_.level_count[l], settings_.hysteresis, s.hysteresis.level[l])
+                       : 0u;
+            s.hysteresis.level[l] = static_cast<uint8_t>(level);
+            s.level[l] = static_cast<uint8_t>(level);
+            s.alpha[l] = alpha;
+        }
+        s.interval = static_cast<uint8_t>(
+            motion_levels > 1 ? 1u + (s.level[kMotion] * (max_interval - 1) + (motion_levels - 1) / 2) / (motion_levels - 1)
+                              : 1u);
+    }
+    applyBudget(frame);
+    return Result::Ok;
+}
+
+void CrowdContext::applyBudget(const CrowdFrame& frame) noexcept {
+    budget_feasible_ = true;
+    budget_demoted_ = 0;
+    if (frame.budget == CrowdBudget::None) return;
+    const uint32_t layer = frame.budget == CrowdBudget::Joints ? kSkeleton : kMesh;
+    const uint32_t levels = settings_.level_count[layer];
+    const bool driven = (options_.lod_layers >> layer) & 1u;
+    uint32_t m = 0;
+    uint64_t full_cost = 0;
+    for (uint32_t slot = 0; slot < slots_.size(); ++slot) {
+        const Slot& s = slots_[slot];
+        if (!s.alive) continue;
+        budget_live_[m] = slot;
+        budget_significance_[m] = -biasedDistance(glm::length(s.position - frame_eye_), s.bias);
+        budget_requested_[m] = s.level[layer];
+        uint32_t* row = &budget_costs_[static_cast<size_t>(m) * levels];
+        for (uint32_t l = 0; l < levels; ++l) {
+            uint32_t cost = 0;
+            if (frame.budget == CrowdBudget::Joints) cost = asset_->reducedSkeleton(s.clip, l).kept_count;
+            else if (frame.budget == CrowdBudget::Triangles) cost = asset_->sharedLevels().levelTriangleCount(l);
+            else cost = asset_->levelVertexCount(l);
+            row[l] = l > 0 ? std::min(row[l - 1], cost) : cost;  // the allocator wants non-increasing rows
+        }
+        full_cost += row[0];
+        ++m;
+    }
+    if (m == 0) return;
+    if (!driven) {  // a layer held at full detail is not demoted; only report whether it fits
+        budget_feasible_ = full_cost <= frame.budget_limit;
+        return;
+    }
+    LodBudgetJob job;
+    job.significance = budget_significance_.data();
+    job.level_costs = budget_costs_.data();
+    job.requested_levels = budget_requested_.data();
+    job.character_count = m;
+    job.level_count = levels;
+    job.budget = frame.budget_limit;
+    job.scratch = budget_order_.data();
+    job.out_levels = budget_levels_.data();
+    LodBudgetReport report;
+    // Inputs are ours and valid; the only failure is an infeasible budget (levels still written).
+    allocateLodBudget(job, Logger{}, &report);
+    budget_feasible_ = report.feasible;
+    budget_demoted_ = report.demoted_count;
+    for (uint32_t i = 0; i < m; ++i) slots_[budget_live_[i]].level[layer] = budget_levels_[i];
+}
+
+Result CrowdContext::updateRange(uint32_t first, uint32_t count, void* scratch, size_t scratch_bytes) noexcept {
+    if (!asset_) return fail(log_, Result::InvalidHandle, "crowd context: not created");
+    if (first > slotCount() || count > slotCount() - first)
+        return fail(log_, Result::InvalidArgument, "crowd update: range [%u, %u + %u) outside the %u slots", first, first,
+                    count, slotCount());
+    if (!scratch || scratch_bytes < scratch_bytes_)
+        return fail(log_, Result::InvalidArgument, "crowd update: scratch of %zu bytes, %zu needed",
+                    scratch ? scratch_bytes : size_t{0}, scratch_bytes_);
+    Transform* locals = static_cast<Transform*>(alignPointer(scratch, 64));
+    Mat4* model = static_cast<Mat4*>(
+        alignPointer(reinterpret_cast<unsigned char*>(locals) + sizeof(Transform) * joint_count_, 64));
+    for (uint32_t slot = first; slot < first + count; ++slot) {
+        Slot& s = slots_[slot];
+        if (!s.alive) continue;
+        // Update-rate LoD: re-pose on the character's stagger frame, or at once when its
+        // levels or desc changed (so outputs never mix levels).
+        const bool relevelled = std::memcmp(s.level, s.posed_level, sizeof(s.level)) != 0;
+        s.updated = s.needs_update || relevelled || (frame_index_ + slot) % s.interval == 0;
+        if (s.updated) updateCharacter(slot, locals, model);
+    }
+    return Result::Ok;
+}
+
+void CrowdContext::updateCharacter(uint32_t slot, Transform* locals, Mat4* model) noexcept {
+    Slot& s = slots_[slot];
+    std::memcpy(s.posed_level, s.level, sizeof(s.level));
+    s.needs_update = 0;
+    const ReducedSkeleton& reduced = asset_->reducedSkeleton(s.clip, s.level[kSkeleton]);
+    const MotionKeys& keys = asset_->motionKeys(s.clip, s.level[kMotion]);
+    MotionSampleOptions sample;
+    sample.loop = s.loop != 0;
+    sample.rotation = options_.rotation;
+    sampleMotionJoints(keys, s.time, sample, &s.cursor, reduced.kept.data(), reduced.kept_count, locals);
+    reducedLocalToModel(asset_->skeletonLod().graph(), reduced, locals, model);
+    reducedSkinningPalette(asset_->asset().skeleton, reduced, model,
+                           &palettes_[static_cast<size_t>(slot) * joint_count_]);
+
+    const SharedMeshLevels& shared = asset_->sharedLevels();
+    const uint32_t mesh_level = s.level[kMesh];
+    if (mesh_states_.empty()) {
+        s.mesh_records = shared.record_level[mesh_level];
+        s.triangles = shared.levelTriangleCount(mesh_level);
+        s.vertices = asset_->levelVertexCount(mesh_level);
+        return;
+    }
+    // Incremental: the record level follows alpha continuously; a budget demotion (a level
+    // coarser than the controller's own) caps it at that shared level's record count.
+    MeshLodState& state = mesh_states_[slot];
+    const MeshLod& lod = asset_->mesh();
+    const uint32_t coarsest = shared.record_level[shared.levelCount() - 1];
+    uint32_t target = static_cast<uint32_t>(std::lround(static_cast<double>(s.alpha[kMesh]) * coarsest));
+    if (s.level[kMesh] > s.hysteresis.level[kMesh]) target = std::max(target, shared.record_level[mesh_level]);
+    target = std::min(target, lod.recordCount());
+    if (s.view_dependent) {
+        // The eye in the character's bind space: undo the yaw about +Y around its position.
+        const Vec3 d = frame_eye_ - s.position;
+        const float c = std::cos(s.yaw), sn = std::sin(s.yaw);
+        MeshLodView view;
+        view.eye = Vec3(c * d.x - sn * d.z, d.y, sn * d.x + c * d.z);
+        state.setViewDependent(lod.triangleCountAtLevel(target), view);
+    } else {
+        state.setLevel(target);
+    }
+    s.mesh_records = state.appliedCount();
+    s.triangles = state.triangleCount();
+    s.vertices = state.vertexCount();
+}
+
+}  // namespace mlod

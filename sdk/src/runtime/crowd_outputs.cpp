@@ -1,0 +1,180 @@
+// What a crowd frame hands the host: per-character LoD, palettes, index buffers, CPU
+// Power-Skinned vertices, and crowd-wide totals. Reads only; no allocation.
+#include <cmath>
+
+#include "mlod/runtime/crowd_context.hpp"
+
+namespace mlod {
+
+namespace {
+
+constexpr uint32_t kMesh = static_cast<uint32_t>(LodLayer::Mesh);
+
+// Linear blend skinning of the listed vertices of `mesh` (all kMaxInfluences slots), written
+// at their ids: the Incremental mode's active vertex list changes every frame, so it is
+// skinned per vertex instead of through a prebuilt stream.
+void skinVertexList(const SkinnedMesh& mesh, const uint32_t* vertices, uint32_t count, const Mat4* palette,
+                    const SkinningOutput& out) noexcept {
+    unsigned char* positions = reinterpret_cast<unsigned char*>(out.positions);
+    unsigned char* normals = reinterpret_cast<unsigned char*>(out.normals);
+    for (uint32_t i = 0; i < count; ++i) {
+        const uint32_t v = vertices[i];
+        Mat4 m(0.0f);
+        for (uint32_t k = 0; k < kMaxInfluences; ++k) {
+            const float w = mesh.weights[static_cast<size_t>(v) * kMaxInfluences + k];
+            if (w > 0.0f) m += palette[mesh.joints[static_cast<size_t>(v) * kMaxInfluences + k]] * w;
+        }
+        const Vec3 p = Vec3(m * Vec4(mesh.positions[v], 1.0f));
+        float* po = reinterpret_cast<float*>(positions + static_cast<size_t>(v) * out.position_stride);
+        po[0] = p.x, po[1] = p.y, po[2] = p.z;
+        if (normals) {
+            Vec3 n = glm::mat3(m) * mesh.normals[v];
+            const float len = std::sqrt(glm::dot(n, n));
+            if (len > 0.0f) n /= len;
+            float* no = reinterpret_cast<float*>(normals + static_cast<size_t>(v) * out.normal_stride);
+            no[0] = n.x, no[1] = n.y, no[2] = n.z;
+        }
+    }
+}
+
+template <typename Index>
+Result writeLevelIndices(const uint32_t* indices, size_t count, Index* out, size_t capacity, size_t* out_written,
+                         uint32_t vertex_count, const Logger& log) noexcept {
+    if (!out || capacity < count)
+        return fail(log, Result::InvalidArgument, "crowd indices: capacity %zu below %zu", out ? capacity : size_t{0},
+                    count);
+    if (sizeof(Index) == 2 && vertex_count > 65536)
+        return fail(log, Result::InvalidArgument, "crowd indices: %u vertices do not fit 16-bit indices", vertex_count);
+    for (size_t i = 0; i < count; ++i) out[i] = static_cast<Index>(indices[i]);
+    if (out_written) *out_written = count;
+    return Result::Ok;
+}
+
+}  // namespace
+
+Result CrowdContext::characterLod(CharacterId id, CharacterLod* out) const noexcept {
+    uint32_t slot = 0;
+    Result res = slotOf(id, &slot);
+    if (!ok(res)) return res;
+    if (!out) return fail(log_, Result::InvalidArgument, "crowd context: character LoD: output is null");
+    const Slot& s = slots_[slot];
+    for (uint32_t l = 0; l < kLodLayerCount; ++l) {
+        out->level[l] = s.posed_level[l];
+        out->alpha[l] = s.alpha[l];
+    }
+    out->kept_joints = asset_->reducedSkeleton(s.clip, s.posed_level[static_cast<uint32_t>(LodLayer::Skeleton)]).kept_count;
+    out->motion_keys = asset_->motionKeys(s.clip, s.posed_level[static_cast<uint32_t>(LodLayer::Motion)]).keyCount();
+    out->triangles = s.triangles;
+    out->vertices = s.vertices;
+    out->mesh_records = s.mesh_records;
+    out->update_interval = s.interval;
+    out->updated = s.updated != 0;
+    return Result::Ok;
+}
+
+Result CrowdContext::palette(CharacterId id, const Mat4** out_palette) const noexcept {
+    uint32_t slot = 0;
+    Result res = slotOf(id, &slot);
+    if (!ok(res)) return res;
+    if (!out_palette) return fail(log_, Result::InvalidArgument, "crowd context: palette: output is null");
+    *out_palette = &palettes_[static_cast<size_t>(slot) * joint_count_];
+    return Result::Ok;
+}
+
+template <typename Index>
+static Result writeCharacterIndices(const CrowdContext& ctx, const MeshLodState* state, uint32_t level, Index* out,
+                                    size_t capacity, size_t* out_written, const Logger& log) noexcept {
+    if (state) {
+        const Result res = state->writeIndices(out, capacity, out_written);
+        if (!ok(res))
+            return fail(log, res, "crowd indices: capacity %zu below %u, or 16-bit indices too small", capacity,
+                        3 * state->triangleCount());
+        return res;
+    }
+    const SharedMeshLevels& shared = ctx.asset()->sharedLevels();
+    return writeLevelIndices(shared.levelIndices(level), static_cast<size_t>(shared.levelTriangleCount(level)) * 3, out,
+                             capacity, out_written, ctx.vertexBufferSize(), log);
+}
+
+Result CrowdContext::writeIndices(CharacterId id, uint32_t* out, size_t capacity, size_t* out_written) const noexcept {
+    uint32_t slot = 0;
+    Result res = slotOf(id, &slot);
+    if (!ok(res)) return res;
+    return writeCharacterIndices(*this, mesh_states_.empty() ? nullptr : &mesh_states_[slot], slots_[slot].posed_level[kMesh],
+                                 out, capacity, out_written, log_);
+}
+
+Result CrowdContext::writeIndices(CharacterId id, uint16_t* out, size_t capacity, size_t* out_written) const noexcept {
+    uint32_t slot = 0;
+    Result res = slotOf(id, &slot);
+    if (!ok(res)) return res;
+    return writeCharacterIndices(*this, mesh_states_.empty() ? nullptr : &mesh_states_[slot], slots_[slot].posed_level[kMesh],
+                                 out, capacity, out_written, log_);
+}
+
+Result CrowdContext::skin(CharacterId id, void* scratch, size_t scratch_bytes, const SkinningOutput& output,
+                          uint32_t vertex_capacity) const noexcept {
+    uint32_t slot = 0;
+    Result res = slotOf(id, &slot);
+    if (!ok(res)) return res;
+    if (vertex_capacity < vertexBufferSize())
+        return fail(log_, Result::InvalidArgument, "crowd skin: output holds %u vertices, the vertex buffer has %u",
+                    vertex_capacity, vertexBufferSize());
+    if (output.order != SkinOutputOrder::Original)
+        return fail(log_, Result::InvalidArgument, "crowd skin: only vertex-id output order is supported");
+    const Mat4* pal = &palettes_[static_cast<size_t>(slot) * joint_count_];
+    if (!mesh_states_.empty()) {
+        const MeshLod& lod = asset_->mesh();
+        if (!output.positions || output.position_stride < 3 * sizeof(float) ||
+            (output.normals && (!lod.vertices.hasNormals() || output.normal_stride < 3 * sizeof(float))))
+            return fail(log_, Result::InvalidArgument,
+                        "crowd skin: null positions, a stride below 12 bytes, or normals the mesh does not have");
+        const MeshLodState& state = mesh_states_[slot];
+        skinVertexList(lod.vertices, state.activeVertices(), state.vertexCount(), pal, output);
+        return Result::Ok;
+    }
+    if (!scratch || scratch_bytes < scratch_bytes_)
+        return fail(log_, Result::InvalidArgument, "crowd skin: scratch of %zu bytes, %zu needed",
+                    scratch ? scratch_bytes : size_t{0}, scratch_bytes_);
+    SkinningJob job;
+    const Slot& s = slots_[slot];
+    job.stream = &asset_->levelStream(s.clip, s.posed_level[static_cast<uint32_t>(LodLayer::Skeleton)],
+                                      s.posed_level[kMesh]);
+    job.palette = pal;
+    job.palette_size = joint_count_;
+    const uintptr_t u = reinterpret_cast<uintptr_t>(scratch);
+    job.palette_scratch = reinterpret_cast<float*>((u + 63) / 64 * 64);
+    job.output = output;
+    return skinWith(kernels_, job, log_);
+}
+
+CrowdStats CrowdContext::stats() const noexcept {
+    CrowdStats st;
+    if (!asset_) return st;
+    const uint32_t full_triangles = asset_->mesh().source_triangle_count;
+    const uint32_t full_vertices = asset_->mesh().source_vertex_count;
+    for (const Slot& s : slots_) {
+        if (!s.alive) continue;
+        ++st.characters;
+        st.full_joints += joint_count_;
+        st.triangles += s.triangles;
+        st.full_triangles += full_triangles;
+        st.full_vertices += full_vertices;
+        if (!s.updated) continue;  // kept last frame's pose: no joint evaluated, nothing to skin
+        ++st.updated;
+        st.joints += asset_->reducedSkeleton(s.clip, s.posed_level[static_cast<uint32_t>(LodLayer::Skeleton)]).kept_count;
+        st.vertices += s.vertices;
+    }
+    st.budget_feasible = budget_feasible_;
+    st.budget_demoted = budget_demoted_;
+    return st;
+}
+
+void CrowdContext::levelHistogram(LodLayer layer, uint32_t* out_counts) const noexcept {
+    const uint32_t l = static_cast<uint32_t>(layer);
+    for (uint32_t i = 0; i < settings_.level_count[l]; ++i) out_counts[i] = 0;
+    for (const Slot& s : slots_)
+        if (s.alive) ++out_counts[s.posed_level[l]];
+}
+
+}  // namespace mlod

@@ -1,0 +1,451 @@
+/* The crowd context through mlod.h only (C99): a crowd runs frames with no allocation,
+ * LoD follows distance, outputs are consistent, ids are checked, every bad argument fails
+ * as documented, and creation survives running out of memory at any point. Run with no
+ * argument for every test, or with a test name (ctest registers each). */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "capi_test_util.h"
+
+#define CESIUM_MAN MLOD_TEST_ASSET_DIR "/cesium-man/CesiumMan.glb"
+
+static mlod_asset* load_cesium(test_state* t) {
+    mlod_asset_load_desc desc;
+    mlod_asset* asset = NULL;
+    MLOD_INIT(&desc);
+    desc.path = CESIUM_MAN;
+    CHECK_RESULT(t, mlod_asset_load(&desc, MLOD_HEADER_VERSION, &asset), MLOD_OK);
+    return asset;
+}
+
+static mlod_context* make_context(test_state* t, const mlod_asset* asset, uint32_t max_characters, uint32_t mesh_mode,
+                                  counting_heap* heap, captured_log* log) {
+    mlod_context_desc desc;
+    mlod_context* ctx = NULL;
+    MLOD_INIT(&desc);
+    desc.max_characters = max_characters;
+    desc.mesh_mode = mesh_mode;
+    if (heap) desc.allocator = counting_allocator(heap);
+    if (log) desc.logger = capturing_logger(log);
+    CHECK_RESULT(t, mlod_context_create(asset, &desc, MLOD_HEADER_VERSION, &ctx), MLOD_OK);
+    return ctx;
+}
+
+static void frame_at(mlod_frame_desc* f, float x, float y, float z, float dt) {
+    MLOD_INIT(f);
+    f->eye[0] = x;
+    f->eye[1] = y;
+    f->eye[2] = z;
+    f->dt = dt;
+}
+
+/* 30 characters in a row from 1 to 117 m, 60 frames with a camera walking along them. */
+static void crowd_mode(test_state* t, uint32_t mesh_mode) {
+    enum { kCount = 30 };
+    mlod_asset* asset = load_cesium(t);
+    counting_heap heap;
+    mlod_context* ctx;
+    mlod_context_info info;
+    mlod_character_id ids[kCount];
+    mlod_frame_desc frame;
+    mlod_frame_stats stats;
+    void* scratch = NULL;
+    float *positions = NULL, *interleaved = NULL, *palette = NULL, *bind = NULL;
+    uint32_t* indices = NULL;
+    uint16_t* indices16 = NULL;
+    uint32_t histogram[8];
+    uint32_t i, f, count = 0, count16 = 0, previous_triangles = 0xFFFFFFFFu;
+    long allocs_after_create;
+    counting_heap_init(&heap);
+    ctx = asset ? make_context(t, asset, kCount, mesh_mode, &heap, NULL) : NULL;
+    if (!ctx) goto done;
+    MLOD_INIT(&info);
+    CHECK_RESULT(t, mlod_context_get_info(ctx, &info), MLOD_OK);
+    CHECK(t, info.max_characters == kCount && info.live_characters == 0 && info.joint_count == 19);
+    CHECK(t, info.vertex_buffer_size >= 3273 && info.max_index_count == 3 * 4672);
+    CHECK(t, info.level_count[0] == 4 && info.level_count[1] == 4 && info.level_count[2] == 4);
+    CHECK(t, info.scratch_size > 0 && info.isa >= MLOD_ISA_SCALAR);
+    if (mesh_mode == MLOD_CROWD_MESH_SHARED_LEVELS) CHECK(t, info.state_bytes_per_character <= 512);
+    for (i = 0; i < kCount; ++i) {
+        mlod_character_desc d;
+        MLOD_INIT(&d);
+        d.position[0] = 1.0f + 4.0f * (float)i;
+        d.time = 0.05f * (float)i;
+        d.flags = (i % 4 == 0) ? MLOD_CHARACTER_VIEW_DEPENDENT : 0u;
+        CHECK_RESULT(t, mlod_character_create(ctx, &d, &ids[i]), MLOD_OK);
+    }
+    scratch = malloc(info.scratch_size);
+    positions = (float*)malloc(sizeof(float) * 3 * info.vertex_buffer_size);
+    interleaved = (float*)calloc((size_t)8 * info.vertex_buffer_size, sizeof(float));
+    bind = (float*)malloc(sizeof(float) * 3 * info.vertex_buffer_size);
+    palette = (float*)malloc(sizeof(float) * 16 * info.joint_count);
+    indices = (uint32_t*)malloc(sizeof(uint32_t) * info.max_index_count);
+    indices16 = (uint16_t*)malloc(sizeof(uint16_t) * info.max_index_count);
+    CHECK_RESULT(t, mlod_context_get_vertex_buffer(ctx, bind, NULL, NULL, NULL, NULL, info.vertex_buffer_size), MLOD_OK);
+    allocs_after_create = heap.total_allocs;
+    for (f = 0; f < 60; ++f) {
+        frame_at(&frame, -20.0f + (float)f, 1.7f, 3.0f, 1.0f / 30.0f);
+        CHECK_RESULT(t, mlod_context_begin_frame(ctx, &frame), MLOD_OK);
+        CHECK_RESULT(t, mlod_context_update_range(ctx, 0, 13, scratch, info.scratch_size), MLOD_OK);
+        CHECK_RESULT(t, mlod_context_update_range(ctx, 13, kCount - 13, scratch, info.scratch_size), MLOD_OK);
+    }
+    CHECK(t, heap.total_allocs == allocs_after_create); /* frames allocate nothing */
+
+    /* Per character: levels never get finer with distance (the camera ends at x = 39). */
+    for (i = 0; i < kCount; ++i) {
+        mlod_character_lod lod;
+        MLOD_INIT(&lod);
+        CHECK_RESULT(t, mlod_character_get_lod(ctx, ids[i], &lod), MLOD_OK);
+        CHECK(t, lod.kept_joints >= 1 && lod.kept_joints <= info.joint_count);
+        if (1.0f + 4.0f * (float)i > 39.0f) {
+            CHECK(t, lod.triangles <= previous_triangles);
+            previous_triangles = lod.triangles;
+        }
+        CHECK_RESULT(t, mlod_character_write_indices(ctx, ids[i], 4, indices, info.max_index_count, &count), MLOD_OK);
+        CHECK_RESULT(t, mlod_character_write_indices(ctx, ids[i], 2, indices16, info.max_index_count, &count16),
+                     MLOD_OK);
+        CHECK(t, count == 3 * lod.triangles && count16 == count);
+        CHECK(t, count == 0 || (indices[0] == indices16[0] && indices[count - 1] == indices16[count - 1]));
+    }
+    CHECK(t, previous_triangles < 4672); /* the far end is reduced */
+
+    /* Skinning into a tight and an interleaved buffer gives the same positions. */
+    CHECK_RESULT(t,
+                 mlod_character_skin(ctx, ids[kCount - 1], scratch, info.scratch_size, positions, 12, NULL, 0,
+                                     info.vertex_buffer_size),
+                 MLOD_OK);
+    CHECK_RESULT(t,
+                 mlod_character_skin(ctx, ids[kCount - 1], scratch, info.scratch_size, interleaved, 32,
+                                     interleaved + 3, 32, info.vertex_buffer_size),
+                 MLOD_OK);
+    CHECK_RESULT(t, mlod_character_write_indices(ctx, ids[kCount - 1], 4, indices, info.max_index_count, &count),
+                 MLOD_OK);
+    {
+        int same = 1, unit = 1, moved = 0;
+        for (i = 0; i < count; ++i) {
+            const uint32_t v = indices[i];
+            const float* p = positions + 3 * v;
+            const float* q = interleaved + 8 * v;
+            const float nl = sqrtf(q[3] * q[3] + q[4] * q[4] + q[5] * q[5]);
+            same &= p[0] == q[0] && p[1] == q[1] && p[2] == q[2];
+            unit &= fabsf(nl - 1.0f) < 1e-3f;
+            moved |= fabsf(p[0] - bind[3 * v]) > 1e-4f || fabsf(p[2] - bind[3 * v + 2]) > 1e-4f;
+        }
+        CHECK(t, same && unit && moved);
+    }
+    CHECK_RESULT(t, mlod_character_get_palette(ctx, ids[0], palette, info.joint_count), MLOD_OK);
+    CHECK(t, palette[15] == 1.0f); /* column-major 4x4: the last element of an affine matrix */
+
+    MLOD_INIT(&stats);
+    CHECK_RESULT(t, mlod_context_get_stats(ctx, &stats), MLOD_OK);
+    CHECK(t, stats.characters == kCount && stats.full_joints == 19u * kCount && stats.full_triangles == 4672u * kCount);
+    CHECK(t, stats.joints < stats.full_joints && stats.triangles < stats.full_triangles);
+    for (i = 0; i < MLOD_LAYER_COUNT; ++i) {
+        uint32_t l, total = 0;
+        CHECK_RESULT(t, mlod_context_get_level_histogram(ctx, i, histogram, 8), MLOD_OK);
+        for (l = 0; l < info.level_count[i]; ++l) total += histogram[l];
+        CHECK(t, total == kCount);
+        CHECK(t, histogram[0] > 0 && histogram[info.level_count[i] - 1] > 0);
+    }
+    CHECK(t, heap.total_allocs == allocs_after_create);
+done:
+    free(scratch);
+    free(positions);
+    free(interleaved);
+    free(bind);
+    free(palette);
+    free(indices);
+    free(indices16);
+    CHECK_RESULT(t, mlod_context_destroy(ctx), MLOD_OK);
+    CHECK(t, heap.live_blocks == 0 && heap.size_mismatches == 0);
+    mlod_asset_destroy(asset);
+}
+
+static void test_context_crowd(test_state* t) {
+    crowd_mode(t, MLOD_CROWD_MESH_SHARED_LEVELS);
+    crowd_mode(t, MLOD_CROWD_MESH_INCREMENTAL);
+}
+
+static void test_context_budget(test_state* t) {
+    mlod_asset* asset = load_cesium(t);
+    mlod_context* ctx = asset ? make_context(t, asset, 10, 0, NULL, NULL) : NULL;
+    mlod_context_info info;
+    mlod_frame_desc frame;
+    mlod_frame_stats stats;
+    void* scratch = NULL;
+    uint32_t i;
+    if (!ctx) goto done;
+    MLOD_INIT(&info);
+    CHECK_RESULT(t, mlod_context_get_info(ctx, &info), MLOD_OK);
+    scratch = malloc(info.scratch_size);
+    for (i = 0; i < 10; ++i) {
+        mlod_character_desc d;
+        mlod_character_id id;
+        MLOD_INIT(&d);
+        d.position[2] = 0.2f * (float)i;
+        CHECK_RESULT(t, mlod_character_create(ctx, &d, &id), MLOD_OK);
+    }
+    frame_at(&frame, 0.0f, 0.0f, 0.0f, 0.0f);
+    frame.budget = MLOD_BUDGET_TRIANGLES;
+    frame.budget_limit = 10u * 4672u / 2u;
+    CHECK_RESULT(t, mlod_context_begin_frame(ctx, &frame), MLOD_OK);
+    CHECK_RESULT(t, mlod_context_update_range(ctx, 0, 10, scratch, info.scratch_size), MLOD_OK);
+    MLOD_INIT(&stats);
+    CHECK_RESULT(t, mlod_context_get_stats(ctx, &stats), MLOD_OK);
+    CHECK(t, stats.budget_feasible == 1 && stats.triangles <= frame.budget_limit && stats.budget_demoted > 0);
+    frame.budget_limit = 1;
+    CHECK_RESULT(t, mlod_context_begin_frame(ctx, &frame), MLOD_OK);
+    CHECK_RESULT(t, mlod_context_update_range(ctx, 0, 10, scratch, info.scratch_size), MLOD_OK);
+    CHECK_RESULT(t, mlod_context_get_stats(ctx, &stats), MLOD_OK);
+    CHECK(t, stats.budget_feasible == 0);
+done:
+    free(scratch);
+    mlod_context_destroy(ctx);
+    mlod_asset_destroy(asset);
+}
+
+static void test_context_ids(test_state* t) {
+    mlod_asset* asset = load_cesium(t);
+    captured_log log;
+    mlod_context* ctx;
+    mlod_context* other;
+    mlod_character_desc d;
+    mlod_character_id a = MLOD_CHARACTER_NONE, b = MLOD_CHARACTER_NONE, c = MLOD_CHARACTER_NONE;
+    mlod_character_lod lod;
+    captured_log_init(&log);
+    ctx = asset ? make_context(t, asset, 2, 0, NULL, &log) : NULL;
+    other = asset ? make_context(t, asset, 2, 0, NULL, NULL) : NULL;
+    if (!ctx || !other) goto done;
+    MLOD_INIT(&d);
+    MLOD_INIT(&lod);
+    CHECK_RESULT(t, mlod_character_create(ctx, &d, &a), MLOD_OK);
+    CHECK(t, a != MLOD_CHARACTER_NONE);
+    CHECK_RESULT(t, mlod_character_destroy(ctx, a), MLOD_OK);
+    CHECK_RESULT(t, mlod_character_create(ctx, &d, &b), MLOD_OK);
+    CHECK(t, a != b);
+    CHECK_RESULT(t, mlod_character_get_lod(ctx, a, &lod), MLOD_ERROR_INVALID_HANDLE);
+    CHECK(t, captured_log_contains(&log, "stale"));
+    CHECK_RESULT(t, mlod_character_destroy(ctx, a), MLOD_ERROR_INVALID_HANDLE);
+    CHECK_RESULT(t, mlod_character_set(ctx, a, &d), MLOD_ERROR_INVALID_HANDLE);
+    CHECK_RESULT(t, mlod_character_get_lod(ctx, MLOD_CHARACTER_NONE, &lod), MLOD_ERROR_INVALID_HANDLE);
+    CHECK_RESULT(t, mlod_character_get_lod(ctx, b ^ 0xFFFFull, &lod), MLOD_ERROR_INVALID_HANDLE);
+    CHECK_RESULT(t, mlod_character_get_lod(ctx, b + (7ull << 32), &lod), MLOD_ERROR_INVALID_HANDLE);
+    CHECK_RESULT(t, mlod_character_create(other, &d, &c), MLOD_OK);
+    CHECK_RESULT(t, mlod_character_get_lod(ctx, c + (3ull << 32), &lod), MLOD_ERROR_INVALID_HANDLE);
+    CHECK_RESULT(t, mlod_character_get_lod(ctx, b, &lod), MLOD_OK);
+    CHECK_RESULT(t, mlod_character_get_lod((const mlod_context*)asset, b, &lod), MLOD_ERROR_INVALID_HANDLE);
+done:
+    CHECK_RESULT(t, mlod_context_destroy(ctx), MLOD_OK);
+    CHECK_RESULT(t, mlod_context_destroy(other), MLOD_OK);
+    CHECK_RESULT(t, mlod_context_destroy(NULL), MLOD_OK);
+    CHECK_RESULT(t, mlod_context_destroy((mlod_context*)asset), MLOD_ERROR_INVALID_HANDLE);
+    mlod_asset_destroy(asset);
+}
+
+static void test_context_bad_arguments(test_state* t) {
+    mlod_asset* asset = load_cesium(t);
+    captured_log log;
+    mlod_context_desc desc;
+    mlod_mesh_lod_desc mesh;
+    mlod_context* ctx = NULL;
+    mlod_context_info info;
+    mlod_character_desc d;
+    mlod_character_id id = MLOD_CHARACTER_NONE;
+    mlod_frame_desc frame;
+    mlod_character_lod lod;
+    mlod_frame_stats stats;
+    uint32_t histogram[8], count = 7;
+    unsigned char scratch[1];
+    float positions[3];
+    uint32_t indices[3];
+    captured_log_init(&log);
+    if (!asset) return;
+    MLOD_INIT(&desc);
+    desc.logger = capturing_logger(&log);
+    CHECK_RESULT(t, mlod_context_create(NULL, &desc, MLOD_HEADER_VERSION, &ctx), MLOD_ERROR_INVALID_HANDLE);
+    CHECK_RESULT(t, mlod_context_create(asset, NULL, MLOD_HEADER_VERSION, &ctx), MLOD_ERROR_INVALID_ARGUMENT);
+    CHECK_RESULT(t, mlod_context_create(asset, &desc, MLOD_HEADER_VERSION, NULL), MLOD_ERROR_INVALID_ARGUMENT);
+    CHECK_RESULT(t, mlod_context_create(asset, &desc, MLOD_HEADER_VERSION + (1u << 24), &ctx),
+                 MLOD_ERROR_VERSION_MISMATCH);
+    desc.mesh_mode = 9;
+    CHECK_RESULT(t, mlod_context_create(asset, &desc, MLOD_HEADER_VERSION, &ctx), MLOD_ERROR_INVALID_ARGUMENT);
+    CHECK(t, captured_log_contains(&log, "mesh_mode 9"));
+    desc.mesh_mode = 0;
+    desc.metric = 5;
+    CHECK_RESULT(t, mlod_context_create(asset, &desc, MLOD_HEADER_VERSION, &ctx), MLOD_ERROR_INVALID_ARGUMENT);
+    desc.metric = 0;
+    desc.range_near[1] = 50.0f;
+    desc.range_far[1] = 10.0f;
+    CHECK_RESULT(t, mlod_context_create(asset, &desc, MLOD_HEADER_VERSION, &ctx), MLOD_ERROR_INVALID_ARGUMENT);
+    desc.range_near[1] = desc.range_far[1] = 0.0f;
+    desc.level_count[2] = 300;
+    CHECK_RESULT(t, mlod_context_create(asset, &desc, MLOD_HEADER_VERSION, &ctx), MLOD_ERROR_INVALID_ARGUMENT);
+    desc.level_count[2] = 0;
+    desc.hysteresis = 0.4f;
+    CHECK_RESULT(t, mlod_context_create(asset, &desc, MLOD_HEADER_VERSION, &ctx), MLOD_ERROR_INVALID_ARGUMENT);
+    desc.hysteresis = 0.0f;
+    desc.full_detail_layers = 0x10u;
+    CHECK_RESULT(t, mlod_context_create(asset, &desc, MLOD_HEADER_VERSION, &ctx), MLOD_ERROR_INVALID_ARGUMENT);
+    desc.full_detail_layers = 0;
+    desc.flags = 0x80u;
+    CHECK_RESULT(t, mlod_context_create(asset, &desc, MLOD_HEADER_VERSION, &ctx), MLOD_ERROR_INVALID_ARGUMENT);
+    desc.flags = 0;
+    desc.isa = 17;
+    CHECK_RESULT(t, mlod_context_create(asset, &desc, MLOD_HEADER_VERSION, &ctx), MLOD_ERROR_INVALID_ARGUMENT);
+    desc.isa = 0;
+    MLOD_INIT(&mesh);
+    mesh.cost = 12;
+    desc.mesh = &mesh;
+    CHECK_RESULT(t, mlod_context_create(asset, &desc, MLOD_HEADER_VERSION, &ctx), MLOD_ERROR_INVALID_ARGUMENT);
+    mesh.cost = 0;
+    mesh.tau = -1.0f;
+    CHECK_RESULT(t, mlod_context_create(asset, &desc, MLOD_HEADER_VERSION, &ctx), MLOD_ERROR_INVALID_ARGUMENT);
+    desc.mesh = NULL;
+    desc.struct_size = 0;
+    CHECK_RESULT(t, mlod_context_create(asset, &desc, MLOD_HEADER_VERSION, &ctx), MLOD_ERROR_INVALID_ARGUMENT);
+    CHECK(t, ctx == NULL);
+    desc.struct_size = sizeof(desc);
+    desc.max_characters = 1;
+    CHECK_RESULT(t, mlod_context_create(asset, &desc, MLOD_HEADER_VERSION, &ctx), MLOD_OK);
+    if (!ctx) goto done;
+
+    MLOD_INIT(&info);
+    CHECK_RESULT(t, mlod_context_get_info(ctx, NULL), MLOD_ERROR_INVALID_ARGUMENT);
+    info.struct_size = 4;
+    CHECK_RESULT(t, mlod_context_get_info(ctx, &info), MLOD_ERROR_INVALID_ARGUMENT);
+    MLOD_INIT(&info);
+    CHECK_RESULT(t, mlod_context_get_info(ctx, &info), MLOD_OK);
+    MLOD_INIT(&d);
+    CHECK_RESULT(t, mlod_character_create(ctx, NULL, &id), MLOD_ERROR_INVALID_ARGUMENT);
+    CHECK_RESULT(t, mlod_character_create(ctx, &d, NULL), MLOD_ERROR_INVALID_ARGUMENT);
+    d.clip = 3;
+    CHECK_RESULT(t, mlod_character_create(ctx, &d, &id), MLOD_ERROR_INVALID_ARGUMENT);
+    d.clip = 0;
+    d.position[1] = NAN;
+    CHECK_RESULT(t, mlod_character_create(ctx, &d, &id), MLOD_ERROR_INVALID_ARGUMENT);
+    d.position[1] = 0.0f;
+    d.radius = -1.0f;
+    CHECK_RESULT(t, mlod_character_create(ctx, &d, &id), MLOD_ERROR_INVALID_ARGUMENT);
+    d.radius = 0.0f;
+    d.lod_bias = 17.0f;
+    CHECK_RESULT(t, mlod_character_create(ctx, &d, &id), MLOD_ERROR_INVALID_ARGUMENT);
+    d.lod_bias = 0.0f;
+    d.flags = 0x100u;
+    CHECK_RESULT(t, mlod_character_create(ctx, &d, &id), MLOD_ERROR_INVALID_ARGUMENT);
+    d.flags = 0;
+    d.struct_size = 0;
+    CHECK_RESULT(t, mlod_character_create(ctx, &d, &id), MLOD_ERROR_INVALID_ARGUMENT);
+    d.struct_size = sizeof(d);
+    CHECK(t, id == MLOD_CHARACTER_NONE);
+    CHECK_RESULT(t, mlod_character_create(ctx, &d, &id), MLOD_OK);
+    CHECK_RESULT(t, mlod_character_create(ctx, &d, &id), MLOD_ERROR_INVALID_ARGUMENT); /* pool of 1 is full */
+    CHECK(t, captured_log_contains(&log, "pool is full"));
+    d.speed = INFINITY;
+    CHECK_RESULT(t, mlod_character_set(ctx, id, &d), MLOD_ERROR_INVALID_ARGUMENT);
+
+    frame_at(&frame, 0.0f, 0.0f, 0.0f, -0.1f);
+    CHECK_RESULT(t, mlod_context_begin_frame(ctx, &frame), MLOD_ERROR_INVALID_ARGUMENT);
+    frame_at(&frame, INFINITY, 0.0f, 0.0f, 0.1f);
+    CHECK_RESULT(t, mlod_context_begin_frame(ctx, &frame), MLOD_ERROR_INVALID_ARGUMENT);
+    frame_at(&frame, 0.0f, 0.0f, 0.0f, 0.1f);
+    frame.budget = 8;
+    CHECK_RESULT(t, mlod_context_begin_frame(ctx, &frame), MLOD_ERROR_INVALID_ARGUMENT);
+    frame.budget = 0;
+    frame.struct_size = 8;
+    CHECK_RESULT(t, mlod_context_begin_frame(ctx, &frame), MLOD_ERROR_INVALID_ARGUMENT);
+    CHECK_RESULT(t, mlod_context_begin_frame(ctx, NULL), MLOD_ERROR_INVALID_ARGUMENT);
+    frame.struct_size = sizeof(frame);
+    CHECK_RESULT(t, mlod_context_begin_frame(NULL, &frame), MLOD_ERROR_INVALID_HANDLE);
+    CHECK_RESULT(t, mlod_context_begin_frame(ctx, &frame), MLOD_OK);
+    CHECK_RESULT(t, mlod_context_update_range(ctx, 0, 2, scratch, sizeof(scratch)), MLOD_ERROR_INVALID_ARGUMENT);
+    CHECK_RESULT(t, mlod_context_update_range(ctx, 0, 1, scratch, sizeof(scratch)), MLOD_ERROR_INVALID_ARGUMENT);
+    CHECK_RESULT(t, mlod_context_update_range(ctx, 0, 1, NULL, info.scratch_size), MLOD_ERROR_INVALID_ARGUMENT);
+    CHECK(t, captured_log_contains(&log, "scratch"));
+
+    MLOD_INIT(&lod);
+    CHECK_RESULT(t, mlod_character_get_lod(ctx, id, NULL), MLOD_ERROR_INVALID_ARGUMENT);
+    lod.struct_size = 4;
+    CHECK_RESULT(t, mlod_character_get_lod(ctx, id, &lod), MLOD_ERROR_INVALID_ARGUMENT);
+    CHECK_RESULT(t, mlod_character_get_palette(ctx, id, positions, 1), MLOD_ERROR_INVALID_ARGUMENT);
+    CHECK_RESULT(t, mlod_character_get_palette(ctx, id, NULL, 100), MLOD_ERROR_INVALID_ARGUMENT);
+    CHECK_RESULT(t, mlod_character_write_indices(ctx, id, 3, indices, 3, &count), MLOD_ERROR_INVALID_ARGUMENT);
+    CHECK_RESULT(t, mlod_character_write_indices(ctx, id, 4, indices, 3, &count), MLOD_ERROR_INVALID_ARGUMENT);
+    CHECK_RESULT(t, mlod_character_write_indices(ctx, id, 4, NULL, 100000, &count), MLOD_ERROR_INVALID_ARGUMENT);
+    CHECK(t, count == 7);
+    CHECK_RESULT(t, mlod_character_skin(ctx, id, scratch, sizeof(scratch), positions, 12, NULL, 0, 1),
+                 MLOD_ERROR_INVALID_ARGUMENT);
+    CHECK_RESULT(t, mlod_character_skin(ctx, id, NULL, 0, NULL, 12, NULL, 0, info.vertex_buffer_size),
+                 MLOD_ERROR_INVALID_ARGUMENT);
+    CHECK_RESULT(t, mlod_character_skin(ctx, id, NULL, 0, positions, 8, NULL, 0, info.vertex_buffer_size),
+                 MLOD_ERROR_INVALID_ARGUMENT);
+    CHECK_RESULT(t, mlod_character_skin(ctx, id, NULL, 0, positions, 12, NULL, 0, info.vertex_buffer_size),
+                 MLOD_ERROR_INVALID_ARGUMENT);
+    CHECK_RESULT(t, mlod_context_get_vertex_buffer(ctx, positions, NULL, NULL, NULL, NULL, 1),
+                 MLOD_ERROR_INVALID_ARGUMENT);
+    MLOD_INIT(&stats);
+    CHECK_RESULT(t, mlod_context_get_stats(ctx, NULL), MLOD_ERROR_INVALID_ARGUMENT);
+    stats.struct_size = 2;
+    CHECK_RESULT(t, mlod_context_get_stats(ctx, &stats), MLOD_ERROR_INVALID_ARGUMENT);
+    CHECK_RESULT(t, mlod_context_get_level_histogram(ctx, 3, histogram, 8), MLOD_ERROR_INVALID_ARGUMENT);
+    CHECK_RESULT(t, mlod_context_get_level_histogram(ctx, 0, histogram, 2), MLOD_ERROR_INVALID_ARGUMENT);
+    CHECK_RESULT(t, mlod_context_get_level_histogram(ctx, 0, NULL, 8), MLOD_ERROR_INVALID_ARGUMENT);
+done:
+    mlod_context_destroy(ctx);
+    mlod_asset_destroy(asset);
+}
+
+/* Creation fails cleanly (OUT_OF_MEMORY, nothing leaked) wherever the allocator gives out. */
+static void test_context_out_of_memory(test_state* t) {
+    mlod_asset* asset = load_cesium(t);
+    counting_heap heap;
+    mlod_context_desc desc;
+    mlod_context* ctx = NULL;
+    long total, step;
+    if (!asset) return;
+    counting_heap_init(&heap);
+    ctx = make_context(t, asset, 8, MLOD_CROWD_MESH_INCREMENTAL, &heap, NULL);
+    total = heap.total_allocs;
+    mlod_context_destroy(ctx);
+    CHECK(t, total > 10);
+    for (step = 0; step < total; step = step < 16 ? step + 1 : step * 3 / 2) {
+        mlod_result r;
+        counting_heap_init(&heap);
+        heap.fail_after = step;
+        MLOD_INIT(&desc);
+        desc.max_characters = 8;
+        desc.mesh_mode = MLOD_CROWD_MESH_INCREMENTAL;
+        desc.allocator = counting_allocator(&heap);
+        ctx = NULL;
+        r = mlod_context_create(asset, &desc, MLOD_HEADER_VERSION, &ctx);
+        CHECK_RESULT(t, r, MLOD_ERROR_OUT_OF_MEMORY);
+        CHECK(t, ctx == NULL && heap.live_blocks == 0);
+    }
+    mlod_asset_destroy(asset);
+}
+
+int main(int argc, char** argv) {
+    static const struct {
+        const char* name;
+        void (*run)(test_state*);
+    } kTests[] = {{"context_crowd", test_context_crowd},
+                  {"context_budget", test_context_budget},
+                  {"context_ids", test_context_ids},
+                  {"context_bad_arguments", test_context_bad_arguments},
+                  {"context_out_of_memory", test_context_out_of_memory}};
+    test_state t = {0, 0};
+    size_t i;
+    int ran = 0;
+    for (i = 0; i < sizeof(kTests) / sizeof(kTests[0]); ++i) {
+        if (argc > 1 && strcmp(argv[1], kTests[i].name) != 0) continue;
+        kTests[i].run(&t);
+        ++ran;
+    }
+    if (!ran) {
+        fprintf(stderr, "unknown test %s\n", argc > 1 ? argv[1] : "");
+        return 2;
+    }
+    printf("%d passed, %d failed\n", t.checks - t.failures, t.failures);
+    return t.failures ? 1 : 0;
+}

@@ -1,0 +1,59 @@
+// The bundled CesiumMan built once for the crowd tests (loading and building every layer
+// takes a fraction of a second; each test then makes its own contexts).
+#pragma once
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <vector>
+
+#include "mlod/io/import.hpp"
+#include "mlod/runtime/crowd_context.hpp"
+#include "support/test_support.hpp"
+
+namespace mlod::test {
+
+struct CrowdFixture {
+    Asset asset;
+    CrowdAsset crowd;
+};
+
+inline const CrowdFixture& cesiumCrowd() {
+    static CrowdFixture* fixture = [] {
+        auto* f = new CrowdFixture;
+        REQUIRE(loadAsset(assetPath("cesium-man/CesiumMan.glb").c_str(), ImportOptions{}, Logger{}, f->asset) ==
+                Result::Ok);
+        REQUIRE(f->crowd.build(f->asset, CrowdAssetOptions{}, "CesiumMan.glb", Logger{}) == Result::Ok);
+        return f;
+    }();
+    return *fixture;
+}
+
+// A row of characters along +X from the origin, `spacing` apart, camera at the origin.
+inline std::vector<CharacterId> spawnRow(CrowdContext& ctx, uint32_t count, float spacing, float first = 1.0f) {
+    std::vector<CharacterId> ids;
+    for (uint32_t i = 0; i < count; ++i) {
+        CharacterDesc d;
+        d.position = Vec3(first + spacing * static_cast<float>(i), 0.0f, 0.0f);
+        d.time = 0.037f * static_cast<float>(i);
+        CharacterId id = kNoCharacter;
+        REQUIRE(ctx.spawn(d, &id) == Result::Ok);
+        ids.push_back(id);
+    }
+    return ids;
+}
+
+inline void runFrame(CrowdContext& ctx, const CrowdFrame& frame, std::vector<unsigned char>& scratch) {
+    REQUIRE(ctx.beginFrame(frame) == Result::Ok);
+    REQUIRE(ctx.updateRange(0, ctx.slotCount(), scratch.data(), scratch.size()) == Result::Ok);
+}
+
+inline float bindDiagonal(const SkinnedMesh& mesh) {
+    Vec3 lo(1e30f), hi(-1e30f);
+    for (const Vec3& p : mesh.positions) {
+        lo = glm::min(lo, p);
+        hi = glm::max(hi, p);
+    }
+    return glm::length(hi - lo);
+}
+
+}  // namespace mlod::test
