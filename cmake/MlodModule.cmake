@@ -35,3 +35,17 @@ function(mlod_warnings target)
     target_compile_options(${target} PRIVATE -Wall -Wextra -Wshadow -Wno-missing-field-initializers)
   endif()
 endfunction()
+
+# A C99 program over mlod.h only (C ABI tests, sample hosts): the shared library, libm,
+# strict C99 with warnings as errors, so nothing past the header's promise compiles.
+function(mlod_add_c99_executable target)
+  add_executable(${target} ${ARGN})
+  target_link_libraries(${target} PRIVATE mlod::mlod)
+  if(NOT WIN32)
+    target_link_libraries(${target} PRIVATE m)
+  endif()
+  set_target_properties(${target} PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+  if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang")
+    target_compile_options(${target} PRIVATE -std=c99 -pedantic -Wall -Wextra -Werror)
+  endif()
+endfunction()

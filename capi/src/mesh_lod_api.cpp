@@ -10,6 +10,7 @@
 #include "boundary.hpp"
 #include "layer_common.hpp"
 #include "mesh_lod_handle.hpp"
+#include "mesh_options.hpp"
 
 namespace mlod::capi {
 namespace {
@@ -37,49 +38,15 @@ void copyVectors(const Array<V>& in, float* out) noexcept {
         for (int c = 0; c < N; ++c) out[v * N + c] = in[v][c];
 }
 
-// Desc fields -> MeshLodOptions (zero -> the C++ default); InvalidArgument (logged) for
-// values the C layer owns (cost, flags). Ranges are checked by buildMeshLod, which logs.
-Result readOptions(const mlod_asset& asset, const mlod_mesh_lod_desc& desc, const Logger& log,
-                   MeshLodOptions& options) {
-    if (desc.cost > MLOD_MESH_COST_COMPACTNESS)
-        return fail(log, Result::InvalidArgument, "%s: %s: cost %u is not an MLOD_MESH_COST_* value", kCreate,
-                    asset.context(), desc.cost);
-    if (desc.eligibility > MLOD_MESH_ELIGIBILITY_ALL)
-        return fail(log, Result::InvalidArgument, "%s: %s: eligibility %u is not an MLOD_MESH_ELIGIBILITY_* value",
-                    kCreate, asset.context(), desc.eligibility);
-    if ((desc.flags & ~MLOD_MESH_LOCK_SEAMS) != 0u)
-        return fail(log, Result::InvalidArgument, "%s: %s: flags 0x%x has unknown bits (MLOD_MESH_LOCK_SEAMS only)",
-                    kCreate, asset.context(), desc.flags);
-    options.cost = desc.cost == MLOD_MESH_COST_COMPACTNESS ? CollapseCost::Compactness : CollapseCost::PoseQuadric;
-    options.eligibility = static_cast<EligibilityRule>(desc.eligibility);
-    if (desc.tau != 0.0f) options.tau = desc.tau;
-    if (desc.max_influences != 0u) options.max_influences = desc.max_influences;
-    if (desc.max_normal_change_degrees != 0.0f) options.max_normal_change_degrees = desc.max_normal_change_degrees;
-    if (desc.max_valence != 0u) options.max_valence = desc.max_valence;
-    options.lock_seams = (desc.flags & MLOD_MESH_LOCK_SEAMS) != 0u;
-    if (desc.pose_samples != 0u) options.pose_samples = desc.pose_samples;
-    options.max_records = desc.max_records;
-    return Result::Ok;
-}
-
 Result createLod(const mlod_asset& asset, const mlod_mesh_lod_desc* in, mlod_mesh_lod** out_lod, const Logger& log) {
-    mlod_mesh_lod_desc desc{};
-    MLOD_READ_FIELD(in, in->struct_size, desc, cost);
-    MLOD_READ_FIELD(in, in->struct_size, desc, eligibility);
-    MLOD_READ_FIELD(in, in->struct_size, desc, tau);
-    MLOD_READ_FIELD(in, in->struct_size, desc, max_influences);
-    MLOD_READ_FIELD(in, in->struct_size, desc, max_normal_change_degrees);
-    MLOD_READ_FIELD(in, in->struct_size, desc, max_valence);
-    MLOD_READ_FIELD(in, in->struct_size, desc, flags);
-    MLOD_READ_FIELD(in, in->struct_size, desc, pose_samples);
-    MLOD_READ_FIELD(in, in->struct_size, desc, max_records);
+    mlod_mesh_lod_desc desc{};  // the fields this file owns; the build options: readMeshLodOptions
     MLOD_READ_FIELD(in, in->struct_size, desc, allocator);
     MLOD_READ_FIELD(in, in->struct_size, desc, logger);
     MLOD_READ_FIELD(in, in->struct_size, desc, shared_level_count);
     if (!asset.asset.hasMesh())
         return fail(log, Result::NotFound, "%s: %s: the asset has no mesh", kCreate, asset.context());
     MeshLodOptions options;
-    Result r = readOptions(asset, desc, log, options);
+    Result r = readMeshLodOptions(in, kCreate, asset.context(), log, options);
     if (!ok(r)) return r;
     if (desc.shared_level_count > kMaxSharedLevels)
         return fail(log, Result::InvalidArgument, "%s: %s: shared_level_count is %u (at most %u)", kCreate,

@@ -29,6 +29,8 @@ typedef struct host_totals {
     uint32_t frames;
     uint32_t histogram[MLOD_LAYER_COUNT][16]; /* characters per level on the last frame */
     uint32_t level_count[MLOD_LAYER_COUNT];
+    uint32_t state_bytes;   /* per character, from mlod_context_info */
+    uint32_t palette_bytes;
 } host_totals;
 
 void host_print_frame(uint32_t frame, double seconds, const mlod_frame_stats* stats);

@@ -17,6 +17,8 @@ void host_print_report(const host_options* o, const host_totals* lod, const host
     uint32_t layer, level;
     printf("\n%u characters of %s, %u frames, %s mesh levels, %s\n", o->characters, o->asset_path, lod->frames,
            o->incremental ? "incremental" : "shared", o->skin ? "CPU skinning of every re-posed character" : "no CPU skinning");
+    printf("per character: %u bytes of LoD state, %u bytes of palette output\n", lod->state_bytes,
+           lod->palette_bytes);
     printf("characters per level (last frame; level 0 = full detail):\n");
     for (layer = 0; layer < MLOD_LAYER_COUNT; ++layer) {
         printf("  %-9s", kLayerNames[layer]);

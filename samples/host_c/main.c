@@ -62,6 +62,8 @@ static int run_crowd(const host_options* o, const mlod_asset* asset, int full_de
     TRY(mlod_context_create(asset, &desc, MLOD_HEADER_VERSION, &ctx));
     MLOD_INIT(&info);
     TRY(mlod_context_get_info(ctx, &info));
+    totals->state_bytes = info.state_bytes_per_character;
+    totals->palette_bytes = info.palette_bytes_per_character;
     buffers.scratch_size = info.scratch_size;
     buffers.scratch = malloc(info.scratch_size);
     buffers.indices = (uint32_t*)malloc(sizeof(uint32_t) * info.max_index_count);

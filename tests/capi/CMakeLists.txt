@@ -1,14 +1,6 @@
 # C tests of the ABI: C99, mlod.h only, linked against the shared library.
-add_executable(mlod_test_capi test_capi.c test_capi_create.c test_capi_skeleton.c test_capi_motion.c
+mlod_add_c99_executable(mlod_test_capi test_capi.c test_capi_create.c test_capi_skeleton.c test_capi_motion.c
   test_capi_mesh.c test_capi_mesh_selective.c capi_test_util.c)
-target_link_libraries(mlod_test_capi PRIVATE mlod::mlod)
-if(NOT WIN32)
-  target_link_libraries(mlod_test_capi PRIVATE m)
-endif()
-set_target_properties(mlod_test_capi PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
-if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang")
-  target_compile_options(mlod_test_capi PRIVATE -std=c99 -pedantic -Wall -Wextra -Werror)
-endif()
 set(capi_tmp_dir ${CMAKE_CURRENT_BINARY_DIR}/tmp)
 file(MAKE_DIRECTORY ${capi_tmp_dir})
 target_compile_definitions(mlod_test_capi PRIVATE
@@ -36,15 +28,7 @@ foreach(path IN LISTS bad_files)
 endforeach()
 
 # The crowd context: its own binary (same rules: C99, mlod.h only).
-add_executable(mlod_test_capi_context test_capi_context.c capi_test_util.c)
-target_link_libraries(mlod_test_capi_context PRIVATE mlod::mlod)
-if(NOT WIN32)
-  target_link_libraries(mlod_test_capi_context PRIVATE m)
-endif()
-set_target_properties(mlod_test_capi_context PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
-if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang")
-  target_compile_options(mlod_test_capi_context PRIVATE -std=c99 -pedantic -Wall -Wextra -Werror)
-endif()
+mlod_add_c99_executable(mlod_test_capi_context test_capi_context.c capi_test_util.c)
 target_compile_definitions(mlod_test_capi_context PRIVATE MLOD_TEST_ASSET_DIR="${PROJECT_SOURCE_DIR}/samples/assets"
   MLOD_TEST_TMP_DIR="${capi_tmp_dir}")
 foreach(name context_crowd context_budget context_ids context_bad_arguments context_out_of_memory)

@@ -1193,7 +1193,7 @@ typedef struct mlod_frame_desc {
     float vertical_fov;      /* radians in (0, pi), screen-size metric only; 0 -> 1.0 */
     float viewport_height;   /* pixels, screen-size metric only; 0 -> 1080 */
     mlod_budget_kind budget; /* MLOD_BUDGET_*; 0 -> none */
-    uint32_t reserved;       /* 0 */
+    uint32_t reserved[2];    /* 0 (keeps budget_limit 8-aligned on every ABI) */
     uint64_t budget_limit;   /* the budget's total across the crowd */
 } mlod_frame_desc;
 
@@ -1215,6 +1215,7 @@ typedef struct mlod_frame_stats {
     uint32_t struct_size;     /* MLOD_INIT; minimal prefix: through characters */
     uint32_t characters;      /* live characters */
     uint32_t updated;         /* characters re-posed this frame (update-rate LoD skips the others) */
+    uint32_t reserved;        /* keeps the counters 8-aligned on every ABI */
     uint64_t joints, full_joints;          /* joints evaluated (re-posed characters only) / every joint of every character */
     /* triangles: drawn at the current levels; vertices: skinned (re-posed characters only) */
     uint64_t triangles, full_triangles;

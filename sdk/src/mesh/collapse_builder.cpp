@@ -94,7 +94,6 @@ private:
     std::vector<uint32_t> tri_nodes_;
     std::vector<uint8_t> alive_;
     std::vector<uint32_t> creator_;
-    std::vector<uint32_t> tri_stamp_;
     uint32_t stamp_ = 0;
     CandidateHeap heap_;
     bool heap_ready_ = false;  // false while the initial candidates are gathered (heapified at once)
@@ -278,18 +277,27 @@ bool CollapseBuilder::tryCollapse(uint32_t t) {
     const uint32_t na = kt[0], nb = kt[1], nc = kt[2];
     ++stamp_;
     node_mark_[na] = node_mark_[nb] = node_mark_[nc] = stamp_;
-    patch_.clear();
-    for (uint32_t n : {na, nb, nc})
-        for (uint32_t f = fan_first_[n]; f < fan_first_[n] + fan_count_[n]; ++f) {
-            const uint32_t u = fan_pool_[f];
-            if (tri_stamp_[u] != stamp_) {
-                tri_stamp_[u] = stamp_;
-                patch_.push_back(u);
-            }
-        }
+    // The patch: fan(a), then the triangles of fan(b) without a, then those of fan(c) with
+    // neither (a node's fan holds exactly the live triangles that use it).
+    patch_.resize(fan_count_[na] + fan_count_[nb] + fan_count_[nc]);
+    uint32_t* patch = patch_.data();
+    size_t np = 0;
+    for (uint32_t f = fan_first_[na]; f < fan_first_[na] + fan_count_[na]; ++f) patch[np++] = fan_pool_[f];
+    for (uint32_t f = fan_first_[nb]; f < fan_first_[nb] + fan_count_[nb]; ++f) {
+        const uint32_t u = fan_pool_[f];
+        const uint32_t* ku = triNodes(u);
+        patch[np] = u;
+        np += (ku[0] != na) & (ku[1] != na) & (ku[2] != na);
+    }
+    for (uint32_t f = fan_first_[nc]; f < fan_first_[nc] + fan_count_[nc]; ++f) {
+        const uint32_t u = fan_pool_[f];
+        const uint32_t* ku = triNodes(u);
+        patch[np] = u;
+        np += (ku[0] != na) & (ku[1] != na) & (ku[2] != na) & (ku[0] != nb) & (ku[1] != nb) & (ku[2] != nb);
+    }
+    patch_.resize(np);
     // Two or more merged corners: removed with t (t and its edge neighbours); one: rebuilt
     // around the new vertex. Written to both lists, kept by the count (no branch).
-    const size_t np = patch_.size();
     degenerate_.resize(np);
     remapped_.resize(np);
     remapped_corner_.resize(np);
@@ -359,8 +367,11 @@ void CollapseBuilder::addNewVertices(const uint32_t* corners, const uint32_t* no
             v.normals.push_back(len > 0.0f ? normal / len : v.normals[fallback]);
         }
         if (v.hasUv0()) v.uv0.push_back(share > 0.0f ? uv / share : v.uv0[fallback]);
-        v.joints.insert(v.joints.end(), joints, joints + kMaxInfluences);
-        v.weights.insert(v.weights.end(), weights, weights + kMaxInfluences);
+        const size_t slots = v.joints.size();
+        v.joints.resize(slots + kMaxInfluences);
+        v.weights.resize(slots + kMaxInfluences);
+        std::memcpy(&v.joints[slots], joints, sizeof joints);
+        std::memcpy(&v.weights[slots], weights, sizeof weights);
         out_.welded_of_vertex.push_back(new_node);
         vertex_wedge_.push_back(0);
         vertex_wedge_stamp_.push_back(0);
@@ -472,13 +483,14 @@ void CollapseBuilder::commit(uint32_t t, const Vec3& p) {
         uint32_t kn[3] = {triNodes(u)[0], triNodes(u)[1], triNodes(u)[2]};
         k[m] = single_chart_ ? vertex_first : wedge_new_vertex_[wedge_root_[wedgeOf(k[m])]];
         kn[m] = new_node;
-        out_.triangles.insert(out_.triangles.end(), k, k + 3);
-        tri_nodes_.insert(tri_nodes_.end(), kn, kn + 3);
+        for (uint32_t j = 0; j < 3; ++j) {
+            out_.triangles.push_back(k[j]);
+            tri_nodes_.push_back(kn[j]);
+        }
         const uint32_t material = out_.triangle_material[u];
         out_.triangle_material.push_back(material);
         alive_.push_back(1);
         creator_.push_back(record);
-        tri_stamp_.push_back(0);
     }
     out_.records.push_back(rec);
 
@@ -541,8 +553,6 @@ void CollapseBuilder::run() {
     alive_.assign(nt, 1);
     creator_.reserve(triangle_guess);
     creator_.assign(nt, kNone);
-    tri_stamp_.reserve(triangle_guess);
-    tri_stamp_.assign(nt, 0);
     heap_.reserve(triangle_guess);
     if (options_.cost == CollapseCost::PoseQuadric)
         quadrics_.init(asset_, bgm_, options_.pose_samples, node_capacity);
@@ -599,6 +609,16 @@ Result buildMeshLod(const Asset& asset, const MeshLodOptions& options, const cha
     out.source_triangle_count = mesh.triangleCount();
     const uint32_t reserve_records = mesh.triangleCount() / 4;
     SkinnedMesh& v = out.vertices;
+    // Room reserved before filling, so nothing is copied again as it grows: a record adds
+    // about two vertices (one per chart) and fewer triangles than it removes, about 3 nt
+    // triangles in all on real meshes.
+    const size_t vertex_room = mesh.vertexCount() + static_cast<size_t>(reserve_records) * 2;
+    const size_t triangle_room = static_cast<size_t>(mesh.triangleCount()) * 3;
+    v.positions.reserve(vertex_room);
+    v.normals.reserve(mesh.hasNormals() ? vertex_room : 0);
+    v.uv0.reserve(mesh.hasUv0() ? vertex_room : 0);
+    v.joints.reserve(vertex_room * kMaxInfluences);
+    v.weights.reserve(vertex_room * kMaxInfluences);
     v.positions.assign(mesh.positions.begin(), mesh.positions.end());
     v.normals.assign(mesh.normals.begin(), mesh.normals.end());
     v.uv0.assign(mesh.uv0.begin(), mesh.uv0.end());
@@ -606,19 +626,17 @@ Result buildMeshLod(const Asset& asset, const MeshLodOptions& options, const cha
     v.weights.assign(mesh.weights.begin(), mesh.weights.end());
     v.indices.clear();
     v.materials.clear();
-    v.positions.reserve(mesh.vertexCount() + reserve_records);
-    v.normals.reserve(mesh.hasNormals() ? mesh.vertexCount() + reserve_records : 0);
-    v.uv0.reserve(mesh.hasUv0() ? mesh.vertexCount() + reserve_records : 0);
-    v.joints.reserve((static_cast<size_t>(mesh.vertexCount()) + reserve_records) * kMaxInfluences);
-    v.weights.reserve((static_cast<size_t>(mesh.vertexCount()) + reserve_records) * kMaxInfluences);
+    out.welded_of_vertex.reserve(vertex_room);
     out.welded_of_vertex.assign(bgm.welded_of_source.begin(), bgm.welded_of_source.end());
+    out.triangles.reserve(triangle_room * 3);
     out.triangles.assign(mesh.indices.begin(), mesh.indices.end());
-    out.triangles.reserve(mesh.indices.size() * 3);
+    out.triangle_material.reserve(triangle_room);
     out.triangle_material.assign(bgm.triangle_material.begin(), bgm.triangle_material.end());
     out.materials.assign(mesh.materials.begin(), mesh.materials.end());
     out.records.clear();
     out.records.reserve(reserve_records);
     out.removed_triangles.clear();
+    out.removed_triangles.reserve(triangle_room);
     out.dependencies.clear();
     out.bounds.clear();
     out.bounds.reserve(reserve_records);

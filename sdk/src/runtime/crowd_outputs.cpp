@@ -82,34 +82,30 @@ Result CrowdContext::palette(CharacterId id, const Mat4** out_palette) const noe
 }
 
 template <typename Index>
-static Result writeCharacterIndices(const CrowdContext& ctx, const MeshLodState* state, uint32_t level, Index* out,
-                                    size_t capacity, size_t* out_written, const Logger& log) noexcept {
-    if (state) {
-        const Result res = state->writeIndices(out, capacity, out_written);
+Result CrowdContext::writeIndicesOf(CharacterId id, Index* out, size_t capacity, size_t* out_written) const noexcept {
+    uint32_t slot = 0;
+    Result res = slotOf(id, &slot);
+    if (!ok(res)) return res;
+    if (!mesh_states_.empty()) {
+        const MeshLodState& state = mesh_states_[slot];
+        res = state.writeIndices(out, capacity, out_written);
         if (!ok(res))
-            return fail(log, res, "crowd indices: capacity %zu below %u, or 16-bit indices too small", capacity,
-                        3 * state->triangleCount());
+            return fail(log_, res, "crowd indices: capacity %zu below %u, or 16-bit indices too small", capacity,
+                        3 * state.triangleCount());
         return res;
     }
-    const SharedMeshLevels& shared = ctx.asset()->sharedLevels();
+    const SharedMeshLevels& shared = asset_->sharedLevels();
+    const uint32_t level = slots_[slot].posed_level[kMesh];
     return writeLevelIndices(shared.levelIndices(level), static_cast<size_t>(shared.levelTriangleCount(level)) * 3, out,
-                             capacity, out_written, ctx.vertexBufferSize(), log);
+                             capacity, out_written, vertexBufferSize(), log_);
 }
 
 Result CrowdContext::writeIndices(CharacterId id, uint32_t* out, size_t capacity, size_t* out_written) const noexcept {
-    uint32_t slot = 0;
-    Result res = slotOf(id, &slot);
-    if (!ok(res)) return res;
-    return writeCharacterIndices(*this, mesh_states_.empty() ? nullptr : &mesh_states_[slot], slots_[slot].posed_level[kMesh],
-                                 out, capacity, out_written, log_);
+    return writeIndicesOf(id, out, capacity, out_written);
 }
 
 Result CrowdContext::writeIndices(CharacterId id, uint16_t* out, size_t capacity, size_t* out_written) const noexcept {
-    uint32_t slot = 0;
-    Result res = slotOf(id, &slot);
-    if (!ok(res)) return res;
-    return writeCharacterIndices(*this, mesh_states_.empty() ? nullptr : &mesh_states_[slot], slots_[slot].posed_level[kMesh],
-                                 out, capacity, out_written, log_);
+    return writeIndicesOf(id, out, capacity, out_written);
 }
 
 Result CrowdContext::skin(CharacterId id, void* scratch, size_t scratch_bytes, const SkinningOutput& output,

@@ -187,6 +187,8 @@ private:
     void storeDesc(Slot& slot, const CharacterDesc& desc) noexcept;
     void applyBudget(const CrowdFrame& frame) noexcept;
     void updateCharacter(uint32_t slot, Transform* locals, Mat4* model) noexcept;
+    template <typename Index>
+    Result writeIndicesOf(CharacterId id, Index* out, size_t capacity, size_t* out_written) const noexcept;
 
     MemoryResource* resource_;
     const CrowdAsset* asset_ = nullptr;
