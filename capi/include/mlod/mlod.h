@@ -1150,7 +1150,9 @@ typedef struct mlod_context_desc {
     uint32_t isa;                             /* MLOD_ISA_*; 0 -> the fastest this CPU runs */
     uint32_t max_update_interval;             /* update-rate LoD: frames between re-posings at the coarsest
                                                  motion level, 1..255 (1 = every frame); 0 -> 4 */
-    const mlod_mesh_lod_desc* mesh;           /* mesh build options (its allocator/logger unused); NULL -> defaults */
+    const mlod_mesh_lod_desc* mesh;           /* mesh build options; NULL -> defaults. Its allocator, logger and
+                                                 shared_level_count are unused (level_count[MLOD_LAYER_MESH]
+                                                 sets the shared levels) */
     mlod_allocator allocator;                 /* all zero -> malloc/free */
     mlod_logger logger;                       /* all zero -> the asset's logger */
 } mlod_context_desc;

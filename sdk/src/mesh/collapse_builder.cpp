@@ -16,6 +16,10 @@ namespace {
 
 constexpr uint32_t kNone = 0xFFFFFFFFu;
 
+// Triangles that exist at some level (and triangles removed): 2 to 3.2 times the source's
+// on the bundled assets with the default options. Reserved once, so nothing regrows.
+size_t triangleRoom(uint32_t source_triangles) { return static_cast<size_t>(source_triangles) * 7 / 2; }
+
 float compactness(const Vec3& a, const Vec3& b, const Vec3& c) {
     const float l = glm::dot(b - a, b - a) + glm::dot(c - b, c - b) + glm::dot(a - c, a - c);
     if (!(l > 0.0f)) return 0.0f;
@@ -543,9 +547,7 @@ void CollapseBuilder::run() {
     node_vertex_count_.reserve(node_capacity);
     fan_first_.reserve(node_capacity);
     fan_count_.reserve(node_capacity);
-    // Every record adds fewer triangles than it removes from the current level, and the
-    // total is about 3 nt on real meshes: reserve that once rather than regrow.
-    const size_t triangle_guess = static_cast<size_t>(nt) * 3;
+    const size_t triangle_guess = triangleRoom(nt);
     fan_pool_.reserve(fan_pool_.size() + triangle_guess - nt);
     tri_nodes_.reserve(triangle_guess * 3);
     tri_nodes_.assign(bgm_.welded_indices.begin(), bgm_.welded_indices.end());
@@ -554,6 +556,7 @@ void CollapseBuilder::run() {
     creator_.reserve(triangle_guess);
     creator_.assign(nt, kNone);
     heap_.reserve(triangle_guess);
+    parents_.reserve(static_cast<size_t>(max_records) * 4);
     if (options_.cost == CollapseCost::PoseQuadric)
         quadrics_.init(asset_, bgm_, options_.pose_samples, node_capacity);
     for (uint32_t t = 0; t < nt; ++t) {
@@ -610,10 +613,9 @@ Result buildMeshLod(const Asset& asset, const MeshLodOptions& options, const cha
     const uint32_t reserve_records = mesh.triangleCount() / 4;
     SkinnedMesh& v = out.vertices;
     // Room reserved before filling, so nothing is copied again as it grows: a record adds
-    // about two vertices (one per chart) and fewer triangles than it removes, about 3 nt
-    // triangles in all on real meshes.
+    // one vertex per chart, about two on the bundled assets.
     const size_t vertex_room = mesh.vertexCount() + static_cast<size_t>(reserve_records) * 2;
-    const size_t triangle_room = static_cast<size_t>(mesh.triangleCount()) * 3;
+    const size_t triangle_room = triangleRoom(mesh.triangleCount());
     v.positions.reserve(vertex_room);
     v.normals.reserve(mesh.hasNormals() ? vertex_room : 0);
     v.uv0.reserve(mesh.hasUv0() ? vertex_room : 0);

@@ -36,7 +36,9 @@ void PoseQuadrics::init(const Asset& asset, const BindGraphMesh& bgm, uint32_t p
     const float diag = glm::length(hi - lo);
     inv_scale_ = diag > 0.0f ? 1.0f / diag : 1.0f;
 
-    quadrics_.assign(static_cast<size_t>(node_capacity) * pose_count_ * kTerms, 0.0f);
+    // Room for every node, zeroed for the source ones only (addMergedNode writes the rest).
+    quadrics_.reserve(static_cast<size_t>(node_capacity) * pose_count_ * kTerms);
+    quadrics_.assign(static_cast<size_t>(bgm.weldedCount()) * pose_count_ * kTerms, 0.0f);
     std::vector<Vec3> skinned(mesh.vertexCount());
     for (uint32_t p = 0; p < pose_count_; ++p) {
         if (p == 0) {
@@ -44,11 +46,14 @@ void PoseQuadrics::init(const Asset& asset, const BindGraphMesh& bgm, uint32_t p
         } else {
             skinMesh(mesh, &palettes_[static_cast<size_t>(p) * joint_count_], skinned.data(), nullptr);
         }
+        for (Vec3& v : skinned) v = (v - center_) * inv_scale_;  // once per vertex, not per corner
         for (uint32_t t = 0; t < bgm.triangleCount(); ++t) {
             const uint32_t* w = &bgm.welded_indices[static_cast<size_t>(t) * 3];
             if (w[0] == w[1] || w[1] == w[2] || w[2] == w[0]) continue;
-            Vec3 q[3];
-            for (uint32_t i = 0; i < 3; ++i) q[i] = (skinned[mesh.indices[t * 3 + i]] - center_) * inv_scale_;
+            const Vec3& q0 = skinned[mesh.indices[t * 3]];
+            const Vec3& q1 = skinned[mesh.indices[t * 3 + 1]];
+            const Vec3& q2 = skinned[mesh.indices[t * 3 + 2]];
+            const Vec3 q[3] = {q0, q1, q2};
             const Vec3 cr = glm::cross(q[1] - q[0], q[2] - q[0]);
             const float len = glm::length(cr);
             if (!(len > 0.0f)) continue;
@@ -67,7 +72,7 @@ void PoseQuadrics::init(const Asset& asset, const BindGraphMesh& bgm, uint32_t p
 
 void PoseQuadrics::addMergedNode(uint32_t node, uint32_t a, uint32_t b, uint32_t c) {
     const size_t need = (static_cast<size_t>(node) + 1) * pose_count_ * kTerms;
-    if (quadrics_.size() < need) quadrics_.resize(std::max(need, quadrics_.size() * 2), 0.0f);
+    if (quadrics_.size() < need) quadrics_.resize(need);
     for (uint32_t p = 0; p < pose_count_; ++p) {
         float* dst = quadric(node, p);
         const float *qa = quadric(a, p), *qb = quadric(b, p), *qc = quadric(c, p);

@@ -108,7 +108,9 @@ struct Avx2Block {
                 const __m256 has = _mm256_cmp_ps(len, _mm256_setzero_ps(), _CMP_GT_OQ);
                 const __m256 safe = _mm256_blendv_ps(_mm256_set1_ps(1.0f), len, has);
                 const __m256 src[3] = {nx, ny, nz};
-                for (int k = 0; k < 3; ++k) out[3 + k] = _mm256_blendv_ps(src[k], _mm256_div_ps(n[k], safe), has);
+                // One division for the three components (divisions issue slowly; multiplies do not).
+                const __m256 inv = _mm256_div_ps(_mm256_set1_ps(1.0f), safe);
+                for (int k = 0; k < 3; ++k) out[3 + k] = _mm256_blendv_ps(src[k], _mm256_mul_ps(n[k], inv), has);
             }
             // Targets rise within a group, so t[7] == t[0] + 7 means eight consecutive
             // vertices (a padding lane is never within 7 of a real one).

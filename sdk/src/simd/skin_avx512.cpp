@@ -132,7 +132,8 @@ struct Avx512Block {
                 _mm512_fmadd_ps(n[2], n[2], _mm512_fmadd_ps(n[1], n[1], _mm512_mul_ps(n[0], n[0]))));
             const __mmask16 has = _mm512_cmp_ps_mask(len, _mm512_setzero_ps(), _CMP_GT_OQ);
             const __m512 src[3] = {nx, ny, nz};
-            for (int k = 0; k < 3; ++k) out[3 + k] = _mm512_mask_div_ps(src[k], has, n[k], len);
+            const __m512 inv = _mm512_maskz_div_ps(has, _mm512_set1_ps(1.0f), len);  // one division for three
+            for (int k = 0; k < 3; ++k) out[3 + k] = _mm512_mask_mul_ps(src[k], has, n[k], inv);
         }
         const bool packed =
             args.position_stride == 3 * sizeof(float) && (!normals || args.normal_stride == 3 * sizeof(float));

@@ -63,8 +63,9 @@ struct Sse41Block {
                 const __m128 has = _mm_cmpgt_ps(len, _mm_setzero_ps());
                 const __m128 safe = _mm_blendv_ps(_mm_set1_ps(1.0f), len, has);
                 const __m128 src[3] = {nx, ny, nz};
+                const __m128 inv = _mm_div_ps(_mm_set1_ps(1.0f), safe);  // one division for three components
                 for (int k = 0; k < 3; ++k)
-                    _mm_store_ps(soa + (3 + k) * kLanes, _mm_blendv_ps(src[k], _mm_div_ps(n[k], safe), has));
+                    _mm_store_ps(soa + (3 + k) * kLanes, _mm_blendv_ps(src[k], _mm_mul_ps(n[k], inv), has));
             }
             storeLanes(args, view.targets + q, kLanes, soa);
         }
