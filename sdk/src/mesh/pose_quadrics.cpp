@@ -53,12 +53,11 @@ void PoseQuadrics::init(const Asset& asset, const BindGraphMesh& bgm, uint32_t p
             const Vec3& q0 = skinned[mesh.indices[t * 3]];
             const Vec3& q1 = skinned[mesh.indices[t * 3 + 1]];
             const Vec3& q2 = skinned[mesh.indices[t * 3 + 2]];
-            const Vec3 q[3] = {q0, q1, q2};
-            const Vec3 cr = glm::cross(q[1] - q[0], q[2] - q[0]);
+            const Vec3 cr = glm::cross(q1 - q0, q2 - q0);
             const float len = glm::length(cr);
             if (!(len > 0.0f)) continue;
             const Vec3 n = cr / len;
-            const float d = -glm::dot(n, q[0]);
+            const float d = -glm::dot(n, q0);
             const float area = 0.5f * len;
             const float terms[kTerms] = {n.x * n.x, n.x * n.y, n.x * n.z, n.y * n.y, n.y * n.z,
                                          n.z * n.z, n.x * d,   n.y * d,   n.z * d,   d * d};

@@ -69,13 +69,30 @@ inline void storeRunPacked(float* p, __m256 x, __m256 y, __m256 z) noexcept {
     _mm_store_ss(p + 23, _mm_movehl_ps(last, last));
 }
 
+// Eight lanes to their own targets at any stride: transposed in registers to one (x, y, z, 0)
+// per vertex, then 8 + 4 bytes per vertex (never the fourth float: it may belong to a
+// vertex of another group). Padding lanes are skipped.
+inline void storeLanesTransposed(unsigned char* base, size_t stride, const uint32_t* targets, __m256 x, __m256 y,
+                                 __m256 z) noexcept {
+    __m256 w = _mm256_setzero_ps();
+    transpose4x2(x, y, z, w);  // x = (v0 | v4), y = (v1 | v5), z = (v2 | v6), w = (v3 | v7)
+    const __m128 v[8] = {_mm256_castps256_ps128(x), _mm256_castps256_ps128(y), _mm256_castps256_ps128(z),
+                         _mm256_castps256_ps128(w), _mm256_extractf128_ps(x, 1), _mm256_extractf128_ps(y, 1),
+                         _mm256_extractf128_ps(z, 1), _mm256_extractf128_ps(w, 1)};
+    for (uint32_t i = 0; i < kLanes; ++i) {
+        if (targets[i] == kPadding) continue;
+        float* p = reinterpret_cast<float*>(base + static_cast<size_t>(targets[i]) * stride);
+        _mm_storel_pi(reinterpret_cast<__m64*>(p), v[i]);
+        _mm_store_ss(p + 2, _mm_movehl_ps(v[i], v[i]));
+    }
+}
+
 template <uint32_t C>
 struct Avx2Block {
     static void run(const KernelArgs& args, const BlockView& view) noexcept {
         const float* rows = args.rows;
         const bool normals = args.normals != nullptr;
         const bool packed = args.position_stride == 3 * sizeof(float) && (!normals || args.normal_stride == 3 * sizeof(float));
-        alignas(32) float soa[6 * kLanes];
         for (uint32_t h = 0; h < kBlock; h += kLanes) {
             __m256 m[4][3];
             blendPair<C>(rows, view.joints + h, view.weights + h, 0, m[0]);
@@ -94,7 +111,7 @@ struct Avx2Block {
             const float* a = view.attributes + h;
             const __m256 px = _mm256_loadu_ps(a), py = _mm256_loadu_ps(a + kBlock),
                          pz = _mm256_loadu_ps(a + 2 * kBlock);
-            __m256 out[6];
+            __m256 out[6] = {};  // normals stay zero (unused) without source normals
             for (int k = 0; k < 3; ++k)
                 out[k] = _mm256_fmadd_ps(c[k][2], pz, _mm256_fmadd_ps(c[k][1], py, _mm256_fmadd_ps(c[k][0], px, c[k][3])));
             if (normals) {
@@ -121,8 +138,8 @@ struct Avx2Block {
                     storeRunPacked(reinterpret_cast<float*>(args.normals) + 3 * static_cast<size_t>(t0), out[3], out[4], out[5]);
                 continue;
             }
-            for (int k = 0; k < (normals ? 6 : 3); ++k) _mm256_store_ps(soa + k * kLanes, out[k]);
-            storeLanes(args, view.targets + h, kLanes, soa);
+            storeLanesTransposed(args.positions, args.position_stride, view.targets + h, out[0], out[1], out[2]);
+            if (normals) storeLanesTransposed(args.normals, args.normal_stride, view.targets + h, out[3], out[4], out[5]);
         }
     }
 };
