@@ -40,11 +40,12 @@ ASSETS = [  # (name, path under samples/assets): every bundled glTF asset with a
 RATIOS = [0.75, 0.50, 0.25]
 ELIGIBILITY_RATIOS = [0.50, 0.25]
 # The literal rule at tau 1 frees almost nothing on real assets; larger tau shows it at equal counts.
+# Blend-zone tau below 1 locks only the weakest-bound part of each blend zone.
 # "all" (no skeleton lock) is the baseline both rules must beat to be worth their locks.
-ELIGIBILITY_VARIANTS = [("literal", 1.0), ("literal", 2.0), ("literal", 4.0), ("blend", 1.0), ("blend", 0.5),
-                        ("all", 1.0)]
+ELIGIBILITY_VARIANTS = [("literal", 1.0), ("literal", 2.0), ("literal", 4.0), ("blend", 1.0), ("blend", 0.75),
+                        ("blend", 0.5), ("all", 1.0)]
 # Does locking pay off when the cost itself is blind to deformation (the paper's mode)?
-COMPACTNESS_ELIGIBILITY_VARIANTS = [("literal", 4.0), ("blend", 1.0), ("all", 1.0)]
+COMPACTNESS_ELIGIBILITY_VARIANTS = [("literal", 4.0), ("blend", 1.0), ("blend", 0.5), ("all", 1.0)]
 MATCH_TOLERANCE = 0.02
 GLTFPACK_TRIES = 6
 
@@ -310,6 +311,12 @@ def print_eligibility_assets(cases, variants, title):
             for v in competing:
                 if case["errors"][v][i][0] == low:
                     wins[v] += 1
+        if case["reference"] is None:  # nothing to compare: one row instead of one per variant
+            print("| %s (%d) | %d%% | every variant | %d (≠ %d) | not reduced | not reduced | not reduced "
+                  "| not reduced | - |" % (case["asset"], clips, round(case["ratio"] * 100),
+                                           case["triangles"][variants[0]], case["target"]))
+            notes.append("%s %d%%: no variant reduces the mesh" % (case["asset"], round(case["ratio"] * 100)))
+            continue
         for v in variants:
             tri = str(case["triangles"][v])
             if abs(case["triangles"][v] - case["target"]) > MATCH_TOLERANCE * case["target"]:
@@ -325,9 +332,7 @@ def print_eligibility_assets(cases, variants, title):
                     cells.append(text)
                 cells.append("%d/%d" % (wins[v], clips) if v in competing else "(other count)")
             print("| " + " | ".join(cells) + " |")
-        if case["reference"] is None:
-            notes.append("%s %d%%: no variant reduces the mesh" % (case["asset"], round(case["ratio"] * 100)))
-        elif case["reference"] != case["target"]:
+        if case["reference"] != case["target"]:
             notes.append("%s %d%%: no variant reaches %d triangles; compared at the lowest count reached, %d" %
                          (case["asset"], round(case["ratio"] * 100), case["target"], case["reference"]))
     print("\nMean and worst over the asset's clips. Bold: lowest of the group among the variants at the "

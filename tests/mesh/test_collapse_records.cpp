@@ -150,6 +150,7 @@ TEST_CASE("Mesh LoD: ineligible vertices never move", "[mesh]") {
     for (EligibilityRule rule : {EligibilityRule::BlendZoneLock, EligibilityRule::PaperLiteral}) {
         MeshLodOptions o;
         o.eligibility = rule;
+        o.tau = 1.0f;  // a tau that locks a good share of the tube (the default 0.5 locks almost none)
         MeshLod lod;
         buildOrFail(a, o, lod);
         std::vector<uint8_t> eligible(a.mesh.vertexCount());

@@ -1,6 +1,8 @@
 // The bundled characters: every one builds, and the reachable ratio is known.
 #include <catch2/catch.hpp>
 
+#include <cstdlib>
+
 #include <cstdio>
 #include <string>
 
@@ -64,6 +66,45 @@ TEST_CASE("Mesh LoD builds on every bundled asset and reaches 50% where the mesh
             CHECK(idx == std::vector<uint32_t>(a.mesh.indices.begin(), a.mesh.indices.end()));
             const MeshLodMemory m = meshLodMemory(lod);
             CHECK(m.record_bytes + m.new_vertex_bytes <= 3 * m.source_bytes);
+        }
+    }
+}
+
+// Issue bound: the default build at 50% of the triangles (or the coarsest it reaches, when
+// that is above 50%) stays within a stated pose-space error on every clip of every bundled
+// asset. Errors are viewer-relative (rms / rest_diag: RobotExpressive stores its bind shape
+// at 1/72 of its skinned size). Bound: rms_rel <= 1% and max_rel <= 7% of the size. Worst
+// measured (docs/mesh_lod.md): RiggedFigure (256 triangles) 0.81% / 5.5%, Fox 0.53% / 4.6%;
+// the others within 0.3% / 2.8%.
+TEST_CASE("Default mesh LoD at 50% stays within the stated pose-space error on every bundled clip", "[mesh]") {
+    constexpr double kRmsBound = 0.01, kMaxBound = 0.07;
+    PoseSpaceOptions o;
+    o.max_frames = 6;
+    o.sampling.samples = 2048;
+    for (const BundledAsset& b : kAssets) {
+        INFO(b.path);
+        Asset a;
+        if (!loadBundled(b.path, a)) continue;
+        MeshLod lod;
+        REQUIRE(ok(buildMeshLod(a, MeshLodOptions{}, b.path, Logger{}, lod)));
+        uint32_t level = 0;
+        REQUIRE(ok(lod.levelForTriangleRatio(0.5f, &level)));
+        SkinnedMesh reduced;
+        extractLevelMesh(lod, level, reduced);
+        const Character original{&a.skeleton, &a.mesh, {}};
+        const Character candidate{&a.skeleton, &reduced, {}};
+        const uint32_t clip_count = a.clips.empty() ? 1 : static_cast<uint32_t>(a.clips.size());
+        for (uint32_t c = 0; c < clip_count; ++c) {
+            PoseSpaceError e;
+            REQUIRE(ok(poseSpaceError(original, candidate, a.clips.empty() ? nullptr : &a.clips[c], o, Logger{}, e)));
+            const double scale = e.rest_diag > 0.0 ? e.diag / e.rest_diag : 1.0;
+            INFO("clip " << c << " triangles " << reduced.triangleCount() << " rms_rel " << e.rms_rel * scale
+                         << " max_rel " << e.max_rel * scale);
+            CHECK(e.rms_rel * scale <= kRmsBound);
+            CHECK(e.max_rel * scale <= kMaxBound);
+            if (std::getenv("MLOD_PRINT_BOUNDS"))
+                std::printf("%-40s clip %2u tris %6u rms_rel %.5f max_rel %.5f\n", b.path, c, reduced.triangleCount(),
+                            e.rms_rel * scale, e.max_rel * scale);
         }
     }
 }

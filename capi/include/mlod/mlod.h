@@ -738,7 +738,7 @@ typedef struct mlod_mesh_lod_desc {
     uint32_t struct_size;              /* MLOD_INIT; minimal prefix: struct_size */
     mlod_mesh_cost cost;               /* MLOD_MESH_COST_*; 0 -> pose quadric */
     mlod_mesh_eligibility eligibility; /* MLOD_MESH_ELIGIBILITY_*; 0 -> blend-zone lock */
-    float tau;                         /* eligibility threshold factor, > 0; 0 -> 1 */
+    float tau;                         /* eligibility threshold factor, > 0; 0 -> 0.5 */
     uint32_t max_influences;           /* K, influences of a new vertex, 1..8; 0 -> 4 */
     float max_normal_change_degrees;   /* refuse collapses turning a normal more, (0, 180]; 0 -> 60 */
     uint32_t max_valence;              /* refuse collapses giving the new vertex more neighbours; 0 -> 12 */

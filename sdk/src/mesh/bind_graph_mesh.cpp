@@ -1,5 +1,7 @@
 #include "mlod/mesh/bind_graph_mesh.hpp"
 
+#include "mesh/bind_graph_mesh_parts.hpp"
+
 #include <algorithm>
 #include <cstring>
 #include <vector>
@@ -79,6 +81,11 @@ constexpr uint32_t kPrevCorner[3] = {2, 0, 1};
 }  // namespace
 
 Result buildBindGraphMesh(const SkinnedMesh& mesh, const char* context, const Logger& log, BindGraphMesh& out) {
+    return buildBindGraphMeshParts(mesh, context, log, true, out);
+}
+
+Result buildBindGraphMeshParts(const SkinnedMesh& mesh, const char* context, const Logger& log, bool dual_graph,
+                               BindGraphMesh& out) {
     const uint32_t nv = mesh.vertexCount();
     const uint32_t nt = mesh.triangleCount();
     if (nv == 0 || nt == 0) return fail(log, Result::InvalidData, "%s: the mesh has no triangles", context);
@@ -127,8 +134,8 @@ Result buildBindGraphMesh(const SkinnedMesh& mesh, const char* context, const Lo
     // Per p, each q met in its fan gets the count and the sum of the fan entries holding it
     // (count 2: the other entry is the sum minus this one). The links also give the fan's
     // connected pieces (union-find over its entries): more than one is a bow-tie.
-    out.adjacency.assign(static_cast<size_t>(nt) * 3, kNoTriangle);
-    out.edge_flags.assign(static_cast<size_t>(nt) * 3, 0);
+    out.adjacency.assign(dual_graph ? static_cast<size_t>(nt) * 3 : 0, kNoTriangle);
+    out.edge_flags.assign(dual_graph ? static_cast<size_t>(nt) * 3 : 0, 0);
     out.boundary_edges = out.seam_edges = out.material_border_edges = out.non_manifold_edges = 0;
     std::vector<uint32_t> q_owner(nw, kNoTriangle), q_count(nw), q_sum(nw), piece;
     for (uint32_t p = 0; p < nw; ++p) {
@@ -173,7 +180,7 @@ Result buildBindGraphMesh(const SkinnedMesh& mesh, const char* context, const Lo
                     out.non_manifold_edges += t < other;
                 } else {
                     const uint32_t cp = fan_corner[other_entry], cq = kPrevCorner[cp];
-                    out.adjacency[t * 3 + i] = other;
+                    if (dual_graph) out.adjacency[t * 3 + i] = other;
                     const uint32_t ra = root(e - f0), rb = root(other_entry - f0);
                     if (ra != rb) {
                         piece[ra] = rb;
@@ -191,7 +198,7 @@ Result buildBindGraphMesh(const SkinnedMesh& mesh, const char* context, const Lo
                     }
                 }
             }
-            out.edge_flags[t * 3 + i] = flags;
+            if (dual_graph) out.edge_flags[t * 3 + i] = flags;
             uint8_t vflags = 0;
             if (flags & kEdgeBoundary) vflags |= kVertexBoundary;
             if (flags & kEdgeNonManifold) vflags |= kVertexNonManifold;
@@ -214,10 +221,10 @@ Result buildBindGraphMesh(const SkinnedMesh& mesh, const char* context, const Lo
     }
 
     // Influence set per welded vertex (first wedge; differing wedges already lock it as a seam).
-    out.influence_first.assign(nw + 1, 0);
+    out.influence_first.assign(dual_graph ? nw + 1 : 0, 0);
     out.influence_joints.clear();
     out.influence_weights.clear();
-    for (uint32_t w = 0; w < nw; ++w) {
+    for (uint32_t w = 0; w < nw && dual_graph; ++w) {
         const size_t base = static_cast<size_t>(out.wedges[out.wedge_first[w]]) * kMaxInfluences;
         for (uint32_t s = 0; s < kMaxInfluences && mesh.weights[base + s] > 0.0f; ++s) {
             out.influence_joints.push_back(mesh.joints[base + s]);

@@ -31,11 +31,47 @@ public:
         }
         h[i] = key;
     }
+    size_t size() const noexcept { return items_.size(); }
+    // Drops every key for which `dead(key)` holds and restores the heap (linear time).
+    template <class Dead>
+    void removeIf(Dead dead) {
+        size_t kept = 0;
+        for (const uint64_t key : items_)
+            if (!dead(key)) items_[kept++] = key;
+        items_.resize(kept);
+        heapify();
+    }
+    // Floyd's pop: the hole left at the top sinks along the smaller children to a leaf
+    // (no comparison with the moved key on the way down), then the last key rises from there.
     uint64_t pop() {
-        const uint64_t top = items_[0];
-        const uint64_t last = items_.back();
+        uint64_t* h = items_.data();
+        const uint64_t top = h[0];
+        const size_t n = items_.size() - 1;
+        const uint64_t key = h[n];
         items_.pop_back();
-        if (!items_.empty()) siftDown(0, last);
+        if (n == 0) return top;
+        size_t i = 0;
+        for (;;) {
+            const size_t first = kArity * i + 1;
+            if (first >= n) break;
+            size_t best = first;
+            uint64_t best_key = h[first];
+            const size_t end = first + kArity < n ? first + kArity : n;
+            for (size_t c = first + 1; c < end; ++c) {
+                const bool smaller = h[c] < best_key;
+                best = smaller ? c : best;
+                best_key = smaller ? h[c] : best_key;
+            }
+            h[i] = best_key;
+            i = best;
+        }
+        while (i > 0) {
+            const size_t parent = (i - 1) / kArity;
+            if (h[parent] <= key) break;
+            h[i] = h[parent];
+            i = parent;
+        }
+        h[i] = key;
         return top;
     }
 

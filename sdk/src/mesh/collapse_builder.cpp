@@ -5,6 +5,7 @@
 #include <cstring>
 #include <vector>
 
+#include "mesh/bind_graph_mesh_parts.hpp"
 #include "mesh/candidate_heap.hpp"
 #include "mesh/pose_quadrics.hpp"
 #include "mlod/mesh/bind_graph_mesh.hpp"
@@ -65,8 +66,8 @@ private:
     const uint32_t* tri(uint32_t t) const { return &out_.triangles[static_cast<size_t>(t) * 3]; }
     // The welded node of each corner, kept beside the triangles (saves the vertex -> node hop).
     const uint32_t* triNodes(uint32_t t) const { return &tri_nodes_[static_cast<size_t>(t) * 3]; }
-    // True for the three nodes of the collapse being tried.
-    uint32_t isMerged(uint32_t n) const { return node_mark_[n] == stamp_; }
+    // 1 for the three nodes of the collapse being tried (compares, no load: no branch).
+    uint32_t isMerged(uint32_t n) const { return (n == merged_[0]) | (n == merged_[1]) | (n == merged_[2]); }
     void setupNodes();
     void pushCandidate(uint32_t t);
     bool tryCollapse(uint32_t t);
@@ -91,8 +92,19 @@ private:
     std::vector<Vec3> node_position_;
     std::vector<uint8_t> node_free_;
     std::vector<uint32_t> node_vertex_count_;  // vertices welded to the node (1: no seam can meet there)
-    std::vector<uint32_t> fan_first_, fan_count_, fan_pool_;
-    std::vector<uint32_t> out_stamp_, in_stamp_, next_node_, node_mark_;
+    // A node's live triangles: fan_pool_[first, first + count) (count never exceeds the room
+    // it started with; a new node gets exactly its own).
+    struct Fan {
+        uint32_t first, count;
+    };
+    std::vector<Fan> fan_;
+    std::vector<uint32_t> fan_pool_;
+    // Ring check scratch per node (stamped): an edge leaves it, one enters it, where it goes.
+    struct RingLink {
+        uint32_t out_stamp, in_stamp, next;
+    };
+    std::vector<RingLink> ring_link_;
+    uint32_t merged_[3] = {kNone, kNone, kNone};
     uint32_t node_stamp_ = 0;
 
     std::vector<uint32_t> tri_nodes_;
@@ -100,6 +112,10 @@ private:
     std::vector<uint32_t> creator_;
     uint32_t stamp_ = 0;
     CandidateHeap heap_;
+    // Lazy deletion: a triangle that dies keeps its key in the heap. Once these stale keys
+    // are half the heap, they are dropped at once (cheaper than popping each).
+    std::vector<uint8_t> in_heap_;
+    size_t stale_keys_ = 0;
     bool heap_ready_ = false;  // false while the initial candidates are gathered (heapified at once)
     std::vector<uint32_t> patch_, degenerate_, remapped_, ring_, parents_;
     std::vector<uint8_t> remapped_corner_;  // per remapped triangle: its one merged corner
@@ -143,9 +159,8 @@ void CollapseBuilder::setupNodes() {
         else node_free_[w] = 1;
         st.eligible_vertices += node_free_[w];
     }
-    fan_first_.assign(bgm_.fan_first.begin(), bgm_.fan_first.end() - 1);
-    fan_count_.resize(nw);
-    for (uint32_t w = 0; w < nw; ++w) fan_count_[w] = bgm_.fan_first[w + 1] - bgm_.fan_first[w];
+    fan_.resize(nw);
+    for (uint32_t w = 0; w < nw; ++w) fan_[w] = {bgm_.fan_first[w], bgm_.fan_first[w + 1] - bgm_.fan_first[w]};
     fan_pool_.assign(bgm_.fan.begin(), bgm_.fan.end());
 
     Vec3 lo(INFINITY), hi(-INFINITY);
@@ -177,7 +192,7 @@ void CollapseBuilder::pushCandidate(uint32_t t) {
     const uint32_t a = n[0], b = n[1], d = n[2];
     if (!(node_free_[a] & node_free_[b] & node_free_[d])) return;
     // The new vertex would get fan(a) + fan(b) + fan(c) - 9 neighbours: skip hopeless candidates.
-    if (options_.max_valence && fan_count_[a] + fan_count_[b] + fan_count_[d] > options_.max_valence + 9) {
+    if (options_.max_valence && fan_[a].count + fan_[b].count + fan_[d].count > options_.max_valence + 9) {
         ++out_.stats.refused_valence;
         return;
     }
@@ -195,6 +210,7 @@ void CollapseBuilder::pushCandidate(uint32_t t) {
     key = key > 0.0f ? key : 0.0f;  // also maps NaN to 0
     std::memcpy(&bits, &key, sizeof bits);
     const Candidate c = static_cast<uint64_t>(bits) << 32 | t;
+    in_heap_[t] = 1;
     if (heap_ready_) heap_.push(c);
     else heap_.pushUnordered(c);
 }
@@ -208,17 +224,17 @@ bool CollapseBuilder::ringIsOneCycle() {
         const uint32_t* k = triNodes(remapped_[i]);
         const uint32_t m = remapped_corner_[i];
         const uint32_t y = k[kNextCorner[m]], z = k[kPrevCorner[m]];
-        if (out_stamp_[y] == node_stamp_ || in_stamp_[z] == node_stamp_) return false;
-        out_stamp_[y] = in_stamp_[z] = node_stamp_;
-        next_node_[y] = z;
+        if (ring_link_[y].out_stamp == node_stamp_ || ring_link_[z].in_stamp == node_stamp_) return false;
+        ring_link_[y].out_stamp = ring_link_[z].in_stamp = node_stamp_;
+        ring_link_[y].next = z;
         ring_.push_back(y);
     }
     if (ring_.size() < 3) return false;
     uint32_t cur = ring_[0];
     size_t steps = 0;
     do {
-        if (out_stamp_[cur] != node_stamp_ || ++steps > ring_.size()) return false;
-        cur = next_node_[cur];
+        if (ring_link_[cur].out_stamp != node_stamp_ || ++steps > ring_.size()) return false;
+        cur = ring_link_[cur].next;
     } while (cur != ring_[0]);
     return steps == ring_.size();
 }
@@ -280,20 +296,23 @@ bool CollapseBuilder::tryCollapse(uint32_t t) {
     const uint32_t* kt = triNodes(t);
     const uint32_t na = kt[0], nb = kt[1], nc = kt[2];
     ++stamp_;
-    node_mark_[na] = node_mark_[nb] = node_mark_[nc] = stamp_;
+    merged_[0] = na;
+    merged_[1] = nb;
+    merged_[2] = nc;
     // The patch: fan(a), then the triangles of fan(b) without a, then those of fan(c) with
     // neither (a node's fan holds exactly the live triangles that use it).
-    patch_.resize(fan_count_[na] + fan_count_[nb] + fan_count_[nc]);
+    const Fan fa = fan_[na], fb = fan_[nb], fc = fan_[nc];
+    patch_.resize(fa.count + fb.count + fc.count);
     uint32_t* patch = patch_.data();
     size_t np = 0;
-    for (uint32_t f = fan_first_[na]; f < fan_first_[na] + fan_count_[na]; ++f) patch[np++] = fan_pool_[f];
-    for (uint32_t f = fan_first_[nb]; f < fan_first_[nb] + fan_count_[nb]; ++f) {
+    for (uint32_t f = fa.first; f < fa.first + fa.count; ++f) patch[np++] = fan_pool_[f];
+    for (uint32_t f = fb.first; f < fb.first + fb.count; ++f) {
         const uint32_t u = fan_pool_[f];
         const uint32_t* ku = triNodes(u);
         patch[np] = u;
         np += (ku[0] != na) & (ku[1] != na) & (ku[2] != na);
     }
-    for (uint32_t f = fan_first_[nc]; f < fan_first_[nc] + fan_count_[nc]; ++f) {
+    for (uint32_t f = fc.first; f < fc.first + fc.count; ++f) {
         const uint32_t u = fan_pool_[f];
         const uint32_t* ku = triNodes(u);
         patch[np] = u;
@@ -312,7 +331,7 @@ bool CollapseBuilder::tryCollapse(uint32_t t) {
         const uint32_t hits = m0 + m1 + m2;
         degenerate_[nd] = u;
         remapped_[nr] = u;
-        remapped_corner_[nr] = static_cast<uint8_t>(m0 ? 0 : m1 ? 1 : 2);
+        remapped_corner_[nr] = static_cast<uint8_t>((m0 ^ 1u) * (2u - m1));  // the first merged corner
         nd += hits >= 2;
         nr += hits < 2;
     }
@@ -426,6 +445,7 @@ void CollapseBuilder::addBounds(CollapseRecord& rec) {
         const uint32_t u = patch_[i];
         out_.removed_triangles.push_back(u);
         alive_[u] = 0;
+        stale_keys_ += in_heap_[u];
         const uint32_t c = creator_[u];
         if (c != kNone && std::find(parents_.begin() + rec.parents_first, parents_.end(), c) == parents_.end())
             parents_.push_back(c);
@@ -494,34 +514,34 @@ void CollapseBuilder::commit(uint32_t t, const Vec3& p) {
         const uint32_t material = out_.triangle_material[u];
         out_.triangle_material.push_back(material);
         alive_.push_back(1);
+        in_heap_.push_back(0);
         creator_.push_back(record);
     }
     out_.records.push_back(rec);
 
     // Fans: ring nodes drop their dead triangles, then take the new ones (they never grow).
     for (uint32_t y : ring_) {
-        uint32_t* f = &fan_pool_[fan_first_[y]];
-        const uint32_t count = fan_count_[y];
+        uint32_t* f = &fan_pool_[fan_[y].first];
+        const uint32_t count = fan_[y].count;
         uint32_t kept = 0;
         for (uint32_t i = 0; i < count; ++i) {
             const uint32_t u = f[i];
             f[kept] = u;
             kept += alive_[u];
         }
-        fan_count_[y] = kept;
+        fan_[y].count = kept;
     }
     node_position_.push_back(p);
     node_free_.push_back(1);
     node_vertex_count_.push_back(rec.vertex_count);
-    fan_first_.push_back(static_cast<uint32_t>(fan_pool_.size()));
-    fan_count_.push_back(rec.added_count);
+    fan_.push_back({static_cast<uint32_t>(fan_pool_.size()), rec.added_count});
     for (uint32_t i = 0; i < rec.added_count; ++i) {
         const uint32_t nt = rec.added_first + i;
         fan_pool_.push_back(nt);
-        for (uint32_t j = 0; j < 3; ++j) {
-            const uint32_t n = triNodes(nt)[j];
-            if (n != new_node) fan_pool_[fan_first_[n] + fan_count_[n]++] = nt;
-        }
+        // Its two ring corners (the third is the new node); each fan takes nt in nt order.
+        const uint32_t m = remapped_corner_[i];
+        for (const uint32_t n : {triNodes(nt)[kNextCorner[m]], triNodes(nt)[kPrevCorner[m]]})
+            fan_pool_[fan_[n].first + fan_[n].count++] = nt;
     }
     if (options_.cost == CollapseCost::PoseQuadric) quadrics_.addMergedNode(new_node, nodes[0], nodes[1], nodes[2]);
     for (uint32_t i = 0; i < rec.added_count; ++i) pushCandidate(rec.added_first + i);
@@ -534,10 +554,7 @@ void CollapseBuilder::run() {
     const uint32_t max_records = options_.max_records ? std::min(options_.max_records, nt / 4) : nt / 4;
     setupNodes();
     const uint32_t node_capacity = nw + max_records + 1;
-    out_stamp_.assign(node_capacity, 0);
-    in_stamp_.assign(node_capacity, 0);
-    next_node_.assign(node_capacity, 0);
-    node_mark_.assign(node_capacity, 0);
+    ring_link_.assign(node_capacity, RingLink{0, 0, 0});
     vertex_wedge_.reserve(mesh.vertexCount() + static_cast<size_t>(max_records) * 2);
     vertex_wedge_.assign(mesh.vertexCount(), 0);
     vertex_wedge_stamp_.reserve(vertex_wedge_.capacity());
@@ -545,14 +562,15 @@ void CollapseBuilder::run() {
     node_position_.reserve(node_capacity);
     node_free_.reserve(node_capacity);
     node_vertex_count_.reserve(node_capacity);
-    fan_first_.reserve(node_capacity);
-    fan_count_.reserve(node_capacity);
+    fan_.reserve(node_capacity);
     const size_t triangle_guess = triangleRoom(nt);
     fan_pool_.reserve(fan_pool_.size() + triangle_guess - nt);
     tri_nodes_.reserve(triangle_guess * 3);
     tri_nodes_.assign(bgm_.welded_indices.begin(), bgm_.welded_indices.end());
     alive_.reserve(triangle_guess);
     alive_.assign(nt, 1);
+    in_heap_.reserve(triangle_guess);
+    in_heap_.assign(nt, 0);
     creator_.reserve(triangle_guess);
     creator_.assign(nt, kNone);
     heap_.reserve(triangle_guess);
@@ -567,7 +585,16 @@ void CollapseBuilder::run() {
     heap_ready_ = true;
     while (!heap_.empty() && out_.recordCount() < max_records) {
         const uint32_t t = static_cast<uint32_t>(heap_.pop());
-        if (alive_[t]) tryCollapse(t);
+        in_heap_[t] = 0;
+        if (!alive_[t]) {
+            --stale_keys_;
+            continue;
+        }
+        tryCollapse(t);
+        if (stale_keys_ * 2 > heap_.size() && heap_.size() > 256) {
+            heap_.removeIf([&](uint64_t key) { return !alive_[static_cast<uint32_t>(key)]; });
+            stale_keys_ = 0;
+        }
     }
 
     // Children: the inverse of the parent lists; dependencies = parents then children.
@@ -600,7 +627,7 @@ Result buildMeshLod(const Asset& asset, const MeshLodOptions& options, const cha
     const SkinnedMesh& mesh = asset.mesh;
     MemoryResource* res = out.records.get_allocator().resource();
     BindGraphMesh bgm(res);
-    r = buildBindGraphMesh(mesh, context, log, bgm);
+    r = buildBindGraphMeshParts(mesh, context, log, false, bgm);  // no dual graph: never read here
     if (!ok(r)) return r;
 
     out.options = options;

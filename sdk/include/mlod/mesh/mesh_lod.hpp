@@ -37,7 +37,7 @@ enum class CollapseCost : uint32_t {
 struct MeshLodOptions {
     CollapseCost cost = CollapseCost::PoseQuadric;  // measured 3-17x lower pose-space error (docs/mesh_lod.md)
     EligibilityRule eligibility = EligibilityRule::BlendZoneLock;  // chosen by measurement (docs/mesh_lod.md)
-    float tau = 1.0f;                       // eligibility threshold factor, > 0
+    float tau = 0.5f;                       // eligibility threshold factor, > 0 (0.5: measured, docs/mesh_lod.md)
     uint32_t max_influences = 4;            // K for new vertices, 1..kMaxInfluences
     float max_normal_change_degrees = 60.f; // refuse a collapse that turns a triangle normal more, (0, 180]
     uint32_t max_valence = 12;              // refuse a collapse whose new vertex gets more neighbours; 0 = no limit
