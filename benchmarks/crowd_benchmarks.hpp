@@ -1,6 +1,7 @@
 // Crowd frames (bench_runtime.cpp registers them):
 //   BM_Crowd/<full|lod>/<count>[/threads:2]   CesiumMan characters spread evenly in distance from
-//        1 to 200 m around the camera. One frame = beginFrame + updateRange over every slot +
+//        1 to 200 m around the camera (slots in golden-ratio order of distance, so both halves
+//        of the crowd cost the same). One frame = beginFrame + updateRange over every slot +
 //        CPU skinning (positions and normals) of every character into a host buffer; "full" holds
 //        every layer at level 0, "lod" drives all three. threads:2 splits updateRange and the
 //        skinning over two threads (the host's job system), one frame at a time (real time).
@@ -84,7 +85,10 @@ struct CrowdRun {
         ids.resize(count);
         for (uint32_t i = 0; i < count; ++i) {
             CharacterDesc d;
-            const float distance = count > 1 ? 1.0f + 199.0f * static_cast<float>(i) / static_cast<float>(count - 1) : 1.0f;
+            // Evenly spread over [1, 200] m, in golden-ratio order: any run of slots (a thread's
+            // range) mixes near and far characters, as a real crowd's spawn order does.
+            const double u = std::fmod(0.6180339887498949 * static_cast<double>(i), 1.0);
+            const float distance = 1.0f + 199.0f * static_cast<float>(u);
             const float angle = 2.39996323f * static_cast<float>(i);  // golden angle: no two in line
             d.position = Vec3(distance * std::cos(angle), 0.0f, distance * std::sin(angle));
             d.time = 0.013f * static_cast<float>(i);
