@@ -7,6 +7,8 @@
 //        skinning over two threads (the host's job system), one frame at a time (real time).
 //   BM_CrowdLayer/<skeleton|mesh|motion>/1000  one layer driven, the others at full detail:
 //        each layer's own gain against BM_Crowd/full/1000.
+//   BM_CrowdPose/<full|lod|skeleton|motion>/1000  the GPU-skinning host's frame: the same
+//        without CPU skinning (motion, reduced skeleton, palette, mesh level only).
 #pragma once
 #include <benchmark/benchmark.h>
 
@@ -101,8 +103,9 @@ struct CrowdRun {
     }
 
     // updateRange and skinning of slots [first, first + n) with one thread's buffers.
-    void work(uint32_t first, uint32_t n, std::vector<unsigned char>& scratch, std::vector<float>& out) {
+    void work(uint32_t first, uint32_t n, std::vector<unsigned char>& scratch, std::vector<float>& out, bool skin) {
         ctx.updateRange(first, n, scratch.data(), scratch.size());
+        if (!skin) return;
         SkinningOutput o;
         o.positions = out.data();
         o.position_stride = 6 * sizeof(float);
@@ -116,7 +119,7 @@ struct CrowdRun {
     }
 };
 
-inline void crowdFrames(benchmark::State& state, uint32_t count, uint32_t layers, uint32_t threads) {
+inline void crowdFrames(benchmark::State& state, uint32_t count, uint32_t layers, uint32_t threads, bool skin = true) {
     CrowdAssetFixture* fx = crowdAsset();
     auto run = std::make_unique<CrowdRun>();
     if (!fx->ok || !run->setUp(*fx, count, layers)) {
@@ -128,11 +131,11 @@ inline void crowdFrames(benchmark::State& state, uint32_t count, uint32_t layers
     std::vector<float> out0(out_floats), out1(out_floats);
     const uint32_t half = threads > 1 ? count / 2 : count;
     std::unique_ptr<FrameWorker> worker;
-    if (threads > 1) worker = std::make_unique<FrameWorker>([&] { run->work(half, count - half, scratch1, out1); });
+    if (threads > 1) worker = std::make_unique<FrameWorker>([&] { run->work(half, count - half, scratch1, out1, skin); });
     for (auto _ : state) {
         run->ctx.beginFrame(run->frame);
         if (worker) worker->start();
-        run->work(0, half, scratch0, out0);
+        run->work(0, half, scratch0, out0, skin);
         if (worker) worker->wait();
         benchmark::DoNotOptimize(out0.data());
         benchmark::ClobberMemory();
@@ -162,6 +165,13 @@ inline void registerCrowdBenchmarks() {
     for (uint32_t l = 0; l < kLodLayerCount; ++l)
         benchmark::RegisterBenchmark((std::string("BM_CrowdLayer/") + layer_names[l] + "/1000").c_str(),
                                      [l](benchmark::State& s) { crowdFrames(s, 1000, 1u << l, 1); })
+            ->Unit(benchmark::kMillisecond)
+            ->UseRealTime();
+    const std::pair<const char*, uint32_t> pose_modes[] = {
+        {"full", 0u}, {"lod", kLodLayerMaskAll}, {"skeleton", 1u << 0}, {"motion", 1u << 2}};
+    for (const auto& [name, layers] : pose_modes)
+        benchmark::RegisterBenchmark((std::string("BM_CrowdPose/") + name + "/1000").c_str(),
+                                     [layers = layers](benchmark::State& s) { crowdFrames(s, 1000, layers, 1, false); })
             ->Unit(benchmark::kMillisecond)
             ->UseRealTime();
 }
