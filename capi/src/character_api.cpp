@@ -66,6 +66,31 @@ MLOD_API mlod_result MLOD_CALL mlod_character_destroy(mlod_context* context, mlo
     return contextCall(context, "mlod_character_destroy", [&](mlod_context& c) { return c.context.despawn(id); });
 }
 
+MLOD_API mlod_result MLOD_CALL mlod_character_get(const mlod_context* context, mlod_character_id id,
+                                                  mlod_character_desc* out_desc) {
+    constexpr const char* fn = "mlod_character_get";
+    return contextCall(context, fn, [&](const mlod_context& c) -> Result {
+        CharacterDesc d;
+        const Result r = c.context.character(id, &d);
+        if (!ok(r)) return r;
+        if (!out_desc || out_desc->struct_size < sizeof(uint32_t))
+            return fail(c.log, Result::InvalidArgument, "%s: out_desc is NULL or its struct_size is 0 (use MLOD_INIT)", fn);
+        const float position[3] = {d.position.x, d.position.y, d.position.z};
+        uint32_t flags = (d.loop ? 0u : MLOD_CHARACTER_CLAMP) | (d.view_dependent ? MLOD_CHARACTER_VIEW_DEPENDENT : 0u);
+        if (d.speed == 0.0f) flags |= MLOD_CHARACTER_PAUSED;
+        MLOD_WRITE_FIELD(out_desc, clip, d.clip);
+        MLOD_WRITE_FIELD(out_desc, time, d.time);
+        MLOD_WRITE_FIELD(out_desc, speed, d.speed == 0.0f ? 1.0f : d.speed);
+        if (out_desc->struct_size >= MLOD_PREFIX_END(mlod_character_desc, position))
+            std::memcpy(out_desc->position, position, sizeof(position));
+        MLOD_WRITE_FIELD(out_desc, yaw, d.yaw);
+        MLOD_WRITE_FIELD(out_desc, radius, d.radius);
+        MLOD_WRITE_FIELD(out_desc, lod_bias, d.bias);
+        MLOD_WRITE_FIELD(out_desc, flags, flags);
+        return Result::Ok;
+    });
+}
+
 MLOD_API mlod_result MLOD_CALL mlod_character_set(mlod_context* context, mlod_character_id id,
                                                   const mlod_character_desc* desc) {
     constexpr const char* fn = "mlod_character_set";

@@ -10,6 +10,9 @@ namespace mlod::capi {
 namespace {
 
 constexpr const char* kCreate = "mlod_context_create";
+
+// Sizes reported in 32-bit fields: never wrapped (a size that does not fit reads as UINT32_MAX).
+uint32_t saturate32(size_t n) noexcept { return n > UINT32_MAX ? UINT32_MAX : static_cast<uint32_t>(n); }
 constexpr uint32_t kDefaultMaxCharacters = 1024;
 constexpr uint32_t kDefaultLevels = 4;
 constexpr float kDefaultHysteresis = 0.02f;
@@ -124,12 +127,12 @@ MLOD_API mlod_result MLOD_CALL mlod_context_get_info(const mlod_context* context
         MLOD_WRITE_FIELD(out_info, joint_count, ctx.jointCount());
         MLOD_WRITE_FIELD(out_info, vertex_buffer_size, ctx.vertexBufferSize());
         MLOD_WRITE_FIELD(out_info, max_index_count, 3 * c.crowd.mesh().source_triangle_count);  // no level has more
-        MLOD_WRITE_FIELD(out_info, scratch_size, ctx.scratchBytes());
+        MLOD_WRITE_FIELD(out_info, scratch_size, saturate32(ctx.scratchBytes()));
         if (out_info->struct_size >= MLOD_PREFIX_END(mlod_context_info, level_count))
             for (uint32_t l = 0; l < kLodLayerCount; ++l)
                 out_info->level_count[l] = ctx.levelCount(static_cast<LodLayer>(l));
-        MLOD_WRITE_FIELD(out_info, state_bytes_per_character, ctx.stateBytesPerCharacter());
-        MLOD_WRITE_FIELD(out_info, palette_bytes_per_character, ctx.paletteBytesPerCharacter());
+        MLOD_WRITE_FIELD(out_info, state_bytes_per_character, saturate32(ctx.stateBytesPerCharacter()));
+        MLOD_WRITE_FIELD(out_info, palette_bytes_per_character, saturate32(ctx.paletteBytesPerCharacter()));
         MLOD_WRITE_FIELD(out_info, isa, static_cast<uint32_t>(ctx.isa()) + 1u);  // MLOD_ISA_SCALAR = Isa::Scalar + 1
         return Result::Ok;
     });

@@ -98,7 +98,7 @@ mlod_result createFromAsset(const mlod_asset* asset, const Desc* desc, uint32_t 
     const mlod_asset* a = liveAsset(asset);
     if (!a) return MLOD_ERROR_INVALID_HANDLE;
     if (!desc || !out) {
-        logf(a->log, LogLevel::Error, "%s: %s is NULL", function, desc ? "out_lod" : "desc");
+        logf(a->log, LogLevel::Error, "%s: %s is NULL", function, desc ? "the output pointer" : "desc");
         return MLOD_ERROR_INVALID_ARGUMENT;
     }
     if (!sameMajorVersion(header_version)) return MLOD_ERROR_VERSION_MISMATCH;

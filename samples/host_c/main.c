@@ -46,6 +46,8 @@ typedef struct host_buffers {
 static int run_crowd(const host_options* o, const mlod_asset* asset, int full_detail, host_totals* totals) {
     mlod_context_desc desc;
     mlod_context_info info;
+    mlod_asset_info asset_info;
+    int has_normals;
     mlod_context* ctx = NULL;
     mlod_character_id* ids = NULL;
     uint32_t* mesh_records = NULL; /* per character: the mesh its index buffer was written for */
@@ -59,6 +61,9 @@ static int run_crowd(const host_options* o, const mlod_asset* asset, int full_de
     desc.mesh_mode = o->incremental ? MLOD_CROWD_MESH_INCREMENTAL : MLOD_CROWD_MESH_SHARED_LEVELS;
     desc.full_detail_layers = full_detail ? 0x7u : 0u;
     desc.logger = stderr_logger();
+    MLOD_INIT(&asset_info);
+    TRY(mlod_asset_get_info(asset, &asset_info));
+    has_normals = (asset_info.flags & MLOD_ASSET_HAS_NORMALS) != 0u;
     TRY(mlod_context_create(asset, &desc, MLOD_HEADER_VERSION, &ctx));
     MLOD_INIT(&info);
     TRY(mlod_context_get_info(ctx, &info));
@@ -125,8 +130,8 @@ static int run_crowd(const host_options* o, const mlod_asset* asset, int full_de
             }
             if (o->skin && lod.updated)
                 TRY(mlod_character_skin(ctx, ids[i], buffers.scratch, buffers.scratch_size, buffers.vertices,
-                                        6 * sizeof(float), buffers.vertices + 3, 6 * sizeof(float),
-                                        info.vertex_buffer_size));
+                                        6 * sizeof(float), has_normals ? buffers.vertices + 3 : NULL,
+                                        6 * sizeof(float), info.vertex_buffer_size));
         }
         seconds = (double)(clock() - start) / CLOCKS_PER_SEC;
         MLOD_INIT(&stats);

@@ -236,6 +236,24 @@ static void test_context_ids(test_state* t) {
     CHECK_RESULT(t, mlod_character_get_lod(ctx, c + (3ull << 32), &lod), MLOD_ERROR_INVALID_HANDLE);
     CHECK_RESULT(t, mlod_character_get_lod(ctx, b, &lod), MLOD_OK);
     CHECK_RESULT(t, mlod_character_get_lod((const mlod_context*)asset, b, &lod), MLOD_ERROR_INVALID_HANDLE);
+    {   /* get -> change one field -> set round trip; a stale id and a NULL output fail */
+        mlod_character_desc got, moved;
+        MLOD_INIT(&got);
+        d.position[0] = 12.5f;
+        d.lod_bias = -1.0f;
+        d.flags = MLOD_CHARACTER_CLAMP;
+        CHECK_RESULT(t, mlod_character_set(ctx, b, &d), MLOD_OK);
+        CHECK_RESULT(t, mlod_character_get(ctx, b, &got), MLOD_OK);
+        CHECK(t, got.position[0] == 12.5f && got.lod_bias == -1.0f && got.flags == MLOD_CHARACTER_CLAMP);
+        CHECK(t, got.speed == 1.0f && got.radius == 1.0f && got.clip == 0);
+        moved = got;
+        moved.position[2] = 3.0f;
+        CHECK_RESULT(t, mlod_character_set(ctx, b, &moved), MLOD_OK);
+        CHECK_RESULT(t, mlod_character_get(ctx, b, &got), MLOD_OK);
+        CHECK(t, got.position[2] == 3.0f && got.time == moved.time);
+        CHECK_RESULT(t, mlod_character_get(ctx, a, &got), MLOD_ERROR_INVALID_HANDLE);
+        CHECK_RESULT(t, mlod_character_get(ctx, b, NULL), MLOD_ERROR_INVALID_ARGUMENT);
+    }
 done:
     CHECK_RESULT(t, mlod_context_destroy(ctx), MLOD_OK);
     CHECK_RESULT(t, mlod_context_destroy(other), MLOD_OK);

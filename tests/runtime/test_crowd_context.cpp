@@ -376,3 +376,81 @@ TEST_CASE("crowd update-rate LoD re-poses far characters every few frames, stagg
     REQUIRE(ctx.characterLod(far_ids[1], &lod) == Result::Ok);
     CHECK(lod.updated);
 }
+
+TEST_CASE("crowd budgets survive absurd distances and hold in incremental mode", "[control]") {
+    const auto& fx = cesiumCrowd();
+    for (CrowdMeshMode mode : {CrowdMeshMode::SharedLevels, CrowdMeshMode::Incremental}) {
+        CrowdContextOptions o = smallOptions(40);
+        o.mesh_mode = mode;
+        CrowdContext ctx;
+        REQUIRE(ctx.create(fx.crowd, o, Logger{}) == Result::Ok);
+        std::vector<CharacterId> ids = test::spawnRow(ctx, 39, 2.5f);
+        CharacterDesc far;
+        far.position = Vec3(1e20f, 0.0f, 0.0f);  // finite, but its squared distance overflows
+        far.bias = 16.0f;
+        CharacterId far_id = kNoCharacter;
+        REQUIRE(ctx.spawn(far, &far_id) == Result::Ok);
+        std::vector<unsigned char> scratch(ctx.scratchBytes());
+        CrowdFrame f = frameAt(Vec3(0.0f));
+        test::runFrame(ctx, f, scratch);
+        const uint64_t unbudgeted = ctx.stats().triangles;
+        f.budget = CrowdBudget::Triangles;
+        f.budget_limit = unbudgeted * 3 / 4;
+        for (int i = 0; i < 3; ++i) test::runFrame(ctx, f, scratch);
+        const CrowdStats st = ctx.stats();
+        CHECK(st.budget_feasible);
+        CHECK(st.triangles <= f.budget_limit);  // incremental mode included: never finer than charged
+        CharacterLod lod;
+        REQUIRE(ctx.characterLod(far_id, &lod) == Result::Ok);
+        for (uint32_t l = 0; l < kLodLayerCount; ++l) CHECK(lod.level[l] == ctx.levelCount(LodLayer(l)) - 1);
+        f.budget = CrowdBudget::Joints;
+        f.budget_limit = 40ull * fx.asset.skeleton.jointCount() / 2;
+        test::runFrame(ctx, f, scratch);
+        CHECK(ctx.stats().characters == 40);
+    }
+}
+
+TEST_CASE("crowd outputs before the first update, clip changes and moves", "[control]") {
+    const auto& fx = cesiumCrowd();
+    CrowdContext ctx;
+    REQUIRE(ctx.create(fx.crowd, smallOptions(2), Logger{}) == Result::Ok);
+    std::vector<unsigned char> scratch(ctx.scratchBytes());
+    CharacterDesc d;
+    d.position = Vec3(150.0f, 0.0f, 0.0f);  // far: re-posed every 4th frame
+    CharacterId a = kNoCharacter;
+    REQUIRE(ctx.spawn(d, &a) == Result::Ok);
+    for (int i = 0; i < 3; ++i) test::runFrame(ctx, frameAt(Vec3(0.0f)), scratch);
+    REQUIRE(ctx.despawn(a) == Result::Ok);
+    CharacterId b = kNoCharacter;
+    REQUIRE(ctx.spawn(d, &b) == Result::Ok);  // same slot: its palette is the bind pose, not a's
+    const Mat4* p = nullptr;
+    REQUIRE(ctx.palette(b, &p) == Result::Ok);
+    for (uint32_t j = 0; j < ctx.jointCount(); ++j) CHECK(p[j] == Mat4(1.0f));
+    // A move alone waits for the character's turn; a time change re-poses at once.
+    test::runFrame(ctx, frameAt(Vec3(0.0f)), scratch);
+    int moved_updates = 0;
+    for (int i = 0; i < 8; ++i) {
+        REQUIRE(ctx.character(b, &d) == Result::Ok);
+        d.position.z += 0.01f;
+        REQUIRE(ctx.setCharacter(b, d) == Result::Ok);
+        test::runFrame(ctx, frameAt(Vec3(0.0f)), scratch);
+        CharacterLod lod;
+        REQUIRE(ctx.characterLod(b, &lod) == Result::Ok);
+        moved_updates += lod.updated ? 1 : 0;
+    }
+    CHECK(moved_updates == 2);
+    REQUIRE(ctx.character(b, &d) == Result::Ok);
+    d.time += 0.25f;
+    REQUIRE(ctx.setCharacter(b, d) == Result::Ok);
+    test::runFrame(ctx, frameAt(Vec3(0.0f)), scratch);
+    CharacterLod lod;
+    REQUIRE(ctx.characterLod(b, &lod) == Result::Ok);
+    CHECK(lod.updated);
+    d.speed = 5000.0f;
+    CHECK(ctx.setCharacter(b, d) == Result::InvalidArgument);
+    CrowdAsset unbuilt;
+    CrowdContext other;
+    test::CapturedLog log;
+    CHECK(other.create(unbuilt, smallOptions(2), log.logger()) == Result::InvalidArgument);
+    CHECK(log.contains("not built"));
+}

@@ -1101,7 +1101,8 @@ MLOD_API mlod_result MLOD_CALL mlod_mesh_lod_shared_level_for_ratio(const mlod_m
  *                              mlod_context_get_stats / _get_level_histogram
  *
  * Nothing after mlod_context_create allocates. Characters are ids (slot + generation):
- * a destroyed or forged id is refused with MLOD_ERROR_INVALID_HANDLE.
+ * a destroyed or made-up id is refused with MLOD_ERROR_INVALID_HANDLE (an id of another
+ * context is refused too, unless it happens to name a live character of this one).
  * docs/crowd.md has the data flow, the memory per character and the threading rules.
  */
 
@@ -1180,9 +1181,9 @@ typedef struct mlod_character_desc {
     uint32_t struct_size; /* MLOD_INIT; minimal prefix: struct_size */
     uint32_t clip;        /* clip index of the asset */
     float time;           /* playback time, seconds */
-    float speed;          /* playback rate, finite; 0 -> 1 (MLOD_CHARACTER_PAUSED holds the pose) */
-    float position[3];    /* world position the LoD distance is measured from */
-    float yaw;            /* radians about +Y from bind space to world (view-dependent selection) */
+    float speed;          /* playback rate, |speed| <= 1000; 0 -> 1 (MLOD_CHARACTER_PAUSED holds the pose) */
+    float position[3];    /* world position of the character's model-space origin (LoD distance from here) */
+    float yaw;            /* radians about +Y from model space to world (view-dependent selection) */
     float radius;         /* bounding sphere for screen-size LoD, > 0; 0 -> 1 */
     float lod_bias;       /* distance * 2^bias; |bias| <= 16 */
     uint32_t flags;       /* MLOD_CHARACTER_* */
@@ -1275,8 +1276,20 @@ MLOD_API mlod_result MLOD_CALL mlod_character_create(mlod_context* context, cons
 MLOD_API mlod_result MLOD_CALL mlod_character_destroy(mlod_context* context, mlod_character_id id);
 
 /**
- * Replace a character's desc (move it, change its clip, time, speed, bias, flags). A clip
- * change restarts the motion cursor; LoD history (hysteresis) is kept.
+ * A character's current desc (its playback time as advanced by the frames), so a host can
+ * change one field and set it back.
+ * Returns:       MLOD_OK; MLOD_ERROR_INVALID_HANDLE (context or id); MLOD_ERROR_INVALID_ARGUMENT
+ *                for a NULL output or a zero struct_size (fields past struct_size are not written).
+ * Thread safety: reads; not during begin_frame or update_range.   Allocation: none.   Since: 0.1.0
+ */
+MLOD_API mlod_result MLOD_CALL mlod_character_get(const mlod_context* context, mlod_character_id id,
+                                                  mlod_character_desc* out_desc);
+
+/**
+ * Replace a character's desc (move it, change its clip, time, speed, bias, flags). A change
+ * of clip, time, clamp or view-dependence re-poses it at the next update; a move alone
+ * waits for its update-rate turn (or the level change it causes), so setting positions every
+ * frame costs nothing extra. A clip change restarts the motion cursor; LoD history is kept.
  * Returns:       as mlod_character_create, plus MLOD_ERROR_INVALID_HANDLE for a stale id.
  * Thread safety: as mlod_character_create.   Allocation: none.   Since: 0.1.0
  */
@@ -1344,7 +1357,10 @@ MLOD_API mlod_result MLOD_CALL mlod_character_write_indices(const mlod_context* 
  * Power-Skinned positions (and normals, if out_normals is not NULL) of the vertices the
  * character's mesh level uses, written at their ids in the build's vertex buffer (so the
  * level's index buffer applies); other entries are left untouched. Strides are in bytes
- * (>= 12; e.g. an interleaved vertex). Uses the SIMD kernel chosen at creation.
+ * (>= 12; e.g. an interleaved vertex). Shared-level mode uses the SIMD kernel chosen at
+ * creation over the level's stream (K influences, removed joints merged); incremental mode
+ * skins the active vertex list with a scalar loop over every influence slot (scratch unused,
+ * may be NULL). Before a character's first update its palette is the identity (bind pose).
  * Returns:       MLOD_OK; MLOD_ERROR_INVALID_HANDLE; MLOD_ERROR_INVALID_ARGUMENT for a NULL
  *                or short scratch, NULL positions, a stride below 12 or not a multiple of 4,
  *                vertex_capacity below info.vertex_buffer_size, normals the mesh does not have.

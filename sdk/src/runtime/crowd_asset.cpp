@@ -42,6 +42,7 @@ CrowdAsset::CrowdAsset(MemoryResource* r)
 Result CrowdAsset::build(const Asset& asset, const CrowdAssetOptions& options, const char* context,
                          const Logger& log) {
     if (!context) context = "asset";
+    built_ = false;
     Result res = checkOptions(options, context, log);
     if (!ok(res)) return res;
     if (asset.clips.empty())
@@ -133,6 +134,7 @@ Result CrowdAsset::build(const Asset& asset, const CrowdAssetOptions& options, c
     level_count_[static_cast<uint32_t>(LodLayer::Skeleton)] = options.skeleton_levels;
     level_count_[static_cast<uint32_t>(LodLayer::Mesh)] = options.mesh_levels;
     level_count_[static_cast<uint32_t>(LodLayer::Motion)] = options.motion_levels;
+    built_ = true;
     return Result::Ok;
 }
 

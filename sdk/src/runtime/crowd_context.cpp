@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 namespace mlod {
 
@@ -39,6 +40,8 @@ Result CrowdContext::create(const CrowdAsset& asset, const CrowdContextOptions& 
     if (options.rotation != RotationBlend::Slerp && options.rotation != RotationBlend::Nlerp)
         return fail(log, Result::InvalidArgument, "crowd context: unknown rotation blend %u",
                     static_cast<uint32_t>(options.rotation));
+    if (!asset.built())
+        return fail(log, Result::InvalidArgument, "crowd context: the crowd asset is not built");
     LodControlSettings settings;
     settings.metric = options.metric;
     settings.hysteresis = options.hysteresis;
@@ -49,6 +52,13 @@ Result CrowdContext::create(const CrowdAsset& asset, const CrowdContextOptions& 
     Result res = validateLodSettings(settings, log);
     if (!ok(res)) return res;
 
+    if (!asset.built())
+        return fail(log, Result::InvalidArgument, "crowd context: the crowd asset is not built");
+    // Per-character arrays in elements: keep every size_t product exact on 32-bit targets too.
+    const uint64_t palette_entries = static_cast<uint64_t>(options.max_characters) * asset.jointCount();
+    if (palette_entries > SIZE_MAX / sizeof(Mat4))
+        return fail(log, Result::InvalidArgument, "crowd context: %u characters x %u joints exceed the address space",
+                    options.max_characters, asset.jointCount());
     asset_ = &asset;
     options_ = options;
     settings_ = settings;
@@ -116,6 +126,10 @@ Result CrowdContext::checkDesc(const CharacterDesc& d) const noexcept {
     for (size_t i = 0; i < sizeof(values) / sizeof(values[0]); ++i)
         if (!std::isfinite(values[i]))
             return fail(log_, Result::InvalidArgument, "crowd context: character %s is not finite", names[i]);
+    if (std::fabs(d.speed) > kMaxPlaybackSpeed)
+        return fail(log_, Result::InvalidArgument, "crowd context: character speed %g outside [-%g, %g]",
+                    static_cast<double>(d.speed), static_cast<double>(kMaxPlaybackSpeed),
+                    static_cast<double>(kMaxPlaybackSpeed));
     if (!(d.radius > 0.0f))
         return fail(log_, Result::InvalidArgument, "crowd context: character radius %g must be positive",
                     static_cast<double>(d.radius));
@@ -126,6 +140,11 @@ Result CrowdContext::checkDesc(const CharacterDesc& d) const noexcept {
 }
 
 void CrowdContext::storeDesc(Slot& s, const CharacterDesc& d) noexcept {
+    // What changes the pose re-poses at once; a move alone waits for the character's turn (or
+    // for the level change it causes), so hosts may set positions every frame.
+    if (s.clip != d.clip || s.time != d.time || s.loop != (d.loop ? 1 : 0) ||
+        s.view_dependent != (d.view_dependent ? 1 : 0))
+        s.needs_update = 1;
     if (s.clip != d.clip) s.cursor = MotionCursor{};
     s.clip = d.clip;
     s.time = d.time;
@@ -136,7 +155,6 @@ void CrowdContext::storeDesc(Slot& s, const CharacterDesc& d) noexcept {
     s.radius = d.radius;
     s.bias = d.bias;
     s.view_dependent = d.view_dependent ? 1 : 0;
-    s.needs_update = 1;
 }
 
 Result CrowdContext::spawn(const CharacterDesc& desc, CharacterId* out_id) noexcept {
@@ -150,11 +168,14 @@ Result CrowdContext::spawn(const CharacterDesc& desc, CharacterId* out_id) noexc
     free_slots_.pop_back();  // never reallocates: capacity was reserved at create
     Slot& s = slots_[slot];
     const uint32_t generation = s.generation;
-    s = Slot{};
+    s = Slot{};  // needs_update = 1, posed levels 0
     s.generation = generation;
     s.alive = 1;
     s.clip = desc.clip;
+    s.posed_clip = desc.clip;
     storeDesc(s, desc);
+    // Until its first update the character shows its bind pose (not the slot's last occupant).
+    std::fill_n(&palettes_[static_cast<size_t>(slot) * joint_count_], joint_count_, Mat4(1.0f));
     if (!mesh_states_.empty()) mesh_states_[slot].setLevel(0);
     ++live_count_;
     *out_id = makeId(slot, generation);

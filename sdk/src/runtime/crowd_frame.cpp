@@ -1,6 +1,7 @@
 // One crowd frame: beginFrame (controller, playback, budget: one thread) and updateRange
 // (motion, reduced skeleton, palette, mesh level: any thread, disjoint slots). No allocation.
 #include <algorithm>
+#include <cfloat>
 #include <cmath>
 #include <cstring>
 
@@ -21,6 +22,7 @@ void* alignPointer(void* p, size_t a) noexcept {
 }
 
 float advanceTime(float time, float step, float duration, bool loop) noexcept {
+    if (!std::isfinite(time + step)) return time;  // dt * speed overflowed: hold rather than go NaN
     time += step;
     // Looping keeps the time inside one cycle so float precision does not erode over hours.
     if (loop && duration > 0.0f) {
@@ -65,6 +67,7 @@ Result CrowdContext::beginFrame(const CrowdFrame& frame) noexcept {
             motion_levels > 1 ? 1u + (s.level[kMotion] * (max_interval - 1) + (motion_levels - 1) / 2) / (motion_levels - 1)
                               : 1u);
     }
+    mesh_budget_ = frame.budget == CrowdBudget::Triangles || frame.budget == CrowdBudget::SkinnedVertices;
     applyBudget(frame);
     return Result::Ok;
 }
@@ -82,7 +85,9 @@ void CrowdContext::applyBudget(const CrowdFrame& frame) noexcept {
         const Slot& s = slots_[slot];
         if (!s.alive) continue;
         budget_live_[m] = slot;
-        budget_significance_[m] = -biasedDistance(glm::length(s.position - frame_eye_), s.bias);
+        // Finite even for a character absurdly far away (the allocator refuses non-finite values).
+        const float significance = -biasedDistance(glm::length(s.position - frame_eye_), s.bias);
+        budget_significance_[m] = std::isfinite(significance) ? significance : -FLT_MAX;
         budget_requested_[m] = s.level[layer];
         uint32_t* row = &budget_costs_[static_cast<size_t>(m) * levels];
         for (uint32_t l = 0; l < levels; ++l) {
@@ -110,9 +115,12 @@ void CrowdContext::applyBudget(const CrowdFrame& frame) noexcept {
     job.scratch = budget_order_.data();
     job.out_levels = budget_levels_.data();
     LodBudgetReport report;
-    // Inputs are ours and valid; the only failure is an infeasible budget (levels still written).
-    allocateLodBudget(job, Logger{}, &report);
-    budget_feasible_ = report.feasible;
+    const Result res = allocateLodBudget(job, Logger{}, &report);
+    if (!ok(res) && report.feasible) {  // refused for another reason: keep the controller's levels
+        logf(log_, LogLevel::Warning, "crowd frame: budget not applied (allocator refused the job)");
+        return;
+    }
+    budget_feasible_ = report.feasible;  // infeasible: everyone at the coarsest level, levels written
     budget_demoted_ = report.demoted_count;
     for (uint32_t i = 0; i < m; ++i) slots_[budget_live_[i]].level[layer] = budget_levels_[i];
 }
@@ -143,6 +151,7 @@ Result CrowdContext::updateRange(uint32_t first, uint32_t count, void* scratch, 
 void CrowdContext::updateCharacter(uint32_t slot, Transform* locals, Mat4* model) noexcept {
     Slot& s = slots_[slot];
     std::memcpy(s.posed_level, s.level, sizeof(s.level));
+    s.posed_clip = s.clip;
     s.needs_update = 0;
     const ReducedSkeleton& reduced = asset_->reducedSkeleton(s.clip, s.level[kSkeleton]);
     const MotionKeys& keys = asset_->motionKeys(s.clip, s.level[kMotion]);
@@ -168,14 +177,19 @@ void CrowdContext::updateCharacter(uint32_t slot, Transform* locals, Mat4* model
     const MeshLod& lod = asset_->mesh();
     const uint32_t coarsest = shared.record_level[shared.levelCount() - 1];
     uint32_t target = static_cast<uint32_t>(std::lround(static_cast<double>(s.alpha[kMesh]) * coarsest));
-    if (s.level[kMesh] > s.hysteresis.level[kMesh]) target = std::max(target, shared.record_level[mesh_level]);
+    // Under a mesh budget the character is charged its level's shared count: never finer than that.
+    if (mesh_budget_) target = std::max(target, shared.record_level[mesh_level]);
     target = std::min(target, lod.recordCount());
     if (s.view_dependent) {
-        // The eye in the character's bind space: undo the yaw about +Y around its position.
+        // The eye in model space (undo the yaw about +Y around the character's position), then in
+        // the mesh's bind space through the root joint's current skinning matrix (bind -> model).
         const Vec3 d = frame_eye_ - s.position;
         const float c = std::cos(s.yaw), sn = std::sin(s.yaw);
+        const Vec3 eye_model(c * d.x - sn * d.z, d.y, sn * d.x + c * d.z);
+        const Mat4& root = palettes_[static_cast<size_t>(slot) * joint_count_];
         MeshLodView view;
-        view.eye = Vec3(c * d.x - sn * d.z, d.y, sn * d.x + c * d.z);
+        view.eye = Vec3(glm::inverse(root) * Vec4(eye_model, 1.0f));
+        if (!isFinite(view.eye.x) || !isFinite(view.eye.y) || !isFinite(view.eye.z)) view.eye = eye_model;
         state.setViewDependent(lod.triangleCountAtLevel(target), view);
     } else {
         state.setLevel(target);

@@ -62,8 +62,9 @@ Result CrowdContext::characterLod(CharacterId id, CharacterLod* out) const noexc
         out->level[l] = s.posed_level[l];
         out->alpha[l] = s.alpha[l];
     }
-    out->kept_joints = asset_->reducedSkeleton(s.clip, s.posed_level[static_cast<uint32_t>(LodLayer::Skeleton)]).kept_count;
-    out->motion_keys = asset_->motionKeys(s.clip, s.posed_level[static_cast<uint32_t>(LodLayer::Motion)]).keyCount();
+    out->kept_joints =
+        asset_->reducedSkeleton(s.posed_clip, s.posed_level[static_cast<uint32_t>(LodLayer::Skeleton)]).kept_count;
+    out->motion_keys = asset_->motionKeys(s.posed_clip, s.posed_level[static_cast<uint32_t>(LodLayer::Motion)]).keyCount();
     out->triangles = s.triangles;
     out->vertices = s.vertices;
     out->mesh_records = s.mesh_records;
@@ -134,7 +135,7 @@ Result CrowdContext::skin(CharacterId id, void* scratch, size_t scratch_bytes, c
                     scratch ? scratch_bytes : size_t{0}, scratch_bytes_);
     SkinningJob job;
     const Slot& s = slots_[slot];
-    job.stream = &asset_->levelStream(s.clip, s.posed_level[static_cast<uint32_t>(LodLayer::Skeleton)],
+    job.stream = &asset_->levelStream(s.posed_clip, s.posed_level[static_cast<uint32_t>(LodLayer::Skeleton)],
                                       s.posed_level[kMesh]);
     job.palette = pal;
     job.palette_size = joint_count_;
@@ -158,7 +159,8 @@ CrowdStats CrowdContext::stats() const noexcept {
         st.full_vertices += full_vertices;
         if (!s.updated) continue;  // kept last frame's pose: no joint evaluated, nothing to skin
         ++st.updated;
-        st.joints += asset_->reducedSkeleton(s.clip, s.posed_level[static_cast<uint32_t>(LodLayer::Skeleton)]).kept_count;
+        st.joints +=
+            asset_->reducedSkeleton(s.posed_clip, s.posed_level[static_cast<uint32_t>(LodLayer::Skeleton)]).kept_count;
         st.vertices += s.vertices;
     }
     st.budget_feasible = budget_feasible_;

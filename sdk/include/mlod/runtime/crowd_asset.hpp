@@ -34,6 +34,7 @@ public:
     // and a mesh, and outlive this object). Allocates. `context` names the asset in messages.
     Result build(const Asset& asset, const CrowdAssetOptions& options, const char* context, const Logger& log);
 
+    bool built() const noexcept { return built_; }  // build() succeeded
     const Asset& asset() const noexcept { return *asset_; }
     const CrowdAssetOptions& options() const noexcept { return options_; }
     uint32_t jointCount() const noexcept { return asset_->skeleton.jointCount(); }
@@ -77,6 +78,7 @@ private:
     Array<SkinningStream> streams_;   // [merge * mesh_levels + mesh level]; merge 0 = no joint removed
     Array<uint32_t> stream_merge_;    // clip-major: skeleton level -> its distinct joint merge
     uint32_t level_count_[3] = {1, 1, 1};
+    bool built_ = false;
 };
 
 }  // namespace mlod

@@ -10,7 +10,8 @@
 //                                   positions/normals into host buffers), stats()
 //
 // create() reserves everything; no other call allocates. Ids carry a slot and a
-// generation, so a stale or forged id is refused (InvalidHandle), never undefined.
+// generation, so a stale or made-up id is refused (InvalidHandle), never undefined. (An id
+// of another context is refused unless it happens to name a live character there.)
 #pragma once
 #include <cstddef>
 #include <cstdint>
@@ -28,6 +29,7 @@ namespace mlod {
 using CharacterId = uint64_t;
 constexpr CharacterId kNoCharacter = 0;
 constexpr uint32_t kMaxCrowdCharacters = 1u << 24;
+constexpr float kMaxPlaybackSpeed = 1000.0f;
 
 enum class CrowdMeshMode : uint32_t {
     SharedLevels = 0,  // a character picks one of the asset's shared level index buffers: O(1) state
@@ -63,10 +65,10 @@ struct CrowdContextOptions {
 struct CharacterDesc {
     uint32_t clip = 0;
     float time = 0.0f;   // playback time, seconds
-    float speed = 1.0f;  // playback rate, finite
+    float speed = 1.0f;  // playback rate, |speed| <= 1000
     bool loop = true;
-    Vec3 position{0.0f};  // where the controller measures the distance from (the root's world position)
-    float yaw = 0.0f;     // radians about +Y: the bind space's facing, for view-dependent mesh selection
+    Vec3 position{0.0f};  // world position of the character's model-space origin (where distance is measured)
+    float yaw = 0.0f;     // radians about +Y from model space to world, for view-dependent mesh selection
     float radius = 1.0f;  // bounding sphere, > 0 (screen-size mode)
     float bias = 0.0f;    // LoD bias, |bias| <= 16: distance * 2^bias
     bool view_dependent = false;  // Incremental mode: patches facing away collapse first
@@ -155,7 +157,7 @@ public:
     size_t stateBytesPerCharacter() const noexcept;
     size_t paletteBytesPerCharacter() const noexcept { return static_cast<size_t>(joint_count_) * sizeof(Mat4); }
 
-    // The per-slot record (public for the stats and layout tests; 128 bytes or less).
+    // The per-slot record (public for the state-size test; well under the 512-byte bound).
     struct Slot {
         uint32_t generation = 1;
         uint8_t alive = 0;
@@ -163,6 +165,7 @@ public:
         uint8_t view_dependent = 0;
         uint8_t updated = 0;                     // re-posed by the last updateRange
         uint32_t clip = 0;
+        uint32_t posed_clip = 0;                 // the clip the palette and outputs were made with
         float time = 0.0f;
         float speed = 1.0f;
         Vec3 position{0.0f};
@@ -173,7 +176,7 @@ public:
         uint8_t level[kLodLayerCount] = {};      // after the budget
         uint8_t posed_level[kLodLayerCount] = {};  // the levels the palette and mesh were made at
         uint8_t interval = 1;                    // frames between re-posings
-        uint8_t needs_update = 1;                // spawned, changed or re-levelled since the last posing
+        uint8_t needs_update = 1;                // spawned, or clip/time/loop/view changed since the last posing
         float alpha[kLodLayerCount] = {};
         MotionCursor cursor;
         uint32_t mesh_records = 0;               // Incremental: target progressive level
@@ -213,6 +216,7 @@ private:
     Array<uint8_t> budget_levels_;
     Array<uint32_t> budget_order_;
     bool budget_feasible_ = true;
+    bool mesh_budget_ = false;  // this frame's budget charges triangles or skinned vertices
     uint32_t budget_demoted_ = 0;
 };
 
