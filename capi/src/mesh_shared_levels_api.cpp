@@ -50,6 +50,26 @@ MLOD_API mlod_result MLOD_CALL mlod_mesh_lod_get_shared_level(const mlod_mesh_lo
     });
 }
 
+MLOD_API mlod_result MLOD_CALL mlod_mesh_lod_get_shared_level_ranges(const mlod_mesh_lod* lod, uint32_t level,
+                                                                     mlod_material_range* out_ranges,
+                                                                     uint32_t range_capacity,
+                                                                     uint32_t* out_range_count) {
+    constexpr const char* fn = "mlod_mesh_lod_get_shared_level_ranges";
+    return lodQuery(lod, fn, [&](const mlod_mesh_lod& l) -> Result {
+        const Result r = checkSharedLevel(l, fn, level);
+        if (!ok(r)) return r;
+        const uint32_t count = l.shared.materials_per_level;
+        if (count > 0 && (!out_ranges || range_capacity < count))
+            return fail(l.log, Result::InvalidArgument, "%s: %s: output is NULL or range_capacity %u is below %u ranges",
+                        fn, context(l), range_capacity, count);
+        const MaterialRange* in = l.shared.levelRanges(level);
+        for (uint32_t i = 0; i < count; ++i)
+            out_ranges[i] = mlod_material_range{in[i].first_triangle, in[i].triangle_count, in[i].material};
+        if (out_range_count) *out_range_count = count;
+        return Result::Ok;
+    });
+}
+
 MLOD_API mlod_result MLOD_CALL mlod_mesh_lod_write_shared_level_indices(const mlod_mesh_lod* lod, uint32_t level,
                                                                         void* out_indices, uint32_t index_size,
                                                                         uint32_t index_capacity,

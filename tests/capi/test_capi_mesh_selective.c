@@ -479,6 +479,20 @@ void test_mesh_shared_levels(test_state* t) {
         CHECK_RESULT(t, mlod_mesh_lod_write_shared_level_indices(f.lod, l, f.indices16, 2, n, NULL), MLOD_OK);
         for (i = 0; i < n; ++i) same16 &= f.indices[i] == f.indices16[i];
         if (l == 0) CHECK(t, n == f.capacity && same_indices(f.indices, f.source, n));
+        {   /* material ranges: one per asset range, back to back, covering the level */
+            mlod_material_range ranges[8];
+            uint32_t range_count = 99, r, next = 0;
+            CHECK_RESULT(t, mlod_mesh_lod_get_shared_level_ranges(f.lod, l, ranges, 8, &range_count), MLOD_OK);
+            CHECK(t, range_count >= 1 && range_count <= 8);
+            for (r = 0; r < range_count && r < 8; ++r) {
+                CHECK(t, ranges[r].first_triangle == next);
+                next += ranges[r].triangle_count;
+            }
+            CHECK(t, next == level.triangle_count);
+            if (range_count > 0)
+                CHECK_RESULT(t, mlod_mesh_lod_get_shared_level_ranges(f.lod, l, ranges, range_count - 1, NULL),
+                             MLOD_ERROR_INVALID_ARGUMENT);
+        }
         CHECK_RESULT(t, mlod_mesh_state_set_level(state, level.record_level), MLOD_OK);
         state_count = write_state(t, &f, state, f.indices2);
         equal &= state_count == n && same_triangle_set(f.indices, f.indices2, n);
@@ -486,6 +500,12 @@ void test_mesh_shared_levels(test_state* t) {
     CHECK(t, monotone);
     CHECK(t, same16);
     CHECK(t, equal);
+    {
+        mlod_material_range ranges[8];
+        CHECK_RESULT(t, mlod_mesh_lod_get_shared_level_ranges(f.lod, kLevels, ranges, 8, NULL),
+                     MLOD_ERROR_INVALID_ARGUMENT);
+        CHECK_RESULT(t, mlod_mesh_lod_get_shared_level_ranges(NULL, 0, ranges, 8, NULL), MLOD_ERROR_INVALID_HANDLE);
+    }
 
     /* Level for ratio: the finest level at or below round(ratio * source), else the coarsest. */
     CHECK_RESULT(t, mlod_mesh_lod_shared_level_for_ratio(f.lod, 1.0f, &l), MLOD_OK);

@@ -1061,6 +1061,22 @@ MLOD_API mlod_result MLOD_CALL mlod_mesh_lod_get_shared_level(const mlod_mesh_lo
                                                               mlod_mesh_shared_level* out_level);
 
 /**
+ * The material ranges of shared level `level`: one per material range of the asset's mesh
+ * (mlod_asset_get_info().material_range_count entries, in the asset's order), each naming
+ * the level's triangles of that material within its index buffer (first_triangle,
+ * triangle_count; ranges follow each other and cover the level). Nothing is written for a
+ * mesh without material ranges; out_range_count may be NULL.
+ * Returns:       MLOD_OK; MLOD_ERROR_INVALID_HANDLE; MLOD_ERROR_INVALID_ARGUMENT for a level out
+ *                of range, or a NULL output / capacity below the count when there are ranges.
+ * Thread safety: safe from any thread, concurrently.
+ * Allocation:    none.   Since: 0.1.0
+ */
+MLOD_API mlod_result MLOD_CALL mlod_mesh_lod_get_shared_level_ranges(const mlod_mesh_lod* lod, uint32_t level,
+                                                                     mlod_material_range* out_ranges,
+                                                                     uint32_t range_capacity,
+                                                                     uint32_t* out_range_count);
+
+/**
  * The index buffer of shared level `level` (3 * triangle_count entries, triangles grouped
  * by material range; level 0 is the asset's index buffer exactly), with the rules of
  * mlod_mesh_state_write_indices: index_size 4, or 2 when the build's vertex count is at
