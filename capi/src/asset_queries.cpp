@@ -56,10 +56,9 @@ extern "C" {
 MLOD_API mlod_result MLOD_CALL mlod_asset_get_info(const mlod_asset* asset, mlod_asset_info* out_info) {
     constexpr const char* fn = "mlod_asset_get_info";
     return query(asset, fn, [&](const mlod_asset& h) -> Result {
-        if (!out_info) return fail(h.log, Result::InvalidArgument, "%s: out_info is NULL", fn);
-        if (out_info->struct_size < MLOD_PREFIX_END(mlod_asset_info, joint_count))
-            return fail(h.log, Result::InvalidArgument, "%s: out_info->struct_size is %u (at least %zu; use MLOD_INIT)",
-                        fn, out_info->struct_size, MLOD_PREFIX_END(mlod_asset_info, joint_count));
+        const Result checked = checkOutputStruct(h.log, fn, "out_info", out_info,
+                                                  MLOD_PREFIX_END(mlod_asset_info, joint_count));
+        if (!ok(checked)) return checked;
         const Asset& a = h.asset;
         uint32_t flags = 0;
         if (a.hasMesh()) flags |= MLOD_ASSET_HAS_MESH;
@@ -256,10 +255,9 @@ MLOD_API mlod_result MLOD_CALL mlod_asset_get_clip_info(const mlod_asset* asset,
                                                         mlod_clip_info* out_info) {
     constexpr const char* fn = "mlod_asset_get_clip_info";
     return query(asset, fn, [&](const mlod_asset& h) -> Result {
-        if (!out_info) return fail(h.log, Result::InvalidArgument, "%s: out_info is NULL", fn);
-        if (out_info->struct_size < MLOD_PREFIX_END(mlod_clip_info, key_count))
-            return fail(h.log, Result::InvalidArgument, "%s: out_info->struct_size is %u (at least %zu; use MLOD_INIT)",
-                        fn, out_info->struct_size, MLOD_PREFIX_END(mlod_clip_info, key_count));
+        const Result checked = checkOutputStruct(h.log, fn, "out_info", out_info,
+                                                  MLOD_PREFIX_END(mlod_clip_info, key_count));
+        if (!ok(checked)) return checked;
         const Result r = checkIndex(h, fn, clip_index, h.asset.clips.size(), "clip");
         if (!ok(r)) return r;
         const Clip& c = h.asset.clips[clip_index];

@@ -49,6 +49,18 @@ void writePrefixField(void* dst, uint32_t size, size_t offset, const Field& valu
     if (offset + sizeof(Field) <= size) std::memcpy(static_cast<char*>(dst) + offset, &value, sizeof(Field));
 }
 
+// An output struct argument: non-null with a struct_size of at least `minimal` (the prefix
+// the call always writes). InvalidArgument, logged naming `function` and `name`, otherwise.
+template <class Struct>
+Result checkOutputStruct(const Logger& log, const char* function, const char* name, const Struct* out,
+                         size_t minimal) noexcept {
+    if (!out) return fail(log, Result::InvalidArgument, "%s: %s is NULL", function, name);
+    if (out->struct_size < minimal)
+        return fail(log, Result::InvalidArgument, "%s: %s->struct_size is %u (at least %zu; use MLOD_INIT)", function,
+                    name, out->struct_size, minimal);
+    return Result::Ok;
+}
+
 // The end of `field` in struct `Type`: the minimal struct_size that includes it.
 #define MLOD_PREFIX_END(Type, field) (offsetof(Type, field) + sizeof(Type::field))
 #define MLOD_READ_FIELD(src, size, dst, field) \

@@ -109,10 +109,9 @@ MLOD_API mlod_result MLOD_CALL mlod_character_get_lod(const mlod_context* contex
         CharacterLod lod;
         Result r = c.context.characterLod(id, &lod);
         if (!ok(r)) return r;
-        if (!out_lod) return fail(c.log, Result::InvalidArgument, "%s: out_lod is NULL", fn);
-        if (out_lod->struct_size < MLOD_PREFIX_END(mlod_character_lod, level))
-            return fail(c.log, Result::InvalidArgument, "%s: out_lod->struct_size is %u (at least %zu; use MLOD_INIT)",
-                        fn, out_lod->struct_size, MLOD_PREFIX_END(mlod_character_lod, level));
+        const Result checked = checkOutputStruct(c.log, fn, "out_lod", out_lod,
+                                                  MLOD_PREFIX_END(mlod_character_lod, level));
+        if (!ok(checked)) return checked;
         for (uint32_t l = 0; l < kLodLayerCount; ++l) out_lod->level[l] = lod.level[l];
         if (out_lod->struct_size >= MLOD_PREFIX_END(mlod_character_lod, alpha))
             for (uint32_t l = 0; l < kLodLayerCount; ++l) out_lod->alpha[l] = lod.alpha[l];

@@ -117,10 +117,9 @@ MLOD_API mlod_result MLOD_CALL mlod_context_destroy(mlod_context* context) {
 MLOD_API mlod_result MLOD_CALL mlod_context_get_info(const mlod_context* context, mlod_context_info* out_info) {
     constexpr const char* fn = "mlod_context_get_info";
     return contextCall(context, fn, [&](const mlod_context& c) -> Result {
-        if (!out_info) return fail(c.log, Result::InvalidArgument, "%s: out_info is NULL", fn);
-        if (out_info->struct_size < MLOD_PREFIX_END(mlod_context_info, scratch_size))
-            return fail(c.log, Result::InvalidArgument, "%s: out_info->struct_size is %u (at least %zu; use MLOD_INIT)",
-                        fn, out_info->struct_size, MLOD_PREFIX_END(mlod_context_info, scratch_size));
+        const Result checked = checkOutputStruct(c.log, fn, "out_info", out_info,
+                                                  MLOD_PREFIX_END(mlod_context_info, scratch_size));
+        if (!ok(checked)) return checked;
         const CrowdContext& ctx = c.context;
         MLOD_WRITE_FIELD(out_info, max_characters, ctx.slotCount());
         MLOD_WRITE_FIELD(out_info, live_characters, ctx.liveCount());

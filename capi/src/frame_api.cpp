@@ -68,10 +68,9 @@ MLOD_API mlod_result MLOD_CALL mlod_context_get_vertex_buffer(const mlod_context
 MLOD_API mlod_result MLOD_CALL mlod_context_get_stats(const mlod_context* context, mlod_frame_stats* out_stats) {
     constexpr const char* fn = "mlod_context_get_stats";
     return contextCall(context, fn, [&](const mlod_context& c) -> Result {
-        if (!out_stats) return fail(c.log, Result::InvalidArgument, "%s: out_stats is NULL", fn);
-        if (out_stats->struct_size < MLOD_PREFIX_END(mlod_frame_stats, characters))
-            return fail(c.log, Result::InvalidArgument, "%s: out_stats->struct_size is %u (at least %zu; use MLOD_INIT)",
-                        fn, out_stats->struct_size, MLOD_PREFIX_END(mlod_frame_stats, characters));
+        const Result checked = checkOutputStruct(c.log, fn, "out_stats", out_stats,
+                                                  MLOD_PREFIX_END(mlod_frame_stats, characters));
+        if (!ok(checked)) return checked;
         const CrowdStats s = c.context.stats();
         MLOD_WRITE_FIELD(out_stats, characters, s.characters);
         MLOD_WRITE_FIELD(out_stats, updated, s.updated);

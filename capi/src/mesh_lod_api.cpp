@@ -89,10 +89,9 @@ MLOD_API mlod_result MLOD_CALL mlod_mesh_lod_destroy(mlod_mesh_lod* lod) {
 MLOD_API mlod_result MLOD_CALL mlod_mesh_lod_get_info(const mlod_mesh_lod* lod, mlod_mesh_lod_info* out_info) {
     constexpr const char* fn = "mlod_mesh_lod_get_info";
     return lodQuery(lod, fn, [&](const mlod_mesh_lod& l) -> Result {
-        if (!out_info) return fail(l.log, Result::InvalidArgument, "%s: out_info is NULL", fn);
-        if (out_info->struct_size < MLOD_PREFIX_END(mlod_mesh_lod_info, vertex_count))
-            return fail(l.log, Result::InvalidArgument, "%s: out_info->struct_size is %u (at least %zu; use MLOD_INIT)",
-                        fn, out_info->struct_size, MLOD_PREFIX_END(mlod_mesh_lod_info, vertex_count));
+        const Result checked = checkOutputStruct(l.log, fn, "out_info", out_info,
+                                                  MLOD_PREFIX_END(mlod_mesh_lod_info, vertex_count));
+        if (!ok(checked)) return checked;
         const MeshLod& m = l.lod;
         MLOD_WRITE_FIELD(out_info, vertex_count, m.vertexCount());
         MLOD_WRITE_FIELD(out_info, source_vertex_count, m.source_vertex_count);

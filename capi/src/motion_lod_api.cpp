@@ -125,10 +125,9 @@ MLOD_API mlod_result MLOD_CALL mlod_motion_lod_get_level_info(const mlod_motion_
                                                               mlod_motion_level_info* out_info) {
     constexpr const char* fn = "mlod_motion_lod_get_level_info";
     return lodCall(lod, fn, [&](const mlod_motion_lod& l) -> Result {
-        if (!out_info) return fail(l.log, Result::InvalidArgument, "%s: out_info is NULL", fn);
-        if (out_info->struct_size < MLOD_PREFIX_END(mlod_motion_level_info, key_count))
-            return fail(l.log, Result::InvalidArgument, "%s: out_info->struct_size is %u (at least %zu; use MLOD_INIT)",
-                        fn, out_info->struct_size, MLOD_PREFIX_END(mlod_motion_level_info, key_count));
+        const Result checked = checkOutputStruct(l.log, fn, "out_info", out_info,
+                                                  MLOD_PREFIX_END(mlod_motion_level_info, key_count));
+        if (!ok(checked)) return checked;
         const Result r = checkLevel(l, fn, level);
         if (!ok(r)) return r;
         const MotionKeys& keys = l.lod.levels[level];
