@@ -32,6 +32,7 @@ void weldPositions(const SkinnedMesh& mesh, BindGraphMesh& out) {
     std::vector<uint32_t> table(capacity, kNoTriangle);
     out.welded_of_source.resize(nv);
     out.positions.clear();
+    out.positions.reserve(nv);  // one allocation (no copies left behind in an arena)
     for (uint32_t v = 0; v < nv; ++v) {
         const Vec3 p = mesh.positions[v];
         const uint32_t key[3] = {floatBits(p.x), floatBits(p.y), floatBits(p.z)};
@@ -137,18 +138,22 @@ Result buildBindGraphMeshParts(const SkinnedMesh& mesh, const char* context, con
     out.adjacency.assign(dual_graph ? static_cast<size_t>(nt) * 3 : 0, kNoTriangle);
     out.edge_flags.assign(dual_graph ? static_cast<size_t>(nt) * 3 : 0, 0);
     out.boundary_edges = out.seam_edges = out.material_border_edges = out.non_manifold_edges = 0;
-    std::vector<uint32_t> q_owner(nw, kNoTriangle), q_count(nw), q_sum(nw), piece;
+    // Per q: the p whose fan last met it, then the count and the sum for that p (one record:
+    // one cache line per visit).
+    struct Neighbour {
+        uint32_t owner, count, sum;
+    };
+    std::vector<Neighbour> neighbour(nw, Neighbour{kNoTriangle, 0, 0});
+    std::vector<uint32_t> piece;
     for (uint32_t p = 0; p < nw; ++p) {
         const uint32_t f0 = out.fan_first[p], f1 = out.fan_first[p + 1];
         if (f0 == f1) continue;
         for (uint32_t f = f0; f < f1; ++f)
             for (const uint32_t q : {fan_next[f], fan_prev[f]}) {
-                if (q_owner[q] != p) {
-                    q_owner[q] = p;
-                    q_count[q] = q_sum[q] = 0;
-                }
-                ++q_count[q];
-                q_sum[q] += f;
+                Neighbour& nq = neighbour[q];
+                if (nq.owner != p) nq = Neighbour{p, 0, 0};
+                ++nq.count;
+                nq.sum += f;
             }
         piece.resize(f1 - f0);
         for (uint32_t k = 0; k < f1 - f0; ++k) piece[k] = k;
@@ -161,7 +166,7 @@ Result buildBindGraphMeshParts(const SkinnedMesh& mesh, const char* context, con
         for (uint32_t e = f0; e < f1; ++e) {
             const uint32_t t = out.fan[e], i = fan_corner[e], q = fan_next[e];
             mixed_material |= out.triangle_material[t] != out.triangle_material[out.fan[f0]];
-            const uint32_t matches = q_count[q] - 1;  // t itself holds q once
+            const uint32_t matches = neighbour[q].count - 1;  // t itself holds q once
             uint8_t flags = 0;
             if (matches == 0) {
                 flags = kEdgeBoundary;
@@ -173,7 +178,7 @@ Result buildBindGraphMeshParts(const SkinnedMesh& mesh, const char* context, con
                     if (f != e && (fan_next[f] == q || fan_prev[f] == q)) smallest = std::min(smallest, out.fan[f]);
                 out.non_manifold_edges += smallest == t;
             } else {
-                const uint32_t other_entry = q_sum[q] - e;
+                const uint32_t other_entry = neighbour[q].sum - e;
                 const uint32_t other = out.fan[other_entry];
                 if (fan_prev[other_entry] != q) {  // same direction in both: orientation flips here
                     flags = kEdgeNonManifold;

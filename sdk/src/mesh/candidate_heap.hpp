@@ -4,12 +4,14 @@
 #pragma once
 #include <cstddef>
 #include <cstdint>
+#include <memory_resource>
 #include <vector>
 
 namespace mlod {
 
 class CandidateHeap {
 public:
+    explicit CandidateHeap(std::pmr::memory_resource* r = std::pmr::get_default_resource()) : items_(r) {}
     void reserve(size_t n) { items_.reserve(n); }
     bool empty() const noexcept { return items_.empty(); }
     // Before heapify(): gathers without ordering.
@@ -97,7 +99,7 @@ private:
         }
         h[i] = key;
     }
-    std::vector<uint64_t> items_;
+    std::pmr::vector<uint64_t> items_;
 };
 
 }  // namespace mlod

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <memory_resource>
 #include <vector>
 
 #include "mesh/bind_graph_mesh_parts.hpp"
@@ -20,6 +21,22 @@ constexpr uint32_t kNone = 0xFFFFFFFFu;
 // Triangles that exist at some level (and triangles removed): 2 to 3.2 times the source's
 // on the bundled assets with the default options. Reserved once, so nothing regrows.
 size_t triangleRoom(uint32_t source_triangles) { return static_cast<size_t>(source_triangles) * 7 / 2; }
+
+// Bytes the build's scratch (the BindGraphMesh and the builder's arrays) reserves, so that
+// one block holds all of it: a single upstream allocation, no regrowth.
+size_t scratchBytes(uint32_t source_vertices, uint32_t source_triangles) {
+    const size_t nv = source_vertices, nt = source_triangles, records = nt / 4;
+    const size_t nodes = nv + records + 1, triangles = triangleRoom(source_triangles);
+    const size_t bind_graph = nv * (4 + 4 + 4 + 12 + 1 + 4) + nt * (12 + 4 + 12);
+    const size_t per_node = nodes * (sizeof(Vec3) + 1 + 4 + 8 + 12);
+    const size_t per_triangle = triangles * (12 + 1 + 1 + 4 + 8 + 4) + nt * 12;
+    const size_t per_vertex = (nv + records * 2) * 8 + nv;
+    constexpr size_t kSmallScratch = 16 * 1024;  // patch lists, wedge groups, alignment
+    return bind_graph + per_node + per_triangle + per_vertex + records * 16 + kSmallScratch;
+}
+
+template <class T>
+using Scratch = std::pmr::vector<T>;
 
 float compactness(const Vec3& a, const Vec3& b, const Vec3& c) {
     const float l = glm::dot(b - a, b - a) + glm::dot(c - b, c - b) + glm::dot(a - c, a - c);
@@ -53,8 +70,9 @@ constexpr uint32_t kPrevCorner[3] = {2, 0, 1};
 
 class CollapseBuilder {
 public:
-    CollapseBuilder(const Asset& asset, const BindGraphMesh& bgm, const MeshLodOptions& options, MeshLod& out)
-        : asset_(asset), bgm_(bgm), options_(options), out_(out) {}
+    CollapseBuilder(const Asset& asset, const BindGraphMesh& bgm, const MeshLodOptions& options, MeshLod& out,
+                    MemoryResource* scratch)
+        : asset_(asset), bgm_(bgm), options_(options), out_(out), scratch_(scratch), heap_(scratch) {}
 
     void run();
 
@@ -86,46 +104,52 @@ private:
     const BindGraphMesh& bgm_;
     const MeshLodOptions& options_;
     MeshLod& out_;
+    MemoryResource* scratch_;  // every array below lives there
     PoseQuadrics quadrics_;
 
     // Nodes: the welded source vertices, then one per new vertex.
-    std::vector<Vec3> node_position_;
-    std::vector<uint8_t> node_free_;
-    std::vector<uint32_t> node_vertex_count_;  // vertices welded to the node (1: no seam can meet there)
+    Scratch<Vec3> node_position_{scratch_};
+    Scratch<uint8_t> node_free_{scratch_};
+    Scratch<uint32_t> node_vertex_count_{scratch_};  // vertices welded to the node (1: no seam can meet there)
     // A node's live triangles: fan_pool_[first, first + count) (count never exceeds the room
     // it started with; a new node gets exactly its own).
     struct Fan {
         uint32_t first, count;
     };
-    std::vector<Fan> fan_;
-    std::vector<uint32_t> fan_pool_;
+    Scratch<Fan> fan_{scratch_};
+    Scratch<uint32_t> fan_pool_{scratch_};
     // Ring check scratch per node (stamped): an edge leaves it, one enters it, where it goes.
     struct RingLink {
         uint32_t out_stamp, in_stamp, next;
     };
-    std::vector<RingLink> ring_link_;
+    Scratch<RingLink> ring_link_{scratch_};
     uint32_t merged_[3] = {kNone, kNone, kNone};
     uint32_t node_stamp_ = 0;
 
-    std::vector<uint32_t> tri_nodes_;
-    std::vector<uint8_t> alive_;
-    std::vector<uint32_t> creator_;
+    Scratch<uint32_t> tri_nodes_{scratch_};
+    Scratch<uint8_t> alive_{scratch_};
+    Scratch<uint32_t> creator_{scratch_};
     uint32_t stamp_ = 0;
     CandidateHeap heap_;
     // Lazy deletion: a triangle that dies keeps its key in the heap. Once these stale keys
     // are half the heap, they are dropped at once (cheaper than popping each).
-    std::vector<uint8_t> in_heap_;
+    Scratch<uint8_t> in_heap_{scratch_};
     size_t stale_keys_ = 0;
     bool heap_ready_ = false;  // false while the initial candidates are gathered (heapified at once)
-    std::vector<uint32_t> patch_, degenerate_, remapped_, ring_, parents_;
-    std::vector<uint8_t> remapped_corner_;  // per remapped triangle: its one merged corner
-    std::vector<Vec3> patch_cross_;
+    Scratch<uint32_t> patch_{scratch_}, degenerate_{scratch_}, remapped_{scratch_}, ring_{scratch_}, parents_{scratch_};
+    Scratch<uint8_t> remapped_corner_{scratch_};  // per remapped triangle: its one merged corner
+    // Per patch triangle: where it sits in the patch (remapped_slot_, degenerate_slot_), and its
+    // bind-space cross product and its length (from the normal check, reused by the bounds).
+    Scratch<uint32_t> remapped_slot_{scratch_}, degenerate_slot_{scratch_};
+    Scratch<Vec3> patch_cross_{scratch_};
+    Scratch<float> patch_cross_len_{scratch_};
     // Wedges of the merged vertices met in the patch (in the order met), grouped into
     // charts (union-find); skipped when every merged node has one vertex (one chart: t's
     // corners). Per vertex: its wedge index, valid while its stamp is the current one.
     bool single_chart_ = false;
-    std::vector<uint32_t> wedge_vertex_, wedge_node_, wedge_parent_, wedge_root_, wedge_new_vertex_;
-    std::vector<uint32_t> vertex_wedge_, vertex_wedge_stamp_;
+    Scratch<uint32_t> wedge_vertex_{scratch_}, wedge_node_{scratch_}, wedge_parent_{scratch_};
+    Scratch<uint32_t> wedge_root_{scratch_}, wedge_new_vertex_{scratch_};
+    Scratch<uint32_t> vertex_wedge_{scratch_}, vertex_wedge_stamp_{scratch_};
     float area_epsilon_ = 0.0f;
     float cos_limit_ = 0.0f;
 };
@@ -133,7 +157,7 @@ private:
 void CollapseBuilder::setupNodes() {
     const SkinnedMesh& mesh = asset_.mesh;
     const uint32_t nw = bgm_.weldedCount();
-    std::vector<uint8_t> eligible_source(mesh.vertexCount());
+    Scratch<uint8_t> eligible_source(mesh.vertexCount(), scratch_);
     sourceEligibility(mesh, asset_.skeleton.jointCount(), options_.eligibility, options_.tau, eligible_source.data());
     node_position_.assign(bgm_.positions.begin(), bgm_.positions.end());
     node_free_.assign(nw, 0);
@@ -324,13 +348,18 @@ bool CollapseBuilder::tryCollapse(uint32_t t) {
     degenerate_.resize(np);
     remapped_.resize(np);
     remapped_corner_.resize(np);
+    remapped_slot_.resize(np);
+    degenerate_slot_.resize(np);
     size_t nd = 0, nr = 0;
-    for (uint32_t u : patch_) {
+    for (uint32_t i = 0; i < np; ++i) {
+        const uint32_t u = patch[i];
         const uint32_t* ku = triNodes(u);
         const uint32_t m0 = isMerged(ku[0]), m1 = isMerged(ku[1]), m2 = isMerged(ku[2]);
         const uint32_t hits = m0 + m1 + m2;
         degenerate_[nd] = u;
+        degenerate_slot_[nd] = i;
         remapped_[nr] = u;
+        remapped_slot_[nr] = i;
         remapped_corner_[nr] = static_cast<uint8_t>((m0 ^ 1u) * (2u - m1));  // the first merged corner
         nd += hits >= 2;
         nr += hits < 2;
@@ -338,6 +367,7 @@ bool CollapseBuilder::tryCollapse(uint32_t t) {
     degenerate_.resize(nd);
     remapped_.resize(nr);
     remapped_corner_.resize(nr);
+    degenerate_slot_.resize(nd);
     if (options_.max_valence && nr > options_.max_valence) {
         ++out_.stats.refused_valence;
         return false;
@@ -352,6 +382,8 @@ bool CollapseBuilder::tryCollapse(uint32_t t) {
         return false;
     }
     const Vec3 p = (node_position_[na] + node_position_[nb] + node_position_[nc]) / 3.0f;
+    patch_cross_.resize(np);
+    patch_cross_len_.resize(np);
     for (size_t i = 0; i < nr; ++i) {
         const uint32_t* ku = triNodes(remapped_[i]);
         const Vec3* q[3] = {&node_position_[ku[0]], &node_position_[ku[1]], &node_position_[ku[2]]};
@@ -365,6 +397,8 @@ bool CollapseBuilder::tryCollapse(uint32_t t) {
             return false;
         }
         const float len_before = glm::length(before);
+        patch_cross_[remapped_slot_[i]] = before;
+        patch_cross_len_[remapped_slot_[i]] = len_before;
         if (len_before > area_epsilon_ && glm::dot(before, after) < cos_limit_ * len_before * len_after) {
             ++out_.stats.refused_normal;
             return false;
@@ -390,11 +424,8 @@ void CollapseBuilder::addNewVertices(const uint32_t* corners, const uint32_t* no
             v.normals.push_back(len > 0.0f ? normal / len : v.normals[fallback]);
         }
         if (v.hasUv0()) v.uv0.push_back(share > 0.0f ? uv / share : v.uv0[fallback]);
-        const size_t slots = v.joints.size();
-        v.joints.resize(slots + kMaxInfluences);
-        v.weights.resize(slots + kMaxInfluences);
-        std::memcpy(&v.joints[slots], joints, sizeof joints);
-        std::memcpy(&v.weights[slots], weights, sizeof weights);
+        v.joints.insert(v.joints.end(), joints, joints + kMaxInfluences);
+        v.weights.insert(v.weights.end(), weights, weights + kMaxInfluences);
         out_.welded_of_vertex.push_back(new_node);
         vertex_wedge_.push_back(0);
         vertex_wedge_stamp_.push_back(0);
@@ -418,18 +449,22 @@ void CollapseBuilder::addNewVertices(const uint32_t* corners, const uint32_t* no
         if (wedge_new_vertex_[root] != kNone) continue;
         wedge_new_vertex_[root] = v.vertexCount();
         // Members of this chart: at most one attribute set per merged vertex.
+        // One pass finds each merged node's first wedge in the chart; summed in node order.
+        uint32_t member[3] = {kNone, kNone, kNone};
+        const uint32_t nw = static_cast<uint32_t>(wedge_vertex_.size());
+        for (uint32_t l = 0; l < nw; ++l) {
+            if (wedge_root_[l] != root) continue;
+            const uint32_t m = wedge_node_[l] == nodes[0] ? 0 : wedge_node_[l] == nodes[1] ? 1 : 2;
+            if (member[m] == kNone) member[m] = wedge_vertex_[l];
+        }
         float share = 0.0f;
         Vec3 normal(0.0f);
         Vec2 uv(0.0f);
         for (uint32_t m = 0; m < 3; ++m) {
-            for (uint32_t l = 0; l < wedge_vertex_.size(); ++l) {
-                if (wedge_node_[l] != nodes[m] || wedge_root_[l] != root) continue;
-                const uint32_t src = wedge_vertex_[l];
-                share += w[m];
-                if (v.hasNormals()) normal += v.normals[src] * w[m];
-                if (v.hasUv0()) uv += v.uv0[src] * w[m];
-                break;
-            }
+            if (member[m] == kNone) continue;
+            share += w[m];
+            if (v.hasNormals()) normal += v.normals[member[m]] * w[m];
+            if (v.hasUv0()) uv += v.uv0[member[m]] * w[m];
         }
         addWedge(share, normal, uv, corner);
     }
@@ -440,10 +475,15 @@ void CollapseBuilder::addBounds(CollapseRecord& rec) {
     RecordBounds bounds;
     Vec3 normal_sum(0.0f), centroid(0.0f);
     const size_t np = patch_.size();
-    patch_cross_.resize(np);
+    for (const uint32_t i : degenerate_slot_) {  // the remapped ones are known from the normal check
+        const uint32_t* k = triNodes(patch_[i]);
+        const Vec3 &q0 = node_position_[k[0]], &q1 = node_position_[k[1]], &q2 = node_position_[k[2]];
+        patch_cross_[i] = glm::cross(q1 - q0, q2 - q0);
+        patch_cross_len_[i] = glm::length(patch_cross_[i]);
+    }
+    out_.removed_triangles.insert(out_.removed_triangles.end(), patch_.begin(), patch_.end());
     for (size_t i = 0; i < np; ++i) {
         const uint32_t u = patch_[i];
-        out_.removed_triangles.push_back(u);
         alive_[u] = 0;
         stale_keys_ += in_heap_[u];
         const uint32_t c = creator_[u];
@@ -452,23 +492,25 @@ void CollapseBuilder::addBounds(CollapseRecord& rec) {
         // References, not copies: copied Vec3s go through the stack and stall on reload.
         const uint32_t* k = triNodes(u);
         const Vec3 &q0 = node_position_[k[0]], &q1 = node_position_[k[1]], &q2 = node_position_[k[2]];
-        const Vec3 cross = glm::cross(q1 - q0, q2 - q0);
-        patch_cross_[i] = cross;
-        normal_sum += cross;
+        normal_sum += patch_cross_[i];
         centroid += q0 + q1 + q2;
     }
     rec.parents_count = static_cast<uint32_t>(parents_.size()) - rec.parents_first;
     bounds.center = centroid / (3.0f * static_cast<float>(np));
     const float axis_len = glm::length(normal_sum);
     float min_cos = 1.0f, radius2 = 0.0f;
+    // The patch's nodes, each met at least once: the removed triangles' corners (the merged
+    // nodes and those opposite them) and the ring (the remapped triangles' other corners).
+    const auto reach = [&](uint32_t node) {
+        const Vec3& q = node_position_[node];
+        radius2 = std::max(radius2, glm::dot(q - bounds.center, q - bounds.center));
+    };
+    for (const uint32_t u : degenerate_)
+        for (uint32_t j = 0; j < 3; ++j) reach(triNodes(u)[j]);
+    for (const uint32_t y : ring_) reach(y);
     for (size_t i = 0; i < np; ++i) {
-        const uint32_t* k = triNodes(patch_[i]);
-        for (uint32_t j = 0; j < 3; ++j) {
-            const Vec3& q = node_position_[k[j]];
-            radius2 = std::max(radius2, glm::dot(q - bounds.center, q - bounds.center));
-        }
         const Vec3& n = patch_cross_[i];
-        const float len = glm::length(n);
+        const float len = patch_cross_len_[i];
         if (len > 0.0f && axis_len > 0.0f) min_cos = std::min(min_cos, glm::dot(n, normal_sum) / (len * axis_len));
     }
     bounds.radius = std::sqrt(radius2);
@@ -499,23 +541,29 @@ void CollapseBuilder::commit(uint32_t t, const Vec3& p) {
     rec.parents_first = static_cast<uint32_t>(parents_.size());
     addBounds(rec);
 
-    // Added triangles: the patch rebuilt around the new vertex.
-    for (size_t r = 0; r < remapped_.size(); ++r) {
+    // Added triangles: the patch rebuilt around the new vertex (grown once, then filled).
+    const size_t na = remapped_.size(), first_added = rec.added_first;
+    out_.triangles.resize((first_added + na) * 3);
+    tri_nodes_.resize((first_added + na) * 3);
+    out_.triangle_material.resize(first_added + na);
+    alive_.resize(first_added + na, 1);
+    in_heap_.resize(first_added + na, 0);
+    creator_.resize(first_added + na, record);
+    uint32_t* added = &out_.triangles[first_added * 3];
+    uint32_t* added_nodes = &tri_nodes_[first_added * 3];
+    uint32_t* added_material = &out_.triangle_material[first_added];
+    for (size_t r = 0; r < na; ++r) {
         const uint32_t u = remapped_[r];
         const uint32_t m = remapped_corner_[r];
-        uint32_t k[3] = {tri(u)[0], tri(u)[1], tri(u)[2]};
-        uint32_t kn[3] = {triNodes(u)[0], triNodes(u)[1], triNodes(u)[2]};
-        k[m] = single_chart_ ? vertex_first : wedge_new_vertex_[wedge_root_[wedgeOf(k[m])]];
-        kn[m] = new_node;
+        const uint32_t* k = tri(u);
+        const uint32_t* kn = triNodes(u);
         for (uint32_t j = 0; j < 3; ++j) {
-            out_.triangles.push_back(k[j]);
-            tri_nodes_.push_back(kn[j]);
+            added[r * 3 + j] = k[j];
+            added_nodes[r * 3 + j] = kn[j];
         }
-        const uint32_t material = out_.triangle_material[u];
-        out_.triangle_material.push_back(material);
-        alive_.push_back(1);
-        in_heap_.push_back(0);
-        creator_.push_back(record);
+        added[r * 3 + m] = single_chart_ ? vertex_first : wedge_new_vertex_[wedge_root_[wedgeOf(k[m])]];
+        added_nodes[r * 3 + m] = new_node;
+        added_material[r] = out_.triangle_material[u];
     }
     out_.records.push_back(rec);
 
@@ -552,19 +600,21 @@ void CollapseBuilder::run() {
     const uint32_t nt = mesh.triangleCount();
     const uint32_t nw = bgm_.weldedCount();
     const uint32_t max_records = options_.max_records ? std::min(options_.max_records, nt / 4) : nt / 4;
-    setupNodes();
+    // Reserved before setupNodes() fills them: in the scratch block, a regrown array would
+    // leave its first copy behind.
     const uint32_t node_capacity = nw + max_records + 1;
-    ring_link_.assign(node_capacity, RingLink{0, 0, 0});
-    vertex_wedge_.reserve(mesh.vertexCount() + static_cast<size_t>(max_records) * 2);
-    vertex_wedge_.assign(mesh.vertexCount(), 0);
-    vertex_wedge_stamp_.reserve(vertex_wedge_.capacity());
-    vertex_wedge_stamp_.assign(mesh.vertexCount(), 0);
     node_position_.reserve(node_capacity);
     node_free_.reserve(node_capacity);
     node_vertex_count_.reserve(node_capacity);
     fan_.reserve(node_capacity);
     const size_t triangle_guess = triangleRoom(nt);
-    fan_pool_.reserve(fan_pool_.size() + triangle_guess - nt);
+    fan_pool_.reserve(bgm_.fan.size() + triangle_guess - nt);
+    setupNodes();
+    ring_link_.assign(node_capacity, RingLink{0, 0, 0});
+    vertex_wedge_.reserve(mesh.vertexCount() + static_cast<size_t>(max_records) * 2);
+    vertex_wedge_.assign(mesh.vertexCount(), 0);
+    vertex_wedge_stamp_.reserve(vertex_wedge_.capacity());
+    vertex_wedge_stamp_.assign(mesh.vertexCount(), 0);
     tri_nodes_.reserve(triangle_guess * 3);
     tri_nodes_.assign(bgm_.welded_indices.begin(), bgm_.welded_indices.end());
     alive_.reserve(triangle_guess);
@@ -626,7 +676,9 @@ Result buildMeshLod(const Asset& asset, const MeshLodOptions& options, const cha
     if (!ok(r)) return r;
     const SkinnedMesh& mesh = asset.mesh;
     MemoryResource* res = out.records.get_allocator().resource();
-    BindGraphMesh bgm(res);
+    // One block of the caller's resource for all the scratch, released at once on return.
+    std::pmr::monotonic_buffer_resource scratch(scratchBytes(mesh.vertexCount(), mesh.triangleCount()), res);
+    BindGraphMesh bgm(&scratch);
     r = buildBindGraphMeshParts(mesh, context, log, false, bgm);  // no dual graph: never read here
     if (!ok(r)) return r;
 
@@ -670,7 +722,7 @@ Result buildMeshLod(const Asset& asset, const MeshLodOptions& options, const cha
     out.bounds.clear();
     out.bounds.reserve(reserve_records);
 
-    CollapseBuilder builder(asset, bgm, options, out);
+    CollapseBuilder builder(asset, bgm, options, out, &scratch);
     builder.run();
     uint32_t widest = 0;
     for (uint32_t i = 0; i < v.vertexCount(); ++i) {
