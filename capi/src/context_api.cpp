@@ -108,10 +108,7 @@ MLOD_API mlod_result MLOD_CALL mlod_context_create(const mlod_asset* asset, cons
 }
 
 MLOD_API mlod_result MLOD_CALL mlod_context_destroy(mlod_context* context) {
-    if (!context) return MLOD_OK;
-    if (!liveContext(context)) return MLOD_ERROR_INVALID_HANDLE;
-    deleteHandle(context);
-    return MLOD_OK;
+    return destroyHandle(context, [](const mlod_context* h) { return liveContext(h) != nullptr; });
 }
 
 MLOD_API mlod_result MLOD_CALL mlod_context_get_info(const mlod_context* context, mlod_context_info* out_info) {

@@ -34,6 +34,16 @@ void deleteHandle(T* h) noexcept {
     freeBytes(allocator, h, sizeof(T));
 }
 
+// Every *_destroy of a layer handle: NULL is fine, a handle that fails `isLive` (foreign,
+// already destroyed) is refused, a live one is deleted.
+template <class T, class IsLive>
+mlod_result destroyHandle(T* h, IsLive&& isLive) noexcept {
+    if (!h) return MLOD_OK;
+    if (!isLive(h)) return MLOD_ERROR_INVALID_HANDLE;
+    deleteHandle(h);
+    return MLOD_OK;
+}
+
 // Owns a handle under construction; deletes it unless released.
 template <class T>
 class HandleGuard {

@@ -80,10 +80,7 @@ MLOD_API mlod_result MLOD_CALL mlod_mesh_lod_create(const mlod_asset* asset, con
 }
 
 MLOD_API mlod_result MLOD_CALL mlod_mesh_lod_destroy(mlod_mesh_lod* lod) {
-    if (!lod) return MLOD_OK;
-    if (!liveLod(lod)) return MLOD_ERROR_INVALID_HANDLE;
-    deleteHandle(lod);
-    return MLOD_OK;
+    return destroyHandle(lod, [](const mlod_mesh_lod* h) { return liveLod(h) != nullptr; });
 }
 
 MLOD_API mlod_result MLOD_CALL mlod_mesh_lod_get_info(const mlod_mesh_lod* lod, mlod_mesh_lod_info* out_info) {
@@ -183,10 +180,7 @@ MLOD_API mlod_result MLOD_CALL mlod_mesh_state_create(const mlod_mesh_lod* lod, 
 }
 
 MLOD_API mlod_result MLOD_CALL mlod_mesh_state_destroy(mlod_mesh_state* state) {
-    if (!state) return MLOD_OK;
-    if (state->magic != kMeshStateMagic) return MLOD_ERROR_INVALID_HANDLE;
-    deleteHandle(state);
-    return MLOD_OK;
+    return destroyHandle(state, [](const mlod_mesh_state* h) { return h->magic == kMeshStateMagic; });
 }
 
 MLOD_API mlod_result MLOD_CALL mlod_mesh_state_set_triangle_ratio(mlod_mesh_state* state, float ratio) {

@@ -106,10 +106,7 @@ MLOD_API mlod_result MLOD_CALL mlod_motion_lod_create(const mlod_asset* asset, c
 }
 
 MLOD_API mlod_result MLOD_CALL mlod_motion_lod_destroy(mlod_motion_lod* lod) {
-    if (!lod) return MLOD_OK;
-    if (!liveLod(lod)) return MLOD_ERROR_INVALID_HANDLE;
-    deleteHandle(lod);
-    return MLOD_OK;
+    return destroyHandle(lod, [](const mlod_motion_lod* h) { return liveLod(h) != nullptr; });
 }
 
 MLOD_API mlod_result MLOD_CALL mlod_motion_lod_get_level_count(const mlod_motion_lod* lod, uint32_t* out_level_count) {

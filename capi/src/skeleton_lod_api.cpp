@@ -123,10 +123,7 @@ MLOD_API mlod_result MLOD_CALL mlod_skeleton_lod_create(const mlod_asset* asset,
 }
 
 MLOD_API mlod_result MLOD_CALL mlod_skeleton_lod_destroy(mlod_skeleton_lod* lod) {
-    if (!lod) return MLOD_OK;
-    if (!liveLod(lod)) return MLOD_ERROR_INVALID_HANDLE;
-    deleteHandle(lod);
-    return MLOD_OK;
+    return destroyHandle(lod, [](const mlod_skeleton_lod* h) { return liveLod(h) != nullptr; });
 }
 
 MLOD_API mlod_result MLOD_CALL mlod_skeleton_lod_get_labels(const mlod_skeleton_lod* lod, mlod_joint_label* out_labels,
@@ -189,10 +186,7 @@ MLOD_API mlod_result MLOD_CALL mlod_reduced_skeleton_create(const mlod_skeleton_
 }
 
 MLOD_API mlod_result MLOD_CALL mlod_reduced_skeleton_destroy(mlod_reduced_skeleton* reduced) {
-    if (!reduced) return MLOD_OK;
-    if (reduced->magic != kReducedSkeletonMagic) return MLOD_ERROR_INVALID_HANDLE;
-    deleteHandle(reduced);
-    return MLOD_OK;
+    return destroyHandle(reduced, [](const mlod_reduced_skeleton* h) { return h->magic == kReducedSkeletonMagic; });
 }
 
 MLOD_API mlod_result MLOD_CALL mlod_reduced_skeleton_extract(mlod_reduced_skeleton* reduced, int32_t clip,
