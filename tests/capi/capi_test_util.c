@@ -80,6 +80,15 @@ mlod_logger capturing_logger(captured_log* log) {
 
 int captured_log_contains(const captured_log* log, const char* needle) { return strstr(log->all, needle) != NULL; }
 
+mlod_asset* load_plain(test_state* t, const char* path) {
+    mlod_asset_load_desc desc;
+    mlod_asset* asset = NULL;
+    MLOD_INIT(&desc);
+    desc.path = path;
+    CHECK_RESULT(t, mlod_asset_load(&desc, MLOD_HEADER_VERSION, &asset), MLOD_OK);
+    return asset;
+}
+
 int write_file(const char* path, const void* bytes, size_t size) {
     FILE* f = fopen(path, "wb");
     size_t written;

@@ -55,6 +55,13 @@ void captured_log_init(captured_log* log);
 mlod_logger capturing_logger(captured_log* log);
 int captured_log_contains(const captured_log* log, const char* needle);
 
+/* Bundled assets the tests use (tests/capi/CMakeLists.txt defines MLOD_TEST_ASSET_DIR). */
+#define CESIUM_MAN MLOD_TEST_ASSET_DIR "/cesium-man/CesiumMan.glb"
+#define CMU_BVH MLOD_TEST_ASSET_DIR "/mocap-cmu-bvh/131_01.bvh"
+
+/* Loads `path` with default hooks, counting a check that it loads; NULL on failure. */
+mlod_asset* load_plain(test_state* t, const char* path);
+
 /* Writes `size` bytes of `bytes` to `path`; returns 0 on success. */
 int write_file(const char* path, const void* bytes, size_t size);
 

@@ -12,7 +12,6 @@
 #error "tests/capi/CMakeLists.txt defines MLOD_TEST_ASSET_DIR and MLOD_TEST_TMP_DIR"
 #endif
 
-#define CESIUM_MAN MLOD_TEST_ASSET_DIR "/cesium-man/CesiumMan.glb"
 
 /* Loads `path` with a counting heap and a capturing logger. */
 static mlod_result load(const char* path, counting_heap* heap, captured_log* log, mlod_asset** out) {

@@ -9,16 +9,6 @@
 
 #include "capi_test_util.h"
 
-#define CESIUM_MAN MLOD_TEST_ASSET_DIR "/cesium-man/CesiumMan.glb"
-
-static mlod_asset* load_cesium(test_state* t) {
-    mlod_asset_load_desc desc;
-    mlod_asset* asset = NULL;
-    MLOD_INIT(&desc);
-    desc.path = CESIUM_MAN;
-    CHECK_RESULT(t, mlod_asset_load(&desc, MLOD_HEADER_VERSION, &asset), MLOD_OK);
-    return asset;
-}
 
 static mlod_context* make_context(test_state* t, const mlod_asset* asset, uint32_t max_characters, uint32_t mesh_mode,
                                   counting_heap* heap, captured_log* log) {
@@ -44,7 +34,7 @@ static void frame_at(mlod_frame_desc* f, float x, float y, float z, float dt) {
 /* 30 characters in a row from 1 to 117 m, 60 frames with a camera walking along them. */
 static void crowd_mode(test_state* t, uint32_t mesh_mode) {
     enum { kCount = 30 };
-    mlod_asset* asset = load_cesium(t);
+    mlod_asset* asset = load_plain(t, CESIUM_MAN);
     counting_heap heap;
     mlod_context* ctx;
     mlod_context_info info;
@@ -169,7 +159,7 @@ static void test_context_crowd(test_state* t) {
 }
 
 static void test_context_budget(test_state* t) {
-    mlod_asset* asset = load_cesium(t);
+    mlod_asset* asset = load_plain(t, CESIUM_MAN);
     mlod_context* ctx = asset ? make_context(t, asset, 10, 0, NULL, NULL) : NULL;
     mlod_context_info info;
     mlod_frame_desc frame;
@@ -207,7 +197,7 @@ done:
 }
 
 static void test_context_ids(test_state* t) {
-    mlod_asset* asset = load_cesium(t);
+    mlod_asset* asset = load_plain(t, CESIUM_MAN);
     captured_log log;
     mlod_context* ctx;
     mlod_context* other;
@@ -263,7 +253,7 @@ done:
 }
 
 static void test_context_bad_arguments(test_state* t) {
-    mlod_asset* asset = load_cesium(t);
+    mlod_asset* asset = load_plain(t, CESIUM_MAN);
     captured_log log;
     mlod_context_desc desc;
     mlod_mesh_lod_desc mesh;
@@ -416,7 +406,7 @@ done:
 
 /* Creation fails cleanly (OUT_OF_MEMORY, nothing leaked) wherever the allocator gives out. */
 static void test_context_out_of_memory(test_state* t) {
-    mlod_asset* asset = load_cesium(t);
+    mlod_asset* asset = load_plain(t, CESIUM_MAN);
     counting_heap heap;
     mlod_context_desc desc;
     mlod_context* ctx = NULL;

@@ -11,7 +11,6 @@
 
 #include "capi_test_util.h"
 
-#define CESIUM_MAN MLOD_TEST_ASSET_DIR "/cesium-man/CesiumMan.glb"
 
 typedef struct mesh_fixture {
     mlod_asset* asset;
@@ -26,12 +25,9 @@ typedef struct mesh_fixture {
 
 static int open_fixture(test_state* t, mesh_fixture* f, uint32_t shared_levels, counting_heap* heap,
                         captured_log* log) {
-    mlod_asset_load_desc load;
     mlod_mesh_lod_desc desc;
     memset(f, 0, sizeof(*f));
-    MLOD_INIT(&load);
-    load.path = CESIUM_MAN;
-    CHECK_RESULT(t, mlod_asset_load(&load, MLOD_HEADER_VERSION, &f->asset), MLOD_OK);
+    f->asset = load_plain(t, CESIUM_MAN);
     if (!f->asset) return 0;
     MLOD_INIT(&desc);
     desc.shared_level_count = shared_levels;
@@ -765,15 +761,12 @@ done:
 
 /* Allocation failures while the shared levels are built: OUT_OF_MEMORY, nothing leaked. */
 void test_mesh_shared_levels_out_of_memory(test_state* t) {
-    mlod_asset_load_desc load;
     mlod_asset* asset = NULL;
     mlod_mesh_lod* lod = NULL;
     mlod_mesh_lod_desc desc;
     counting_heap heap;
     long without, with, i;
-    MLOD_INIT(&load);
-    load.path = CESIUM_MAN;
-    CHECK_RESULT(t, mlod_asset_load(&load, MLOD_HEADER_VERSION, &asset), MLOD_OK);
+    asset = load_plain(t, CESIUM_MAN);
     if (!asset) return;
     MLOD_INIT(&desc);
     desc.cost = MLOD_MESH_COST_COMPACTNESS;

@@ -8,18 +8,6 @@
 
 #include "capi_test_util.h"
 
-#define CESIUM_MAN MLOD_TEST_ASSET_DIR "/cesium-man/CesiumMan.glb"
-#define CMU_BVH MLOD_TEST_ASSET_DIR "/mocap-cmu-bvh/131_01.bvh"
-
-static mlod_asset* load_plain(test_state* t, const char* path) {
-    mlod_asset_load_desc desc;
-    mlod_asset* asset = NULL;
-    MLOD_INIT(&desc);
-    desc.path = path;
-    CHECK_RESULT(t, mlod_asset_load(&desc, MLOD_HEADER_VERSION, &asset), MLOD_OK);
-    return asset;
-}
-
 static mlod_skeleton_lod* make_lod(test_state* t, const mlod_asset* asset, counting_heap* heap, captured_log* log) {
     mlod_skeleton_lod_desc desc;
     mlod_skeleton_lod* lod = NULL;
