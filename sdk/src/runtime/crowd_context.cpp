@@ -52,8 +52,6 @@ Result CrowdContext::create(const CrowdAsset& asset, const CrowdContextOptions& 
     Result res = validateLodSettings(settings, log);
     if (!ok(res)) return res;
 
-    if (!asset.built())
-        return fail(log, Result::InvalidArgument, "crowd context: the crowd asset is not built");
     // Per-character arrays in elements: keep every size_t product exact on 32-bit targets too.
     const uint64_t palette_entries = static_cast<uint64_t>(options.max_characters) * asset.jointCount();
     if (palette_entries > SIZE_MAX / sizeof(Mat4))
@@ -98,12 +96,7 @@ Result CrowdContext::create(const CrowdAsset& asset, const CrowdContextOptions& 
 
 size_t CrowdContext::stateBytesPerCharacter() const noexcept {
     size_t bytes = sizeof(Slot) + sizeof(uint32_t);  // the slot and its free-stack entry
-    if (options_.mesh_mode == CrowdMeshMode::Incremental && asset_) {
-        const MeshLod& lod = asset_->mesh();
-        // MeshLodState: applied flags, active/slot triangle arrays, active/slot/ref vertex arrays.
-        bytes += sizeof(MeshLodState) + lod.recordCount() + 2 * sizeof(uint32_t) * lod.totalTriangleCount() +
-                 3 * sizeof(uint32_t) * lod.vertexCount();
-    }
+    if (!mesh_states_.empty()) bytes += sizeof(MeshLodState) + mesh_states_[0].arrayBytes();
     return bytes;
 }
 

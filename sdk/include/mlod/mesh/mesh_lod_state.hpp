@@ -69,6 +69,12 @@ public:
     Result writeIndices(uint16_t* out, size_t capacity, size_t* out_written) const noexcept;
 
     const MeshLod* lod() const noexcept { return lod_; }
+    // Bytes of the arrays init() sized (what one character's state costs besides the object).
+    size_t arrayBytes() const noexcept {
+        return applied_.size() * sizeof(uint8_t) +
+               (active_triangles_.size() + triangle_slot_.size() + active_vertices_.size() + vertex_slot_.size() +
+                vertex_refs_.size()) * sizeof(uint32_t);
+    }
 
 private:
     void applyRecord(uint32_t record) noexcept;
