@@ -136,6 +136,24 @@ TEST_CASE("cursor sampling equals random access bit for bit", "[motion]") {
     }
 }
 
+TEST_CASE("sampling a joint subset gives those joints of the full sample bit for bit", "[motion]") {
+    Fixture fx(9, 121);
+    const uint16_t subset[] = {0, 2, 3, 7};  // e.g. a reduced skeleton's kept joints
+    for (uint32_t level : {0u, 50u, fx.tree.levelCount() - 1}) {
+        const MotionKeys keys = fx.level(level);
+        for (RotationBlend blend : {RotationBlend::Slerp, RotationBlend::Nlerp}) {
+            MotionSampleOptions opt{true, blend};
+            MotionCursor cursor;
+            for (float t : {0.0f, 0.013f, 0.5f, 1.37f, 2.9f, -0.4f}) {
+                std::vector<Transform> full(9), part(9);
+                REQUIRE(sampleMotion(keys, t, opt, nullptr, full.data(), 9, Logger{}) == Result::Ok);
+                sampleMotionJoints(keys, t, opt, &cursor, subset, 4, part.data());
+                for (uint16_t j : subset) CHECK(test::sameBits(&full[j], &part[j], 1));
+            }
+        }
+    }
+}
+
 TEST_CASE("looping wraps and clamping holds the ends, at and past them", "[motion]") {
     Fixture fx(4, 31);  // one second at 30 Hz
     const Clip& clip = fx.asset.clips[0];
