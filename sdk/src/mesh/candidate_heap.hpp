@@ -56,14 +56,8 @@ public:
         for (;;) {
             const size_t first = kArity * i + 1;
             if (first >= n) break;
-            size_t best = first;
-            uint64_t best_key = h[first];
-            const size_t end = first + kArity < n ? first + kArity : n;
-            for (size_t c = first + 1; c < end; ++c) {
-                const bool smaller = h[c] < best_key;
-                best = smaller ? c : best;
-                best_key = smaller ? h[c] : best_key;
-            }
+            const size_t best = smallestChild(h, first, n);
+            const uint64_t best_key = h[best];
             h[i] = best_key;
             i = best;
         }
@@ -79,20 +73,27 @@ public:
 
 private:
     static constexpr size_t kArity = 4;
+    // The smallest of the (up to kArity) children starting at `first` of a heap of n keys
+    // (branch-free selection: the comparisons are unpredictable).
+    static size_t smallestChild(const uint64_t* h, size_t first, size_t n) noexcept {
+        size_t best = first;
+        uint64_t best_key = h[first];
+        const size_t end = first + kArity < n ? first + kArity : n;
+        for (size_t c = first + 1; c < end; ++c) {
+            const bool smaller = h[c] < best_key;
+            best = smaller ? c : best;
+            best_key = smaller ? h[c] : best_key;
+        }
+        return best;
+    }
     void siftDown(size_t i, uint64_t key) {
         uint64_t* h = items_.data();
         const size_t n = items_.size();
         for (;;) {
             const size_t first = kArity * i + 1;
             if (first >= n) break;
-            size_t best = first;
-            uint64_t best_key = h[first];
-            const size_t end = first + kArity < n ? first + kArity : n;
-            for (size_t c = first + 1; c < end; ++c) {
-                const bool smaller = h[c] < best_key;
-                best = smaller ? c : best;
-                best_key = smaller ? h[c] : best_key;
-            }
+            const size_t best = smallestChild(h, first, n);
+            const uint64_t best_key = h[best];
             if (key <= best_key) break;
             h[i] = best_key;
             i = best;
