@@ -25,19 +25,19 @@
 
 namespace mlod::bench {
 
-struct CrowdAssetFixture {
+struct CharacterTypeFixture {
     Asset asset;
-    CrowdAsset crowd;
+    CharacterType crowd;
     bool ok = false;
 };
 
-inline CrowdAssetFixture* crowdAsset() {
-    static std::unique_ptr<CrowdAssetFixture> fixture;  // benchmark-only: built once per process
+inline CharacterTypeFixture* crowdAsset() {
+    static std::unique_ptr<CharacterTypeFixture> fixture;  // benchmark-only: built once per process
     if (!fixture) {
-        fixture = std::make_unique<CrowdAssetFixture>();
+        fixture = std::make_unique<CharacterTypeFixture>();
         fixture->ok = ok(loadAsset(test::assetPath("cesium-man/CesiumMan.glb").c_str(), ImportOptions{}, Logger{},
                                    fixture->asset)) &&
-                      ok(fixture->crowd.build(fixture->asset, CrowdAssetOptions{}, "CesiumMan.glb", Logger{}));
+                      ok(fixture->crowd.build(fixture->asset, CharacterTypeOptions{}, "CesiumMan.glb", Logger{}));
     }
     return fixture.get();
 }
@@ -79,7 +79,7 @@ struct CrowdRun {
     std::vector<CharacterId> ids;
     CrowdFrame frame;
 
-    bool setUp(const CrowdAssetFixture& fx, uint32_t count, uint32_t layers) {
+    bool setUp(const CharacterTypeFixture& fx, uint32_t count, uint32_t layers) {
         CrowdContextOptions o;
         o.max_characters = count;
         o.lod_layers = layers;
@@ -120,7 +120,7 @@ struct CrowdRun {
 };
 
 inline void crowdFrames(benchmark::State& state, uint32_t count, uint32_t layers, uint32_t threads, bool skin = true) {
-    CrowdAssetFixture* fx = crowdAsset();
+    CharacterTypeFixture* fx = crowdAsset();
     auto run = std::make_unique<CrowdRun>();
     if (!fx->ok || !run->setUp(*fx, count, layers)) {
         state.SkipWithError("CesiumMan crowd set-up failed");

@@ -1,4 +1,4 @@
-// The crowd context behind the C ABI: creation (desc -> CrowdAssetOptions and
+// The crowd context behind the C ABI: creation (desc -> CharacterTypeOptions and
 // CrowdContextOptions), destruction and info. Frames: frame_api.cpp; characters: character_api.cpp.
 #include <cmath>
 
@@ -20,7 +20,7 @@ constexpr float kDefaultHysteresis = 0.02f;
 constexpr LodRange kDistanceDefaults[kLodLayerCount] = {{5.0f, 60.0f}, {5.0f, 80.0f}, {10.0f, 100.0f}};
 constexpr LodRange kScreenDefaults[kLodLayerCount] = {{400.0f, 50.0f}, {400.0f, 40.0f}, {300.0f, 30.0f}};
 
-Result readDesc(const mlod_asset& asset, const mlod_context_desc& d, const Logger& log, CrowdAssetOptions& build,
+Result readDesc(const mlod_asset& asset, const mlod_context_desc& d, const Logger& log, CharacterTypeOptions& build,
                 CrowdContextOptions& options) {
     if (d.mesh_mode > MLOD_CROWD_MESH_INCREMENTAL)
         return fail(log, Result::InvalidArgument, "%s: %s: mesh_mode %u is not an MLOD_CROWD_MESH_* value", kCreate,
@@ -76,7 +76,7 @@ Result createContext(const mlod_asset& asset, const mlod_context_desc* in, mlod_
     MLOD_READ_FIELD(in, in->struct_size, desc, mesh);
     MLOD_READ_FIELD(in, in->struct_size, desc, allocator);
     MLOD_READ_FIELD(in, in->struct_size, desc, logger);
-    CrowdAssetOptions build;
+    CharacterTypeOptions build;
     CrowdContextOptions options;
     Result r = readDesc(asset, desc, log, build, options);
     if (!ok(r)) return r;

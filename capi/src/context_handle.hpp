@@ -21,7 +21,7 @@ struct mlod_context {
     mlod_logger host_logger;
     mlod::Logger log;
     mlod::capi::HostMemoryResource resource;
-    mlod::CrowdAsset crowd;
+    mlod::CharacterType crowd;
     mlod::CrowdContext context;
 };
 

@@ -14,7 +14,7 @@ namespace mlod::test {
 
 struct CrowdFixture {
     Asset asset;
-    CrowdAsset crowd;
+    CharacterType crowd;
 };
 
 inline const CrowdFixture& cesiumCrowd() {
@@ -22,7 +22,7 @@ inline const CrowdFixture& cesiumCrowd() {
         auto* f = new CrowdFixture;
         REQUIRE(loadAsset(assetPath("cesium-man/CesiumMan.glb").c_str(), ImportOptions{}, Logger{}, f->asset) ==
                 Result::Ok);
-        REQUIRE(f->crowd.build(f->asset, CrowdAssetOptions{}, "CesiumMan.glb", Logger{}) == Result::Ok);
+        REQUIRE(f->crowd.build(f->asset, CharacterTypeOptions{}, "CesiumMan.glb", Logger{}) == Result::Ok);
         return f;
     }();
     return *fixture;

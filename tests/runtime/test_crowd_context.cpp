@@ -448,7 +448,7 @@ TEST_CASE("crowd outputs before the first update, clip changes and moves", "[con
     CHECK(lod.updated);
     d.speed = 5000.0f;
     CHECK(ctx.setCharacter(b, d) == Result::InvalidArgument);
-    CrowdAsset unbuilt;
+    CharacterType unbuilt;
     CrowdContext other;
     test::CapturedLog log;
     CHECK(other.create(unbuilt, smallOptions(2), log.logger()) == Result::InvalidArgument);

@@ -24,7 +24,7 @@ CrowdContext::CrowdContext(MemoryResource* r)
     : resource_(r), slots_(r), free_slots_(r), palettes_(r), mesh_states_(r), budget_live_(r),
       budget_significance_(r), budget_costs_(r), budget_requested_(r), budget_levels_(r), budget_order_(r) {}
 
-Result CrowdContext::create(const CrowdAsset& asset, const CrowdContextOptions& options, const Logger& log) {
+Result CrowdContext::create(const CharacterType& asset, const CrowdContextOptions& options, const Logger& log) {
     log_ = log;
     if (options.max_characters < 1 || options.max_characters > kMaxCrowdCharacters)
         return fail(log, Result::InvalidArgument, "crowd context: max_characters %u outside 1..%u",

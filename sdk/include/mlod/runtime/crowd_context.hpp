@@ -1,5 +1,5 @@
 // The crowd run-time (ALGORITHMS.md 4, ARCHITECTURE.md): a pool of characters of one
-// CrowdAsset, a camera, per-layer LoD ranges, and one frame across all three layers:
+// CharacterType, a camera, per-layer LoD ranges, and one frame across all three layers:
 //
 //   beginFrame(camera, dt)          one thread: advances playback, computes every character's
 //                                   alpha and level per layer (hysteresis, optional budget)
@@ -16,10 +16,10 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "mlod/build/character_type.hpp"
 #include "mlod/core/log.hpp"
 #include "mlod/mesh/mesh_lod_state.hpp"
 #include "mlod/motion/motion_sampler.hpp"
-#include "mlod/runtime/crowd_asset.hpp"
 #include "mlod/runtime/lod_control.hpp"
 #include "mlod/simd/skinning_kernels.hpp"
 
@@ -115,7 +115,7 @@ public:
 
     // Reserves everything for options.max_characters characters of `asset` (which must
     // outlive the context). Allocates; the only call that does.
-    Result create(const CrowdAsset& asset, const CrowdContextOptions& options, const Logger& log);
+    Result create(const CharacterType& asset, const CrowdContextOptions& options, const Logger& log);
 
     // Pool (one thread, not during updateRange). InvalidArgument: bad desc, pool full.
     Result spawn(const CharacterDesc& desc, CharacterId* out_id) noexcept;
@@ -152,7 +152,7 @@ public:
     uint32_t vertexBufferSize() const noexcept { return asset_ ? asset_->mesh().vertexCount() : 0; }
     uint32_t levelCount(LodLayer layer) const noexcept { return settings_.level_count[static_cast<uint32_t>(layer)]; }
     Isa isa() const noexcept { return kernels_.isa; }
-    const CrowdAsset* asset() const noexcept { return asset_; }
+    const CharacterType* asset() const noexcept { return asset_; }
     // Bytes of per-character state, and of the per-character outputs the context holds.
     size_t stateBytesPerCharacter() const noexcept;
     size_t paletteBytesPerCharacter() const noexcept { return static_cast<size_t>(joint_count_) * sizeof(Mat4); }
@@ -194,7 +194,7 @@ private:
     Result writeIndicesOf(CharacterId id, Index* out, size_t capacity, size_t* out_written) const noexcept;
 
     MemoryResource* resource_;
-    const CrowdAsset* asset_ = nullptr;
+    const CharacterType* asset_ = nullptr;
     CrowdContextOptions options_;
     LodControlSettings settings_;
     Logger log_;

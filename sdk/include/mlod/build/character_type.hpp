@@ -15,7 +15,7 @@
 
 namespace mlod {
 
-struct CrowdAssetOptions {
+struct CharacterTypeOptions {
     uint32_t skeleton_levels = 4;  // reduced skeletons per clip at thresholds i / (n - 1); 1..255
     uint32_t motion_levels = 4;    // materialized motion levels per clip; 1..255
     uint32_t mesh_levels = 4;      // shared mesh levels (ratios 1 .. the coarsest reachable); 1..255
@@ -24,19 +24,19 @@ struct CrowdAssetOptions {
     MeshLodOptions mesh;
 };
 
-class CrowdAsset {
+class CharacterType {
 public:
-    explicit CrowdAsset(MemoryResource* r = std::pmr::get_default_resource());
-    CrowdAsset(const CrowdAsset&) = delete;
-    CrowdAsset& operator=(const CrowdAsset&) = delete;
+    explicit CharacterType(MemoryResource* r = std::pmr::get_default_resource());
+    CharacterType(const CharacterType&) = delete;
+    CharacterType& operator=(const CharacterType&) = delete;
 
     // Builds every layer of `asset` (which must pass validateAsset, have at least one clip
     // and a mesh, and outlive this object). Allocates. `context` names the asset in messages.
-    Result build(const Asset& asset, const CrowdAssetOptions& options, const char* context, const Logger& log);
+    Result build(const Asset& asset, const CharacterTypeOptions& options, const char* context, const Logger& log);
 
     bool built() const noexcept { return built_; }  // build() succeeded
     const Asset& asset() const noexcept { return *asset_; }
-    const CrowdAssetOptions& options() const noexcept { return options_; }
+    const CharacterTypeOptions& options() const noexcept { return options_; }
     uint32_t jointCount() const noexcept { return asset_->skeleton.jointCount(); }
     uint32_t clipCount() const noexcept { return static_cast<uint32_t>(motion_.size()); }
 
@@ -68,7 +68,7 @@ public:
 
 private:
     const Asset* asset_ = nullptr;
-    CrowdAssetOptions options_;
+    CharacterTypeOptions options_;
     SkeletonLod skeleton_;
     Array<ReducedSkeleton> reduced_;  // clip-major: [clip * skeleton_levels + level]
     Array<ClipMotionLod> motion_;

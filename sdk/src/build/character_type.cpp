@@ -1,5 +1,5 @@
 // Build of the crowd run-time's per-asset data: everything a frame reads, made once.
-#include "mlod/runtime/crowd_asset.hpp"
+#include "mlod/build/character_type.hpp"
 
 #include <algorithm>
 
@@ -9,7 +9,7 @@ namespace mlod {
 
 namespace {
 
-Result checkOptions(const CrowdAssetOptions& o, const char* context, const Logger& log) {
+Result checkOptions(const CharacterTypeOptions& o, const char* context, const Logger& log) {
     const uint32_t levels[3] = {o.skeleton_levels, o.motion_levels, o.mesh_levels};
     const char* names[3] = {"skeleton", "motion", "mesh"};
     for (uint32_t i = 0; i < 3; ++i)
@@ -36,10 +36,10 @@ void levelVertices(const SharedMeshLevels& shared, uint32_t level, uint32_t vert
 
 }  // namespace
 
-CrowdAsset::CrowdAsset(MemoryResource* r)
+CharacterType::CharacterType(MemoryResource* r)
     : skeleton_(r), reduced_(r), motion_(r), motion_map_(r), mesh_(r), shared_(r), streams_(r), stream_merge_(r) {}
 
-Result CrowdAsset::build(const Asset& asset, const CrowdAssetOptions& options, const char* context,
+Result CharacterType::build(const Asset& asset, const CharacterTypeOptions& options, const char* context,
                          const Logger& log) {
     if (!context) context = "asset";
     built_ = false;
