@@ -6,12 +6,12 @@
 #include <cmath>
 #include <vector>
 
-#include "runtime/test_skinning_support.hpp"
+#include "simd/test_skinning_support.hpp"
 #include "support/generated_rigs.hpp"
 
 using namespace mlod;
 
-TEST_CASE("skinning stream: groups, padding and the permutation back to mesh order", "[runtime][skinning]") {
+TEST_CASE("skinning stream: groups, padding and the permutation back to mesh order", "[simd][skinning]") {
     for (const std::string& name : test::skinningAssets()) {
         Asset a;
         REQUIRE(test::loadSkinningAsset(name, a));
@@ -81,7 +81,7 @@ TEST_CASE("skinning stream: groups, padding and the permutation back to mesh ord
     }
 }
 
-TEST_CASE("skinning stream: bad inputs are refused with a message and leave it empty", "[runtime][skinning]") {
+TEST_CASE("skinning stream: bad inputs are refused with a message and leave it empty", "[simd][skinning]") {
     Asset tube;
     test::makeTube(tube, 4, 200);
     const uint32_t n = tube.skeleton.jointCount();
@@ -129,7 +129,7 @@ TEST_CASE("skinning stream: bad inputs are refused with a message and leave it e
     expectFailure(tube.mesh, n, remapped, "joint remap sends joint 2");
 }
 
-TEST_CASE("skinning job: bad arguments are refused with a message and write nothing", "[runtime][skinning]") {
+TEST_CASE("skinning job: bad arguments are refused with a message and write nothing", "[simd][skinning]") {
     Asset tube;
     test::makeTube(tube, 4, 200);
     SkinningStream stream;

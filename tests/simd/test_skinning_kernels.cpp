@@ -6,7 +6,7 @@
 #include <algorithm>
 #include <cstring>
 
-#include "runtime/test_skinning_support.hpp"
+#include "simd/test_skinning_support.hpp"
 #include "support/generated_rigs.hpp"
 
 using namespace mlod;
@@ -61,7 +61,7 @@ bool bitEqual(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
 }  // namespace
 
 TEST_CASE("skinning: every ISA matches the scalar reference, which matches skinMesh, for K = 1..8",
-          "[runtime][skinning]") {
+          "[simd][skinning]") {
     const std::vector<Isa> isas = test::availableIsas();
     REQUIRE(isas.front() == Isa::Scalar);
     const SkinningKernels scalar = selectKernels(IsaPreference::Scalar);
@@ -96,7 +96,7 @@ TEST_CASE("skinning: every ISA matches the scalar reference, which matches skinM
     }
 }
 
-TEST_CASE("skinning: a joint merge equals skinning with the kept joints' matrices", "[runtime][skinning]") {
+TEST_CASE("skinning: a joint merge equals skinning with the kept joints' matrices", "[simd][skinning]") {
     for (const std::string& name : {std::string("cesium-man/CesiumMan.glb"), std::string("fox/Fox.glb"),
                                     std::string("robot-expressive/RobotExpressive.glb")}) {
         INFO(name);
@@ -145,7 +145,7 @@ TEST_CASE("skinning: a joint merge equals skinning with the kept joints' matrice
 }
 
 TEST_CASE("skinning: two runs are bit-identical and grouped order is the original order remapped",
-          "[runtime][skinning]") {
+          "[simd][skinning]") {
     Asset a;
     REQUIRE(test::loadSkinningAsset("cesium-man/CesiumMan.glb", a));
     const std::vector<Mat4> palette = test::posedPalette(a);
@@ -171,7 +171,7 @@ TEST_CASE("skinning: two runs are bit-identical and grouped order is the origina
 }
 
 TEST_CASE("skinning: odd vertex counts and interleaved strides touch exactly the vertex fields",
-          "[runtime][skinning]") {
+          "[simd][skinning]") {
     Asset tube;
     test::makeTube(tube, 5, 400);
     const std::vector<Mat4> palette = test::posedPalette(tube);
@@ -225,7 +225,7 @@ TEST_CASE("skinning: odd vertex counts and interleaved strides touch exactly the
     }
 }
 
-TEST_CASE("skinning: forced ISAs fall back downwards and Best picks the widest up to AVX2", "[runtime][skinning]") {
+TEST_CASE("skinning: forced ISAs fall back downwards and Best picks the widest up to AVX2", "[simd][skinning]") {
     std::vector<Isa> isas = test::availableIsas();
     isas.erase(std::remove(isas.begin(), isas.end(), Isa::Avx512), isas.end());
     CHECK(selectKernels(IsaPreference::Best).isa == isas.back());
