@@ -46,6 +46,8 @@ MLOD_API mlod_result MLOD_CALL mlod_mesh_lod_get_shared_level(const mlod_mesh_lo
         if (!ok(r)) return r;
         MLOD_WRITE_FIELD(out_level, triangle_count, l.shared.levelTriangleCount(level));
         MLOD_WRITE_FIELD(out_level, record_level, l.shared.record_level[level]);
+        MLOD_WRITE_FIELD(out_level, max_error_m, l.shared.levelError(level).max_m);
+        MLOD_WRITE_FIELD(out_level, rms_error_m, l.shared.levelError(level).rms_m);
         return Result::Ok;
     });
 }

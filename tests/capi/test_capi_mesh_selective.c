@@ -465,6 +465,8 @@ void test_mesh_shared_levels(test_state* t) {
         MLOD_INIT(&level);
         CHECK_RESULT(t, mlod_mesh_lod_get_shared_level(f.lod, l, &level), MLOD_OK);
         if (l == 0) CHECK(t, level.triangle_count == f.info.source_triangle_count && level.record_level == 0);
+        if (l == 0) CHECK(t, level.max_error_m == 0.0f && level.rms_error_m == 0.0f);
+        if (l > 0) CHECK(t, level.rms_error_m > 0.0f && level.rms_error_m <= level.max_error_m);
         if (l == kLevels - 1)
             CHECK(t, level.triangle_count == f.info.min_triangle_count && level.record_level == f.info.record_count);
         if (l > 0) monotone &= level.triangle_count < previous_triangles && level.record_level > previous_record;

@@ -1039,6 +1039,12 @@ typedef struct mlod_mesh_shared_level {
     uint32_t struct_size;    /* MLOD_INIT; minimal prefix: through triangle_count */
     uint32_t triangle_count; /* triangles of this level */
     uint32_t record_level;   /* the progressive level it equals (mlod_mesh_state_set_level) */
+    /* Appended: measured against full detail over the poses the build sampled (the
+     * bind pose and desc pose samples over every clip): the skinned displacement of each
+     * source vertex to the vertex standing for it at this level, in model-space units
+     * (metres for glTF). 0 at level 0. */
+    float max_error_m;       /* largest displacement of any vertex in any sampled pose */
+    float rms_error_m;       /* root mean square over vertices and sampled poses */
 } mlod_mesh_shared_level;
 
 /**

@@ -59,7 +59,7 @@ Result checkOptions(const MeshLodOptions& o, const char* context, const Logger& 
     if (!(o.max_normal_change_degrees > 0.0f && o.max_normal_change_degrees <= 180.0f))
         return fail(log, Result::InvalidArgument, "%s: max_normal_change_degrees must be in (0, 180] (got %g)", context,
                     o.max_normal_change_degrees);
-    if (o.cost == CollapseCost::PoseQuadric && (o.pose_samples < 1 || o.pose_samples > 4096))
+    if ((o.cost == CollapseCost::PoseQuadric && o.pose_samples < 1) || o.pose_samples > 4096)
         return fail(log, Result::InvalidArgument, "%s: pose_samples must be in 1..4096 (got %u)", context,
                     o.pose_samples);
     return Result::Ok;
@@ -591,6 +591,12 @@ void CollapseBuilder::commit(uint32_t t, const Vec3& p) {
         for (const uint32_t n : {triNodes(nt)[kNextCorner[m]], triNodes(nt)[kPrevCorner[m]]})
             fan_pool_[fan_[n].first + fan_[n].count++] = nt;
     }
+    for (const uint32_t n : nodes) {
+        out_.node_successor[n] = new_node;
+        out_.node_merge_record[n] = record;
+    }
+    out_.node_successor.push_back(kNoRecord);
+    out_.node_merge_record.push_back(kNoRecord);
     if (options_.cost == CollapseCost::PoseQuadric) quadrics_.addMergedNode(new_node, nodes[0], nodes[1], nodes[2]);
     for (uint32_t i = 0; i < rec.added_count; ++i) pushCandidate(rec.added_first + i);
 }
@@ -610,6 +616,10 @@ void CollapseBuilder::run() {
     const size_t triangle_guess = triangleRoom(nt);
     fan_pool_.reserve(bgm_.fan.size() + triangle_guess - nt);
     setupNodes();
+    out_.node_successor.reserve(node_capacity);
+    out_.node_successor.assign(nw, kNoRecord);
+    out_.node_merge_record.reserve(node_capacity);
+    out_.node_merge_record.assign(nw, kNoRecord);
     ring_link_.assign(node_capacity, RingLink{0, 0, 0});
     vertex_wedge_.reserve(mesh.vertexCount() + static_cast<size_t>(max_records) * 2);
     vertex_wedge_.assign(mesh.vertexCount(), 0);
@@ -626,7 +636,7 @@ void CollapseBuilder::run() {
     heap_.reserve(triangle_guess);
     parents_.reserve(static_cast<size_t>(max_records) * 4);
     if (options_.cost == CollapseCost::PoseQuadric)
-        quadrics_.init(asset_, bgm_, options_.pose_samples, node_capacity);
+        quadrics_.init(asset_, bgm_, out_.pose_palettes, node_capacity);
     for (uint32_t t = 0; t < nt; ++t) {
         const uint32_t* w = &bgm_.welded_indices[static_cast<size_t>(t) * 3];
         if (w[0] != w[1] && w[1] != w[2] && w[2] != w[0]) pushCandidate(t);
@@ -722,6 +732,10 @@ Result buildMeshLod(const Asset& asset, const MeshLodOptions& options, const cha
     out.bounds.clear();
     out.bounds.reserve(reserve_records);
 
+    // The poses sampled once: the PoseQuadric cost and every level's measured error read them.
+    samplePosePalettes(asset, options.pose_samples, out.pose_palettes);
+    out.pose_joint_count = asset.skeleton.jointCount();
+    out.pose_count = out.pose_joint_count ? static_cast<uint32_t>(out.pose_palettes.size() / out.pose_joint_count) : 1;
     CollapseBuilder builder(asset, bgm, options, out, &scratch);
     builder.run();
     uint32_t widest = 0;

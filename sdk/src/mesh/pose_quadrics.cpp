@@ -7,24 +7,30 @@
 
 namespace mlod {
 
-void PoseQuadrics::init(const Asset& asset, const BindGraphMesh& bgm, uint32_t pose_samples, uint32_t node_capacity) {
-    const SkinnedMesh& mesh = asset.mesh;
-    joint_count_ = asset.skeleton.jointCount();
+void samplePosePalettes(const Asset& asset, uint32_t pose_samples, Array<Mat4>& out_palettes) {
+    const uint32_t joint_count = asset.skeleton.jointCount();
     const uint32_t clip_count = static_cast<uint32_t>(asset.clips.size());
-    pose_count_ = 1 + (clip_count ? pose_samples : 0);
-    palettes_.assign(static_cast<size_t>(pose_count_) * joint_count_, Mat4(1.0f));
-
+    const uint32_t pose_count = 1 + (clip_count ? pose_samples : 0);  // pose_samples 0: the bind pose only
+    out_palettes.assign(static_cast<size_t>(pose_count) * joint_count, Mat4(1.0f));
     // Poses: sample s goes to clip s % clip_count, spread evenly over that clip's duration.
-    std::vector<Transform> locals(joint_count_);
-    std::vector<Mat4> model(joint_count_);
-    for (uint32_t s = 0; s + 1 < pose_count_; ++s) {
+    std::vector<Transform> locals(joint_count);
+    std::vector<Mat4> model(joint_count);
+    for (uint32_t s = 0; s + 1 < pose_count; ++s) {
         const Clip& clip = asset.clips[s % clip_count];
         const uint32_t per_clip = (pose_samples + clip_count - 1 - s % clip_count) / clip_count;
         const float time = clip.duration * (static_cast<float>(s / clip_count) + 0.5f) / static_cast<float>(per_clip);
-        sampleClip(clip, joint_count_, time, false, locals.data());
+        sampleClip(clip, joint_count, time, false, locals.data());
         localToModel(asset.skeleton, locals.data(), model.data());
-        skinningPalette(asset.skeleton, model.data(), &palettes_[static_cast<size_t>(s + 1) * joint_count_]);
+        skinningPalette(asset.skeleton, model.data(), &out_palettes[static_cast<size_t>(s + 1) * joint_count]);
     }
+}
+
+void PoseQuadrics::init(const Asset& asset, const BindGraphMesh& bgm, const Array<Mat4>& palettes,
+                        uint32_t node_capacity) {
+    const SkinnedMesh& mesh = asset.mesh;
+    joint_count_ = asset.skeleton.jointCount();
+    pose_count_ = joint_count_ ? static_cast<uint32_t>(palettes.size() / joint_count_) : 1;
+    palettes_ = palettes.data();
 
     // Normalized coordinates keep float quadrics well conditioned.
     Vec3 lo(INFINITY), hi(-INFINITY);

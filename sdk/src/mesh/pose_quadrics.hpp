@@ -12,12 +12,17 @@
 
 namespace mlod {
 
+// The poses the mesh build samples: the bind pose (identity palette: positions as stored),
+// then `pose_samples` poses spread over every clip of the asset (none when it has no clip).
+// Writes pose-major skinning palettes, skeleton.jointCount() matrices per pose.
+void samplePosePalettes(const Asset& asset, uint32_t pose_samples, Array<Mat4>& out_palettes);
+
 class PoseQuadrics {
 public:
-    // Samples `pose_samples` poses spread over every clip of the asset (none when it has no
-    // clip) plus the bind pose, and accumulates the quadrics of the welded source vertices.
-    // Room is reserved for `node_capacity` vertices (source welded + new).
-    void init(const Asset& asset, const BindGraphMesh& bgm, uint32_t pose_samples, uint32_t node_capacity);
+    // Accumulates the quadrics of the welded source vertices in every pose of `palettes`
+    // (samplePosePalettes: pose-major, pose 0 the bind pose). Room is reserved for
+    // `node_capacity` vertices (source welded + new).
+    void init(const Asset& asset, const BindGraphMesh& bgm, const Array<Mat4>& palettes, uint32_t node_capacity);
 
     uint32_t poseCount() const noexcept { return pose_count_; }
     // Quadric of new node `node` = the sum of the merged nodes' quadrics.
@@ -39,7 +44,7 @@ private:
     uint32_t joint_count_ = 0;
     Vec3 center_{0.0f};
     float inv_scale_ = 1.0f;
-    std::vector<Mat4> palettes_;  // pose-major, joint_count_ each; pose 0 is the bind pose
+    const Mat4* palettes_ = nullptr;  // pose-major, joint_count_ each; pose 0 is the bind pose
     std::vector<float> quadrics_;
 };
 

@@ -3,6 +3,8 @@
 
 #include <cmath>
 
+#include "mlod/mesh/mesh_level_error.hpp"
+
 namespace mlod {
 
 Result buildSharedMeshLevels(const MeshLod& lod, uint32_t level_count, const Logger& log, SharedMeshLevels& out) {
@@ -12,6 +14,7 @@ Result buildSharedMeshLevels(const MeshLod& lod, uint32_t level_count, const Log
     out.level_first.assign(1, 0);
     out.record_level.clear();
     out.ranges.clear();
+    out.errors.clear();
     out.materials_per_level = static_cast<uint32_t>(lod.materials.size());
     const float lowest = lod.reachableRatio();
     MemoryResource* res = out.indices.get_allocator().resource();
@@ -26,6 +29,7 @@ Result buildSharedMeshLevels(const MeshLod& lod, uint32_t level_count, const Log
         out.indices.insert(out.indices.end(), indices.begin(), indices.end());
         out.level_first.push_back(static_cast<uint32_t>(out.indices.size()));
         out.record_level.push_back(level);
+        out.errors.push_back(measureMeshLevelError(lod, level));
         out.ranges.insert(out.ranges.end(), ranges.begin(), ranges.end());
     }
     return Result::Ok;

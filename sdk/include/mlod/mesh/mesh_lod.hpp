@@ -42,9 +42,12 @@ struct MeshLodOptions {
     float max_normal_change_degrees = 60.f; // refuse a collapse that turns a triangle normal more, (0, 180]
     uint32_t max_valence = 12;              // refuse a collapse whose new vertex gets more neighbours; 0 = no limit
     bool lock_seams = false;                // true: never merge a seam vertex (one wedge per new vertex)
-    uint32_t pose_samples = 8;              // PoseQuadric: poses sampled over all clips (bind pose added)
+    uint32_t pose_samples = 8;              // poses sampled over all clips (bind pose added), <= 4096: the
+                                            // PoseQuadric cost (>= 1 there) and the levels' measured error
     uint32_t max_records = 0;               // stop after this many collapses; 0 = until none is possible
 };
+
+constexpr uint32_t kNoRecord = 0xFFFFFFFFu;
 
 // One triangle collapse (t = (a, b, c) merged into the new vertex, one wedge per chart).
 struct CollapseRecord {
@@ -86,7 +89,8 @@ struct MeshLodStats {
 struct MeshLod {
     explicit MeshLod(MemoryResource* r = std::pmr::get_default_resource())
         : vertices(r), welded_of_vertex(r), triangles(r), triangle_material(r), materials(r), records(r),
-          removed_triangles(r), dependencies(r), bounds(r) {}
+          removed_triangles(r), dependencies(r), bounds(r), node_successor(r), node_merge_record(r),
+          pose_palettes(r) {}
     MeshLod(const MeshLod&) = delete;
     MeshLod& operator=(const MeshLod&) = delete;
     MeshLod(MeshLod&&) = default;
@@ -100,6 +104,17 @@ struct MeshLod {
     Array<uint32_t> removed_triangles;
     Array<uint32_t> dependencies;
     Array<RecordBounds> bounds;        // per record
+    // Per welded node (welded_of_vertex ids): the node it was merged into and the record that
+    // merged it (kNoRecord for both when no record does). Record ids grow along a chain, so a
+    // source vertex's node at progressive level L is found by following successors while
+    // the merging record is below L (the level's measured error reads it).
+    Array<uint32_t> node_successor;
+    Array<uint32_t> node_merge_record;
+    // The poses the build sampled (samplePosePalettes): pose-major skinning palettes,
+    // pose_joint_count matrices each; pose 0 is the bind pose (identity: positions as stored).
+    Array<Mat4> pose_palettes;
+    uint32_t pose_count = 0;
+    uint32_t pose_joint_count = 0;
     uint32_t source_vertex_count = 0;
     uint32_t source_triangle_count = 0;
     MeshLodOptions options;            // as built
