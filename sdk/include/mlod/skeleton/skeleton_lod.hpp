@@ -6,6 +6,7 @@
 #pragma once
 #include <cstdint>
 
+#include "mlod/core/level_error.hpp"
 #include "mlod/core/model.hpp"
 #include "mlod/skeleton/joint_energy.hpp"
 #include "mlod/skeleton/reduced_skeleton.hpp"
@@ -31,6 +32,13 @@ public:
     const float* clipEnergies(int32_t clip) const noexcept;
     const DropOrder& dropOrder(int32_t clip) const noexcept;
 
+    // Levels of a clip's drop order (kAllClips: the max over clips); level 0 keeps every joint.
+    uint32_t levelCount(int32_t clip) const noexcept { return dropOrder(clip).levelCount(); }
+    // Measured error of (clip, level) against full detail, over the clip's sampled keys
+    // (kAllClips: over every clip's), see skeleton_error.hpp. Non-decreasing with the level;
+    // level 0 is zero. A level past the last reads the last; the clip must be valid.
+    LevelError levelError(int32_t clip, uint32_t level) const noexcept;
+
     // Looks up a clip by name: NotFound naming it (and the file) when the asset has none such.
     static Result findClip(const Asset& asset, const char* name, const Logger& log, int32_t& out_clip);
 
@@ -39,9 +47,13 @@ public:
     Result extract(int32_t clip, float threshold, ReducedSkeleton& out, const Logger& log) const noexcept;
 
 private:
+    void measureErrors(const Asset& asset);
+
     JointEnergies energies_;
     SkeletalGraph graph_;
     Array<DropOrder> orders_;  // [0]: all clips, [1 + c]: clip c
+    Array<LevelError> errors_;      // per order, its levels in a row
+    Array<uint32_t> error_first_;   // per order: index of its level 0 in errors_
 };
 
 }  // namespace mlod

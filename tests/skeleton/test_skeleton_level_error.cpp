@@ -1,0 +1,138 @@
+// Measured error per skeleton level (issue 10): SkeletonLod::levelError against an
+// independent reference (core sampleClip / skinMesh, full vs reduced palette), on every
+// bundled asset with clips.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "mlod/core/pose.hpp"
+#include "mlod/io/import.hpp"
+#include "mlod/skeleton/skeleton_error.hpp"
+#include "mlod/skeleton/skeleton_lod.hpp"
+#include "mlod/skeleton/skeleton_pose.hpp"
+#include "support/test_support.hpp"
+
+using namespace mlod;
+
+namespace {
+
+const char* const kAssets[] = {
+    "cesium-man/CesiumMan.glb",       "fox/Fox.glb",
+    "quaternius-wizard/Wizard.glb",   "rigged-figure/RiggedFigure.glb",
+    "rigged-simple/RiggedSimple.glb", "robot-expressive/RobotExpressive.glb",
+    "simple-skin/SimpleSkin.gltf",    "mocap-cmu-bvh/01_03.bvh",
+};
+
+// Reference error of one level on one clip at the keys the build samples: skinMesh (or the
+// joints' model positions without a mesh), full against reduced. Metres.
+LevelError referenceError(const Asset& a, const SkeletonLod& lod, uint32_t clip, uint32_t level) {
+    const uint32_t nj = a.skeleton.jointCount();
+    const uint32_t np = a.hasMesh() ? a.mesh.vertexCount() : nj;
+    ReducedSkeleton r;
+    r.resize(nj);
+    extractReducedSkeleton(lod.graph(), lod.dropOrder(static_cast<int32_t>(clip)), level, r);
+    std::vector<Transform> locals(nj), reduced_locals(a.skeleton.bind_local.begin(), a.skeleton.bind_local.end());
+    std::vector<Mat4> model(nj), palette(nj), reduced_model(nj), reduced_palette(nj);
+    std::vector<Vec3> full(np), lodded(np);
+    uint32_t keys[kMaxErrorKeysPerClip];
+    const Clip& c = a.clips[clip];
+    const uint64_t influences = static_cast<uint64_t>(np) * (a.hasMesh() ? std::max(1u, a.mesh.max_influences) : 1u);
+    const uint32_t m = errorSampleKeys(c, lod.levelCount(static_cast<int32_t>(clip)), nj, influences, 1, keys);
+    double sum = 0.0, worst = 0.0;
+    for (uint32_t i = 0; i < m; ++i) {
+        const float time = c.keyTime(keys[i]);
+        sampleClip(c, nj, time, false, locals.data());
+        localToModel(a.skeleton, locals.data(), model.data());
+        skinningPalette(a.skeleton, model.data(), palette.data());
+        sampleKeptJoints(c, r, time, false, reduced_locals.data());
+        reducedLocalToModel(lod.graph(), r, reduced_locals.data(), reduced_model.data());
+        reducedSkinningPalette(a.skeleton, r, reduced_model.data(), reduced_palette.data());
+        if (a.hasMesh()) {
+            skinMesh(a.mesh, palette.data(), full.data(), nullptr);
+            skinMesh(a.mesh, reduced_palette.data(), lodded.data(), nullptr);
+        } else {
+            for (uint32_t j = 0; j < nj; ++j) {
+                full[j] = Vec3(model[j][3]);
+                lodded[j] = Vec3(reduced_palette[j] * glm::inverse(a.skeleton.inverse_bind[j])[3]);
+            }
+        }
+        for (uint32_t v = 0; v < np; ++v) {
+            const double d = glm::length(glm::dvec3(full[v]) - glm::dvec3(lodded[v]));
+            sum += d * d;
+            worst = std::max(worst, d);
+        }
+    }
+    LevelError e;
+    e.max_m = static_cast<float>(worst);
+    e.rms_m = m ? static_cast<float>(std::sqrt(sum / (static_cast<double>(m) * np))) : 0.0f;
+    return e;
+}
+
+}  // namespace
+
+TEST_CASE("skeleton level errors: measured at build, non-decreasing, equal to an independent reference",
+          "[skeleton][level_error]") {
+    for (const char* file : kAssets) {
+        INFO(file);
+        Asset a;
+        test::CapturedLog log;
+        REQUIRE(loadAsset(test::assetPath(file).c_str(), ImportOptions{}, log.logger(), a) == Result::Ok);
+        SkeletonLod lod;
+        REQUIRE(lod.build(a, log.logger()) == Result::Ok);
+        for (int32_t clip = kAllClips; clip < static_cast<int32_t>(a.clips.size()); ++clip) {
+            INFO("clip " << clip);
+            const uint32_t levels = lod.levelCount(clip);
+            REQUIRE(levels == lod.dropOrder(clip).levelCount());
+            CHECK(lod.levelError(clip, 0).max_m == 0.0f);
+            CHECK(lod.levelError(clip, 0).rms_m == 0.0f);
+            LevelError running;  // the reference made monotone the same way
+            for (uint32_t level = 1; level < levels; ++level) {
+                const LevelError e = lod.levelError(clip, level);
+                const LevelError previous = lod.levelError(clip, level - 1);
+                CHECK(e.max_m >= previous.max_m);
+                CHECK(e.rms_m >= previous.rms_m);
+                CHECK(e.rms_m <= e.max_m);
+                if (clip == kAllClips) continue;
+                const LevelError ref = referenceError(a, lod, static_cast<uint32_t>(clip), level);
+                running.max_m = std::max(running.max_m, ref.max_m);
+                running.rms_m = std::max(running.rms_m, ref.rms_m);
+                INFO("level " << level << " max " << e.max_m << " ref " << running.max_m);
+                CHECK(e.max_m == Approx(running.max_m).epsilon(1e-4).margin(2e-5));
+                CHECK(e.rms_m == Approx(running.rms_m).epsilon(1e-4).margin(2e-5));
+            }
+            // Past the last level reads the last one.
+            CHECK(lod.levelError(clip, levels + 3).rms_m == lod.levelError(clip, levels - 1).rms_m);
+        }
+    }
+}
+
+TEST_CASE("skeleton level errors: a clip-less asset has zero errors at every level", "[skeleton][level_error]") {
+    Asset a;
+    test::CapturedLog log;
+    REQUIRE(loadAsset(test::assetPath("male-base-mesh/male_base_mesh.glb").c_str(), ImportOptions{}, log.logger(), a) ==
+            Result::Ok);
+    SkeletonLod lod;
+    REQUIRE(lod.build(a, log.logger()) == Result::Ok);
+    for (uint32_t level = 0; level < lod.levelCount(kAllClips); ++level) CHECK(lod.levelError(kAllClips, level).max_m == 0.0f);
+}
+
+TEST_CASE("skeleton level errors: key sampling is bounded and keeps the first and last key", "[skeleton][level_error]") {
+    Clip c;
+    c.key_count = 1000;
+    uint32_t keys[kMaxErrorKeysPerClip];
+    uint32_t m = errorSampleKeys(c, 10, 20, 100, 1, keys);
+    REQUIRE(m == kMaxErrorKeysPerClip);
+    CHECK(keys[0] == 0);
+    CHECK(keys[m - 1] == 999);
+    for (uint32_t i = 1; i < m; ++i) CHECK(keys[i] > keys[i - 1]);
+    m = errorSampleKeys(c, 64, 20000, 20000, 1, keys);  // a huge skeleton: the work budget cuts keys, never below 2
+    CHECK(m >= 2);
+    CHECK(static_cast<uint64_t>(m) * 64 * 40000 <= std::max<uint64_t>(kErrorWorkBudget, 2ull * 64 * 40000));
+    c.key_count = 5;
+    CHECK(errorSampleKeys(c, 3, 3, 3, 1, keys) == 5);
+    c.key_count = 0;
+    CHECK(errorSampleKeys(c, 3, 3, 3, 1, keys) == 0);
+}
