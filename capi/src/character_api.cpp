@@ -27,9 +27,11 @@ Result readCharacterDesc(const mlod_context& c, const mlod_character_desc* in, c
     MLOD_READ_FIELD(in, in->struct_size, d, radius);
     MLOD_READ_FIELD(in, in->struct_size, d, lod_bias);
     MLOD_READ_FIELD(in, in->struct_size, d, flags);
+    MLOD_READ_FIELD(in, in->struct_size, d, type);
     if ((d.flags & ~kKnownCharacterFlags) != 0u)
         return fail(c.log, Result::InvalidArgument, "%s: flags 0x%x has unknown bits (MLOD_CHARACTER_* only)",
                     function, d.flags);
+    out.type = d.type;
     out.clip = d.clip;
     out.time = d.time;
     out.speed = (d.flags & MLOD_CHARACTER_PAUSED) ? 0.0f : (d.speed == 0.0f ? 1.0f : d.speed);
@@ -87,6 +89,7 @@ MLOD_API mlod_result MLOD_CALL mlod_character_get(const mlod_context* context, m
         MLOD_WRITE_FIELD(out_desc, radius, d.radius);
         MLOD_WRITE_FIELD(out_desc, lod_bias, d.bias);
         MLOD_WRITE_FIELD(out_desc, flags, flags);
+        MLOD_WRITE_FIELD(out_desc, type, d.type);
         return Result::Ok;
     });
 }
@@ -133,10 +136,14 @@ MLOD_API mlod_result MLOD_CALL mlod_character_get_palette(const mlod_context* co
         const Mat4* palette = nullptr;
         Result r = c.context.palette(id, &palette);
         if (!ok(r)) return r;
-        if (!out_matrices || joint_capacity < c.context.jointCount())
+        uint32_t type = 0;
+        r = c.context.characterType(id, &type);
+        if (!ok(r)) return r;
+        const uint32_t joints = c.context.type(type).jointCount();
+        if (!out_matrices || joint_capacity < joints)
             return fail(c.log, Result::InvalidArgument, "%s: %s: output is NULL or joint_capacity %u is below %u joints",
-                        fn, c.asset->context(), joint_capacity, c.context.jointCount());
-        std::memcpy(out_matrices, palette, sizeof(Mat4) * c.context.jointCount());  // glm: column-major floats
+                        fn, c.name(), joint_capacity, joints);
+        std::memcpy(out_matrices, palette, sizeof(Mat4) * joints);  // glm: column-major floats
         return Result::Ok;
     });
 }

@@ -1,66 +1,27 @@
-// The crowd context behind the C ABI: creation (desc -> CharacterTypeOptions and
-// CrowdContextOptions), destruction and info. Frames: frame_api.cpp; characters: character_api.cpp.
+// The crowd context behind the C ABI: creation over shared character types (the desc's
+// run-time fields -> CrowdContextOptions; only the pool is allocated), the deprecated
+// one-asset creation (builds its own type first), destruction and info. Frames:
+// frame_api.cpp; characters: character_api.cpp.
+#include <algorithm>
 #include <cmath>
 
+#include "character_type_handle.hpp"
 #include "context_handle.hpp"
 #include "layer_common.hpp"
-#include "mesh_options.hpp"
 
 namespace mlod::capi {
 namespace {
 
 constexpr const char* kCreate = "mlod_context_create";
+constexpr const char* kCreateForTypes = "mlod_context_create_for_types";
 
 // Sizes reported in 32-bit fields: never wrapped (a size that does not fit reads as UINT32_MAX).
 uint32_t saturate32(size_t n) noexcept { return n > UINT32_MAX ? UINT32_MAX : static_cast<uint32_t>(n); }
-constexpr uint32_t kDefaultMaxCharacters = 1024;
-constexpr uint32_t kDefaultLevels = 4;
-constexpr float kDefaultHysteresis = 0.02f;
-// Per layer (skeleton, mesh, motion) when the desc leaves near == far == 0.
-constexpr LodRange kDistanceDefaults[kLodLayerCount] = {{5.0f, 60.0f}, {5.0f, 80.0f}, {10.0f, 100.0f}};
+// Per layer (skeleton, mesh, motion) when the desc leaves near == far == 0 in screen-size mode
+// (the distance defaults are CrowdContextOptions' own).
 constexpr LodRange kScreenDefaults[kLodLayerCount] = {{400.0f, 50.0f}, {400.0f, 40.0f}, {300.0f, 30.0f}};
 
-Result readDesc(const mlod_asset& asset, const mlod_context_desc& d, const Logger& log, CharacterTypeOptions& build,
-                CrowdContextOptions& options) {
-    if (d.mesh_mode > MLOD_CROWD_MESH_INCREMENTAL)
-        return fail(log, Result::InvalidArgument, "%s: %s: mesh_mode %u is not an MLOD_CROWD_MESH_* value", kCreate,
-                    asset.context(), d.mesh_mode);
-    if (d.metric > MLOD_LOD_SCREEN_SIZE)
-        return fail(log, Result::InvalidArgument, "%s: %s: metric %u is not an MLOD_LOD_* value", kCreate,
-                    asset.context(), d.metric);
-    if ((d.flags & ~MLOD_SAMPLE_NLERP) != 0u)
-        return fail(log, Result::InvalidArgument, "%s: %s: flags 0x%x has unknown bits (MLOD_SAMPLE_NLERP only)",
-                    kCreate, asset.context(), d.flags);
-    if (d.isa > MLOD_ISA_AVX512)
-        return fail(log, Result::InvalidArgument, "%s: %s: isa %u is not an MLOD_ISA_* value", kCreate,
-                    asset.context(), d.isa);
-    if ((d.full_detail_layers & ~kLodLayerMaskAll) != 0u)
-        return fail(log, Result::InvalidArgument, "%s: %s: full_detail_layers 0x%x has unknown bits", kCreate,
-                    asset.context(), d.full_detail_layers);
-    if (asset.asset.clips.empty())
-        return fail(log, Result::NotFound, "%s: %s: the asset has no clip to play", kCreate, asset.context());
-    if (!asset.asset.hasMesh())
-        return fail(log, Result::NotFound, "%s: %s: the asset has no mesh", kCreate, asset.context());
-    options.max_characters = d.max_characters ? d.max_characters : kDefaultMaxCharacters;
-    options.mesh_mode = static_cast<CrowdMeshMode>(d.mesh_mode);
-    options.metric = static_cast<LodMetric>(d.metric);
-    const LodRange* defaults = d.metric == MLOD_LOD_SCREEN_SIZE ? kScreenDefaults : kDistanceDefaults;
-    for (uint32_t l = 0; l < kLodLayerCount; ++l) {
-        const bool unset = d.range_near[l] == 0.0f && d.range_far[l] == 0.0f;
-        options.range[l] = unset ? defaults[l] : LodRange{d.range_near[l], d.range_far[l]};
-    }
-    options.hysteresis = d.hysteresis == 0.0f ? kDefaultHysteresis : (d.hysteresis < 0.0f ? 0.0f : d.hysteresis);
-    options.lod_layers = kLodLayerMaskAll & ~d.full_detail_layers;
-    options.rotation = (d.flags & MLOD_SAMPLE_NLERP) ? RotationBlend::Nlerp : RotationBlend::Slerp;
-    options.isa = static_cast<IsaPreference>(d.isa);
-    if (d.max_update_interval != 0u) options.max_update_interval = d.max_update_interval;
-    build.skeleton_levels = d.level_count[MLOD_LAYER_SKELETON] ? d.level_count[MLOD_LAYER_SKELETON] : kDefaultLevels;
-    build.mesh_levels = d.level_count[MLOD_LAYER_MESH] ? d.level_count[MLOD_LAYER_MESH] : kDefaultLevels;
-    build.motion_levels = d.level_count[MLOD_LAYER_MOTION] ? d.level_count[MLOD_LAYER_MOTION] : kDefaultLevels;
-    return readMeshLodOptions(d.mesh, kCreate, asset.context(), log, build.mesh);
-}
-
-Result createContext(const mlod_asset& asset, const mlod_context_desc* in, mlod_context** out, const Logger& log) {
+mlod_context_desc copyDesc(const mlod_context_desc* in) noexcept {
     mlod_context_desc desc{};
     MLOD_READ_FIELD(in, in->struct_size, desc, max_characters);
     MLOD_READ_FIELD(in, in->struct_size, desc, mesh_mode);
@@ -76,18 +37,92 @@ Result createContext(const mlod_asset& asset, const mlod_context_desc* in, mlod_
     MLOD_READ_FIELD(in, in->struct_size, desc, mesh);
     MLOD_READ_FIELD(in, in->struct_size, desc, allocator);
     MLOD_READ_FIELD(in, in->struct_size, desc, logger);
+    return desc;
+}
+
+// The run-time fields of a context desc; zero keeps CrowdContextOptions' default.
+Result readContextOptions(const mlod_context_desc& d, const char* function, const char* context, const Logger& log,
+                          CrowdContextOptions& options) {
+    if (d.mesh_mode > MLOD_CROWD_MESH_INCREMENTAL)
+        return fail(log, Result::InvalidArgument, "%s: %s: mesh_mode %u is not an MLOD_CROWD_MESH_* value", function,
+                    context, d.mesh_mode);
+    if (d.metric > MLOD_LOD_SCREEN_SIZE)
+        return fail(log, Result::InvalidArgument, "%s: %s: metric %u is not an MLOD_LOD_* value", function, context,
+                    d.metric);
+    if ((d.flags & ~MLOD_SAMPLE_NLERP) != 0u)
+        return fail(log, Result::InvalidArgument, "%s: %s: flags 0x%x has unknown bits (MLOD_SAMPLE_NLERP only)",
+                    function, context, d.flags);
+    if (d.isa > MLOD_ISA_AVX512)
+        return fail(log, Result::InvalidArgument, "%s: %s: isa %u is not an MLOD_ISA_* value", function, context,
+                    d.isa);
+    if ((d.full_detail_layers & ~kLodLayerMaskAll) != 0u)
+        return fail(log, Result::InvalidArgument, "%s: %s: full_detail_layers 0x%x has unknown bits", function,
+                    context, d.full_detail_layers);
+    if (d.max_characters != 0u) options.max_characters = d.max_characters;
+    options.mesh_mode = static_cast<CrowdMeshMode>(d.mesh_mode);
+    options.metric = static_cast<LodMetric>(d.metric);
+    for (uint32_t l = 0; l < kLodLayerCount; ++l) {
+        const bool unset = d.range_near[l] == 0.0f && d.range_far[l] == 0.0f;
+        if (!unset) options.range[l] = LodRange{d.range_near[l], d.range_far[l]};
+        else if (d.metric == MLOD_LOD_SCREEN_SIZE) options.range[l] = kScreenDefaults[l];
+    }
+    if (d.hysteresis != 0.0f) options.hysteresis = d.hysteresis < 0.0f ? 0.0f : d.hysteresis;
+    options.lod_layers = kLodLayerMaskAll & ~d.full_detail_layers;
+    options.rotation = (d.flags & MLOD_SAMPLE_NLERP) ? RotationBlend::Nlerp : RotationBlend::Slerp;
+    options.isa = static_cast<IsaPreference>(d.isa);
+    if (d.max_update_interval != 0u) options.max_update_interval = d.max_update_interval;
+    return Result::Ok;
+}
+
+Result createContext(const mlod_asset& asset, const mlod_context_desc* in, mlod_context** out, const Logger& log) {
+    const mlod_context_desc desc = copyDesc(in);
     CharacterTypeOptions build;
     CrowdContextOptions options;
-    Result r = readDesc(asset, desc, log, build, options);
+    Result r = readContextOptions(desc, kCreate, asset.context(), log, options);
+    if (!ok(r)) return r;
+    r = readCharacterTypeOptions(desc.level_count, desc.mesh, kCreate, asset.context(), log, build);
     if (!ok(r)) return r;
     Result failure = Result::Ok;
     HandleGuard<mlod_context> handle(
         newLayerHandle<mlod_context>(asset, desc.allocator, desc.logger, log, kCreate, "crowd context", failure));
     if (!handle.get()) return failure;
     mlod_context& c = *handle.get();
-    r = c.crowd.build(asset.asset, build, asset.context(), c.log);
+    r = c.own_type.build(asset.asset, build, asset.context(), c.log);
     if (!ok(r)) return r;
-    r = c.context.create(c.crowd, options, c.log);
+    r = c.context.create(c.own_type, options, c.log);
+    if (!ok(r)) return r;
+    *out = handle.release();
+    return Result::Ok;
+}
+
+Result createForTypes(const mlod_character_type* const* types, uint32_t type_count, const mlod_context_desc* in,
+                      mlod_context** out, const Logger& log) {
+    const mlod_context_desc desc = copyDesc(in);
+    if (desc.mesh || desc.level_count[0] || desc.level_count[1] || desc.level_count[2])
+        return fail(log, Result::InvalidArgument,
+                    "%s: desc->level_count and desc->mesh must be 0 (the character types hold their build options)",
+                    kCreateForTypes);
+    if (!types || type_count == 0u || type_count > kMaxCrowdTypes)
+        return fail(log, Result::InvalidArgument, "%s: %u character types%s (1..%u)", kCreateForTypes, type_count,
+                    types ? "" : " at NULL", kMaxCrowdTypes);
+    CrowdContextOptions options;
+    Result r = readContextOptions(desc, kCreateForTypes, "crowd context", log, options);
+    if (!ok(r)) return r;
+    mlod_allocator allocator{};
+    if (!resolveAllocator(desc.allocator, log, kCreateForTypes, allocator)) return Result::InvalidArgument;
+    HandleGuard<mlod_context> handle(newHandle<mlod_context>(allocator, nullptr, allocator, desc.logger));
+    if (!handle.get()) return fail(log, Result::OutOfMemory, "%s: out of memory for the crowd context", kCreateForTypes);
+    mlod_context& c = *handle.get();
+    if (!desc.logger.log) c.log = log;  // no logger of its own: the caller's (the first type's)
+    Array<const CharacterType*> built(&c.resource);
+    built.reserve(type_count);
+    for (uint32_t t = 0; t < type_count; ++t) {
+        const mlod_character_type* live = liveType(types[t]);
+        if (!live) return fail(log, Result::InvalidHandle, "%s: types[%u] is NULL or not a character type",
+                               kCreateForTypes, t);
+        built.push_back(&live->type);
+    }
+    r = c.context.create(built.data(), type_count, options, c.log);
     if (!ok(r)) return r;
     *out = handle.release();
     return Result::Ok;
@@ -107,6 +142,26 @@ MLOD_API mlod_result MLOD_CALL mlod_context_create(const mlod_asset* asset, cons
                            [&](const mlod_asset& a, const Logger& log) { return createContext(a, desc, out_context, log); });
 }
 
+MLOD_API mlod_result MLOD_CALL mlod_context_create_for_types(const mlod_character_type* const* types,
+                                                             uint32_t type_count, const mlod_context_desc* desc,
+                                                             uint32_t header_version, mlod_context** out_context) {
+    if (!desc || !out_context) return MLOD_ERROR_INVALID_ARGUMENT;  // no desc, so no logger to tell
+    if (!sameMajorVersion(header_version)) return MLOD_ERROR_VERSION_MISMATCH;
+    mlod_logger host_logger{};
+    readPrefixField(desc, desc->struct_size, offsetof(mlod_context_desc, logger), host_logger);
+    // No logger in the desc: the first type's, as a context made from an asset uses the asset's.
+    const mlod_character_type* first = types && type_count > 0 ? liveType(types[0]) : nullptr;
+    const Logger log = coreLogger(host_logger.log ? &host_logger : (first ? &first->host_logger : &host_logger));
+    return guarded(log, kCreateForTypes, [&]() -> Result {
+        if (desc->struct_size < sizeof(uint32_t))
+            return fail(log, Result::InvalidArgument, "%s: desc->struct_size is %u (use MLOD_INIT)", kCreateForTypes,
+                        desc->struct_size);
+        const Result v = checkHeaderVersion(header_version, log, kCreateForTypes);
+        if (!ok(v)) return v;
+        return createForTypes(types, type_count, desc, out_context, log);
+    });
+}
+
 MLOD_API mlod_result MLOD_CALL mlod_context_destroy(mlod_context* context) {
     return destroyHandle(context, [](const mlod_context* h) { return liveContext(h) != nullptr; });
 }
@@ -118,11 +173,14 @@ MLOD_API mlod_result MLOD_CALL mlod_context_get_info(const mlod_context* context
                                                   MLOD_PREFIX_END(mlod_context_info, scratch_size));
         if (!ok(checked)) return checked;
         const CrowdContext& ctx = c.context;
+        uint32_t max_indices = 0;  // no level of any type has more than its source triangles
+        for (uint32_t t = 0; t < ctx.typeCount(); ++t)
+            max_indices = std::max(max_indices, 3 * ctx.type(t).mesh().source_triangle_count);
         MLOD_WRITE_FIELD(out_info, max_characters, ctx.slotCount());
         MLOD_WRITE_FIELD(out_info, live_characters, ctx.liveCount());
         MLOD_WRITE_FIELD(out_info, joint_count, ctx.jointCount());
         MLOD_WRITE_FIELD(out_info, vertex_buffer_size, ctx.vertexBufferSize());
-        MLOD_WRITE_FIELD(out_info, max_index_count, 3 * c.crowd.mesh().source_triangle_count);  // no level has more
+        MLOD_WRITE_FIELD(out_info, max_index_count, max_indices);
         MLOD_WRITE_FIELD(out_info, scratch_size, saturate32(ctx.scratchBytes()));
         if (out_info->struct_size >= MLOD_PREFIX_END(mlod_context_info, level_count))
             for (uint32_t l = 0; l < kLodLayerCount; ++l)
@@ -130,6 +188,7 @@ MLOD_API mlod_result MLOD_CALL mlod_context_get_info(const mlod_context* context
         MLOD_WRITE_FIELD(out_info, state_bytes_per_character, saturate32(ctx.stateBytesPerCharacter()));
         MLOD_WRITE_FIELD(out_info, palette_bytes_per_character, saturate32(ctx.paletteBytesPerCharacter()));
         MLOD_WRITE_FIELD(out_info, isa, static_cast<uint32_t>(ctx.isa()) + 1u);  // MLOD_ISA_SCALAR = Isa::Scalar + 1
+        MLOD_WRITE_FIELD(out_info, type_count, ctx.typeCount());
         return Result::Ok;
     });
 }

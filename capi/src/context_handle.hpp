@@ -1,5 +1,6 @@
-// The object behind mlod_context*: the crowd's per-asset build and the context (pool,
-// palettes, mesh states), both drawing from the host's allocator.
+// The object behind mlod_context*: the context (pool, palettes, mesh states) over shared
+// character types, drawing from the host's allocator. A context made by the deprecated
+// mlod_context_create(asset) also owns its one type (`own_type`); otherwise that stays unbuilt.
 #pragma once
 #include "asset_handle.hpp"
 #include "boundary.hpp"
@@ -12,16 +13,19 @@ constexpr uint32_t kContextMagic = 0x4D4C4358u;  // "MLCX"
 struct mlod_context {
     mlod_context(const mlod_asset* a, const mlod_allocator& allocator, const mlod_logger& logger) noexcept
         : asset(a), host_logger(logger), log(mlod::capi::coreLogger(&host_logger)), resource(allocator),
-          crowd(&resource), context(&resource) {}
+          own_type(&resource), context(&resource) {}
     mlod_context(const mlod_context&) = delete;
     mlod_context& operator=(const mlod_context&) = delete;
 
+    // What messages about the context name.
+    const char* name() const noexcept { return asset ? asset->context() : "crowd context"; }
+
     uint32_t magic = mlod::capi::kContextMagic;
-    const mlod_asset* asset;  // must outlive the context
+    const mlod_asset* asset;  // mlod_context_create's asset (must outlive the context); NULL otherwise
     mlod_logger host_logger;
     mlod::Logger log;
     mlod::capi::HostMemoryResource resource;
-    mlod::CharacterType crowd;
+    mlod::CharacterType own_type;
     mlod::CrowdContext context;
 };
 

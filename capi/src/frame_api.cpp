@@ -1,7 +1,7 @@
 // Crowd frames behind the C ABI: begin_frame, update_range, and the crowd-wide outputs
-// (the build's vertex buffer, totals, level histograms).
+// (the first type's vertex buffer, totals, level histograms).
+#include "character_type_handle.hpp"
 #include "context_handle.hpp"
-#include "influence_copy.hpp"
 
 using namespace mlod;
 using namespace mlod::capi;
@@ -46,22 +46,8 @@ MLOD_API mlod_result MLOD_CALL mlod_context_get_vertex_buffer(const mlod_context
                                                               uint32_t vertex_capacity) {
     constexpr const char* fn = "mlod_context_get_vertex_buffer";
     return contextCall(context, fn, [&](const mlod_context& c) -> Result {
-        const SkinnedMesh& m = c.crowd.mesh().vertices;
-        const uint32_t n = m.vertexCount();
-        if (vertex_capacity < n)
-            return fail(c.log, Result::InvalidArgument, "%s: %s: vertex_capacity is %u but the vertex buffer has %u",
-                        fn, c.asset->context(), vertex_capacity, n);
-        for (uint32_t v = 0; v < n; ++v) {
-            if (out_positions)
-                for (int k = 0; k < 3; ++k) out_positions[3 * v + k] = m.positions[v][k];
-            if (out_normals)
-                for (int k = 0; k < 3; ++k) out_normals[3 * v + k] = m.hasNormals() ? m.normals[v][k] : 0.0f;
-            if (out_uv0)
-                for (int k = 0; k < 2; ++k) out_uv0[2 * v + k] = m.hasUv0() ? m.uv0[v][k] : 0.0f;
-        }
-        if (out_joints) copyInfluenceJoints(m, 4, out_joints);
-        if (out_weights) copyInfluenceWeights(m, 4, out_weights);
-        return Result::Ok;
+        return copyVertexBuffer(c.context.type(0), fn, c.name(), c.log, out_positions, out_normals, out_uv0, out_joints,
+                                out_weights, vertex_capacity);
     });
 }
 

@@ -4,6 +4,8 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "mlod/io/import.hpp"
@@ -16,6 +18,18 @@ struct CrowdFixture {
     Asset asset;
     CharacterType crowd;
 };
+
+// A bundled asset (path under samples/assets) built once with default options.
+inline const CrowdFixture& bundledType(const char* path) {
+    static std::vector<std::pair<std::string, CrowdFixture*>> built;  // test-only cache
+    for (const auto& entry : built)
+        if (entry.first == path) return *entry.second;
+    auto* f = new CrowdFixture;
+    REQUIRE(loadAsset(assetPath(path).c_str(), ImportOptions{}, Logger{}, f->asset) == Result::Ok);
+    REQUIRE(f->crowd.build(f->asset, CharacterTypeOptions{}, path, Logger{}) == Result::Ok);
+    built.emplace_back(path, f);
+    return *f;
+}
 
 inline const CrowdFixture& cesiumCrowd() {
     static CrowdFixture* fixture = [] {

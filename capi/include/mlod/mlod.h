@@ -1109,12 +1109,92 @@ MLOD_API mlod_result MLOD_CALL mlod_mesh_lod_write_shared_level_indices(const ml
 MLOD_API mlod_result MLOD_CALL mlod_mesh_lod_shared_level_for_ratio(const mlod_mesh_lod* lod, float ratio,
                                                                     uint32_t* out_level);
 
+/* ===== Character type (mlod_character_type): every layer of an asset, built once ===== */
+
+/*
+ * A character type is everything the crowd run-time reads about one asset, built once:
+ * skeleton levels per clip, motion trees and their materialized levels, the mesh LoD with
+ * shared level index buffers and CPU skinning streams. It is immutable: any number of
+ * contexts, on any threads, share it (mlod_context_create_for_types). Build it at load time
+ * (a fraction of a second for a game character); contexts over it are then cheap.
+ */
+
+typedef struct mlod_character_type mlod_character_type;
+
+/* LoD layers, as indices into the per-layer arrays below. */
+#define MLOD_LAYER_SKELETON 0u
+#define MLOD_LAYER_MESH 1u
+#define MLOD_LAYER_MOTION 2u
+#define MLOD_LAYER_COUNT 3u
+
+typedef struct mlod_character_type_desc {
+    uint32_t struct_size;                   /* MLOD_INIT; minimal prefix: struct_size */
+    uint32_t level_count[MLOD_LAYER_COUNT]; /* discrete levels per layer, 1..255; 0 -> 4 */
+    const mlod_mesh_lod_desc* mesh;         /* mesh build options; NULL -> defaults. Its allocator, logger and
+                                               shared_level_count are unused (level_count[MLOD_LAYER_MESH]) */
+    mlod_allocator allocator;               /* all zero -> malloc/free */
+    mlod_logger logger;                     /* all zero -> the asset's logger */
+} mlod_character_type_desc;
+
+typedef struct mlod_character_type_info {
+    uint32_t struct_size;                   /* MLOD_INIT; minimal prefix: through level_count */
+    uint32_t joint_count;                   /* palette matrices per character of this type */
+    uint32_t clip_count;                    /* clips a character of this type may play */
+    uint32_t vertex_buffer_size;            /* the type's vertex buffer (source vertices, then new ones) */
+    uint32_t max_index_count;               /* an index buffer of any level fits this many indices */
+    uint32_t level_count[MLOD_LAYER_COUNT];
+} mlod_character_type_info;
+
+/**
+ * Build a character type from `asset` (allocates; the expensive step). The asset must outlive
+ * the type; the type must outlive every context made over it.
+ * Returns:       MLOD_OK; MLOD_ERROR_INVALID_HANDLE for a NULL or foreign asset;
+ *                MLOD_ERROR_VERSION_MISMATCH; MLOD_ERROR_NOT_FOUND when the asset has no mesh;
+ *                MLOD_ERROR_INVALID_ARGUMENT for a NULL desc/out_type, a zero struct_size, a
+ *                level count out of range or bad mesh options; MLOD_ERROR_OUT_OF_MEMORY (logged).
+ * Thread safety: safe from any thread; the asset is only read.
+ * Allocation:    the whole build, from desc->allocator.   Since: 0.1.0
+ */
+MLOD_API mlod_result MLOD_CALL mlod_character_type_create(const mlod_asset* asset,
+                                                          const mlod_character_type_desc* desc,
+                                                          uint32_t header_version, mlod_character_type** out_type);
+
+/**
+ * Destroy a type. NULL does nothing. Every context made over it must be destroyed first.
+ * Returns:       MLOD_OK (also for NULL); MLOD_ERROR_INVALID_HANDLE for a foreign pointer.
+ * Thread safety: no other call may use the type during or after this call.
+ * Allocation:    frees.   Since: 0.1.0
+ */
+MLOD_API mlod_result MLOD_CALL mlod_character_type_destroy(mlod_character_type* type);
+
+/**
+ * Counts of the type; writes the fields that fit in struct_size.
+ * Returns:       MLOD_OK; MLOD_ERROR_INVALID_HANDLE; MLOD_ERROR_INVALID_ARGUMENT (NULL, short struct_size).
+ * Thread safety: safe from any thread, concurrently.   Allocation: none.   Since: 0.1.0
+ */
+MLOD_API mlod_result MLOD_CALL mlod_character_type_get_info(const mlod_character_type* type,
+                                                            mlod_character_type_info* out_info);
+
+/**
+ * The type's vertex buffer every index buffer of its characters refers to, for GPU skinning
+ * (upload once per type): positions 3 floats, normals 3 (zero when the mesh has none), uv0 2
+ * (zero when none), joints 4 uint16 and weights 4 floats per vertex (largest first,
+ * renormalized). Any output may be NULL to skip it.
+ * Returns:       MLOD_OK; MLOD_ERROR_INVALID_HANDLE; MLOD_ERROR_INVALID_ARGUMENT for a
+ *                vertex_capacity below info.vertex_buffer_size (logged).
+ * Thread safety: safe from any thread, concurrently.   Allocation: none.   Since: 0.1.0
+ */
+MLOD_API mlod_result MLOD_CALL mlod_character_type_get_vertex_buffer(const mlod_character_type* type,
+                                                                     float* out_positions, float* out_normals,
+                                                                     float* out_uv0, uint16_t* out_joints,
+                                                                     float* out_weights, uint32_t vertex_capacity);
+
 /* ===== Crowd context (mlod_context): characters, camera, one frame across all layers ===== */
 
 /*
- * A context holds a crowd of characters of one asset: it builds every layer of the asset
- * once (skeleton levels per clip, motion trees, the mesh LoD with shared level index
- * buffers, CPU skinning streams), reserves a pool of max_characters, and runs frames:
+ * A context holds a crowd of characters of one or more character types (each character
+ * names its type): it reserves a pool of max_characters and runs frames; the controller,
+ * the budget, the stats and the histograms span every type:
  *
  *   mlod_context_begin_frame   one thread: camera, dt -> playback times, LoD per layer
  *   mlod_context_update_range  any threads, disjoint slot ranges: motion at its level on
@@ -1131,12 +1211,6 @@ MLOD_API mlod_result MLOD_CALL mlod_mesh_lod_shared_level_for_ratio(const mlod_m
 typedef struct mlod_context mlod_context;
 typedef uint64_t mlod_character_id;
 #define MLOD_CHARACTER_NONE 0u /* never a valid id */
-
-/* LoD layers, as indices into the per-layer arrays below. */
-#define MLOD_LAYER_SKELETON 0u
-#define MLOD_LAYER_MESH 1u
-#define MLOD_LAYER_MOTION 2u
-#define MLOD_LAYER_COUNT 3u
 
 typedef uint32_t mlod_crowd_mesh_mode;
 #define MLOD_CROWD_MESH_SHARED_LEVELS 0u /* one of the asset's shared index buffers: O(1) per character (default) */
@@ -1166,32 +1240,34 @@ typedef struct mlod_context_desc {
     mlod_lod_metric metric;                   /* MLOD_LOD_*; 0 -> distance */
     float range_near[MLOD_LAYER_COUNT];       /* per layer, alpha 0 at near and 1 at far; near == far == 0 -> */
     float range_far[MLOD_LAYER_COUNT];        /*   5-60, 5-80, 10-100 m (distance), 400-50, 400-40, 300-30 px */
-    uint32_t level_count[MLOD_LAYER_COUNT];   /* discrete levels per layer, 1..255; 0 -> 4 */
+    uint32_t level_count[MLOD_LAYER_COUNT];   /* mlod_context_create only (else 0: the types hold it):
+                                                 discrete levels per layer, 1..255; 0 -> 4 */
     float hysteresis;                         /* alpha margin (margin * levels < 0.5); 0 -> 0.02, < 0 -> none */
     uint32_t full_detail_layers;              /* bit (1 << MLOD_LAYER_*): held at full detail; 0 -> none */
     uint32_t flags;                           /* MLOD_SAMPLE_NLERP for cheaper rotations; 0 -> slerp */
     uint32_t isa;                             /* MLOD_ISA_*; 0 -> the fastest this CPU runs */
     uint32_t max_update_interval;             /* update-rate LoD: frames between re-posings at the coarsest
                                                  motion level, 1..255 (1 = every frame); 0 -> 4 */
-    const mlod_mesh_lod_desc* mesh;           /* mesh build options; NULL -> defaults. Its allocator, logger and
-                                                 shared_level_count are unused (level_count[MLOD_LAYER_MESH]
-                                                 sets the shared levels) */
+    const mlod_mesh_lod_desc* mesh;           /* mlod_context_create only (else NULL): mesh build options; NULL ->
+                                                 defaults. Its allocator, logger and shared_level_count are
+                                                 unused (level_count[MLOD_LAYER_MESH] sets the shared levels) */
     mlod_allocator allocator;                 /* all zero -> malloc/free */
-    mlod_logger logger;                       /* all zero -> the asset's logger */
+    mlod_logger logger;                       /* all zero -> the asset's (the first type's) logger */
 } mlod_context_desc;
 
 typedef struct mlod_context_info {
     uint32_t struct_size;                   /* MLOD_INIT; minimal prefix: through scratch_size */
     uint32_t max_characters;
     uint32_t live_characters;
-    uint32_t joint_count;                   /* palette matrices per character */
-    uint32_t vertex_buffer_size;            /* the build's vertex buffer (source vertices, then new ones) */
-    uint32_t max_index_count;               /* an index buffer of any level fits this many indices */
+    uint32_t joint_count;                   /* palette matrices per character (the most of any type) */
+    uint32_t vertex_buffer_size;            /* the most vertices of any type's vertex buffer */
+    uint32_t max_index_count;               /* an index buffer of any level of any type fits this many */
     uint32_t scratch_size;                  /* bytes of scratch per calling thread (update_range, skin) */
-    uint32_t level_count[MLOD_LAYER_COUNT];
+    uint32_t level_count[MLOD_LAYER_COUNT]; /* the most levels of any type (histogram sizes) */
     uint32_t state_bytes_per_character;     /* pool memory per character (the mesh mode decides) */
     uint32_t palette_bytes_per_character;   /* the palette output kept per character */
     uint32_t isa;                           /* the skinning kernel chosen: MLOD_ISA_SCALAR.. */
+    uint32_t type_count;                    /* character types (1 for mlod_context_create) */
 } mlod_context_info;
 
 /* mlod_character_desc.flags */
@@ -1201,7 +1277,7 @@ typedef struct mlod_context_info {
 
 typedef struct mlod_character_desc {
     uint32_t struct_size; /* MLOD_INIT; minimal prefix: struct_size */
-    uint32_t clip;        /* clip index of the asset */
+    uint32_t clip;        /* clip index of the character's type */
     float time;           /* playback time, seconds */
     float speed;          /* playback rate, |speed| <= 1000; 0 -> 1 (MLOD_CHARACTER_PAUSED holds the pose) */
     float position[3];    /* world position of the character's model-space origin (LoD distance from here) */
@@ -1209,6 +1285,7 @@ typedef struct mlod_character_desc {
     float radius;         /* bounding sphere for screen-size LoD, > 0; 0 -> 1 */
     float lod_bias;       /* distance * 2^bias; |bias| <= 16 */
     uint32_t flags;       /* MLOD_CHARACTER_* */
+    uint32_t type;        /* index into the context's types (fixed at creation: set may not change it) */
 } mlod_character_desc;
 
 typedef struct mlod_frame_desc {
@@ -1250,8 +1327,29 @@ typedef struct mlod_frame_stats {
 } mlod_frame_stats;
 
 /**
- * Create a crowd context for `asset`: builds every layer (allocates; a fraction of a second
- * for a game character) and reserves the pool. The asset must outlive the context.
+ * Create a crowd context over `type_count` character types (1..65536; characters name their
+ * type by index into `types`): reserves the pool only (max_characters slots, a palette of the
+ * most joints of any type each, the budget's scratch; in incremental mesh mode a mesh state
+ * per slot sized for every type), so it is cheap. The types must outlive the context; they
+ * are only read. desc->level_count and desc->mesh must be zero (the types hold them).
+ * Returns:       MLOD_OK; MLOD_ERROR_INVALID_HANDLE for a NULL or foreign type;
+ *                MLOD_ERROR_VERSION_MISMATCH; MLOD_ERROR_INVALID_ARGUMENT for a NULL
+ *                types/desc/out_context, a type count out of range, a zero struct_size, build
+ *                fields set, an unknown mode/metric/flag/isa, ranges out of order, a hysteresis
+ *                too wide for a type's levels; MLOD_ERROR_OUT_OF_MEMORY (each logged).
+ * Thread safety: safe from any thread; the types are only read (other contexts may be made
+ *                over them at the same time).
+ * Allocation:    the pool, from desc->allocator.   Since: 0.1.0
+ */
+MLOD_API mlod_result MLOD_CALL mlod_context_create_for_types(const mlod_character_type* const* types,
+                                                             uint32_t type_count, const mlod_context_desc* desc,
+                                                             uint32_t header_version, mlod_context** out_context);
+
+/**
+ * Deprecated: build a type (mlod_character_type_create) and create contexts over it
+ * (mlod_context_create_for_types), so the build is not repeated per context.
+ * Create a one-type crowd context for `asset`: builds every layer (allocates; a fraction of a
+ * second for a game character) and reserves the pool. The asset must outlive the context.
  * Returns:       MLOD_OK; MLOD_ERROR_INVALID_HANDLE for a NULL or foreign asset;
  *                MLOD_ERROR_VERSION_MISMATCH; MLOD_ERROR_NOT_FOUND when the asset has no mesh
  *                or no clip; MLOD_ERROR_INVALID_ARGUMENT for a NULL desc/out_context, a zero
@@ -1354,19 +1452,19 @@ MLOD_API mlod_result MLOD_CALL mlod_character_get_lod(const mlod_context* contex
                                                       mlod_character_lod* out_lod);
 
 /**
- * The character's skinning palette: joint_count column-major 4x4 matrices (model-space
+ * The character's skinning palette: its type's joint_count column-major 4x4 matrices (model-space
  * joint matrix times inverse bind; a joint the skeleton layer removed carries its kept
  * ancestor's matrix, so the original weights skin unchanged on the GPU).
  * Returns:       MLOD_OK; MLOD_ERROR_INVALID_HANDLE; MLOD_ERROR_INVALID_ARGUMENT for a NULL
- *                output or joint_capacity below the joint count.
+ *                output or joint_capacity below its type's joint count.
  * Thread safety: reads.   Allocation: none.   Since: 0.1.0
  */
 MLOD_API mlod_result MLOD_CALL mlod_character_get_palette(const mlod_context* context, mlod_character_id id,
                                                           float* out_matrices, uint32_t joint_capacity);
 
 /**
- * The index buffer of the character's current mesh level over the build's vertex buffer
- * (mlod_context_get_vertex_buffer), index_size 2 or 4 bytes. out_index_count may be NULL.
+ * The index buffer of the character's current mesh level over its type's vertex buffer
+ * (mlod_character_type_get_vertex_buffer), index_size 2 or 4 bytes. out_index_count may be NULL.
  * Returns:       MLOD_OK; MLOD_ERROR_INVALID_HANDLE; MLOD_ERROR_INVALID_ARGUMENT for a NULL
  *                output, a short capacity, a bad index size or 16 bits too small (logged).
  * Thread safety: reads.   Allocation: none.   Since: 0.1.0
@@ -1378,14 +1476,14 @@ MLOD_API mlod_result MLOD_CALL mlod_character_write_indices(const mlod_context* 
 /**
  * Power-Skinned positions (and normals, if out_normals is not NULL) of the vertices the
  * character's mesh level uses, written at their ids in the build's vertex buffer (so the
- * level's index buffer applies); other entries are left untouched. Strides are in bytes
+ * level's index buffer applies: its type's vertex buffer); other entries are left untouched. Strides are in bytes
  * (>= 12; e.g. an interleaved vertex). Shared-level mode uses the SIMD kernel chosen at
  * creation over the level's stream (K influences, removed joints merged); incremental mode
  * skins the active vertex list with a scalar loop over every influence slot (scratch unused,
  * may be NULL). Before a character's first update its palette is the identity (bind pose).
  * Returns:       MLOD_OK; MLOD_ERROR_INVALID_HANDLE; MLOD_ERROR_INVALID_ARGUMENT for a NULL
  *                or short scratch, NULL positions, a stride below 12 or not a multiple of 4,
- *                vertex_capacity below info.vertex_buffer_size, normals the mesh does not have.
+ *                vertex_capacity below its type's vertex_buffer_size, normals the mesh does not have.
  * Thread safety: reads the context; calls for different characters (or the same) may run on
  *                several threads with their own scratch and outputs.
  * Allocation:    none.   Since: 0.1.0
@@ -1396,7 +1494,8 @@ MLOD_API mlod_result MLOD_CALL mlod_character_skin(const mlod_context* context, 
                                                    uint32_t normal_stride, uint32_t vertex_capacity);
 
 /**
- * The build's vertex buffer every index buffer refers to, for GPU skinning (upload once):
+ * The first type's vertex buffer (see mlod_character_type_get_vertex_buffer; for a context of
+ * several types, ask each type):
  * positions 3 floats, normals 3 (zero when the mesh has none), uv0 2 (zero when none),
  * joints 4 uint16 and weights 4 floats per vertex (largest first, renormalized). Any
  * output may be NULL to skip it.

@@ -37,7 +37,7 @@ void levelVertices(const SharedMeshLevels& shared, uint32_t level, uint32_t vert
 }  // namespace
 
 CharacterType::CharacterType(MemoryResource* r)
-    : skeleton_(r), reduced_(r), motion_(r), motion_map_(r), mesh_(r), shared_(r), streams_(r), stream_merge_(r) {}
+    : bind_clip_(r), skeleton_(r), reduced_(r), motion_(r), motion_map_(r), mesh_(r), shared_(r), streams_(r), stream_merge_(r) {}
 
 Result CharacterType::build(const Asset& asset, const CharacterTypeOptions& options, const char* context,
                          const Logger& log) {
@@ -45,46 +45,52 @@ Result CharacterType::build(const Asset& asset, const CharacterTypeOptions& opti
     built_ = false;
     Result res = checkOptions(options, context, log);
     if (!ok(res)) return res;
-    if (asset.clips.empty())
-        return fail(log, Result::InvalidArgument, "%s: crowd: the asset has no clip to play", context);
     if (asset.mesh.vertexCount() == 0 || asset.mesh.indices.empty())
-        return fail(log, Result::InvalidArgument, "%s: crowd: the asset has no skinned mesh", context);
+        return fail(log, Result::NotFound, "%s: crowd: the asset has no skinned mesh", context);
     MemoryResource* r = reduced_.get_allocator().resource();
     asset_ = &asset;
     options_ = options;
+    const bool clipless = asset.clips.empty();
+    if (clipless) {  // one bind-pose clip; nothing to reduce on the skeleton or motion layers
+        options_.skeleton_levels = 1;
+        options_.motion_levels = 1;
+        bind_clip_.name = "bind pose";
+        bind_clip_.duration = 0.0f;
+        bind_clip_.key_count = 1;
+        bind_clip_.keys.assign(asset.skeleton.bind_local.begin(), asset.skeleton.bind_local.end());
+    }
 
     res = skeleton_.build(asset, log);
     if (!ok(res)) return res;
     const uint32_t joints = asset.skeleton.jointCount();
-    const uint32_t clips = static_cast<uint32_t>(asset.clips.size());
+    const uint32_t clips = clipless ? 1u : static_cast<uint32_t>(asset.clips.size());
+    const uint32_t skeleton_levels = options_.skeleton_levels, motion_levels = options_.motion_levels;
     reduced_.clear();
-    reduced_.reserve(static_cast<size_t>(clips) * options.skeleton_levels);
+    reduced_.reserve(static_cast<size_t>(clips) * skeleton_levels);
     for (uint32_t c = 0; c < clips; ++c)
-        for (uint32_t l = 0; l < options.skeleton_levels; ++l) {
+        for (uint32_t l = 0; l < skeleton_levels; ++l) {
             reduced_.emplace_back(r);
             reduced_.back().resize(joints);
-            const float t = options.skeleton_levels > 1
-                                ? static_cast<float>(l) / static_cast<float>(options.skeleton_levels - 1)
-                                : 0.0f;
-            res = skeleton_.extract(static_cast<int32_t>(c), t, reduced_.back(), log);
+            const float t =
+                skeleton_levels > 1 ? static_cast<float>(l) / static_cast<float>(skeleton_levels - 1) : 0.0f;
+            res = skeleton_.extract(clipless ? kAllClips : static_cast<int32_t>(c), t, reduced_.back(), log);
             if (!ok(res)) return res;
         }
 
     motion_.clear();
     motion_.reserve(clips);
-    motion_map_.assign(static_cast<size_t>(clips) * options.motion_levels, 0);
+    motion_map_.assign(static_cast<size_t>(clips) * motion_levels, 0);
     MotionLodOptions motion_options;
     motion_options.tree = options.motion_tree;
-    motion_options.materialized_levels = options.motion_levels;
+    motion_options.materialized_levels = motion_levels;
     for (uint32_t c = 0; c < clips; ++c) {
         motion_.emplace_back(r);
-        res = buildClipMotionLod(asset.skeleton, asset.clips[c], motion_options, log, motion_.back());
+        res = buildClipMotionLod(asset.skeleton, clip(c), motion_options, log, motion_.back());
         if (!ok(res)) return res;
-        for (uint32_t l = 0; l < options.motion_levels; ++l) {
-            const float alpha = options.motion_levels > 1
-                                    ? static_cast<float>(l) / static_cast<float>(options.motion_levels - 1)
-                                    : 0.0f;
-            motion_map_[static_cast<size_t>(c) * options.motion_levels + l] =
+        for (uint32_t l = 0; l < motion_levels; ++l) {
+            const float alpha =
+                motion_levels > 1 ? static_cast<float>(l) / static_cast<float>(motion_levels - 1) : 0.0f;
+            motion_map_[static_cast<size_t>(c) * motion_levels + l] =
                 static_cast<uint8_t>(materializedLevelForAlpha(motion_.back(), alpha));
         }
     }
@@ -131,9 +137,9 @@ Result CharacterType::build(const Asset& asset, const CharacterTypeOptions& opti
             res = streams_.back().build(mesh_.vertices, joints, stream_options, context, log);
             if (!ok(res)) return res;
         }
-    level_count_[static_cast<uint32_t>(LodLayer::Skeleton)] = options.skeleton_levels;
+    level_count_[static_cast<uint32_t>(LodLayer::Skeleton)] = skeleton_levels;
     level_count_[static_cast<uint32_t>(LodLayer::Mesh)] = options.mesh_levels;
-    level_count_[static_cast<uint32_t>(LodLayer::Motion)] = options.motion_levels;
+    level_count_[static_cast<uint32_t>(LodLayer::Motion)] = motion_levels;
     built_ = true;
     return Result::Ok;
 }

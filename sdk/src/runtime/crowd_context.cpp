@@ -21,11 +21,16 @@ size_t alignUp(size_t n, size_t a) noexcept { return (n + a - 1) / a * a; }
 }  // namespace
 
 CrowdContext::CrowdContext(MemoryResource* r)
-    : resource_(r), slots_(r), free_slots_(r), palettes_(r), mesh_states_(r), budget_live_(r),
+    : resource_(r), types_(r), slots_(r), free_slots_(r), palettes_(r), mesh_states_(r), budget_live_(r),
       budget_significance_(r), budget_costs_(r), budget_requested_(r), budget_levels_(r), budget_order_(r) {}
 
-Result CrowdContext::create(const CharacterType& asset, const CrowdContextOptions& options, const Logger& log) {
+Result CrowdContext::create(const CharacterType* const* types, uint32_t type_count, const CrowdContextOptions& options,
+                            const Logger& log) {
     log_ = log;
+    created_ = false;
+    if (!types || type_count < 1 || type_count > kMaxCrowdTypes)
+        return fail(log, Result::InvalidArgument, "crowd context: %u character types (1..%u)", types ? type_count : 0u,
+                    kMaxCrowdTypes);
     if (options.max_characters < 1 || options.max_characters > kMaxCrowdCharacters)
         return fail(log, Result::InvalidArgument, "crowd context: max_characters %u outside 1..%u",
                     options.max_characters, kMaxCrowdCharacters);
@@ -40,28 +45,38 @@ Result CrowdContext::create(const CharacterType& asset, const CrowdContextOption
     if (options.rotation != RotationBlend::Slerp && options.rotation != RotationBlend::Nlerp)
         return fail(log, Result::InvalidArgument, "crowd context: unknown rotation blend %u",
                     static_cast<uint32_t>(options.rotation));
-    if (!asset.built())
-        return fail(log, Result::InvalidArgument, "crowd context: the crowd asset is not built");
     LodControlSettings settings;
     settings.metric = options.metric;
     settings.hysteresis = options.hysteresis;
-    for (uint32_t l = 0; l < kLodLayerCount; ++l) {
-        settings.range[l] = options.range[l];
-        settings.level_count[l] = asset.levelCount(l);
+    for (uint32_t l = 0; l < kLodLayerCount; ++l) settings.range[l] = options.range[l];
+    uint32_t max_joints = 0, max_vertices = 0, max_levels[kLodLayerCount] = {1, 1, 1};
+    for (uint32_t t = 0; t < type_count; ++t) {
+        if (!types[t] || !types[t]->built())
+            return fail(log, Result::InvalidArgument, "crowd context: character type %u is null or not built", t);
+        // Each type's own level counts must suit the hysteresis and ranges.
+        LodControlSettings own = settings;
+        for (uint32_t l = 0; l < kLodLayerCount; ++l) {
+            own.level_count[l] = types[t]->levelCount(l);
+            max_levels[l] = std::max(max_levels[l], own.level_count[l]);
+        }
+        Result res = validateLodSettings(own, log);
+        if (!ok(res)) return res;
+        max_joints = std::max(max_joints, types[t]->jointCount());
+        max_vertices = std::max(max_vertices, types[t]->mesh().vertexCount());
     }
-    Result res = validateLodSettings(settings, log);
-    if (!ok(res)) return res;
+    for (uint32_t l = 0; l < kLodLayerCount; ++l) settings.level_count[l] = max_levels[l];
 
     // Per-character arrays in elements: keep every size_t product exact on 32-bit targets too.
-    const uint64_t palette_entries = static_cast<uint64_t>(options.max_characters) * asset.jointCount();
+    const uint64_t palette_entries = static_cast<uint64_t>(options.max_characters) * max_joints;
     if (palette_entries > SIZE_MAX / sizeof(Mat4))
         return fail(log, Result::InvalidArgument, "crowd context: %u characters x %u joints exceed the address space",
-                    options.max_characters, asset.jointCount());
-    asset_ = &asset;
+                    options.max_characters, max_joints);
+    types_.assign(types, types + type_count);
     options_ = options;
     settings_ = settings;
     kernels_ = selectKernels(options.isa);
-    joint_count_ = asset.jointCount();
+    joint_count_ = max_joints;
+    vertex_buffer_size_ = max_vertices;
     const uint32_t n = options.max_characters;
     slots_.assign(n, Slot{});
     free_slots_.resize(n);
@@ -73,14 +88,15 @@ Result CrowdContext::create(const CharacterType& asset, const CrowdContextOption
         mesh_states_.reserve(n);
         for (uint32_t i = 0; i < n; ++i) {
             mesh_states_.emplace_back(resource_);
-            mesh_states_.back().init(asset.mesh());
+            // Sized for every type in turn, so spawning a character of any type re-inits
+            // the slot's state within its capacity (no allocation); the first type last.
+            for (uint32_t t = type_count; t-- > 0;) mesh_states_.back().init(types[t]->mesh());
         }
     }
-    uint32_t max_levels = 1;
-    for (uint32_t l = 0; l < kLodLayerCount; ++l) max_levels = std::max(max_levels, settings.level_count[l]);
+    const uint32_t budget_levels = std::max({max_levels[0], max_levels[1], max_levels[2]});
     budget_live_.resize(n);
     budget_significance_.resize(n);
-    budget_costs_.resize(static_cast<size_t>(n) * max_levels);
+    budget_costs_.resize(static_cast<size_t>(n) * budget_levels);
     budget_requested_.resize(n);
     budget_levels_.resize(n);
     budget_order_.resize(n);
@@ -88,9 +104,11 @@ Result CrowdContext::create(const CharacterType& asset, const CrowdContextOption
     // updateRange: locals + model matrices; skin: the kernels' palette rows. Aligned inside.
     const size_t update = alignUp(sizeof(Transform) * joint_count_, 64) + sizeof(Mat4) * joint_count_;
     size_t skin = 0;
-    for (uint32_t l = 0; l < asset.levelCount(static_cast<uint32_t>(LodLayer::Mesh)); ++l)
-        skin = std::max(skin, paletteScratchFloats(asset.levelStream(0, 0, l)) * sizeof(float));  // every stream: all joints
+    for (const CharacterType* type : types_)
+        for (uint32_t l = 0; l < type->levelCount(static_cast<uint32_t>(LodLayer::Mesh)); ++l)
+            skin = std::max(skin, paletteScratchFloats(type->levelStream(0, 0, l)) * sizeof(float));  // all joints
     scratch_bytes_ = std::max(update, skin) + 64;
+    created_ = true;
     return Result::Ok;
 }
 
@@ -103,7 +121,7 @@ size_t CrowdContext::stateBytesPerCharacter() const noexcept {
 Result CrowdContext::slotOf(CharacterId id, uint32_t* out_slot) const noexcept {
     const uint32_t slot = static_cast<uint32_t>(id & 0xFFFFFFFFu);
     const uint32_t generation = static_cast<uint32_t>(id >> kSlotBits);
-    if (!asset_) return fail(log_, Result::InvalidHandle, "crowd context: not created");
+    if (!created_) return fail(log_, Result::InvalidHandle, "crowd context: not created");
     if (id == kNoCharacter || slot >= slots_.size() || !slots_[slot].alive || slots_[slot].generation != generation)
         return fail(log_, Result::InvalidHandle, "crowd context: character id 0x%llx is stale or not from this context",
                     static_cast<unsigned long long>(id));
@@ -112,8 +130,11 @@ Result CrowdContext::slotOf(CharacterId id, uint32_t* out_slot) const noexcept {
 }
 
 Result CrowdContext::checkDesc(const CharacterDesc& d) const noexcept {
-    if (d.clip >= asset_->clipCount())
-        return fail(log_, Result::InvalidArgument, "crowd context: clip %u of %u", d.clip, asset_->clipCount());
+    if (d.type >= typeCount())
+        return fail(log_, Result::InvalidArgument, "crowd context: character type %u of %u", d.type, typeCount());
+    if (d.clip >= types_[d.type]->clipCount())
+        return fail(log_, Result::InvalidArgument, "crowd context: clip %u of %u (type %u)", d.clip,
+                    types_[d.type]->clipCount(), d.type);
     const float values[] = {d.time, d.speed, d.position.x, d.position.y, d.position.z, d.yaw, d.radius, d.bias};
     const char* names[] = {"time", "speed", "position.x", "position.y", "position.z", "yaw", "radius", "bias"};
     for (size_t i = 0; i < sizeof(values) / sizeof(values[0]); ++i)
@@ -151,7 +172,7 @@ void CrowdContext::storeDesc(Slot& s, const CharacterDesc& d) noexcept {
 }
 
 Result CrowdContext::spawn(const CharacterDesc& desc, CharacterId* out_id) noexcept {
-    if (!asset_) return fail(log_, Result::InvalidHandle, "crowd context: not created");
+    if (!created_) return fail(log_, Result::InvalidHandle, "crowd context: not created");
     if (!out_id) return fail(log_, Result::InvalidArgument, "crowd context: spawn: out_id is null");
     Result res = checkDesc(desc);
     if (!ok(res)) return res;
@@ -164,12 +185,16 @@ Result CrowdContext::spawn(const CharacterDesc& desc, CharacterId* out_id) noexc
     s = Slot{};  // needs_update = 1, posed levels 0
     s.generation = generation;
     s.alive = 1;
+    s.type = desc.type;
     s.clip = desc.clip;
     s.posed_clip = desc.clip;
     storeDesc(s, desc);
     // Until its first update the character shows its bind pose (not the slot's last occupant).
     std::fill_n(&palettes_[static_cast<size_t>(slot) * joint_count_], joint_count_, Mat4(1.0f));
-    if (!mesh_states_.empty()) mesh_states_[slot].setLevel(0);
+    if (!mesh_states_.empty()) {
+        if (types_.size() > 1) mesh_states_[slot].init(types_[desc.type]->mesh());  // within the reserved capacity
+        else mesh_states_[slot].setLevel(0);
+    }
     ++live_count_;
     *out_id = makeId(slot, generation);
     return Result::Ok;
@@ -193,6 +218,9 @@ Result CrowdContext::setCharacter(CharacterId id, const CharacterDesc& desc) noe
     if (!ok(res)) return res;
     res = checkDesc(desc);
     if (!ok(res)) return res;
+    if (desc.type != slots_[slot].type)
+        return fail(log_, Result::InvalidArgument, "crowd context: a character's type is fixed at creation (%u, not %u)",
+                    slots_[slot].type, desc.type);
     storeDesc(slots_[slot], desc);
     return Result::Ok;
 }
@@ -203,6 +231,7 @@ Result CrowdContext::character(CharacterId id, CharacterDesc* out) const noexcep
     if (!ok(res)) return res;
     if (!out) return fail(log_, Result::InvalidArgument, "crowd context: character: output is null");
     const Slot& s = slots_[slot];
+    out->type = s.type;
     out->clip = s.clip;
     out->time = s.time;
     out->speed = s.speed;
@@ -212,6 +241,15 @@ Result CrowdContext::character(CharacterId id, CharacterDesc* out) const noexcep
     out->radius = s.radius;
     out->bias = s.bias;
     out->view_dependent = s.view_dependent != 0;
+    return Result::Ok;
+}
+
+Result CrowdContext::characterType(CharacterId id, uint32_t* out_type) const noexcept {
+    uint32_t slot = 0;
+    Result res = slotOf(id, &slot);
+    if (!ok(res)) return res;
+    if (!out_type) return fail(log_, Result::InvalidArgument, "crowd context: character type: output is null");
+    *out_type = slots_[slot].type;
     return Result::Ok;
 }
 

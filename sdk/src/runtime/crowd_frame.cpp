@@ -35,7 +35,7 @@ float advanceTime(float time, float step, float duration, bool loop) noexcept {
 }  // namespace
 
 Result CrowdContext::beginFrame(const CrowdFrame& frame) noexcept {
-    if (!asset_) return fail(log_, Result::InvalidHandle, "crowd context: not created");
+    if (!created_) return fail(log_, Result::InvalidHandle, "crowd context: not created");
     Result res = validateLodCamera(frame.camera, settings_.metric, log_);
     if (!ok(res)) return res;
     if (!(frame.dt >= 0.0f) || !std::isfinite(frame.dt))
@@ -46,18 +46,18 @@ Result CrowdContext::beginFrame(const CrowdFrame& frame) noexcept {
                     static_cast<uint32_t>(frame.budget));
     frame_eye_ = frame.camera.eye;
     ++frame_index_;
-    const uint32_t motion_levels = settings_.level_count[kMotion];
     const uint32_t max_interval = std::max(1u, std::min(options_.max_update_interval, 255u));
-    const Asset& asset = asset_->asset();
     for (Slot& s : slots_) {
         if (!s.alive) continue;
-        s.time = advanceTime(s.time, frame.dt * s.speed, asset.clips[s.clip].duration, s.loop != 0);
+        const CharacterType& type = typeOf(s);
+        const uint32_t motion_levels = type.levelCount(kMotion);
+        s.time = advanceTime(s.time, frame.dt * s.speed, type.clip(s.clip).duration, s.loop != 0);
         const LodAlphas alphas = computeLodAlphas(settings_, frame.camera, LodCharacter{s.position, s.radius, s.bias});
         for (uint32_t l = 0; l < kLodLayerCount; ++l) {
             const bool driven = (options_.lod_layers >> l) & 1u;
             const float alpha = driven ? alphas.alpha[l] : 0.0f;
             const uint32_t level =
-                driven ? lodLevelWithHysteresis(alpha, settings_.level_count[l], settings_.hysteresis, s.hysteresis.level[l])
+                driven ? lodLevelWithHysteresis(alpha, type.levelCount(l), settings_.hysteresis, s.hysteresis.level[l])
                        : 0u;
             s.hysteresis.level[l] = static_cast<uint8_t>(level);
             s.level[l] = static_cast<uint8_t>(level);
@@ -77,7 +77,7 @@ void CrowdContext::applyBudget(const CrowdFrame& frame) noexcept {
     budget_demoted_ = 0;
     if (frame.budget == CrowdBudget::None) return;
     const uint32_t layer = frame.budget == CrowdBudget::Joints ? kSkeleton : kMesh;
-    const uint32_t levels = settings_.level_count[layer];
+    const uint32_t levels = settings_.level_count[layer];  // the most of any type: shorter rows repeat their last cost
     const bool driven = (options_.lod_layers >> layer) & 1u;
     uint32_t m = 0;
     uint64_t full_cost = 0;
@@ -89,12 +89,16 @@ void CrowdContext::applyBudget(const CrowdFrame& frame) noexcept {
         const float significance = -biasedDistance(glm::length(s.position - frame_eye_), s.bias);
         budget_significance_[m] = std::isfinite(significance) ? significance : -FLT_MAX;
         budget_requested_[m] = s.level[layer];
+        const CharacterType& type = typeOf(s);
+        const uint32_t own = type.levelCount(layer);
         uint32_t* row = &budget_costs_[static_cast<size_t>(m) * levels];
         for (uint32_t l = 0; l < levels; ++l) {
-            uint32_t cost = 0;
-            if (frame.budget == CrowdBudget::Joints) cost = asset_->reducedSkeleton(s.clip, l).kept_count;
-            else if (frame.budget == CrowdBudget::Triangles) cost = asset_->sharedLevels().levelTriangleCount(l);
-            else cost = asset_->levelVertexCount(l);
+            uint32_t cost = row[l > 0 ? l - 1 : 0];
+            if (l < own) {
+                if (frame.budget == CrowdBudget::Joints) cost = type.reducedSkeleton(s.clip, l).kept_count;
+                else if (frame.budget == CrowdBudget::Triangles) cost = type.sharedLevels().levelTriangleCount(l);
+                else cost = type.levelVertexCount(l);
+            }
             row[l] = l > 0 ? std::min(row[l - 1], cost) : cost;  // the allocator wants non-increasing rows
         }
         full_cost += row[0];
@@ -122,11 +126,14 @@ void CrowdContext::applyBudget(const CrowdFrame& frame) noexcept {
     }
     budget_feasible_ = report.feasible;  // infeasible: everyone at the coarsest level, levels written
     budget_demoted_ = report.demoted_count;
-    for (uint32_t i = 0; i < m; ++i) slots_[budget_live_[i]].level[layer] = budget_levels_[i];
+    for (uint32_t i = 0; i < m; ++i) {  // a level past the type's last costs what its last does: clamp
+        Slot& s = slots_[budget_live_[i]];
+        s.level[layer] = static_cast<uint8_t>(std::min<uint32_t>(budget_levels_[i], typeOf(s).levelCount(layer) - 1));
+    }
 }
 
 Result CrowdContext::updateRange(uint32_t first, uint32_t count, void* scratch, size_t scratch_bytes) noexcept {
-    if (!asset_) return fail(log_, Result::InvalidHandle, "crowd context: not created");
+    if (!created_) return fail(log_, Result::InvalidHandle, "crowd context: not created");
     if (first > slotCount() || count > slotCount() - first)
         return fail(log_, Result::InvalidArgument, "crowd update: range [%u, %u + %u) outside the %u slots", first, first,
                     count, slotCount());
@@ -153,28 +160,29 @@ void CrowdContext::updateCharacter(uint32_t slot, Transform* locals, Mat4* model
     std::memcpy(s.posed_level, s.level, sizeof(s.level));
     s.posed_clip = s.clip;
     s.needs_update = 0;
-    const ReducedSkeleton& reduced = asset_->reducedSkeleton(s.clip, s.level[kSkeleton]);
-    const MotionKeys& keys = asset_->motionKeys(s.clip, s.level[kMotion]);
+    const CharacterType& type = typeOf(s);
+    const ReducedSkeleton& reduced = type.reducedSkeleton(s.clip, s.level[kSkeleton]);
+    const MotionKeys& keys = type.motionKeys(s.clip, s.level[kMotion]);
     MotionSampleOptions sample;
     sample.loop = s.loop != 0;
     sample.rotation = options_.rotation;
     sampleMotionJoints(keys, s.time, sample, &s.cursor, reduced.kept.data(), reduced.kept_count, locals);
-    reducedLocalToModel(asset_->skeletonLod().graph(), reduced, locals, model);
-    reducedSkinningPalette(asset_->asset().skeleton, reduced, model,
+    reducedLocalToModel(type.skeletonLod().graph(), reduced, locals, model);
+    reducedSkinningPalette(type.asset().skeleton, reduced, model,
                            &palettes_[static_cast<size_t>(slot) * joint_count_]);
 
-    const SharedMeshLevels& shared = asset_->sharedLevels();
+    const SharedMeshLevels& shared = type.sharedLevels();
     const uint32_t mesh_level = s.level[kMesh];
     if (mesh_states_.empty()) {
         s.mesh_records = shared.record_level[mesh_level];
         s.triangles = shared.levelTriangleCount(mesh_level);
-        s.vertices = asset_->levelVertexCount(mesh_level);
+        s.vertices = type.levelVertexCount(mesh_level);
         return;
     }
     // Incremental: the record level follows alpha continuously; a budget demotion (a level
     // coarser than the controller's own) caps it at that shared level's record count.
     MeshLodState& state = mesh_states_[slot];
-    const MeshLod& lod = asset_->mesh();
+    const MeshLod& lod = type.mesh();
     const uint32_t coarsest = shared.record_level[shared.levelCount() - 1];
     uint32_t target = static_cast<uint32_t>(std::lround(static_cast<double>(s.alpha[kMesh]) * coarsest));
     // Under a mesh budget the character is charged its level's shared count: never finer than that.

@@ -62,9 +62,10 @@ Result CrowdContext::characterLod(CharacterId id, CharacterLod* out) const noexc
         out->level[l] = s.posed_level[l];
         out->alpha[l] = s.alpha[l];
     }
+    const CharacterType& type = typeOf(s);
     out->kept_joints =
-        asset_->reducedSkeleton(s.posed_clip, s.posed_level[static_cast<uint32_t>(LodLayer::Skeleton)]).kept_count;
-    out->motion_keys = asset_->motionKeys(s.posed_clip, s.posed_level[static_cast<uint32_t>(LodLayer::Motion)]).keyCount();
+        type.reducedSkeleton(s.posed_clip, s.posed_level[static_cast<uint32_t>(LodLayer::Skeleton)]).kept_count;
+    out->motion_keys = type.motionKeys(s.posed_clip, s.posed_level[static_cast<uint32_t>(LodLayer::Motion)]).keyCount();
     out->triangles = s.triangles;
     out->vertices = s.vertices;
     out->mesh_records = s.mesh_records;
@@ -95,10 +96,11 @@ Result CrowdContext::writeIndicesOf(CharacterId id, Index* out, size_t capacity,
                         3 * state.triangleCount());
         return res;
     }
-    const SharedMeshLevels& shared = asset_->sharedLevels();
+    const CharacterType& type = typeOf(slots_[slot]);
+    const SharedMeshLevels& shared = type.sharedLevels();
     const uint32_t level = slots_[slot].posed_level[kMesh];
     return writeLevelIndices(shared.levelIndices(level), static_cast<size_t>(shared.levelTriangleCount(level)) * 3, out,
-                             capacity, out_written, vertexBufferSize(), log_);
+                             capacity, out_written, type.mesh().vertexCount(), log_);
 }
 
 Result CrowdContext::writeIndices(CharacterId id, uint32_t* out, size_t capacity, size_t* out_written) const noexcept {
@@ -114,14 +116,16 @@ Result CrowdContext::skin(CharacterId id, void* scratch, size_t scratch_bytes, c
     uint32_t slot = 0;
     Result res = slotOf(id, &slot);
     if (!ok(res)) return res;
-    if (vertex_capacity < vertexBufferSize())
+    const Slot& s = slots_[slot];
+    const CharacterType& type = typeOf(s);
+    if (vertex_capacity < type.mesh().vertexCount())
         return fail(log_, Result::InvalidArgument, "crowd skin: output holds %u vertices, the vertex buffer has %u",
-                    vertex_capacity, vertexBufferSize());
+                    vertex_capacity, type.mesh().vertexCount());
     if (output.order != SkinOutputOrder::Original)
         return fail(log_, Result::InvalidArgument, "crowd skin: only vertex-id output order is supported");
     const Mat4* pal = &palettes_[static_cast<size_t>(slot) * joint_count_];
     if (!mesh_states_.empty()) {
-        const MeshLod& lod = asset_->mesh();
+        const MeshLod& lod = type.mesh();
         if (!output.positions || output.position_stride < 3 * sizeof(float) ||
             (output.normals && (!lod.vertices.hasNormals() || output.normal_stride < 3 * sizeof(float))))
             return fail(log_, Result::InvalidArgument,
@@ -134,11 +138,10 @@ Result CrowdContext::skin(CharacterId id, void* scratch, size_t scratch_bytes, c
         return fail(log_, Result::InvalidArgument, "crowd skin: scratch of %zu bytes, %zu needed",
                     scratch ? scratch_bytes : size_t{0}, scratch_bytes_);
     SkinningJob job;
-    const Slot& s = slots_[slot];
-    job.stream = &asset_->levelStream(s.posed_clip, s.posed_level[static_cast<uint32_t>(LodLayer::Skeleton)],
-                                      s.posed_level[kMesh]);
+    job.stream = &type.levelStream(s.posed_clip, s.posed_level[static_cast<uint32_t>(LodLayer::Skeleton)],
+                                   s.posed_level[kMesh]);
     job.palette = pal;
-    job.palette_size = joint_count_;
+    job.palette_size = type.jointCount();
     const uintptr_t u = reinterpret_cast<uintptr_t>(scratch);
     job.palette_scratch = reinterpret_cast<float*>((u + 63) / 64 * 64);
     job.output = output;
@@ -147,20 +150,19 @@ Result CrowdContext::skin(CharacterId id, void* scratch, size_t scratch_bytes, c
 
 CrowdStats CrowdContext::stats() const noexcept {
     CrowdStats st;
-    if (!asset_) return st;
-    const uint32_t full_triangles = asset_->mesh().source_triangle_count;
-    const uint32_t full_vertices = asset_->mesh().source_vertex_count;
+    if (!created_) return st;
     for (const Slot& s : slots_) {
         if (!s.alive) continue;
+        const CharacterType& type = typeOf(s);
         ++st.characters;
-        st.full_joints += joint_count_;
+        st.full_joints += type.jointCount();
         st.triangles += s.triangles;
-        st.full_triangles += full_triangles;
-        st.full_vertices += full_vertices;
+        st.full_triangles += type.mesh().source_triangle_count;
+        st.full_vertices += type.mesh().source_vertex_count;
         if (!s.updated) continue;  // kept last frame's pose: no joint evaluated, nothing to skin
         ++st.updated;
         st.joints +=
-            asset_->reducedSkeleton(s.posed_clip, s.posed_level[static_cast<uint32_t>(LodLayer::Skeleton)]).kept_count;
+            type.reducedSkeleton(s.posed_clip, s.posed_level[static_cast<uint32_t>(LodLayer::Skeleton)]).kept_count;
         st.vertices += s.vertices;
     }
     st.budget_feasible = budget_feasible_;

@@ -30,8 +30,10 @@ public:
     CharacterType(const CharacterType&) = delete;
     CharacterType& operator=(const CharacterType&) = delete;
 
-    // Builds every layer of `asset` (which must pass validateAsset, have at least one clip
-    // and a mesh, and outlive this object). Allocates. `context` names the asset in messages.
+    // Builds every layer of `asset` (which must pass validateAsset, have a mesh (NotFound
+    // otherwise) and outlive this object). Allocates. `context` names the asset in messages.
+    // An asset without clips gets one clip of its bind pose (a single key), and one level
+    // on the skeleton and motion layers: its characters stand in the bind pose.
     Result build(const Asset& asset, const CharacterTypeOptions& options, const char* context, const Logger& log);
 
     bool built() const noexcept { return built_; }  // build() succeeded
@@ -39,6 +41,8 @@ public:
     const CharacterTypeOptions& options() const noexcept { return options_; }
     uint32_t jointCount() const noexcept { return asset_->skeleton.jointCount(); }
     uint32_t clipCount() const noexcept { return static_cast<uint32_t>(motion_.size()); }
+    // Clip `c` of the type: the asset's, or the bind-pose clip of a clip-less asset.
+    const Clip& clip(uint32_t c) const noexcept { return asset_->clips.empty() ? bind_clip_ : asset_->clips[c]; }
 
     const SkeletonLod& skeletonLod() const noexcept { return skeleton_; }
     const ReducedSkeleton& reducedSkeleton(uint32_t clip, uint32_t level) const noexcept {
@@ -69,6 +73,7 @@ public:
 private:
     const Asset* asset_ = nullptr;
     CharacterTypeOptions options_;
+    Clip bind_clip_;                  // a clip-less asset's one clip: the bind pose
     SkeletonLod skeleton_;
     Array<ReducedSkeleton> reduced_;  // clip-major: [clip * skeleton_levels + level]
     Array<ClipMotionLod> motion_;

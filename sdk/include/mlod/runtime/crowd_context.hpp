@@ -1,5 +1,6 @@
-// The crowd run-time (ALGORITHMS.md 4, ARCHITECTURE.md): a pool of characters of one
-// CharacterType, a camera, per-layer LoD ranges, and one frame across all three layers:
+// The crowd run-time (ALGORITHMS.md 4, ARCHITECTURE.md): a pool of characters of any of the
+// context's CharacterTypes (each character names its type), a camera, per-layer LoD ranges,
+// and one frame across all three layers and every type (one controller, one budget):
 //
 //   beginFrame(camera, dt)          one thread: advances playback, computes every character's
 //                                   alpha and level per layer (hysteresis, optional budget)
@@ -30,6 +31,7 @@ using CharacterId = uint64_t;
 constexpr CharacterId kNoCharacter = 0;
 constexpr uint32_t kMaxCrowdCharacters = 1u << 24;
 constexpr float kMaxPlaybackSpeed = 1000.0f;
+constexpr uint32_t kMaxCrowdTypes = 65536;  // character types one context may hold
 
 enum class CrowdMeshMode : uint32_t {
     SharedLevels = 0,  // a character picks one of the asset's shared level index buffers: O(1) state
@@ -63,7 +65,8 @@ struct CrowdContextOptions {
 };
 
 struct CharacterDesc {
-    uint32_t clip = 0;
+    uint32_t type = 0;   // index into the context's types; fixed at spawn
+    uint32_t clip = 0;   // clip of that type
     float time = 0.0f;   // playback time, seconds
     float speed = 1.0f;  // playback rate, |speed| <= 1000
     bool loop = true;
@@ -113,9 +116,16 @@ public:
     CrowdContext(const CrowdContext&) = delete;
     CrowdContext& operator=(const CrowdContext&) = delete;
 
-    // Reserves everything for options.max_characters characters of `asset` (which must
-    // outlive the context). Allocates; the only call that does.
-    Result create(const CharacterType& asset, const CrowdContextOptions& options, const Logger& log);
+    // Reserves the pool for options.max_characters characters of any of the `type_count`
+    // built types (which must outlive the context; they are only read, so any number of
+    // contexts on any threads may share them). Allocates; the only call that does.
+    Result create(const CharacterType* const* types, uint32_t type_count, const CrowdContextOptions& options,
+                  const Logger& log);
+    // A one-type context.
+    Result create(const CharacterType& type, const CrowdContextOptions& options, const Logger& log) {
+        const CharacterType* types[1] = {&type};
+        return create(types, 1, options, log);
+    }
 
     // Pool (one thread, not during updateRange). InvalidArgument: bad desc, pool full.
     Result spawn(const CharacterDesc& desc, CharacterId* out_id) noexcept;
@@ -132,27 +142,34 @@ public:
 
     // Outputs of the last updateRange that covered the character.
     Result characterLod(CharacterId id, CharacterLod* out) const noexcept;
-    // jointCount() model-space skinning matrices (removed joints carry their kept ancestor's).
+    // The character's type (an index into the context's types).
+    Result characterType(CharacterId id, uint32_t* out_type) const noexcept;
+    // type(characterType).jointCount() model-space skinning matrices (removed joints carry
+    // their kept ancestor's).
     Result palette(CharacterId id, const Mat4** out_palette) const noexcept;
-    // Index buffer of the current mesh level over asset.mesh().vertices.
+    // Index buffer of the current mesh level over its type's mesh().vertices.
     Result writeIndices(CharacterId id, uint32_t* out, size_t capacity, size_t* out_written) const noexcept;
     Result writeIndices(CharacterId id, uint16_t* out, size_t capacity, size_t* out_written) const noexcept;
     // Power-Skinned positions (and normals) of the current level's vertices, written at
-    // their ids in the build's vertex buffer (capacity >= vertexBufferSize()); others untouched.
+    // their ids in its type's vertex buffer (capacity >= that type's vertex count); others untouched.
     Result skin(CharacterId id, void* scratch, size_t scratch_bytes, const SkinningOutput& output,
                 uint32_t vertex_capacity) const noexcept;
 
     CrowdStats stats() const noexcept;
-    // Characters per level of `layer`: out has levelCount(layer) entries.
+    // Characters per level of `layer` over every type: out has levelCount(layer) entries.
     void levelHistogram(LodLayer layer, uint32_t* out_counts) const noexcept;
 
     uint32_t slotCount() const noexcept { return static_cast<uint32_t>(slots_.size()); }
     uint32_t liveCount() const noexcept { return live_count_; }
+    // The largest over the types (what a palette or a vertex output of any character fits in).
     uint32_t jointCount() const noexcept { return joint_count_; }
-    uint32_t vertexBufferSize() const noexcept { return asset_ ? asset_->mesh().vertexCount() : 0; }
+    uint32_t vertexBufferSize() const noexcept { return vertex_buffer_size_; }
+    // The most levels of `layer` any type has (a type with fewer levels uses the first ones).
     uint32_t levelCount(LodLayer layer) const noexcept { return settings_.level_count[static_cast<uint32_t>(layer)]; }
     Isa isa() const noexcept { return kernels_.isa; }
-    const CharacterType* asset() const noexcept { return asset_; }
+    uint32_t typeCount() const noexcept { return static_cast<uint32_t>(types_.size()); }
+    const CharacterType& type(uint32_t index) const noexcept { return *types_[index]; }
+    const CharacterType* asset() const noexcept { return types_.empty() ? nullptr : types_[0]; }  // the first type
     // Bytes of per-character state, and of the per-character outputs the context holds.
     size_t stateBytesPerCharacter() const noexcept;
     size_t paletteBytesPerCharacter() const noexcept { return static_cast<size_t>(joint_count_) * sizeof(Mat4); }
@@ -160,6 +177,7 @@ public:
     // The per-slot record (public for the state-size test; well under the 512-byte bound).
     struct Slot {
         uint32_t generation = 1;
+        uint32_t type = 0;                       // index into types_
         uint8_t alive = 0;
         uint8_t loop = 1;
         uint8_t view_dependent = 0;
@@ -193,13 +211,17 @@ private:
     template <typename Index>
     Result writeIndicesOf(CharacterId id, Index* out, size_t capacity, size_t* out_written) const noexcept;
 
+    const CharacterType& typeOf(const Slot& s) const noexcept { return *types_[s.type]; }
+
     MemoryResource* resource_;
-    const CharacterType* asset_ = nullptr;
+    bool created_ = false;
+    Array<const CharacterType*> types_;
     CrowdContextOptions options_;
     LodControlSettings settings_;
     Logger log_;
     SkinningKernels kernels_;
-    uint32_t joint_count_ = 0;
+    uint32_t joint_count_ = 0;          // palette stride: the most joints of any type
+    uint32_t vertex_buffer_size_ = 0;   // the most vertices of any type
     uint32_t live_count_ = 0;
     uint32_t frame_index_ = 0;  // beginFrame count: the update-rate stagger
     size_t scratch_bytes_ = 0;

@@ -1,0 +1,119 @@
+// Character types behind the C ABI: built once from an asset (every layer), immutable and
+// shared by any number of contexts; destruction, info and the type's vertex buffer.
+#include "character_type_handle.hpp"
+#include "influence_copy.hpp"
+#include "layer_common.hpp"
+#include "mesh_options.hpp"
+
+namespace mlod::capi {
+
+Result readCharacterTypeOptions(const uint32_t level_count[MLOD_LAYER_COUNT], const mlod_mesh_lod_desc* mesh,
+                                const char* function, const char* context, const Logger& log,
+                                CharacterTypeOptions& out) {
+    if (level_count[MLOD_LAYER_SKELETON] != 0u) out.skeleton_levels = level_count[MLOD_LAYER_SKELETON];
+    if (level_count[MLOD_LAYER_MESH] != 0u) out.mesh_levels = level_count[MLOD_LAYER_MESH];
+    if (level_count[MLOD_LAYER_MOTION] != 0u) out.motion_levels = level_count[MLOD_LAYER_MOTION];
+    return readMeshLodOptions(mesh, function, context, log, out.mesh);
+}
+
+Result copyVertexBuffer(const CharacterType& type, const char* function, const char* context, const Logger& log,
+                        float* out_positions, float* out_normals, float* out_uv0, uint16_t* out_joints,
+                        float* out_weights, uint32_t vertex_capacity) {
+    const SkinnedMesh& m = type.mesh().vertices;
+    const uint32_t n = m.vertexCount();
+    if (vertex_capacity < n)
+        return fail(log, Result::InvalidArgument, "%s: %s: vertex_capacity is %u but the vertex buffer has %u",
+                    function, context, vertex_capacity, n);
+    for (uint32_t v = 0; v < n; ++v) {
+        if (out_positions)
+            for (int k = 0; k < 3; ++k) out_positions[3 * v + k] = m.positions[v][k];
+        if (out_normals)
+            for (int k = 0; k < 3; ++k) out_normals[3 * v + k] = m.hasNormals() ? m.normals[v][k] : 0.0f;
+        if (out_uv0)
+            for (int k = 0; k < 2; ++k) out_uv0[2 * v + k] = m.hasUv0() ? m.uv0[v][k] : 0.0f;
+    }
+    if (out_joints) copyInfluenceJoints(m, 4, out_joints);
+    if (out_weights) copyInfluenceWeights(m, 4, out_weights);
+    return Result::Ok;
+}
+
+namespace {
+
+constexpr const char* kCreate = "mlod_character_type_create";
+
+Result createType(const mlod_asset& asset, const mlod_character_type_desc* in, mlod_character_type** out,
+                  const Logger& log) {
+    mlod_character_type_desc desc{};
+    MLOD_READ_FIELD(in, in->struct_size, desc, level_count);
+    MLOD_READ_FIELD(in, in->struct_size, desc, mesh);
+    MLOD_READ_FIELD(in, in->struct_size, desc, allocator);
+    MLOD_READ_FIELD(in, in->struct_size, desc, logger);
+    CharacterTypeOptions options;
+    Result r = readCharacterTypeOptions(desc.level_count, desc.mesh, kCreate, asset.context(), log, options);
+    if (!ok(r)) return r;
+    Result failure = Result::Ok;
+    HandleGuard<mlod_character_type> handle(newLayerHandle<mlod_character_type>(
+        asset, desc.allocator, desc.logger, log, kCreate, "character type", failure));
+    if (!handle.get()) return failure;
+    mlod_character_type& t = *handle.get();
+    r = t.type.build(asset.asset, options, asset.context(), t.log);
+    if (!ok(r)) return r;
+    *out = handle.release();
+    return Result::Ok;
+}
+
+template <class Body>
+mlod_result typeCall(const mlod_character_type* type, const char* function, Body&& body) noexcept {
+    const mlod_character_type* t = liveType(type);
+    if (!t) return MLOD_ERROR_INVALID_HANDLE;
+    return guarded(t->log, function, [&]() -> Result { return body(*t); });
+}
+
+}  // namespace
+}  // namespace mlod::capi
+
+using namespace mlod;
+using namespace mlod::capi;
+
+extern "C" {
+
+MLOD_API mlod_result MLOD_CALL mlod_character_type_create(const mlod_asset* asset,
+                                                          const mlod_character_type_desc* desc,
+                                                          uint32_t header_version, mlod_character_type** out_type) {
+    return createFromAsset(asset, desc, header_version, out_type, kCreate, sizeof(uint32_t),
+                           [&](const mlod_asset& a, const Logger& log) { return createType(a, desc, out_type, log); });
+}
+
+MLOD_API mlod_result MLOD_CALL mlod_character_type_destroy(mlod_character_type* type) {
+    return destroyHandle(type, [](const mlod_character_type* t) { return liveType(t) != nullptr; });
+}
+
+MLOD_API mlod_result MLOD_CALL mlod_character_type_get_info(const mlod_character_type* type,
+                                                            mlod_character_type_info* out_info) {
+    constexpr const char* fn = "mlod_character_type_get_info";
+    return typeCall(type, fn, [&](const mlod_character_type& t) -> Result {
+        const Result checked =
+            checkOutputStruct(t.log, fn, "out_info", out_info, MLOD_PREFIX_END(mlod_character_type_info, level_count));
+        if (!ok(checked)) return checked;
+        const CharacterType& ct = t.type;
+        out_info->joint_count = ct.jointCount();
+        out_info->clip_count = ct.clipCount();
+        out_info->vertex_buffer_size = ct.mesh().vertexCount();
+        out_info->max_index_count = 3 * ct.mesh().source_triangle_count;  // no level has more
+        for (uint32_t l = 0; l < MLOD_LAYER_COUNT; ++l) out_info->level_count[l] = ct.levelCount(l);
+        return Result::Ok;
+    });
+}
+
+MLOD_API mlod_result MLOD_CALL mlod_character_type_get_vertex_buffer(const mlod_character_type* type,
+                                                                     float* out_positions, float* out_normals,
+                                                                     float* out_uv0, uint16_t* out_joints,
+                                                                     float* out_weights, uint32_t vertex_capacity) {
+    constexpr const char* fn = "mlod_character_type_get_vertex_buffer";
+    return typeCall(type, fn, [&](const mlod_character_type& t) -> Result {
+        return copyVertexBuffer(t.type, fn, t.context(), t.log, out_positions, out_normals, out_uv0, out_joints,
+                                out_weights, vertex_capacity);
+    });
+}
+
+}  // extern "C"

@@ -1,0 +1,48 @@
+// The object behind mlod_character_type*: one built CharacterType (every layer's run-time
+// data) drawing from the host's allocator. Immutable once created: any number of contexts on
+// any threads read it at once.
+#pragma once
+#include "asset_handle.hpp"
+#include "boundary.hpp"
+#include "mlod/build/character_type.hpp"
+
+namespace mlod::capi {
+constexpr uint32_t kTypeMagic = 0x4D4C5459u;  // "MLTY"
+}  // namespace mlod::capi
+
+struct mlod_character_type {
+    mlod_character_type(const mlod_asset* a, const mlod_allocator& allocator, const mlod_logger& logger) noexcept
+        : asset(a), host_logger(logger), log(mlod::capi::coreLogger(&host_logger)), resource(allocator),
+          type(&resource) {}
+    mlod_character_type(const mlod_character_type&) = delete;
+    mlod_character_type& operator=(const mlod_character_type&) = delete;
+
+    const char* context() const noexcept { return asset ? asset->context() : "character type"; }
+
+    uint32_t magic = mlod::capi::kTypeMagic;
+    const mlod_asset* asset;  // built from it; must outlive the type
+    mlod_logger host_logger;
+    mlod::Logger log;
+    mlod::capi::HostMemoryResource resource;
+    mlod::CharacterType type;
+};
+
+namespace mlod::capi {
+
+inline const mlod_character_type* liveType(const mlod_character_type* t) noexcept {
+    return t && t->magic == kTypeMagic ? t : nullptr;
+}
+
+// mlod_character_type_desc / mlod_context_desc build fields -> CharacterTypeOptions: zero
+// keeps the option's own default; ranges are checked by the build.
+Result readCharacterTypeOptions(const uint32_t level_count[MLOD_LAYER_COUNT], const mlod_mesh_lod_desc* mesh,
+                                const char* function, const char* context, const Logger& log,
+                                CharacterTypeOptions& out);
+
+// The type's vertex buffer (positions, normals, uv0, 4 joints, 4 weights per vertex; any
+// output may be NULL), as mlod_character_type_get_vertex_buffer documents.
+Result copyVertexBuffer(const CharacterType& type, const char* function, const char* context, const Logger& log,
+                        float* out_positions, float* out_normals, float* out_uv0, uint16_t* out_joints,
+                        float* out_weights, uint32_t vertex_capacity);
+
+}  // namespace mlod::capi
