@@ -1,8 +1,4 @@
-# The Python binding's tests (ctypes over the shared library; numpy). Not in sanitizer builds:
-# a Python interpreter cannot load an ASan-instrumented library without preloading the runtime.
-if(CMAKE_CXX_FLAGS MATCHES "sanitize")
-  return()
-endif()
+# The Python binding's tests (unittest; ctypes over the shared library; numpy).
 # An interpreter with numpy: the system one first (scripts/deps installs python3-numpy there;
 # a pyenv or venv python earlier on PATH may lack it).
 find_package(Python3 COMPONENTS Interpreter)
@@ -17,8 +13,10 @@ foreach(candidate IN LISTS mlod_python_candidates)
   endif()
 endforeach()
 if(NOT mlod_python)
-  message(WARNING "bindings/python: no Python 3 with numpy found; its test is not registered")
+  message(WARNING "bindings/python: no Python 3 with numpy found (scripts/deps test installs it); its test is not registered")
   return()
 endif()
 add_test(NAME "bindings: python"
-  COMMAND ${mlod_python} ${CMAKE_CURRENT_SOURCE_DIR}/test_mlod.py $<TARGET_FILE:mlod> ${PROJECT_SOURCE_DIR}/samples/assets)
+  COMMAND ${mlod_python} -m unittest discover -s ${CMAKE_CURRENT_SOURCE_DIR}/tests -t ${CMAKE_CURRENT_SOURCE_DIR}/tests)
+set_tests_properties("bindings: python" PROPERTIES
+  ENVIRONMENT "${MLOD_BINDING_TEST_ENV}" FIXTURES_REQUIRED "${MLOD_BINDING_TEST_FIXTURES}")

@@ -1,5 +1,5 @@
 # The first host and the smoke test: an engine-like frame loop in C99 over mlod.h only.
-mlod_add_c99_executable(mlod_host_c main.c host_options.c host_report.c)
+mlod_add_c99_executable(mlod_host_c main.c host_options.c host_report.c host_checksum.c)
 if(MLOD_BUILD_TESTS)
   set(host_asset ${PROJECT_SOURCE_DIR}/samples/assets/cesium-man/CesiumMan.glb)
   add_test(NAME "host_c: short crowd run" COMMAND mlod_host_c ${host_asset} --characters 60 --frames 20 --compare)
@@ -11,4 +11,11 @@ if(MLOD_BUILD_TESTS)
   set_tests_properties("host_c: missing file" PROPERTIES WILL_FAIL ON)
   add_test(NAME "host_c: bad option" COMMAND mlod_host_c ${host_asset} --characters 0)
   set_tests_properties("host_c: bad option" PROPERTIES WILL_FAIL ON)
+  # The bindings' shared scenario: its hash, for every binding's test to compare with.
+  if(NOT MLOD_SCENARIO_CHECKSUM_FILE)
+    set(MLOD_SCENARIO_CHECKSUM_FILE ${CMAKE_BINARY_DIR}/scenario_checksum.txt)
+  endif()
+  add_test(NAME "host_c: bindings scenario checksum"
+    COMMAND mlod_host_c ${host_asset} --checksum ${MLOD_SCENARIO_CHECKSUM_FILE})
+  set_tests_properties("host_c: bindings scenario checksum" PROPERTIES FIXTURES_SETUP mlod_scenario_checksum)
 endif()

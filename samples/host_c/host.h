@@ -15,6 +15,7 @@ typedef struct host_options {
     int incremental;      /* per-character incremental mesh collapse/undo instead of shared levels */
     int compare;          /* also run the same frames at full detail and print the speed-up */
     int quiet;            /* no per-frame lines */
+    const char* checksum; /* --checksum FILE: run the bindings' shared scenario, write its hash */
 } host_options;
 
 /* 0 on success; prints usage or the problem and returns non-zero otherwise. */
@@ -32,6 +33,9 @@ typedef struct host_totals {
     uint32_t state_bytes;   /* per character, from mlod_context_info */
     uint32_t palette_bytes;
 } host_totals;
+
+/* The bindings' shared scenario on `asset`; writes its hash line to `path`. 0 on success. */
+int host_write_checksum(const mlod_asset* asset, mlod_logger logger, const char* path);
 
 void host_print_frame(uint32_t frame, double seconds, const mlod_frame_stats* stats);
 void host_print_report(const host_options* options, const host_totals* lod, const host_totals* full);

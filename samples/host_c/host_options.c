@@ -7,9 +7,10 @@
 static void usage(void) {
     fprintf(stderr,
             "usage: mlod_host_c ASSET.glb [--characters N] [--frames N] [--jobs N] [--no-skin]\n"
-            "                   [--incremental] [--compare] [--quiet]\n"
+            "                   [--incremental] [--compare] [--quiet] [--checksum FILE]\n"
             "  Runs a crowd of N characters (default 1000) on a grid from 1 to 200 m for the given\n"
-            "  frames (default 300) while the camera walks through it, and prints the LoD table.\n");
+            "  frames (default 300) while the camera walks through it, and prints the LoD table.\n"
+            "  --checksum FILE runs the bindings' shared scenario instead and writes its hash.\n");
 }
 
 static int read_count(const char* text, uint32_t min, uint32_t max, uint32_t* out) {
@@ -51,6 +52,8 @@ int host_parse_options(int argc, char** argv, host_options* out) {
             out->incremental = 1;
         } else if (strcmp(a, "--compare") == 0) {
             out->compare = 1;
+        } else if (strcmp(a, "--checksum") == 0 && has_value) {
+            out->checksum = argv[++i];
         } else if (strcmp(a, "--quiet") == 0) {
             out->quiet = 1;
         } else if (a[0] != '-' && !out->asset_path) {

@@ -174,6 +174,10 @@ int main(int argc, char** argv) {
     load.path = o.asset_path;
     load.logger = stderr_logger();
     TRY(mlod_asset_load(&load, MLOD_HEADER_VERSION, &asset));
+    if (o.checksum) {
+        status = host_write_checksum(asset, load.logger, o.checksum);
+        goto fail;
+    }
     if (run_crowd(&o, asset, 0, &lod) != 0) goto fail;
     if (o.compare && run_crowd(&o, asset, 1, &full) != 0) goto fail;
     host_print_report(&o, &lod, o.compare ? &full : NULL);

@@ -25,3 +25,12 @@ if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang")
 endif()
 add_test(NAME "abi: struct layout" COMMAND mlod_test_abi_layout)
 add_test(NAME "abi: mlod.h as C++" COMMAND mlod_test_abi_header_cxx)
+
+# The layout as this compiler lays it out, for the bindings' tests to compare their own
+# declarations with (fixture: the file is written before any binding test runs).
+add_executable(mlod_print_abi_layout print_layout.c)
+target_link_libraries(mlod_print_abi_layout PRIVATE mlod::mlod)
+set_target_properties(mlod_print_abi_layout PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+set(MLOD_ABI_LAYOUT_FILE ${CMAKE_BINARY_DIR}/abi_layout.txt CACHE INTERNAL "struct layout printed for the bindings")
+add_test(NAME "abi: print layout for bindings" COMMAND mlod_print_abi_layout ${MLOD_ABI_LAYOUT_FILE})
+set_tests_properties("abi: print layout for bindings" PROPERTIES FIXTURES_SETUP mlod_abi_layout)

@@ -1,0 +1,98 @@
+"""The per-layer APIs: skeleton, mesh (levels, records apply/undo, shared levels), motion."""
+import ctypes
+import unittest
+
+import numpy as np
+
+from common import CESIUM, library, mlod
+
+
+class Layers(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.asset = library().load_asset(CESIUM)
+
+    @classmethod
+    def tearDownClass(cls):
+        cls.asset.close()
+
+    def test_asset_queries(self):
+        a = self.asset
+        self.assertEqual(a.info["triangle_count"], 4672)
+        self.assertTrue(a.info["flags"] & mlod.AssetFlags.HAS_NORMALS)
+        parents = a.joint_parents()
+        self.assertEqual(parents[0], -1)
+        self.assertTrue(all(parents[j] < j for j in range(a.joint_count)))
+        self.assertEqual(a.find_joint(a.joint_name(3)), 3)
+        self.assertEqual(a.mesh_indices().max(), a.vertex_count - 1)
+        self.assertTrue(np.allclose(a.mesh_weights().sum(axis=1), 1.0, atol=1e-5))
+        self.assertEqual(a.clip_keys(0).shape[1:], (a.joint_count, 10))
+        with self.assertRaises(mlod.Error) as caught:
+            a.find_clip("no such clip")
+        self.assertEqual(caught.exception.code, mlod.Result.NOT_FOUND)
+
+    def test_skeleton_layer(self):
+        with self.asset.create_skeleton_lod() as lod, lod.create_reduced() as reduced:
+            labels = lod.labels()
+            self.assertEqual(labels[0], mlod.Label.ROOT)
+            self.assertGreater(lod.level_count(), 1)
+            full = reduced.evaluate_palette(0, 0.5)
+            reduced.extract(mlod.ALL_CLIPS, 1.0)
+            joints = reduced.joints()
+            kept = set(joints["kept_joints"].tolist())
+            self.assertEqual(kept, {j for j in range(len(labels)) if labels[j] != mlod.Label.MINOR})
+            coarse = reduced.evaluate_palette(0, 0.5)
+            for j, carrier in enumerate(joints["remap"]):
+                self.assertTrue((coarse[j] == coarse[carrier]).all())
+            self.assertFalse((coarse == full).all())
+            with self.assertRaises(mlod.Error) as caught:
+                reduced.extract(0, 1.5)
+            self.assertEqual(caught.exception.code, mlod.Result.INVALID_ARGUMENT)
+
+    def test_mesh_layer_records_apply_undo(self):
+        with self.asset.create_mesh_lod(mlod.MeshOptions(shared_level_count=4)) as lod, lod.create_state() as state:
+            source = state.indices().copy()
+            self.assertEqual(len(source), 3 * 4672)
+            state.set_triangle_ratio(0.5)
+            self.assertLessEqual(state.triangle_count, 2336)
+            state.set_level(0)
+            self.assertTrue((state.indices() == source).all())
+            # record 0 has no parents: apply then undo restores the source exactly
+            self.assertTrue(state.record_status(0) & mlod.RecordStatus.CAN_APPLY)
+            state.apply(0)
+            self.assertTrue(state.record_status(0) & mlod.RecordStatus.APPLIED)
+            self.assertEqual(state.level()["applied_count"], 1)
+            state.undo(0)
+            self.assertTrue((state.indices() == source).all())
+            child = next(r for r in range(1, lod.record_count) if lod.record(r)["parent_count"] > 0)
+            parents, _ = lod.record_dependencies(child)
+            with self.assertRaises(mlod.Error) as caught:
+                state.apply(child)  # a parent is not applied
+            self.assertIn(str(parents[0]), caught.exception.message)
+            self.assertEqual(lod.shared_level_count(), 4)
+            self.assertTrue((lod.shared_level_indices(0) == source).all())
+            self.assertEqual(lod.shared_level_for_ratio(1.0), 0)
+            self.assertEqual(lod.positions().shape, (lod.vertex_count, 3))
+            state.set_view_dependent(2000, eye=(0.0, 1.0, 5.0))
+            self.assertLessEqual(state.triangle_count, 2000 + 8)
+            self.assertEqual(len(state.active_vertices()), state.level()["vertex_count"])
+
+    def test_motion_layer(self):
+        with self.asset.create_motion_lod(0) as lod:
+            self.assertGreater(lod.level_count, 1)
+            keys = [lod.level_info(level)["key_count"] for level in range(lod.level_count)]
+            self.assertEqual(keys, sorted(keys, reverse=True))
+            self.assertEqual(lod.level_for_alpha(0.0), 0)
+            cursor = ctypes.c_uint32(0)
+            a = lod.sample(lod.level_count - 1, 0.4, cursor=cursor)
+            b = lod.sample(lod.level_count - 1, 0.4)
+            self.assertTrue((a == b).all())  # the cursor never changes the result
+            with self.assertRaises(mlod.Error):
+                lod.sample(lod.level_count, 0.0)
+        with self.assertRaises(mlod.Error) as caught:
+            self.asset.create_motion_lod(7)
+        self.assertEqual(caught.exception.code, mlod.Result.NOT_FOUND)
+
+
+if __name__ == "__main__":
+    unittest.main()

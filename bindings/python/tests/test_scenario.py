@@ -1,0 +1,66 @@
+"""The bindings' shared scenario (docs/bindings.md): the same hash as samples/host_c --checksum."""
+import os
+import shutil
+import tempfile
+import unittest
+
+import numpy as np
+
+from common import CESIUM, fnv1a64, library, mlod
+
+
+def run_scenario(asset):
+    with asset.create_context(max_characters=100) as crowd:
+        ids = [crowd.spawn(position=(1.0 + 2.0 * i, 0.0, 0.0), time=i / 64.0) for i in range(100)]
+        for _ in range(60):
+            crowd.begin_frame(eye=(0.0, 1.5, 0.0), dt=1.0 / 64.0)
+            crowd.update()
+        indices = crowd.indices(ids[30])
+        positions = crowd.skin(ids[30]).positions
+        return fnv1a64(indices, positions), len(indices), crowd.vertex_buffer_size
+
+
+class Scenario(unittest.TestCase):
+    def test_hash_equals_host_c(self):
+        with open(os.environ["MLOD_SCENARIO_CHECKSUM"]) as f:
+            want_hash, want_indices, want_vertices = f.read().split()
+        with library().load_asset(CESIUM) as asset:
+            got, indices, vertices = run_scenario(asset)
+        self.assertEqual((indices, vertices), (int(want_indices), int(want_vertices)))
+        self.assertEqual("%016x" % got, want_hash)
+        self.assertLess(indices, 3 * 4672)  # character 30 (61 m) is at a reduced mesh level
+
+    def test_missing_file(self):
+        with self.assertRaises(mlod.Error) as caught:
+            library().load_asset(os.path.join(os.path.dirname(CESIUM), "no-such-file.glb"))
+        self.assertEqual(caught.exception.code, mlod.Result.FILE_NOT_FOUND)
+        self.assertIn("no-such-file.glb", caught.exception.message)
+
+    def test_truncated_file(self):
+        tmp = tempfile.mkdtemp()
+        try:
+            path = os.path.join(tmp, "truncated.glb")
+            with open(CESIUM, "rb") as src, open(path, "wb") as dst:
+                dst.write(src.read(4096))
+            with self.assertRaises(mlod.Error) as caught:
+                library().load_asset(path)
+            self.assertIn(caught.exception.code, (mlod.Result.INVALID_FORMAT, mlod.Result.IO))
+            self.assertIn("truncated.glb", caught.exception.message)
+        finally:
+            shutil.rmtree(tmp)
+
+    def test_stale_id(self):
+        with library().load_asset(CESIUM) as asset, asset.create_context(max_characters=2) as crowd:
+            a = crowd.spawn()
+            crowd.despawn(a)
+            b = crowd.spawn()  # reuses the slot with a new generation
+            with self.assertRaises(mlod.Error) as caught:
+                crowd.lod(a)
+            self.assertEqual(caught.exception.code, mlod.Result.INVALID_HANDLE)
+            self.assertIn("stale", caught.exception.message)
+            self.assertEqual(crowd.lod(b)["level"], (0, 0, 0))
+            self.assertIsInstance(crowd.palette(b), np.ndarray)
+
+
+if __name__ == "__main__":
+    unittest.main()
