@@ -15,3 +15,5 @@ set(MLOD_BINDING_TEST_ENV
   "MLOD_SCENARIO_CHECKSUM=${MLOD_SCENARIO_CHECKSUM_FILE}")
 set(MLOD_BINDING_TEST_FIXTURES "mlod_abi_layout;mlod_scenario_checksum")
 add_subdirectory(python)
+add_subdirectory(csharp)
+add_subdirectory(rust)

@@ -24,6 +24,12 @@ set_target_properties(mlod PROPERTIES
   VISIBILITY_INLINES_HIDDEN ON
   PUBLIC_HEADER ${CMAKE_CURRENT_SOURCE_DIR}/include/mlod/mlod.h)
 
+# Debug info in test builds: tests/abi compares the library's ABI (read from DWARF by
+# abidw) with the stored baseline. -g changes no generated code.
+if(MLOD_BUILD_TESTS AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang" AND NOT WIN32)
+  target_compile_options(mlod PRIVATE -g)
+endif()
+
 if(WIN32)
   target_sources(mlod PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/mlod.def)
 elseif(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang" AND NOT APPLE)

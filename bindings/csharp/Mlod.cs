@@ -1,0 +1,468 @@
+// C# binding of mlod over its C ABI (mlod.h): DllImport declarations (Mlod.Native, structs
+// laid out as in C, field names as in C so the layout test can compare them by name with
+// the library's), SafeHandle-owned objects, MlodException with the result code and the
+// library's message, and Span/array outputs checked for size before any call.
+// Compiles with Mono's mcs (-unsafe) and any newer C# compiler; no allocation per frame.
+using System;
+using System.Runtime.InteropServices;
+using Microsoft.Win32.SafeHandles;
+
+namespace Mlod
+{
+    public enum Result
+    {
+        Ok = 0,
+        InvalidArgument = -1,
+        InvalidHandle = -2,
+        OutOfMemory = -3,
+        VersionMismatch = -4,
+        FileNotFound = -5,
+        Io = -6,
+        InvalidFormat = -7,
+        InvalidData = -8,
+        Unsupported = -9,
+        NotFound = -10,
+        Internal = -100,
+    }
+
+    /// <summary>A failed mlod call: the result code, the C function, the library's message.</summary>
+    public sealed class MlodException : Exception
+    {
+        public Result Code { get; private set; }
+        public string Call { get; private set; }
+        public string LibraryMessage { get; private set; }
+
+        public MlodException(Result code, string call, string message)
+            : base(call + " failed (" + code + "): " + message)
+        {
+            Code = code;
+            Call = call;
+            LibraryMessage = message;
+        }
+    }
+
+    public static unsafe class Native
+    {
+        public const string Library = "mlod"; // libmlod.so.0 through the dllmap in <program>.exe.config
+        public const uint VersionMajor = 0, VersionMinor = 1, VersionPatch = 0;
+        public const uint HeaderVersion = (VersionMajor << 22) | (VersionMinor << 12) | VersionPatch;
+        public const int LayerCount = 3;
+
+        [UnmanagedFunctionPointer(CallingConvention.Cdecl)]
+        public delegate void LogFn(int level, IntPtr message, IntPtr userData);
+
+        // ---- Structs: one per mlod.h struct, fields in C order; an appended field is one line.
+        [StructLayout(LayoutKind.Sequential)] public struct mlod_allocator { public IntPtr alloc; public IntPtr free; public IntPtr user_data; }
+        [StructLayout(LayoutKind.Sequential)] public struct mlod_logger { public IntPtr log; public IntPtr user_data; }
+        [StructLayout(LayoutKind.Sequential)] public struct mlod_asset_load_desc {
+            public uint struct_size; public IntPtr path; public float resample_rate; public mlod_allocator allocator;
+            public mlod_logger logger; }
+        [StructLayout(LayoutKind.Sequential)] public struct mlod_material_range { public uint first_triangle; public uint triangle_count; public int material; }
+        [StructLayout(LayoutKind.Sequential)] public struct mlod_clip_data {
+            public IntPtr name; public uint key_count; public float sample_rate; public float first_key_time;
+            public float duration; public IntPtr keys; }
+        [StructLayout(LayoutKind.Sequential)] public struct mlod_asset_create_desc {
+            public uint struct_size; public uint joint_count; public IntPtr joint_names; public IntPtr joint_parents;
+            public IntPtr bind_pose; public IntPtr inverse_bind_matrices; public uint vertex_count;
+            public uint influences_per_vertex; public IntPtr positions; public IntPtr normals; public IntPtr uv0;
+            public IntPtr joints; public IntPtr weights; public IntPtr indices; public uint index_count;
+            public uint material_range_count; public IntPtr material_ranges; public IntPtr clips; public uint clip_count;
+            public mlod_allocator allocator; public mlod_logger logger; }
+        [StructLayout(LayoutKind.Sequential)] public struct mlod_asset_info {
+            public uint struct_size; public uint joint_count; public uint vertex_count; public uint triangle_count;
+            public uint clip_count; public uint max_influences; public uint material_range_count;
+            public uint source_vertex_count; public uint source_triangle_count; public uint rigid_attachment_count;
+            public uint flags; }
+        [StructLayout(LayoutKind.Sequential)] public struct mlod_clip_info {
+            public uint struct_size; public uint key_count; public IntPtr name; public float duration;
+            public float sample_rate; public float first_key_time; }
+        [StructLayout(LayoutKind.Sequential)] public struct mlod_skeleton_lod_desc { public uint struct_size; public mlod_allocator allocator; public mlod_logger logger; }
+        [StructLayout(LayoutKind.Sequential)] public struct mlod_motion_lod_desc {
+            public uint struct_size; public uint clip_index; public uint cost; public float point_distance;
+            public uint materialized_levels; public mlod_allocator allocator; public mlod_logger logger; }
+        [StructLayout(LayoutKind.Sequential)] public struct mlod_motion_level_info { public uint struct_size; public uint key_count; public uint tree_level; }
+        [StructLayout(LayoutKind.Sequential)] public struct mlod_mesh_lod_desc {
+            public uint struct_size; public uint cost; public uint eligibility; public float tau; public uint max_influences;
+            public float max_normal_change_degrees; public uint max_valence; public uint flags; public uint pose_samples;
+            public uint max_records; public mlod_allocator allocator; public mlod_logger logger;
+            public uint shared_level_count; }
+        [StructLayout(LayoutKind.Sequential)] public struct mlod_mesh_lod_info {
+            public uint struct_size; public uint vertex_count; public uint source_vertex_count;
+            public uint source_triangle_count; public uint record_count; public uint min_triangle_count; }
+        [StructLayout(LayoutKind.Sequential)] public struct mlod_mesh_record_info {
+            public uint struct_size; public uint removed_triangle_count; public uint added_triangle_count;
+            public uint vertex_first; public uint vertex_count; public uint parent_count; public uint child_count; }
+        [StructLayout(LayoutKind.Sequential)] public struct mlod_mesh_state_level {
+            public uint struct_size; public uint level; public uint applied_count; public uint progressive;
+            public uint triangle_count; public uint vertex_count; }
+        [StructLayout(LayoutKind.Sequential)] public struct mlod_mesh_view { public uint struct_size; public uint flags; public fixed float eye[3]; public fixed float planes[24]; }
+        [StructLayout(LayoutKind.Sequential)] public struct mlod_mesh_shared_level { public uint struct_size; public uint triangle_count; public uint record_level; }
+        [StructLayout(LayoutKind.Sequential)] public struct mlod_context_desc {
+            public uint struct_size; public uint max_characters; public uint mesh_mode; public uint metric;
+            public fixed float range_near[LayerCount]; public fixed float range_far[LayerCount];
+            public fixed uint level_count[LayerCount]; public float hysteresis; public uint full_detail_layers;
+            public uint flags; public uint isa; public uint max_update_interval; public IntPtr mesh;
+            public mlod_allocator allocator; public mlod_logger logger; }
+        [StructLayout(LayoutKind.Sequential)] public struct mlod_context_info {
+            public uint struct_size; public uint max_characters; public uint live_characters; public uint joint_count;
+            public uint vertex_buffer_size; public uint max_index_count; public uint scratch_size;
+            public fixed uint level_count[LayerCount]; public uint state_bytes_per_character;
+            public uint palette_bytes_per_character; public uint isa; }
+        [StructLayout(LayoutKind.Sequential)] public struct mlod_character_desc {
+            public uint struct_size; public uint clip; public float time; public float speed; public fixed float position[3];
+            public float yaw; public float radius; public float lod_bias; public uint flags; }
+        [StructLayout(LayoutKind.Sequential)] public struct mlod_frame_desc {
+            public uint struct_size; public fixed float eye[3]; public float dt; public float vertical_fov;
+            public float viewport_height; public uint budget; public fixed uint reserved[2]; public ulong budget_limit; }
+        [StructLayout(LayoutKind.Sequential)] public struct mlod_character_lod {
+            public uint struct_size; public fixed uint level[LayerCount]; public fixed float alpha[LayerCount];
+            public uint kept_joints; public uint triangles; public uint vertices; public uint motion_keys;
+            public uint mesh_records; public uint update_interval; public uint updated; }
+        [StructLayout(LayoutKind.Sequential)] public struct mlod_frame_stats {
+            public uint struct_size; public uint characters; public uint updated; public uint reserved; public ulong joints;
+            public ulong full_joints; public ulong triangles; public ulong full_triangles; public ulong vertices;
+            public ulong full_vertices; public uint budget_feasible; public uint budget_demoted; }
+
+        /// <summary>Every struct above, for the layout test.</summary>
+        public static readonly Type[] Structs = {
+            typeof(mlod_allocator), typeof(mlod_logger), typeof(mlod_asset_load_desc), typeof(mlod_material_range),
+            typeof(mlod_clip_data), typeof(mlod_asset_create_desc), typeof(mlod_asset_info), typeof(mlod_clip_info),
+            typeof(mlod_skeleton_lod_desc), typeof(mlod_motion_lod_desc), typeof(mlod_motion_level_info),
+            typeof(mlod_mesh_lod_desc), typeof(mlod_mesh_lod_info), typeof(mlod_mesh_record_info),
+            typeof(mlod_mesh_state_level), typeof(mlod_mesh_view), typeof(mlod_mesh_shared_level),
+            typeof(mlod_context_desc), typeof(mlod_context_info), typeof(mlod_character_desc),
+            typeof(mlod_frame_desc), typeof(mlod_character_lod), typeof(mlod_frame_stats),
+        };
+
+        /// <summary>MLOD_INIT: a zeroed T with struct_size set (T starts with uint struct_size).</summary>
+        public static T Init<T>() where T : struct
+        {
+            T value = default(T);
+            object boxed = value;
+            typeof(T).GetField("struct_size").SetValue(boxed, (uint)Marshal.SizeOf(typeof(T)));
+            return (T)boxed;
+        }
+
+        // ---- Functions (the ones the safe layer uses; the rest of mlod.h is declared alike).
+        const CallingConvention Cdecl = CallingConvention.Cdecl;
+        [DllImport(Library, CallingConvention = Cdecl)] public static extern uint mlod_get_version();
+        [DllImport(Library, CallingConvention = Cdecl)] public static extern IntPtr mlod_result_string(int result);
+        [DllImport(Library, CallingConvention = Cdecl)] public static extern int mlod_asset_load(ref mlod_asset_load_desc desc, uint headerVersion, out IntPtr asset);
+        [DllImport(Library, CallingConvention = Cdecl)] public static extern int mlod_asset_destroy(IntPtr asset);
+        [DllImport(Library, CallingConvention = Cdecl)] public static extern int mlod_asset_get_info(AssetHandle asset, ref mlod_asset_info info);
+        [DllImport(Library, CallingConvention = Cdecl)] public static extern int mlod_context_create(AssetHandle asset, ref mlod_context_desc desc, uint headerVersion, out IntPtr context);
+        [DllImport(Library, CallingConvention = Cdecl)] public static extern int mlod_context_destroy(IntPtr context);
+        [DllImport(Library, CallingConvention = Cdecl)] public static extern int mlod_context_get_info(ContextHandle context, ref mlod_context_info info);
+        [DllImport(Library, CallingConvention = Cdecl)] public static extern int mlod_character_create(ContextHandle context, ref mlod_character_desc desc, out ulong id);
+        [DllImport(Library, CallingConvention = Cdecl)] public static extern int mlod_character_destroy(ContextHandle context, ulong id);
+        [DllImport(Library, CallingConvention = Cdecl)] public static extern int mlod_character_get(ContextHandle context, ulong id, ref mlod_character_desc desc);
+        [DllImport(Library, CallingConvention = Cdecl)] public static extern int mlod_character_set(ContextHandle context, ulong id, ref mlod_character_desc desc);
+        [DllImport(Library, CallingConvention = Cdecl)] public static extern int mlod_context_begin_frame(ContextHandle context, ref mlod_frame_desc desc);
+        [DllImport(Library, CallingConvention = Cdecl)] public static extern int mlod_context_update_range(ContextHandle context, uint first, uint count, byte* scratch, uint scratchSize);
+        [DllImport(Library, CallingConvention = Cdecl)] public static extern int mlod_character_get_lod(ContextHandle context, ulong id, ref mlod_character_lod lod);
+        [DllImport(Library, CallingConvention = Cdecl)] public static extern int mlod_character_get_palette(ContextHandle context, ulong id, float* matrices, uint jointCapacity);
+        [DllImport(Library, CallingConvention = Cdecl)] public static extern int mlod_character_write_indices(ContextHandle context, ulong id, uint indexSize, void* indices, uint capacity, out uint count);
+        [DllImport(Library, CallingConvention = Cdecl)] public static extern int mlod_character_skin(ContextHandle context, ulong id, byte* scratch, uint scratchSize, float* positions, uint positionStride, float* normals, uint normalStride, uint vertexCapacity);
+        [DllImport(Library, CallingConvention = Cdecl)] public static extern int mlod_context_get_stats(ContextHandle context, ref mlod_frame_stats stats);
+        [DllImport(Library, CallingConvention = Cdecl)] public static extern int mlod_context_get_level_histogram(ContextHandle context, uint layer, uint* counts, uint capacity);
+    }
+
+    /// <summary>Calls into the library; the log hook keeps each thread's last error message.</summary>
+    internal static class Calls
+    {
+        [ThreadStatic] static string lastMessage;
+        static readonly Native.LogFn logFn = OnLog; // alive for the process: the library keeps the pointer
+        static readonly IntPtr logPtr = Marshal.GetFunctionPointerForDelegate(logFn);
+
+        static void OnLog(int level, IntPtr message, IntPtr userData)
+        {
+            if (level == 0 || (level == 1 && string.IsNullOrEmpty(lastMessage)))
+                lastMessage = Marshal.PtrToStringAnsi(message);
+        }
+
+        internal static Native.mlod_logger Logger()
+        {
+            Native.mlod_logger logger;
+            logger.log = logPtr;
+            logger.user_data = IntPtr.Zero;
+            return logger;
+        }
+
+        internal static void Begin() { lastMessage = null; }
+
+        internal static void Check(int code, string call)
+        {
+            if (code == 0) return;
+            string message = lastMessage;
+            if (string.IsNullOrEmpty(message)) message = Marshal.PtrToStringAnsi(Native.mlod_result_string(code));
+            lastMessage = null;
+            throw new MlodException((Result)code, call, message);
+        }
+
+        internal static void Need(int have, long want, string what)
+        {
+            if (have < want)
+                throw new ArgumentException(what + ": " + have + " elements, need at least " + want, what);
+        }
+    }
+
+    public sealed class AssetHandle : SafeHandleZeroOrMinusOneIsInvalid
+    {
+        public AssetHandle() : base(true) { }
+        internal void Set(IntPtr value) { SetHandle(value); }
+        protected override bool ReleaseHandle() { return Native.mlod_asset_destroy(handle) == 0; }
+    }
+
+    public sealed class ContextHandle : SafeHandleZeroOrMinusOneIsInvalid
+    {
+        AssetHandle asset; // kept referenced (DangerousAddRef) until the context is destroyed
+        public ContextHandle() : base(true) { }
+        internal void Set(IntPtr value, AssetHandle owner) { SetHandle(value); asset = owner; }
+        protected override bool ReleaseHandle()
+        {
+            bool ok = Native.mlod_context_destroy(handle) == 0;
+            if (asset != null) asset.DangerousRelease();
+            return ok;
+        }
+    }
+
+    public struct Float3
+    {
+        public float X, Y, Z;
+        public Float3(float x, float y, float z) { X = x; Y = y; Z = z; }
+    }
+
+    /// <summary>A loaded character asset; immutable, usable from any thread.</summary>
+    public sealed class Asset : IDisposable
+    {
+        internal readonly AssetHandle Handle;
+        public Native.mlod_asset_info Info;
+
+        public Asset(string path)
+        {
+            IntPtr utf8 = StringToUtf8(path);
+            try
+            {
+                var desc = Native.Init<Native.mlod_asset_load_desc>();
+                desc.path = utf8;
+                desc.logger = Calls.Logger();
+                IntPtr raw;
+                Calls.Begin();
+                Calls.Check(Native.mlod_asset_load(ref desc, Native.HeaderVersion, out raw), "mlod_asset_load");
+                Handle = new AssetHandle();
+                Handle.Set(raw);
+            }
+            finally
+            {
+                Marshal.FreeHGlobal(utf8);
+            }
+            Info = Native.Init<Native.mlod_asset_info>();
+            Calls.Begin();
+            Calls.Check(Native.mlod_asset_get_info(Handle, ref Info), "mlod_asset_get_info");
+        }
+
+        static IntPtr StringToUtf8(string s)
+        {
+            byte[] bytes = System.Text.Encoding.UTF8.GetBytes(s);
+            IntPtr p = Marshal.AllocHGlobal(bytes.Length + 1);
+            Marshal.Copy(bytes, 0, p, bytes.Length);
+            Marshal.WriteByte(p, bytes.Length, 0);
+            return p;
+        }
+
+        /// <summary>Destroys the asset once every context made from it is disposed too.</summary>
+        public void Dispose() { Handle.Dispose(); }
+    }
+
+    public class ContextOptions
+    {
+        public uint MaxCharacters, MeshMode, Metric, Flags, Isa, MaxUpdateInterval, FullDetailLayers;
+        public float[] RangeNear, RangeFar; // per layer; null -> defaults
+        public uint[] LevelCounts;          // per layer; null -> defaults
+        public float Hysteresis;
+    }
+
+    public struct Character
+    {
+        public uint Clip, Flags;
+        public float Time, Speed, Yaw, Radius, LodBias;
+        public Float3 Position;
+    }
+
+    public struct Frame
+    {
+        public Float3 Eye;
+        public float Dt, VerticalFov, ViewportHeight;
+        public uint Budget;
+        public ulong BudgetLimit;
+    }
+
+    /// <summary>A crowd of one asset's characters. Threading as mlod.h: BeginFrame on one
+    /// thread; Update on disjoint ranges from several (each with its own scratch); reads from any.</summary>
+    public sealed unsafe class Context : IDisposable
+    {
+        readonly ContextHandle handle;
+        public readonly Native.mlod_context_info Info;
+        readonly byte[] scratch; // this object's scratch: Update() and Skin() without one of their own
+
+        public Context(Asset asset, ContextOptions options)
+        {
+            var desc = Native.Init<Native.mlod_context_desc>();
+            desc.max_characters = options.MaxCharacters;
+            desc.mesh_mode = options.MeshMode;
+            desc.metric = options.Metric;
+            for (int l = 0; l < Native.LayerCount; ++l)
+            {
+                if (options.RangeNear != null) desc.range_near[l] = options.RangeNear[l];
+                if (options.RangeFar != null) desc.range_far[l] = options.RangeFar[l];
+                if (options.LevelCounts != null) desc.level_count[l] = options.LevelCounts[l];
+            }
+            desc.hysteresis = options.Hysteresis;
+            desc.full_detail_layers = options.FullDetailLayers;
+            desc.flags = options.Flags;
+            desc.isa = options.Isa;
+            desc.max_update_interval = options.MaxUpdateInterval;
+            desc.logger = Calls.Logger();
+            bool added = false;
+            asset.Handle.DangerousAddRef(ref added);
+            IntPtr raw;
+            Calls.Begin();
+            int code = Native.mlod_context_create(asset.Handle, ref desc, Native.HeaderVersion, out raw);
+            if (code != 0) asset.Handle.DangerousRelease();
+            Calls.Check(code, "mlod_context_create");
+            handle = new ContextHandle();
+            handle.Set(raw, asset.Handle);
+            Info = Native.Init<Native.mlod_context_info>();
+            Calls.Begin();
+            Calls.Check(Native.mlod_context_get_info(handle, ref Info), "mlod_context_get_info");
+            scratch = NewScratch();
+        }
+
+        public byte[] NewScratch() { return new byte[Math.Max(1u, Info.scratch_size)]; }
+
+        public ulong Spawn(Character c)
+        {
+            var desc = ToNative(c);
+            ulong id;
+            Calls.Begin();
+            Calls.Check(Native.mlod_character_create(handle, ref desc, out id), "mlod_character_create");
+            return id;
+        }
+
+        public void Despawn(ulong id)
+        {
+            Calls.Begin();
+            Calls.Check(Native.mlod_character_destroy(handle, id), "mlod_character_destroy");
+        }
+
+        public void Move(ulong id, Float3 position)
+        {
+            Native.mlod_character_desc desc = default(Native.mlod_character_desc);
+            desc.struct_size = (uint)sizeof(Native.mlod_character_desc); // no boxing: hosts move characters every frame
+            Calls.Begin();
+            Calls.Check(Native.mlod_character_get(handle, id, ref desc), "mlod_character_get");
+            desc.position[0] = position.X; desc.position[1] = position.Y; desc.position[2] = position.Z;
+            Calls.Check(Native.mlod_character_set(handle, id, ref desc), "mlod_character_set");
+        }
+
+        static Native.mlod_character_desc ToNative(Character c)
+        {
+            var d = Native.Init<Native.mlod_character_desc>();
+            d.clip = c.Clip; d.time = c.Time; d.speed = c.Speed; d.yaw = c.Yaw; d.radius = c.Radius;
+            d.lod_bias = c.LodBias; d.flags = c.Flags;
+            d.position[0] = c.Position.X; d.position[1] = c.Position.Y; d.position[2] = c.Position.Z;
+            return d;
+        }
+
+        public void BeginFrame(Frame f)
+        {
+            Native.mlod_frame_desc d = default(Native.mlod_frame_desc);
+            d.struct_size = (uint)sizeof(Native.mlod_frame_desc); // MLOD_INIT without boxing: no allocation per frame
+            d.eye[0] = f.Eye.X; d.eye[1] = f.Eye.Y; d.eye[2] = f.Eye.Z;
+            d.dt = f.Dt; d.vertical_fov = f.VerticalFov; d.viewport_height = f.ViewportHeight;
+            d.budget = f.Budget; d.budget_limit = f.BudgetLimit;
+            Calls.Begin();
+            Calls.Check(Native.mlod_context_begin_frame(handle, ref d), "mlod_context_begin_frame");
+        }
+
+        /// <summary>Update slots [first, first + count); pass a scratch of NewScratch() per thread.</summary>
+        public void Update(uint first, uint count, byte[] threadScratch = null)
+        {
+            byte[] s = threadScratch ?? scratch;
+            Calls.Need(s.Length, Info.scratch_size, "scratch");
+            Calls.Begin();
+            fixed (byte* p = s)
+                Calls.Check(Native.mlod_context_update_range(handle, first, count, p, (uint)s.Length), "mlod_context_update_range");
+        }
+
+        public void UpdateAll() { Update(0, Info.max_characters); }
+
+        public Native.mlod_character_lod GetLod(ulong id)
+        {
+            Native.mlod_character_lod lod = default(Native.mlod_character_lod);
+            lod.struct_size = (uint)sizeof(Native.mlod_character_lod);
+            Calls.Begin();
+            Calls.Check(Native.mlod_character_get_lod(handle, id, ref lod), "mlod_character_get_lod");
+            return lod;
+        }
+
+        /// <summary>joint_count column-major 4x4 matrices into `matrices` (16 floats each).</summary>
+        public void GetPalette(ulong id, Span<float> matrices)
+        {
+            Calls.Need(matrices.Length, 16L * Info.joint_count, "matrices");
+            Calls.Begin();
+            fixed (float* p = &MemoryMarshal.GetReference(matrices))
+                Calls.Check(Native.mlod_character_get_palette(handle, id, p, Info.joint_count), "mlod_character_get_palette");
+        }
+
+        /// <summary>The current level's index buffer; returns the number of indices written.</summary>
+        public int WriteIndices(ulong id, Span<uint> indices)
+        {
+            uint count;
+            Calls.Begin();
+            fixed (uint* p = &MemoryMarshal.GetReference(indices))
+                Calls.Check(Native.mlod_character_write_indices(handle, id, 4, p, (uint)indices.Length, out count), "mlod_character_write_indices");
+            return (int)count;
+        }
+
+        /// <summary>CPU Power-Skinned positions (and normals unless empty), 3 floats per vertex of
+        /// the build's vertex buffer; each span holds at least 3 * vertex_buffer_size floats.</summary>
+        public void Skin(ulong id, Span<float> positions, Span<float> normals, byte[] threadScratch = null)
+        {
+            byte[] s = threadScratch ?? scratch;
+            long need = 3L * Info.vertex_buffer_size;
+            Calls.Need(positions.Length, need, "positions");
+            if (!normals.IsEmpty) Calls.Need(normals.Length, need, "normals");
+            Calls.Need(s.Length, Info.scratch_size, "scratch");
+            Calls.Begin();
+            fixed (byte* ps = s)
+            fixed (float* pp = &MemoryMarshal.GetReference(positions))
+            fixed (float* pn = &MemoryMarshal.GetReference(normals))
+                Calls.Check(Native.mlod_character_skin(handle, id, ps, (uint)s.Length, pp, 12, normals.IsEmpty ? null : pn, 12,
+                                                       Info.vertex_buffer_size), "mlod_character_skin");
+        }
+
+        public Native.mlod_frame_stats GetStats()
+        {
+            Native.mlod_frame_stats stats = default(Native.mlod_frame_stats);
+            stats.struct_size = (uint)sizeof(Native.mlod_frame_stats);
+            Calls.Begin();
+            Calls.Check(Native.mlod_context_get_stats(handle, ref stats), "mlod_context_get_stats");
+            return stats;
+        }
+
+        public uint[] GetLevelHistogram(uint layer)
+        {
+            Native.mlod_context_info info = Info;
+            uint levels = layer < Native.LayerCount ? info.level_count[layer] : 0;
+            var counts = new uint[Math.Max(1u, levels)];
+            Calls.Begin();
+            fixed (uint* p = counts)
+                Calls.Check(Native.mlod_context_get_level_histogram(handle, layer, p, levels), "mlod_context_get_level_histogram");
+            Array.Resize(ref counts, (int)levels);
+            return counts;
+        }
+
+        public void Dispose() { handle.Dispose(); }
+    }
+}

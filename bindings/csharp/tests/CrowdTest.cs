@@ -1,0 +1,208 @@
+// The C# binding's test, written as a Unity host would drive a crowd: a MonoBehaviour-like
+// component (Start / Update every frame / OnDestroy) that owns the context and its buffers,
+// allocates nothing per frame, re-reads a character's index buffer only when its mesh level
+// changed and skins only re-posed characters. Main() plays the engine: the shared scenario
+// (docs/bindings.md) whose hash must equal samples/host_c --checksum, then the error paths
+// and the struct layout against the library's. Exit code 0 when every check passed.
+using System;
+using System.Collections.Generic;
+using System.IO;
+using System.Runtime.InteropServices;
+using Mlod;
+
+// What Unity would provide; enough to keep the component's shape.
+public class MonoBehaviour { }
+
+public sealed class CrowdBehaviour : MonoBehaviour, IDisposable
+{
+    public string AssetPath;
+    public int Characters = 100;
+    public float DeltaTime = 1.0f / 64.0f;
+    public Float3 CameraPosition = new Float3(0.0f, 1.5f, 0.0f);
+
+    Asset asset;
+    Context crowd;
+    ulong[] ids;
+    uint[] meshRecords;  // per character: the mesh its index buffer was written for
+    uint[] indices;      // per frame buffers, sized once
+    float[] positions;   // CPU-skinned vertices of the re-posed characters (GPU skinning would use the palette)
+    public int IndexCount;
+
+    public Context Crowd { get { return crowd; } }
+    public ulong Id(int i) { return ids[i]; }
+
+    public void Start()
+    {
+        asset = new Asset(AssetPath);
+        crowd = new Context(asset, new ContextOptions { MaxCharacters = (uint)Characters });
+        ids = new ulong[Characters];
+        meshRecords = new uint[Characters];
+        for (int i = 0; i < Characters; ++i)
+            ids[i] = crowd.Spawn(new Character { Position = new Float3(1.0f + 2.0f * i, 0.0f, 0.0f), Time = i / 64.0f });
+        indices = new uint[crowd.Info.max_index_count];
+        positions = new float[3 * crowd.Info.vertex_buffer_size];
+    }
+
+    public void Update()
+    {
+        crowd.BeginFrame(new Frame { Eye = CameraPosition, Dt = DeltaTime });
+        crowd.UpdateAll();
+        for (int i = 0; i < Characters; ++i)
+        {
+            var lod = crowd.GetLod(ids[i]);
+            if (lod.mesh_records != meshRecords[i])
+            {
+                crowd.WriteIndices(ids[i], indices); // to the GPU, in an engine
+                meshRecords[i] = lod.mesh_records;
+            }
+            if (lod.updated != 0 && i % 10 == 0)
+                crowd.Skin(ids[i], positions, Span<float>.Empty); // a few, as a CPU-skinned LoD might
+        }
+    }
+
+    /// <summary>One character's outputs into buffers the caller owns.</summary>
+    public void ReadCharacter(int i, float[] skinned, uint[] characterIndices)
+    {
+        Array.Clear(skinned, 0, skinned.Length);
+        IndexCount = crowd.WriteIndices(ids[i], characterIndices);
+        crowd.Skin(ids[i], skinned, Span<float>.Empty);
+    }
+
+    public void OnDestroy() { Dispose(); }
+
+    public void Dispose()
+    {
+        if (crowd != null) crowd.Dispose();
+        if (asset != null) asset.Dispose();
+        crowd = null;
+        asset = null;
+    }
+}
+
+public static class CrowdTest
+{
+    static int failures = 0;
+
+    static void Check(bool ok, string what)
+    {
+        Console.WriteLine((ok ? "ok   " : "FAIL ") + what);
+        if (!ok) ++failures;
+    }
+
+    static ulong Fnv1a(ulong hash, uint word)
+    {
+        for (int b = 0; b < 4; ++b)
+        {
+            hash ^= (word >> (8 * b)) & 0xFFu;
+            hash *= 0x100000001b3UL;
+        }
+        return hash;
+    }
+
+    static MlodException Expect(Action action)
+    {
+        try { action(); }
+        catch (MlodException e) { return e; }
+        return null;
+    }
+
+    static void Scenario(string cesium, string checksumFile)
+    {
+        string[] want = File.ReadAllText(checksumFile).Split(new[] { ' ', '\n' }, StringSplitOptions.RemoveEmptyEntries);
+        var behaviour = new CrowdBehaviour { AssetPath = cesium };
+        behaviour.Start();
+        for (int frame = 0; frame < 60; ++frame) behaviour.Update();
+        var info = behaviour.Crowd.Info;
+        var skinned = new float[3 * info.vertex_buffer_size];
+        var indices = new uint[info.max_index_count];
+        behaviour.ReadCharacter(30, skinned, indices);
+        ulong hash = 0xcbf29ce484222325UL;
+        for (int i = 0; i < behaviour.IndexCount; ++i) hash = Fnv1a(hash, indices[i]);
+        for (int i = 0; i < skinned.Length; ++i) hash = Fnv1a(hash, (uint)BitConverter.ToInt32(BitConverter.GetBytes(skinned[i]), 0));
+        Check(behaviour.IndexCount.ToString() == want[1], "scenario: index count " + behaviour.IndexCount + " == host_c's " + want[1]);
+        Check(info.vertex_buffer_size.ToString() == want[2], "scenario: vertex count == host_c's");
+        Check(hash.ToString("x16") == want[0], "scenario: hash " + hash.ToString("x16") + " == host_c's " + want[0]);
+
+        // Output spans are checked before the call; a stale id is the library's error.
+        var crowd = behaviour.Crowd;
+        bool refused = false;
+        try { crowd.Skin(behaviour.Id(0), new float[30], Span<float>.Empty); }
+        catch (ArgumentException e) { refused = e.Message.Contains("positions: 30 elements"); }
+        Check(refused, "a too-small positions span is refused with ArgumentException");
+        var small = Expect(() => crowd.WriteIndices(behaviour.Id(0), new uint[3]));
+        Check(small != null && small.Code == Result.InvalidArgument, "a too-small index span is the library's InvalidArgument");
+        ulong id = behaviour.Id(5);
+        crowd.Despawn(id);
+        var stale = Expect(() => crowd.GetLod(id));
+        Check(stale != null && stale.Code == Result.InvalidHandle && stale.LibraryMessage.Contains("stale"),
+              "a stale id throws InvalidHandle with the library's message" + (stale != null ? ": " + stale.LibraryMessage : ""));
+        behaviour.OnDestroy();
+    }
+
+    static void ErrorPaths(string cesium)
+    {
+        string missing = Path.Combine(Path.GetDirectoryName(cesium), "no-such-file.glb");
+        var e = Expect(() => new Asset(missing));
+        Check(e != null && e.Code == Result.FileNotFound && e.LibraryMessage.Contains("no-such-file.glb"),
+              "a missing file throws FileNotFound naming it" + (e != null ? ": " + e.LibraryMessage : ""));
+        string dir = Path.Combine(Path.GetTempPath(), "mlod-csharp-" + System.Diagnostics.Process.GetCurrentProcess().Id);
+        Directory.CreateDirectory(dir);
+        string truncated = Path.Combine(dir, "truncated.glb");
+        byte[] bytes = File.ReadAllBytes(cesium);
+        Array.Resize(ref bytes, 4096);
+        File.WriteAllBytes(truncated, bytes);
+        e = Expect(() => new Asset(truncated));
+        Directory.Delete(dir, true);
+        Check(e != null && (e.Code == Result.InvalidFormat || e.Code == Result.Io) && e.LibraryMessage.Contains("truncated.glb"),
+              "a truncated file throws InvalidFormat naming it" + (e != null ? ": " + e.LibraryMessage : ""));
+    }
+
+    // Every struct Mlod.Native declares has the library's layout: its fields (C names, C order)
+    // at the library's offsets, a prefix when mlod.h appended fields since, and the same size
+    // when every field is declared.
+    static void Layout(string layoutFile)
+    {
+        var sizes = new Dictionary<string, int>();
+        var offsets = new Dictionary<string, List<KeyValuePair<string, int>>>();
+        foreach (string line in File.ReadAllLines(layoutFile))
+        {
+            string[] p = line.Split(' ');
+            if (p[0] == "size") sizes[p[1]] = int.Parse(p[2]);
+            else
+            {
+                if (!offsets.ContainsKey(p[1])) offsets[p[1]] = new List<KeyValuePair<string, int>>();
+                offsets[p[1]].Add(new KeyValuePair<string, int>(p[2], int.Parse(p[3])));
+            }
+        }
+        int checkedStructs = 0;
+        foreach (Type t in Native.Structs)
+        {
+            if (!sizes.ContainsKey(t.Name)) { Check(false, "layout: the library has no struct " + t.Name); continue; }
+            var fields = t.GetFields(System.Reflection.BindingFlags.Instance | System.Reflection.BindingFlags.Public);
+            var declared = new List<KeyValuePair<string, int>>();
+            foreach (var f in fields) declared.Add(new KeyValuePair<string, int>(f.Name, (int)Marshal.OffsetOf(t, f.Name)));
+            declared.Sort((a, b) => a.Value.CompareTo(b.Value));
+            var library = offsets[t.Name];
+            bool ok = declared.Count <= library.Count;
+            for (int i = 0; ok && i < declared.Count; ++i)
+                ok = declared[i].Key == library[i].Key && declared[i].Value == library[i].Value;
+            int size = Marshal.SizeOf(t);
+            ok = ok && (declared.Count == library.Count ? size == sizes[t.Name] : size <= sizes[t.Name]);
+            if (!ok) Check(false, "layout of " + t.Name + " (size " + size + ", library " + sizes[t.Name] + ")");
+            else ++checkedStructs;
+        }
+        Check(checkedStructs == Native.Structs.Length && checkedStructs >= 20,
+              "layout: " + checkedStructs + " structs match the library's sizes and offsets");
+    }
+
+    public static int Main(string[] args)
+    {
+        string assets = Environment.GetEnvironmentVariable("MLOD_ASSETS");
+        string cesium = Path.Combine(Path.Combine(assets, "cesium-man"), "CesiumMan.glb");
+        Layout(Environment.GetEnvironmentVariable("MLOD_ABI_LAYOUT"));
+        Scenario(cesium, Environment.GetEnvironmentVariable("MLOD_SCENARIO_CHECKSUM"));
+        ErrorPaths(cesium);
+        Console.WriteLine(failures == 0 ? "all checks passed" : failures + " checks failed");
+        return failures == 0 ? 0 : 1;
+    }
+}

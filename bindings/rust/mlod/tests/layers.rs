@@ -1,0 +1,71 @@
+//! The per-layer wrappers and the parallel update, against the real library.
+mod common;
+
+use common::cesium;
+use mlod::{Asset, Character, Context, ContextOptions, ErrorKind, Frame, MeshLod, MotionLod, SkeletonLod};
+
+#[test]
+fn skeleton_mesh_and_motion_layers() {
+    let asset = Asset::load(cesium()).unwrap();
+    let skeleton = SkeletonLod::new(&asset).unwrap();
+    let labels = skeleton.labels().unwrap();
+    let mut reduced = skeleton.reduced().unwrap();
+    reduced.extract(mlod::sys::MLOD_ALL_CLIPS, 1.0).unwrap();
+    let kept = reduced.kept_joints().unwrap();
+    let not_minor: Vec<u16> = (0..labels.len() as u16).filter(|j| labels[*j as usize] != 4).collect();
+    assert_eq!(kept, not_minor);
+    assert_eq!(reduced.extract(0, 2.0).unwrap_err().kind, ErrorKind::InvalidArgument);
+
+    let mesh = MeshLod::new(&asset, 0).unwrap();
+    let mut state = mesh.state().unwrap();
+    let mut source = vec![0u32; 3 * 4672];
+    assert_eq!(state.write_indices(&mut source).unwrap(), 3 * 4672);
+    state.apply(0).unwrap();
+    assert_eq!(state.level().unwrap().applied_count, 1);
+    state.undo(0).unwrap();
+    let mut again = vec![0u32; 3 * 4672];
+    state.write_indices(&mut again).unwrap();
+    assert_eq!(source, again);
+    state.set_triangle_ratio(0.5).unwrap();
+    assert!(state.level().unwrap().triangle_count <= 2336);
+
+    let motion = MotionLod::new(&asset, 0).unwrap();
+    let levels = motion.level_count().unwrap();
+    assert!(levels > 1);
+    let (mut a, mut b) = (vec![0f32; 10 * 19], vec![0f32; 10 * 19]);
+    let mut cursor = 0u32;
+    motion.sample(levels - 1, 0.4, 0, Some(&mut cursor), &mut a).unwrap();
+    motion.sample(levels - 1, 0.4, 0, None, &mut b).unwrap();
+    assert_eq!(a, b);
+    assert_eq!(MotionLod::new(&asset, 7).err().unwrap().kind, ErrorKind::NotFound);
+}
+
+fn palettes(threads: u32) -> Vec<f32> {
+    let asset = Asset::load(cesium()).unwrap();
+    let mut crowd = Context::new(&asset, &ContextOptions { max_characters: 64, ..Default::default() }).unwrap();
+    let ids: Vec<_> = (0..64)
+        .map(|i| crowd.spawn(&Character { position: [1.0 + 3.0 * i as f32, 0.0, 0.0], ..Default::default() }))
+        .collect::<Result<_, _>>()
+        .unwrap();
+    let mut scratches: Vec<_> = (0..threads).map(|_| crowd.new_scratch()).collect();
+    for _ in 0..5 {
+        crowd.begin_frame(&Frame { eye: [0.0, 1.5, 0.0], dt: 1.0 / 30.0, ..Default::default() }).unwrap();
+        let ranges = crowd.split_update(threads);
+        std::thread::scope(|s| {
+            for (mut range, scratch) in ranges.into_iter().zip(scratches.iter_mut()) {
+                s.spawn(move || range.run(scratch).unwrap());
+            }
+        });
+    }
+    let joints = crowd.info().joint_count as usize;
+    let mut out = vec![0f32; 16 * joints * ids.len()];
+    for (i, id) in ids.iter().enumerate() {
+        crowd.palette(*id, &mut out[16 * joints * i..16 * joints * (i + 1)]).unwrap();
+    }
+    out
+}
+
+#[test]
+fn parallel_ranges_equal_one_range() {
+    assert_eq!(palettes(1), palettes(4));
+}
