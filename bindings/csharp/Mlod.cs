@@ -96,7 +96,7 @@ namespace Mlod
             public uint struct_size; public uint level; public uint applied_count; public uint progressive;
             public uint triangle_count; public uint vertex_count; }
         [StructLayout(LayoutKind.Sequential)] public struct mlod_mesh_view { public uint struct_size; public uint flags; public fixed float eye[3]; public fixed float planes[24]; }
-        [StructLayout(LayoutKind.Sequential)] public struct mlod_mesh_shared_level { public uint struct_size; public uint triangle_count; public uint record_level; }
+        [StructLayout(LayoutKind.Sequential)] public struct mlod_mesh_shared_level { public uint struct_size; public uint triangle_count; public uint record_level; public float max_error_m; public float rms_error_m; }
         [StructLayout(LayoutKind.Sequential)] public struct mlod_context_desc {
             public uint struct_size; public uint max_characters; public uint mesh_mode; public uint metric;
             public fixed float range_near[LayerCount]; public fixed float range_far[LayerCount];

@@ -144,7 +144,8 @@ MeshStateLevel = _struct("mlod_mesh_state_level", [
     ("struct_size", u32), ("level", u32), ("applied_count", u32), ("progressive", u32), ("triangle_count", u32),
     ("vertex_count", u32)])
 MeshView = _struct("mlod_mesh_view", [("struct_size", u32), ("flags", u32), ("eye", f32 * 3), ("planes", f32 * 24)])
-MeshSharedLevel = _struct("mlod_mesh_shared_level", [("struct_size", u32), ("triangle_count", u32), ("record_level", u32)])
+MeshSharedLevel = _struct("mlod_mesh_shared_level", [
+    ("struct_size", u32), ("triangle_count", u32), ("record_level", u32), ("max_error_m", f32), ("rms_error_m", f32)])
 ContextDesc = _struct("mlod_context_desc", [
     ("struct_size", u32), ("max_characters", u32), ("mesh_mode", u32), ("metric", u32), ("range_near", f32 * L3),
     ("range_far", f32 * L3), ("level_count", u32 * L3), ("hysteresis", f32), ("full_detail_layers", u32),

@@ -72,6 +72,8 @@ class Layers(unittest.TestCase):
             self.assertEqual(lod.shared_level_count(), 4)
             self.assertTrue((lod.shared_level_indices(0) == source).all())
             self.assertEqual(lod.shared_level_for_ratio(1.0), 0)
+            self.assertEqual(lod.shared_level(0)["max_error_m"], 0.0)
+            self.assertGreater(lod.shared_level(3)["max_error_m"], 0.0)
             self.assertEqual(lod.positions().shape, (lod.vertex_count, 3))
             state.set_view_dependent(2000, eye=(0.0, 1.0, 5.0))
             self.assertLessEqual(state.triangle_count, 2000 + 8)

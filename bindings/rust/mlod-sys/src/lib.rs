@@ -146,7 +146,8 @@ c_struct!(desc mlod_mesh_record_info = "mlod_mesh_record_info" {
 c_struct!(desc mlod_mesh_state_level = "mlod_mesh_state_level" {
     level: u32, applied_count: u32, progressive: u32, triangle_count: u32, vertex_count: u32 });
 c_struct!(desc mlod_mesh_view = "mlod_mesh_view" { flags: u32, eye: [f32; 3], planes: [f32; 24] });
-c_struct!(desc mlod_mesh_shared_level = "mlod_mesh_shared_level" { triangle_count: u32, record_level: u32 });
+c_struct!(desc mlod_mesh_shared_level = "mlod_mesh_shared_level" {
+    triangle_count: u32, record_level: u32, max_error_m: f32, rms_error_m: f32 });
 c_struct!(desc mlod_context_desc = "mlod_context_desc" {
     max_characters: u32, mesh_mode: u32, metric: u32, range_near: L3f, range_far: L3f, level_count: L3u,
     hysteresis: f32, full_detail_layers: u32, flags: u32, isa: u32, max_update_interval: u32,
