@@ -97,6 +97,12 @@ namespace Mlod
             public uint triangle_count; public uint vertex_count; }
         [StructLayout(LayoutKind.Sequential)] public struct mlod_mesh_view { public uint struct_size; public uint flags; public fixed float eye[3]; public fixed float planes[24]; }
         [StructLayout(LayoutKind.Sequential)] public struct mlod_mesh_shared_level { public uint struct_size; public uint triangle_count; public uint record_level; public float max_error_m; public float rms_error_m; }
+        [StructLayout(LayoutKind.Sequential)] public struct mlod_character_type_desc {
+            public uint struct_size; public fixed uint level_count[LayerCount]; public IntPtr mesh;
+            public mlod_allocator allocator; public mlod_logger logger; }
+        [StructLayout(LayoutKind.Sequential)] public struct mlod_character_type_info {
+            public uint struct_size; public uint joint_count; public uint clip_count; public uint vertex_buffer_size;
+            public uint max_index_count; public fixed uint level_count[LayerCount]; }
         [StructLayout(LayoutKind.Sequential)] public struct mlod_context_desc {
             public uint struct_size; public uint max_characters; public uint mesh_mode; public uint metric;
             public fixed float range_near[LayerCount]; public fixed float range_far[LayerCount];
@@ -107,10 +113,10 @@ namespace Mlod
             public uint struct_size; public uint max_characters; public uint live_characters; public uint joint_count;
             public uint vertex_buffer_size; public uint max_index_count; public uint scratch_size;
             public fixed uint level_count[LayerCount]; public uint state_bytes_per_character;
-            public uint palette_bytes_per_character; public uint isa; }
+            public uint palette_bytes_per_character; public uint isa; public uint type_count; }
         [StructLayout(LayoutKind.Sequential)] public struct mlod_character_desc {
             public uint struct_size; public uint clip; public float time; public float speed; public fixed float position[3];
-            public float yaw; public float radius; public float lod_bias; public uint flags; }
+            public float yaw; public float radius; public float lod_bias; public uint flags; public uint type; }
         [StructLayout(LayoutKind.Sequential)] public struct mlod_frame_desc {
             public uint struct_size; public fixed float eye[3]; public float dt; public float vertical_fov;
             public float viewport_height; public uint budget; public fixed uint reserved[2]; public ulong budget_limit; }
@@ -130,6 +136,7 @@ namespace Mlod
             typeof(mlod_skeleton_lod_desc), typeof(mlod_motion_lod_desc), typeof(mlod_motion_level_info),
             typeof(mlod_mesh_lod_desc), typeof(mlod_mesh_lod_info), typeof(mlod_mesh_record_info),
             typeof(mlod_mesh_state_level), typeof(mlod_mesh_view), typeof(mlod_mesh_shared_level),
+            typeof(mlod_character_type_desc), typeof(mlod_character_type_info),
             typeof(mlod_context_desc), typeof(mlod_context_info), typeof(mlod_character_desc),
             typeof(mlod_frame_desc), typeof(mlod_character_lod), typeof(mlod_frame_stats),
         };
@@ -150,6 +157,11 @@ namespace Mlod
         [DllImport(Library, CallingConvention = Cdecl)] public static extern int mlod_asset_load(ref mlod_asset_load_desc desc, uint headerVersion, out IntPtr asset);
         [DllImport(Library, CallingConvention = Cdecl)] public static extern int mlod_asset_destroy(IntPtr asset);
         [DllImport(Library, CallingConvention = Cdecl)] public static extern int mlod_asset_get_info(AssetHandle asset, ref mlod_asset_info info);
+        [DllImport(Library, CallingConvention = Cdecl)] public static extern int mlod_character_type_create(AssetHandle asset, ref mlod_character_type_desc desc, uint headerVersion, out IntPtr type);
+        [DllImport(Library, CallingConvention = Cdecl)] public static extern int mlod_character_type_destroy(IntPtr type);
+        [DllImport(Library, CallingConvention = Cdecl)] public static extern int mlod_character_type_get_info(CharacterTypeHandle type, ref mlod_character_type_info info);
+        [DllImport(Library, CallingConvention = Cdecl)] public static extern int mlod_context_create_for_types(IntPtr[] types, uint typeCount, ref mlod_context_desc desc, uint headerVersion, out IntPtr context);
+        /// <summary>Deprecated in mlod.h: mlod_character_type_create, then mlod_context_create_for_types.</summary>
         [DllImport(Library, CallingConvention = Cdecl)] public static extern int mlod_context_create(AssetHandle asset, ref mlod_context_desc desc, uint headerVersion, out IntPtr context);
         [DllImport(Library, CallingConvention = Cdecl)] public static extern int mlod_context_destroy(IntPtr context);
         [DllImport(Library, CallingConvention = Cdecl)] public static extern int mlod_context_get_info(ContextHandle context, ref mlod_context_info info);
@@ -213,17 +225,61 @@ namespace Mlod
         protected override bool ReleaseHandle() { return Native.mlod_asset_destroy(handle) == 0; }
     }
 
-    public sealed class ContextHandle : SafeHandleZeroOrMinusOneIsInvalid
+    public sealed class CharacterTypeHandle : SafeHandleZeroOrMinusOneIsInvalid
     {
-        AssetHandle asset; // kept referenced (DangerousAddRef) until the context is destroyed
-        public ContextHandle() : base(true) { }
+        AssetHandle asset; // the asset outlives the type (DangerousAddRef until released)
+        public CharacterTypeHandle() : base(true) { }
         internal void Set(IntPtr value, AssetHandle owner) { SetHandle(value); asset = owner; }
         protected override bool ReleaseHandle()
         {
-            bool ok = Native.mlod_context_destroy(handle) == 0;
+            bool ok = Native.mlod_character_type_destroy(handle) == 0;
             if (asset != null) asset.DangerousRelease();
             return ok;
         }
+    }
+
+    public sealed class ContextHandle : SafeHandleZeroOrMinusOneIsInvalid
+    {
+        SafeHandle[] owners; // the asset or the types, each DangerousAddRef'd until the context is destroyed
+        public ContextHandle() : base(true) { }
+        internal void Set(IntPtr value, SafeHandle[] referenced) { SetHandle(value); owners = referenced; }
+        protected override bool ReleaseHandle()
+        {
+            bool ok = Native.mlod_context_destroy(handle) == 0;
+            if (owners != null) foreach (var owner in owners) owner.DangerousRelease();
+            return ok;
+        }
+    }
+
+    /// <summary>Every layer of an asset built once (the expensive step); immutable, shared by
+    /// any number of contexts on any threads.</summary>
+    public sealed class CharacterType : IDisposable
+    {
+        internal readonly CharacterTypeHandle Handle;
+        public readonly Native.mlod_character_type_info Info;
+
+        /// <param name="levelCounts">levels per layer; null -> the default 4 each</param>
+        public unsafe CharacterType(Asset asset, uint[] levelCounts = null)
+        {
+            var desc = Native.Init<Native.mlod_character_type_desc>();
+            for (int l = 0; levelCounts != null && l < Native.LayerCount; ++l) desc.level_count[l] = levelCounts[l];
+            desc.logger = Calls.Logger();
+            bool added = false;
+            asset.Handle.DangerousAddRef(ref added);
+            IntPtr raw;
+            Calls.Begin();
+            int code = Native.mlod_character_type_create(asset.Handle, ref desc, Native.HeaderVersion, out raw);
+            if (code != 0) asset.Handle.DangerousRelease();
+            Calls.Check(code, "mlod_character_type_create");
+            Handle = new CharacterTypeHandle();
+            Handle.Set(raw, asset.Handle);
+            Info = Native.Init<Native.mlod_character_type_info>();
+            Calls.Begin();
+            Calls.Check(Native.mlod_character_type_get_info(Handle, ref Info), "mlod_character_type_get_info");
+        }
+
+        /// <summary>Destroyed once every context over it is disposed too.</summary>
+        public void Dispose() { Handle.Dispose(); }
     }
 
     public struct Float3
@@ -285,6 +341,7 @@ namespace Mlod
     public struct Character
     {
         public uint Clip, Flags;
+        public uint Type; // index into the context's types (0 for a one-type context)
         public float Time, Speed, Yaw, Radius, LodBias;
         public Float3 Position;
     }
@@ -305,7 +362,63 @@ namespace Mlod
         public readonly Native.mlod_context_info Info;
         readonly byte[] scratch; // this object's scratch: Update() and Skin() without one of their own
 
+        /// <summary>A crowd over character types built once (cheap); characters name their type
+        /// by index. ContextOptions.LevelCounts must be null: the types hold them.</summary>
+        public Context(CharacterType[] types, ContextOptions options)
+        {
+            if (types == null || types.Length == 0) throw new ArgumentException("types: expected one or more", "types");
+            var desc = Describe(options);
+            var raws = new IntPtr[types.Length];
+            var owners = new SafeHandle[types.Length];
+            int added = 0;
+            try
+            {
+                for (; added < types.Length; ++added)
+                {
+                    bool ok = false;
+                    types[added].Handle.DangerousAddRef(ref ok);
+                    owners[added] = types[added].Handle;
+                    raws[added] = types[added].Handle.DangerousGetHandle();
+                }
+                IntPtr raw;
+                Calls.Begin();
+                Calls.Check(Native.mlod_context_create_for_types(raws, (uint)raws.Length, ref desc, Native.HeaderVersion, out raw),
+                            "mlod_context_create_for_types");
+                handle = new ContextHandle();
+                handle.Set(raw, owners);
+            }
+            catch
+            {
+                for (int i = 0; i < added; ++i) owners[i].DangerousRelease();
+                throw;
+            }
+            Info = Native.Init<Native.mlod_context_info>();
+            Calls.Begin();
+            Calls.Check(Native.mlod_context_get_info(handle, ref Info), "mlod_context_get_info");
+            scratch = NewScratch();
+        }
+
+        /// <summary>A one-type context of an asset (deprecated in mlod.h: CharacterType, then
+        /// Context(types, options)).</summary>
         public Context(Asset asset, ContextOptions options)
+        {
+            var desc = Describe(options);
+            bool added = false;
+            asset.Handle.DangerousAddRef(ref added);
+            IntPtr raw;
+            Calls.Begin();
+            int code = Native.mlod_context_create(asset.Handle, ref desc, Native.HeaderVersion, out raw);
+            if (code != 0) asset.Handle.DangerousRelease();
+            Calls.Check(code, "mlod_context_create");
+            handle = new ContextHandle();
+            handle.Set(raw, new SafeHandle[] { asset.Handle });
+            Info = Native.Init<Native.mlod_context_info>();
+            Calls.Begin();
+            Calls.Check(Native.mlod_context_get_info(handle, ref Info), "mlod_context_get_info");
+            scratch = NewScratch();
+        }
+
+        static Native.mlod_context_desc Describe(ContextOptions options)
         {
             var desc = Native.Init<Native.mlod_context_desc>();
             desc.max_characters = options.MaxCharacters;
@@ -323,19 +436,7 @@ namespace Mlod
             desc.isa = options.Isa;
             desc.max_update_interval = options.MaxUpdateInterval;
             desc.logger = Calls.Logger();
-            bool added = false;
-            asset.Handle.DangerousAddRef(ref added);
-            IntPtr raw;
-            Calls.Begin();
-            int code = Native.mlod_context_create(asset.Handle, ref desc, Native.HeaderVersion, out raw);
-            if (code != 0) asset.Handle.DangerousRelease();
-            Calls.Check(code, "mlod_context_create");
-            handle = new ContextHandle();
-            handle.Set(raw, asset.Handle);
-            Info = Native.Init<Native.mlod_context_info>();
-            Calls.Begin();
-            Calls.Check(Native.mlod_context_get_info(handle, ref Info), "mlod_context_get_info");
-            scratch = NewScratch();
+            return desc;
         }
 
         public byte[] NewScratch() { return new byte[Math.Max(1u, Info.scratch_size)]; }
@@ -369,7 +470,7 @@ namespace Mlod
         {
             var d = Native.Init<Native.mlod_character_desc>();
             d.clip = c.Clip; d.time = c.Time; d.speed = c.Speed; d.yaw = c.Yaw; d.radius = c.Radius;
-            d.lod_bias = c.LodBias; d.flags = c.Flags;
+            d.lod_bias = c.LodBias; d.flags = c.Flags; d.type = c.Type;
             d.position[0] = c.Position.X; d.position[1] = c.Position.Y; d.position[2] = c.Position.Z;
             return d;
         }

@@ -21,6 +21,7 @@ public sealed class CrowdBehaviour : MonoBehaviour, IDisposable
     public Float3 CameraPosition = new Float3(0.0f, 1.5f, 0.0f);
 
     Asset asset;
+    CharacterType kind;  // built once at load; any number of crowds share it
     Context crowd;
     ulong[] ids;
     uint[] meshRecords;  // per character: the mesh its index buffer was written for
@@ -34,7 +35,8 @@ public sealed class CrowdBehaviour : MonoBehaviour, IDisposable
     public void Start()
     {
         asset = new Asset(AssetPath);
-        crowd = new Context(asset, new ContextOptions { MaxCharacters = (uint)Characters });
+        kind = new CharacterType(asset);
+        crowd = new Context(new[] { kind }, new ContextOptions { MaxCharacters = (uint)Characters });
         ids = new ulong[Characters];
         meshRecords = new uint[Characters];
         for (int i = 0; i < Characters; ++i)
@@ -73,8 +75,10 @@ public sealed class CrowdBehaviour : MonoBehaviour, IDisposable
     public void Dispose()
     {
         if (crowd != null) crowd.Dispose();
+        if (kind != null) kind.Dispose();
         if (asset != null) asset.Dispose();
         crowd = null;
+        kind = null;
         asset = null;
     }
 }
@@ -139,6 +143,38 @@ public static class CrowdTest
         behaviour.OnDestroy();
     }
 
+    // Two types in one crowd; the deprecated one-call context gives the same outputs.
+    static void Types(string cesium)
+    {
+        using (var asset = new Asset(cesium))
+        using (var fine = new CharacterType(asset))
+        using (var coarse = new CharacterType(asset, new uint[] { 2, 2, 2 }))
+        using (var crowd = new Context(new[] { fine, coarse }, new ContextOptions { MaxCharacters = 4 }))
+        using (var single = new Context(asset, new ContextOptions { MaxCharacters = 4 }))
+        {
+            var far = new Float3(200, 0, 0);
+            ulong a = crowd.Spawn(new Character { Position = far });
+            ulong b = crowd.Spawn(new Character { Position = far, Type = 1 });
+            ulong c = single.Spawn(new Character { Position = far });
+            foreach (var ctx in new[] { crowd, single })
+            {
+                ctx.BeginFrame(new Frame { Dt = 0.1f });
+                ctx.UpdateAll();
+            }
+            var la = crowd.GetLod(a);
+            var lb = crowd.GetLod(b);
+            unsafe { Check(crowd.Info.type_count == 2 && la.level[1] == 3 && lb.level[1] == 1, "types: each character at its type's coarsest level"); }
+            var ia = new uint[crowd.Info.max_index_count];
+            var ic = new uint[single.Info.max_index_count];
+            int na = crowd.WriteIndices(a, ia), nc = single.WriteIndices(c, ic);
+            bool same = na == nc;
+            for (int i = 0; same && i < na; ++i) same = ia[i] == ic[i];
+            Check(same, "types: a type's character draws what the one-call context's does");
+            var bad = Expect(() => crowd.Spawn(new Character { Type = 2 }));
+            Check(bad != null && bad.Code == Result.InvalidArgument, "types: an unknown type index throws InvalidArgument");
+        }
+    }
+
     static void ErrorPaths(string cesium)
     {
         string missing = Path.Combine(Path.GetDirectoryName(cesium), "no-such-file.glb");
@@ -201,6 +237,7 @@ public static class CrowdTest
         string cesium = Path.Combine(Path.Combine(assets, "cesium-man"), "CesiumMan.glb");
         Layout(Environment.GetEnvironmentVariable("MLOD_ABI_LAYOUT"));
         Scenario(cesium, Environment.GetEnvironmentVariable("MLOD_SCENARIO_CHECKSUM"));
+        Types(cesium);
         ErrorPaths(cesium);
         Console.WriteLine(failures == 0 ? "all checks passed" : failures + " checks failed");
         return failures == 0 ? 0 : 1;

@@ -2,7 +2,8 @@
 
     import mlod
     with mlod.load_asset("samples/assets/cesium-man/CesiumMan.glb") as asset, \\
-         asset.create_context(max_characters=100) as crowd:
+         asset.create_character_type() as kind, \\
+         mlod.Context.for_types([kind], max_characters=100) as crowd:
         ids = [crowd.spawn(position=(1.0 + 2.0 * i, 0.0, 0.0)) for i in range(100)]
         for frame in range(60):
             crowd.begin_frame(eye=(0.0, 1.5, 0.0), dt=1 / 60)
@@ -17,6 +18,7 @@ with .code (a Result) and the library's message. docs/bindings.md has the rules.
 from ._abi import (ALL_CLIPS, HEADER_VERSION, AssetFlags, Budget, CharacterFlags, Eligibility, Isa, Label,
                    Layer, MeshCost, MeshMode, Metric, MotionCost, RecordStatus, SampleFlags)
 from .asset import Asset, load_asset
+from .character_type import CharacterType
 from .context import Context, Skinned
 from .errors import Error, LibraryNotFoundError, Result
 from .library import Library, candidates, default_library
@@ -25,7 +27,7 @@ from .motion import MotionLod
 from .skeleton import ReducedSkeleton, SkeletonLod
 
 __version__ = "0.1.0"
-__all__ = ["ALL_CLIPS", "HEADER_VERSION", "Asset", "AssetFlags", "Budget", "CharacterFlags", "Context", "Eligibility",
+__all__ = ["ALL_CLIPS", "HEADER_VERSION", "Asset", "AssetFlags", "Budget", "CharacterFlags", "CharacterType", "Context", "Eligibility",
            "Error", "Isa", "Label", "Layer", "Library", "LibraryNotFoundError", "MeshCost", "MeshLod", "MeshMode",
            "MeshOptions", "MeshState", "Metric", "MotionCost", "MotionLod", "RecordStatus", "ReducedSkeleton", "Result",
            "SampleFlags", "SkeletonLod", "Skinned", "candidates", "default_library", "load_asset"]

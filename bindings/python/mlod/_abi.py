@@ -146,6 +146,12 @@ MeshStateLevel = _struct("mlod_mesh_state_level", [
 MeshView = _struct("mlod_mesh_view", [("struct_size", u32), ("flags", u32), ("eye", f32 * 3), ("planes", f32 * 24)])
 MeshSharedLevel = _struct("mlod_mesh_shared_level", [
     ("struct_size", u32), ("triangle_count", u32), ("record_level", u32), ("max_error_m", f32), ("rms_error_m", f32)])
+CharacterTypeDesc = _struct("mlod_character_type_desc", [
+    ("struct_size", u32), ("level_count", u32 * L3), ("mesh", ctypes.POINTER(MeshLodDesc)), ("allocator", Allocator),
+    ("logger", Logger)])
+CharacterTypeInfo = _struct("mlod_character_type_info", [
+    ("struct_size", u32), ("joint_count", u32), ("clip_count", u32), ("vertex_buffer_size", u32),
+    ("max_index_count", u32), ("level_count", u32 * L3)])
 ContextDesc = _struct("mlod_context_desc", [
     ("struct_size", u32), ("max_characters", u32), ("mesh_mode", u32), ("metric", u32), ("range_near", f32 * L3),
     ("range_far", f32 * L3), ("level_count", u32 * L3), ("hysteresis", f32), ("full_detail_layers", u32),
@@ -154,10 +160,10 @@ ContextDesc = _struct("mlod_context_desc", [
 ContextInfo = _struct("mlod_context_info", [
     ("struct_size", u32), ("max_characters", u32), ("live_characters", u32), ("joint_count", u32),
     ("vertex_buffer_size", u32), ("max_index_count", u32), ("scratch_size", u32), ("level_count", u32 * L3),
-    ("state_bytes_per_character", u32), ("palette_bytes_per_character", u32), ("isa", u32)])
+    ("state_bytes_per_character", u32), ("palette_bytes_per_character", u32), ("isa", u32), ("type_count", u32)])
 CharacterDesc = _struct("mlod_character_desc", [
     ("struct_size", u32), ("clip", u32), ("time", f32), ("speed", f32), ("position", f32 * 3), ("yaw", f32),
-    ("radius", f32), ("lod_bias", f32), ("flags", u32)])
+    ("radius", f32), ("lod_bias", f32), ("flags", u32), ("type", u32)])
 FrameDesc = _struct("mlod_frame_desc", [
     ("struct_size", u32), ("eye", f32 * 3), ("dt", f32), ("vertical_fov", f32), ("viewport_height", f32),
     ("budget", u32), ("reserved", u32 * 2), ("budget_limit", u64)])
@@ -171,7 +177,7 @@ FrameStats = _struct("mlod_frame_stats", [
 
 STRUCTS = [Allocator, Logger, AssetLoadDesc, MaterialRange, ClipData, AssetCreateDesc, AssetInfo, ClipInfo,
            SkeletonLodDesc, MotionLodDesc, MotionLevelInfo, MeshLodDesc, MeshLodInfo, MeshRecordInfo, MeshStateLevel,
-           MeshView, MeshSharedLevel, ContextDesc, ContextInfo, CharacterDesc, FrameDesc, CharacterLod, FrameStats]
+           MeshView, MeshSharedLevel, CharacterTypeDesc, CharacterTypeInfo, ContextDesc, ContextInfo, CharacterDesc, FrameDesc, CharacterLod, FrameStats]
 
 
 def new(struct_type, **fields):
@@ -260,6 +266,11 @@ SIGNATURES = {
     "mlod_mesh_lod_get_shared_level": (R, [vp, u32, P(MeshSharedLevel)]),
     "mlod_mesh_lod_write_shared_level_indices": (R, [vp, u32, vp, u32, u32, P(u32)]),
     "mlod_mesh_lod_shared_level_for_ratio": (R, [vp, f32, P(u32)]),
+    "mlod_character_type_create": (R, [vp, P(CharacterTypeDesc), u32, P(vp)]),
+    "mlod_character_type_destroy": (R, [vp]),
+    "mlod_character_type_get_info": (R, [vp, P(CharacterTypeInfo)]),
+    "mlod_character_type_get_vertex_buffer": (R, [vp, vp, vp, vp, vp, vp, u32]),
+    "mlod_context_create_for_types": (R, [P(vp), u32, P(ContextDesc), u32, P(vp)]),
     "mlod_context_create": (R, [vp, P(ContextDesc), u32, P(vp)]),
     "mlod_context_destroy": (R, [vp]),
     "mlod_context_get_info": (R, [vp, P(ContextInfo)]),

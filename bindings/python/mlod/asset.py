@@ -115,9 +115,16 @@ class Asset(Handle):
 
     # Layers and the crowd, built from this asset (each keeps the asset alive).
     def create_context(self, **options) -> "Context":
-        """A crowd context of this asset (mlod_context_create); options as Context.create."""
+        """A one-type crowd context of this asset (mlod_context_create, deprecated in favour of
+        create_character_type + Context.for_types); options as Context._create."""
         from .context import Context
         return Context._create(self, **options)
+
+    def create_character_type(self, level_counts=(0, 0, 0), mesh: Optional["MeshOptions"] = None) -> "CharacterType":
+        """Every layer of this asset built once (mlod_character_type_create), for contexts
+        made with Context.for_types."""
+        from .character_type import CharacterType
+        return CharacterType._create(self, level_counts, mesh)
 
     def create_skeleton_lod(self) -> "SkeletonLod":
         from .skeleton import SkeletonLod

@@ -7,6 +7,7 @@ import numpy as np
 from . import _abi
 from ._buffers import index_output, output, vec3
 from .library import Handle
+from .character_type import CharacterType, vertex_buffer_arrays
 from .mesh import MeshOptions
 
 
@@ -52,11 +53,36 @@ class Context(Handle):
                                     full_detail_layers, flags, isa, max_update_interval, mesh)
         handle = ctypes.c_void_p()
         lib.call("mlod_context_create", asset._handle, ctypes.byref(desc), _abi.HEADER_VERSION, ctypes.byref(handle))
-        return cls._wrap(lib, handle, asset)
+        return cls._wrap(lib, handle, asset, [])
 
     @classmethod
-    def _wrap(cls, lib, handle, parent) -> "Context":
+    def for_types(cls, types: Sequence[CharacterType], max_characters: int = 1024,
+                  mesh_mode: int = _abi.MeshMode.SHARED_LEVELS, metric: int = _abi.Metric.DISTANCE,
+                  ranges: Optional[Sequence[Tuple[float, float]]] = None, hysteresis: float = 0.0,
+                  full_detail_layers: int = 0, flags: int = 0, isa: int = _abi.Isa.BEST,
+                  max_update_interval: int = 0) -> "Context":
+        """A crowd over character types built once (mlod_context_create_for_types): cheap,
+        the types are shared. Characters name their type by index (spawn(type=...))."""
+        types = list(types)
+        if not types or not all(isinstance(t, CharacterType) for t in types):
+            raise TypeError("types: expected a non-empty sequence of CharacterType")
+        lib = types[0]._lib
+        desc, _ = _context_desc(lib, max_characters, mesh_mode, metric, ranges, (0, 0, 0), hysteresis,
+                                full_detail_layers, flags, isa, max_update_interval, None)
+        handles = (ctypes.c_void_p * len(types))(*[t._handle for t in types])
+        handle = ctypes.c_void_p()
+        lib.call("mlod_context_create_for_types", handles, len(types), ctypes.byref(desc), _abi.HEADER_VERSION,
+                 ctypes.byref(handle))
+        ctx = cls._wrap(lib, handle, types[0], types)
+        for t in types[1:]:  # every type outlives the context: each one closes it first
+            t._children.add(ctx)
+        return ctx
+
+    @classmethod
+    def _wrap(cls, lib, handle, parent, types) -> "Context":
         ctx = cls(lib, handle, parent)
+        ctx._types = list(types)   # strong references: the C context reads them
+        ctx._type_of = {}          # character id -> type index, for per-type output shapes
         info = _abi.new(_abi.ContextInfo)
         lib.call("mlod_context_get_info", handle, ctypes.byref(info))
         ctx.info = _abi.as_dict(info)
@@ -88,15 +114,25 @@ class Context(Handle):
         return desc
 
     def spawn(self, clip: int = 0, time: float = 0.0, speed: float = 0.0, position: Sequence[float] = (0, 0, 0),
-              yaw: float = 0.0, radius: float = 0.0, lod_bias: float = 0.0, flags: int = 0) -> int:
-        """Add a character (mlod_character_create); returns its id. speed/radius 0 -> 1."""
+              yaw: float = 0.0, radius: float = 0.0, lod_bias: float = 0.0, flags: int = 0, type: int = 0) -> int:
+        """Add a character of type `type` (mlod_character_create); returns its id. speed/radius 0 -> 1."""
         desc = self._character_desc(clip, time, speed, position, yaw, radius, lod_bias, flags)
+        desc.type = type
         out = ctypes.c_uint64()
         self._lib.call("mlod_character_create", self._handle, ctypes.byref(desc), ctypes.byref(out))
+        self._type_of[out.value] = type
         return out.value
 
     def despawn(self, character: int) -> None:
         self._lib.call("mlod_character_destroy", self._handle, character)
+        self._type_of.pop(character, None)
+
+    def _sizes(self, character: int) -> Tuple[int, int]:
+        """(joints, vertex buffer size) of the character's type (the context's for one type)."""
+        t = self._type_of.get(character)
+        if t is not None and t < len(self._types):
+            return self._types[t].joint_count, self._types[t].vertex_buffer_size
+        return self.joint_count, self.vertex_buffer_size
 
     def get(self, character: int) -> Dict[str, Any]:
         """The character's current desc (its time as advanced by the frames)."""
@@ -146,8 +182,9 @@ class Context(Handle):
 
     def palette(self, character: int, out: Optional[np.ndarray] = None) -> np.ndarray:
         """(joints, 4, 4) float32, [joint][column][row] (column-major matrices)."""
-        out = output(out, (self.joint_count, 4, 4), np.float32, "palette out")
-        self._lib.call("mlod_character_get_palette", self._handle, character, out.ctypes.data, self.joint_count)
+        joints, _ = self._sizes(character)
+        out = output(out, (joints, 4, 4), np.float32, "palette out")
+        self._lib.call("mlod_character_get_palette", self._handle, character, out.ctypes.data, joints)
         return out
 
     def indices(self, character: int, out: Optional[np.ndarray] = None) -> np.ndarray:
@@ -162,8 +199,9 @@ class Context(Handle):
 
     def skin(self, character: int, positions: Optional[np.ndarray] = None, normals=None) -> Skinned:
         """CPU Power-Skinned positions (and normals: True to allocate, or an array) of the
-        vertices the current level uses, at their ids; other rows are left as they were."""
-        n = self.vertex_buffer_size
+        vertices the current level uses, at their ids in its type's vertex buffer (shape
+        (type's vertex_buffer_size, 3)); other rows are left as they were."""
+        _, n = self._sizes(character)
         positions = output(positions, (n, 3), np.float32, "positions")
         out_normals = None
         if normals is not None and normals is not False:
@@ -173,11 +211,9 @@ class Context(Handle):
         return Skinned(positions, out_normals)
 
     def vertex_buffer(self) -> Dict[str, np.ndarray]:
-        """The build's vertex buffer every index buffer refers to (upload once)."""
-        n = self.vertex_buffer_size
-        out = {"positions": np.zeros((n, 3), np.float32), "normals": np.zeros((n, 3), np.float32),
-               "uv0": np.zeros((n, 2), np.float32), "joints": np.zeros((n, 4), np.uint16),
-               "weights": np.zeros((n, 4), np.float32)}
+        """The first type's vertex buffer (upload once; with several types ask each type)."""
+        n = self._types[0].vertex_buffer_size if self._types else self.vertex_buffer_size
+        out = vertex_buffer_arrays(n)
         self._lib.call("mlod_context_get_vertex_buffer", self._handle, out["positions"].ctypes.data,
                        out["normals"].ctypes.data, out["uv0"].ctypes.data, out["joints"].ctypes.data,
                        out["weights"].ctypes.data, n)

@@ -9,8 +9,8 @@ import numpy as np
 from common import CESIUM, fnv1a64, library, mlod
 
 
-def run_scenario(asset):
-    with asset.create_context(max_characters=100) as crowd:
+def run_scenario(make_context):
+    with make_context(max_characters=100) as crowd:
         ids = [crowd.spawn(position=(1.0 + 2.0 * i, 0.0, 0.0), time=i / 64.0) for i in range(100)]
         for _ in range(60):
             crowd.begin_frame(eye=(0.0, 1.5, 0.0), dt=1.0 / 64.0)
@@ -22,13 +22,17 @@ def run_scenario(asset):
 
 class Scenario(unittest.TestCase):
     def test_hash_equals_host_c(self):
+        """Type then context (the current flow), and the deprecated one-call context."""
         with open(os.environ["MLOD_SCENARIO_CHECKSUM"]) as f:
             want_hash, want_indices, want_vertices = f.read().split()
-        with library().load_asset(CESIUM) as asset:
-            got, indices, vertices = run_scenario(asset)
-        self.assertEqual((indices, vertices), (int(want_indices), int(want_vertices)))
-        self.assertEqual("%016x" % got, want_hash)
-        self.assertLess(indices, 3 * 4672)  # character 30 (61 m) is at a reduced mesh level
+        with library().load_asset(CESIUM) as asset, asset.create_character_type() as kind:
+            for name, make in (("for_types", lambda **o: mlod.Context.for_types([kind], **o)),
+                               ("context_create", asset.create_context)):
+                with self.subTest(flow=name):
+                    got, indices, vertices = run_scenario(make)
+                    self.assertEqual((indices, vertices), (int(want_indices), int(want_vertices)))
+                    self.assertEqual("%016x" % got, want_hash)
+                    self.assertLess(indices, 3 * 4672)  # character 30 (61 m) is at a reduced mesh level
 
     def test_missing_file(self):
         with self.assertRaises(mlod.Error) as caught:

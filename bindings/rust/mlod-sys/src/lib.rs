@@ -148,6 +148,10 @@ c_struct!(desc mlod_mesh_state_level = "mlod_mesh_state_level" {
 c_struct!(desc mlod_mesh_view = "mlod_mesh_view" { flags: u32, eye: [f32; 3], planes: [f32; 24] });
 c_struct!(desc mlod_mesh_shared_level = "mlod_mesh_shared_level" {
     triangle_count: u32, record_level: u32, max_error_m: f32, rms_error_m: f32 });
+c_struct!(desc mlod_character_type_desc = "mlod_character_type_desc" {
+    level_count: L3u, mesh: *const mlod_mesh_lod_desc, allocator: mlod_allocator, logger: mlod_logger });
+c_struct!(desc mlod_character_type_info = "mlod_character_type_info" {
+    joint_count: u32, clip_count: u32, vertex_buffer_size: u32, max_index_count: u32, level_count: L3u });
 c_struct!(desc mlod_context_desc = "mlod_context_desc" {
     max_characters: u32, mesh_mode: u32, metric: u32, range_near: L3f, range_far: L3f, level_count: L3u,
     hysteresis: f32, full_detail_layers: u32, flags: u32, isa: u32, max_update_interval: u32,
@@ -155,9 +159,10 @@ c_struct!(desc mlod_context_desc = "mlod_context_desc" {
 c_struct!(desc mlod_context_info = "mlod_context_info" {
     max_characters: u32, live_characters: u32, joint_count: u32, vertex_buffer_size: u32, max_index_count: u32,
     scratch_size: u32, level_count: L3u, state_bytes_per_character: u32, palette_bytes_per_character: u32,
-    isa: u32 });
+    isa: u32, type_count: u32 });
 c_struct!(desc mlod_character_desc = "mlod_character_desc" {
-    clip: u32, time: f32, speed: f32, position: [f32; 3], yaw: f32, radius: f32, lod_bias: f32, flags: u32 });
+    clip: u32, time: f32, speed: f32, position: [f32; 3], yaw: f32, radius: f32, lod_bias: f32, flags: u32,
+    r#type: u32 });
 c_struct!(desc mlod_frame_desc = "mlod_frame_desc" {
     eye: [f32; 3], dt: f32, vertical_fov: f32, viewport_height: f32, budget: u32, reserved: [u32; 2],
     budget_limit: u64 });
@@ -179,6 +184,7 @@ pub fn layouts() -> Vec<(&'static str, usize, Vec<(&'static str, usize)>)> {
         one::<mlod_skeleton_lod_desc>(), one::<mlod_motion_lod_desc>(), one::<mlod_motion_level_info>(),
         one::<mlod_mesh_lod_desc>(), one::<mlod_mesh_lod_info>(), one::<mlod_mesh_record_info>(),
         one::<mlod_mesh_state_level>(), one::<mlod_mesh_view>(), one::<mlod_mesh_shared_level>(),
+        one::<mlod_character_type_desc>(), one::<mlod_character_type_info>(),
         one::<mlod_context_desc>(), one::<mlod_context_info>(), one::<mlod_character_desc>(),
         one::<mlod_frame_desc>(), one::<mlod_character_lod>(), one::<mlod_frame_stats>(),
     ]
@@ -187,6 +193,10 @@ pub fn layouts() -> Vec<(&'static str, usize, Vec<(&'static str, usize)>)> {
 /// Opaque handles.
 #[repr(C)]
 pub struct mlod_asset {
+    _private: [u8; 0],
+}
+#[repr(C)]
+pub struct mlod_character_type {
     _private: [u8; 0],
 }
 #[repr(C)]
@@ -319,6 +329,18 @@ extern "C" {
         -> mlod_result;
     pub fn mlod_mesh_lod_shared_level_for_ratio(lod: *const mlod_mesh_lod, ratio: f32, out: *mut u32) -> mlod_result;
 
+    pub fn mlod_character_type_create(asset: *const mlod_asset, desc: *const mlod_character_type_desc,
+                                      header_version: u32, out: *mut *mut mlod_character_type) -> mlod_result;
+    pub fn mlod_character_type_destroy(kind: *mut mlod_character_type) -> mlod_result;
+    pub fn mlod_character_type_get_info(kind: *const mlod_character_type, out: *mut mlod_character_type_info)
+        -> mlod_result;
+    pub fn mlod_character_type_get_vertex_buffer(kind: *const mlod_character_type, out_positions: *mut f32,
+                                                 out_normals: *mut f32, out_uv0: *mut f32, out_joints: *mut u16,
+                                                 out_weights: *mut f32, vertex_capacity: u32) -> mlod_result;
+    pub fn mlod_context_create_for_types(types: *const *const mlod_character_type, type_count: u32,
+                                         desc: *const mlod_context_desc, header_version: u32,
+                                         out: *mut *mut mlod_context) -> mlod_result;
+    /// Deprecated: mlod_character_type_create, then mlod_context_create_for_types.
     pub fn mlod_context_create(asset: *const mlod_asset, desc: *const mlod_context_desc, header_version: u32,
                                out: *mut *mut mlod_context) -> mlod_result;
     pub fn mlod_context_destroy(context: *mut mlod_context) -> mlod_result;

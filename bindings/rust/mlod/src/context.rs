@@ -3,7 +3,8 @@ use std::marker::PhantomData;
 use std::ptr::NonNull;
 
 use crate::asset::Asset;
-use crate::error::{check, logger, need, Result};
+use crate::error::{check, logger, need, Error, ErrorKind, Result};
+use crate::types::CharacterType;
 use mlod_sys as sys;
 use sys::Sized32;
 
@@ -65,6 +66,8 @@ pub struct Character {
     pub radius: f32,
     pub lod_bias: f32,
     pub flags: u32,
+    /// Index into the context's types (Context::for_types); 0 for a one-type context.
+    pub type_index: u32,
 }
 
 impl Character {
@@ -78,6 +81,7 @@ impl Character {
         d.radius = self.radius;
         d.lod_bias = self.lod_bias;
         d.flags = self.flags;
+        d.r#type = self.type_index;
         d
     }
 
@@ -91,6 +95,7 @@ impl Character {
             radius: d.radius,
             lod_bias: d.lod_bias,
             flags: d.flags,
+            type_index: d.r#type,
         }
     }
 }
@@ -117,14 +122,33 @@ pub struct Context<'a> {
     raw: NonNull<sys::mlod_context>,
     info: ContextInfo,
     scratch: Scratch,
-    _asset: PhantomData<&'a Asset>,
+    _borrows: PhantomData<&'a ()>, // the asset or the types it reads
 }
 
 unsafe impl<'a> Send for Context<'a> {}
 unsafe impl<'a> Sync for Context<'a> {}
 
 impl<'a> Context<'a> {
-    /// A crowd context of `asset` (builds every layer; the asset is borrowed for its life).
+    /// A crowd over character types built once (cheap; the types are borrowed for its life
+    /// and may serve other contexts at the same time). `options.level_counts` must be zero:
+    /// the types hold them.
+    pub fn for_types(types: &[&'a CharacterType<'_>], options: &ContextOptions) -> Result<Context<'a>> {
+        if types.is_empty() || types.len() > u32::MAX as usize {
+            return Err(Error { kind: ErrorKind::InvalidArgument, call: "mlod_context_create_for_types",
+                               message: format!("{} types: expected 1 or more", types.len()) });
+        }
+        let raws: Vec<*const sys::mlod_character_type> = types.iter().map(|t| t.raw() as *const _).collect();
+        let desc = options.to_c();
+        let mut raw = std::ptr::null_mut();
+        check("mlod_context_create_for_types", || unsafe {
+            sys::mlod_context_create_for_types(raws.as_ptr(), raws.len() as u32, &desc, sys::MLOD_HEADER_VERSION,
+                                               &mut raw)
+        })?;
+        Context::wrap(NonNull::new(raw).expect("mlod_context_create_for_types returned MLOD_OK and no context"))
+    }
+
+    /// A one-type crowd context of `asset` (builds every layer; the asset is borrowed for its
+    /// life). Deprecated in mlod.h: CharacterType::new once, then Context::for_types.
     pub fn new(asset: &'a Asset, options: &ContextOptions) -> Result<Context<'a>> {
         let desc = options.to_c();
         let mut raw = std::ptr::null_mut();
@@ -135,7 +159,7 @@ impl<'a> Context<'a> {
     }
 
     fn wrap(raw: NonNull<sys::mlod_context>) -> Result<Context<'a>> {
-        let mut ctx = Context { raw, info: ContextInfo::init(), scratch: Scratch(Vec::new()), _asset: PhantomData };
+        let mut ctx = Context { raw, info: ContextInfo::init(), scratch: Scratch(Vec::new()), _borrows: PhantomData };
         check("mlod_context_get_info", || unsafe { sys::mlod_context_get_info(raw.as_ptr(), &mut ctx.info) })?;
         ctx.scratch = ctx.new_scratch();
         Ok(ctx)

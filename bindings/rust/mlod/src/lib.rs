@@ -6,7 +6,9 @@
 //!
 //! ```no_run
 //! let asset = mlod::Asset::load("samples/assets/cesium-man/CesiumMan.glb")?;
-//! let mut crowd = mlod::Context::new(&asset, &mlod::ContextOptions { max_characters: 100, ..Default::default() })?;
+//! let kind = mlod::CharacterType::new(&asset, [0, 0, 0])?; // every layer, built once
+//! let options = mlod::ContextOptions { max_characters: 100, ..Default::default() };
+//! let mut crowd = mlod::Context::for_types(&[&kind], &options)?; // cheap: any number of them
 //! let ids: Vec<_> = (0..100)
 //!     .map(|i| crowd.spawn(&mlod::Character { position: [1.0 + 2.0 * i as f32, 0.0, 0.0], ..Default::default() }))
 //!     .collect::<Result<_, _>>()?;
@@ -20,6 +22,7 @@ mod asset;
 mod context;
 mod error;
 mod layers;
+mod types;
 
 pub use asset::{Asset, AssetInfo};
 pub use context::{Character, CharacterId, CharacterLod, Context, ContextInfo, ContextOptions, Frame, FrameStats,
@@ -27,6 +30,7 @@ pub use context::{Character, CharacterId, CharacterLod, Context, ContextInfo, Co
 pub use error::{Error, ErrorKind, Result};
 pub use layers::{MeshLod, MeshLodInfo, MeshState, MeshStateLevel, MotionLod, ReducedSkeleton, SkeletonLod};
 pub use mlod_sys as sys;
+pub use types::{CharacterType, CharacterTypeInfo};
 
 /// The linked library's version (sys::MLOD_HEADER_VERSION layout).
 pub fn library_version() -> u32 {

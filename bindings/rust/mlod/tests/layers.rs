@@ -2,7 +2,7 @@
 mod common;
 
 use common::cesium;
-use mlod::{Asset, Character, Context, ContextOptions, ErrorKind, Frame, MeshLod, MotionLod, SkeletonLod};
+use mlod::{Asset, Character, CharacterType, Context, ContextOptions, ErrorKind, Frame, MeshLod, MotionLod, SkeletonLod};
 
 #[test]
 fn skeleton_mesh_and_motion_layers() {
@@ -68,4 +68,29 @@ fn palettes(threads: u32) -> Vec<f32> {
 #[test]
 fn parallel_ranges_equal_one_range() {
     assert_eq!(palettes(1), palettes(4));
+}
+
+#[test]
+fn mixed_types_share_one_crowd() {
+    let asset = Asset::load(cesium()).unwrap();
+    let fine = CharacterType::new(&asset, [0, 0, 0]).unwrap();
+    let coarse = CharacterType::new(&asset, [2, 2, 2]).unwrap();
+    assert_eq!(coarse.info().level_count, [2, 2, 2]);
+    let mut crowd = Context::for_types(&[&fine, &coarse], &ContextOptions { max_characters: 4, ..Default::default() })
+        .unwrap();
+    assert_eq!(crowd.info().type_count, 2);
+    let far = [200.0, 0.0, 0.0];
+    let a = crowd.spawn(&Character { position: far, ..Default::default() }).unwrap();
+    let b = crowd.spawn(&Character { position: far, type_index: 1, ..Default::default() }).unwrap();
+    crowd.begin_frame(&Frame { dt: 0.1, ..Default::default() }).unwrap();
+    crowd.update_all().unwrap();
+    assert_eq!(crowd.lod(a).unwrap().level, [3, 3, 3]);
+    assert_eq!(crowd.lod(b).unwrap().level, [1, 1, 1]);
+    assert_eq!(crowd.get(b).unwrap().type_index, 1);
+    let err = crowd.spawn(&Character { type_index: 2, ..Default::default() }).unwrap_err();
+    assert_eq!(err.kind, ErrorKind::InvalidArgument);
+    assert_eq!(Context::for_types(&[], &ContextOptions::default()).err().unwrap().kind, ErrorKind::InvalidArgument);
+    let mut positions = vec![0f32; 3 * fine.info().vertex_buffer_size as usize];
+    fine.vertex_positions(&mut positions).unwrap();
+    assert!(positions.iter().any(|p| *p != 0.0));
 }

@@ -26,7 +26,9 @@ fn declared_structs_match_the_library() {
     for (name, size, fields) in mlod::sys::layouts() {
         let library_size = *sizes.get(name).unwrap_or_else(|| panic!("the library has no struct {}", name));
         let library_fields = &offsets[name];
-        let declared: Vec<(String, usize)> = fields.iter().map(|(f, o)| (f.to_string(), *o)).collect();
+        // a C field named like a Rust keyword is declared as a raw identifier (r#type)
+        let declared: Vec<(String, usize)> =
+            fields.iter().map(|(f, o)| (f.trim_start_matches("r#").to_string(), *o)).collect();
         assert!(declared.len() <= library_fields.len(), "{} declares more fields than the library has", name);
         assert_eq!(&declared[..], &library_fields[..declared.len()], "fields of {}", name);
         if declared.len() == library_fields.len() {

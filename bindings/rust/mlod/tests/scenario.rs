@@ -3,14 +3,20 @@
 mod common;
 
 use common::{cesium, env, fnv1a64, FNV_OFFSET};
-use mlod::{Asset, Character, Context, ContextOptions, ErrorKind, Frame};
+use mlod::{Asset, Character, CharacterType, Context, ContextOptions, ErrorKind, Frame};
 
 #[test]
 fn shared_scenario_hash_equals_host_c() {
+    let asset = Asset::load(cesium()).unwrap();
+    let kind = CharacterType::new(&asset, [0, 0, 0]).unwrap();
+    let options = ContextOptions { max_characters: 100, ..Default::default() };
+    run_scenario(Context::for_types(&[&kind], &options).unwrap()); // type, then context
+    run_scenario(Context::new(&asset, &options).unwrap()); // the deprecated one-call context
+}
+
+fn run_scenario(mut crowd: Context<'_>) {
     let want = std::fs::read_to_string(env("MLOD_SCENARIO_CHECKSUM")).unwrap();
     let want: Vec<&str> = want.split_whitespace().collect();
-    let asset = Asset::load(cesium()).unwrap();
-    let mut crowd = Context::new(&asset, &ContextOptions { max_characters: 100, ..Default::default() }).unwrap();
     let ids: Vec<_> = (0..100)
         .map(|i| {
             crowd.spawn(&Character { position: [1.0 + 2.0 * i as f32, 0.0, 0.0], time: i as f32 / 64.0,

@@ -1,0 +1,57 @@
+"""A character type (mlod_character_type): every layer of an asset, built once, shared by
+any number of contexts (Context.for_types)."""
+import ctypes
+from typing import Dict, Optional, Sequence
+
+import numpy as np
+
+from . import _abi
+from .library import Handle
+from .mesh import MeshOptions
+
+
+def vertex_buffer_arrays(n: int) -> Dict[str, np.ndarray]:
+    return {"positions": np.zeros((n, 3), np.float32), "normals": np.zeros((n, 3), np.float32),
+            "uv0": np.zeros((n, 2), np.float32), "joints": np.zeros((n, 4), np.uint16),
+            "weights": np.zeros((n, 4), np.float32)}
+
+
+class CharacterType(Handle):
+    """Immutable and shareable by threads; keeps its asset alive."""
+    _destroy = "mlod_character_type_destroy"
+
+    @classmethod
+    def _create(cls, asset, level_counts: Sequence[int] = (0, 0, 0),
+                mesh: Optional[MeshOptions] = None) -> "CharacterType":
+        lib = asset._lib
+        if len(level_counts) != _abi.LAYER_COUNT:
+            raise ValueError("level_counts: expected %d values, got %d" % (_abi.LAYER_COUNT, len(level_counts)))
+        desc = _abi.new(_abi.CharacterTypeDesc, logger=lib.logger())
+        desc.level_count[:] = [int(n) for n in level_counts]
+        mesh_desc = mesh.to_c(lib) if mesh is not None else None
+        if mesh_desc is not None:
+            desc.mesh = ctypes.pointer(mesh_desc)
+        handle = ctypes.c_void_p()
+        lib.call("mlod_character_type_create", asset._handle, ctypes.byref(desc), _abi.HEADER_VERSION,
+                 ctypes.byref(handle))
+        t = cls(lib, handle, asset)
+        info = _abi.new(_abi.CharacterTypeInfo)
+        lib.call("mlod_character_type_get_info", handle, ctypes.byref(info))
+        t.info = _abi.as_dict(info)
+        return t
+
+    @property
+    def joint_count(self) -> int:
+        return self.info["joint_count"]
+
+    @property
+    def vertex_buffer_size(self) -> int:
+        return self.info["vertex_buffer_size"]
+
+    def vertex_buffer(self) -> Dict[str, np.ndarray]:
+        """The vertex buffer every index buffer of this type's characters refers to."""
+        out = vertex_buffer_arrays(self.vertex_buffer_size)
+        self._lib.call("mlod_character_type_get_vertex_buffer", self._handle, out["positions"].ctypes.data,
+                       out["normals"].ctypes.data, out["uv0"].ctypes.data, out["joints"].ctypes.data,
+                       out["weights"].ctypes.data, self.vertex_buffer_size)
+        return out

@@ -1,0 +1,62 @@
+"""Character types: built once, shared by contexts; mixed crowds; lifetimes."""
+import unittest
+
+import numpy as np
+
+from common import CESIUM, library, mlod
+
+
+class Types(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.asset = library().load_asset(CESIUM)
+        cls.fine = cls.asset.create_character_type()
+        cls.coarse = cls.asset.create_character_type(level_counts=(2, 2, 2))
+
+    @classmethod
+    def tearDownClass(cls):
+        cls.asset.close()
+
+    def test_type_info_and_vertex_buffer(self):
+        self.assertEqual(self.fine.joint_count, 19)
+        self.assertEqual(self.fine.info["level_count"], (4, 4, 4))
+        self.assertEqual(self.coarse.info["level_count"], (2, 2, 2))
+        vb = self.fine.vertex_buffer()
+        self.assertEqual(vb["positions"].shape, (self.fine.vertex_buffer_size, 3))
+        self.assertTrue(np.allclose(vb["weights"].sum(axis=1), 1.0, atol=1e-5))
+
+    def test_contexts_share_a_type_and_mix_types(self):
+        with mlod.Context.for_types([self.fine, self.coarse], max_characters=4) as crowd, \
+                mlod.Context.for_types([self.fine], max_characters=2) as other:
+            self.assertEqual(crowd.info["type_count"], 2)
+            a = crowd.spawn(position=(200.0, 0.0, 0.0), type=0)
+            b = crowd.spawn(position=(200.0, 0.0, 0.0), type=1)
+            c = other.spawn(position=(200.0, 0.0, 0.0))
+            for ctx in (crowd, other):
+                ctx.begin_frame(eye=(0.0, 0.0, 0.0), dt=0.1)
+                ctx.update()
+            self.assertEqual(crowd.lod(a)["level"], (3, 3, 3))  # coarsest of 4 levels
+            self.assertEqual(crowd.lod(b)["level"], (1, 1, 1))  # coarsest of 2
+            self.assertEqual(crowd.get(b)["type"], 1)
+            self.assertTrue((crowd.palette(a) == other.palette(c)).all())
+            self.assertTrue((crowd.indices(a) == other.indices(c)).all())
+            with self.assertRaises(mlod.Error) as caught:
+                crowd.spawn(type=2)
+            self.assertEqual(caught.exception.code, mlod.Result.INVALID_ARGUMENT)
+        with self.assertRaises(TypeError):
+            mlod.Context.for_types([self.asset])
+        with self.assertRaises(mlod.Error):  # build fields belong to the type
+            mlod.Context.for_types([self.fine], ranges=[(10, 5), (5, 80), (10, 100)])
+
+    def test_closing_a_type_closes_its_contexts_first(self):
+        kind = self.asset.create_character_type()
+        other = self.asset.create_character_type()
+        crowd = mlod.Context.for_types([kind, other], max_characters=1)
+        other.close()
+        self.assertTrue(crowd.closed)
+        self.assertFalse(kind.closed)
+        kind.close()
+
+
+if __name__ == "__main__":
+    unittest.main()
