@@ -17,7 +17,7 @@ with .code (a Result) and the library's message. docs/bindings.md has the rules.
 """
 from ._abi import (ALL_CLIPS, HEADER_VERSION, AssetFlags, Budget, CharacterFlags, Eligibility, Isa, Label,
                    Layer, MeshCost, MeshMode, Metric, MotionCost, RecordStatus, SampleFlags)
-from .asset import Asset, load_asset
+from .asset import Asset, create_asset, load_asset
 from .character_type import CharacterType
 from .context import Context, Skinned
 from .errors import Error, LibraryNotFoundError, Result
@@ -30,4 +30,4 @@ __version__ = "0.1.0"
 __all__ = ["ALL_CLIPS", "HEADER_VERSION", "Asset", "AssetFlags", "Budget", "CharacterFlags", "CharacterType", "Context", "Eligibility",
            "Error", "Isa", "Label", "Layer", "Library", "LibraryNotFoundError", "MeshCost", "MeshLod", "MeshMode",
            "MeshOptions", "MeshState", "Metric", "MotionCost", "MotionLod", "RecordStatus", "ReducedSkeleton", "Result",
-           "SampleFlags", "SkeletonLod", "Skinned", "candidates", "default_library", "load_asset"]
+           "SampleFlags", "SkeletonLod", "Skinned", "candidates", "create_asset", "default_library", "load_asset"]

@@ -207,6 +207,7 @@ SIGNATURES = {
     "mlod_get_version": (u32, []),
     "mlod_result_string": (cp, [R]),
     "mlod_asset_load": (R, [P(AssetLoadDesc), u32, P(vp)]),
+    "mlod_asset_create": (R, [P(AssetCreateDesc), u32, P(vp)]),
     "mlod_asset_destroy": (R, [vp]),
     "mlod_asset_get_info": (R, [vp, P(AssetInfo)]),
     "mlod_asset_get_joint_name": (R, [vp, u32, P(cp)]),

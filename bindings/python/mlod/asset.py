@@ -1,12 +1,24 @@
 """An immutable character asset (mlod_asset) and its queries."""
 import ctypes
 import os
-from typing import Any, Dict, Optional
+from typing import Any, Dict, Optional, Sequence
 
 import numpy as np
 
 from . import _abi
 from ._buffers import output
+
+
+def _input(value, dtype, shape, name):
+    """`value` as a C-contiguous array of `dtype` with `shape` (None: any size there)."""
+    a = np.ascontiguousarray(value, dtype=dtype)
+    if a.ndim != len(shape) or any(want is not None and have != want for have, want in zip(a.shape, shape)):
+        raise ValueError("%s: shape %s, expected %s" % (name, a.shape, tuple("n" if s is None else s for s in shape)))
+    return a
+
+
+def _ptr(a):
+    return None if a is None else a.ctypes.data
 from .library import Handle, Library, default_library
 
 
@@ -19,6 +31,57 @@ class Asset(Handle):
         desc = _abi.new(_abi.AssetLoadDesc, path=os.fsencode(path), resample_rate=resample_rate, logger=lib.logger())
         handle = ctypes.c_void_p()
         lib.call("mlod_asset_load", ctypes.byref(desc), _abi.HEADER_VERSION, ctypes.byref(handle))
+        asset = cls(lib, handle)
+        asset.info = asset._info()
+        return asset
+
+    @classmethod
+    def _create(cls, lib: Library, joint_parents, bind_pose, joint_names=None, inverse_bind_matrices=None,
+                positions=None, normals=None, uv0=None, joints=None, weights=None, indices=None,
+                clips: Sequence[Dict[str, Any]] = ()) -> "Asset":
+        parents = _input(joint_parents, np.int32, (None,), "joint_parents")
+        n = len(parents)
+        keep = [parents, _input(bind_pose, np.float32, (n, 10), "bind_pose")]
+        desc = _abi.new(_abi.AssetCreateDesc, joint_count=n, joint_parents=_ptr(keep[0]), bind_pose=_ptr(keep[1]),
+                        logger=lib.logger())
+        if joint_names is not None:
+            if len(joint_names) != n:
+                raise ValueError("joint_names: %d names for %d joints" % (len(joint_names), n))
+            names = (ctypes.c_char_p * n)(*[name.encode() for name in joint_names])
+            keep.append(names)
+            desc.joint_names = ctypes.cast(names, ctypes.c_void_p)
+        if inverse_bind_matrices is not None:
+            keep.append(_input(inverse_bind_matrices, np.float32, (n, 4, 4), "inverse_bind_matrices"))
+            desc.inverse_bind_matrices = _ptr(keep[-1])
+        if positions is not None:
+            p = _input(positions, np.float32, (None, 3), "positions")
+            v = len(p)
+            j = _input(joints, np.uint16, (v, None), "joints")
+            w = _input(weights, np.float32, j.shape, "weights")
+            i = _input(indices, np.uint32, (None,), "indices") if np.ndim(indices) == 1 else \
+                _input(indices, np.uint32, (None, 3), "indices").reshape(-1)
+            keep += [p, j, w, i]
+            desc.vertex_count, desc.influences_per_vertex = v, j.shape[1]
+            desc.positions, desc.joints, desc.weights = _ptr(p), _ptr(j), _ptr(w)
+            desc.indices, desc.index_count = _ptr(i), len(i)
+            if normals is not None:
+                keep.append(_input(normals, np.float32, (v, 3), "normals"))
+                desc.normals = _ptr(keep[-1])
+            if uv0 is not None:
+                keep.append(_input(uv0, np.float32, (v, 2), "uv0"))
+                desc.uv0 = _ptr(keep[-1])
+        clip_array = (_abi.ClipData * max(1, len(clips)))()
+        for c, clip in enumerate(clips):
+            keys = _input(clip["keys"], np.float32, (None, n, 10), "clips[%d].keys" % c)
+            name = str(clip.get("name", "")).encode()
+            keep += [keys, name]
+            clip_array[c] = _abi.ClipData(name, len(keys), float(clip["sample_rate"]),
+                                          float(clip.get("first_key_time", 0.0)), float(clip.get("duration", 0.0)),
+                                          _ptr(keys))
+        desc.clips, desc.clip_count = ctypes.cast(clip_array, ctypes.c_void_p), len(clips)
+        handle = ctypes.c_void_p()
+        lib.call("mlod_asset_create", ctypes.byref(desc), _abi.HEADER_VERSION, ctypes.byref(handle))
+        del keep  # the library copied every array
         asset = cls(lib, handle)
         asset.info = asset._info()
         return asset
@@ -142,3 +205,13 @@ class Asset(Handle):
 def load_asset(path, resample_rate: float = 0.0, library: Optional[Library] = None) -> Asset:
     """Load a .gltf, .glb or .bvh file with `library` (default: the default search)."""
     return Asset._load(library or default_library(), path, resample_rate)
+
+
+def create_asset(joint_parents, bind_pose, library: Optional[Library] = None, **arrays) -> Asset:
+    """An asset from host arrays (mlod_asset_create), validated like a loaded file.
+    joint_parents (J,) int32, -1 for roots; bind_pose (J, 10): t xyz, r xyzw, s xyz;
+    optional joint_names, inverse_bind_matrices (J, 4, 4) [joint][column][row]; a mesh:
+    positions (V, 3), joints and weights (V, K) with K in 1..8, indices (3T,) or (T, 3),
+    normals / uv0 optional; clips: dicts with keys (K, J, 10), sample_rate, and optional
+    name, first_key_time, duration. Arrays are converted to the C types and copied."""
+    return Asset._create(library or default_library(), joint_parents, bind_pose, **arrays)

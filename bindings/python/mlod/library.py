@@ -92,6 +92,11 @@ class Library:
         from .asset import Asset
         return Asset._load(self, path, resample_rate)
 
+    def create_asset(self, joint_parents, bind_pose, **arrays):
+        """An asset from host arrays (mlod_asset_create); see mlod.asset.create_asset."""
+        from .asset import Asset
+        return Asset._create(self, joint_parents, bind_pose, **arrays)
+
 
 _default: Optional[Library] = None
 

@@ -31,6 +31,32 @@ class Layers(unittest.TestCase):
             a.find_clip("no such clip")
         self.assertEqual(caught.exception.code, mlod.Result.NOT_FOUND)
 
+    def test_asset_from_host_arrays(self):
+        a = self.asset
+        clip = {"name": "walk", "keys": a.clip_keys(0), "sample_rate": a.clip_info(0)["sample_rate"],
+                "first_key_time": a.clip_info(0)["first_key_time"], "duration": a.clip_info(0)["duration"]}
+        with library().create_asset(a.joint_parents(), a.bind_pose(), joint_names=[a.joint_name(j) for j in
+                                    range(a.joint_count)], inverse_bind_matrices=a.inverse_bind_matrices(),
+                                    positions=a.mesh_positions(), normals=a.mesh_normals(), uv0=a.mesh_uv0(),
+                                    joints=a.mesh_joints(), weights=a.mesh_weights(),
+                                    indices=a.mesh_indices().reshape(-1, 3), clips=[clip]) as copy:
+            self.assertEqual(copy.info["triangle_count"], 4672)
+            self.assertEqual(copy.find_clip("walk"), 0)
+            self.assertEqual(copy.joint_name(3), a.joint_name(3))
+            self.assertTrue((copy.mesh_positions() == a.mesh_positions()).all())
+            self.assertTrue((copy.mesh_indices() == a.mesh_indices()).all())
+        bad_parents = a.joint_parents().copy()
+        bad_parents[1] = 5  # a parent after its child
+        with self.assertRaises(mlod.Error) as caught:
+            library().create_asset(bad_parents, a.bind_pose())
+        self.assertEqual(caught.exception.code, mlod.Result.INVALID_DATA)
+        self.assertIn("host data", caught.exception.message)
+        with self.assertRaisesRegex(ValueError, "bind_pose: shape"):
+            library().create_asset(a.joint_parents(), a.bind_pose()[:3])
+        with self.assertRaisesRegex(ValueError, "weights: shape"):
+            library().create_asset(a.joint_parents(), a.bind_pose(), positions=a.mesh_positions(),
+                                   joints=a.mesh_joints(), weights=a.mesh_weights()[:10], indices=a.mesh_indices())
+
     def test_skeleton_layer(self):
         with self.asset.create_skeleton_lod() as lod, lod.create_reduced() as reduced:
             labels = lod.labels()
