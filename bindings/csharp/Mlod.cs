@@ -47,6 +47,7 @@ namespace Mlod
         public const uint VersionMajor = 0, VersionMinor = 1, VersionPatch = 0;
         public const uint HeaderVersion = (VersionMajor << 22) | (VersionMinor << 12) | VersionPatch;
         public const int LayerCount = 3;
+        public const uint LodDistance = 0, LodScreenSize = 1; // mlod_lod_metric (MLOD_LOD_*)
 
         [UnmanagedFunctionPointer(CallingConvention.Cdecl)]
         public delegate void LogFn(int level, IntPtr message, IntPtr userData);

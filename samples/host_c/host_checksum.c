@@ -1,5 +1,6 @@
 /* --checksum FILE: the bindings' shared scenario (docs/bindings.md, "The shared scenario"),
- * whose hash every binding's test compares with this one. 100 characters at x = 1 + 2 i m,
+ * whose hash every binding's test compares with this one. The distance metric, with every
+ * other desc field at its default; 100 characters at x = 1 + 2 i m,
  * playback time i / 64 s; 60 frames of dt 1/64 s seen from (0, 1.5, 0); then character 30's (61 m)
  * index buffer (uint32) and CPU-skinned positions (the whole vertex buffer, zeroed first,
  * stride 12) hashed with FNV-1a 64 over their little-endian bytes, indices first.
@@ -37,6 +38,7 @@ int host_write_checksum(const mlod_asset* asset, mlod_logger logger, const char*
     FILE* out;
     MLOD_INIT(&desc);
     desc.max_characters = SCENARIO_CHARACTERS;
+    desc.metric = MLOD_LOD_DISTANCE; /* explicit: the default metric may change between versions */
     desc.logger = logger;
     if (mlod_context_create(asset, &desc, MLOD_HEADER_VERSION, &ctx) != MLOD_OK) goto fail;
     MLOD_INIT(&info);

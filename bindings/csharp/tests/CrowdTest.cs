@@ -36,7 +36,7 @@ public sealed class CrowdBehaviour : MonoBehaviour, IDisposable
     {
         asset = new Asset(AssetPath);
         kind = new CharacterType(asset);
-        crowd = new Context(new[] { kind }, new ContextOptions { MaxCharacters = (uint)Characters });
+        crowd = new Context(new[] { kind }, new ContextOptions { MaxCharacters = (uint)Characters, Metric = Native.LodDistance });
         ids = new ulong[Characters];
         meshRecords = new uint[Characters];
         for (int i = 0; i < Characters; ++i)

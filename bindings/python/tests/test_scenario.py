@@ -10,7 +10,7 @@ from common import CESIUM, fnv1a64, library, mlod
 
 
 def run_scenario(make_context):
-    with make_context(max_characters=100) as crowd:
+    with make_context(max_characters=100, metric=mlod.Metric.DISTANCE) as crowd:
         ids = [crowd.spawn(position=(1.0 + 2.0 * i, 0.0, 0.0), time=i / 64.0) for i in range(100)]
         for _ in range(60):
             crowd.begin_frame(eye=(0.0, 1.5, 0.0), dt=1.0 / 64.0)

@@ -9,7 +9,7 @@ use mlod::{Asset, Character, CharacterType, Context, ContextOptions, ErrorKind, 
 fn shared_scenario_hash_equals_host_c() {
     let asset = Asset::load(cesium()).unwrap();
     let kind = CharacterType::new(&asset, [0, 0, 0]).unwrap();
-    let options = ContextOptions { max_characters: 100, ..Default::default() };
+    let options = ContextOptions { max_characters: 100, metric: mlod::sys::MLOD_LOD_DISTANCE, ..Default::default() };
     run_scenario(Context::for_types(&[&kind], &options).unwrap()); // type, then context
     run_scenario(Context::new(&asset, &options).unwrap()); // the deprecated one-call context
 }
