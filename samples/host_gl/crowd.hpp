@@ -1,0 +1,85 @@
+// The host's crowd: mlod contexts (one per character type), the characters, and what one
+// frame hands the GPU: every character's palette, in one texture buffer, and its index
+// buffer (a shared level's, uploaded once per type and level, or its own in incremental
+// mode, re-uploaded when its mesh changed).
+#pragma once
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <mlod/mlod.h>
+
+#include "gpu_mesh.hpp"
+#include "materials.hpp"
+#include "math3d.hpp"
+#include "renderer.hpp"
+
+struct CharacterType {
+    std::string path;
+    const mlod_asset* asset = nullptr;  // outlives every crowd
+    MaterialSet materials;
+    uint32_t clip = 0;
+};
+
+struct CrowdOptions {
+    uint32_t max_characters = 1024;
+    bool full_detail = false;  // every layer held at level 0 (the reference)
+    bool incremental = false;  // MLOD_CROWD_MESH_INCREMENTAL
+    uint32_t jobs = 4;         // update_range calls per frame, as a job system would split them
+};
+
+struct CrowdMember {
+    uint32_t type = 0;
+    mlod_character_id id = MLOD_CHARACTER_NONE;
+    M4 model;
+    uint32_t palette_base = 0;  // first matrix in the crowd's palette buffer
+    GLuint own_indices = 0;     // incremental mode
+    uint32_t index_count = 0;
+    uint32_t mesh_records = ~0u;
+    mlod_character_lod lod{};
+};
+
+class Crowd {
+public:
+    Crowd() = default;
+    Crowd(const Crowd&) = delete;
+    Crowd& operator=(const Crowd&) = delete;
+    ~Crowd();
+
+    bool create(const std::vector<CharacterType>& types, const CrowdOptions& options, std::string& error);
+    bool spawn(uint32_t type, const mlod_character_desc& desc, std::string& error);
+    // One frame: begin_frame, update_range in jobs, then the outputs the GPU needs.
+    bool frame(const mlod_frame_desc& desc, std::string& error);
+    // Every character; tint_by_level mixes in kLevelColors[mesh level].
+    void draw(Renderer& renderer, bool tint_by_level);
+    // Every character in one flat color (silhouette renders): color i + 1 encodes member i.
+    void drawIds(Renderer& renderer);
+
+    const std::vector<CrowdMember>& members() const { return members_; }
+    const GpuMesh& mesh(uint32_t type) const { return *types_[type].gpu; }
+    const mlod_context_info& info(uint32_t type) const { return types_[type].info; }
+    mlod_context* context(uint32_t type) const { return types_[type].context; }
+    uint32_t typeCount() const { return uint32_t(types_.size()); }
+    // Totals over every type's context.
+    mlod_frame_stats stats() const;
+
+private:
+    struct TypeState {
+        mlod_context* context = nullptr;
+        std::unique_ptr<GpuMesh> gpu;
+        mlod_context_info info{};
+    };
+    bool updateIndices(CrowdMember& m, std::string& error);
+    GLuint indexBufferOf(const CrowdMember& m) const;
+
+    CrowdOptions options_;
+    std::vector<TypeState> types_;
+    std::vector<CrowdMember> members_;
+    std::vector<float> palettes_;      // 16 floats per matrix, members' palettes back to back
+    std::vector<uint8_t> scratch_;     // update_range scratch (a job system keeps one per thread)
+    std::vector<uint32_t> indices_;    // staging for index uploads
+    bool first_frame_ = true;
+};
+
+// Level colors for tints and legends (level 0 first).
+extern const float kLevelColors[8][3];
