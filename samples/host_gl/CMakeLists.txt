@@ -12,7 +12,8 @@ endif()
 find_package(glfw3 3.3 QUIET)
 
 set(host_gl_sources main.cpp gl_api.cpp gl_headless.cpp bitmap_font.cpp image.cpp materials.cpp shaders.cpp
-    gpu_mesh.cpp renderer.cpp crowd.cpp scene.cpp picture_crowd.cpp tmp_stubs.cpp)
+    gpu_mesh.cpp renderer.cpp crowd.cpp scene.cpp silhouette.cpp strip_common.cpp
+    picture_crowd.cpp picture_lod_strip.cpp picture_error.cpp)
 if(glfw3_FOUND)
   list(APPEND host_gl_sources window_glfw.cpp)
 else()
@@ -29,4 +30,18 @@ endif()
 target_compile_definitions(mlod_host_gl PRIVATE MLOD_HOST_GL_ASSETS="${PROJECT_SOURCE_DIR}/samples/assets")
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   target_compile_options(mlod_host_gl PRIVATE -Wall -Wextra -Werror)
+endif()
+
+if(MLOD_BUILD_TESTS)
+  # Headless on llvmpipe, a few seconds: a small crowd rendered twice at full detail must
+  # cover pixels, have the asked size and match pixel for pixel (mlod's frames and the GPU
+  # path are deterministic; any shift is a bug).
+  add_test(NAME "host_gl: headless crowd renders deterministically"
+           COMMAND mlod_host_gl --check --identical --tolerance 0.5 --characters 40 --size 320x240)
+  set_tests_properties("host_gl: headless crowd renders deterministically" PROPERTIES
+    PASS_REGULAR_EXPRESSION "check passed" LABELS gl)
+  add_test(NAME "host_gl: missing asset" COMMAND mlod_host_gl --check --tolerance 1 ${PROJECT_SOURCE_DIR}/no/such.glb)
+  set_tests_properties("host_gl: missing asset" PROPERTIES PASS_REGULAR_EXPRESSION "no/such.glb: file not found")
+  add_test(NAME "host_gl: bad option" COMMAND mlod_host_gl --characters 0 --out x)
+  set_tests_properties("host_gl: bad option" PROPERTIES PASS_REGULAR_EXPRESSION "--characters takes 1..100000")
 endif()

@@ -36,7 +36,8 @@ bool Crowd::create(const std::vector<CharacterType>& types, const CrowdOptions& 
         mlod_context_get_info(s.context, &s.info);
         scratch = std::max<size_t>(scratch, s.info.scratch_size);
         s.gpu.reset(new GpuMesh);
-        if (!s.gpu->create(s.context, t.asset, t.materials, error)) {
+        VertexArrays vertices;
+        if (!readVertices(s.context, vertices, error) || !s.gpu->create(vertices, t.asset, t.materials, error)) {
             error = t.path + ": " + error;
             mlod_context_destroy(s.context);
             return false;

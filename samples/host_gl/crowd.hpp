@@ -60,6 +60,8 @@ public:
     const mlod_context_info& info(uint32_t type) const { return types_[type].info; }
     mlod_context* context(uint32_t type) const { return types_[type].context; }
     uint32_t typeCount() const { return uint32_t(types_.size()); }
+    // Member i's palette after the last frame (joint_count column-major matrices).
+    const float* palette(size_t member) const { return &palettes_[16 * size_t(members_[member].palette_base)]; }
     // Totals over every type's context.
     mlod_frame_stats stats() const;
 

@@ -21,27 +21,59 @@ GLuint uploadTexture(const MaterialImage& image) {
 }
 }  // namespace
 
-bool GpuMesh::create(const mlod_context* context, const mlod_asset* asset, const MaterialSet& materials,
-                     std::string& error) {
+void VertexArrays::resize(uint32_t n) {
+    count = n;
+    positions.assign(3 * size_t(n), 0.0f);
+    normals.assign(3 * size_t(n), 0.0f);
+    uv.assign(2 * size_t(n), 0.0f);
+    weights.assign(4 * size_t(n), 0.0f);
+    joints.assign(4 * size_t(n), 0);
+}
+
+bool readVertices(const mlod_context* context, VertexArrays& out, std::string& error) {
     mlod_context_info info;
     MLOD_INIT(&info);
+    mlod_result r = mlod_context_get_info(context, &info);
+    if (r == MLOD_OK) {
+        out.resize(info.vertex_buffer_size);
+        r = mlod_context_get_vertex_buffer(context, out.positions.data(), out.normals.data(), out.uv.data(),
+                                           out.joints.data(), out.weights.data(), out.count);
+    }
+    if (r != MLOD_OK) error = std::string("mlod_context_get_vertex_buffer: ") + mlod_result_string(r);
+    return r == MLOD_OK;
+}
+
+bool readVertices(const mlod_mesh_lod* lod, VertexArrays& out, std::string& error) {
+    mlod_mesh_lod_info info;
+    MLOD_INIT(&info);
+    mlod_result r = mlod_mesh_lod_get_info(lod, &info);
+    if (r == MLOD_OK) {
+        out.resize(info.vertex_count);
+        r = mlod_mesh_lod_get_positions(lod, out.positions.data(), out.count);
+    }
+    if (r == MLOD_OK) r = mlod_mesh_lod_get_joints(lod, 4, out.joints.data(), out.count);
+    if (r == MLOD_OK) r = mlod_mesh_lod_get_weights(lod, 4, out.weights.data(), out.count);
+    // Normals and uv0 are optional (MLOD_ERROR_NOT_FOUND leaves the zeros).
+    if (r == MLOD_OK && mlod_mesh_lod_get_normals(lod, out.normals.data(), out.count) != MLOD_OK)
+        std::fill(out.normals.begin(), out.normals.end(), 0.0f);
+    if (r == MLOD_OK) mlod_mesh_lod_get_uv0(lod, out.uv.data(), out.count);
+    if (r != MLOD_OK) error = std::string("mlod_mesh_lod vertex buffer: ") + mlod_result_string(r);
+    return r == MLOD_OK;
+}
+
+bool GpuMesh::create(const VertexArrays& vertices, const mlod_asset* asset, const MaterialSet& materials,
+                     std::string& error) {
     mlod_asset_info asset_info;
     MLOD_INIT(&asset_info);
-    if (mlod_context_get_info(context, &info) != MLOD_OK || mlod_asset_get_info(asset, &asset_info) != MLOD_OK) {
-        error = "cannot read the context's or the asset's info";
+    if (mlod_asset_get_info(asset, &asset_info) != MLOD_OK) {
+        error = "cannot read the asset's info";
         return false;
     }
-    const uint32_t n = info.vertex_buffer_size;
+    const uint32_t n = vertices.count;
     vertex_count_ = n;
-    // Non-interleaved blocks in one buffer: positions, normals, uv0, joints, weights.
-    std::vector<float> positions(3 * size_t(n)), normals(3 * size_t(n)), uv(2 * size_t(n)), weights(4 * size_t(n));
-    std::vector<uint16_t> joints(4 * size_t(n));
-    mlod_result r = mlod_context_get_vertex_buffer(context, positions.data(), normals.data(), uv.data(),
-                                                   joints.data(), weights.data(), n);
-    if (r != MLOD_OK) {
-        error = std::string("mlod_context_get_vertex_buffer: ") + mlod_result_string(r);
-        return false;
-    }
+    const std::vector<float>&positions = vertices.positions, &normals = vertices.normals, &uv = vertices.uv,
+                             &weights = vertices.weights;
+    const std::vector<uint16_t>& joints = vertices.joints;
     for (uint32_t v = 0; v < asset_info.vertex_count && v < n; ++v)
         for (int c = 0; c < 3; ++c) {
             const float p = positions[3 * size_t(v) + c];

@@ -15,6 +15,16 @@
 constexpr uint32_t kMaxMaterials = 16;       // u_base_color[] in the shader
 constexpr uint32_t kMaxTexturedMaterials = 4;  // samplers u_texture0..3
 
+// The build's vertex buffer in host memory (from a context or a mesh LoD).
+struct VertexArrays {
+    uint32_t count = 0;
+    std::vector<float> positions, normals, uv, weights;  // 3, 3, 2, 4 per vertex
+    std::vector<uint16_t> joints;                        // 4 per vertex
+    void resize(uint32_t n);
+};
+bool readVertices(const mlod_context* context, VertexArrays& out, std::string& error);
+bool readVertices(const mlod_mesh_lod* lod, VertexArrays& out, std::string& error);
+
 class GpuMesh {
 public:
     GpuMesh() = default;
@@ -22,9 +32,9 @@ public:
     GpuMesh& operator=(const GpuMesh&) = delete;
     ~GpuMesh();
 
-    // Uploads the context's vertex buffer; source vertices take their material from the
-    // asset's material ranges.
-    bool create(const mlod_context* context, const mlod_asset* asset, const MaterialSet& materials,
+    // Uploads the vertex buffer; source vertices take their material from the asset's
+    // material ranges.
+    bool create(const VertexArrays& vertices, const mlod_asset* asset, const MaterialSet& materials,
                 std::string& error);
 
     // Index buffer of shared level `level`: uploaded from `indices` on first use.

@@ -26,6 +26,7 @@ struct Options {
     bool incremental = false;
     bool window = false;
     bool check = false;
+    bool identical = false;  // --check with both crowds at full detail: must render the same
     float tolerance = 0;  // --check: the largest silhouette shift allowed, pixels
     int width = 320, height = 240;  // --check image size
 };
@@ -38,6 +39,7 @@ int usage() {
                  "                   error.png (headless)\n"
                  "  --check          render a small crowd at full detail and with LoD, print the measures,\n"
                  "                   fail when the silhouette shift exceeds --tolerance\n"
+                 "  --identical      with --check: both crowds at full detail (the renders must match)\n"
                  "  --window         a window with a free camera (needs a display and GLFW)\n"
                  "  ASSET            character types (default: the bundled CesiumMan, Wizard, RiggedFigure)\n");
     return 2;
@@ -70,6 +72,7 @@ bool parse(int argc, char** argv, Options& o) {
         } else if (a == "--incremental") o.incremental = true;
         else if (a == "--window") o.window = true;
         else if (a == "--check") o.check = true;
+        else if (a == "--identical") o.identical = true;
         else if (!a.empty() && a[0] == '-') {
             std::fprintf(stderr, "mlod_host_gl: unknown option %s\n", a.c_str());
             return false;
@@ -140,6 +143,7 @@ int main(int argc, char** argv) {
     }
     job.characters = o.characters;
     job.incremental = o.incremental;
+    job.lod = !o.identical;
     job.out_dir = o.out_dir;
 
     if (o.window) {
@@ -159,12 +163,13 @@ int main(int argc, char** argv) {
             if (!measureError(job, o.width, o.height, m, nullptr, error)) {
                 std::fprintf(stderr, "mlod_host_gl: %s\n", error.c_str());
             } else {
-                std::printf("check: %dx%d, %u characters; covered %.1f%% of the pixels; differing %.2f%%; "
+                std::printf("check%s: %dx%d, %u characters; covered %.1f%% of the pixels; differing %.2f%%; "
                             "largest silhouette shift %.1f px (tolerance %.1f px)\n",
-                            m.width, m.height, o.characters, 100 * m.covered_share, 100 * m.differing_share,
+                            o.identical ? " (full detail twice)" : "", m.width, m.height, o.characters, 100 * m.covered_share, 100 * m.differing_share,
                             m.max_silhouette_shift, double(o.tolerance));
                 const bool ok = m.width == o.width && m.height == o.height && m.covered_share > 0.01 &&
-                                m.max_silhouette_shift <= o.tolerance;
+                                m.max_silhouette_shift <= o.tolerance &&
+                                (!o.identical || (m.max_silhouette_shift == 0 && m.differing_share == 0));
                 std::printf("%s\n", ok ? "check passed" : "check FAILED");
                 status = ok ? 0 : 1;
             }
@@ -177,8 +182,6 @@ int main(int argc, char** argv) {
             };
             const Step steps[] = {{"crowd.png", writeCrowdPicture},
                                   {"lod_strip.png", writeLodStripPicture},
-                                  {"skeleton_strip.png", writeSkeletonStripPicture},
-                                  {"motion_strip.png", writeMotionStripPicture},
                                   {"error.png", writeErrorPicture}};
             status = 0;
             for (const Step& s : steps) {

@@ -12,6 +12,7 @@ struct PictureJob {
     std::string out_dir;
     uint32_t characters = 300;
     bool incremental = false;
+    bool lod = true;  // false: the error measure's "LoD" crowd is at full detail too
 };
 
 bool writeCrowdPicture(const PictureJob& job, std::string& error);      // crowd.png
