@@ -13,7 +13,8 @@ find_package(glfw3 3.3 QUIET)
 
 set(host_gl_sources main.cpp gl_api.cpp gl_headless.cpp bitmap_font.cpp image.cpp materials.cpp shaders.cpp
     gpu_mesh.cpp renderer.cpp crowd.cpp scene.cpp silhouette.cpp strip_common.cpp
-    picture_crowd.cpp picture_lod_strip.cpp picture_error.cpp)
+    picture_crowd.cpp picture_lod_strip.cpp picture_error.cpp
+    picture_skeleton_strip.cpp picture_motion_strip.cpp)
 if(glfw3_FOUND)
   list(APPEND host_gl_sources window_glfw.cpp)
 else()

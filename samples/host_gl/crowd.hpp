@@ -62,6 +62,8 @@ public:
     uint32_t typeCount() const { return uint32_t(types_.size()); }
     // Member i's palette after the last frame (joint_count column-major matrices).
     const float* palette(size_t member) const { return &palettes_[16 * size_t(members_[member].palette_base)]; }
+    // Member i's current index buffer.
+    GLuint indexBuffer(size_t member) const { return indexBufferOf(members_[member]); }
     // Totals over every type's context.
     mlod_frame_stats stats() const;
 

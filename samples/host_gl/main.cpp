@@ -182,7 +182,9 @@ int main(int argc, char** argv) {
             };
             const Step steps[] = {{"crowd.png", writeCrowdPicture},
                                   {"lod_strip.png", writeLodStripPicture},
-                                  {"error.png", writeErrorPicture}};
+                                  {"error.png", writeErrorPicture},
+                                  {"skeleton_strip.png", writeSkeletonStripPicture},
+                                  {"motion_strip.png", writeMotionStripPicture}};
             status = 0;
             for (const Step& s : steps) {
                 if (!s.write(job, error)) {

@@ -78,3 +78,32 @@ bool poseOneCharacter(const CharacterType& type, Crowd& crowd, uint32_t frames, 
     }
     return true;
 }
+
+std::vector<V3> jointPositions(const float* palette, const std::vector<float>& inverse_bind, uint32_t joints) {
+    std::vector<V3> out(joints);
+    for (uint32_t j = 0; j < joints; ++j) {
+        M4 p, ibm;
+        std::copy(palette + 16 * size_t(j), palette + 16 * size_t(j) + 16, p.m);
+        std::copy(inverse_bind.begin() + 16 * size_t(j), inverse_bind.begin() + 16 * size_t(j) + 16, ibm.m);
+        const M4 model = p * inverse(ibm);
+        out[j] = v3(model.m[12], model.m[13], model.m[14]);
+    }
+    return out;
+}
+
+bool readSkeleton(const mlod_asset* asset, std::vector<float>& inverse_bind, std::vector<int32_t>& parents,
+                  std::string& error) {
+    mlod_asset_info info;
+    MLOD_INIT(&info);
+    mlod_result r = mlod_asset_get_info(asset, &info);
+    if (r == MLOD_OK) {
+        inverse_bind.resize(16 * size_t(info.joint_count));
+        parents.resize(info.joint_count);
+        r = mlod_asset_get_inverse_bind_matrices(asset, inverse_bind.data(), info.joint_count);
+    }
+    if (r == MLOD_OK) r = mlod_asset_get_joint_parents(asset, parents.data(), info.joint_count);
+    if (r != MLOD_OK) error = std::string("reading the skeleton: ") + mlod_result_string(r);
+    return r == MLOD_OK;
+}
+
+std::string fileName(const std::string& path) { return path.substr(path.find_last_of('/') + 1); }

@@ -22,3 +22,13 @@ Image composeStrip(const std::vector<Image>& panels, const std::vector<std::stri
 
 // A full-detail crowd of one character of `type` at the origin (yaw 0), run `frames` frames.
 bool poseOneCharacter(const CharacterType& type, Crowd& crowd, uint32_t frames, std::string& error);
+
+// Model-space joint positions from a palette: palette[j] * inverse(inverse_bind[j]), the
+// translation (inverse_bind: the asset's, 16 floats per joint).
+std::vector<V3> jointPositions(const float* palette, const std::vector<float>& inverse_bind, uint32_t joints);
+
+// The asset's inverse bind matrices and parents.
+bool readSkeleton(const mlod_asset* asset, std::vector<float>& inverse_bind, std::vector<int32_t>& parents,
+                  std::string& error);
+
+std::string fileName(const std::string& path);
