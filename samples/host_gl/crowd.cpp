@@ -16,63 +16,80 @@ void MLOD_CALL logToStderr(mlod_log_level level, const char* message, void*) {
 std::string failed(const char* call, mlod_result r) { return std::string(call) + ": " + mlod_result_string(r); }
 }  // namespace
 
+bool buildTypes(std::vector<CharacterType>& types, std::string& error) {
+    for (CharacterType& t : types) {
+        mlod_character_type_desc desc;
+        MLOD_INIT(&desc);
+        desc.logger.log = logToStderr;
+        mlod_character_type* built = nullptr;
+        mlod_result r = mlod_character_type_create(t.asset, &desc, MLOD_HEADER_VERSION, &built);
+        if (r != MLOD_OK) {
+            error = t.path + ": " + failed("mlod_character_type_create", r);
+            return false;
+        }
+        t.built.reset(built, [](mlod_character_type* p) { mlod_character_type_destroy(p); });
+        MLOD_INIT(&t.info);
+        mlod_character_type_get_info(built, &t.info);
+        VertexArrays vertices;
+        t.gpu = std::make_shared<GpuMesh>();
+        if (!readVertices(built, vertices, error) || !t.gpu->create(vertices, t.asset, t.materials, error)) {
+            error = t.path + ": " + error;
+            return false;
+        }
+    }
+    return true;
+}
+
 bool Crowd::create(const std::vector<CharacterType>& types, const CrowdOptions& options, std::string& error) {
     options_ = options;
-    size_t scratch = 0;
-    for (const CharacterType& t : types) {
-        TypeState s;
-        mlod_context_desc desc;
-        MLOD_INIT(&desc);
-        desc.max_characters = options.max_characters;
-        desc.mesh_mode = options.incremental ? MLOD_CROWD_MESH_INCREMENTAL : MLOD_CROWD_MESH_SHARED_LEVELS;
-        desc.full_detail_layers = options.full_detail ? 0x7u : 0u;
-        desc.logger.log = logToStderr;
-        mlod_result r = mlod_context_create(t.asset, &desc, MLOD_HEADER_VERSION, &s.context);
-        if (r != MLOD_OK) {
-            error = t.path + ": " + failed("mlod_context_create", r);
-            return false;
-        }
-        MLOD_INIT(&s.info);
-        mlod_context_get_info(s.context, &s.info);
-        scratch = std::max<size_t>(scratch, s.info.scratch_size);
-        s.gpu.reset(new GpuMesh);
-        VertexArrays vertices;
-        if (!readVertices(s.context, vertices, error) || !s.gpu->create(vertices, t.asset, t.materials, error)) {
-            error = t.path + ": " + error;
-            mlod_context_destroy(s.context);
-            return false;
-        }
-        indices_.resize(std::max<size_t>(indices_.size(), s.info.max_index_count));
-        types_.push_back(std::move(s));
+    types_ = types;
+    std::vector<const mlod_character_type*> built;
+    for (const CharacterType& t : types) built.push_back(t.built.get());
+    mlod_context_desc desc;
+    MLOD_INIT(&desc);
+    desc.max_characters = options.max_characters;
+    desc.mesh_mode = options.incremental ? MLOD_CROWD_MESH_INCREMENTAL : MLOD_CROWD_MESH_SHARED_LEVELS;
+    desc.full_detail_layers = options.full_detail ? 0x7u : 0u;
+    desc.logger.log = logToStderr;
+    const mlod_result r =
+        mlod_context_create_for_types(built.data(), uint32_t(built.size()), &desc, MLOD_HEADER_VERSION, &context_);
+    if (r != MLOD_OK) {
+        error = failed("mlod_context_create_for_types", r);
+        return false;
     }
-    scratch_.resize(scratch);
+    MLOD_INIT(&info_);
+    mlod_context_get_info(context_, &info_);
+    scratch_.resize(info_.scratch_size);
+    indices_.resize(info_.max_index_count);
     return true;
 }
 
 bool Crowd::spawn(uint32_t type, const mlod_character_desc& desc, std::string& error) {
     CrowdMember m;
     m.type = type;
-    const mlod_result r = mlod_character_create(types_[type].context, &desc, &m.id);
+    mlod_character_desc d = desc;
+    d.type = type;
+    const mlod_result r = mlod_character_create(context_, &d, &m.id);
     if (r != MLOD_OK) {
         error = failed("mlod_character_create", r);
         return false;
     }
     m.model = modelMatrix(desc.position, desc.yaw);
     m.palette_base = uint32_t(palettes_.size() / 16);
-    palettes_.resize(palettes_.size() + 16 * size_t(types_[type].info.joint_count));
+    palettes_.resize(palettes_.size() + 16 * size_t(types_[type].info.joint_count));  // outside the frame
     MLOD_INIT(&m.lod);
     members_.push_back(m);
     return true;
 }
 
 bool Crowd::updateIndices(CrowdMember& m, std::string& error) {
-    TypeState& t = types_[m.type];
+    CharacterType& t = types_[m.type];
     if (!options_.incremental && t.gpu->hasLevel(m.lod.level[MLOD_LAYER_MESH])) {
         m.index_count = t.gpu->levelIndexCount(m.lod.level[MLOD_LAYER_MESH]);
         return true;
     }
     uint32_t count = 0;
-    const mlod_result r = mlod_character_write_indices(t.context, m.id, 4, indices_.data(),
+    const mlod_result r = mlod_character_write_indices(context_, m.id, 4, indices_.data(),
                                                        uint32_t(indices_.size()), &count);
     if (r != MLOD_OK) {
         error = failed("mlod_character_write_indices", r);
@@ -91,30 +108,27 @@ bool Crowd::updateIndices(CrowdMember& m, std::string& error) {
 }
 
 bool Crowd::frame(const mlod_frame_desc& desc, std::string& error) {
-    for (TypeState& t : types_) {
-        mlod_result r = mlod_context_begin_frame(t.context, &desc);
+    mlod_result r = mlod_context_begin_frame(context_, &desc);
+    if (r != MLOD_OK) {
+        error = failed("mlod_context_begin_frame", r);
+        return false;
+    }
+    // Disjoint slot ranges, as jobs on an engine's job system would run them (here one
+    // after the other; each job would own its scratch).
+    const uint32_t per_job = (info_.max_characters + options_.jobs - 1) / options_.jobs;
+    for (uint32_t first = 0; first < info_.max_characters; first += per_job) {
+        const uint32_t count = std::min(per_job, info_.max_characters - first);
+        r = mlod_context_update_range(context_, first, count, scratch_.data(), uint32_t(scratch_.size()));
         if (r != MLOD_OK) {
-            error = failed("mlod_context_begin_frame", r);
+            error = failed("mlod_context_update_range", r);
             return false;
-        }
-        // Disjoint slot ranges, as jobs on an engine's job system would run them (here one
-        // after the other; each job would own its scratch).
-        const uint32_t per_job = (t.info.max_characters + options_.jobs - 1) / options_.jobs;
-        for (uint32_t first = 0; first < t.info.max_characters; first += per_job) {
-            const uint32_t count = std::min(per_job, t.info.max_characters - first);
-            r = mlod_context_update_range(t.context, first, count, scratch_.data(), uint32_t(scratch_.size()));
-            if (r != MLOD_OK) {
-                error = failed("mlod_context_update_range", r);
-                return false;
-            }
         }
     }
     for (CrowdMember& m : members_) {
-        TypeState& t = types_[m.type];
-        mlod_result r = mlod_character_get_lod(t.context, m.id, &m.lod);
+        r = mlod_character_get_lod(context_, m.id, &m.lod);
         if (r == MLOD_OK && (m.lod.updated || first_frame_))
-            r = mlod_character_get_palette(t.context, m.id, &palettes_[16 * size_t(m.palette_base)],
-                                           t.info.joint_count);
+            r = mlod_character_get_palette(context_, m.id, &palettes_[16 * size_t(m.palette_base)],
+                                           types_[m.type].info.joint_count);
         if (r != MLOD_OK) {
             error = failed("mlod_character_get_lod/_get_palette", r);
             return false;
@@ -162,26 +176,14 @@ void Crowd::drawIds(Renderer& renderer) {
 }
 
 mlod_frame_stats Crowd::stats() const {
-    mlod_frame_stats total;
-    MLOD_INIT(&total);
-    for (const TypeState& t : types_) {
-        mlod_frame_stats s;
-        MLOD_INIT(&s);
-        if (mlod_context_get_stats(t.context, &s) != MLOD_OK) continue;
-        total.characters += s.characters;
-        total.updated += s.updated;
-        total.joints += s.joints, total.full_joints += s.full_joints;
-        total.triangles += s.triangles, total.full_triangles += s.full_triangles;
-        total.vertices += s.vertices, total.full_vertices += s.full_vertices;
-    }
-    return total;
+    mlod_frame_stats s;
+    MLOD_INIT(&s);
+    mlod_context_get_stats(context_, &s);
+    return s;
 }
 
 Crowd::~Crowd() {
     for (CrowdMember& m : members_)
         if (m.own_indices && gl::DeleteBuffers) gl::DeleteBuffers(1, &m.own_indices);
-    for (TypeState& t : types_) {
-        t.gpu.reset();
-        mlod_context_destroy(t.context);
-    }
+    mlod_context_destroy(context_);
 }

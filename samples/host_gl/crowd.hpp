@@ -1,4 +1,5 @@
-// The host's crowd: mlod contexts (one per character type), the characters, and what one
+// The host's character types (each built once: mlod_character_type, and its GPU mesh) and
+// crowds: one mlod context over every type (a mixed crowd), the characters, and what one
 // frame hands the GPU: every character's palette, in one texture buffer, and its index
 // buffer (a shared level's, uploaded once per type and level, or its own in incremental
 // mode, re-uploaded when its mesh changed).
@@ -19,7 +20,14 @@ struct CharacterType {
     const mlod_asset* asset = nullptr;  // outlives every crowd
     MaterialSet materials;
     uint32_t clip = 0;
+    // Built once by buildTypes (after the GL context exists), shared by every crowd.
+    std::shared_ptr<mlod_character_type> built;
+    std::shared_ptr<GpuMesh> gpu;
+    mlod_character_type_info info{};
 };
+
+// Builds every type's layers (mlod_character_type_create) and uploads its vertex buffer.
+bool buildTypes(std::vector<CharacterType>& types, std::string& error);
 
 struct CrowdOptions {
     uint32_t max_characters = 1024;
@@ -57,27 +65,22 @@ public:
 
     const std::vector<CrowdMember>& members() const { return members_; }
     const GpuMesh& mesh(uint32_t type) const { return *types_[type].gpu; }
-    const mlod_context_info& info(uint32_t type) const { return types_[type].info; }
-    mlod_context* context(uint32_t type) const { return types_[type].context; }
+    const mlod_character_type_info& typeInfo(uint32_t type) const { return types_[type].info; }
     uint32_t typeCount() const { return uint32_t(types_.size()); }
     // Member i's palette after the last frame (joint_count column-major matrices).
     const float* palette(size_t member) const { return &palettes_[16 * size_t(members_[member].palette_base)]; }
     // Member i's current index buffer.
     GLuint indexBuffer(size_t member) const { return indexBufferOf(members_[member]); }
-    // Totals over every type's context.
     mlod_frame_stats stats() const;
 
 private:
-    struct TypeState {
-        mlod_context* context = nullptr;
-        std::unique_ptr<GpuMesh> gpu;
-        mlod_context_info info{};
-    };
     bool updateIndices(CrowdMember& m, std::string& error);
     GLuint indexBufferOf(const CrowdMember& m) const;
 
     CrowdOptions options_;
-    std::vector<TypeState> types_;
+    std::vector<CharacterType> types_;  // shared handles to the built types
+    mlod_context* context_ = nullptr;
+    mlod_context_info info_{};
     std::vector<CrowdMember> members_;
     std::vector<float> palettes_;      // 16 floats per matrix, members' palettes back to back
     std::vector<uint8_t> scratch_;     // update_range scratch (a job system keeps one per thread)

@@ -30,16 +30,16 @@ void VertexArrays::resize(uint32_t n) {
     joints.assign(4 * size_t(n), 0);
 }
 
-bool readVertices(const mlod_context* context, VertexArrays& out, std::string& error) {
-    mlod_context_info info;
+bool readVertices(const mlod_character_type* type, VertexArrays& out, std::string& error) {
+    mlod_character_type_info info;
     MLOD_INIT(&info);
-    mlod_result r = mlod_context_get_info(context, &info);
+    mlod_result r = mlod_character_type_get_info(type, &info);
     if (r == MLOD_OK) {
         out.resize(info.vertex_buffer_size);
-        r = mlod_context_get_vertex_buffer(context, out.positions.data(), out.normals.data(), out.uv.data(),
-                                           out.joints.data(), out.weights.data(), out.count);
+        r = mlod_character_type_get_vertex_buffer(type, out.positions.data(), out.normals.data(), out.uv.data(),
+                                                  out.joints.data(), out.weights.data(), out.count);
     }
-    if (r != MLOD_OK) error = std::string("mlod_context_get_vertex_buffer: ") + mlod_result_string(r);
+    if (r != MLOD_OK) error = std::string("mlod_character_type_get_vertex_buffer: ") + mlod_result_string(r);
     return r == MLOD_OK;
 }
 

@@ -22,7 +22,7 @@ struct VertexArrays {
     std::vector<uint16_t> joints;                        // 4 per vertex
     void resize(uint32_t n);
 };
-bool readVertices(const mlod_context* context, VertexArrays& out, std::string& error);
+bool readVertices(const mlod_character_type* type, VertexArrays& out, std::string& error);
 bool readVertices(const mlod_mesh_lod* lod, VertexArrays& out, std::string& error);
 
 class GpuMesh {

@@ -156,7 +156,7 @@ int main(int argc, char** argv) {
         if (!context.create(error)) {
             std::fprintf(stderr, "mlod_host_gl: no headless OpenGL: %s\n", error.c_str());
             status = 3;  // scripts/demo falls back to the C host on this code
-        } else if (!renderer.init(error)) {
+        } else if (!renderer.init(error) || !buildTypes(job.types, error)) {
             std::fprintf(stderr, "mlod_host_gl: %s\n", error.c_str());
         } else if (o.check) {
             ErrorMeasure m;

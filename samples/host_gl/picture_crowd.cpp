@@ -29,7 +29,7 @@ bool writeCrowdPicture(const PictureJob& job, std::string& error) {
     Image img = r.finish();
 
     // Legend: characters per mesh level, with the level's triangles (first type).
-    const mlod_context_info& info = crowd.info(0);
+    const mlod_character_type_info& info = crowd.typeInfo(0);
     const uint32_t levels = std::min<uint32_t>(info.level_count[MLOD_LAYER_MESH], 8);
     std::vector<uint32_t> per_level(levels, 0), tris(levels, 0);
     for (const CrowdMember& m : crowd.members()) {

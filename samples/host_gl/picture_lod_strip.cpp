@@ -9,7 +9,7 @@ bool writeLodStripPicture(const PictureJob& job, std::string& error) {
     const CharacterType& type = job.types[0];
     Crowd posed;
     if (!poseOneCharacter(type, posed, 3, error)) return false;
-    const uint32_t levels = posed.info(0).level_count[MLOD_LAYER_MESH];
+    const uint32_t levels = type.info.level_count[MLOD_LAYER_MESH];
 
     mlod_mesh_lod_desc desc;
     MLOD_INIT(&desc);
@@ -46,7 +46,7 @@ bool writeLodStripPicture(const PictureJob& job, std::string& error) {
         const GLuint buffer = mesh.levelBuffer(l, indices.data(), count);
         rr.begin(w, h, 4, Rgba{236, 240, 244, 255});
         rr.setViewProjection(panelViewProjection(lo, hi, w, h));
-        rr.uploadPalettes(posed.palette(0), posed.info(0).joint_count);
+        rr.uploadPalettes(posed.palette(0), type.info.joint_count);
         MeshStyle shaded;
         rr.drawMesh(mesh, buffer, count, M4{}, 0, shaded);
         MeshStyle wire;

@@ -35,7 +35,7 @@ bool writeMotionStripPicture(const PictureJob& job, std::string& error) {
     const CharacterType& type = job.types[0];
     Crowd posed;
     if (!poseOneCharacter(type, posed, 1, error)) return false;
-    const uint32_t joints = posed.info(0).joint_count;
+    const uint32_t joints = type.info.joint_count;
     std::vector<float> inverse_bind;
     std::vector<int32_t> parents;
     if (!readSkeleton(type.asset, inverse_bind, parents, error)) return false;
@@ -82,7 +82,7 @@ bool writeMotionStripPicture(const PictureJob& job, std::string& error) {
     mlod_asset_get_joint_name(type.asset, joint, &joint_name);
 
     VertexArrays vertices;
-    if (r != MLOD_OK || !readVertices(posed.context(0), vertices, error)) {
+    if (r != MLOD_OK || !readVertices(type.built.get(), vertices, error)) {
         if (r != MLOD_OK) error = std::string("mlod_motion_lod_sample: ") + mlod_result_string(r);
         mlod_motion_lod_destroy(lod);
         return false;

@@ -11,7 +11,7 @@ bool writeSkeletonStripPicture(const PictureJob& job, std::string& error) {
     const CharacterType& type = job.types[0];
     Crowd posed;
     if (!poseOneCharacter(type, posed, 1, error)) return false;
-    const uint32_t joints = posed.info(0).joint_count;
+    const uint32_t joints = type.info.joint_count;
     std::vector<float> inverse_bind;
     std::vector<int32_t> parents;
     if (!readSkeleton(type.asset, inverse_bind, parents, error)) return false;
@@ -51,7 +51,7 @@ bool writeSkeletonStripPicture(const PictureJob& job, std::string& error) {
     std::vector<int32_t> kept_parents(joints);
     V3 lo, hi;
     VertexArrays vertices;
-    if (!readVertices(posed.context(0), vertices, error)) return false;
+    if (!readVertices(type.built.get(), vertices, error)) return false;
     const float time = 0.4f;
     bool ok = true;
     for (const auto& [level, t] : shown) {

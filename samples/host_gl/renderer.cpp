@@ -62,6 +62,15 @@ void Renderer::begin(int width, int height, int samples, Rgba background) {
         gl::FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, resolve_rb_);
     }
     gl::BindFramebuffer(GL_FRAMEBUFFER, fbo_);
+    clearTarget(width, height, background);
+}
+
+void Renderer::beginWindow(int width, int height, Rgba background) {
+    gl::BindFramebuffer(GL_FRAMEBUFFER, 0);
+    clearTarget(width, height, background);
+}
+
+void Renderer::clearTarget(int width, int height, Rgba background) {
     gl::Viewport(0, 0, width, height);
     gl::ClearColor(background.r / 255.0f, background.g / 255.0f, background.b / 255.0f, 1.0f);
     gl::Enable(GL_DEPTH_TEST);

@@ -32,6 +32,8 @@ public:
     // Starts a picture of width x height with `samples` (0: no multisampling, exact
     // coverage for measurements), cleared to `background`.
     void begin(int width, int height, int samples, Rgba background);
+    // Starts a frame in the window's own framebuffer (no read-back: the window swaps it).
+    void beginWindow(int width, int height, Rgba background);
     void setViewProjection(const M4& view_projection);
     // Every character's palette, joint-major matrices; a character's base is in matrices.
     void uploadPalettes(const float* matrices, size_t matrix_count);
@@ -51,4 +53,5 @@ private:
     int width_ = 0, height_ = 0, samples_ = -1;
     M4 view_projection_;
     void releaseTargets();
+    void clearTarget(int width, int height, Rgba background);
 };
