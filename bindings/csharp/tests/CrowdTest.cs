@@ -149,8 +149,8 @@ public static class CrowdTest
         using (var asset = new Asset(cesium))
         using (var fine = new CharacterType(asset))
         using (var coarse = new CharacterType(asset, new uint[] { 2, 2, 2 }))
-        using (var crowd = new Context(new[] { fine, coarse }, new ContextOptions { MaxCharacters = 4 }))
-        using (var single = new Context(asset, new ContextOptions { MaxCharacters = 4 }))
+        using (var crowd = new Context(new[] { fine, coarse }, new ContextOptions { MaxCharacters = 4, Metric = Native.LodDistance }))
+        using (var single = new Context(asset, new ContextOptions { MaxCharacters = 4, Metric = Native.LodDistance }))
         {
             var far = new Float3(200, 0, 0);
             ulong a = crowd.Spawn(new Character { Position = far });

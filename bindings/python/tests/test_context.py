@@ -17,7 +17,7 @@ class Crowd(unittest.TestCase):
         cls.asset.close()
 
     def test_levels_follow_distance(self):
-        with self.asset.create_context(max_characters=40) as crowd:
+        with self.asset.create_context(max_characters=40, metric=mlod.Metric.DISTANCE) as crowd:
             ids = [crowd.spawn(position=(1.0 + 4.0 * i, 0.0, 0.0), time=0.05 * i) for i in range(40)]
             for _ in range(10):
                 crowd.begin_frame(eye=(0.0, 1.7, 0.0), dt=1 / 30)
@@ -36,7 +36,8 @@ class Crowd(unittest.TestCase):
             self.assertEqual(crowd.live_characters(), 40)
 
     def test_desc_fields_reach_the_library(self):
-        with self.asset.create_context(max_characters=8, ranges=[(1, 2), (1, 2), (1, 2)], level_counts=(2, 3, 2),
+        with self.asset.create_context(max_characters=8, metric=mlod.Metric.DISTANCE,
+                                       ranges=[(1, 2), (1, 2), (1, 2)], level_counts=(2, 3, 2),
                                        hysteresis=-1.0, max_update_interval=1,
                                        mesh=mlod.MeshOptions(max_influences=4)) as crowd:
             self.assertEqual(crowd.info["level_count"], (2, 3, 2))
@@ -44,7 +45,7 @@ class Crowd(unittest.TestCase):
             crowd.begin_frame(eye=(0.0, 0.0, 0.0), dt=0.1)
             crowd.update()
             self.assertEqual(crowd.lod(c)["level"], (1, 2, 1))  # far beyond every range: the coarsest
-        with self.asset.create_context(max_characters=2, full_detail_layers=0x7) as crowd:
+        with self.asset.create_context(max_characters=2, metric=mlod.Metric.DISTANCE, full_detail_layers=0x7) as crowd:
             c = crowd.spawn(position=(500.0, 0.0, 0.0))
             crowd.begin_frame(eye=(0.0, 0.0, 0.0), dt=0.1)
             crowd.update()
@@ -55,11 +56,11 @@ class Crowd(unittest.TestCase):
             crowd.update()
             self.assertGreater(crowd.lod(c)["level"][mlod.Layer.MESH], 0)
         with self.assertRaises(mlod.Error) as caught:
-            self.asset.create_context(ranges=[(10, 5), (5, 80), (10, 100)])
+            self.asset.create_context(metric=mlod.Metric.DISTANCE, ranges=[(10, 5), (5, 80), (10, 100)])
         self.assertEqual(caught.exception.code, mlod.Result.INVALID_ARGUMENT)
 
     def test_budget_set_and_move(self):
-        with self.asset.create_context(max_characters=10) as crowd:
+        with self.asset.create_context(max_characters=10, metric=mlod.Metric.DISTANCE) as crowd:
             ids = [crowd.spawn(position=(2.0 + i, 0.0, 0.0)) for i in range(10)]
             crowd.begin_frame(eye=(0.0, 0.0, 0.0), dt=0.1, budget=mlod.Budget.TRIANGLES, budget_limit=10000)
             crowd.update()

@@ -26,8 +26,9 @@ class Types(unittest.TestCase):
         self.assertTrue(np.allclose(vb["weights"].sum(axis=1), 1.0, atol=1e-5))
 
     def test_contexts_share_a_type_and_mix_types(self):
-        with mlod.Context.for_types([self.fine, self.coarse], max_characters=4) as crowd, \
-                mlod.Context.for_types([self.fine], max_characters=2) as other:
+        far = {"metric": mlod.Metric.DISTANCE}
+        with mlod.Context.for_types([self.fine, self.coarse], max_characters=4, **far) as crowd, \
+                mlod.Context.for_types([self.fine], max_characters=2, **far) as other:
             self.assertEqual(crowd.info["type_count"], 2)
             a = crowd.spawn(position=(200.0, 0.0, 0.0), type=0)
             b = crowd.spawn(position=(200.0, 0.0, 0.0), type=1)
@@ -46,7 +47,7 @@ class Types(unittest.TestCase):
         with self.assertRaises(TypeError):
             mlod.Context.for_types([self.asset])
         with self.assertRaises(mlod.Error):  # build fields belong to the type
-            mlod.Context.for_types([self.fine], ranges=[(10, 5), (5, 80), (10, 100)])
+            mlod.Context.for_types([self.fine], metric=mlod.Metric.DISTANCE, ranges=[(10, 5), (5, 80), (10, 100)])
 
     def test_closing_a_type_closes_its_contexts_first(self):
         kind = self.asset.create_character_type()

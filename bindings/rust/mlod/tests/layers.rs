@@ -76,8 +76,8 @@ fn mixed_types_share_one_crowd() {
     let fine = CharacterType::new(&asset, [0, 0, 0]).unwrap();
     let coarse = CharacterType::new(&asset, [2, 2, 2]).unwrap();
     assert_eq!(coarse.info().level_count, [2, 2, 2]);
-    let mut crowd = Context::for_types(&[&fine, &coarse], &ContextOptions { max_characters: 4, ..Default::default() })
-        .unwrap();
+    let options = ContextOptions { max_characters: 4, metric: mlod::sys::MLOD_LOD_DISTANCE, ..Default::default() };
+    let mut crowd = Context::for_types(&[&fine, &coarse], &options).unwrap();
     assert_eq!(crowd.info().type_count, 2);
     let far = [200.0, 0.0, 0.0];
     let a = crowd.spawn(&Character { position: far, ..Default::default() }).unwrap();
