@@ -115,7 +115,11 @@ public static class CrowdTest
         string[] want = File.ReadAllText(checksumFile).Split(new[] { ' ', '\n' }, StringSplitOptions.RemoveEmptyEntries);
         var behaviour = new CrowdBehaviour { AssetPath = cesium };
         behaviour.Start();
-        for (int frame = 0; frame < 60; ++frame) behaviour.Update();
+        behaviour.Update(); // first frame: the JIT compiles the frame path
+        long before = GC.GetAllocatedBytesForCurrentThread();
+        for (int frame = 1; frame < 60; ++frame) behaviour.Update();
+        long allocated = GC.GetAllocatedBytesForCurrentThread() - before;
+        Check(allocated == 0, "59 frames (BeginFrame, Update, GetLod, WriteIndices, Skin) allocated " + allocated + " managed bytes");
         var info = behaviour.Crowd.Info;
         var skinned = new float[3 * info.vertex_buffer_size];
         var indices = new uint[info.max_index_count];
