@@ -75,7 +75,11 @@ impl<'a> SkeletonLod<'a> {
     }
 }
 
-/// One character's reduced skeleton.
+/// One character's reduced skeleton: Send, not Sync (one thread at a time, it holds scratch):
+/// ```compile_fail
+/// fn shared<T: Sync>() {}
+/// shared::<mlod::ReducedSkeleton<'static>>();
+/// ```
 pub struct ReducedSkeleton<'a> {
     raw: NonNull<sys::mlod_reduced_skeleton>,
     joints: u32,
@@ -202,7 +206,12 @@ impl<'a> MeshLod<'a> {
     }
 }
 
-/// One character's mesh: moved by ratio, level or single records.
+/// One character's mesh: moved by ratio, level or single records. Used by one thread at a
+/// time (mlod.h), so it is Send but not Sync:
+/// ```compile_fail
+/// fn shared<T: Sync>() {}
+/// shared::<mlod::MeshState<'static>>();
+/// ```
 pub struct MeshState<'a> {
     raw: NonNull<sys::mlod_mesh_state>,
     _lod: PhantomData<&'a MeshLod<'a>>,

@@ -94,3 +94,19 @@ fn mixed_types_share_one_crowd() {
     fine.vertex_positions(&mut positions).unwrap();
     assert!(positions.iter().any(|p| *p != 0.0));
 }
+
+#[test]
+fn thread_safety_traits_follow_mlod_h() {
+    // Immutable builds are shared; a context's reads are shared (&self), its changes exclusive.
+    fn shared<T: Send + Sync>() {}
+    fn movable<T: Send>() {}
+    shared::<Asset>();
+    shared::<CharacterType<'static>>();
+    shared::<SkeletonLod<'static>>();
+    shared::<MotionLod<'static>>();
+    shared::<MeshLod<'static>>();
+    shared::<Context<'static>>();
+    movable::<mlod::MeshState<'static>>(); // one thread at a time: Send, not Sync
+    movable::<mlod::ReducedSkeleton<'static>>();
+    movable::<mlod::RangeUpdate<'static>>();
+}
