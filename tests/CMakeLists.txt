@@ -41,4 +41,6 @@ endforeach()
 # independent reference for rigid-attachment placement.
 if(TARGET mlod_tests_io)
   target_link_libraries(mlod_tests_io PRIVATE TinyGLTF::TinyGLTF)
+  # test_import_content_and_limits checks the content sniffer (sdk/src/core/file_bytes.hpp).
+  target_include_directories(mlod_tests_io PRIVATE ${PROJECT_SOURCE_DIR}/sdk/src)
 endif()

@@ -24,12 +24,41 @@ namespace {
 
 constexpr const char* kLoad = "mlod_asset_load";
 
+// The host's limits over the defaults (0 keeps a default); InvalidArgument for a bad struct.
+Result readLimits(const mlod_limits& in, const char* path, const Logger& log, InputLimits& out) {
+    if (in.struct_size < MLOD_PREFIX_END(mlod_limits, struct_size))
+        return fail(log, Result::InvalidArgument, "%s: %s: desc->limits->struct_size is %u (use MLOD_INIT)", kLoad, path,
+                    in.struct_size);
+    mlod_limits l{};
+    MLOD_READ_FIELD(&in, in.struct_size, l, max_joints);
+    MLOD_READ_FIELD(&in, in.struct_size, l, max_chain_depth);
+    MLOD_READ_FIELD(&in, in.struct_size, l, max_vertices);
+    MLOD_READ_FIELD(&in, in.struct_size, l, max_triangles);
+    MLOD_READ_FIELD(&in, in.struct_size, l, max_clip_keys);
+    MLOD_READ_FIELD(&in, in.struct_size, l, max_clip_seconds);
+    MLOD_READ_FIELD(&in, in.struct_size, l, max_sample_rate);
+    MLOD_READ_FIELD(&in, in.struct_size, l, max_file_bytes);
+    if (!(l.max_clip_seconds >= 0.0f) || !(l.max_sample_rate >= 0.0f))
+        return fail(log, Result::InvalidArgument, "%s: %s: desc->limits: a negative or NaN time limit", kLoad, path);
+    if (l.max_joints) out.max_joints = l.max_joints;
+    if (l.max_chain_depth) out.max_chain_depth = l.max_chain_depth;
+    if (l.max_vertices) out.max_vertices = l.max_vertices;
+    if (l.max_triangles) out.max_triangles = l.max_triangles;
+    if (l.max_clip_keys) out.max_clip_keys = l.max_clip_keys;
+    if (l.max_clip_seconds > 0.0f) out.max_clip_seconds = l.max_clip_seconds;
+    if (l.max_sample_rate > 0.0f) out.max_sample_rate = l.max_sample_rate;
+    if (l.max_file_bytes) out.max_file_bytes = l.max_file_bytes;
+    return Result::Ok;
+}
+
 Result loadInto(const mlod_asset_load_desc* in, mlod_asset** out_asset, const Logger& caller_log) {
     mlod_asset_load_desc desc{};
     MLOD_READ_FIELD(in, in->struct_size, desc, path);
     MLOD_READ_FIELD(in, in->struct_size, desc, resample_rate);
     MLOD_READ_FIELD(in, in->struct_size, desc, allocator);
     MLOD_READ_FIELD(in, in->struct_size, desc, logger);
+    MLOD_READ_FIELD(in, in->struct_size, desc, bvh_unit_metres);
+    MLOD_READ_FIELD(in, in->struct_size, desc, limits);
     if (!desc.path) return fail(caller_log, Result::InvalidArgument, "%s: desc->path is NULL", kLoad);
     if (!isFinite(desc.resample_rate) || desc.resample_rate < 0.0f)
         return fail(caller_log, Result::InvalidArgument, "%s: %s: resample_rate %g is not a rate (>= 0; 0 -> automatic)",
@@ -41,7 +70,11 @@ Result loadInto(const mlod_asset_load_desc* in, mlod_asset** out_asset, const Lo
     if (!handle.get()) return fail(caller_log, Result::OutOfMemory, "%s: %s: out of memory for the asset", kLoad, desc.path);
     ImportOptions options;
     options.resample_rate = desc.resample_rate;
-    const Result r = loadAsset(desc.path, options, handle.get()->log, handle.get()->asset);
+    if (desc.bvh_unit_metres != 0.0f) options.bvh_unit_metres = desc.bvh_unit_metres;
+    Result r = checkImportOptions(options, desc.path, caller_log);
+    if (ok(r) && desc.limits) r = readLimits(*desc.limits, desc.path, caller_log, options.limits);
+    if (!ok(r)) return r;
+    r = loadAsset(desc.path, options, handle.get()->log, handle.get()->asset);
     if (!ok(r)) return r;
     *out_asset = handle.release();
     return Result::Ok;

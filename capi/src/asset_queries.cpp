@@ -74,6 +74,7 @@ MLOD_API mlod_result MLOD_CALL mlod_asset_get_info(const mlod_asset* asset, mlod
         MLOD_WRITE_FIELD(out_info, source_triangle_count, a.source.triangles);
         MLOD_WRITE_FIELD(out_info, rigid_attachment_count, a.source.rigid_attachments);
         MLOD_WRITE_FIELD(out_info, flags, flags);
+        MLOD_WRITE_FIELD(out_info, unit_metres, a.unit_metres);
         return Result::Ok;
     });
 }

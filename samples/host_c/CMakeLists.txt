@@ -18,4 +18,10 @@ if(MLOD_BUILD_TESTS)
   add_test(NAME "host_c: bindings scenario checksum"
     COMMAND mlod_host_c ${host_asset} --checksum ${MLOD_SCENARIO_CHECKSUM_FILE})
   set_tests_properties("host_c: bindings scenario checksum" PROPERTIES FIXTURES_SETUP mlod_scenario_checksum)
+  find_package(Python3 COMPONENTS Interpreter)
+  if(Python3_Interpreter_FOUND)
+    add_test(NAME "host_c: options and exit codes as the CLI's; --compare warns once"
+      COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tests/cli/test_cli_options.py host
+        $<TARGET_FILE:mlod_host_c> ${PROJECT_SOURCE_DIR}/samples/assets)
+  endif()
 endif()

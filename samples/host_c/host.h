@@ -18,7 +18,15 @@ typedef struct host_options {
     const char* checksum; /* --checksum FILE: run the bindings' shared scenario, write its hash */
 } host_options;
 
-/* 0 on success; prints usage or the problem and returns non-zero otherwise. */
+/* Exit codes, as the mlod CLI's (docs/getting_started.md). */
+#define HOST_EXIT_OK 0
+#define HOST_EXIT_USAGE 1 /* bad command line */
+#define HOST_EXIT_INPUT 2 /* the asset could not be used, or a call failed */
+
+/* HOST_PARSE_RUN to run; otherwise the exit code (usage printed: on stdout for --help with
+ * HOST_EXIT_OK, on stderr with the problem for HOST_EXIT_USAGE). Unknown, repeated and
+ * incomplete options are refused. */
+#define HOST_PARSE_RUN (-1)
 int host_parse_options(int argc, char** argv, host_options* out);
 
 /* What one run measured, summed over its frames. */

@@ -4,8 +4,8 @@
 
 #include "host.h"
 
-static void usage(void) {
-    fprintf(stderr,
+static void usage(FILE* to) {
+    fprintf(to,
             "usage: mlod_host_c ASSET.glb [--characters N] [--frames N] [--jobs N] [--no-skin]\n"
             "                   [--incremental] [--compare] [--quiet] [--checksum FILE]\n"
             "  Runs a crowd of N characters (default 1000) on a grid from 1 to 200 m for the given\n"
@@ -21,8 +21,27 @@ static int read_count(const char* text, uint32_t min, uint32_t max, uint32_t* ou
     return 1;
 }
 
+/* The options that take a value, and the flags; each may be given once. */
+static const char* const kOptions[] = {"--characters", "--frames", "--jobs", "--no-skin",
+                                       "--incremental", "--compare", "--quiet", "--checksum"};
+#define HOST_OPTION_COUNT (sizeof(kOptions) / sizeof(kOptions[0]))
+
+static int option_index(const char* a) {
+    size_t k;
+    for (k = 0; k < HOST_OPTION_COUNT; ++k)
+        if (strcmp(a, kOptions[k]) == 0) return (int)k;
+    return -1;
+}
+
+static int usage_error(const char* what, const char* a) {
+    fprintf(stderr, "mlod_host_c: %s %s\n", what, a);
+    usage(stderr);
+    return HOST_EXIT_USAGE;
+}
+
 int host_parse_options(int argc, char** argv, host_options* out) {
     int i;
+    int seen[HOST_OPTION_COUNT] = {0};
     memset(out, 0, sizeof(*out));
     out->characters = 1000;
     out->frames = 300;
@@ -30,43 +49,44 @@ int host_parse_options(int argc, char** argv, host_options* out) {
     out->skin = 1;
     for (i = 1; i < argc; ++i) {
         const char* a = argv[i];
-        const int has_value = i + 1 < argc;
-        if (strcmp(a, "--characters") == 0 && has_value) {
-            if (!read_count(argv[++i], 1, 1u << 24, &out->characters)) {
-                fprintf(stderr, "mlod_host_c: --characters %s: expected 1..16777216\n", argv[i]);
-                return 1;
+        const int k = option_index(a);
+        uint32_t* count = NULL;
+        uint32_t min = 1, max = 0;
+        if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
+            usage(stdout);
+            return HOST_EXIT_OK;
+        }
+        if (k < 0) {
+            if (a[0] != '-' && !out->asset_path) {
+                out->asset_path = a;
+                continue;
             }
-        } else if (strcmp(a, "--frames") == 0 && has_value) {
-            if (!read_count(argv[++i], 1, 1000000, &out->frames)) {
-                fprintf(stderr, "mlod_host_c: --frames %s: expected 1..1000000\n", argv[i]);
-                return 1;
-            }
-        } else if (strcmp(a, "--jobs") == 0 && has_value) {
-            if (!read_count(argv[++i], 1, 1024, &out->jobs)) {
-                fprintf(stderr, "mlod_host_c: --jobs %s: expected 1..1024\n", argv[i]);
-                return 1;
-            }
-        } else if (strcmp(a, "--no-skin") == 0) {
-            out->skin = 0;
-        } else if (strcmp(a, "--incremental") == 0) {
-            out->incremental = 1;
-        } else if (strcmp(a, "--compare") == 0) {
-            out->compare = 1;
-        } else if (strcmp(a, "--checksum") == 0 && has_value) {
+            return usage_error(a[0] == '-' ? "unknown option" : "a second asset path", a);
+        }
+        if (seen[k]++) return usage_error("option given twice:", a);
+        if (strcmp(a, "--characters") == 0) count = &out->characters, max = 1u << 24;
+        else if (strcmp(a, "--frames") == 0) count = &out->frames, max = 1000000;
+        else if (strcmp(a, "--jobs") == 0) count = &out->jobs, max = 1024;
+        else if (strcmp(a, "--no-skin") == 0) out->skin = 0;
+        else if (strcmp(a, "--incremental") == 0) out->incremental = 1;
+        else if (strcmp(a, "--compare") == 0) out->compare = 1;
+        else if (strcmp(a, "--quiet") == 0) out->quiet = 1;
+        else { /* --checksum FILE */
+            if (i + 1 >= argc) return usage_error("option needs a value:", a);
             out->checksum = argv[++i];
-        } else if (strcmp(a, "--quiet") == 0) {
-            out->quiet = 1;
-        } else if (a[0] != '-' && !out->asset_path) {
-            out->asset_path = a;
-        } else {
-            fprintf(stderr, "mlod_host_c: unknown or incomplete option %s\n", a);
-            usage();
-            return 1;
+        }
+        if (!count) continue;
+        if (i + 1 >= argc) return usage_error("option needs a value:", a);
+        if (!read_count(argv[++i], min, max, count)) {
+            fprintf(stderr, "mlod_host_c: %s %s: expected %u..%u\n", a, argv[i], min, max);
+            usage(stderr);
+            return HOST_EXIT_USAGE;
         }
     }
     if (!out->asset_path) {
-        usage();
-        return 1;
+        fprintf(stderr, "mlod_host_c: an asset path is required\n");
+        usage(stderr);
+        return HOST_EXIT_USAGE;
     }
-    return 0;
+    return HOST_PARSE_RUN;
 }

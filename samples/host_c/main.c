@@ -11,17 +11,36 @@
 
 #include "host.h"
 
-static void MLOD_CALL log_to_stderr(mlod_log_level level, const char* message, void* user_data) {
-    (void)user_data;
-    if (level == MLOD_LOG_INFO) return; /* build summaries: not what the smoke test shows */
-    fprintf(stderr, "mlod %s: %s\n", level == MLOD_LOG_ERROR ? "error" : level == MLOD_LOG_WARNING ? "warning" : "info",
-            message);
+/* Each distinct warning once: --compare builds the same asset twice, and the build's warnings
+ * (a non-manifold edge...) say nothing new the second time. The host is single-threaded. */
+typedef struct host_log {
+    uint32_t seen[64]; /* FNV-1a hashes of the warnings printed */
+    uint32_t seen_count;
+} host_log;
+
+static uint32_t hash_message(const char* s) {
+    uint32_t h = 2166136261u;
+    for (; *s; ++s) h = (h ^ (uint8_t)*s) * 16777619u;
+    return h;
 }
 
-static mlod_logger stderr_logger(void) {
+static void MLOD_CALL log_to_stderr(mlod_log_level level, const char* message, void* user_data) {
+    host_log* log = (host_log*)user_data;
+    if (level == MLOD_LOG_INFO) return; /* build summaries: not what the smoke test shows */
+    if (level == MLOD_LOG_WARNING && log) {
+        const uint32_t h = hash_message(message);
+        uint32_t k;
+        for (k = 0; k < log->seen_count; ++k)
+            if (log->seen[k] == h) return;
+        if (log->seen_count < sizeof(log->seen) / sizeof(log->seen[0])) log->seen[log->seen_count++] = h;
+    }
+    fprintf(stderr, "mlod %s: %s\n", level == MLOD_LOG_ERROR ? "error" : "warning", message);
+}
+
+static mlod_logger stderr_logger(host_log* log) {
     mlod_logger logger;
     logger.log = log_to_stderr;
-    logger.user_data = NULL;
+    logger.user_data = log;
     return logger;
 }
 
@@ -60,7 +79,7 @@ static int run_crowd(const host_options* o, const mlod_asset* asset, int full_de
     desc.max_characters = o->characters;
     desc.mesh_mode = o->incremental ? MLOD_CROWD_MESH_INCREMENTAL : MLOD_CROWD_MESH_SHARED_LEVELS;
     desc.full_detail_layers = full_detail ? 0x7u : 0u;
-    desc.logger = stderr_logger();
+    /* desc.logger stays zero: the context logs through the asset's (deduplicating) logger */
     MLOD_INIT(&asset_info);
     TRY(mlod_asset_get_info(asset, &asset_info));
     has_normals = (asset_info.flags & MLOD_ASSET_HAS_NORMALS) != 0u;
@@ -168,11 +187,14 @@ int main(int argc, char** argv) {
     mlod_asset_load_desc load;
     mlod_asset* asset = NULL;
     host_totals lod, full;
-    int status = 1;
-    if (host_parse_options(argc, argv, &o) != 0) return 2;
+    host_log log;
+    int status = HOST_EXIT_INPUT;
+    const int parsed = host_parse_options(argc, argv, &o);
+    if (parsed != HOST_PARSE_RUN) return parsed;
+    memset(&log, 0, sizeof(log));
     MLOD_INIT(&load);
     load.path = o.asset_path;
-    load.logger = stderr_logger();
+    load.logger = stderr_logger(&log);
     TRY(mlod_asset_load(&load, MLOD_HEADER_VERSION, &asset));
     if (o.checksum) {
         status = host_write_checksum(asset, load.logger, o.checksum);
@@ -181,7 +203,7 @@ int main(int argc, char** argv) {
     if (run_crowd(&o, asset, 0, &lod) != 0) goto fail;
     if (o.compare && run_crowd(&o, asset, 1, &full) != 0) goto fail;
     host_print_report(&o, &lod, o.compare ? &full : NULL);
-    status = 0;
+    status = HOST_EXIT_OK;
 fail:
     mlod_asset_destroy(asset);
     return status;

@@ -79,7 +79,7 @@ int runBake(const Args& args) {
     for (char& ch : lower_ext) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
     if (lower_ext != ".glb" && lower_ext != ".gltf") {
         std::fprintf(stderr, "mlod bake: -o %s: the output must end in .glb or .gltf\n", out_path->c_str());
-        return kExitInput;
+        return kExitUsage;
     }
     const std::vector<std::string> ratio_args = args.all("--ratio");
     if (ratio_args.empty()) {
@@ -89,11 +89,11 @@ int runBake(const Args& args) {
     std::vector<float> ratios;
     for (const std::string& text : ratio_args) {
         float r = 0.0f;
-        if (!parseRatio(text, &r)) return kExitInput;
+        if (!parseRatio(text, &r)) return kExitUsage;
         ratios.push_back(r);
     }
     MeshLodOptions mesh_options;
-    if (!parseMeshOptions(args, &mesh_options)) return kExitInput;
+    if (!parseMeshOptions(args, &mesh_options)) return kExitUsage;
     // Level 0 is always the full mesh (MSFT_lod's top node); the ratios add coarser levels.
     ratios.push_back(1.0f);
     std::sort(ratios.begin(), ratios.end(), [](float a, float b) { return a > b; });

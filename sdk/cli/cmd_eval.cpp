@@ -18,7 +18,7 @@ namespace mlod::cli {
 namespace {
 
 constexpr const char* kEvalUsage =
-    "usage: mlod eval ORIGINAL CANDIDATE [--clip NAME] [--mesh N] [--frames N] [--samples N] [--json]\n";
+    "usage: mlod eval ORIGINAL CANDIDATE [--clip NAME] [--mesh N] [--frames N] [--samples N] [--unit U] [--json]\n";
 
 // A whole-string decimal in [min, max]; false (with a message) otherwise.
 bool readCount(const Args& args, const char* option, long min, long max, long& out) {
@@ -79,13 +79,15 @@ int runEval(const Args& args) {
         std::fputs(kEvalUsage, stderr);
         return kExitUsage;
     }
+    ImportOptions original_options;
+    if (!importOptions(args, original_options)) return kExitUsage;
     const Logger log = stderrLogger();
     const std::string& original_path = args.positional[0];
     const std::string& candidate_path = args.positional[1];
 
     Asset original, candidate;
-    if (!ok(loadAsset(original_path.c_str(), ImportOptions{}, log, original))) return kExitInput;
-    ImportOptions candidate_options;
+    if (!ok(loadAsset(original_path.c_str(), original_options, log, original))) return kExitInput;
+    ImportOptions candidate_options = original_options;
     candidate_options.only_mesh = static_cast<int32_t>(mesh_index);
     if (!ok(loadAsset(candidate_path.c_str(), candidate_options, log, candidate))) return kExitInput;
     if (!original.hasMesh()) {

@@ -17,6 +17,7 @@ void printJson(const Asset& a) {
     w.key("triangles"); w.value(a.source.triangles);
     w.key("max_influences"); w.value(a.mesh.max_influences);
     w.key("rigid_attachments"); w.value(a.source.rigid_attachments);
+    w.key("unit_m"); w.value(static_cast<double>(a.unit_metres));
     w.key("clips");
     w.beginArray();
     for (const Clip& c : a.clips) {
@@ -40,6 +41,7 @@ void printText(const Asset& a) {
     if (a.hasMesh())
         std::printf("influences: up to %u per vertex; %u rigid attachment(s)\n", a.mesh.max_influences,
                     a.source.rigid_attachments);
+    std::printf("unit:       %g m\n", static_cast<double>(a.unit_metres));
     std::printf("clips:      %zu\n", a.clips.size());
     for (const Clip& c : a.clips)
         std::printf("  %-24s %5u keys  %8.4f s  %6.2f Hz\n", c.name.empty() ? "(unnamed)" : c.name.c_str(),
@@ -49,12 +51,11 @@ void printText(const Asset& a) {
 }  // namespace
 
 int runInfo(const Args& args) {
-    if (args.positional.size() != 1) {
-        std::fprintf(stderr, "usage: mlod info FILE [--json]\n");
-        return kExitUsage;
-    }
+    if (args.positional.size() != 1) return usageError(args, "expected one FILE");
+    ImportOptions options;
+    if (!importOptions(args, options)) return kExitUsage;
     Asset asset;
-    const Result r = loadAsset(args.positional[0].c_str(), ImportOptions{}, stderrLogger(), asset);
+    const Result r = loadAsset(args.positional[0].c_str(), options, stderrLogger(), asset);
     if (!ok(r)) return kExitInput;
     if (args.has("--json")) printJson(asset);
     else printText(asset);

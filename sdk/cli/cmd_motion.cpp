@@ -14,7 +14,7 @@
 namespace mlod::cli {
 namespace {
 
-constexpr const char* kUsage = "usage: mlod motion FILE [--clip NAME] [--cost pair|deviation|model] [--json]\n";
+constexpr const char* kUsage = "usage: mlod motion FILE [--clip NAME] [--cost pair|deviation|model] [--unit U] [--json]\n";
 
 struct ClipReport {
     const Clip* clip = nullptr;
@@ -98,10 +98,12 @@ int runMotion(const Args& args) {
             return kExitUsage;
         }
     }
+    ImportOptions import_options;
+    if (!importOptions(args, import_options)) return kExitUsage;
     const char* path = args.positional[0].c_str();
     const Logger log = stderrLogger();
     Asset asset;
-    if (!ok(loadAsset(path, ImportOptions{}, log, asset))) return kExitInput;
+    if (!ok(loadAsset(path, import_options, log, asset))) return kExitInput;
     if (asset.clips.empty()) {
         std::fprintf(stderr, "mlod: error: %s: the file has no animation clips\n", path);
         return kExitInput;

@@ -12,15 +12,6 @@
 namespace mlod::cli {
 namespace {
 
-constexpr const char* kUsage = "usage: mlod skeleton FILE [--clip NAME] [--threshold T] [--json]\n";
-
-bool parseThreshold(const std::string& text, float& out) {
-    if (text.empty()) return false;
-    char* end = nullptr;
-    errno = 0;
-    out = std::strtof(text.c_str(), &end);
-    return errno == 0 && end && *end == '\0';
-}
 
 const char* parentName(const Asset& a, const ReducedSkeleton& r, uint32_t joint) {
     if (!r.isKept(joint)) return nullptr;
@@ -66,21 +57,14 @@ void printText(const Asset& a, const SkeletonLod& lod, int32_t clip, float thres
 }  // namespace
 
 int runSkeleton(const Args& args) {
-    if (args.positional.size() != 1) {
-        std::fprintf(stderr, "%s", kUsage);
-        return kExitUsage;
-    }
+    if (args.positional.size() != 1) return usageError(args, "expected one FILE");
     const Logger log = stderrLogger();
     float threshold = 0.5f;
-    if (const std::string* t = args.get("--threshold")) {
-        if (!parseThreshold(*t, threshold)) {
-            std::fprintf(stderr, "mlod: error: --threshold '%s' is not a number (expected a value in [0, 1])\n",
-                         t->c_str());
-            return kExitInput;
-        }
-    }
+    ImportOptions import_options;
+    if (!optionFloat(args, "--threshold", 0.0f, 1.0f, threshold) || !importOptions(args, import_options))
+        return kExitUsage;
     Asset asset;
-    if (!ok(loadAsset(args.positional[0].c_str(), ImportOptions{}, log, asset))) return kExitInput;
+    if (!ok(loadAsset(args.positional[0].c_str(), import_options, log, asset))) return kExitInput;
     int32_t clip = kAllClips;
     if (const std::string* name = args.get("--clip"))
         if (!ok(SkeletonLod::findClip(asset, name->c_str(), log, clip))) return kExitInput;

@@ -6,43 +6,53 @@
 
 namespace {
 
-struct Command {
-    const char* name;
-    const char* usage;
-    std::vector<std::string> valued_options;
-    int (*run)(const mlod::cli::Args&);
-};
+using mlod::cli::CommandSpec;
+using mlod::cli::kUnitOption;
+using mlod::cli::OptionKind;
 
-const Command kCommands[] = {
-    {"info", "info FILE [--json]            joints, mesh and clips as the file stores them", {}, mlod::cli::runInfo},
-    {"skeleton", "skeleton FILE [--clip NAME] [--threshold T] [--json]  skeleton LoD: labels, energies, kept joints",
-     {"--clip", "--threshold"}, mlod::cli::runSkeleton},
-    {"eval", "eval ORIGINAL CANDIDATE [--clip NAME] [--mesh N] [--frames N] [--samples N] [--json]  pose-space error", {"--clip", "--mesh", "--frames", "--samples"}, mlod::cli::runEval},
+constexpr OptionKind kFlag = OptionKind::Flag, kValue = OptionKind::Value, kRepeated = OptionKind::Repeated;
+
+const CommandSpec kCommands[] = {
+    {"info", "info FILE [--unit U] [--json]            joints, mesh and clips as the file stores them",
+     {{"--json", kFlag}, kUnitOption}, mlod::cli::runInfo},
+    {"skeleton", "skeleton FILE [--clip NAME] [--threshold T] [--unit U] [--json]  skeleton LoD: labels, energies, kept joints",
+     {{"--clip", kValue}, {"--threshold", kValue}, {"--json", kFlag}, kUnitOption}, mlod::cli::runSkeleton},
+    {"eval", "eval ORIGINAL CANDIDATE [--clip NAME] [--mesh N] [--frames N] [--samples N] [--unit U] [--json]  pose-space error",
+     {{"--clip", kValue}, {"--mesh", kValue}, {"--frames", kValue}, {"--samples", kValue}, {"--json", kFlag}, kUnitOption},
+     mlod::cli::runEval},
     {"bake", "bake IN -o OUT.glb --ratio R [--ratio R ...] [--cost compactness|quadric] [--eligibility literal|blend|all] [--tau X]  full mesh + one simplified level per ratio (MSFT_lod)",
-     {"-o", "--ratio", "--cost", "--eligibility", "--tau"}, mlod::cli::runBake},
-    {"motion", "motion FILE [--clip NAME] [--cost pair|deviation|model] [--json]  motion LoD: keys and error per level",
-     {"--clip", "--cost"}, mlod::cli::runMotion},
+     {{"-o", kValue}, {"--ratio", kRepeated}, {"--cost", kValue}, {"--eligibility", kValue}, {"--tau", kValue}},
+     mlod::cli::runBake},
+    {"motion", "motion FILE [--clip NAME] [--cost pair|deviation|model] [--unit U] [--json]  motion LoD: keys and error per level",
+     {{"--clip", kValue}, {"--cost", kValue}, {"--json", kFlag}, kUnitOption}, mlod::cli::runMotion},
 };
 
-void usage() {
-    std::fprintf(stderr, "usage: mlod COMMAND ...\ncommands:\n");
-    for (const Command& c : kCommands) std::fprintf(stderr, "  mlod %s\n", c.usage);
+void usage(std::FILE* to) {
+    std::fprintf(to, "usage: mlod COMMAND ...   (mlod COMMAND --help for one command)\ncommands:\n");
+    for (const CommandSpec& c : kCommands) std::fprintf(to, "  mlod %s\n", c.usage);
+    std::fprintf(to, "--unit U: metres per BVH length unit (m, cm, mm, in, ft, cmu or a number; default cmu = 0.056444)\n"
+                     "exit codes: 0 ok, 1 usage, 2 bad input\n");
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-    if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h")) {
-        usage();
-        return argc < 2 ? mlod::cli::kExitUsage : mlod::cli::kExitOk;
+    if (argc < 2) {
+        usage(stderr);
+        return mlod::cli::kExitUsage;
     }
-    for (const Command& c : kCommands) {
+    if (!std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h")) {
+        usage(stdout);
+        return mlod::cli::kExitOk;
+    }
+    for (const CommandSpec& c : kCommands) {
         if (std::strcmp(argv[1], c.name) != 0) continue;
         mlod::cli::Args args;
-        if (!mlod::cli::parseArgs(argc, argv, 2, c.valued_options, args)) return mlod::cli::kExitUsage;
+        const int parsed = mlod::cli::parseArgs(argc, argv, 2, c, args);
+        if (parsed >= 0) return parsed;
         return c.run(args);
     }
     std::fprintf(stderr, "mlod: unknown command '%s'\n", argv[1]);
-    usage();
+    usage(stderr);
     return mlod::cli::kExitUsage;
 }

@@ -42,3 +42,11 @@ target_compile_definitions(mlod_test_capi_types PRIVATE MLOD_TEST_ASSET_DIR="${P
 foreach(name type_shared type_mixed type_clipless type_bad_arguments type_out_of_memory)
   add_test(NAME "capi: ${name}" COMMAND mlod_test_capi_types ${name})
 endforeach()
+
+# Issue 14 (hardening) through the ABI: content sniffing, load options, limits, frame order.
+mlod_add_c99_executable(mlod_test_capi_hardening test_capi_hardening.c capi_test_util.c)
+target_compile_definitions(mlod_test_capi_hardening PRIVATE MLOD_TEST_ASSET_DIR="${PROJECT_SOURCE_DIR}/samples/assets"
+  MLOD_TEST_TMP_DIR="${capi_tmp_dir}")
+foreach(name load_by_content load_bvh_unit load_limits pool_and_frame_order)
+  add_test(NAME "capi: ${name}" COMMAND mlod_test_capi_hardening ${name})
+endforeach()

@@ -37,12 +37,13 @@ static void test_result_strings(test_state* t) {
     const mlod_result codes[] = {MLOD_OK, MLOD_ERROR_INVALID_ARGUMENT, MLOD_ERROR_INVALID_HANDLE,
                                  MLOD_ERROR_OUT_OF_MEMORY, MLOD_ERROR_VERSION_MISMATCH, MLOD_ERROR_FILE_NOT_FOUND,
                                  MLOD_ERROR_IO, MLOD_ERROR_INVALID_FORMAT, MLOD_ERROR_INVALID_DATA,
-                                 MLOD_ERROR_UNSUPPORTED, MLOD_ERROR_NOT_FOUND, MLOD_ERROR_INTERNAL};
+                                 MLOD_ERROR_UNSUPPORTED, MLOD_ERROR_NOT_FOUND, MLOD_ERROR_LIMIT_EXCEEDED,
+                                 MLOD_ERROR_CALL_ORDER, MLOD_ERROR_INTERNAL};
     const size_t n = sizeof(codes) / sizeof(codes[0]);
     const char* unknown = mlod_result_string(12345);
     size_t i, k;
     CHECK(t, unknown != NULL && strlen(unknown) > 0);
-    CHECK(t, mlod_result_string(-11) == unknown || strcmp(mlod_result_string(-11), unknown) == 0);
+    CHECK(t, mlod_result_string(-13) == unknown || strcmp(mlod_result_string(-13), unknown) == 0);
     for (i = 0; i < n; ++i) {
         const char* s = mlod_result_string(codes[i]);
         CHECK(t, s != NULL && strlen(s) > 0 && strcmp(s, unknown) != 0);

@@ -348,7 +348,7 @@ static void test_context_bad_arguments(test_state* t) {
     d.struct_size = sizeof(d);
     CHECK(t, id == MLOD_CHARACTER_NONE);
     CHECK_RESULT(t, mlod_character_create(ctx, &d, &id), MLOD_OK);
-    CHECK_RESULT(t, mlod_character_create(ctx, &d, &id), MLOD_ERROR_INVALID_ARGUMENT); /* pool of 1 is full */
+    CHECK_RESULT(t, mlod_character_create(ctx, &d, &id), MLOD_ERROR_LIMIT_EXCEEDED); /* pool of 1 is full */
     CHECK(t, captured_log_contains(&log, "pool is full"));
     d.speed = INFINITY;
     CHECK_RESULT(t, mlod_character_set(ctx, id, &d), MLOD_ERROR_INVALID_ARGUMENT);

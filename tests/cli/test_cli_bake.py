@@ -58,7 +58,7 @@ def main():
     for option, value in bad:
         out = os.path.join(tmp, "bake_bad.glb")
         p = bake(exe, man, out, option, value)
-        if p.returncode != 2 or option not in p.stderr or p.stdout:
+        if p.returncode != 1 or option not in p.stderr or p.stdout:  # a bad value is a usage error
             failures.append(f"{option} {value!r}: exit {p.returncode}, stderr {p.stderr!r}, stdout {p.stdout!r}")
 
     for f in failures:

@@ -66,9 +66,12 @@ def main():
             previous_kept = kept
 
     some = os.path.join(asset_dir, "cesium-man", "CesiumMan.glb")
-    for bad in (["--threshold", "1.5"], ["--threshold", "-0.1"], ["--threshold", "nan"], ["--clip", "NoSuchClip"]):
+    # A bad value is a usage error (1); a clip the file lacks is bad input (2).
+    for bad, code in ((["--threshold", "1.5"], 1), (["--threshold", "-0.1"], 1), (["--threshold", "nan"], 1),
+                      (["--clip", "NoSuchClip"], 2)):
         r = run(exe, some, *bad)
-        check(r.returncode == 2 and r.stderr.strip() != "", f"{' '.join(bad)}: exit {r.returncode}, stderr {r.stderr!r}")
+        check(r.returncode == code and r.stderr.strip() != "",
+              f"{' '.join(bad)}: exit {r.returncode} (expected {code}), stderr {r.stderr!r}")
     r = run(exe, some, "--clip", "NoSuchClip")
     check("NoSuchClip" in r.stderr, "an unknown clip is named in the message")
 

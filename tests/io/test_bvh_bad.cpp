@@ -194,8 +194,12 @@ TEST_CASE("BVH bad: a huge frame count with little data fails without allocating
     std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     const size_t at = text.find("Frames: 2");
     REQUIRE(at != std::string::npos);
+    // Within limits.max_clip_keys: the values grow with the lines actually present.
+    f.write(std::string(text).replace(at, 9, "Frames: 100000"));
+    expectFailure(f.path, Result::InvalidFormat, {"ends after 2 of 100000 frames"});
+    // Past it: refused before any frame is read.
     f.write(std::string(text).replace(at, 9, "Frames: 2000000000"));
-    expectFailure(f.path, Result::InvalidFormat, {"ends after 2 of 2000000000 frames"});
+    expectFailure(f.path, Result::LimitExceeded, {"2000000000 frames", "limits.max_clip_keys"});
     f.write(std::string(text).replace(at, 9, "Frames: 99999999999"));
     expectFailure(f.path, Result::Unsupported, {"line 17", "99999999999 frames"});
 }

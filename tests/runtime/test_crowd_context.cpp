@@ -61,7 +61,7 @@ TEST_CASE("crowd pool: fills up, refuses more, and frees slots for reuse", "[con
     REQUIRE(ctx.create(fx.crowd, smallOptions(3), log.logger()) == Result::Ok);
     std::vector<CharacterId> ids = test::spawnRow(ctx, 3, 1.0f);
     CharacterId extra = kNoCharacter;
-    CHECK(ctx.spawn(CharacterDesc{}, &extra) == Result::InvalidArgument);
+    CHECK(ctx.spawn(CharacterDesc{}, &extra) == Result::LimitExceeded);  // a code of its own (issue 14)
     CHECK(log.contains("pool is full"));
     CHECK(extra == kNoCharacter);
     REQUIRE(ctx.despawn(ids[1]) == Result::Ok);

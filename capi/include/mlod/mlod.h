@@ -87,6 +87,8 @@ enum {
     MLOD_ERROR_INVALID_DATA = -8,     /* well-formed, but breaks an invariant (indices, NaN, weights) */
     MLOD_ERROR_UNSUPPORTED = -9,      /* valid, but uses a feature mlod does not handle */
     MLOD_ERROR_NOT_FOUND = -10,       /* a named item (clip, joint, attribute) does not exist */
+    MLOD_ERROR_LIMIT_EXCEEDED = -11,  /* a pool is full, or an input passes a limit (mlod_limits) */
+    MLOD_ERROR_CALL_ORDER = -12,      /* a call out of the frame's order (docs/crowd.md) */
     MLOD_ERROR_INTERNAL = -100        /* a bug in mlod: please report it */
 };
 
@@ -142,23 +144,46 @@ MLOD_API const char* MLOD_CALL mlod_result_string(mlod_result result);
  */
 typedef struct mlod_asset mlod_asset;
 
+/*
+ * Caps on what one file may hold, checked before the memory it implies is allocated;
+ * past one the load fails with MLOD_ERROR_LIMIT_EXCEEDED, logged with the value, the limit
+ * and the field. Every field 0 -> its default (docs/reliability.md has the defaults and
+ * what each stage costs as a function of these sizes).
+ */
+typedef struct mlod_limits {
+    uint32_t struct_size;     /* MLOD_INIT; minimal prefix: struct_size */
+    uint32_t max_joints;      /* 0 -> 65535 */
+    uint32_t max_chain_depth; /* joints on the longest root-to-leaf path; 0 -> 65535 */
+    uint32_t max_vertices;    /* 0 -> 2^24 */
+    uint32_t max_triangles;   /* 0 -> 2^24 */
+    uint32_t max_clip_keys;   /* keys of one clip; 0 -> 2^20 */
+    float max_clip_seconds;   /* one clip's duration; 0 -> 3600 */
+    float max_sample_rate;    /* keys per second of one clip; 0 -> 10000 */
+    uint64_t max_file_bytes;  /* 0 -> 2^31 */
+} mlod_limits;
+
 typedef struct mlod_asset_load_desc {
     uint32_t struct_size;     /* MLOD_INIT; minimal prefix: through `path` */
-    const char* path;         /* .gltf, .glb or .bvh (UTF-8); required */
+    const char* path;         /* glTF 2.0 (JSON or binary: .gltf, .glb, .vrm...) or BVH, told by content (UTF-8); required */
     float resample_rate;      /* keys/s for clips with non-uniform keys; 0 -> densest sampler (or 30) */
     mlod_allocator allocator; /* all zero -> malloc/free */
     mlod_logger logger;       /* all zero -> silent; also used by later calls on the asset */
+    float bvh_unit_metres;    /* metres per BVH length unit (BVH states none); 0 -> 0.056444 (CMU mocap);
+                                 0.01 for centimetres. glTF is in metres */
+    const mlod_limits* limits; /* NULL -> the defaults */
 } mlod_asset_load_desc;
 
 /**
- * Load an asset from a glTF 2.0 (.gltf/.glb) or BVH file and validate it.
+ * Load an asset from a glTF 2.0 (JSON or GLB) or BVH file and validate it. The kind is told
+ * by the content (GLB magic, a JSON object, BVH's HIERARCHY), whatever the file's name.
  * Every byte the asset holds, including the handle, comes from desc->allocator.
  * Returns:       MLOD_OK; MLOD_ERROR_VERSION_MISMATCH when header_version's major differs
  *                from the library's or the header is newer; MLOD_ERROR_INVALID_ARGUMENT
  *                for a NULL desc/out_asset, a struct_size below the minimal prefix, or a
  *                half-set allocator; MLOD_ERROR_FILE_NOT_FOUND, _IO, _INVALID_FORMAT,
  *                _INVALID_DATA, _UNSUPPORTED for bad files (the logger names the file and
- *                the problem); MLOD_ERROR_OUT_OF_MEMORY. On failure nothing is left allocated.
+ *                the problem); MLOD_ERROR_LIMIT_EXCEEDED past one of desc->limits;
+ *                MLOD_ERROR_OUT_OF_MEMORY. On failure nothing is left allocated.
  * Thread safety: safe from any thread; concurrent loads do not share state.
  * Allocation:    the asset, from desc->allocator (the importer's temporary parse buffers
  *                may come from the C++ heap).   Since: 0.1.0
@@ -262,6 +287,8 @@ typedef struct mlod_asset_info {
     uint32_t source_triangle_count;
     uint32_t rigid_attachment_count; /* mesh nodes bound with weight 1 to one joint */
     uint32_t flags;                  /* MLOD_ASSET_HAS_* */
+    float unit_metres;               /* one length unit in metres: 1 for glTF and host data, the
+                                        load's bvh_unit_metres for BVH */
 } mlod_asset_info;
 
 /**
@@ -1381,7 +1408,8 @@ MLOD_API mlod_result MLOD_CALL mlod_context_get_info(const mlod_context* context
  * Add a character to the crowd (full detail until the next frame).
  * Returns:       MLOD_OK; MLOD_ERROR_INVALID_HANDLE; MLOD_ERROR_INVALID_ARGUMENT for a NULL
  *                desc/out_id, a clip out of range, a non-finite field, a radius <= 0, a bias
- *                beyond 16, unknown flags, or a full pool (logged; nothing changes).
+ *                beyond 16 or unknown flags; MLOD_ERROR_LIMIT_EXCEEDED when the pool is full
+ *                (max_characters live; each logged, nothing changes).
  * Thread safety: one thread, not during begin_frame or update_range.
  * Allocation:    none (a slot of the pool).   Since: 0.1.0
  */
@@ -1422,7 +1450,10 @@ MLOD_API mlod_result MLOD_CALL mlod_character_set(mlod_context* context, mlod_ch
  * Returns:       MLOD_OK (also when the budget cannot be met: see mlod_frame_stats);
  *                MLOD_ERROR_INVALID_HANDLE; MLOD_ERROR_INVALID_ARGUMENT for a NULL desc, a
  *                short struct_size, a non-finite eye, a negative or non-finite dt, a bad
- *                fov/viewport (screen size) or an unknown budget kind (logged; nothing changes).
+ *                fov/viewport (screen size) or an unknown budget kind (logged; nothing changes);
+ *                MLOD_ERROR_CALL_ORDER for a second begin_frame with no successful
+ *                update_range since the last one (its dt would advance playback unseen; pass
+ *                the sum of the dts to one call). Frame order: docs/crowd.md.
  * Thread safety: one thread; no other call on the context meanwhile.
  * Allocation:    none.   Since: 0.1.0
  */
@@ -1434,7 +1465,9 @@ MLOD_API mlod_result MLOD_CALL mlod_context_begin_frame(mlod_context* context, c
  * palette, move its mesh to its level. `scratch` is the calling thread's, at least
  * info.scratch_size bytes, any alignment. Results do not depend on how slots are split.
  * Returns:       MLOD_OK; MLOD_ERROR_INVALID_HANDLE; MLOD_ERROR_INVALID_ARGUMENT for a range
- *                beyond the pool or a NULL/short scratch (logged; nothing updated).
+ *                beyond the pool or a NULL/short scratch (logged; nothing updated);
+ *                MLOD_ERROR_CALL_ORDER before the context's first begin_frame. Several calls
+ *                per frame are the norm (one per job); outputs read any time after.
  * Thread safety: calls on disjoint ranges may run on different threads at the same time
  *                (after begin_frame returned); nothing else on the context meanwhile.
  * Allocation:    none.   Since: 0.1.0

@@ -1,5 +1,6 @@
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "mlod/core/model.hpp"
 
@@ -42,6 +43,7 @@ void clearAsset(Asset& a) {
     a.mesh.max_influences = 0;
     a.clips.clear();
     a.source = SourceStats{};
+    a.unit_metres = 1.0f;
 }
 
 
@@ -203,9 +205,33 @@ Result validateClip(const Clip& c, uint32_t joint_count, const char* context, co
     return Result::Ok;
 }
 
+// The caps of `limits` (the importers check them earlier, before allocating; this covers
+// host data and whatever an importer could not know in advance).
+Result validateLimits(const Asset& a, const char* context, const Logger& log, const InputLimits& limits) {
+    const uint32_t joints = a.skeleton.jointCount();
+    Result r = checkLimit(log, context, "joints", joints, limits.max_joints, "max_joints");
+    if (ok(r))
+        r = checkLimit(log, context, "joints in one chain", chainDepth(a.skeleton.parents.data(), joints),
+                       limits.max_chain_depth, "max_chain_depth");
+    if (ok(r)) r = checkLimit(log, context, "vertices", a.mesh.vertexCount(), limits.max_vertices, "max_vertices");
+    if (ok(r))
+        r = checkLimit(log, context, "triangles", a.mesh.triangleCount(), limits.max_triangles, "max_triangles");
+    for (const Clip& c : a.clips) {
+        if (!ok(r)) break;
+        char what[160];
+        std::snprintf(what, sizeof what, "keys in clip '%s'", c.name.c_str());
+        r = checkLimit(log, context, what, c.key_count, limits.max_clip_keys, "max_clip_keys");
+        std::snprintf(what, sizeof what, "seconds of clip '%s'", c.name.c_str());
+        if (ok(r)) r = checkLimit(log, context, what, c.duration, limits.max_clip_seconds, "max_clip_seconds");
+        std::snprintf(what, sizeof what, "keys per second in clip '%s'", c.name.c_str());
+        if (ok(r)) r = checkLimit(log, context, what, c.sample_rate, limits.max_sample_rate, "max_sample_rate");
+    }
+    return r;
+}
+
 }  // namespace
 
-Result validateAsset(const Asset& asset, const char* context, const Logger& log) {
+Result validateAsset(const Asset& asset, const char* context, const Logger& log, const InputLimits& limits) {
     Result r = validateSkeleton(asset.skeleton, context, log);
     if (!ok(r)) return r;
     r = validateMesh(asset.mesh, asset.skeleton.jointCount(), context, log);
@@ -214,7 +240,7 @@ Result validateAsset(const Asset& asset, const char* context, const Logger& log)
         r = validateClip(c, asset.skeleton.jointCount(), context, log);
         if (!ok(r)) return r;
     }
-    return Result::Ok;
+    return validateLimits(asset, context, log, limits);
 }
 
 }  // namespace mlod

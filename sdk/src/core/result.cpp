@@ -15,6 +15,8 @@ const char* resultString(Result r) noexcept {
         case Result::InvalidData: return "invalid data";
         case Result::Unsupported: return "unsupported feature";
         case Result::NotFound: return "not found";
+        case Result::LimitExceeded: return "limit exceeded";
+        case Result::CallOrder: return "call out of order";
         case Result::Internal: return "internal error";
     }
     return "unknown result code";

@@ -1,7 +1,7 @@
 #include <cctype>
 #include <cstring>
-#include <sys/stat.h>
 
+#include "core/file_bytes.hpp"
 #include "mlod/io/import.hpp"
 
 namespace mlod {
@@ -20,13 +20,22 @@ bool endsWith(const char* path, const char* suffix) {
 Result loadAsset(const char* path, const ImportOptions& options, const Logger& log, Asset& out) {
     clearAsset(out);
     if (!path || !*path) return fail(log, Result::InvalidArgument, "(no path): a file path is required");
-    struct stat st;
-    if (stat(path, &st) != 0) return fail(log, Result::FileNotFound, "%s: no such file", path);
-    if (S_ISDIR(st.st_mode)) return fail(log, Result::FileNotFound, "%s: is a directory, not a file", path);
-    if (st.st_size == 0) return fail(log, Result::InvalidFormat, "%s: the file is empty", path);
+    unsigned char head[64];
+    size_t size = 0;
+    const Result r = readFileHead(path, options.limits.max_file_bytes, log, head, sizeof head, &size);
+    if (!ok(r)) return r;
+    switch (sniffFileKind(head, size)) {
+        case FileKind::Glb:
+        case FileKind::GltfJson: return importGltf(path, options, log, out);
+        case FileKind::Bvh: return importBvh(path, options, log, out);
+        case FileKind::Unknown: break;
+    }
+    // Unrecognised bytes under a known name: that importer says what is wrong (a bad GLB magic...).
     if (endsWith(path, ".gltf") || endsWith(path, ".glb")) return importGltf(path, options, log, out);
     if (endsWith(path, ".bvh")) return importBvh(path, options, log, out);
-    return fail(log, Result::Unsupported, "%s: unknown file type (expected .gltf, .glb or .bvh)", path);
+    return fail(log, Result::Unsupported,
+                "%s: unknown file type: neither binary glTF (magic 'glTF'), glTF JSON ('{') nor BVH ('HIERARCHY')",
+                path);
 }
 
 }  // namespace mlod

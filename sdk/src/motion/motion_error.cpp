@@ -8,12 +8,6 @@
 namespace mlod {
 namespace {
 
-bool endsWithBvh(const String& path) {
-    if (path.size() < 4) return false;
-    const char* tail = path.c_str() + path.size() - 4;
-    return (tail[0] == '.') && (tail[1] | 0x20) == 'b' && (tail[2] | 0x20) == 'v' && (tail[3] | 0x20) == 'h';
-}
-
 struct KeysSource {
     const MotionKeys* keys;
     MotionSampleOptions options;
@@ -27,7 +21,7 @@ Result sampleKeys(void* user, float time, Transform* out, uint32_t out_count) {
 
 }  // namespace
 
-float assetUnitMetres(const Asset& asset) noexcept { return endsWithBvh(asset.source_path) ? kCmuBvhUnitMetres : 1.0f; }
+float assetUnitMetres(const Asset& asset) noexcept { return asset.unit_metres; }
 
 Result measurePoseError(const Skeleton& skeleton, const MotionKeys& reference, const PoseSource& candidate,
                         const MotionErrorOptions& options, const Logger& log, MotionError& out) {

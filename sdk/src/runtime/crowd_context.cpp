@@ -177,7 +177,8 @@ Result CrowdContext::spawn(const CharacterDesc& desc, CharacterId* out_id) noexc
     Result res = checkDesc(desc);
     if (!ok(res)) return res;
     if (free_slots_.empty())
-        return fail(log_, Result::InvalidArgument, "crowd context: the pool is full (%u characters)", slotCount());
+        return fail(log_, Result::LimitExceeded, "crowd context: the pool is full (%u characters; raise max_characters)",
+                    slotCount());
     const uint32_t slot = free_slots_.back();
     free_slots_.pop_back();  // never reallocates: capacity was reserved at create
     Slot& s = slots_[slot];

@@ -34,9 +34,29 @@ float advanceTime(float time, float step, float duration, bool loop) noexcept {
 
 }  // namespace
 
+namespace {
+constexpr uint8_t kNoFrame = 0, kFrameBegun = 1, kFrameUpdated = 2;
+}  // namespace
+
+// begin_frame -> update_range (any number, any threads) -> outputs -> the next begin_frame.
+// Outputs are defined at any time (the last update's, the bind pose before the first).
+Result CrowdContext::checkFrameOrder(FrameCall call) const noexcept {
+    const uint8_t phase = frame_phase_.load(std::memory_order_relaxed);
+    if (call == FrameCall::Update && phase == kNoFrame)
+        return fail(log_, Result::CallOrder,
+                    "crowd frame: update_range before any begin_frame (no camera, levels or playback time yet)");
+    if (call == FrameCall::Begin && phase == kFrameBegun)
+        return fail(log_, Result::CallOrder,
+                    "crowd frame: begin_frame twice with no update_range between: the first frame's dt would "
+                    "advance playback unseen (pass the sum of both dts to one begin_frame)");
+    return Result::Ok;
+}
+
 Result CrowdContext::beginFrame(const CrowdFrame& frame) noexcept {
     if (!created_) return fail(log_, Result::InvalidHandle, "crowd context: not created");
-    Result res = validateLodCamera(frame.camera, settings_.metric, log_);
+    Result res = checkFrameOrder(FrameCall::Begin);
+    if (!ok(res)) return res;
+    res = validateLodCamera(frame.camera, settings_.metric, log_);
     if (!ok(res)) return res;
     if (!(frame.dt >= 0.0f) || !std::isfinite(frame.dt))
         return fail(log_, Result::InvalidArgument, "crowd frame: dt %g must be finite and >= 0",
@@ -69,6 +89,7 @@ Result CrowdContext::beginFrame(const CrowdFrame& frame) noexcept {
     }
     mesh_budget_ = frame.budget == CrowdBudget::Triangles || frame.budget == CrowdBudget::SkinnedVertices;
     applyBudget(frame);
+    frame_phase_.store(kFrameBegun, std::memory_order_relaxed);
     return Result::Ok;
 }
 
@@ -140,6 +161,8 @@ Result CrowdContext::updateRange(uint32_t first, uint32_t count, void* scratch, 
     if (!scratch || scratch_bytes < scratch_bytes_)
         return fail(log_, Result::InvalidArgument, "crowd update: scratch of %zu bytes, %zu needed",
                     scratch ? scratch_bytes : size_t{0}, scratch_bytes_);
+    const Result order = checkFrameOrder(FrameCall::Update);
+    if (!ok(order)) return order;
     Transform* locals = static_cast<Transform*>(alignPointer(scratch, 64));
     Mat4* model = static_cast<Mat4*>(
         alignPointer(reinterpret_cast<unsigned char*>(locals) + sizeof(Transform) * joint_count_, 64));
@@ -152,6 +175,7 @@ Result CrowdContext::updateRange(uint32_t first, uint32_t count, void* scratch, 
         s.updated = s.needs_update || relevelled || (frame_index_ + slot) % s.interval == 0;
         if (s.updated) updateCharacter(slot, locals, model);
     }
+    frame_phase_.store(kFrameUpdated, std::memory_order_relaxed);
     return Result::Ok;
 }
 

@@ -55,6 +55,8 @@ CASES = {
     "frames_zero.bvh": replaced("Frames: 2", "Frames: 0"),
     "frames_negative.bvh": replaced("Frames: 2", "Frames: -5"),
     "frame_time_zero.bvh": replaced("Frame Time: 0.0333333", "Frame Time: 0"),
+    # Accepted before issue 14: a clip of 3e25 s at 0.00 Hz. Refused by limits.max_clip_seconds.
+    "frame_time_absurd.bvh": replaced("Frame Time: 0.0333333", "Frame Time: 1e25"),
     "frame_time_negative.bvh": replaced("Frame Time: 0.0333333", "Frame Time: -0.0333333"),
     "frame_time_nan.bvh": replaced("Frame Time: 0.0333333", "Frame Time: nan"),
     "nan_value.bvh": replaced("0.5 1 0 11 21 31 6 7 8", "0.5 1 0 11 nan 31 6 7 8"),

@@ -119,6 +119,12 @@ def gltf_cases():
     g.set_float(TIMES, 4, 0, float("nan"))
     cases["nan_animation_time.gltf"] = g.encode()
 
+    g = Gltf()  # uniform keys 1e29 s apart: accepted before issue 14 as a clip of 1.1e30 s at 0.00 Hz
+    for k in range(g.doc["accessors"][TIMES]["count"]):
+        g.set_float(TIMES, k, 0, k * 1e29)
+    g.doc["accessors"][TIMES]["max"] = [11e29]
+    cases["absurd_key_times.gltf"] = g.encode()
+
     g = Gltf()  # joints 1 -> 2 -> 1, reachable from no root
     g.doc["nodes"][0]["children"] = []
     g.doc["nodes"][2]["children"] = [1]

@@ -4,6 +4,7 @@
 #include <cstdint>
 
 #include "mlod/core/containers.hpp"
+#include "mlod/core/limits.hpp"
 #include "mlod/core/log.hpp"
 #include "mlod/core/math.hpp"
 
@@ -12,6 +13,9 @@ namespace mlod {
 constexpr uint32_t kMaxInfluences = 8;  // JOINTS_0/1 + WEIGHTS_0/1
 constexpr int32_t kNoParent = -1;
 constexpr float kPi = 3.14159265358979323846f;
+// One CMU BVH unit in metres ((1/0.45) inch): the default unit of BVH files, whose format
+// states none (ImportOptions::bvh_unit_metres; centimetre BVH files want 0.01).
+constexpr float kCmuBvhUnitMetres = 0.056444f;
 
 // Joints in topological order: parents[j] < j, kNoParent for a root (several roots allowed).
 struct Skeleton {
@@ -100,6 +104,7 @@ struct Asset {
     SkinnedMesh mesh;
     Array<Clip> clips;
     SourceStats source;
+    float unit_metres = 1.0f;  // one length unit in metres: 1 for glTF and host data, the chosen unit for BVH
 
     bool hasMesh() const noexcept { return !mesh.positions.empty(); }
     // Index of the clip named `name`, or -1.
@@ -107,8 +112,10 @@ struct Asset {
 };
 
 // Checks every invariant the layers rely on; logs the first problem with `context`
-// (usually the file path) and returns InvalidData. Never modifies the asset.
-Result validateAsset(const Asset& asset, const char* context, const Logger& log);
+// (usually the file path) and returns InvalidData (LimitExceeded past one of `limits`).
+// Never modifies the asset.
+Result validateAsset(const Asset& asset, const char* context, const Logger& log,
+                     const InputLimits& limits = InputLimits{});
 
 // Sorts each vertex's influences by weight, merges duplicate joints, zeroes unused
 // slots, renormalizes to sum 1 and sets max_influences. Rejects negative or

@@ -16,6 +16,8 @@ enum class Result : int32_t {
     InvalidData = -8,      // well-formed, but the content breaks an invariant (indices, NaN, weights)
     Unsupported = -9,      // valid but uses a feature mlod does not handle
     NotFound = -10,        // a named item (clip, joint) does not exist
+    LimitExceeded = -11,   // a fixed capacity is full or an input passes a configured limit
+    CallOrder = -12,       // a call out of its documented order (update before begin_frame)
     Internal = -100,
 };
 

@@ -12,7 +12,6 @@
 namespace mlod {
 
 constexpr float kVirtualVertexMetres = 0.03f;  // ACL's default shell distance
-constexpr float kCmuBvhUnitMetres = 0.056444f; // one CMU BVH unit (the mocap files' inch-ish unit)
 
 struct MotionErrorOptions {
     float virtual_vertex_distance = kVirtualVertexMetres;  // in the skeleton's units
@@ -33,8 +32,8 @@ struct PoseSource {
     void* user = nullptr;  // may be mutated by sample (a cursor)
 };
 
-// One metre in the asset's units: 1 for glTF, kCmuBvhUnitMetres for a .bvh source (the
-// CMU convention of the bundled mocap; BVH files from elsewhere are often centimetres).
+// One length unit of the asset in metres (Asset::unit_metres): 1 for glTF, the importer's
+// ImportOptions::bvh_unit_metres for BVH (kCmuBvhUnitMetres unless the caller says otherwise).
 float assetUnitMetres(const Asset& asset) noexcept;
 
 // `reference` is the full clip (tree level 0); `candidate` a reduced level of it, or any

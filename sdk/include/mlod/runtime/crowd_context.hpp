@@ -14,6 +14,7 @@
 // generation, so a stale or made-up id is refused (InvalidHandle), never undefined. (An id
 // of another context is refused unless it happens to name a live character there.)
 #pragma once
+#include <atomic>
 #include <cstddef>
 #include <cstdint>
 
@@ -127,7 +128,7 @@ public:
         return create(types, 1, options, log);
     }
 
-    // Pool (one thread, not during updateRange). InvalidArgument: bad desc, pool full.
+    // Pool (one thread, not during updateRange). InvalidArgument: bad desc; LimitExceeded: pool full.
     Result spawn(const CharacterDesc& desc, CharacterId* out_id) noexcept;
     Result despawn(CharacterId id) noexcept;
     Result setCharacter(CharacterId id, const CharacterDesc& desc) noexcept;
@@ -207,6 +208,9 @@ private:
     Result checkDesc(const CharacterDesc& desc) const noexcept;
     void storeDesc(Slot& slot, const CharacterDesc& desc) noexcept;
     void applyBudget(const CrowdFrame& frame) noexcept;
+    // The frame's order (docs/crowd.md, "Frame order"), checked in this one place.
+    enum class FrameCall : uint8_t { Begin, Update };
+    Result checkFrameOrder(FrameCall call) const noexcept;
     void updateCharacter(uint32_t slot, Transform* locals, Mat4* model) noexcept;
     template <typename Index>
     Result writeIndicesOf(CharacterId id, Index* out, size_t capacity, size_t* out_written) const noexcept;
@@ -224,6 +228,9 @@ private:
     uint32_t vertex_buffer_size_ = 0;   // the most vertices of any type
     uint32_t live_count_ = 0;
     uint32_t frame_index_ = 0;  // beginFrame count: the update-rate stagger
+    // 0: no frame begun yet; 1: begun, no update yet; 2: updated. Atomic: updateRange marks it
+    // from several threads at once.
+    std::atomic<uint8_t> frame_phase_{0};
     size_t scratch_bytes_ = 0;
     Vec3 frame_eye_{0.0f};
     Array<Slot> slots_;

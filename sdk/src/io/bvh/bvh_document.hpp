@@ -8,6 +8,7 @@
 #include "mlod/core/log.hpp"
 #include "mlod/core/math.hpp"
 #include "mlod/core/model.hpp"
+#include "mlod/io/import.hpp"
 
 namespace mlod::bvh {
 
@@ -36,12 +37,14 @@ struct Document {
 };
 
 // HIERARCHY up to and including the MOTION keyword. Iterative (no recursion), so any depth is safe.
-Result parseHierarchy(TextCursor& text, Document& doc, const char* path, const Logger& log);
+Result parseHierarchy(TextCursor& text, Document& doc, const char* path, const Logger& log,
+                      const InputLimits& limits);
 // "Frames:", "Frame Time:" and one line of values per frame.
-Result parseMotion(TextCursor& text, Document& doc, const char* path, const Logger& log);
+Result parseMotion(TextCursor& text, Document& doc, const char* path, const Logger& log, const InputLimits& limits);
 
 // The whole import from bytes in memory (`path` only names them in messages): what importBvh
 // does after reading the file, and what the fuzzer drives.
-Result importText(const char* data, size_t size, const char* path, const Logger& log, Asset& out);
+Result importText(const char* data, size_t size, const char* path, const ImportOptions& options, const Logger& log,
+                  Asset& out);
 
 }  // namespace mlod::bvh

@@ -42,8 +42,8 @@ bool channelFromName(std::string_view name, Channel& out) {
 
 class HierarchyParser {
 public:
-    HierarchyParser(TextCursor& text, Document& doc, const char* path, const Logger& log)
-        : text_(text), doc_(doc), path_(path), log_(log) {}
+    HierarchyParser(TextCursor& text, Document& doc, const char* path, const Logger& log, const InputLimits& limits)
+        : text_(text), doc_(doc), path_(path), log_(log), limits_(limits) {}
 
     Result run() {
         std::string_view tok = text_.nextToken();
@@ -122,11 +122,21 @@ private:
             return fail(log_, Result::InvalidFormat, "%s: line %u: a joint without a name", path_, line);
         if (doc_.joints.size() >= kMaxJoints)
             return fail(log_, Result::Unsupported, "%s: line %u: more than %u joints", path_, line, kMaxJoints);
+        char what[64];
+        std::snprintf(what, sizeof what, "joints by line %u", line);
+        Result r = checkLimit(log_, path_, what, static_cast<double>(doc_.joints.size() + 1), limits_.max_joints,
+                              "max_joints");
+        // Only joint blocks can hold a joint, so the open blocks are this joint's ancestors.
+        std::snprintf(what, sizeof what, "joints in one chain by line %u", line);
+        if (ok(r))
+            r = checkLimit(log_, path_, what, static_cast<double>(open_.size() + 1), limits_.max_chain_depth,
+                           "max_chain_depth");
+        if (!ok(r)) return r;
         Joint j;
         j.name.assign(name.data(), name.size());
         j.parent = parent;
         doc_.joints.push_back(std::move(j));
-        Result r = expectOpenBrace("a joint name");
+        r = expectOpenBrace("a joint name");
         if (!ok(r)) return r;
         OpenBlock b;
         b.joint = static_cast<int32_t>(doc_.joints.size() - 1);
@@ -240,6 +250,7 @@ private:
     Document& doc_;
     const char* path_;
     const Logger& log_;
+    const InputLimits& limits_;
     std::vector<OpenBlock> open_;  // the explicit stack that replaces recursion
     char quote_[48];       // a token quoted in a message
     char name_quote_[48];  // the open block's name (a separate buffer: both can appear in one message)
@@ -248,8 +259,9 @@ private:
 
 }  // namespace
 
-Result parseHierarchy(TextCursor& text, Document& doc, const char* path, const Logger& log) {
-    return HierarchyParser(text, doc, path, log).run();
+Result parseHierarchy(TextCursor& text, Document& doc, const char* path, const Logger& log,
+                      const InputLimits& limits) {
+    return HierarchyParser(text, doc, path, log, limits).run();
 }
 
 }  // namespace mlod::bvh

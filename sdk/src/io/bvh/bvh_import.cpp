@@ -1,7 +1,8 @@
 // BVH motion capture to an Asset: a skeleton (no mesh) and one clip named after the file.
 //
 // Conventions (BVH leaves them to the reader):
-// - bind_local: translation = OFFSET, identity rotation, unit scale. No unit conversion.
+// - bind_local: translation = OFFSET, identity rotation, unit scale. No unit conversion:
+//   lengths stay in file units, and Asset::unit_metres says what one is (ImportOptions).
 // - A key's rotation composes the joint's rotation channels in file order,
 //   R = R_first * R_second * R_third (column vectors), angles in degrees.
 // - A key's translation is the position channels' values as they are, replacing OFFSET
@@ -11,32 +12,15 @@
 //   the clip. MANIFEST.json lists Frames * FrameTime, which counts one frame time past it.
 // - End Sites are not joints (they carry no channels); they are only counted.
 #include <cstdio>
-#include <sys/stat.h>
 #include <vector>
 
+#include "core/file_bytes.hpp"
 #include "io/bvh/bvh_document.hpp"
 #include "io/bvh/bvh_text.hpp"
 #include "mlod/io/import.hpp"
 
 namespace mlod {
 namespace {
-
-Result readWholeFile(const char* path, const Logger& log, std::vector<char>& out) {
-    struct stat st;
-    if (stat(path, &st) != 0) return fail(log, Result::FileNotFound, "%s: no such file", path);
-    if (S_ISDIR(st.st_mode)) return fail(log, Result::FileNotFound, "%s: is a directory, not a file", path);
-    std::FILE* f = std::fopen(path, "rb");
-    if (!f) return fail(log, Result::IoError, "%s: cannot be opened for reading", path);
-    // Read in chunks rather than trusting st_size (pipes and growing files report other sizes).
-    char chunk[65536];
-    size_t n;
-    while ((n = std::fread(chunk, 1, sizeof(chunk), f)) > 0) out.insert(out.end(), chunk, chunk + n);
-    const bool failed = std::ferror(f) != 0;
-    std::fclose(f);
-    if (failed) return fail(log, Result::IoError, "%s: read error", path);
-    if (out.empty()) return fail(log, Result::InvalidFormat, "%s: the file is empty", path);
-    return Result::Ok;
-}
 
 // The file name without directories and extension ("131_01" for ".../131_01.bvh").
 String fileStem(const char* path, MemoryResource* resource) {
@@ -74,7 +58,7 @@ Transform keyFromChannels(const bvh::Joint& joint, const float* values) {
     return t;
 }
 
-void fillAsset(const bvh::Document& doc, const char* path, Asset& out) {
+void fillAsset(const bvh::Document& doc, const char* path, float unit_metres, Asset& out) {
     Skeleton& skeleton = out.skeleton;
     for (const bvh::Joint& j : doc.joints) {
         Transform local;
@@ -98,22 +82,28 @@ void fillAsset(const bvh::Document& doc, const char* path, Asset& out) {
     }
     out.clips.push_back(std::move(clip));
     out.source_path = path;
+    out.unit_metres = unit_metres;
 }
 
 }  // namespace
 
 namespace bvh {
 
-Result importText(const char* data, size_t size, const char* path, const Logger& log, Asset& out) {
+Result importText(const char* data, size_t size, const char* path, const ImportOptions& options, const Logger& log,
+                  Asset& out) {
     clearAsset(out);
+    Result r = checkImportOptions(options, path, log);
+    if (ok(r)) r = checkLimit(log, path, "bytes", static_cast<double>(size),
+                              static_cast<double>(options.limits.max_file_bytes), "max_file_bytes");
+    if (!ok(r)) return r;
     TextCursor text(data, size);
     Document doc;
-    Result r = parseHierarchy(text, doc, path, log);
-    if (ok(r)) r = parseMotion(text, doc, path, log);
+    r = parseHierarchy(text, doc, path, log, options.limits);
+    if (ok(r)) r = parseMotion(text, doc, path, log, options.limits);
     if (!ok(r)) return r;
 
-    fillAsset(doc, path, out);
-    r = validateAsset(out, path, log);
+    fillAsset(doc, path, options.bvh_unit_metres, out);
+    r = validateAsset(out, path, log, options.limits);
     if (!ok(r)) {
         clearAsset(out);
         return r;
@@ -125,14 +115,13 @@ Result importText(const char* data, size_t size, const char* path, const Logger&
 
 }  // namespace bvh
 
-Result importBvh(const char* path, const ImportOptions& /*options: BVH keys are uniform*/, const Logger& log,
-                 Asset& out) {
+Result importBvh(const char* path, const ImportOptions& options, const Logger& log, Asset& out) {
     clearAsset(out);
     if (!path || !*path) return fail(log, Result::InvalidArgument, "(no path): a file path is required");
-    std::vector<char> bytes;
-    const Result r = readWholeFile(path, log, bytes);
+    std::vector<unsigned char> bytes;
+    const Result r = readFileBytes(path, options.limits.max_file_bytes, log, bytes);
     if (!ok(r)) return r;
-    return bvh::importText(bytes.data(), bytes.size(), path, log, out);
+    return bvh::importText(reinterpret_cast<const char*>(bytes.data()), bytes.size(), path, options, log, out);
 }
 
 }  // namespace mlod

@@ -10,7 +10,7 @@ constexpr int64_t kMaxFrames = 0x7FFFFFFF;
 
 }  // namespace
 
-Result parseMotion(TextCursor& text, Document& doc, const char* path, const Logger& log) {
+Result parseMotion(TextCursor& text, Document& doc, const char* path, const Logger& log, const InputLimits& limits) {
     char q[48];
     std::string_view tok = text.nextToken();
     if (tok != "Frames:")
@@ -47,6 +47,13 @@ Result parseMotion(TextCursor& text, Document& doc, const char* path, const Logg
     if (!text.lineIsEmpty())
         return fail(log, Result::InvalidFormat, "%s: line %u: unexpected text after the frame time", path,
                     text.tokenLine());
+    // Before any frame is read: the clip's length, rate and key count against the limits.
+    Result r = checkLimit(log, path, "frames", static_cast<double>(frames), limits.max_clip_keys, "max_clip_keys");
+    if (ok(r))
+        r = checkLimit(log, path, "seconds of motion", frame_time * static_cast<double>(frames - 1),
+                       limits.max_clip_seconds, "max_clip_seconds");
+    if (ok(r)) r = checkLimit(log, path, "frames per second", 1.0 / frame_time, limits.max_sample_rate, "max_sample_rate");
+    if (!ok(r)) return r;
 
     doc.frame_time = frame_time;
     const uint32_t count = doc.values_per_frame;

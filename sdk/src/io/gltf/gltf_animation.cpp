@@ -170,6 +170,11 @@ Result chooseGrid(const Context& c, const std::vector<Channel>& channels, const 
         t_min = std::min(t_min, ch.times.front());
         t_max = std::max(t_max, ch.times.back());
     }
+    // Before any key is made: an absurd key time (1e30 s) would otherwise read as a clip that long.
+    char what[200];
+    std::snprintf(what, sizeof what, "seconds for the last key of %s", clip_label);
+    Result limited = checkLimit(c.log, c.path, what, t_max, c.limits.max_clip_seconds, "max_clip_seconds");
+    if (!ok(limited)) return limited;
     // Shared uniform times: keep them exactly.
     const Channel& first = channels.front();
     float dt0 = 0.0f;
@@ -185,6 +190,9 @@ Result chooseGrid(const Context& c, const std::vector<Channel>& channels, const 
         grid.count = static_cast<uint32_t>(first.times.size());
         grid.first = first.times.front();
         grid.rate = grid.count > 1 ? 1.0f / dt0 : 30.0f;
+        std::snprintf(what, sizeof what, "keys per second in %s", clip_label);
+        limited = checkLimit(c.log, c.path, what, grid.rate, c.limits.max_sample_rate, "max_sample_rate");
+        if (!ok(limited)) return limited;
         grid.source_keys = true;
         return Result::Ok;
     }
@@ -194,12 +202,16 @@ Result chooseGrid(const Context& c, const std::vector<Channel>& channels, const 
         const float span = ch.times.back() - ch.times.front();
         if (ch.times.size() > 1 && span > 0.0f) rate = std::max(rate, static_cast<float>(ch.times.size() - 1) / span);
     }
+    rate = std::min(rate, c.limits.max_sample_rate);  // two source keys 1 ns apart do not set the rate
     if (options.resample_rate > 0.0f) rate = options.resample_rate;
     if (!(rate > 0.0f)) rate = 30.0f;
     const double span = static_cast<double>(t_max) - t_min;
     const double intervals = std::ceil(span * rate - 1e-3);
     if (intervals + 1.0 > static_cast<double>(kMaxClipTransforms))
         return fail(c.log, Result::Unsupported, "%s: %s would need %.0f keys", c.path, clip_label, intervals + 1.0);
+    std::snprintf(what, sizeof what, "keys for %s", clip_label);
+    limited = checkLimit(c.log, c.path, what, std::max(intervals, 0.0) + 1.0, c.limits.max_clip_keys, "max_clip_keys");
+    if (!ok(limited)) return limited;
     grid.count = static_cast<uint32_t>(std::max(intervals, 0.0)) + 1;
     grid.first = t_min;
     // Stretch the rate slightly so the last key lands on the last source time.

@@ -1,10 +1,11 @@
 // File stage: read the bytes, check a GLB container ourselves (tinygltf trusts its
 // header more than it should), then let tinygltf parse JSON and resolve buffers.
+#include <algorithm>
 #include <cstdio>
 #include <cstring>
 #include <string>
-#include <sys/stat.h>
 
+#include "core/file_bytes.hpp"
 #include "io/gltf/gltf_internal.hpp"
 
 namespace mlod::gltf {
@@ -13,7 +14,7 @@ namespace {
 constexpr uint32_t kGlbMagic = 0x46546C67;      // "glTF"
 constexpr uint32_t kChunkJson = 0x4E4F534A;     // "JSON"
 constexpr uint32_t kChunkBin = 0x004E4942;      // "BIN\0"
-constexpr uint64_t kMaxFileBytes = 0xFFFFFFFFull;  // tinygltf takes 32-bit lengths
+constexpr uint64_t kMaxFileBytes = 0xFFFFFFFFull;  // tinygltf takes 32-bit lengths, whatever the limits say
 
 uint32_t readU32(const unsigned char* p) {
     return uint32_t(p[0]) | uint32_t(p[1]) << 8 | uint32_t(p[2]) << 16 | uint32_t(p[3]) << 24;
@@ -29,24 +30,6 @@ bool endsWithGlb(const char* path) {
 std::string directoryOf(const char* path) {
     const char* slash = std::strrchr(path, '/');
     return slash ? std::string(path, static_cast<size_t>(slash - path)) : std::string(".");
-}
-
-Result readWholeFile(const char* path, const Logger& log, std::vector<unsigned char>& bytes) {
-    std::FILE* f = std::fopen(path, "rb");
-    if (!f) return fail(log, Result::IoError, "%s: cannot open the file", path);
-    unsigned char chunk[65536];
-    size_t n;
-    while ((n = std::fread(chunk, 1, sizeof chunk, f)) > 0) {
-        bytes.insert(bytes.end(), chunk, chunk + n);
-        if (bytes.size() > kMaxFileBytes) {
-            std::fclose(f);
-            return fail(log, Result::Unsupported, "%s: files of 4 GiB or more are not supported", path);
-        }
-    }
-    const bool read_error = std::ferror(f) != 0;
-    std::fclose(f);
-    if (read_error) return fail(log, Result::IoError, "%s: read error", path);
-    return Result::Ok;
 }
 
 // GLB layout: 12-byte header, a JSON chunk, then an optional BIN chunk (glTF 2.0 section 4.4).
@@ -125,19 +108,22 @@ std::string firstLine(const std::string& s) {
 
 }  // namespace
 
-Result loadModel(const char* path, const Logger& log, tinygltf::Model& model) {
-    struct stat st;
-    if (stat(path, &st) != 0) return fail(log, Result::FileNotFound, "%s: no such file", path);
-    if (S_ISDIR(st.st_mode)) return fail(log, Result::FileNotFound, "%s: is a directory, not a file", path);
-    if (st.st_size == 0) return fail(log, Result::InvalidFormat, "%s: the file is empty", path);
-
-    const bool binary = endsWithGlb(path);
+Result loadModel(const char* path, const InputLimits& limits, const Logger& log, tinygltf::Model& model) {
     std::vector<unsigned char> bytes;
+    const Result r = readFileBytes(path, std::min(limits.max_file_bytes, kMaxFileBytes), log, bytes);
+    if (!ok(r)) return r;
+    return parseModel(bytes, path, directoryOf(path), log, model);
+}
+
+Result parseModel(const std::vector<unsigned char>& bytes, const char* path, const std::string& base_dir,
+                  const Logger& log, tinygltf::Model& model) {
+    // By content, not by name (.vrm avatars are GLB files); a .glb that is not JSON either is
+    // read as a GLB, so its header is what the message is about.
+    const FileKind kind = sniffFileKind(bytes.data(), bytes.size());
+    const bool binary = kind == FileKind::Glb || (kind != FileKind::GltfJson && endsWithGlb(path));
     uint32_t glb_length = 0;
     if (binary) {
-        Result r = readWholeFile(path, log, bytes);
-        if (!ok(r)) return r;
-        r = checkGlbContainer(path, log, bytes, glb_length);
+        const Result r = checkGlbContainer(path, log, bytes, glb_length);
         if (!ok(r)) return r;
     }
 
@@ -146,8 +132,9 @@ Result loadModel(const char* path, const Logger& log, tinygltf::Model& model) {
     std::string err, warn;
     bool loaded = false;
     try {
-        loaded = binary ? loader.LoadBinaryFromMemory(&model, &err, &warn, bytes.data(), glb_length, directoryOf(path))
-                        : loader.LoadASCIIFromFile(&model, &err, &warn, path);
+        loaded = binary ? loader.LoadBinaryFromMemory(&model, &err, &warn, bytes.data(), glb_length, base_dir)
+                        : loader.LoadASCIIFromString(&model, &err, &warn, reinterpret_cast<const char*>(bytes.data()),
+                                                     static_cast<unsigned int>(bytes.size()), base_dir);
     } catch (const std::bad_alloc&) {
         return fail(log, Result::OutOfMemory, "%s: out of memory while parsing", path);
     } catch (...) {
@@ -155,10 +142,6 @@ Result loadModel(const char* path, const Logger& log, tinygltf::Model& model) {
     }
     if (!warn.empty()) logf(log, LogLevel::Warning, "%s: tinygltf: %s", path, firstLine(warn).c_str());
     if (!loaded) {
-        if (!binary) {
-            Result r = readWholeFile(path, log, bytes);
-            if (!ok(r)) return r;
-        }
         if (!bytes.empty()) {
             const size_t json_offset = binary ? 20 : 0;
             const size_t json_size = binary ? readU32(&bytes[12]) : bytes.size();

@@ -7,11 +7,10 @@
 namespace mlod {
 namespace {
 
-Result importInto(const char* path, const ImportOptions& options, const Logger& log, Asset& out) {
-    tinygltf::Model model;
-    Result r = gltf::loadModel(path, log, model);
-    if (!ok(r)) return r;
-    gltf::Context c{path, log, model, options.only_mesh, {}};
+Result importModel(const tinygltf::Model& model, const char* path, const ImportOptions& options, const Logger& log,
+                   Asset& out) {
+    Result r;
+    gltf::Context c{path, log, model, options.only_mesh, {}, options.limits};
     r = gltf::checkRequiredExtensions(path, log, model.extensionsRequired);
     if (!ok(r)) return r;
     gltf::NodeGraph graph;
@@ -27,17 +26,21 @@ Result importInto(const char* path, const ImportOptions& options, const Logger& 
     r = gltf::buildClips(c, graph, out.skeleton, options, out);
     if (!ok(r)) return r;
     out.source_path = path;
-    return validateAsset(out, path, log);
+    out.unit_metres = 1.0f;  // glTF 2.0 3.5.1: metres
+    return validateAsset(out, path, log, options.limits);
 }
 
-}  // namespace
-
-Result importGltf(const char* path, const ImportOptions& options, const Logger& log, Asset& out) {
+// Options, then the model from `load`, then the asset; any failure leaves the asset empty.
+template <typename LoadModel>
+Result importWith(const char* path, const ImportOptions& options, const Logger& log, Asset& out, LoadModel load) {
     clearAsset(out);
     if (!path || !*path) return fail(log, Result::InvalidArgument, "(no path): a file path is required");
-    Result r;
+    Result r = checkImportOptions(options, path, log);
+    if (!ok(r)) return r;
     try {
-        r = importInto(path, options, log, out);
+        tinygltf::Model model;
+        r = load(model);
+        if (ok(r)) r = importModel(model, path, options, log, out);
     } catch (const std::bad_alloc&) {
         r = fail(log, Result::OutOfMemory, "%s: out of memory while importing", path);
     } catch (...) {
@@ -46,5 +49,28 @@ Result importGltf(const char* path, const ImportOptions& options, const Logger& 
     if (!ok(r)) clearAsset(out);
     return r;
 }
+
+}  // namespace
+
+Result importGltf(const char* path, const ImportOptions& options, const Logger& log, Asset& out) {
+    return importWith(path, options, log, out,
+                      [&](tinygltf::Model& model) { return gltf::loadModel(path, options.limits, log, model); });
+}
+
+namespace gltf {
+
+Result importBytes(const unsigned char* data, size_t size, const char* path, const ImportOptions& options,
+                   const Logger& log, Asset& out) {
+    return importWith(path, options, log, out, [&](tinygltf::Model& model) {
+        const Result r = checkLimit(log, path, "bytes", static_cast<double>(size),
+                                    static_cast<double>(options.limits.max_file_bytes), "max_file_bytes");
+        if (!ok(r)) return r;
+        if (size == 0) return fail(log, Result::InvalidFormat, "%s: the file is empty", path);
+        const std::vector<unsigned char> bytes(data, data + size);
+        return parseModel(bytes, path, "/nonexistent", log, model);
+    });
+}
+
+}  // namespace gltf
 
 }  // namespace mlod

@@ -18,11 +18,20 @@ struct Context {
     const tinygltf::Model& model;
     int32_t only_mesh = -1;  // ImportOptions::only_mesh: load only the nodes using this mesh (-1: all)
     std::vector<bool> lod_hidden;  // per node: part of a coarser MSFT_lod level (findCoarserLodNodes)
+    InputLimits limits;            // ImportOptions::limits
 };
 
 // --- gltf_file.cpp -----------------------------------------------------------------
 // Reads the file, checks a GLB container itself, then runs tinygltf (images are not decoded).
-Result loadModel(const char* path, const Logger& log, tinygltf::Model& model);
+Result loadModel(const char* path, const InputLimits& limits, const Logger& log, tinygltf::Model& model);
+// The same from bytes in memory (GLB or JSON, told by content); `path` names them in messages,
+// `base_dir` resolves external buffers.
+Result parseModel(const std::vector<unsigned char>& bytes, const char* path, const std::string& base_dir,
+                  const Logger& log, tinygltf::Model& model);
+// The whole import from bytes in memory (what importGltf does once the file is read; what
+// the fuzzer drives). External buffers are not reachable (no base directory).
+Result importBytes(const unsigned char* data, size_t size, const char* path, const ImportOptions& options,
+                   const Logger& log, Asset& out);
 
 // --- gltf_accessors.cpp ------------------------------------------------------------
 // Encodings a float-valued accessor may use (glTF 2.0 3.7.2.1 and KHR_mesh_quantization):

@@ -263,6 +263,12 @@ Result appendParts(const Context& c, std::vector<Part>& parts, SkinnedMesh& mesh
     }
     if (vertex_total > 0xFFFFFFFFull / kMaxInfluences || triangle_total > 0xFFFFFFFFull / 3)
         return fail(c.log, Result::Unsupported, "%s: the mesh is too large (%zu vertices)", c.path, vertex_total);
+    Result r = checkLimit(c.log, c.path, "vertices", static_cast<double>(vertex_total), c.limits.max_vertices,
+                          "max_vertices");
+    if (ok(r))
+        r = checkLimit(c.log, c.path, "triangles", static_cast<double>(triangle_total), c.limits.max_triangles,
+                       "max_triangles");
+    if (!ok(r)) return r;
     mesh.resizeVertices(static_cast<uint32_t>(vertex_total), any_normals, any_uv);
     mesh.indices.reserve(triangle_total * 3);
     size_t base = 0;

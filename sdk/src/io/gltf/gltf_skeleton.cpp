@@ -206,6 +206,9 @@ Result buildSkeleton(const Context& c, NodeGraph& g, Skeleton& skeleton, std::ve
     }
     if (g.node_of_joint.size() > 65535)
         return fail(c.log, Result::Unsupported, "%s: %zu joints (at most 65535)", c.path, g.node_of_joint.size());
+    const Result limited = checkLimit(c.log, c.path, "joints", static_cast<double>(g.node_of_joint.size()),
+                                      c.limits.max_joints, "max_joints");
+    if (!ok(limited)) return limited;
 
     // Inverse binds: the first skin naming a joint wins; later disagreeing skins get a correction.
     const size_t joint_count = g.node_of_joint.size();
