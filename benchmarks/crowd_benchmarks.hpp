@@ -31,15 +31,29 @@ struct CharacterTypeFixture {
     bool ok = false;
 };
 
+inline std::unique_ptr<CharacterTypeFixture> buildType(const char* relative) {
+    auto fixture = std::make_unique<CharacterTypeFixture>();
+    fixture->ok = ok(loadAsset(test::assetPath(relative).c_str(), ImportOptions{}, Logger{}, fixture->asset)) &&
+                  ok(fixture->crowd.build(fixture->asset, CharacterTypeOptions{}, relative, Logger{}));
+    return fixture;
+}
+
 inline CharacterTypeFixture* crowdAsset() {
     static std::unique_ptr<CharacterTypeFixture> fixture;  // benchmark-only: built once per process
-    if (!fixture) {
-        fixture = std::make_unique<CharacterTypeFixture>();
-        fixture->ok = ok(loadAsset(test::assetPath("cesium-man/CesiumMan.glb").c_str(), ImportOptions{}, Logger{},
-                                   fixture->asset)) &&
-                      ok(fixture->crowd.build(fixture->asset, CharacterTypeOptions{}, "CesiumMan.glb", Logger{}));
-    }
+    if (!fixture) fixture = buildType("cesium-man/CesiumMan.glb");
     return fixture.get();
+}
+
+// The mixed crowd's three bundled types (CesiumMan, Fox, RiggedFigure), built once per process.
+inline std::vector<const CharacterType*> mixedTypes() {
+    static std::vector<std::unique_ptr<CharacterTypeFixture>> fixtures;
+    if (fixtures.empty())
+        for (const char* path : {"cesium-man/CesiumMan.glb", "fox/Fox.glb", "rigged-figure/RiggedFigure.glb"})
+            fixtures.push_back(buildType(path));
+    std::vector<const CharacterType*> types;
+    for (const auto& f : fixtures)
+        if (f->ok) types.push_back(&f->crowd);
+    return types.size() == fixtures.size() ? types : std::vector<const CharacterType*>{};
 }
 
 // A worker that runs one job per frame in step with the benchmark's thread (spin handshake:
@@ -79,14 +93,17 @@ struct CrowdRun {
     std::vector<CharacterId> ids;
     CrowdFrame frame;
 
-    bool setUp(const CharacterTypeFixture& fx, uint32_t count, uint32_t layers) {
+    // Characters take the types in turn.
+    bool setUp(const std::vector<const CharacterType*>& types, uint32_t count, uint32_t layers) {
         CrowdContextOptions o;
         o.max_characters = count;
         o.lod_layers = layers;
-        if (!ok(ctx.create(fx.crowd, o, Logger{}))) return false;
+        if (types.empty() || !ok(ctx.create(types.data(), static_cast<uint32_t>(types.size()), o, Logger{})))
+            return false;
         ids.resize(count);
         for (uint32_t i = 0; i < count; ++i) {
             CharacterDesc d;
+            d.type = i % static_cast<uint32_t>(types.size());
             // Evenly spread over [1, 200] m, in golden-ratio order: any run of slots (a thread's
             // range) mixes near and far characters, as a real crowd's spawn order does.
             const double u = std::fmod(0.6180339887498949 * static_cast<double>(i), 1.0);
@@ -119,11 +136,14 @@ struct CrowdRun {
     }
 };
 
-inline void crowdFrames(benchmark::State& state, uint32_t count, uint32_t layers, uint32_t threads, bool skin = true) {
+inline void crowdFrames(benchmark::State& state, uint32_t count, uint32_t layers, uint32_t threads, bool skin = true,
+                        bool mixed = false) {
     CharacterTypeFixture* fx = crowdAsset();
     auto run = std::make_unique<CrowdRun>();
-    if (!fx->ok || !run->setUp(*fx, count, layers)) {
-        state.SkipWithError("CesiumMan crowd set-up failed");
+    const std::vector<const CharacterType*> types =
+        mixed ? mixedTypes() : (fx->ok ? std::vector<const CharacterType*>{&fx->crowd} : std::vector<const CharacterType*>{});
+    if (!run->setUp(types, count, layers)) {
+        state.SkipWithError(mixed ? "mixed crowd set-up failed" : "CesiumMan crowd set-up failed");
         return;
     }
     const size_t out_floats = 6 * static_cast<size_t>(run->ctx.vertexBufferSize());
@@ -161,6 +181,19 @@ inline void registerCrowdBenchmarks() {
                 ->Unit(benchmark::kMillisecond)
                 ->UseRealTime();
         }
+    // A mixed crowd: CesiumMan, Fox and RiggedFigure in turn, one context, one controller.
+    for (const char* mode : {"full", "lod"}) {
+        const uint32_t layers = std::string(mode) == "lod" ? kLodLayerMaskAll : 0u;
+        const std::string name = std::string("BM_CrowdMixed/") + mode + "/1000";
+        benchmark::RegisterBenchmark(name.c_str(),
+                                     [layers](benchmark::State& s) { crowdFrames(s, 1000, layers, 1, true, true); })
+            ->Unit(benchmark::kMillisecond)
+            ->UseRealTime();
+        benchmark::RegisterBenchmark((name + "/threads:2").c_str(),
+                                     [layers](benchmark::State& s) { crowdFrames(s, 1000, layers, 2, true, true); })
+            ->Unit(benchmark::kMillisecond)
+            ->UseRealTime();
+    }
     const char* layer_names[kLodLayerCount] = {"skeleton", "mesh", "motion"};
     for (uint32_t l = 0; l < kLodLayerCount; ++l)
         benchmark::RegisterBenchmark((std::string("BM_CrowdLayer/") + layer_names[l] + "/1000").c_str(),

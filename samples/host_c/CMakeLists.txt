@@ -7,6 +7,12 @@ if(MLOD_BUILD_TESTS)
     PASS_REGULAR_EXPRESSION "LoD against full detail.*skinned vertices")
   add_test(NAME "host_c: incremental mesh mode" COMMAND mlod_host_c ${host_asset} --characters 30 --frames 10 --incremental)
   set_tests_properties("host_c: incremental mesh mode" PROPERTIES PASS_REGULAR_EXPRESSION "characters per level")
+  # A mixed crowd: three bundled character types in one context under one controller.
+  add_test(NAME "host_c: mixed crowd of three types" COMMAND mlod_host_c ${host_asset}
+    ${PROJECT_SOURCE_DIR}/samples/assets/fox/Fox.glb ${PROJECT_SOURCE_DIR}/samples/assets/rigged-figure/RiggedFigure.glb
+    --characters 60 --frames 20 --compare)
+  set_tests_properties("host_c: mixed crowd of three types" PROPERTIES
+    PASS_REGULAR_EXPRESSION "3 character types.*LoD against full detail.*skinned vertices")
   add_test(NAME "host_c: missing file" COMMAND mlod_host_c ${PROJECT_SOURCE_DIR}/no/such/file.glb)
   set_tests_properties("host_c: missing file" PROPERTIES WILL_FAIL ON)
   add_test(NAME "host_c: bad option" COMMAND mlod_host_c ${host_asset} --characters 0)

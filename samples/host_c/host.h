@@ -6,8 +6,12 @@
 
 #include "mlod/mlod.h"
 
+#define HOST_MAX_TYPES 16
+
 typedef struct host_options {
-    const char* asset_path;
+    const char* asset_path;  /* the first of asset_paths */
+    const char* asset_paths[HOST_MAX_TYPES];  /* one character type each; characters take them in turn */
+    uint32_t asset_count;
     uint32_t characters;  /* spread on a grid from about 1 to 200 m from the camera's start */
     uint32_t frames;
     uint32_t jobs;        /* update_range calls per frame, as an engine splits work over its workers */

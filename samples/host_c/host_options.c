@@ -6,11 +6,13 @@
 
 static void usage(FILE* to) {
     fprintf(to,
-            "usage: mlod_host_c ASSET.glb [--characters N] [--frames N] [--jobs N] [--no-skin]\n"
+            "usage: mlod_host_c ASSET.glb [ASSET...] [--characters N] [--frames N] [--jobs N] [--no-skin]\n"
             "                   [--incremental] [--compare] [--quiet] [--checksum FILE]\n"
             "  Runs a crowd of N characters (default 1000) on a grid from 1 to 200 m for the given\n"
             "  frames (default 300) while the camera walks through it, and prints the LoD table.\n"
-            "  --checksum FILE runs the bindings' shared scenario instead and writes its hash.\n");
+            "  Each ASSET (up to 16) is one character type; the characters take them in turn,\n"
+            "  in one context under one controller.\n"
+            "  --checksum FILE runs the bindings' shared scenario instead (first ASSET) and writes its hash.\n");
 }
 
 static int read_count(const char* text, uint32_t min, uint32_t max, uint32_t* out) {
@@ -57,11 +59,12 @@ int host_parse_options(int argc, char** argv, host_options* out) {
             return HOST_EXIT_OK;
         }
         if (k < 0) {
-            if (a[0] != '-' && !out->asset_path) {
-                out->asset_path = a;
+            if (a[0] != '-' && out->asset_count < HOST_MAX_TYPES) {
+                out->asset_paths[out->asset_count++] = a;
+                if (!out->asset_path) out->asset_path = a;
                 continue;
             }
-            return usage_error(a[0] == '-' ? "unknown option" : "a second asset path", a);
+            return usage_error(a[0] == '-' ? "unknown option" : "more than 16 asset paths", a);
         }
         if (seen[k]++) return usage_error("option given twice:", a);
         if (strcmp(a, "--characters") == 0) count = &out->characters, max = 1u << 24;

@@ -15,8 +15,16 @@ static double percent(double part, double whole) { return whole > 0.0 ? 100.0 * 
 
 void host_print_report(const host_options* o, const host_totals* lod, const host_totals* full) {
     uint32_t layer, level;
-    printf("\n%u characters of %s, %u frames, %s mesh levels, %s\n", o->characters, o->asset_path, lod->frames,
-           o->incremental ? "incremental" : "shared", o->skin ? "CPU skinning of every re-posed character" : "no CPU skinning");
+    if (o->asset_count > 1) {
+        printf("\n%u characters of %u character types (", o->characters, o->asset_count);
+        for (level = 0; level < o->asset_count; ++level) printf("%s%s", level ? ", " : "", o->asset_paths[level]);
+        printf("), %u frames, %s mesh levels, %s\n", lod->frames, o->incremental ? "incremental" : "shared",
+               o->skin ? "CPU skinning of every re-posed character" : "no CPU skinning");
+    } else {
+        printf("\n%u characters of %s, %u frames, %s mesh levels, %s\n", o->characters, o->asset_path, lod->frames,
+               o->incremental ? "incremental" : "shared",
+               o->skin ? "CPU skinning of every re-posed character" : "no CPU skinning");
+    }
     printf("per character: %u bytes of LoD state, %u bytes of palette output\n", lod->state_bytes,
            lod->palette_bytes);
     printf("characters per level (last frame; level 0 = full detail):\n");

@@ -1,5 +1,6 @@
 /* mlod_host_c: the first host and the smoke test. An engine-like frame loop in C99 that
- * uses only mlod.h: load a character, spawn a crowd on a grid, walk a camera through it,
+ * uses only mlod.h: load characters, build one character type each (once), spawn a mixed
+ * crowd on a grid in one context over every type, walk a camera through it,
  * and each frame call begin_frame, update_range (split in jobs, as a job system would)
  * and the outputs (index buffer for the GPU, CPU Power-Skinned vertices). Prints per-frame
  * times and the LoD table; --compare runs the same frames at full detail as well. */
@@ -61,12 +62,18 @@ typedef struct host_buffers {
     float* vertices; /* interleaved position + normal, 6 floats */
 } host_buffers;
 
+/* The loaded character types: one per asset on the command line. */
+typedef struct host_types {
+    mlod_asset* assets[HOST_MAX_TYPES];
+    mlod_character_type* types[HOST_MAX_TYPES];
+    int has_normals[HOST_MAX_TYPES];
+    uint32_t count;
+} host_types;
+
 /* One run of `frames` frames over a fresh context; full_detail holds every layer at level 0. */
-static int run_crowd(const host_options* o, const mlod_asset* asset, int full_detail, host_totals* totals) {
+static int run_crowd(const host_options* o, const host_types* types, int full_detail, host_totals* totals) {
     mlod_context_desc desc;
     mlod_context_info info;
-    mlod_asset_info asset_info;
-    int has_normals;
     mlod_context* ctx = NULL;
     mlod_character_id* ids = NULL;
     uint32_t* mesh_records = NULL; /* per character: the mesh its index buffer was written for */
@@ -79,11 +86,9 @@ static int run_crowd(const host_options* o, const mlod_asset* asset, int full_de
     desc.max_characters = o->characters;
     desc.mesh_mode = o->incremental ? MLOD_CROWD_MESH_INCREMENTAL : MLOD_CROWD_MESH_SHARED_LEVELS;
     desc.full_detail_layers = full_detail ? 0x7u : 0u;
-    /* desc.logger stays zero: the context logs through the asset's (deduplicating) logger */
-    MLOD_INIT(&asset_info);
-    TRY(mlod_asset_get_info(asset, &asset_info));
-    has_normals = (asset_info.flags & MLOD_ASSET_HAS_NORMALS) != 0u;
-    TRY(mlod_context_create(asset, &desc, MLOD_HEADER_VERSION, &ctx));
+    /* desc.logger stays zero: the context logs through the first type's (deduplicating) logger */
+    TRY(mlod_context_create_for_types((const mlod_character_type* const*)types->types, types->count, &desc,
+                                      MLOD_HEADER_VERSION, &ctx));
     MLOD_INIT(&info);
     TRY(mlod_context_get_info(ctx, &info));
     totals->state_bytes = info.state_bytes_per_character;
@@ -105,6 +110,7 @@ static int run_crowd(const host_options* o, const mlod_asset* asset, int full_de
         mlod_character_desc c;
         const float step = side > 1 ? 140.0f / (float)(side - 1) : 0.0f;
         MLOD_INIT(&c);
+        c.type = i % types->count;
         c.position[0] = 1.0f + step * (float)(i % side);
         c.position[2] = 1.0f + step * (float)(i / side);
         c.time = 0.013f * (float)i;            /* not all in step */
@@ -149,7 +155,7 @@ static int run_crowd(const host_options* o, const mlod_asset* asset, int full_de
             }
             if (o->skin && lod.updated)
                 TRY(mlod_character_skin(ctx, ids[i], buffers.scratch, buffers.scratch_size, buffers.vertices,
-                                        6 * sizeof(float), has_normals ? buffers.vertices + 3 : NULL,
+                                        6 * sizeof(float), types->has_normals[i % types->count] ? buffers.vertices + 3 : NULL,
                                         6 * sizeof(float), info.vertex_buffer_size));
         }
         seconds = (double)(clock() - start) / CLOCKS_PER_SEC;
@@ -182,29 +188,58 @@ fail:
     return status;
 }
 
+/* Loads every asset and builds its character type once (the runs share them). */
+static int load_types(const host_options* o, host_log* log, host_types* types) {
+    uint32_t t;
+    for (t = 0; t < o->asset_count; ++t) {
+        mlod_asset_load_desc load;
+        mlod_asset_info asset_info;
+        mlod_character_type_desc type_desc;
+        MLOD_INIT(&load);
+        load.path = o->asset_paths[t];
+        load.logger = stderr_logger(log);
+        TRY(mlod_asset_load(&load, MLOD_HEADER_VERSION, &types->assets[t]));
+        types->count = t + 1;
+        MLOD_INIT(&asset_info);
+        TRY(mlod_asset_get_info(types->assets[t], &asset_info));
+        types->has_normals[t] = (asset_info.flags & MLOD_ASSET_HAS_NORMALS) != 0u;
+        if (o->checksum) continue;  /* the scenario makes its own context from the asset */
+        MLOD_INIT(&type_desc);
+        TRY(mlod_character_type_create(types->assets[t], &type_desc, MLOD_HEADER_VERSION, &types->types[t]));
+    }
+    return 0;
+fail:
+    return 1;
+}
+
+static void destroy_types(host_types* types) {
+    uint32_t t;
+    for (t = 0; t < types->count; ++t) {
+        mlod_character_type_destroy(types->types[t]);
+        mlod_asset_destroy(types->assets[t]);
+    }
+}
+
 int main(int argc, char** argv) {
     host_options o;
-    mlod_asset_load_desc load;
-    mlod_asset* asset = NULL;
+    host_types types;
     host_totals lod, full;
     host_log log;
     int status = HOST_EXIT_INPUT;
     const int parsed = host_parse_options(argc, argv, &o);
     if (parsed != HOST_PARSE_RUN) return parsed;
     memset(&log, 0, sizeof(log));
-    MLOD_INIT(&load);
-    load.path = o.asset_path;
-    load.logger = stderr_logger(&log);
-    TRY(mlod_asset_load(&load, MLOD_HEADER_VERSION, &asset));
+    memset(&types, 0, sizeof(types));
+    if (load_types(&o, &log, &types) != 0) goto fail;
     if (o.checksum) {
-        status = host_write_checksum(asset, load.logger, o.checksum);
+        status = host_write_checksum(types.assets[0], stderr_logger(&log), o.checksum);
         goto fail;
     }
-    if (run_crowd(&o, asset, 0, &lod) != 0) goto fail;
-    if (o.compare && run_crowd(&o, asset, 1, &full) != 0) goto fail;
+    if (run_crowd(&o, &types, 0, &lod) != 0) goto fail;
+    if (o.compare && run_crowd(&o, &types, 1, &full) != 0) goto fail;
     host_print_report(&o, &lod, o.compare ? &full : NULL);
     status = HOST_EXIT_OK;
 fail:
-    mlod_asset_destroy(asset);
+    destroy_types(&types);
     return status;
 }
