@@ -65,7 +65,14 @@ bool measureError(const PictureJob& job, int width, int height, ErrorMeasure& ou
         char title[200];
         std::snprintf(title, sizeof title, "%zu characters, 1-200 m, %dx%d, 60 deg vertical fov: the same frame twice",
                       lod.members().size(), width, height);
-        *picture = composeStrip({full_shaded, lod_shaded, differenceHeatMap(full_shaded, lod_shaded)},
+        Image heat = differenceHeatMap(full_shaded, lod_shaded);
+        for (int y = 0; y < heat.height(); ++y)  // the crowd in dark grey where nothing differs
+            for (int x = 0; x < heat.width(); ++x) {
+                const Rgba& id = full_ids.at(x, y);
+                Rgba& p = heat.at(x, y);
+                if ((id.r | id.g | id.b) && !(p.r | p.g | p.b)) p = Rgba{48, 48, 56, 255};
+            }
+        *picture = composeStrip({full_shaded, lod_shaded, heat},
                                 {"full detail", "LoD", line}, title);
     }
     return true;
