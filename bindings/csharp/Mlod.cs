@@ -22,6 +22,8 @@ namespace Mlod
         InvalidData = -8,
         Unsupported = -9,
         NotFound = -10,
+        LimitExceeded = -11,
+        CallOrder = -12,
         Internal = -100,
     }
 
@@ -55,9 +57,13 @@ namespace Mlod
         // ---- Structs: one per mlod.h struct, fields in C order; an appended field is one line.
         [StructLayout(LayoutKind.Sequential)] public struct mlod_allocator { public IntPtr alloc; public IntPtr free; public IntPtr user_data; }
         [StructLayout(LayoutKind.Sequential)] public struct mlod_logger { public IntPtr log; public IntPtr user_data; }
+        [StructLayout(LayoutKind.Sequential)] public struct mlod_limits {
+            public uint struct_size; public uint max_joints; public uint max_chain_depth; public uint max_vertices;
+            public uint max_triangles; public uint max_clip_keys; public float max_clip_seconds; public float max_sample_rate;
+            public ulong max_file_bytes; }
         [StructLayout(LayoutKind.Sequential)] public struct mlod_asset_load_desc {
             public uint struct_size; public IntPtr path; public float resample_rate; public mlod_allocator allocator;
-            public mlod_logger logger; }
+            public mlod_logger logger; public float bvh_unit_metres; public IntPtr limits; }
         [StructLayout(LayoutKind.Sequential)] public struct mlod_material_range { public uint first_triangle; public uint triangle_count; public int material; }
         [StructLayout(LayoutKind.Sequential)] public struct mlod_clip_data {
             public IntPtr name; public uint key_count; public float sample_rate; public float first_key_time;
@@ -73,7 +79,7 @@ namespace Mlod
             public uint struct_size; public uint joint_count; public uint vertex_count; public uint triangle_count;
             public uint clip_count; public uint max_influences; public uint material_range_count;
             public uint source_vertex_count; public uint source_triangle_count; public uint rigid_attachment_count;
-            public uint flags; }
+            public uint flags; public float unit_metres; }
         [StructLayout(LayoutKind.Sequential)] public struct mlod_clip_info {
             public uint struct_size; public uint key_count; public IntPtr name; public float duration;
             public float sample_rate; public float first_key_time; }
@@ -132,7 +138,7 @@ namespace Mlod
 
         /// <summary>Every struct above, for the layout test.</summary>
         public static readonly Type[] Structs = {
-            typeof(mlod_allocator), typeof(mlod_logger), typeof(mlod_asset_load_desc), typeof(mlod_material_range),
+            typeof(mlod_allocator), typeof(mlod_logger), typeof(mlod_limits), typeof(mlod_asset_load_desc), typeof(mlod_material_range),
             typeof(mlod_clip_data), typeof(mlod_asset_create_desc), typeof(mlod_asset_info), typeof(mlod_clip_info),
             typeof(mlod_skeleton_lod_desc), typeof(mlod_motion_lod_desc), typeof(mlod_motion_level_info),
             typeof(mlod_mesh_lod_desc), typeof(mlod_mesh_lod_info), typeof(mlod_mesh_record_info),

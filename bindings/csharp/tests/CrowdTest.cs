@@ -174,6 +174,14 @@ public static class CrowdTest
             bool same = na == nc;
             for (int i = 0; same && i < na; ++i) same = ia[i] == ic[i];
             Check(same, "types: a type's character draws what the one-call context's does");
+            using (var fresh = new Context(new[] { fine }, new ContextOptions { MaxCharacters = 1 }))
+            {
+                fresh.Spawn(new Character());
+                var order = Expect(() => fresh.UpdateAll());
+                Check(order != null && order.Code == Result.CallOrder, "Update before the first BeginFrame throws CallOrder");
+                var full = Expect(() => fresh.Spawn(new Character()));
+                Check(full != null && full.Code == Result.LimitExceeded, "a full pool throws LimitExceeded");
+            }
             var bad = Expect(() => crowd.Spawn(new Character { Type = 2 }));
             Check(bad != null && bad.Code == Result.InvalidArgument, "types: an unknown type index throws InvalidArgument");
         }

@@ -106,8 +106,12 @@ def _struct(c_name, fields):
 
 Allocator = _struct("mlod_allocator", [("alloc", ALLOC_FN), ("free", FREE_FN), ("user_data", vp)])
 Logger = _struct("mlod_logger", [("log", LOG_FN), ("user_data", vp)])
+Limits = _struct("mlod_limits", [
+    ("struct_size", u32), ("max_joints", u32), ("max_chain_depth", u32), ("max_vertices", u32), ("max_triangles", u32),
+    ("max_clip_keys", u32), ("max_clip_seconds", f32), ("max_sample_rate", f32), ("max_file_bytes", u64)])
 AssetLoadDesc = _struct("mlod_asset_load_desc", [
-    ("struct_size", u32), ("path", cp), ("resample_rate", f32), ("allocator", Allocator), ("logger", Logger)])
+    ("struct_size", u32), ("path", cp), ("resample_rate", f32), ("allocator", Allocator), ("logger", Logger),
+    ("bvh_unit_metres", f32), ("limits", ctypes.POINTER(Limits))])
 MaterialRange = _struct("mlod_material_range", [("first_triangle", u32), ("triangle_count", u32), ("material", i32)])
 ClipData = _struct("mlod_clip_data", [
     ("name", cp), ("key_count", u32), ("sample_rate", f32), ("first_key_time", f32), ("duration", f32),
@@ -121,7 +125,7 @@ AssetCreateDesc = _struct("mlod_asset_create_desc", [
 AssetInfo = _struct("mlod_asset_info", [
     ("struct_size", u32), ("joint_count", u32), ("vertex_count", u32), ("triangle_count", u32), ("clip_count", u32),
     ("max_influences", u32), ("material_range_count", u32), ("source_vertex_count", u32),
-    ("source_triangle_count", u32), ("rigid_attachment_count", u32), ("flags", u32)])
+    ("source_triangle_count", u32), ("rigid_attachment_count", u32), ("flags", u32), ("unit_metres", f32)])
 ClipInfo = _struct("mlod_clip_info", [
     ("struct_size", u32), ("key_count", u32), ("name", cp), ("duration", f32), ("sample_rate", f32),
     ("first_key_time", f32)])
@@ -175,7 +179,7 @@ FrameStats = _struct("mlod_frame_stats", [
     ("full_joints", u64), ("triangles", u64), ("full_triangles", u64), ("vertices", u64), ("full_vertices", u64),
     ("budget_feasible", u32), ("budget_demoted", u32)])
 
-STRUCTS = [Allocator, Logger, AssetLoadDesc, MaterialRange, ClipData, AssetCreateDesc, AssetInfo, ClipInfo,
+STRUCTS = [Allocator, Logger, Limits, AssetLoadDesc, MaterialRange, ClipData, AssetCreateDesc, AssetInfo, ClipInfo,
            SkeletonLodDesc, MotionLodDesc, MotionLevelInfo, MeshLodDesc, MeshLodInfo, MeshRecordInfo, MeshStateLevel,
            MeshView, MeshSharedLevel, CharacterTypeDesc, CharacterTypeInfo, ContextDesc, ContextInfo, CharacterDesc, FrameDesc, CharacterLod, FrameStats]
 

@@ -27,8 +27,17 @@ class Asset(Handle):
     _destroy = "mlod_asset_destroy"
 
     @classmethod
-    def _load(cls, lib: Library, path, resample_rate: float) -> "Asset":
-        desc = _abi.new(_abi.AssetLoadDesc, path=os.fsencode(path), resample_rate=resample_rate, logger=lib.logger())
+    def _load(cls, lib: Library, path, resample_rate: float = 0.0, bvh_unit_metres: float = 0.0,
+              limits: Optional[Dict[str, Any]] = None) -> "Asset":
+        desc = _abi.new(_abi.AssetLoadDesc, path=os.fsencode(path), resample_rate=resample_rate,
+                        bvh_unit_metres=bvh_unit_metres, logger=lib.logger())
+        if limits is not None:
+            caps = _abi.new(_abi.Limits)
+            for name, value in limits.items():
+                if name not in dict(_abi.Limits._fields_) or name == "struct_size":
+                    raise TypeError("limits: unknown field %r" % name)
+                setattr(caps, name, value)
+            desc.limits = ctypes.pointer(caps)
         handle = ctypes.c_void_p()
         lib.call("mlod_asset_load", ctypes.byref(desc), _abi.HEADER_VERSION, ctypes.byref(handle))
         asset = cls(lib, handle)
@@ -202,9 +211,11 @@ class Asset(Handle):
         return MeshLod._create(self, options)
 
 
-def load_asset(path, resample_rate: float = 0.0, library: Optional[Library] = None) -> Asset:
-    """Load a .gltf, .glb or .bvh file with `library` (default: the default search)."""
-    return Asset._load(library or default_library(), path, resample_rate)
+def load_asset(path, resample_rate: float = 0.0, bvh_unit_metres: float = 0.0,
+               limits: Optional[Dict[str, Any]] = None, library: Optional[Library] = None) -> Asset:
+    """Load a glTF 2.0 or BVH file with `library` (default: the default search). limits:
+    mlod_limits fields by name (max_joints, max_vertices, max_file_bytes, ...), 0 = default."""
+    return Asset._load(library or default_library(), path, resample_rate, bvh_unit_metres, limits)
 
 
 def create_asset(joint_parents, bind_pose, library: Optional[Library] = None, **arrays) -> Asset:

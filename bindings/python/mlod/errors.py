@@ -15,6 +15,8 @@ class Result(enum.IntEnum):
     INVALID_DATA = -8
     UNSUPPORTED = -9
     NOT_FOUND = -10
+    LIMIT_EXCEEDED = -11
+    CALL_ORDER = -12
     INTERNAL = -100
 
 

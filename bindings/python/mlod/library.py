@@ -87,10 +87,10 @@ class Library:
     def result_string(self, code: int) -> str:
         return self._lib.mlod_result_string(code).decode()
 
-    def load_asset(self, path, resample_rate: float = 0.0):
-        """Load a .gltf, .glb or .bvh file (mlod_asset_load)."""
+    def load_asset(self, path, resample_rate: float = 0.0, bvh_unit_metres: float = 0.0, limits=None):
+        """Load a glTF 2.0 or BVH file (mlod_asset_load); see mlod.asset.load_asset."""
         from .asset import Asset
-        return Asset._load(self, path, resample_rate)
+        return Asset._load(self, path, resample_rate, bvh_unit_metres, limits)
 
     def create_asset(self, joint_parents, bind_pose, **arrays):
         """An asset from host arrays (mlod_asset_create); see mlod.asset.create_asset."""

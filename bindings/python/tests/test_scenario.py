@@ -53,6 +53,22 @@ class Scenario(unittest.TestCase):
         finally:
             shutil.rmtree(tmp)
 
+    def test_limits_and_call_order(self):
+        with self.assertRaises(mlod.Error) as caught:
+            library().load_asset(CESIUM, limits={"max_joints": 5})
+        self.assertEqual(caught.exception.code, mlod.Result.LIMIT_EXCEEDED)
+        self.assertIn("CesiumMan.glb", caught.exception.message)
+        with self.assertRaises(TypeError):
+            library().load_asset(CESIUM, limits={"max_bones": 5})
+        with library().load_asset(CESIUM) as asset, asset.create_context(max_characters=1) as crowd:
+            crowd.spawn()
+            with self.assertRaises(mlod.Error) as caught:
+                crowd.update()  # before the first begin_frame
+            self.assertEqual(caught.exception.code, mlod.Result.CALL_ORDER)
+            with self.assertRaises(mlod.Error) as caught:
+                crowd.spawn()  # the pool of 1 is full
+            self.assertEqual(caught.exception.code, mlod.Result.LIMIT_EXCEEDED)
+
     def test_stale_id(self):
         with library().load_asset(CESIUM) as asset, asset.create_context(max_characters=2) as crowd:
             a = crowd.spawn()

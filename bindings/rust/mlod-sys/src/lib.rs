@@ -26,6 +26,8 @@ pub const MLOD_ERROR_INVALID_FORMAT: mlod_result = -7;
 pub const MLOD_ERROR_INVALID_DATA: mlod_result = -8;
 pub const MLOD_ERROR_UNSUPPORTED: mlod_result = -9;
 pub const MLOD_ERROR_NOT_FOUND: mlod_result = -10;
+pub const MLOD_ERROR_LIMIT_EXCEEDED: mlod_result = -11;
+pub const MLOD_ERROR_CALL_ORDER: mlod_result = -12;
 pub const MLOD_ERROR_INTERNAL: mlod_result = -100;
 
 pub const MLOD_LOG_ERROR: i32 = 0;
@@ -111,8 +113,12 @@ type L3u = [u32; MLOD_LAYER_COUNT];
 
 c_struct!(plain mlod_allocator = "mlod_allocator" { alloc: mlod_alloc_fn, free: mlod_free_fn, user_data: *mut c_void });
 c_struct!(plain mlod_logger = "mlod_logger" { log: mlod_log_fn, user_data: *mut c_void });
+c_struct!(desc mlod_limits = "mlod_limits" {
+    max_joints: u32, max_chain_depth: u32, max_vertices: u32, max_triangles: u32, max_clip_keys: u32,
+    max_clip_seconds: f32, max_sample_rate: f32, max_file_bytes: u64 });
 c_struct!(desc mlod_asset_load_desc = "mlod_asset_load_desc" {
-    path: *const c_char, resample_rate: f32, allocator: mlod_allocator, logger: mlod_logger });
+    path: *const c_char, resample_rate: f32, allocator: mlod_allocator, logger: mlod_logger, bvh_unit_metres: f32,
+    limits: *const mlod_limits });
 c_struct!(plain mlod_material_range = "mlod_material_range" { first_triangle: u32, triangle_count: u32, material: i32 });
 c_struct!(plain mlod_clip_data = "mlod_clip_data" {
     name: *const c_char, key_count: u32, sample_rate: f32, first_key_time: f32, duration: f32, keys: *const f32 });
@@ -125,7 +131,7 @@ c_struct!(desc mlod_asset_create_desc = "mlod_asset_create_desc" {
 c_struct!(desc mlod_asset_info = "mlod_asset_info" {
     joint_count: u32, vertex_count: u32, triangle_count: u32, clip_count: u32, max_influences: u32,
     material_range_count: u32, source_vertex_count: u32, source_triangle_count: u32, rigid_attachment_count: u32,
-    flags: u32 });
+    flags: u32, unit_metres: f32 });
 c_struct!(desc mlod_clip_info = "mlod_clip_info" {
     key_count: u32, name: *const c_char, duration: f32, sample_rate: f32, first_key_time: f32 });
 c_struct!(desc mlod_skeleton_lod_desc = "mlod_skeleton_lod_desc" { allocator: mlod_allocator, logger: mlod_logger });
@@ -179,7 +185,7 @@ pub fn layouts() -> Vec<(&'static str, usize, Vec<(&'static str, usize)>)> {
         (T::C_NAME, std::mem::size_of::<T>(), T::field_offsets())
     }
     vec![
-        one::<mlod_allocator>(), one::<mlod_logger>(), one::<mlod_asset_load_desc>(), one::<mlod_material_range>(),
+        one::<mlod_allocator>(), one::<mlod_logger>(), one::<mlod_limits>(), one::<mlod_asset_load_desc>(), one::<mlod_material_range>(),
         one::<mlod_clip_data>(), one::<mlod_asset_create_desc>(), one::<mlod_asset_info>(), one::<mlod_clip_info>(),
         one::<mlod_skeleton_lod_desc>(), one::<mlod_motion_lod_desc>(), one::<mlod_motion_level_info>(),
         one::<mlod_mesh_lod_desc>(), one::<mlod_mesh_lod_info>(), one::<mlod_mesh_record_info>(),

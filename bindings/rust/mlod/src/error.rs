@@ -20,6 +20,8 @@ pub enum ErrorKind {
     InvalidData,
     Unsupported,
     NotFound,
+    LimitExceeded,
+    CallOrder,
     Internal,
     Other(i32),
 }
@@ -37,6 +39,8 @@ impl ErrorKind {
             sys::MLOD_ERROR_INVALID_DATA => ErrorKind::InvalidData,
             sys::MLOD_ERROR_UNSUPPORTED => ErrorKind::Unsupported,
             sys::MLOD_ERROR_NOT_FOUND => ErrorKind::NotFound,
+            sys::MLOD_ERROR_LIMIT_EXCEEDED => ErrorKind::LimitExceeded,
+            sys::MLOD_ERROR_CALL_ORDER => ErrorKind::CallOrder,
             sys::MLOD_ERROR_INTERNAL => ErrorKind::Internal,
             other => ErrorKind::Other(other),
         }

@@ -63,6 +63,15 @@ fn truncated_file_is_err_with_the_path() {
 }
 
 #[test]
+fn call_order_and_a_full_pool_are_errs() {
+    let asset = Asset::load(cesium()).unwrap();
+    let mut crowd = Context::new(&asset, &ContextOptions { max_characters: 1, ..Default::default() }).unwrap();
+    crowd.spawn(&Character::default()).unwrap();
+    assert_eq!(crowd.update_all().unwrap_err().kind, ErrorKind::CallOrder); // before the first begin_frame
+    assert_eq!(crowd.spawn(&Character::default()).unwrap_err().kind, ErrorKind::LimitExceeded);
+}
+
+#[test]
 fn stale_id_is_err_invalid_handle() {
     let asset = Asset::load(cesium()).unwrap();
     let mut crowd = Context::new(&asset, &ContextOptions { max_characters: 2, ..Default::default() }).unwrap();
