@@ -1,9 +1,11 @@
 // Run-time layer benchmarks. Skinning part (this file's skinning functions):
-//   BM_Skinning/<isa>/<asset>          cache-resident mesh, 4 influences, positions + normals,
-//                                      written in original vertex order (the host's buffers)
-//   BM_SkinningGrouped/<isa>/<asset>   the same, written in grouped order (host remaps)
-//   BM_SkinningCrowd/<isa>             many copies of CesiumMan's stream, out of cache
-//   BM_StreamBandwidth                 read+write of a buffer larger than the LLC: the
+//   BM_Skinning/<isa>/<asset>          cache-resident mesh, 4 influences, positions + blended
+//                                      normals, written in original vertex order (the host's buffers)
+//   BM_Skinning/yardstick/<asset>      the frozen scalar kernel of b02338a (skinning_yardstick.hpp)
+//   BM_SkinningUnitNormals/<isa>/<a>   the same as BM_Skinning with unit normals
+//   BM_SkinningGrouped/<isa>/<asset>   the same, written in stream order (host remaps)
+//   BM_SkinningCrowd/<isa>|yardstick   many copies of CesiumMan's stream, out of cache
+//   BM_StreamBandwidth                 read+write of buffers larger than the LLC: the
 //                                      ceiling for BM_SkinningCrowd's bytes/s
 // Every available ISA is registered by name, so ratios come from one run, e.g.
 //   build/simd-rel/benchmarks/bench_runtime --benchmark_filter='BM_Skinning/'
@@ -24,6 +26,7 @@
 #include "mlod/simd/skinning_kernels.hpp"
 #include "support/test_support.hpp"
 #include "crowd_benchmarks.hpp"
+#include "skinning_yardstick.hpp"
 
 using namespace mlod;
 
@@ -47,12 +50,13 @@ constexpr SkinningAsset kSkinningAssets[] = {
     {"male-base-mesh/male_base_mesh.glb", "MaleBaseMesh"},
 };
 
-// One posed character: its K=4 stream, palette, scratch and packed output buffers.
+// One posed character: its K=4 stream, the frozen yardstick's layout, palette and packed
+// output buffers.
 struct SkinningFixture {
     Asset asset;
     SkinningStream stream;
+    std::unique_ptr<bench::YardstickSkinning> yardstick;
     std::vector<Mat4> palette;
-    std::vector<float> scratch;
     std::vector<float> positions, normals;
 
     explicit SkinningFixture(const char* relative) {
@@ -62,6 +66,7 @@ struct SkinningFixture {
             std::fprintf(stderr, "bench_runtime: cannot prepare %s\n", path.c_str());
             std::abort();
         }
+        yardstick = std::make_unique<bench::YardstickSkinning>(asset.mesh);
         const uint32_t n = asset.skeleton.jointCount();
         std::vector<Transform> locals(asset.skeleton.bind_local.begin(), asset.skeleton.bind_local.end());
         if (!asset.clips.empty()) sampleClip(asset.clips[0], n, 0.37f * asset.clips[0].duration, true, locals.data());
@@ -69,35 +74,37 @@ struct SkinningFixture {
         palette.resize(n);
         localToModel(asset.skeleton, locals.data(), model.data());
         skinningPalette(asset.skeleton, model.data(), palette.data());
-        scratch.resize(paletteScratchFloats(stream));
         positions.resize(3 * static_cast<size_t>(stream.vertexCount()));
         normals.resize(stream.hasNormals() ? positions.size() : 0);
     }
 
-    SkinningJob job(SkinOutputOrder order) {
+    SkinningJob job(SkinOutputOrder order, bool unit_normals = false) {
         SkinningJob j;
         j.stream = &stream;
         j.palette = palette.data();
         j.palette_size = static_cast<uint32_t>(palette.size());
-        j.palette_scratch = scratch.data();
         j.output.positions = positions.data();
         j.output.normals = normals.empty() ? nullptr : normals.data();
         j.output.order = order;
+        j.output.unit_normals = unit_normals;
         return j;
     }
-    size_t bytesPerCall() const {
-        return stream.streamBytes() + (positions.size() + normals.size()) * sizeof(float);
-    }
+    size_t outputBytes() const { return (positions.size() + normals.size()) * sizeof(float); }
+    size_t bytesPerCall() const { return stream.streamBytes() + outputBytes(); }
+    size_t yardstickBytesPerCall() const { return yardstick->streamBytes() + outputBytes(); }
 };
 
-void reportSkinning(benchmark::State& state, double vertices, double bytes) {
+void reportSkinning(benchmark::State& state, double vertices, double stream_bytes, double moved_bytes) {
     state.counters["vertices/s"] = benchmark::Counter(vertices * static_cast<double>(state.iterations()),
                                                       benchmark::Counter::kIsRate);
-    state.SetBytesProcessed(static_cast<int64_t>(bytes * static_cast<double>(state.iterations())));
+    state.counters["stream_B_per_vertex"] = stream_bytes / vertices;
+    state.counters["moved_B_per_vertex"] = moved_bytes / vertices;
+    state.SetBytesProcessed(static_cast<int64_t>(moved_bytes * static_cast<double>(state.iterations())));
 }
 
-void skinResident(benchmark::State& state, SkinningFixture* f, SkinningKernels kernels, SkinOutputOrder order) {
-    const SkinningJob job = f->job(order);
+void skinResident(benchmark::State& state, SkinningFixture* f, SkinningKernels kernels, SkinOutputOrder order,
+                  bool unit_normals) {
+    const SkinningJob job = f->job(order, unit_normals);
     if (!ok(validateSkinningJob(job, Logger{}))) {
         state.SkipWithError("invalid skinning job");
         return;
@@ -106,34 +113,51 @@ void skinResident(benchmark::State& state, SkinningFixture* f, SkinningKernels k
         kernels.skin(job);
         benchmark::ClobberMemory();
     }
-    reportSkinning(state, f->stream.vertexCount(), static_cast<double>(f->bytesPerCall()));
+    state.counters["spans"] = f->stream.spanCount();
+    state.counters["slots_per_vertex"] = static_cast<double>(f->stream.slotCount()) / f->stream.vertexCount();
+    reportSkinning(state, f->stream.vertexCount(), static_cast<double>(f->stream.streamBytes()),
+                   static_cast<double>(f->bytesPerCall()));
 }
 
-// Total bytes the out-of-cache cases move: twice the last-level cache, at least 64 MiB.
+void skinYardstick(benchmark::State& state, SkinningFixture* f) {
+    float* normals = f->normals.empty() ? nullptr : f->normals.data();
+    for (auto _ : state) {
+        f->yardstick->skin(f->palette.data(), f->positions.data(), normals);
+        benchmark::ClobberMemory();
+    }
+    reportSkinning(state, f->stream.vertexCount(), static_cast<double>(f->yardstick->streamBytes()),
+                   static_cast<double>(f->yardstickBytesPerCall()));
+}
+
+// Total bytes the out-of-cache cases move: twice the last-level cache, at least 64 MiB,
+// at most 1 GiB (a VM may report a host-sized LLC).
 size_t outOfCacheBytes() {
     long llc = sysconf(_SC_LEVEL3_CACHE_SIZE);
     if (llc <= 0) llc = sysconf(_SC_LEVEL2_CACHE_SIZE);
-    return std::max<size_t>(size_t{64} << 20, 2 * static_cast<size_t>(std::max(llc, 0L)));
+    return std::min<size_t>(size_t{1} << 30, std::max<size_t>(size_t{64} << 20, 2 * static_cast<size_t>(std::max(llc, 0L))));
 }
 
-// Copies of CesiumMan's stream, each with its own output, until outOfCacheBytes() is covered.
+// Copies of CesiumMan's stream (or the yardstick's), each with its own output, until
+// outOfCacheBytes() is covered.
 struct SkinningCrowd {
     SkinningFixture source{"cesium-man/CesiumMan.glb"};
     std::vector<std::unique_ptr<SkinningStream>> streams;
+    std::vector<std::unique_ptr<bench::YardstickSkinning>> yardsticks;
     std::vector<std::vector<float>> outputs;  // positions then normals, per character
     std::vector<SkinningJob> jobs;
-    size_t bytes = 0;
+    size_t bytes = 0, stream_bytes = 0;
 
-    SkinningCrowd() {
+    explicit SkinningCrowd(bool yardstick) {
         const size_t target = outOfCacheBytes();
-        const size_t per = source.bytesPerCall();
+        const size_t per = yardstick ? source.yardstickBytesPerCall() : source.bytesPerCall();
         const size_t count = (target + per - 1) / per;
         const size_t floats = 3 * static_cast<size_t>(source.stream.vertexCount());
         for (size_t c = 0; c < count; ++c) {
-            streams.push_back(std::make_unique<SkinningStream>(source.stream));
+            if (yardstick) yardsticks.push_back(std::make_unique<bench::YardstickSkinning>(*source.yardstick));
+            else streams.push_back(std::make_unique<SkinningStream>(source.stream));
             outputs.emplace_back(2 * floats, 0.0f);
         }
-        for (size_t c = 0; c < count; ++c) {
+        for (size_t c = 0; c < count && !yardstick; ++c) {
             SkinningJob j = source.job(SkinOutputOrder::Original);
             j.stream = streams[c].get();
             j.output.positions = outputs[c].data();
@@ -141,24 +165,40 @@ struct SkinningCrowd {
             jobs.push_back(j);
         }
         bytes = count * per;
+        stream_bytes = count * (yardstick ? source.yardstick->streamBytes() : source.stream.streamBytes());
     }
+    size_t characters() const { return outputs.size(); }
 };
 
 void BM_SkinningCrowd(benchmark::State& state, SkinningKernels kernels) {
-    static SkinningCrowd crowd;  // built on first use (about 2x LLC), shared by the ISAs
+    static SkinningCrowd crowd(false);  // built on first use (about 2x LLC), shared by the ISAs
     for (auto _ : state) {
         for (const SkinningJob& j : crowd.jobs) kernels.skin(j);
         benchmark::ClobberMemory();
     }
-    state.counters["characters"] = static_cast<double>(crowd.jobs.size());
+    const double vertices = static_cast<double>(crowd.characters()) * crowd.source.stream.vertexCount();
+    state.counters["characters"] = static_cast<double>(crowd.characters());
     state.counters["MiB"] = static_cast<double>(crowd.bytes) / (1 << 20);
-    reportSkinning(state, static_cast<double>(crowd.jobs.size()) * crowd.source.stream.vertexCount(),
-                   static_cast<double>(crowd.bytes));
+    reportSkinning(state, vertices, static_cast<double>(crowd.stream_bytes), static_cast<double>(crowd.bytes));
+}
+
+void BM_SkinningCrowdYardstick(benchmark::State& state) {
+    static SkinningCrowd crowd(true);
+    const size_t floats = 3 * static_cast<size_t>(crowd.source.stream.vertexCount());
+    for (auto _ : state) {
+        for (size_t c = 0; c < crowd.characters(); ++c)
+            crowd.yardsticks[c]->skin(crowd.source.palette.data(), crowd.outputs[c].data(), crowd.outputs[c].data() + floats);
+        benchmark::ClobberMemory();
+    }
+    const double vertices = static_cast<double>(crowd.characters()) * crowd.source.stream.vertexCount();
+    state.counters["characters"] = static_cast<double>(crowd.characters());
+    state.counters["MiB"] = static_cast<double>(crowd.bytes) / (1 << 20);
+    reportSkinning(state, vertices, static_cast<double>(crowd.stream_bytes), static_cast<double>(crowd.bytes));
 }
 
 // Read + write bandwidth (no non-temporal stores, like the kernels): dst = src * s.
 void BM_StreamBandwidth(benchmark::State& state) {
-    const size_t floats = outOfCacheBytes() / sizeof(float);
+    const size_t floats = outOfCacheBytes() / sizeof(float) / 2;
     static std::vector<float> src(floats, 1.0f), dst(floats, 0.0f);
     float scale = 1.0f;
     for (auto _ : state) {
@@ -183,18 +223,23 @@ void registerSkinningBenchmarks() {
     for (const SkinningAsset& a : kSkinningAssets) {
         fixtures.push_back(std::make_unique<SkinningFixture>(a.path));
         SkinningFixture* f = fixtures.back().get();
+        benchmark::RegisterBenchmark(("BM_Skinning/yardstick/" + std::string(a.name)).c_str(), skinYardstick, f);
         for (const SkinningKernels& k : tables) {
             const std::string isa = isaName(k.isa);
             benchmark::RegisterBenchmark(("BM_Skinning/" + isa + "/" + a.name).c_str(), skinResident, f, k,
-                                         SkinOutputOrder::Original);
+                                         SkinOutputOrder::Original, false);
         }
     }
-    for (size_t i = 0; i < 2; ++i) {  // CesiumMan and RiggedFigure: original vs grouped order
-        for (const SkinningKernels& k : tables)
-            benchmark::RegisterBenchmark(
-                ("BM_SkinningGrouped/" + std::string(isaName(k.isa)) + "/" + kSkinningAssets[i].name).c_str(),
-                skinResident, fixtures[i].get(), k, SkinOutputOrder::Grouped);
+    for (size_t i = 0; i < 2; ++i) {  // CesiumMan and RiggedFigure: unit normals, and grouped order
+        for (const SkinningKernels& k : tables) {
+            const std::string suffix = std::string(isaName(k.isa)) + "/" + kSkinningAssets[i].name;
+            benchmark::RegisterBenchmark(("BM_SkinningUnitNormals/" + suffix).c_str(), skinResident,
+                                         fixtures[i].get(), k, SkinOutputOrder::Original, true);
+            benchmark::RegisterBenchmark(("BM_SkinningGrouped/" + suffix).c_str(), skinResident, fixtures[i].get(), k,
+                                         SkinOutputOrder::Grouped, false);
+        }
     }
+    benchmark::RegisterBenchmark("BM_SkinningCrowd/yardstick", BM_SkinningCrowdYardstick)->Unit(benchmark::kMillisecond);
     for (const SkinningKernels& k : tables)
         benchmark::RegisterBenchmark(("BM_SkinningCrowd/" + std::string(isaName(k.isa))).c_str(), BM_SkinningCrowd, k)
             ->Unit(benchmark::kMillisecond);

@@ -49,8 +49,9 @@ Result readContextOptions(const mlod_context_desc& d, const char* function, cons
     if (d.metric > MLOD_LOD_SCREEN_SIZE)
         return fail(log, Result::InvalidArgument, "%s: %s: metric %u is not an MLOD_LOD_* value", function, context,
                     d.metric);
-    if ((d.flags & ~MLOD_SAMPLE_NLERP) != 0u)
-        return fail(log, Result::InvalidArgument, "%s: %s: flags 0x%x has unknown bits (MLOD_SAMPLE_NLERP only)",
+    if ((d.flags & ~(MLOD_SAMPLE_NLERP | MLOD_SKIN_UNIT_NORMALS)) != 0u)
+        return fail(log, Result::InvalidArgument,
+                    "%s: %s: flags 0x%x has unknown bits (MLOD_SAMPLE_NLERP, MLOD_SKIN_UNIT_NORMALS only)",
                     function, context, d.flags);
     if (d.isa > MLOD_ISA_AVX512)
         return fail(log, Result::InvalidArgument, "%s: %s: isa %u is not an MLOD_ISA_* value", function, context,
@@ -70,6 +71,7 @@ Result readContextOptions(const mlod_context_desc& d, const char* function, cons
     options.lod_layers = kLodLayerMaskAll & ~d.full_detail_layers;
     options.rotation = (d.flags & MLOD_SAMPLE_NLERP) ? RotationBlend::Nlerp : RotationBlend::Slerp;
     options.isa = static_cast<IsaPreference>(d.isa);
+    options.unit_normals = (d.flags & MLOD_SKIN_UNIT_NORMALS) != 0u;
     if (d.max_update_interval != 0u) options.max_update_interval = d.max_update_interval;
     return Result::Ok;
 }

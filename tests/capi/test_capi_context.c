@@ -120,7 +120,7 @@ static void crowd_mode(test_state* t, uint32_t mesh_mode) {
             const float* q = interleaved + 8 * v;
             const float nl = sqrtf(q[3] * q[3] + q[4] * q[4] + q[5] * q[5]);
             same &= p[0] == q[0] && p[1] == q[1] && p[2] == q[2];
-            unit &= fabsf(nl - 1.0f) < 1e-3f;
+            unit &= nl > 0.5f && nl < 1.01f; /* blended normals (the default): the blend's shrink only */
             moved |= fabsf(p[0] - bind[3 * v]) > 1e-4f || fabsf(p[2] - bind[3 * v + 2]) > 1e-4f;
         }
         CHECK(t, same && unit && moved);
@@ -433,6 +433,74 @@ static void test_context_out_of_memory(test_state* t) {
     mlod_asset_destroy(asset);
 }
 
+/* A forced ISA runs exactly that kernel or is refused with MLOD_ERROR_UNSUPPORTED (never a
+ * silent fallback); MLOD_SKIN_UNIT_NORMALS gives unit normals, the default the blended ones. */
+static void test_context_isa(test_state* t) {
+    enum { kMaxIsa = MLOD_ISA_AVX512 };
+    mlod_asset* asset = load_plain(t, CESIUM_MAN);
+    uint32_t isa, unit, v, runs = 0;
+    if (!asset) return;
+    for (isa = MLOD_ISA_BEST; isa <= kMaxIsa; ++isa) {
+        for (unit = 0; unit < 2; ++unit) {
+            mlod_context_desc desc;
+            mlod_context* ctx = NULL;
+            mlod_context_info info;
+            mlod_character_desc cd;
+            mlod_character_id id;
+            mlod_frame_desc frame;
+            mlod_result r;
+            void* scratch;
+            float* normals;
+            float* positions;
+            float shortest = 2.0f, longest = 0.0f;
+            MLOD_INIT(&desc);
+            desc.max_characters = 1;
+            desc.isa = isa;
+            desc.flags = unit ? MLOD_SKIN_UNIT_NORMALS : 0u;
+            desc.full_detail_layers = 0x7u; /* every vertex skinned */
+            r = mlod_context_create(asset, &desc, MLOD_HEADER_VERSION, &ctx);
+            CHECK(t, r == MLOD_OK || (isa > MLOD_ISA_SCALAR && r == MLOD_ERROR_UNSUPPORTED));
+            if (r != MLOD_OK) {
+                CHECK(t, ctx == NULL);
+                continue;
+            }
+            MLOD_INIT(&info);
+            CHECK_RESULT(t, mlod_context_get_info(ctx, &info), MLOD_OK);
+            CHECK(t, isa == MLOD_ISA_BEST ? info.isa >= MLOD_ISA_SCALAR : info.isa == isa);
+            MLOD_INIT(&cd);
+            cd.time = 0.4f;
+            CHECK_RESULT(t, mlod_character_create(ctx, &cd, &id), MLOD_OK);
+            frame_at(&frame, 0.0f, 1.7f, 3.0f, 1.0f / 30.0f);
+            scratch = malloc(info.scratch_size);
+            positions = (float*)malloc(sizeof(float) * 3 * info.vertex_buffer_size);
+            normals = (float*)calloc((size_t)3 * info.vertex_buffer_size, sizeof(float));
+            if (scratch && positions && normals) {
+                CHECK_RESULT(t, mlod_context_begin_frame(ctx, &frame), MLOD_OK);
+                CHECK_RESULT(t, mlod_context_update_range(ctx, 0, 1, scratch, info.scratch_size), MLOD_OK);
+                CHECK_RESULT(t, mlod_character_skin(ctx, id, scratch, info.scratch_size, positions, 12, normals, 12,
+                                                    info.vertex_buffer_size),
+                             MLOD_OK);
+                for (v = 0; v < 3273; ++v) {
+                    const float* n = normals + 3 * v;
+                    const float len = sqrtf(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+                    if (len == 0.0f) continue; /* not used by the level: left untouched */
+                    shortest = len < shortest ? len : shortest;
+                    longest = len > longest ? len : longest;
+                }
+                if (unit) CHECK(t, shortest > 0.99999f && longest < 1.00001f);
+                else CHECK(t, shortest < 0.999f); /* a blend between two joints shrinks the normal */
+                ++runs;
+            }
+            free(scratch);
+            free(positions);
+            free(normals);
+            CHECK_RESULT(t, mlod_context_destroy(ctx), MLOD_OK);
+        }
+    }
+    CHECK(t, runs >= 4); /* best and scalar, each with both normal modes */
+    mlod_asset_destroy(asset);
+}
+
 int main(int argc, char** argv) {
     static const struct {
         const char* name;
@@ -441,7 +509,8 @@ int main(int argc, char** argv) {
                   {"context_budget", test_context_budget},
                   {"context_ids", test_context_ids},
                   {"context_bad_arguments", test_context_bad_arguments},
-                  {"context_out_of_memory", test_context_out_of_memory}};
+                  {"context_out_of_memory", test_context_out_of_memory},
+                  {"context_isa", test_context_isa}};
     test_state t = {0, 0};
     size_t i;
     int ran = 0;

@@ -1,6 +1,7 @@
-// The skinning kernels: every ISA this machine runs matches the scalar reference, the
-// reference matches core skinMesh, the joint merge equals skinning with a merged
-// palette, runs are bit-identical, and padding lanes never reach the output.
+// The skinning kernels: every ISA this machine runs and core skinMesh agree within the
+// bound docs/skinning.md states, the joint merge equals skinning with a merged palette,
+// runs are bit-identical, subsets and strides write exactly their fields, and a forced
+// ISA the CPU lacks is refused.
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -19,7 +20,8 @@ struct Slot {
 };
 
 // The documented influence rule, written independently of the stream: positive weights,
-// largest first (ties: lower joint), the K largest renormalized when some are dropped.
+// largest first (ties: lower joint), the K largest renormalized when some are dropped,
+// a single influence weight 1.
 SkinnedMesh truncatedMesh(const SkinnedMesh& mesh, uint32_t k) {
     SkinnedMesh out = mesh;
     for (uint32_t v = 0; v < mesh.vertexCount(); ++v) {
@@ -37,6 +39,7 @@ SkinnedMesh truncatedMesh(const SkinnedMesh& mesh, uint32_t k) {
             for (const Slot& s : slots) sum += s.weight;
             for (Slot& s : slots) s.weight /= sum;
         }
+        if (slots.size() == 1) slots[0].weight = 1.0f;  // rigid
         for (uint32_t s = 0; s < kMaxInfluences; ++s) {
             const size_t i = static_cast<size_t>(v) * kMaxInfluences + s;
             out.joints[i] = s < slots.size() ? static_cast<uint16_t>(slots[s].joint) : 0;
@@ -60,12 +63,24 @@ bool bitEqual(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
 
 }  // namespace
 
-TEST_CASE("skinning: every ISA matches the scalar reference, which matches skinMesh, for K = 1..8",
+// The blended normal of every vertex (mat3 of the blended matrix times the bind normal).
+std::vector<Vec3> blendedNormals(const SkinnedMesh& mesh, const std::vector<Mat4>& palette) {
+    std::vector<Vec3> out(mesh.hasNormals() ? mesh.vertexCount() : 0);
+    for (uint32_t v = 0; v < out.size(); ++v) {
+        Mat4 m(0.0f);
+        for (uint32_t s = 0; s < kMaxInfluences; ++s) {
+            const size_t i = static_cast<size_t>(v) * kMaxInfluences + s;
+            if (mesh.weights[i] > 0.0f) m += palette[mesh.joints[i]] * mesh.weights[i];
+        }
+        out[v] = glm::mat3(m) * mesh.normals[v];
+    }
+    return out;
+}
+
+TEST_CASE("skinning: every ISA and skinMesh agree within the documented bound, for K = 1..8",
           "[simd][skinning]") {
     const std::vector<Isa> isas = test::availableIsas();
     REQUIRE(isas.front() == Isa::Scalar);
-    const SkinningKernels scalar = selectKernels(IsaPreference::Scalar);
-    REQUIRE(scalar.isa == Isa::Scalar);
     for (const std::string& name : test::skinningAssets()) {
         Asset a;
         REQUIRE(test::loadSkinningAsset(name, a));
@@ -76,23 +91,50 @@ TEST_CASE("skinning: every ISA matches the scalar reference, which matches skinM
             SkinningStreamOptions options;
             options.influence_limit = k;
             REQUIRE(ok(stream.build(a.mesh, a.skeleton.jointCount(), options, name.c_str(), Logger{})));
-            const test::SkinnedResult expected = reference(truncatedMesh(a.mesh, k), palette);
-            const float tolerance = 1e-5f * test::bboxDiagonal(expected.positions);
-
-            test::SkinnedResult ref;
-            REQUIRE(ok(test::runSkinning(scalar, stream, palette, ref)));
-            CHECK(test::maxDistance(ref.positions, expected.positions) <= tolerance);
-            CHECK(test::maxDistance(ref.normals, expected.normals) <= 1e-5f);
+            const SkinnedMesh truncated = truncatedMesh(a.mesh, k);
+            const test::SkinnedResult expected = reference(truncated, palette);  // unit normals
+            const std::vector<Vec3> expected_blended = blendedNormals(truncated, palette);
             for (Isa isa : isas) {
                 INFO("isa " << isaName(isa));
                 const SkinningKernels kernels = test::forcedKernels(isa);
                 REQUIRE(kernels.isa == isa);
-                test::SkinnedResult got;
-                REQUIRE(ok(test::runSkinning(kernels, stream, palette, got)));
-                CHECK(test::maxDistance(got.positions, ref.positions) <= tolerance);
-                CHECK(test::maxDistance(got.normals, ref.normals) <= 1e-5f);
+                test::SkinnedResult blended, unit;
+                REQUIRE(ok(test::runSkinning(kernels, stream, palette, blended)));
+                REQUIRE(ok(test::runSkinning(kernels, stream, palette, unit, SkinOutputOrder::Original, true)));
+                using test::BoundKind;
+                CHECK(test::boundRatio(truncated, k, palette, blended.positions, expected.positions,
+                                       BoundKind::Position) <= 1.0);
+                CHECK(bitEqual(blended.positions, unit.positions));
+                if (!a.mesh.hasNormals()) continue;
+                CHECK(test::boundRatio(truncated, k, palette, blended.normals, expected_blended,
+                                       BoundKind::BlendedNormal) <= 1.0);
+                CHECK(test::boundRatio(truncated, k, palette, unit.normals, expected.normals, BoundKind::UnitNormal) <=
+                      1.0);
+                CHECK(test::maxDistance(unit.normals, expected.normals) <= 1e-5f);
             }
         }
+    }
+}
+
+TEST_CASE("skinning: blended normals are left unnormalized unless unit normals are asked for",
+          "[simd][skinning]") {
+    Asset a;
+    REQUIRE(test::loadSkinningAsset("cesium-man/CesiumMan.glb", a));
+    const std::vector<Mat4> palette = test::posedPalette(a);
+    SkinningStream stream;
+    REQUIRE(ok(stream.build(a.mesh, a.skeleton.jointCount(), SkinningStreamOptions{}, "CesiumMan", Logger{})));
+    for (Isa isa : test::availableIsas()) {
+        INFO("isa " << isaName(isa));
+        test::SkinnedResult blended, unit;
+        REQUIRE(ok(test::runSkinning(test::forcedKernels(isa), stream, palette, blended)));
+        REQUIRE(ok(test::runSkinning(test::forcedKernels(isa), stream, palette, unit, SkinOutputOrder::Original, true)));
+        float shortest = 2.0f, worst_unit = 0.0f;
+        for (uint32_t v = 0; v < stream.vertexCount(); ++v) {
+            shortest = std::min(shortest, glm::length(blended.normals[v]));
+            worst_unit = std::max(worst_unit, std::fabs(glm::length(unit.normals[v]) - 1.0f));
+        }
+        CHECK(shortest < 0.999f);  // a blend between two joints shrinks the normal
+        CHECK(worst_unit <= 1e-6f);
     }
 }
 
@@ -122,11 +164,15 @@ TEST_CASE("skinning: a joint merge equals skinning with the kept joints' matrice
         REQUIRE(ok(unmerged.build(a.mesh, n, plain, name.c_str(), Logger{})));
         REQUIRE(ok(merged.build(a.mesh, n, merging, name.c_str(), Logger{})));
 
-        // The merge shrinks influence counts: fewer or equal lanes in the higher groups.
+        // The merge shrinks influence counts.
         auto influenceTotal = [](const SkinningStream& s) {
             size_t total = 0;
-            for (uint32_t g = 0; g < s.groupCount(); ++g)
-                total += static_cast<size_t>(s.groups()[g].influences) * s.groups()[g].vertex_count;
+            for (uint32_t i = 0; i < s.spanCount(); ++i) {
+                const SkinningSpan& sp = s.spans()[i];
+                if (sp.influences == 1) total += sp.vertex_count;
+                for (size_t w = 0; sp.influences > 1 && w < static_cast<size_t>(sp.vertex_count) * sp.influences; ++w)
+                    total += s.weights()[sp.weight_offset + w] > 0.0f;  // own influences, not padding
+            }
             return total;
         };
         CHECK(influenceTotal(merged) < influenceTotal(unmerged));
@@ -135,8 +181,9 @@ TEST_CASE("skinning: a joint merge equals skinning with the kept joints' matrice
             INFO("isa " << isaName(isa));
             const SkinningKernels kernels = test::forcedKernels(isa);
             test::SkinnedResult via_merge, via_palette;
-            REQUIRE(ok(test::runSkinning(kernels, merged, palette, via_merge)));
-            REQUIRE(ok(test::runSkinning(kernels, unmerged, merged_palette, via_palette)));
+            // Unit normals: the merge sums weights before the blend, so compare directions.
+            REQUIRE(ok(test::runSkinning(kernels, merged, palette, via_merge, SkinOutputOrder::Original, true)));
+            REQUIRE(ok(test::runSkinning(kernels, unmerged, merged_palette, via_palette, SkinOutputOrder::Original, true)));
             const float tolerance = 1e-5f * test::bboxDiagonal(via_palette.positions);
             CHECK(test::maxDistance(via_merge.positions, via_palette.positions) <= tolerance);
             CHECK(test::maxDistance(via_merge.normals, via_palette.normals) <= 1e-5f);
@@ -189,19 +236,17 @@ TEST_CASE("skinning: odd vertex counts and interleaved strides touch exactly the
         SkinningStreamOptions options;
         options.influence_limit = kMaxInfluences;
         REQUIRE(ok(stream.build(mesh, tube.skeleton.jointCount(), options, "tube", Logger{})));
-        REQUIRE(stream.laneCount() % kSkinBlock == 0);
         for (Isa isa : test::availableIsas()) {
             INFO(count << " vertices, isa " << isaName(isa));
             // Interleaved vertex: position at float 0, a canary, normal at float 4, canaries up to 10.
             constexpr size_t kFloats = 10;
             const float canary = -12345.5f;
             std::vector<float> buffer(static_cast<size_t>(count) * kFloats + kFloats, canary);
-            std::vector<float> scratch(paletteScratchFloats(stream));
             SkinningJob job;
             job.stream = &stream;
             job.palette = palette.data();
             job.palette_size = static_cast<uint32_t>(palette.size());
-            job.palette_scratch = scratch.data();
+            job.output.unit_normals = true;
             job.output.positions = buffer.data();
             job.output.position_stride = kFloats * sizeof(float);
             job.output.normals = buffer.data() + 4;
@@ -225,18 +270,81 @@ TEST_CASE("skinning: odd vertex counts and interleaved strides touch exactly the
     }
 }
 
-TEST_CASE("skinning: forced ISAs fall back downwards and Best picks the widest up to AVX2", "[simd][skinning]") {
-    std::vector<Isa> isas = test::availableIsas();
-    isas.erase(std::remove(isas.begin(), isas.end(), Isa::Avx512), isas.end());
-    CHECK(selectKernels(IsaPreference::Best).isa == isas.back());
+TEST_CASE("skinning: a level's subset writes its own vertices and nothing between them", "[simd][skinning]") {
+    Asset a;
+    REQUIRE(test::loadSkinningAsset("cesium-man/CesiumMan.glb", a));
+    const std::vector<Mat4> palette = test::posedPalette(a);
+    const uint32_t nv = a.mesh.vertexCount();
+    // Runs of kept vertices with gaps of every length 1..6 between them.
+    std::vector<uint32_t> subset;
+    std::vector<uint8_t> kept(nv, 0);
+    for (uint32_t v = 0, gap = 1; v < nv; v += 7 + gap, gap = gap % 6 + 1)
+        for (uint32_t i = v; i < std::min(nv, v + 7); ++i) subset.push_back(i), kept[i] = 1;
+    SkinningStream full, part;
+    REQUIRE(ok(full.build(a.mesh, a.skeleton.jointCount(), SkinningStreamOptions{}, "CesiumMan", Logger{})));
+    SkinningStreamOptions options;
+    options.vertex_subset = subset.data();
+    options.vertex_subset_count = static_cast<uint32_t>(subset.size());
+    REQUIRE(ok(part.build(a.mesh, a.skeleton.jointCount(), options, "CesiumMan", Logger{})));
+    for (Isa isa : test::availableIsas()) {
+        INFO("isa " << isaName(isa));
+        test::SkinnedResult all, some;
+        REQUIRE(ok(test::runSkinning(test::forcedKernels(isa), full, palette, all)));
+        REQUIRE(ok(test::runSkinning(test::forcedKernels(isa), part, palette, some, SkinOutputOrder::Original, false, nv)));
+        uint32_t wrong = 0, touched = 0;
+        for (uint32_t v = 0; v < nv; ++v) {
+            if (!kept[v]) {
+                touched += !std::isnan(some.positions[v].x) || !std::isnan(some.normals[v].x);
+                continue;
+            }
+            wrong += some.positions[v] != all.positions[v] || some.normals[v] != all.normals[v];
+        }
+        CHECK(wrong == 0);  // the same arithmetic per vertex, whichever span it lands in (zero-weight slots add 0)
+        CHECK(touched == 0);
+    }
+}
+
+TEST_CASE("skinning: forced ISAs fall back downwards in selectKernels and are refused by resolveKernels",
+          "[simd][skinning]") {
     CHECK(selectKernels(IsaPreference::Scalar).isa == Isa::Scalar);
+    const uint32_t available = availableIsaMask();
+    CHECK((available & 1u) == 1u);
+    SkinningKernels best;
+    REQUIRE(ok(resolveKernels(IsaPreference::Best, available, &best, Logger{})));
+    CHECK(selectKernels(IsaPreference::Best).isa == best.isa);
     for (uint32_t i = 0; i < kIsaCount; ++i) {
         const Isa want = static_cast<Isa>(i);
         const SkinningKernels k = test::forcedKernels(want);
         CHECK(k.skin != nullptr);
         CHECK(static_cast<uint32_t>(k.isa) <= i);
         CHECK(isaAvailable(k.isa));
+        CHECK(isaAvailable(want) == ((available >> i) & 1u));
         if (isaAvailable(want)) CHECK(k.isa == want);
     }
+    // A CPU without AVX-512 (and one with SSE4.1 only), played by a reduced mask.
+    const uint32_t no512 = available & ~(1u << static_cast<uint32_t>(Isa::Avx512));
+    for (uint32_t mask : {no512, available & 0x3u}) {
+        for (uint32_t i = 0; i < kIsaCount; ++i) {
+            INFO("mask " << mask << " isa " << i);
+            const IsaPreference p = static_cast<IsaPreference>(i + 1);
+            SkinningKernels got{};
+            test::CapturedLog log;
+            const Result r = resolveKernels(p, mask, &got, log.logger());
+            if ((mask >> i) & 1u) {
+                CHECK(r == Result::Ok);
+                CHECK(got.isa == static_cast<Isa>(i));
+            } else {
+                CHECK(r == Result::Unsupported);
+                CHECK(got.skin == nullptr);
+                CHECK(log.contains(isaName(static_cast<Isa>(i))));
+                CHECK(log.contains("best available"));
+            }
+        }
+        SkinningKernels got{};
+        REQUIRE(ok(resolveKernels(IsaPreference::Best, mask, &got, Logger{})));
+        CHECK(((mask >> static_cast<uint32_t>(got.isa)) & 1u) == 1u);
+    }
+    SkinningKernels got{};
+    CHECK(resolveKernels(static_cast<IsaPreference>(9), available, &got, Logger{}) == Result::InvalidArgument);
     CHECK(std::string(isaName(Isa::Avx2)) == "avx2");
 }

@@ -1,8 +1,9 @@
-// The skinning stream layout: groups by influence count, whole padded blocks, a
-// permutation covering every vertex once, weights that still sum to 1, and a clear
-// error for every kind of bad input (stream build and skinning job).
+// The skinning stream layout: spans tiling the stream in mesh order with consecutive (or
+// listed) outputs, padding slots of weight 0, weights that still sum to 1, the span cut's
+// padding, and a clear error for every kind of bad input (stream build and skinning job).
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -11,74 +12,128 @@
 
 using namespace mlod;
 
-TEST_CASE("skinning stream: groups, padding and the permutation back to mesh order", "[simd][skinning]") {
+// The influence count a vertex has in the mesh after the documented rule (merge, K largest).
+static uint32_t ownInfluences(const SkinnedMesh& mesh, uint32_t v, uint32_t k) {
+    uint32_t c = 0;
+    for (uint32_t s = 0; s < kMaxInfluences; ++s) c += mesh.weights[static_cast<size_t>(v) * kMaxInfluences + s] > 0.0f;
+    return std::min(c, k);
+}
+
+TEST_CASE("skinning stream: spans cover every vertex once, in mesh order, with consecutive outputs",
+          "[simd][skinning]") {
     for (const std::string& name : test::skinningAssets()) {
         Asset a;
         REQUIRE(test::loadSkinningAsset(name, a));
-        for (uint32_t k : {1u, 2u, 4u, 8u}) {
-            INFO(name << " K=" << k);
-            SkinningStream s;
-            SkinningStreamOptions options;
-            options.influence_limit = k;
-            REQUIRE(ok(s.build(a.mesh, a.skeleton.jointCount(), options, name.c_str(), Logger{})));
-            CHECK(s.vertexCount() == a.mesh.vertexCount());
-            CHECK(s.hasNormals() == a.mesh.hasNormals());
-            uint32_t vertices = 0, blocks = 0, previous = 0;
-            for (uint32_t gi = 0; gi < s.groupCount(); ++gi) {
-                const SkinningGroup& g = s.groups()[gi];
-                CHECK(g.influences > previous);  // ascending, no empty group
-                CHECK(g.influences <= std::min(k, a.mesh.max_influences));
-                CHECK(g.vertex_count > 0);
-                CHECK(g.first_block == blocks);
-                CHECK(g.block_count == (g.vertex_count + kSkinBlock - 1) / kSkinBlock);
-                previous = g.influences;
-                vertices += g.vertex_count;
-                blocks += g.block_count;
-                // Every real lane: weights positive, sorted, sum 1; padding lanes all zero.
-                uint32_t bad = 0;
-                for (uint32_t b = 0; b < g.block_count; ++b)
-                    for (uint32_t lane = 0; lane < kSkinBlock; ++lane) {
-                        const uint32_t t = s.laneTargets(SkinOutputOrder::Original)[(g.first_block + b) * kSkinBlock + lane];
+        const uint32_t nv = a.mesh.vertexCount();
+        // Every vertex, and a subset with gaps (every vertex whose id is not 2 mod 5, listed backwards).
+        std::vector<uint32_t> subset;
+        for (uint32_t v = nv; v-- > 0;)
+            if (v % 5 != 2) subset.push_back(v);
+        for (bool use_subset : {false, true})
+            for (uint32_t k : {1u, 2u, 4u, 8u}) {
+                INFO(name << " K=" << k << (use_subset ? " subset" : ""));
+                SkinningStream s;
+                SkinningStreamOptions options;
+                options.influence_limit = k;
+                if (use_subset) {
+                    options.vertex_subset = subset.data();
+                    options.vertex_subset_count = static_cast<uint32_t>(subset.size());
+                }
+                REQUIRE(ok(s.build(a.mesh, a.skeleton.jointCount(), options, name.c_str(), Logger{})));
+                const uint32_t n = use_subset ? static_cast<uint32_t>(subset.size()) : nv;
+                REQUIRE(s.vertexCount() == n);
+                CHECK(s.hasNormals() == a.mesh.hasNormals());
+                uint32_t next = 0, bad_weights = 0, bad_outputs = 0, bad_attributes = 0, previous_output = 0;
+                size_t slots = 0, weights = 0, indices = 0;
+                for (uint32_t si = 0; si < s.spanCount(); ++si) {
+                    const SkinningSpan& sp = s.spans()[si];
+                    REQUIRE(sp.first_vertex == next);  // spans tile the stream in order
+                    REQUIRE(sp.vertex_count > 0);
+                    CHECK(sp.influences >= 1);
+                    CHECK(sp.influences <= k);
+                    CHECK(sp.joint_offset == slots);
+                    CHECK(sp.weight_offset == weights);
+                    if (sp.indexed) CHECK(sp.index_offset == indices);
+                    for (uint32_t i = 0; i < sp.vertex_count; ++i) {
+                        const uint32_t g = sp.first_vertex + i;
+                        const uint32_t v = s.groupedToOriginal()[g];
+                        const uint32_t out = sp.indexed ? s.outputIndices()[sp.index_offset + i] : sp.first_output + i;
+                        bad_outputs += out != v || (g > 0 && v <= previous_output);  // ascending mesh ids
+                        previous_output = v;
+                        const float* attr = s.attributes() + static_cast<size_t>(g) * kSkinAttributeFloats;
+                        bad_attributes += attr[0] != a.mesh.positions[v].x || attr[1] != a.mesh.positions[v].y ||
+                                          attr[2] != a.mesh.positions[v].z;
+                        if (a.mesh.hasNormals()) bad_attributes += attr[5] != a.mesh.normals[v].z;
+                        // Own influences first (positive, sorted, summing to 1), then zero-weight padding
+                        // on the vertex's first joint; one-influence spans store no weight (it is 1).
+                        const uint32_t own = ownInfluences(a.mesh, v, k);
+                        bad_weights += own > sp.influences;
+                        const uint16_t* j = s.joints() + sp.joint_offset + static_cast<size_t>(i) * sp.influences;
+                        if (sp.influences == 1) {
+                            bad_weights += j[0] >= a.skeleton.jointCount();
+                            continue;
+                        }
+                        const float* w = s.weights() + sp.weight_offset + static_cast<size_t>(i) * sp.influences;
                         float sum = 0.0f, last = 2.0f;
-                        for (uint32_t slot = 0; slot < g.influences; ++slot) {
-                            const size_t i = g.influence_offset + (static_cast<size_t>(b) * g.influences + slot) * kSkinBlock + lane;
-                            const float w = s.weights()[i];
-                            if (t == kSkinPaddingLane) {
-                                bad += w != 0.0f;
+                        for (uint32_t slot = 0; slot < sp.influences; ++slot) {
+                            bad_weights += j[slot] >= a.skeleton.jointCount();
+                            if (slot >= own) {
+                                bad_weights += w[slot] != 0.0f || j[slot] != j[0];
                                 continue;
                             }
-                            bad += !(w > 0.0f && w <= last) || s.joints()[i] >= a.skeleton.jointCount();
-                            last = w;
-                            sum += w;
+                            bad_weights += !(w[slot] > 0.0f && w[slot] <= last);
+                            last = w[slot];
+                            sum += w[slot];
                         }
-                        if (t != kSkinPaddingLane) bad += std::fabs(sum - 1.0f) > 1e-5f;
+                        bad_weights += std::fabs(sum - 1.0f) > 1e-5f;
                     }
-                CHECK(bad == 0);
-            }
-            CHECK(vertices == s.vertexCount());
-            CHECK(blocks == s.blockCount());
-            // Each mesh vertex appears in exactly one lane, with its bind position, in both orders.
-            std::vector<uint32_t> seen(s.vertexCount(), 0);
-            uint32_t wrong_position = 0, wrong_grouped = 0;
-            for (uint32_t lane = 0; lane < s.laneCount(); ++lane) {
-                const uint32_t v = s.laneTargets(SkinOutputOrder::Original)[lane];
-                const uint32_t g = s.laneTargets(SkinOutputOrder::Grouped)[lane];
-                if (v == kSkinPaddingLane) {
-                    wrong_grouped += g != kSkinPaddingLane;
-                    continue;
+                    next += sp.vertex_count;
+                    slots += static_cast<size_t>(sp.vertex_count) * sp.influences;
+                    weights += sp.influences > 1 ? static_cast<size_t>(sp.vertex_count) * sp.influences : 0;
+                    indices += sp.indexed ? sp.vertex_count : 0;
                 }
-                REQUIRE(v < s.vertexCount());
-                ++seen[v];
-                const float* attr = s.attributes() + (lane / kSkinBlock) * kSkinBlockAttributeFloats + lane % kSkinBlock;
-                wrong_position += attr[0] != a.mesh.positions[v].x || attr[kSkinBlock] != a.mesh.positions[v].y ||
-                                  attr[2 * kSkinBlock] != a.mesh.positions[v].z;
-                wrong_grouped += g >= s.vertexCount() || s.groupedToOriginal()[g] != v;
+                CHECK(next == n);
+                CHECK(slots == s.slotCount());
+                CHECK(bad_weights == 0);
+                CHECK(bad_outputs == 0);
+                CHECK(bad_attributes == 0);
+                // Without gaps every span is contiguous; the byte count is what the layout says.
+                if (!use_subset) CHECK(indices == 0);
+                CHECK(s.streamBytes() == static_cast<size_t>(n) * kSkinAttributeFloats * sizeof(float) +
+                                             slots * sizeof(uint16_t) + weights * sizeof(float) +
+                                             indices * sizeof(uint32_t) + s.spanCount() * sizeof(SkinningSpan));
             }
-            CHECK(std::count(seen.begin(), seen.end(), 1u) == static_cast<long>(s.vertexCount()));
-            CHECK(wrong_position == 0);
-            CHECK(wrong_grouped == 0);
-        }
     }
+}
+
+TEST_CASE("skinning stream: the span cut pads short runs instead of cutting them", "[simd][skinning]") {
+    // Alternating 1- and 2-influence vertices: one span of 2 beats a span per vertex.
+    Asset tube;
+    test::makeTube(tube, 4, 200);
+    SkinnedMesh mesh = tube.mesh;
+    for (uint32_t v = 0; v < mesh.vertexCount(); ++v) {
+        float* w = &mesh.weights[static_cast<size_t>(v) * kMaxInfluences];
+        uint16_t* j = &mesh.joints[static_cast<size_t>(v) * kMaxInfluences];
+        for (uint32_t s = 0; s < kMaxInfluences; ++s) w[s] = 0.0f, j[s] = 0;
+        j[0] = 1, w[0] = v % 2 ? 0.75f : 1.0f;
+        if (v % 2) j[1] = 2, w[1] = 0.25f;
+    }
+    SkinningStream s;
+    REQUIRE(ok(s.build(mesh, tube.skeleton.jointCount(), SkinningStreamOptions{}, "tube", Logger{})));
+    CHECK(s.spanCount() == 1);
+    CHECK(s.spans()[0].influences == 2);
+    // Long runs of one count keep their own spans (a one-influence run skips the blend).
+    for (uint32_t v = 0; v < mesh.vertexCount(); ++v) {
+        float* w = &mesh.weights[static_cast<size_t>(v) * kMaxInfluences];
+        const bool two = v >= mesh.vertexCount() / 2;
+        w[0] = two ? 0.75f : 1.0f;
+        w[1] = two ? 0.25f : 0.0f;
+        mesh.joints[static_cast<size_t>(v) * kMaxInfluences + 1] = 2;
+    }
+    REQUIRE(ok(s.build(mesh, tube.skeleton.jointCount(), SkinningStreamOptions{}, "tube", Logger{})));
+    REQUIRE(s.spanCount() == 2);
+    CHECK(s.spans()[0].influences == 1);
+    CHECK(s.spans()[1].influences == 2);
 }
 
 TEST_CASE("skinning stream: bad inputs are refused with a message and leave it empty", "[simd][skinning]") {
@@ -92,7 +147,7 @@ TEST_CASE("skinning stream: bad inputs are refused with a message and leave it e
         REQUIRE(ok(s.build(tube.mesh, n, SkinningStreamOptions{}, "tube", Logger{})));  // a previous build is cleared
         CHECK(s.build(mesh, joints, options, "tube.glb", log.logger()) == Result::InvalidArgument);
         CHECK(s.vertexCount() == 0);
-        CHECK(s.laneCount() == 0);
+        CHECK(s.spanCount() == 0);
         INFO(log.joined());
         CHECK(log.contains("tube.glb"));
         CHECK(log.contains(needle));
@@ -135,13 +190,11 @@ TEST_CASE("skinning job: bad arguments are refused with a message and write noth
     SkinningStream stream;
     REQUIRE(ok(stream.build(tube.mesh, tube.skeleton.jointCount(), SkinningStreamOptions{}, "tube", Logger{})));
     const std::vector<Mat4> palette = test::posedPalette(tube);
-    std::vector<float> scratch(paletteScratchFloats(stream));
     std::vector<float> positions(3 * stream.vertexCount(), 7.0f), normals(3 * stream.vertexCount(), 7.0f);
     SkinningJob good;
     good.stream = &stream;
     good.palette = palette.data();
     good.palette_size = static_cast<uint32_t>(palette.size());
-    good.palette_scratch = scratch.data();
     good.output.positions = positions.data();
     good.output.normals = normals.data();
     const SkinningKernels kernels = selectKernels();
@@ -166,9 +219,6 @@ TEST_CASE("skinning job: bad arguments are refused with a message and write noth
     j = good;
     j.palette_size = stream.jointCount() - 1;
     expectFailure(j, "palette has");
-    j = good;
-    j.palette_scratch = nullptr;
-    expectFailure(j, "scratch is null");
     j = good;
     j.output.positions = nullptr;
     expectFailure(j, "positions are null");

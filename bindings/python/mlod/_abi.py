@@ -76,6 +76,7 @@ class SampleFlags(enum.IntFlag):
     LOOP = 0x1
     CLAMP = 0x2
     NLERP = 0x4
+    SKIN_UNIT_NORMALS = 0x8  # mlod_context_desc.flags only: unit skinned normals (default blended)
 
 
 class RecordStatus(enum.IntFlag):

@@ -10,7 +10,7 @@ class Outputs(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
         cls.asset = library().load_asset(CESIUM)
-        cls.crowd = cls.asset.create_context(max_characters=4)
+        cls.crowd = cls.asset.create_context(max_characters=4, flags=mlod.SampleFlags.SKIN_UNIT_NORMALS)
         cls.id = cls.crowd.spawn(position=(3.0, 0.0, 0.0))
         cls.crowd.begin_frame(eye=(0.0, 1.5, 0.0), dt=0.1)
         cls.crowd.update()

@@ -1259,6 +1259,13 @@ typedef uint32_t mlod_budget_kind;
 #define MLOD_ISA_SSE41 2u
 #define MLOD_ISA_AVX2 3u
 #define MLOD_ISA_AVX512 4u
+/* A forced MLOD_ISA_* this CPU (or build) does not run makes mlod_context_create fail with
+ * MLOD_ERROR_UNSUPPORTED (logged with the best available); mlod_context_info.isa says what runs.
+ * ISAs agree within the bound docs/skinning.md states (bit-identical only within one ISA). */
+
+/* mlod_context_desc.flags (besides MLOD_SAMPLE_NLERP) */
+#define MLOD_SKIN_UNIT_NORMALS 0x8u /* mlod_character_skin writes unit normals; default: the blended
+                                       normal, for hosts that normalize in the shader (since 0.2) */
 
 typedef struct mlod_context_desc {
     uint32_t struct_size;                     /* MLOD_INIT; minimal prefix: struct_size */
@@ -1271,7 +1278,8 @@ typedef struct mlod_context_desc {
                                                  discrete levels per layer, 1..255; 0 -> 4 */
     float hysteresis;                         /* alpha margin (margin * levels < 0.5); 0 -> 0.02, < 0 -> none */
     uint32_t full_detail_layers;              /* bit (1 << MLOD_LAYER_*): held at full detail; 0 -> none */
-    uint32_t flags;                           /* MLOD_SAMPLE_NLERP for cheaper rotations; 0 -> slerp */
+    uint32_t flags;                           /* MLOD_SAMPLE_NLERP for cheaper rotations (0 -> slerp),
+                                                 MLOD_SKIN_UNIT_NORMALS */
     uint32_t isa;                             /* MLOD_ISA_*; 0 -> the fastest this CPU runs */
     uint32_t max_update_interval;             /* update-rate LoD: frames between re-posings at the coarsest
                                                  motion level, 1..255 (1 = every frame); 0 -> 4 */
@@ -1381,7 +1389,8 @@ MLOD_API mlod_result MLOD_CALL mlod_context_create_for_types(const mlod_characte
  *                MLOD_ERROR_VERSION_MISMATCH; MLOD_ERROR_NOT_FOUND when the asset has no mesh
  *                or no clip; MLOD_ERROR_INVALID_ARGUMENT for a NULL desc/out_context, a zero
  *                struct_size, an unknown mode/metric/flag/isa, ranges out of order, a level
- *                count or hysteresis out of range; MLOD_ERROR_OUT_OF_MEMORY (each logged).
+ *                count or hysteresis out of range; MLOD_ERROR_UNSUPPORTED for a forced isa
+ *                this CPU does not run; MLOD_ERROR_OUT_OF_MEMORY (each logged).
  * Thread safety: safe from any thread; the asset is only read.
  * Allocation:    everything the context will ever use, from desc->allocator.   Since: 0.1.0
  */

@@ -45,6 +45,8 @@ Result CrowdContext::create(const CharacterType* const* types, uint32_t type_cou
     if (options.rotation != RotationBlend::Slerp && options.rotation != RotationBlend::Nlerp)
         return fail(log, Result::InvalidArgument, "crowd context: unknown rotation blend %u",
                     static_cast<uint32_t>(options.rotation));
+    Result res = resolveKernels(options.isa, availableIsaMask(), &kernels_, log);
+    if (!ok(res)) return res;
     LodControlSettings settings;
     settings.metric = options.metric;
     settings.hysteresis = options.hysteresis;
@@ -59,7 +61,7 @@ Result CrowdContext::create(const CharacterType* const* types, uint32_t type_cou
             own.level_count[l] = types[t]->levelCount(l);
             max_levels[l] = std::max(max_levels[l], own.level_count[l]);
         }
-        Result res = validateLodSettings(own, log);
+        res = validateLodSettings(own, log);
         if (!ok(res)) return res;
         max_joints = std::max(max_joints, types[t]->jointCount());
         max_vertices = std::max(max_vertices, types[t]->mesh().vertexCount());
@@ -74,7 +76,6 @@ Result CrowdContext::create(const CharacterType* const* types, uint32_t type_cou
     types_.assign(types, types + type_count);
     options_ = options;
     settings_ = settings;
-    kernels_ = selectKernels(options.isa);
     joint_count_ = max_joints;
     vertex_buffer_size_ = max_vertices;
     const uint32_t n = options.max_characters;
@@ -101,13 +102,9 @@ Result CrowdContext::create(const CharacterType* const* types, uint32_t type_cou
     budget_levels_.resize(n);
     budget_order_.resize(n);
 
-    // updateRange: locals + model matrices; skin: the kernels' palette rows. Aligned inside.
+    // updateRange: locals + model matrices, aligned inside (skinning reads the palette in place).
     const size_t update = alignUp(sizeof(Transform) * joint_count_, 64) + sizeof(Mat4) * joint_count_;
-    size_t skin = 0;
-    for (const CharacterType* type : types_)
-        for (uint32_t l = 0; l < type->levelCount(static_cast<uint32_t>(LodLayer::Mesh)); ++l)
-            skin = std::max(skin, paletteScratchFloats(type->levelStream(0, 0, l)) * sizeof(float));  // all joints
-    scratch_bytes_ = std::max(update, skin) + 64;
+    scratch_bytes_ = update + 64;
     created_ = true;
     return Result::Ok;
 }

@@ -30,7 +30,7 @@ void skinVertexList(const SkinnedMesh& mesh, const uint32_t* vertices, uint32_t 
         if (normals) {
             Vec3 n = glm::mat3(m) * mesh.normals[v];
             const float len = std::sqrt(glm::dot(n, n));
-            if (len > 0.0f) n /= len;
+            if (out.unit_normals && len > 0.0f) n /= len;
             float* no = reinterpret_cast<float*>(normals + static_cast<size_t>(v) * out.normal_stride);
             no[0] = n.x, no[1] = n.y, no[2] = n.z;
         }
@@ -131,7 +131,9 @@ Result CrowdContext::skin(CharacterId id, void* scratch, size_t scratch_bytes, c
             return fail(log_, Result::InvalidArgument,
                         "crowd skin: null positions, a stride below 12 bytes, or normals the mesh does not have");
         const MeshLodState& state = mesh_states_[slot];
-        skinVertexList(lod.vertices, state.activeVertices(), state.vertexCount(), pal, output);
+        SkinningOutput out = output;
+        out.unit_normals = options_.unit_normals;
+        skinVertexList(lod.vertices, state.activeVertices(), state.vertexCount(), pal, out);
         return Result::Ok;
     }
     if (!scratch || scratch_bytes < scratch_bytes_)
@@ -142,9 +144,8 @@ Result CrowdContext::skin(CharacterId id, void* scratch, size_t scratch_bytes, c
                                    s.posed_level[kMesh]);
     job.palette = pal;
     job.palette_size = type.jointCount();
-    const uintptr_t u = reinterpret_cast<uintptr_t>(scratch);
-    job.palette_scratch = reinterpret_cast<float*>((u + 63) / 64 * 64);
     job.output = output;
+    job.output.unit_normals = options_.unit_normals;
     return skinWith(kernels_, job, log_);
 }
 

@@ -1,4 +1,4 @@
-# mlod_simd: per-file ISA flags. Only the kernel files get -msse4.1 / -mavx2 -mfma / -mavx512f, so
+# mlod_simd: per-file ISA flags. Only the kernel files get -msse4.1 / -mavx2 -mfma / -mavx512f -mavx512vl, so
 # everything else stays baseline x86-64 and skinning_dispatch.cpp picks a kernel by
 # cpuid at run time. MLOD_FORCE_SCALAR builds the scalar reference only.
 set(_mlod_simd_dir ${CMAKE_CURRENT_SOURCE_DIR}/src/simd)
@@ -11,7 +11,7 @@ if(_mlod_simd_type STREQUAL "STATIC_LIBRARY")
   elseif(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64|i.86)$" AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
     set_source_files_properties(${_mlod_simd_dir}/skin_sse41.cpp PROPERTIES COMPILE_OPTIONS "-msse4.1")
     set_source_files_properties(${_mlod_simd_dir}/skin_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma")
-    set_source_files_properties(${_mlod_simd_dir}/skin_avx512.cpp PROPERTIES COMPILE_OPTIONS "-mavx512f;-mavx2;-mfma")
+    set_source_files_properties(${_mlod_simd_dir}/skin_avx512.cpp PROPERTIES COMPILE_OPTIONS "-mavx512f;-mavx512vl;-mavx2;-mfma")
     target_compile_definitions(mlod_simd PRIVATE MLOD_SIMD_X86_KERNELS=1)
   endif()
 endif()

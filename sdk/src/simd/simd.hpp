@@ -1,17 +1,21 @@
-// The only ISA switch of the SDK (STYLE.md 7): which kernels this build has, and the
-// plain data every kernel reads. Nothing outside sdk/src/simd looks at ISA macros or
-// intrinsics.
+// The only ISA switch of the SDK (STYLE.md 7): which kernels this build has, the plain
+// data every kernel reads, and the one vertex-at-a-time skinning loop every ISA shares.
+// Nothing outside sdk/src/simd looks at ISA macros or intrinsics.
 //
 // Kernel files are compiled with their own ISA flags (simd.cmake), so they must not
 // instantiate any inline function that a baseline file also uses (the linker keeps one
 // copy, which could then be the AVX2 one on a CPU without AVX2). Hence this header
 // includes no glm/std code: the dispatcher (baseline flags) flattens the job into
-// KernelArgs, converts the palette, and everything here has internal linkage.
+// KernelArgs, and everything here has internal linkage.
+//
+// An ISA file provides an `Ops` struct over a 4-float vector (x86: __m128; NEON would be
+// float32x4_t) and its own matrix blend (the only place its width shows), then
+// instantiates skinSpans<Ops>. docs/skinning.md has the arithmetic.
 #pragma once
 #include <cstddef>
 #include <cstdint>
 
-// MLOD_SIMD_X86_KERNELS comes from simd.cmake: set only when the SSE4.1/AVX2 kernel
+// MLOD_SIMD_X86_KERNELS comes from simd.cmake: set only when the SSE4.1/AVX2/AVX-512 kernel
 // files get their per-file ISA flags (x86, GCC or Clang, not MLOD_FORCE_SCALAR).
 #if defined(MLOD_FORCE_SCALAR) && MLOD_FORCE_SCALAR
 #define MLOD_SIMD_SCALAR 1
@@ -24,35 +28,44 @@
 #define MLOD_SIMD_X86 0
 #endif
 
+// The per-vertex pieces must inline into the span loop (a call per vertex costs more than
+// the vertex); GCC's heuristics sometimes decline for the larger instantiations.
+#if defined(__GNUC__) || defined(__clang__)
+#define MLOD_SIMD_INLINE inline __attribute__((always_inline))
+#else
+#define MLOD_SIMD_INLINE inline
+#endif
+
 namespace mlod::simd {
 
 // Mirrors of the public layout constants (dispatch checks they agree).
-constexpr uint32_t kBlock = 16;                  // kSkinBlock
-constexpr uint32_t kBlockAttributeFloats = 96;   // kSkinBlockAttributeFloats
-constexpr uint32_t kRowFloats = 16;              // kPaletteRowFloats
-constexpr uint32_t kPadding = 0xFFFFFFFFu;       // kSkinPaddingLane
-constexpr uint32_t kMaxGroups = 8;
+constexpr uint32_t kAttributeFloats = 6;  // kSkinAttributeFloats: px py pz nx ny nz
+constexpr uint32_t kMatrixFloats = 16;    // one column-major 4x4 palette matrix
+constexpr uint32_t kMaxInfluenceCount = 8;
 
-// One influence-count group, flattened to raw pointers (block b starts at
-// attributes + b * kBlockAttributeFloats, joints/weights + b * influences * kBlock,
-// targets + b * kBlock).
-struct KernelGroup {
+enum class NormalMode : uint32_t { None = 0, Blended = 1, Unit = 2 };
+
+// One span, flattened to raw pointers: vertex i reads attributes + 6 i, joints + C i,
+// weights + C i (C > 1), and writes to output (contiguous) or to outputs[i] (indexed).
+struct KernelSpan {
     uint32_t influences;
-    uint32_t block_count;
+    uint32_t vertex_count;
     const float* attributes;
     const uint16_t* joints;
     const float* weights;
-    const uint32_t* targets;
+    uint32_t first_output;   // when outputs is null
+    const uint32_t* outputs; // null: contiguous from first_output
 };
 
 struct KernelArgs {
-    const float* rows;  // kRowFloats per joint: rows 0..2 of the 3x4 skinning matrix
-    KernelGroup groups[kMaxGroups];
-    uint32_t group_count;
+    const float* palette;  // kMatrixFloats per joint, column-major (columns 0..3, rows x y z w)
+    const KernelSpan* spans;
+    uint32_t span_count;
     unsigned char* positions;
     size_t position_stride;
     unsigned char* normals;  // null: positions only
     size_t normal_stride;
+    NormalMode normal_mode;
 };
 
 void skinScalar(const KernelArgs& args) noexcept;
@@ -64,58 +77,132 @@ void skinAvx512(const KernelArgs& args) noexcept;
 
 namespace {
 
-// Block b of a group.
-struct BlockView {
-    const float* attributes;  // px py pz nx ny nz, kBlock lanes each
-    const uint16_t* joints;   // `influences` rows of kBlock
-    const float* weights;
-    const uint32_t* targets;  // output index per lane
-};
+// Ops (per ISA):
+//   using V = 4 floats;
+//   V splat(const float* p);                 broadcast one float
+//   template <int K> void splats(const float* a, V x[]);  x[k] = splat(a + k), k < K
+//   V mul(V a, V b); V madd(V a, V b, V c)   a * b (+ c)
+//   V unit(V n, V fallback_from);            n / |n.xyz|, or the bind normal when |n| == 0
+//   V bindNormal(const float* a);            (nx, ny, nz, *)
+//   void store4(float* p, V v);              4 floats (the 4th is scratch for the next vertex)
+//   void store3(float* p, V v);              exactly 3
+//   template <uint32_t C> void blend(const float* palette, const uint16_t* j, const float* w, V col[4]);
+//                                            col[c] = sum_s w[s] * palette[j[s]] column c (C == 1: a copy)
 
-inline BlockView blockView(const KernelGroup& g, uint32_t b) noexcept {
-    const size_t infl = static_cast<size_t>(b) * g.influences * kBlock;
-    return BlockView{g.attributes + static_cast<size_t>(b) * kBlockAttributeFloats, g.joints + infl, g.weights + infl,
-                     g.targets + static_cast<size_t>(b) * kBlock};
+// Palette matrix of joint j (a byte offset, so the shift folds into the load's address).
+MLOD_SIMD_INLINE const float* matrixAt(const float* palette, uint16_t j) noexcept {
+    return reinterpret_cast<const float*>(reinterpret_cast<const char*>(palette) +
+                                          (static_cast<size_t>(j) << 6));  // kMatrixFloats * 4 bytes
 }
 
-// Writes `lanes` results (SoA: x[lanes] y[lanes] z[lanes] of positions, then of
-// normals) to their output indices, skipping padding lanes.
-inline void storeLanes(const KernelArgs& args, const uint32_t* targets, uint32_t lanes, const float* soa) noexcept {
-    for (uint32_t i = 0; i < lanes; ++i) {
-        const uint32_t t = targets[i];
-        if (t == kPadding) continue;
-        float* p = reinterpret_cast<float*>(args.positions + static_cast<size_t>(t) * args.position_stride);
-        p[0] = soa[i];
-        p[1] = soa[lanes + i];
-        p[2] = soa[2 * lanes + i];
-        if (args.normals) {
-            float* n = reinterpret_cast<float*>(args.normals + static_cast<size_t>(t) * args.normal_stride);
-            n[0] = soa[3 * lanes + i];
-            n[1] = soa[4 * lanes + i];
-            n[2] = soa[5 * lanes + i];
+// One vertex: blend, then position (and normal) from the attribute broadcasts.
+template <class Ops, uint32_t C, NormalMode N>
+MLOD_SIMD_INLINE void skinVertex(const float* palette, const uint16_t* j, const float* w, const float* a,
+                       typename Ops::V& p, typename Ops::V& n) noexcept {
+    using V = typename Ops::V;
+    V col[4], x[6];
+    Ops::template blend<C>(palette, j, w, col);
+    Ops::template splats<N != NormalMode::None ? 6 : 3>(a, x);
+    p = Ops::madd(col[0], x[0], Ops::madd(col[1], x[1], Ops::madd(col[2], x[2], col[3])));
+    if (N == NormalMode::None) return;
+    n = Ops::madd(col[0], x[3], Ops::madd(col[1], x[4], Ops::mul(col[2], x[5])));
+    if (N == NormalMode::Unit) n = Ops::unit(n, Ops::bindNormal(a + 3));
+}
+
+// Writes one span. Contiguous outputs `stride` bytes apart; kPacked (stride 12) stores 16
+// bytes per vertex in rising address order, each 4th float then overwritten by the next
+// vertex, and the span's last vertex exactly 12 (what follows may belong to someone
+// else). kIndexed: to the listed outputs, 12 bytes each. Everything is read into locals
+// first: the stores could alias the argument structs otherwise.
+template <class Ops, uint32_t C, NormalMode N, bool kPacked, bool kIndexed>
+inline void skinRun(const float* palette, const KernelSpan& s, unsigned char* positions, size_t position_stride,
+                    unsigned char* normals, size_t normal_stride) noexcept {
+    using V = typename Ops::V;
+    const uint16_t* j = s.joints;
+    const float* w = s.weights;
+    const float* a = s.attributes;
+    const uint32_t* outputs = s.outputs;
+    const uint32_t count = s.vertex_count;
+    unsigned char* po = positions + static_cast<size_t>(s.first_output) * position_stride;
+    unsigned char* no = normals ? normals + static_cast<size_t>(s.first_output) * normal_stride : nullptr;
+    uint32_t i = 0;
+    if (kPacked) {
+        // Two vertices per iteration (half the loop overhead), all but the last vertex.
+        for (; i + 2 < count; i += 2) {
+            V p0, n0, p1, n1;
+            skinVertex<Ops, C, N>(palette, j, w, a, p0, n0);
+            skinVertex<Ops, C, N>(palette, j + C, C > 1 ? w + C : w, a + kAttributeFloats, p1, n1);
+            j += 2 * C;
+            if (C > 1) w += 2 * C;
+            a += 2 * kAttributeFloats;
+            Ops::store4(reinterpret_cast<float*>(po), p0);
+            Ops::store4(reinterpret_cast<float*>(po + 12), p1);
+            po += 24;
+            if (N != NormalMode::None) {
+                Ops::store4(reinterpret_cast<float*>(no), n0);
+                Ops::store4(reinterpret_cast<float*>(no + 12), n1);
+                no += 24;
+            }
+        }
+    }
+    for (; i < count; ++i) {
+        V p, n;
+        skinVertex<Ops, C, N>(palette, j, w, a, p, n);
+        j += C;
+        if (C > 1) w += C;
+        a += kAttributeFloats;
+        if (kIndexed) {
+            const size_t o = outputs[i];
+            Ops::store3(reinterpret_cast<float*>(positions + o * position_stride), p);
+            if (N != NormalMode::None) Ops::store3(reinterpret_cast<float*>(normals + o * normal_stride), n);
+            continue;
+        }
+        const bool wide = kPacked && i + 1 < count;
+        if (wide) Ops::store4(reinterpret_cast<float*>(po), p);
+        else Ops::store3(reinterpret_cast<float*>(po), p);
+        po += position_stride;
+        if (N != NormalMode::None) {
+            if (wide) Ops::store4(reinterpret_cast<float*>(no), n);
+            else Ops::store3(reinterpret_cast<float*>(no), n);
+            no += normal_stride;
         }
     }
 }
 
-// Runs Kernel<C>::run(args, view) over every block, C the group's influence count, so
-// the per-influence loops unroll.
-template <template <uint32_t> class Kernel>
-inline void forEachBlock(const KernelArgs& args) noexcept {
-    for (uint32_t gi = 0; gi < args.group_count; ++gi) {
-        const KernelGroup& g = args.groups[gi];
-        for (uint32_t b = 0; b < g.block_count; ++b) {
-            const BlockView view = blockView(g, b);
-            switch (g.influences) {
-                case 1: Kernel<1>::run(args, view); break;
-                case 2: Kernel<2>::run(args, view); break;
-                case 3: Kernel<3>::run(args, view); break;
-                case 4: Kernel<4>::run(args, view); break;
-                case 5: Kernel<5>::run(args, view); break;
-                case 6: Kernel<6>::run(args, view); break;
-                case 7: Kernel<7>::run(args, view); break;
-                case 8: Kernel<8>::run(args, view); break;
-                default: break;
-            }
+template <class Ops, uint32_t C, NormalMode N>
+inline void skinSpanAs(const KernelArgs& args, const KernelSpan& s) noexcept {
+    unsigned char* normals = N == NormalMode::None ? nullptr : args.normals;
+    const size_t ps = args.position_stride, ns = args.normal_stride;
+    if (s.outputs) skinRun<Ops, C, N, false, true>(args.palette, s, args.positions, ps, normals, ns);
+    else if (ps == 12 && (N == NormalMode::None || ns == 12))
+        skinRun<Ops, C, N, true, false>(args.palette, s, args.positions, 12, normals, 12);
+    else skinRun<Ops, C, N, false, false>(args.palette, s, args.positions, ps, normals, ns);
+}
+
+template <class Ops, uint32_t C>
+inline void skinSpanC(const KernelArgs& args, const KernelSpan& s) noexcept {
+    switch (args.normal_mode) {
+        case NormalMode::None: skinSpanAs<Ops, C, NormalMode::None>(args, s); break;
+        case NormalMode::Blended: skinSpanAs<Ops, C, NormalMode::Blended>(args, s); break;
+        case NormalMode::Unit: skinSpanAs<Ops, C, NormalMode::Unit>(args, s); break;
+    }
+}
+
+// Runs every span with its influence count as a template argument, so the blend unrolls.
+template <class Ops>
+inline void skinSpans(const KernelArgs& args) noexcept {
+    for (uint32_t si = 0; si < args.span_count; ++si) {
+        const KernelSpan& s = args.spans[si];
+        switch (s.influences) {
+            case 1: skinSpanC<Ops, 1>(args, s); break;
+            case 2: skinSpanC<Ops, 2>(args, s); break;
+            case 3: skinSpanC<Ops, 3>(args, s); break;
+            case 4: skinSpanC<Ops, 4>(args, s); break;
+            case 5: skinSpanC<Ops, 5>(args, s); break;
+            case 6: skinSpanC<Ops, 6>(args, s); break;
+            case 7: skinSpanC<Ops, 7>(args, s); break;
+            case 8: skinSpanC<Ops, 8>(args, s); break;
+            default: break;
         }
     }
 }

@@ -1,56 +1,49 @@
 // Kernel selection (cpuid, once, into a caller-owned table), job validation, and the
-// baseline-compiled wrappers that flatten a job and convert its palette for the kernels.
+// baseline-compiled wrapper that flattens a job's spans for the kernels.
 #include "mlod/simd/skinning_kernels.hpp"
 
 #include "simd/simd.hpp"
 
 namespace mlod {
 
-static_assert(simd::kBlock == kSkinBlock && simd::kBlockAttributeFloats == kSkinBlockAttributeFloats &&
-                  simd::kRowFloats == kPaletteRowFloats && simd::kPadding == kSkinPaddingLane &&
-                  simd::kMaxGroups == kMaxInfluences,
+static_assert(simd::kAttributeFloats == kSkinAttributeFloats && simd::kMaxInfluenceCount == kMaxInfluences,
               "kernel layout constants out of step with the public ones");
+static_assert(sizeof(Mat4) == simd::kMatrixFloats * sizeof(float), "the kernels read Mat4 palettes as 16 floats");
 
 namespace {
 
-// Rows 0..2 of each 3x4 matrix (row r = m[0][r], m[1][r], m[2][r], m[3][r]), one
-// 64-byte entry per joint: done once per call so every influence reads one line.
-void paletteRows(const SkinningJob& job) noexcept {
-    const uint32_t n = job.stream->jointCount();
-    for (uint32_t j = 0; j < n; ++j) {
-        const Mat4& m = job.palette[j];
-        float* row = job.palette_scratch + static_cast<size_t>(j) * kPaletteRowFloats;
-        for (int r = 0; r < 3; ++r)
-            for (int c = 0; c < 4; ++c) row[r * 4 + c] = m[c][r];
-        row[12] = row[13] = row[14] = row[15] = 0.0f;
-    }
-}
-
-simd::KernelArgs kernelArgs(const SkinningJob& job) noexcept {
-    const SkinningStream& s = *job.stream;
-    simd::KernelArgs a{};
-    a.rows = job.palette_scratch;
-    a.group_count = s.groupCount();
-    for (uint32_t gi = 0; gi < s.groupCount(); ++gi) {
-        const SkinningGroup& g = s.groups()[gi];
-        a.groups[gi] = simd::KernelGroup{g.influences,
-                                         g.block_count,
-                                         s.attributes() + static_cast<size_t>(g.first_block) * kSkinBlockAttributeFloats,
-                                         s.joints() + g.influence_offset,
-                                         s.weights() + g.influence_offset,
-                                         s.laneTargets(job.output.order) + static_cast<size_t>(g.first_block) * kSkinBlock};
-    }
-    a.positions = reinterpret_cast<unsigned char*>(job.output.positions);
-    a.position_stride = job.output.position_stride;
-    a.normals = reinterpret_cast<unsigned char*>(job.output.normals);
-    a.normal_stride = job.output.normal_stride;
-    return a;
-}
+// Spans flattened for the kernels, a bounded batch at a time (no allocation: the job's
+// spans may be many, the stack holds kBatch).
+constexpr uint32_t kBatch = 64;
 
 template <void (*Kernel)(const simd::KernelArgs&) noexcept>
 void runKernel(const SkinningJob& job) noexcept {
-    paletteRows(job);
-    Kernel(kernelArgs(job));
+    const SkinningStream& s = *job.stream;
+    const SkinningOutput& o = job.output;
+    simd::KernelSpan batch[kBatch];
+    simd::KernelArgs a{};
+    a.palette = &job.palette[0][0][0];
+    a.spans = batch;
+    a.positions = reinterpret_cast<unsigned char*>(o.positions);
+    a.position_stride = o.position_stride;
+    a.normals = reinterpret_cast<unsigned char*>(o.normals);
+    a.normal_stride = o.normal_stride;
+    a.normal_mode = !o.normals ? simd::NormalMode::None : o.unit_normals ? simd::NormalMode::Unit : simd::NormalMode::Blended;
+    const bool grouped = o.order == SkinOutputOrder::Grouped;
+    for (uint32_t first = 0; first < s.spanCount(); first += kBatch) {
+        a.span_count = s.spanCount() - first < kBatch ? s.spanCount() - first : kBatch;
+        for (uint32_t i = 0; i < a.span_count; ++i) {
+            const SkinningSpan& sp = s.spans()[first + i];
+            batch[i] = simd::KernelSpan{sp.influences,
+                                        sp.vertex_count,
+                                        s.attributes() + static_cast<size_t>(sp.first_vertex) * kSkinAttributeFloats,
+                                        s.joints() + sp.joint_offset,
+                                        s.weights() + sp.weight_offset,
+                                        grouped ? sp.first_vertex : sp.first_output,
+                                        grouped || !sp.indexed ? nullptr : s.outputIndices() + sp.index_offset};
+        }
+        Kernel(a);
+    }
 }
 
 bool cpuHas(Isa isa) noexcept {
@@ -59,7 +52,7 @@ bool cpuHas(Isa isa) noexcept {
         case Isa::Scalar: return true;
         case Isa::Sse41: return __builtin_cpu_supports("sse4.1");
         case Isa::Avx2: return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
-        case Isa::Avx512: return __builtin_cpu_supports("avx512f");
+        case Isa::Avx512: return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl");
     }
     return false;
 #else
@@ -92,17 +85,49 @@ const char* isaName(Isa isa) noexcept {
 
 bool isaAvailable(Isa isa) noexcept { return cpuHas(isa); }
 
+uint32_t availableIsaMask() noexcept {
+    uint32_t mask = 0;
+    for (uint32_t i = 0; i < kIsaCount; ++i)
+        if (cpuHas(static_cast<Isa>(i))) mask |= 1u << i;
+    return mask;
+}
+
+namespace {
+
+// Best's order, fastest first (docs/skinning.md "Measured" says why).
+constexpr Isa kBestOrder[kIsaCount] = {Isa::Avx2, Isa::Avx512, Isa::Sse41, Isa::Scalar};
+
+Isa bestIn(uint32_t available) noexcept {
+    for (Isa isa : kBestOrder)
+        if (available & (1u << static_cast<uint32_t>(isa))) return isa;
+    return Isa::Scalar;
+}
+
+}  // namespace
+
 SkinningKernels selectKernels(IsaPreference preference) noexcept {
-    // Best starts at AVX2: the AVX-512 kernel measured no faster (docs/skinning.md), so it
-    // runs only when forced. A forced ISA starts at itself; either falls back downwards.
-    uint32_t start = preference == IsaPreference::Best ? static_cast<uint32_t>(Isa::Avx2)
-                                                       : static_cast<uint32_t>(preference) - 1;
+    const uint32_t available = availableIsaMask();
+    if (preference == IsaPreference::Best) return SkinningKernels{bestIn(available), kernelFor(bestIn(available))};
+    // A forced ISA starts at itself and falls back downwards.
+    uint32_t start = static_cast<uint32_t>(preference) - 1;
     if (start >= kIsaCount) start = 0;
-    for (uint32_t i = start + 1; i-- > 0;) {
-        const Isa isa = static_cast<Isa>(i);
-        if (cpuHas(isa)) return SkinningKernels{isa, kernelFor(isa)};
-    }
+    for (uint32_t i = start + 1; i-- > 0;)
+        if (available & (1u << i)) return SkinningKernels{static_cast<Isa>(i), kernelFor(static_cast<Isa>(i))};
     return SkinningKernels{Isa::Scalar, kernelFor(Isa::Scalar)};
+}
+
+Result resolveKernels(IsaPreference preference, uint32_t available, SkinningKernels* out, const Logger& log) noexcept {
+    if (!out) return fail(log, Result::InvalidArgument, "skinning kernels: output is null");
+    available |= 1u;  // the scalar kernel always runs
+    const uint32_t p = static_cast<uint32_t>(preference);
+    if (p > kIsaCount) return fail(log, Result::InvalidArgument, "skinning kernels: unknown ISA preference %u", p);
+    const Isa isa = preference == IsaPreference::Best ? bestIn(available) : static_cast<Isa>(p - 1);
+    if (!(available & (1u << static_cast<uint32_t>(isa))))
+        return fail(log, Result::Unsupported, "skinning kernels: %s requested, but this %s; the best available is %s",
+                    isaName(isa), cpuHas(isa) ? "run excludes it" : "CPU (or build) does not run it",
+                    isaName(bestIn(available)));
+    *out = SkinningKernels{isa, kernelFor(isa)};
+    return Result::Ok;
 }
 
 Result validateSkinningJob(const SkinningJob& job, const Logger& log) noexcept {
@@ -113,7 +138,6 @@ Result validateSkinningJob(const SkinningJob& job, const Logger& log) noexcept {
     if (job.palette_size < s.jointCount())
         return fail(log, Result::InvalidArgument, "skinning job: palette has %u matrices, the stream uses %u",
                     job.palette_size, s.jointCount());
-    if (!job.palette_scratch) return fail(log, Result::InvalidArgument, "skinning job: palette scratch is null");
     const SkinningOutput& o = job.output;
     if (o.order != SkinOutputOrder::Original && o.order != SkinOutputOrder::Grouped)
         return fail(log, Result::InvalidArgument, "skinning job: unknown output order %u", static_cast<uint32_t>(o.order));

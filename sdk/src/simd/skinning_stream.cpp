@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace mlod {
 
@@ -37,6 +38,7 @@ uint32_t keptInfluences(const SkinnedMesh& mesh, uint32_t v, const SkinningStrea
         for (uint32_t i = 0; i < count; ++i) sum += out[i].weight;
         for (uint32_t i = 0; i < count; ++i) out[i].weight /= sum;
     }
+    if (count == 1) out[0].weight = 1.0f;  // rigid: the kernels copy the joint's matrix
     return count;
 }
 
@@ -92,27 +94,77 @@ Result checkInputs(const SkinnedMesh& mesh, uint32_t joint_count, const Skinning
     return Result::Ok;
 }
 
+// The span cut's cost model, in rough cycles of the vertex-at-a-time kernels: a vertex's
+// transform and stores, each blended influence (a one-influence vertex copies its matrix),
+// an indexed output, and starting a span. Only the cut depends on it, never a result.
+constexpr uint64_t kVertexCost = 6;
+constexpr uint64_t kIndexedCost = 2;
+constexpr uint64_t kSpanCost = 16;
+constexpr uint64_t influenceCost(uint32_t c) { return c == 1 ? 1 : 2 * static_cast<uint64_t>(c); }
+
+// The cheapest cut of the vertex sequence into spans (a shortest path over states
+// (C, indexed) per vertex; ties keep the lower state, so the cut is deterministic).
+// ids: mesh vertex per stream index (ascending); counts: its influence count.
+// Writes the state of every vertex (C - 1) * 2 + indexed and whether it starts a span.
+void cutSpans(const uint32_t* ids, const uint8_t* counts, uint32_t n, uint32_t k, MemoryResource* r,
+              Array<uint8_t>& state, Array<uint8_t>& starts) {
+    const uint32_t states = 2 * k;
+    constexpr uint64_t kInf = std::numeric_limits<uint64_t>::max() / 4;
+    Array<uint64_t> cost(states, kInf, r), next(states, kInf, r);
+    Array<uint8_t> back(static_cast<size_t>(n) * states, 0, r);  // previous state | 0x80 when a span starts
+    auto stepCost = [](uint32_t s) { return kVertexCost + influenceCost(s / 2 + 1) + (s % 2) * kIndexedCost; };
+    for (uint32_t s = 0; s < states; ++s)
+        if (s / 2 + 1 >= counts[0]) {
+            cost[s] = kSpanCost + stepCost(s);
+            back[s] = 0x80;
+        }
+    for (uint32_t i = 1; i < n; ++i) {
+        uint32_t best = 0;
+        for (uint32_t s = 1; s < states; ++s)
+            if (cost[s] < cost[best]) best = s;
+        const bool adjacent = ids[i] == ids[i - 1] + 1;
+        for (uint32_t s = 0; s < states; ++s) {
+            next[s] = kInf;
+            if (s / 2 + 1 < counts[i]) continue;
+            const uint64_t stay = (s % 2 == 1 || adjacent) ? cost[s] : kInf;
+            const uint64_t cut = cost[best] + kSpanCost;
+            next[s] = std::min(stay, cut) + stepCost(s);
+            back[static_cast<size_t>(i) * states + s] = stay <= cut ? static_cast<uint8_t>(s) : static_cast<uint8_t>(best | 0x80);
+        }
+        std::swap(cost, next);
+    }
+    uint32_t s = 0;
+    for (uint32_t t = 1; t < states; ++t)
+        if (cost[t] < cost[s]) s = t;
+    state.assign(n, 0);
+    starts.assign(n, 0);
+    for (uint32_t i = n; i-- > 0;) {
+        state[i] = static_cast<uint8_t>(s);
+        const uint8_t b = back[static_cast<size_t>(i) * states + s];
+        starts[i] = (b & 0x80) ? 1 : 0;
+        s = b & 0x7F;
+    }
+}
+
 }  // namespace
 
 SkinningStream::SkinningStream(MemoryResource* r)
-    : attributes_(r), joints_(r), weights_(r), lane_target_{Array<uint32_t>(r), Array<uint32_t>(r)},
-      grouped_to_original_(r) {}
+    : spans_(r), attributes_(r), joints_(r), weights_(r), output_indices_(r), grouped_to_original_(r) {}
 
 void SkinningStream::clear() noexcept {
-    vertex_count_ = influence_limit_ = joint_count_ = group_count_ = 0;
+    vertex_count_ = influence_limit_ = joint_count_ = 0;
     has_normals_ = false;
-    for (SkinningGroup& g : groups_) g = SkinningGroup{};
+    spans_.clear();
     attributes_.clear();
     joints_.clear();
     weights_.clear();
-    lane_target_[0].clear();
-    lane_target_[1].clear();
+    output_indices_.clear();
     grouped_to_original_.clear();
 }
 
 size_t SkinningStream::streamBytes() const noexcept {
     return attributes_.size() * sizeof(float) + joints_.size() * sizeof(uint16_t) + weights_.size() * sizeof(float) +
-           lane_target_[0].size() * sizeof(uint32_t);
+           output_indices_.size() * sizeof(uint32_t) + spans_.size() * sizeof(SkinningSpan);
 }
 
 Result SkinningStream::build(const SkinnedMesh& mesh, uint32_t joint_count, const SkinningStreamOptions& options,
@@ -122,74 +174,71 @@ Result SkinningStream::build(const SkinnedMesh& mesh, uint32_t joint_count, cons
     const Result checked = checkInputs(mesh, joint_count, options, context, log);
     if (!ok(checked)) return checked;
 
-    // Lane inputs: every mesh vertex, or the subset; vertexAt(i) is the mesh vertex of input i.
+    // Stream order: the mesh vertices (or the subset) ascending, so original-order
+    // outputs of neighbours are neighbours.
     const uint32_t n = options.vertex_subset ? options.vertex_subset_count : mesh.vertexCount();
-    const auto vertexAt = [&](uint32_t i) { return options.vertex_subset ? options.vertex_subset[i] : i; };
     const uint32_t k = options.influence_limit;
     MemoryResource* r = attributes_.get_allocator().resource();
+    grouped_to_original_.resize(n);
+    for (uint32_t i = 0; i < n; ++i) grouped_to_original_[i] = options.vertex_subset ? options.vertex_subset[i] : i;
+    if (options.vertex_subset) std::sort(grouped_to_original_.begin(), grouped_to_original_.end());
     Array<Influence> kept(static_cast<size_t>(n) * kMaxInfluences, r);
     Array<uint8_t> counts(n, r);
-    uint32_t per_count[kMaxInfluences + 1] = {};
     for (uint32_t i = 0; i < n; ++i) {
-        counts[i] = static_cast<uint8_t>(
-            keptInfluences(mesh, vertexAt(i), options, &kept[static_cast<size_t>(i) * kMaxInfluences]));
-        if (counts[i] == 0)
-            return fail(log, Result::InvalidArgument, "%s: skinning stream: vertex %u has no influence", context,
-                        vertexAt(i));
-        ++per_count[counts[i]];
+        const uint32_t v = grouped_to_original_[i];
+        counts[i] = static_cast<uint8_t>(keptInfluences(mesh, v, options, &kept[static_cast<size_t>(i) * kMaxInfluences]));
+        if (counts[i] == 0) {
+            clear();
+            return fail(log, Result::InvalidArgument, "%s: skinning stream: vertex %u has no influence", context, v);
+        }
     }
 
-    // Group layout: influence counts ascending, each padded to whole blocks.
-    uint32_t blocks = 0;
-    size_t influence_elements = 0;
-    for (uint32_t c = 1; c <= k; ++c) {
-        if (per_count[c] == 0) continue;
-        SkinningGroup& g = groups_[group_count_++];
-        g.influences = c;
-        g.vertex_count = per_count[c];
-        g.first_block = blocks;
-        g.block_count = (per_count[c] + kSkinBlock - 1) / kSkinBlock;
-        g.influence_offset = influence_elements;
-        blocks += g.block_count;
-        influence_elements += static_cast<size_t>(g.block_count) * c * kSkinBlock;
+    Array<uint8_t> state(r), starts(r);
+    cutSpans(grouped_to_original_.data(), counts.data(), n, k, r, state, starts);
+    size_t joint_total = 0, weight_total = 0, index_total = 0;
+    for (uint32_t i = 0; i < n; ++i) {
+        const uint32_t c = state[i] / 2u + 1u;
+        joint_total += c;
+        weight_total += c > 1 ? c : 0;
+        index_total += state[i] % 2u;
+        if (starts[i]) spans_.push_back(SkinningSpan{});
     }
-    const size_t lanes = static_cast<size_t>(blocks) * kSkinBlock;
-    attributes_.assign(static_cast<size_t>(blocks) * kSkinBlockAttributeFloats, 0.0f);
-    joints_.assign(influence_elements, 0);
-    weights_.assign(influence_elements, 0.0f);
-    lane_target_[0].assign(lanes, kSkinPaddingLane);
-    lane_target_[1].assign(lanes, kSkinPaddingLane);
-    grouped_to_original_.assign(n, 0);
+    attributes_.assign(static_cast<size_t>(n) * kSkinAttributeFloats, 0.0f);
+    joints_.resize(joint_total);
+    weights_.resize(weight_total);
+    output_indices_.resize(index_total);
 
     has_normals_ = mesh.hasNormals();
-    uint32_t grouped = 0;
-    for (uint32_t gi = 0; gi < group_count_; ++gi) {
-        const SkinningGroup& g = groups_[gi];
-        uint32_t lane_in_group = 0;
-        for (uint32_t i = 0; i < n; ++i) {
-            if (counts[i] != g.influences) continue;
-            const uint32_t v = vertexAt(i);
-            const uint32_t block = g.first_block + lane_in_group / kSkinBlock;
-            const uint32_t lane = lane_in_group % kSkinBlock;
-            float* attr = &attributes_[static_cast<size_t>(block) * kSkinBlockAttributeFloats];
-            for (uint32_t a = 0; a < 3; ++a) {
-                attr[a * kSkinBlock + lane] = mesh.positions[v][static_cast<int>(a)];
-                if (has_normals_) attr[(3 + a) * kSkinBlock + lane] = mesh.normals[v][static_cast<int>(a)];
-            }
-            const size_t infl = g.influence_offset +
-                                static_cast<size_t>(lane_in_group / kSkinBlock) * g.influences * kSkinBlock;
-            const Influence* in = &kept[static_cast<size_t>(i) * kMaxInfluences];
-            for (uint32_t s = 0; s < g.influences; ++s) {
-                joints_[infl + s * kSkinBlock + lane] = static_cast<uint16_t>(in[s].joint);
-                weights_[infl + s * kSkinBlock + lane] = in[s].weight;
-            }
-            const size_t lane_index = static_cast<size_t>(block) * kSkinBlock + lane;
-            lane_target_[0][lane_index] = v;
-            lane_target_[1][lane_index] = grouped;
-            grouped_to_original_[grouped] = v;
-            ++grouped;
-            ++lane_in_group;
+    size_t jo = 0, wo = 0, io = 0;
+    uint32_t span = 0;
+    for (uint32_t i = 0; i < n; ++i) {
+        const uint32_t v = grouped_to_original_[i];
+        const uint32_t c = state[i] / 2u + 1u;
+        if (starts[i]) {
+            SkinningSpan& sp = spans_[span++];
+            sp.influences = c;
+            sp.first_vertex = i;
+            sp.first_output = v;
+            sp.indexed = state[i] % 2u;
+            sp.index_offset = io;
+            sp.joint_offset = jo;
+            sp.weight_offset = wo;
         }
+        ++spans_[span - 1].vertex_count;
+        float* attr = &attributes_[static_cast<size_t>(i) * kSkinAttributeFloats];
+        for (int a = 0; a < 3; ++a) {
+            attr[a] = mesh.positions[v][a];
+            if (has_normals_) attr[3 + a] = mesh.normals[v][a];
+        }
+        // Slots past the vertex's own count: weight 0 on its first joint (a line already loaded).
+        const Influence* in = &kept[static_cast<size_t>(i) * kMaxInfluences];
+        for (uint32_t s = 0; s < c; ++s) {
+            joints_[jo + s] = static_cast<uint16_t>(in[s < counts[i] ? s : 0].joint);
+            if (c > 1) weights_[wo + s] = s < counts[i] ? in[s].weight : 0.0f;
+        }
+        jo += c;
+        if (c > 1) wo += c;
+        if (state[i] % 2u) output_indices_[io++] = v;
     }
     vertex_count_ = n;
     influence_limit_ = k;

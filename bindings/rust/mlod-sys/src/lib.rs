@@ -53,6 +53,7 @@ pub const MLOD_ALL_CLIPS: i32 = -1;
 pub const MLOD_SAMPLE_LOOP: u32 = 0x1;
 pub const MLOD_SAMPLE_CLAMP: u32 = 0x2;
 pub const MLOD_SAMPLE_NLERP: u32 = 0x4;
+pub const MLOD_SKIN_UNIT_NORMALS: u32 = 0x8;
 
 pub type mlod_log_fn = Option<unsafe extern "C" fn(level: i32, message: *const c_char, user_data: *mut c_void)>;
 pub type mlod_alloc_fn = Option<unsafe extern "C" fn(size: usize, alignment: usize, user_data: *mut c_void) -> *mut c_void>;

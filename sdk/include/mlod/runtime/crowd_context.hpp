@@ -57,7 +57,10 @@ struct CrowdContextOptions {
     float hysteresis = 0.02f;            // alpha margin; margin * levels < 0.5
     uint32_t lod_layers = kLodLayerMaskAll;  // layers outside the mask stay at full detail
     RotationBlend rotation = RotationBlend::Slerp;
-    IsaPreference isa = IsaPreference::Best;
+    IsaPreference isa = IsaPreference::Best;  // a forced ISA this CPU does not run: create fails (Unsupported)
+    // CPU skinning normals: false (default) blended, for hosts that normalize in the shader;
+    // true unit length (SkinningOutput::unit_normals).
+    bool unit_normals = false;
     // Update-rate LoD (beyond the paper, as engines' animation budgets do): a character at
     // motion level l is re-posed every 1 + l * (max - 1) / (levels - 1) frames (rounded),
     // staggered by slot; in between it keeps its palette and mesh, and its time still

@@ -1,6 +1,6 @@
 // CPU linear blend skinning of a SkinningStream: a scalar reference and SSE4.1 / AVX2+FMA / AVX-512F
 // kernels, picked once by cpuid into a table the caller owns (no global state).
-// Kernels never allocate: the caller provides the palette scratch and the output buffers.
+// Kernels never allocate: the caller provides the output buffers; the palette is read in place.
 #pragma once
 #include <cstddef>
 #include <cstdint>
@@ -19,16 +19,12 @@ const char* isaName(Isa isa) noexcept;
 bool isaAvailable(Isa isa) noexcept;
 
 enum class IsaPreference : uint32_t {
-    Best = 0,     // the fastest available kernel (AVX2 when present: AVX-512 measured no faster)
+    Best = 0,     // the fastest available kernel (docs/skinning.md: kBestIsa order)
     Scalar = 1,   // force the reference (tests, benchmarks, debugging)
     Sse41 = 2,    // force one ISA: if unavailable, the best available below it
     Avx2 = 3,
     Avx512 = 4,
 };
-
-// Floats of palette scratch per joint: rows 0..2 of the 3x4 matrix, then 4 of padding
-// (one 64-byte line per joint).
-constexpr uint32_t kPaletteRowFloats = 16;
 
 // Where the kernels write. Strides are in bytes (12 for packed xyz; larger to write
 // straight into interleaved vertex buffers); normals may be null.
@@ -38,19 +34,19 @@ struct SkinningOutput {
     float* normals = nullptr;
     size_t normal_stride = 3 * sizeof(float);
     SkinOutputOrder order = SkinOutputOrder::Original;
+    // false (default): normals are the blended 3x3 times the bind normal, for hosts that
+    // normalize in the shader (their length is within the blend's shrink, about 1 - 1e-2
+    // at 90 degrees between two joints). true: unit length (exact sqrt and division; a
+    // zero-length result keeps the bind normal, like core skinMesh).
+    bool unit_normals = false;
 };
 
 struct SkinningJob {
     const SkinningStream* stream = nullptr;
-    const Mat4* palette = nullptr;      // model-space skinning matrices (core/pose.hpp skinningPalette)
-    uint32_t palette_size = 0;          // at least stream->jointCount()
-    float* palette_scratch = nullptr;   // paletteScratchFloats(*stream) floats, 16-byte aligned
+    const Mat4* palette = nullptr;  // model-space skinning matrices (core/pose.hpp skinningPalette), read as they are
+    uint32_t palette_size = 0;      // at least stream->jointCount()
     SkinningOutput output;
 };
-
-inline size_t paletteScratchFloats(const SkinningStream& stream) noexcept {
-    return static_cast<size_t>(stream.jointCount()) * kPaletteRowFloats;
-}
 
 // A kernel: job already validated (skinWith does it).
 using SkinKernelFn = void (*)(const SkinningJob& job) noexcept;
@@ -61,7 +57,17 @@ struct SkinningKernels {
 };
 
 // Chosen once (e.g. at context creation); a plain value, copy it where it is needed.
+// A forced ISA this CPU does not run falls back to the best one below it (kernels.isa says
+// which); resolveKernels refuses instead.
 SkinningKernels selectKernels(IsaPreference preference = IsaPreference::Best) noexcept;
+
+// Bit (1 << Isa) for every ISA this build has and this CPU runs (bit 0, scalar, always).
+uint32_t availableIsaMask() noexcept;
+// Best: the fastest kernel in `available`; a forced ISA: exactly that one, or
+// Unsupported (logged, naming the ISA and the best available) when it is not in
+// `available`; an unknown preference: InvalidArgument. Tests pass a reduced mask to
+// play a CPU without AVX-512 (or AVX2).
+Result resolveKernels(IsaPreference preference, uint32_t available, SkinningKernels* out, const Logger& log) noexcept;
 
 // Checks the job (null pointers, palette size, strides, alignment, normals without
 // source normals); logs the problem and returns InvalidArgument.

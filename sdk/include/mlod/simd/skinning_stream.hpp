@@ -1,7 +1,9 @@
-// The skinning input, prepared once per mesh at build time for the CPU kernels:
-// vertices grouped by influence count (1..K), stored AoSoA in blocks of kSkinBlock
-// lanes (each group padded to a whole block), with the output index of every lane.
-// Immutable once built; shareable between characters and threads.
+// The skinning input, prepared once per mesh at build time for the CPU kernels: the
+// streamed vertices in ascending mesh order, cut into spans of one influence count whose
+// outputs are consecutive (or, where a level's subset leaves gaps, listed). Per vertex:
+// bind position and normal (6 floats), C joint indices (uint16), C weights (float; none
+// when C == 1). No per-vertex padding and no per-vertex output index in contiguous spans.
+// Immutable once built; shareable between characters and threads. docs/skinning.md.
 #pragma once
 #include <cstddef>
 #include <cstdint>
@@ -10,25 +12,24 @@
 
 namespace mlod {
 
-// Lanes per block: the widest kernel's vector (16 floats); narrower kernels split a block.
-constexpr uint32_t kSkinBlock = 16;
-// Output index of a padding lane (never written).
-constexpr uint32_t kSkinPaddingLane = 0xFFFFFFFFu;
 constexpr uint32_t kDefaultInfluenceLimit = 4;
+// Floats per streamed vertex in attributes(): px py pz nx ny nz (normals zero without).
+constexpr uint32_t kSkinAttributeFloats = 6;
 
-// Per block, kSkinBlock lanes of each attribute: x, y, z of the bind position, then of the
-// bind normal (zero without normals).
-constexpr uint32_t kSkinBlockAttributeFloats = 6 * kSkinBlock;
-
-// Vertices with exactly `influences` influences, blocks [first_block, first_block + block_count).
-struct SkinningGroup {
-    uint32_t influences = 0;
-    uint32_t first_block = 0;
-    uint32_t block_count = 0;
+// Vertices [first_vertex, first_vertex + vertex_count) of the stream, all with
+// `influences` slots (a vertex with fewer influences placed here gets slots of weight 0
+// on its own first joint: the blend is unchanged, and a longer span costs less than a cut).
+struct SkinningSpan {
+    uint32_t influences = 0;    // C in 1..K
     uint32_t vertex_count = 0;
-    // Offset (in elements) of this group's first block in joints() and weights(): per block,
-    // `influences` rows of kSkinBlock lanes (slot-major).
-    size_t influence_offset = 0;
+    uint32_t first_vertex = 0;  // stream index (= grouped-order output index) of the first vertex
+    // Original-order output: when `indexed` is 0, vertex i of the span goes to
+    // first_output + i; otherwise to outputIndices()[index_offset + i].
+    uint32_t first_output = 0;
+    uint32_t indexed = 0;
+    size_t index_offset = 0;
+    size_t joint_offset = 0;   // into joints(): vertex_count * influences, vertex-major
+    size_t weight_offset = 0;  // into weights(): the same, or nothing when influences == 1 (weight 1)
 };
 
 struct SkinningStreamOptions {
@@ -38,17 +39,17 @@ struct SkinningStreamOptions {
     // same kept joint are merged, so a vertex may drop to fewer influences.
     const uint32_t* joint_remap = nullptr;
     uint32_t joint_remap_size = 0;  // must equal the skeleton's joint count when joint_remap is set
-    // Optional: only these mesh vertices (each at most once) enter the stream, e.g. the
-    // vertices one LoD level uses out of the build's vertex buffer. Original-order output
-    // still goes to output[v] for mesh vertex v; vertexCount() is then the subset's size.
+    // Optional: only these mesh vertices (each at most once, any order) enter the stream,
+    // e.g. the vertices one LoD level uses out of the build's vertex buffer. Original-order
+    // output still goes to output[v] for mesh vertex v; vertexCount() is then the subset's size.
     const uint32_t* vertex_subset = nullptr;
     uint32_t vertex_subset_count = 0;
 };
 
-// Which index the kernels write lane output to.
+// Which index the kernels write vertex output to.
 enum class SkinOutputOrder : uint32_t {
     Original = 0,  // output[v] for the mesh's vertex v (host vertex buffers as they are)
-    Grouped = 1,   // output[g] in grouped order; groupedToOriginal()[g] is the mesh vertex
+    Grouped = 1,   // output[g] in stream order; groupedToOriginal()[g] is the mesh vertex (dense for subsets)
 };
 
 class SkinningStream {
@@ -57,34 +58,32 @@ public:
 
     // Builds the stream from `mesh` whose influences index `joint_count` joints. Keeps
     // the K largest influences of every vertex (after the merge), renormalized to sum 1
-    // when some were dropped. On failure logs a message naming `context` and leaves
-    // the stream empty.
+    // when some were dropped; a vertex left with one influence gets weight 1 (rigid). On
+    // failure logs a message naming `context` and leaves the stream empty.
     Result build(const SkinnedMesh& mesh, uint32_t joint_count, const SkinningStreamOptions& options,
                  const char* context, const Logger& log);
     void clear() noexcept;
 
     uint32_t vertexCount() const noexcept { return vertex_count_; }
-    uint32_t blockCount() const noexcept { return static_cast<uint32_t>(lane_target_[0].size() / kSkinBlock); }
-    uint32_t laneCount() const noexcept { return blockCount() * kSkinBlock; }
     uint32_t influenceLimit() const noexcept { return influence_limit_; }
     // Palette entries the kernels read: every joint index in the stream is below this.
     uint32_t jointCount() const noexcept { return joint_count_; }
     bool hasNormals() const noexcept { return has_normals_; }
 
-    // Groups in increasing influence count; groups with no vertex are left out.
-    const SkinningGroup* groups() const noexcept { return groups_; }
-    uint32_t groupCount() const noexcept { return group_count_; }
+    // Spans in stream order (ascending first_vertex, covering every vertex once).
+    const SkinningSpan* spans() const noexcept { return spans_.data(); }
+    uint32_t spanCount() const noexcept { return static_cast<uint32_t>(spans_.size()); }
 
-    const float* attributes() const noexcept { return attributes_.data(); }  // kSkinBlockAttributeFloats per block
+    const float* attributes() const noexcept { return attributes_.data(); }  // kSkinAttributeFloats per vertex
     const uint16_t* joints() const noexcept { return joints_.data(); }
     const float* weights() const noexcept { return weights_.data(); }
-    // Output index of every lane (kSkinPaddingLane for padding) for the given order.
-    const uint32_t* laneTargets(SkinOutputOrder order) const noexcept {
-        return lane_target_[order == SkinOutputOrder::Grouped ? 1 : 0].data();
-    }
-    // Mesh vertex of each grouped-order output index (vertexCount() entries).
+    const uint32_t* outputIndices() const noexcept { return output_indices_.data(); }  // of indexed spans
+    // Mesh vertex of each stream (grouped-order output) index (vertexCount() entries).
     const uint32_t* groupedToOriginal() const noexcept { return grouped_to_original_.data(); }
-    // Bytes the kernels read per call (for throughput figures).
+    // Influence slots the kernels blend (padding slots included) and the mesh's own count.
+    size_t slotCount() const noexcept { return joints_.size(); }
+    // Bytes the kernels read per call (attributes, joints, weights, span table, output
+    // indices; not the palette): the figure docs/skinning.md divides by vertexCount().
     size_t streamBytes() const noexcept;
 
 private:
@@ -92,12 +91,11 @@ private:
     uint32_t influence_limit_ = 0;
     uint32_t joint_count_ = 0;
     bool has_normals_ = false;
-    SkinningGroup groups_[kMaxInfluences];
-    uint32_t group_count_ = 0;
+    Array<SkinningSpan> spans_;
     Array<float> attributes_;
     Array<uint16_t> joints_;
     Array<float> weights_;
-    Array<uint32_t> lane_target_[2];  // [0] original order, [1] grouped order
+    Array<uint32_t> output_indices_;
     Array<uint32_t> grouped_to_original_;
 };
 
