@@ -38,6 +38,11 @@ ASSETS = [  # (name, path under samples/assets): every bundled glTF asset with a
     ("Wizard", "quaternius-wizard/Wizard.glb"),
 ]
 RATIOS = [0.75, 0.50, 0.25]
+# The mesh modes the cost section compares: (label, bake options). The first is the default
+# (the edge step), which gltfpack is matched against; the paper's triangle step under both orders.
+MODES = [("edge", ["--step", "edge"]), ("triangle/quadric", ["--step", "triangle", "--cost", "quadric"]),
+         ("triangle/compactness", ["--step", "triangle", "--cost", "compactness"])]
+DEFAULT_MODE = MODES[0]
 ELIGIBILITY_RATIOS = [0.50, 0.25]
 # The literal rule at tau 1 frees almost nothing on real assets; larger tau shows it at equal counts.
 # Blend-zone tau below 1 locks only the weakest-bound part of each blend zone.
@@ -164,16 +169,16 @@ def cost_section(tools, work):
     for name, rel in ASSETS:
         asset = os.path.join(ROOT, "samples", "assets", rel)
         per_mode = {}
-        for mode in ("compactness", "quadric"):
-            out = os.path.join(work, "%s_%s.glb" % (name, mode))
-            counts = bake(tools, asset, out, RATIOS, ["--cost", mode])
+        for mode, options in MODES:
+            out = os.path.join(work, "%s_%s.glb" % (name, mode.replace("/", "_")))
+            counts = bake(tools, asset, out, RATIOS, options)
             per_mode[mode] = (out, counts)
-        source = per_mode["quadric"][1][0]
+        source = per_mode[DEFAULT_MODE[0]][1][0]
         compared_at = set()  # gltfpack counts already given an extra group (its floor repeats)
         for ratio in RATIOS:
             rows = []
             reference = None
-            for mode in ("compactness", "quadric"):
+            for mode, _ in reversed(MODES):
                 out, counts = per_mode[mode]
                 level = level_for_ratio(counts, ratio)
                 cells = [name, "%d%%" % round(ratio * 100), mode]
@@ -183,7 +188,7 @@ def cost_section(tools, work):
                 e = evaluate(tools, asset, out, level)
                 rows.append({"cells": cells, "triangles": e["candidate_triangles"],
                              "rms_rel": e["rms_rel"], "max_rel": e["max_rel"]})
-            # gltfpack matches our default mode's count (the quadric level), else compactness's.
+            # gltfpack matches our default mode's count (the edge level, listed last), else another mode's.
             matched = [r for r in reversed(rows) if r.get("rms_rel") is not None]
             reference = matched[0]["triangles"] if matched else round(ratio * source)
             for r in rows:
@@ -199,18 +204,18 @@ def cost_section(tools, work):
             if gp_count > (1 + MATCH_TOLERANCE) * reference and gp_count < (1 - MATCH_TOLERANCE) * source \
                     and gp_count not in compared_at:
                 compared_at.add(gp_count)
-                out = os.path.join(work, "%s_quadric_at_gltfpack_%d.glb" % (name, round(ratio * 100)))
-                counts = bake(tools, asset, out, [gp_count / source], ["--cost", "quadric"])
+                out = os.path.join(work, "%s_default_at_gltfpack_%d.glb" % (name, round(ratio * 100)))
+                counts = bake(tools, asset, out, [gp_count / source], DEFAULT_MODE[1])
                 q = evaluate(tools, asset, out, len(counts) - 1)
                 cells = [name, "%d%%" % round(ratio * 100)]
                 groups.append([
-                    {"cells": cells + ["quadric at gltfpack's count"], "triangles": q["candidate_triangles"],
+                    {"cells": cells + ["%s at gltfpack's count" % DEFAULT_MODE[0]], "triangles": q["candidate_triangles"],
                      "reference": gp_count, "rms_rel": q["rms_rel"], "max_rel": q["max_rel"]},
                     dict(rows[-1], reference=gp_count)])
         note = rest_span_note(tools, asset)
         if note:
             notes.append("%s: %s" % (name, note))
-    print_table("mlod (compactness, quadric) vs gltfpack at the same triangle count",
+    print_table("mlod (%s) vs gltfpack at the same triangle count" % ", ".join(m for m, _ in MODES),
                 ["asset", "target", "mode"], groups)
     for note in notes:
         print("\n- %s" % note)

@@ -1,4 +1,4 @@
-// `mlod bake IN -o OUT.glb --ratio R [--ratio R ...] [--cost compactness|quadric]
+// `mlod bake IN -o OUT.glb --ratio R [--ratio R ...] [--step edge|triangle] [--cost compactness|quadric]
 // [--eligibility literal|blend|all] [--tau X]`: simplifies the asset's mesh with the
 // mesh layer's collapse records and writes a glTF holding the full mesh plus one coarser
 // level per ratio, chained with MSFT_lod (docs/export.md), with the skin and every clip.
@@ -37,6 +37,16 @@ bool parseMeshOptions(const Args& args, MeshLodOptions* out) {
         else if (*cost == "quadric") out->cost = CollapseCost::PoseQuadric;
         else {
             std::fprintf(stderr, "mlod bake: --cost '%s' is not compactness or quadric\n", cost->c_str());
+            return false;
+        }
+    }
+    // Compactness measures triangles: it orders the triangle step unless --step says otherwise.
+    if (out->cost == CollapseCost::Compactness) out->step = CollapseStep::Triangle;
+    if (const std::string* step = args.get("--step")) {
+        if (*step == "edge") out->step = CollapseStep::Edge;
+        else if (*step == "triangle") out->step = CollapseStep::Triangle;
+        else {
+            std::fprintf(stderr, "mlod bake: --step '%s' is not edge or triangle\n", step->c_str());
             return false;
         }
     }

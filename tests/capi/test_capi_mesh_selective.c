@@ -155,8 +155,9 @@ void test_mesh_records(test_state* t) {
         mlod_mesh_record_info rec;
         MLOD_INIT(&rec);
         CHECK_RESULT(t, mlod_mesh_lod_get_record(f.lod, r, &rec), MLOD_OK);
-        /* New vertices: record after record, right after the source vertices. */
-        vertices &= rec.vertex_first == next_vertex && rec.vertex_count >= 1;
+        /* New vertices: record after record, right after the source vertices (a half-edge
+         * step adds none: its triangles use the kept end's vertices). */
+        vertices &= rec.vertex_first == next_vertex;
         next_vertex = rec.vertex_first + rec.vertex_count;
         shrink &= rec.removed_triangle_count > rec.added_triangle_count;
         removed_net += rec.removed_triangle_count - rec.added_triangle_count;

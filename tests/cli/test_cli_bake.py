@@ -1,9 +1,10 @@
 #!/usr/bin/env python3
-"""`mlod bake`'s mesh-layer options (--cost, --eligibility, --tau) (stdlib only).
+"""`mlod bake`'s mesh-layer options (--step, --cost, --eligibility, --tau) (stdlib only).
 
-Valid options reach the mesh layer: the two cost modes give different files at the same
-triangle counts; the paper's literal rule at tau 1 frees almost no CesiumMan vertex (one
-level) while the blend rule reaches every ratio; the same command twice is byte-identical.
+Valid options reach the mesh layer: the two steps and the two cost modes give different
+files at the same triangle counts; the paper's literal rule at tau 1 frees almost no
+CesiumMan vertex (with the triangle step, which needs three free vertices: one level) while
+the blend rule reaches every ratio; the same command twice is byte-identical.
 stdout is the one summary line. Bad values (unknown mode or rule, tau <= 0, NaN, inf, text)
 exit 2 with a message naming the option.
 
@@ -30,7 +31,8 @@ def main():
     outputs = {}
     for label, extra in [("compactness", ["--cost", "compactness"]), ("quadric", ["--cost", "quadric"]),
                          ("quadric-again", ["--cost", "quadric"]),
-                         ("literal", ["--eligibility", "literal", "--tau", "1"]),
+                         ("literal", ["--step", "triangle", "--eligibility", "literal", "--tau", "1"]),
+                         ("triangle", ["--step", "triangle"]),
                          ("blend", ["--eligibility", "blend"]), ("all", ["--eligibility", "all", "--tau", "2.5"])]:
         out = os.path.join(tmp, "bake_%s.glb" % label)
         p = bake(exe, man, out, *extra)
@@ -40,12 +42,14 @@ def main():
             continue
         with open(out, "rb") as f:
             outputs[label] = (int(m.group(1)), f.read())
-    if len(outputs) == 6:
-        for label in ("compactness", "quadric", "blend", "all"):
+    if len(outputs) == 7:
+        for label in ("compactness", "quadric", "blend", "all", "triangle"):
             if outputs[label][0] != 3:
                 failures.append(f"{label}: {outputs[label][0]} levels, expected 3 (full, 50%, 25%)")
         if outputs["literal"][0] != 1:
-            failures.append(f"literal tau 1: {outputs['literal'][0]} levels, expected 1 (nothing eligible)")
+            failures.append(f"literal tau 1: {outputs['literal'][0]} levels, expected 1 (no triangle of free vertices)")
+        if outputs["triangle"][1] == outputs["quadric"][1]:
+            failures.append("--step triangle and the default edge step wrote identical files")
         if outputs["compactness"][1] == outputs["quadric"][1]:
             failures.append("--cost compactness and quadric wrote identical files")
         if outputs["quadric"][1] != outputs["quadric-again"][1]:
@@ -53,7 +57,7 @@ def main():
         if outputs["all"][1] == outputs["blend"][1]:
             failures.append("--eligibility all and blend wrote identical files")
 
-    bad = [("--cost", "fast"), ("--cost", ""), ("--eligibility", "paper"), ("--tau", "0"), ("--tau", "-1"),
+    bad = [("--step", "vertex"), ("--step", ""), ("--cost", "fast"), ("--cost", ""), ("--eligibility", "paper"), ("--tau", "0"), ("--tau", "-1"),
            ("--tau", "nan"), ("--tau", "inf"), ("--tau", "1x")]
     for option, value in bad:
         out = os.path.join(tmp, "bake_bad.glb")

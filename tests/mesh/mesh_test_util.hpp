@@ -13,6 +13,18 @@
 
 namespace mlod::test {
 
+// Every step kind with the costs it takes: the edge step (the default) and the paper's
+// triangle step under both orders.
+struct StepMode {
+    CollapseStep step;
+    CollapseCost cost;
+    const char* name;
+};
+constexpr StepMode kStepModes[] = {{CollapseStep::Edge, CollapseCost::PoseQuadric, "edge/quadric"},
+                                   {CollapseStep::Triangle, CollapseCost::Compactness, "triangle/compact"},
+                                   {CollapseStep::Triangle, CollapseCost::PoseQuadric, "triangle/quadric"}};
+inline uint32_t trianglesPerStep(CollapseStep step) { return step == CollapseStep::Edge ? 2 : 4; }
+
 // Two joints (root at y = 0, child at y = 0); weights blend from joint 0 (y = -1) to joint 1
 // (y = +1) over |y| < blend, rigid outside. A clip "bend" rotates the child about Z.
 inline void setupTwoJointRig(Asset& a) {

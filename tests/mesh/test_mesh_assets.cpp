@@ -47,9 +47,11 @@ TEST_CASE("Mesh LoD builds on every bundled asset and reaches 50% where the mesh
         INFO(b.path);
         Asset a;
         if (!loadBundled(b.path, a)) continue;
-        for (CollapseCost cost : {CollapseCost::Compactness, CollapseCost::PoseQuadric}) {
+        for (const test::StepMode& mode : test::kStepModes) {
+            INFO(mode.name);
             MeshLodOptions o;
-            o.cost = cost;
+            o.step = mode.step;
+            o.cost = mode.cost;
             MeshLod lod;
             test::CapturedLog log;
             REQUIRE(ok(buildMeshLod(a, o, b.path, log.logger(), lod)));

@@ -752,6 +752,11 @@ typedef uint32_t mlod_mesh_cost;
 #define MLOD_MESH_COST_POSE_QUADRIC 0u /* quadric error summed over poses sampled from the clips (default) */
 #define MLOD_MESH_COST_COMPACTNESS 1u  /* the paper's triangle compactness in the bind pose */
 
+/* The kind of step each record makes (docs/mesh_lod.md, step kinds). 0 is the default. */
+typedef uint32_t mlod_mesh_step;
+#define MLOD_MESH_STEP_EDGE 0u     /* half-edge or full-edge collapse, pose quadric order (default) */
+#define MLOD_MESH_STEP_TRIANGLE 1u /* the paper's triangle collapse (either cost) */
+
 /* Which vertices a collapse may merge (docs/mesh_lod.md, eligibility). 0 is the default. */
 typedef uint32_t mlod_mesh_eligibility;
 #define MLOD_MESH_ELIGIBILITY_BLEND_ZONE_LOCK 0u /* lock the blend zones around joints (default) */
@@ -775,6 +780,8 @@ typedef struct mlod_mesh_lod_desc {
     mlod_allocator allocator;          /* all zero -> malloc/free; also serves the mesh states */
     mlod_logger logger;                /* all zero -> the asset's logger */
     uint32_t shared_level_count;       /* shared levels (mlod_mesh_lod_get_shared_level), 0..256; 0 -> none */
+    mlod_mesh_step step;               /* appended: MLOD_MESH_STEP_*; 0 -> edge (triangle with
+                                          MLOD_MESH_COST_COMPACTNESS, a triangle measure) */
 } mlod_mesh_lod_desc;
 
 typedef struct mlod_mesh_lod_info {

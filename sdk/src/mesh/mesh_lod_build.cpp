@@ -1,5 +1,7 @@
-// buildMeshLod: the triangle-collapse sequence (ALGORITHMS.md 2.3) over the BindGraphMesh,
-// ordered by compactness or by pose-space quadric error, with Power-Skinned new vertices.
+// buildMeshLod: the collapse sequence over the BindGraphMesh: edge collapses (half-edge onto
+// a neighbour, or full-edge into a Power-Skinned new vertex) ordered by pose-space quadric
+// error plus attribute terms, or the paper's triangle collapses (ALGORITHMS.md 2.3) ordered
+// by compactness or by pose-space quadric error.
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -25,11 +27,11 @@ size_t triangleRoom(uint32_t source_triangles) { return static_cast<size_t>(sour
 // Bytes the build's scratch (the BindGraphMesh and the builder's arrays) reserves, so that
 // one block holds all of it: a single upstream allocation, no regrowth.
 size_t scratchBytes(uint32_t source_vertices, uint32_t source_triangles) {
-    const size_t nv = source_vertices, nt = source_triangles, records = nt / 4;
+    const size_t nv = source_vertices, nt = source_triangles, records = nt / 2;
     const size_t nodes = nv + records + 1, triangles = triangleRoom(source_triangles);
     const size_t bind_graph = nv * (4 + 4 + 4 + 12 + 1 + 4) + nt * (12 + 4 + 12);
     const size_t per_node = nodes * (sizeof(Vec3) + 1 + 4 + 8 + 12);
-    const size_t per_triangle = triangles * (12 + 1 + 1 + 4 + 8 + 4) + nt * 12;
+    const size_t per_triangle = triangles * (12 + 1 + 1 + 4 + 8 + 4 + 3 * 8) + nt * 12;  // 3 * 8: edge keys
     const size_t per_vertex = (nv + records * 2) * 8 + nv;
     constexpr size_t kSmallScratch = 16 * 1024;  // patch lists, wedge groups, alignment
     return bind_graph + per_node + per_triangle + per_vertex + records * 16 + kSmallScratch;
@@ -45,6 +47,12 @@ float compactness(const Vec3& a, const Vec3& b, const Vec3& c) {
 }
 
 Result checkOptions(const MeshLodOptions& o, const char* context, const Logger& log) {
+    if (static_cast<uint32_t>(o.step) > 1)
+        return fail(log, Result::InvalidArgument, "%s: unknown collapse step %u", context, static_cast<uint32_t>(o.step));
+    if (o.step == CollapseStep::Edge && o.cost == CollapseCost::Compactness)
+        return fail(log, Result::InvalidArgument,
+                    "%s: the compactness cost orders triangle steps only (use step Triangle, or the pose quadric)",
+                    context);
     if (static_cast<uint32_t>(o.cost) > 1)
         return fail(log, Result::InvalidArgument, "%s: unknown collapse cost mode %u", context,
                     static_cast<uint32_t>(o.cost));
@@ -84,21 +92,43 @@ private:
     const uint32_t* tri(uint32_t t) const { return &out_.triangles[static_cast<size_t>(t) * 3]; }
     // The welded node of each corner, kept beside the triangles (saves the vertex -> node hop).
     const uint32_t* triNodes(uint32_t t) const { return &tri_nodes_[static_cast<size_t>(t) * 3]; }
-    // 1 for the three nodes of the collapse being tried (compares, no load: no branch).
+    // 1 for the nodes of the collapse being tried (compares, no load: no branch; an edge
+    // collapse leaves merged_[2] = kNone, which no node equals).
     uint32_t isMerged(uint32_t n) const { return (n == merged_[0]) | (n == merged_[1]) | (n == merged_[2]); }
     void setupNodes();
     void pushCandidate(uint32_t t);
     bool tryCollapse(uint32_t t);
+    // Edge steps (edge id = 3 * triangle + corner: the edge from that corner to the next).
+    struct EdgeChoice {
+        uint32_t from = kNone, to = kNone;  // half-edge from -> to; to == kNone: full-edge into p
+        uint32_t option = 0;                // its bit in the refused mask (evaluateEdge)
+        Vec3 p{0.0f};
+        float cost = INFINITY;
+    };
+    static constexpr uint32_t kNoKey = 0xFFFFFFFFu;  // a negative NaN: no key is ever that
+    EdgeChoice evaluateEdge(uint32_t t, uint32_t i, uint32_t refused) const;
+    void pushEdge(uint32_t t, uint32_t i, uint32_t refused);
+    void pushEdgesAround(uint32_t node);
+    bool tryEdge(uint32_t t, uint32_t i);
+    bool tryHalfEdge(uint32_t from, uint32_t to);
+    bool tryFullEdge(uint32_t t, uint32_t i, const Vec3& p);
+    void commitHalfEdge(uint32_t from, uint32_t to);
+    float attributeCost(uint32_t from_vertex, uint32_t to_vertex, uint32_t from_node) const;
+    void gatherPatch(uint32_t fans);
+    bool normalsHold(const Vec3& p);
     bool ringIsOneCycle();
     bool groupWedgesByChart();
     uint32_t localWedge(uint32_t vertex, uint32_t vertex_node);
     uint32_t wedgeOf(uint32_t vertex) const { return vertex_wedge_[vertex]; }
     uint32_t findWedge(uint32_t i);
-    void mergedInfluences(const uint32_t* corners, const uint32_t* nodes, const Vec3& p, float* w, uint16_t* joints,
-                          float* weights) const;
-    void commit(uint32_t t, const Vec3& p);
-    void addNewVertices(const uint32_t* corners, const uint32_t* nodes, const Vec3& p);
+    void mergedInfluences(const uint32_t* corners, const uint32_t* nodes, uint32_t n, const Vec3& p, float* w,
+                          uint16_t* joints, float* weights) const;
+    void commit(const uint32_t* corners, const uint32_t* nodes, uint32_t n, const Vec3& p);
+    void addNewVertices(const uint32_t* corners, const uint32_t* nodes, uint32_t n, const Vec3& p);
     void addBounds(CollapseRecord& rec);
+    CollapseRecord beginRecord();
+    void addRemapped(CollapseRecord& rec, uint32_t node, bool half_edge);
+    void dropDeadFromRing();
 
     const Asset& asset_;
     const BindGraphMesh& bgm_;
@@ -110,6 +140,7 @@ private:
     // Nodes: the welded source vertices, then one per new vertex.
     Scratch<Vec3> node_position_{scratch_};
     Scratch<uint8_t> node_free_{scratch_};
+    Scratch<uint8_t> node_target_{scratch_};  // may receive a half-edge collapse (any manifold node)
     Scratch<uint32_t> node_vertex_count_{scratch_};  // vertices welded to the node (1: no seam can meet there)
     // A node's live triangles: fan_pool_[first, first + count) (count never exceeds the room
     // it started with; a new node gets exactly its own).
@@ -134,6 +165,12 @@ private:
     // Lazy deletion: a triangle that dies keeps its key in the heap. Once these stale keys
     // are half the heap, they are dropped at once (cheaper than popping each).
     Scratch<uint8_t> in_heap_{scratch_};
+    // Edge steps: per edge id, its heap entries and the key of the current one (a node's
+    // quadric grows under a half-edge collapse, so an edge's key can change while it lives).
+    Scratch<uint32_t> edge_entries_{scratch_}, edge_key_{scratch_};
+    Scratch<uint8_t> edge_refused_{scratch_};  // options already refused (evaluateEdge's bits)
+    bool edge_step_ = false;
+    uint32_t triangles_left_ = 0;  // of the progressive level the records built so far
     size_t stale_keys_ = 0;
     bool heap_ready_ = false;  // false while the initial candidates are gathered (heapified at once)
     Scratch<uint32_t> patch_{scratch_}, degenerate_{scratch_}, remapped_{scratch_}, ring_{scratch_}, parents_{scratch_};
@@ -161,6 +198,7 @@ void CollapseBuilder::setupNodes() {
     sourceEligibility(mesh, asset_.skeleton.jointCount(), options_.eligibility, options_.tau, eligible_source.data());
     node_position_.assign(bgm_.positions.begin(), bgm_.positions.end());
     node_free_.assign(nw, 0);
+    node_target_.assign(nw, 0);
     node_vertex_count_.resize(nw);
     MeshLodStats& st = out_.stats;
     for (uint32_t w = 0; w < nw; ++w) {
@@ -178,6 +216,7 @@ void CollapseBuilder::setupNodes() {
                 std::memcmp(&mesh.weights[w0], &mesh.weights[wk], sizeof(float) * kMaxInfluences) != 0)
                 blocking |= kVertexSeam;
         }
+        node_target_[w] = (bgm_.vertex_flags[w] & kVertexNonManifold) == 0;
         if (!eligible) ++st.locked_by_rule;
         else if (blocking) ++st.locked_by_topology;
         else node_free_[w] = 1;
@@ -197,18 +236,19 @@ void CollapseBuilder::setupNodes() {
     cos_limit_ = std::cos(options_.max_normal_change_degrees * kPi / 180.0f);
 }
 
-void CollapseBuilder::mergedInfluences(const uint32_t* corners, const uint32_t* nodes, const Vec3& p, float* w,
-                                       uint16_t* joints, float* weights) const {
-    const Vec3 src[3] = {node_position_[nodes[0]], node_position_[nodes[1]], node_position_[nodes[2]]};
-    powerWeights(p, src, 3, w);
+void CollapseBuilder::mergedInfluences(const uint32_t* corners, const uint32_t* nodes, uint32_t n, const Vec3& p,
+                                       float* w, uint16_t* joints, float* weights) const {
+    Vec3 src[3];
+    for (uint32_t i = 0; i < n; ++i) src[i] = node_position_[nodes[i]];
+    powerWeights(p, src, n, w);
     const SkinnedMesh& v = out_.vertices;
     const uint16_t* sj[3];
     const float* sw[3];
-    for (uint32_t i = 0; i < 3; ++i) {
+    for (uint32_t i = 0; i < n; ++i) {
         sj[i] = &v.joints[static_cast<size_t>(corners[i]) * kMaxInfluences];
         sw[i] = &v.weights[static_cast<size_t>(corners[i]) * kMaxInfluences];
     }
-    blendInfluences(sj, sw, w, 3, options_.max_influences, joints, weights);
+    blendInfluences(sj, sw, w, n, options_.max_influences, joints, weights);
 }
 
 void CollapseBuilder::pushCandidate(uint32_t t) {
@@ -227,8 +267,8 @@ void CollapseBuilder::pushCandidate(uint32_t t) {
         const Vec3 p = (node_position_[a] + node_position_[b] + node_position_[d]) / 3.0f;
         float w[3], weights[kMaxInfluences];
         uint16_t joints[kMaxInfluences];
-        mergedInfluences(tri(t), n, p, w, joints, weights);
-        key = static_cast<float>(quadrics_.mergeCost(a, b, d, p, joints, weights));
+        mergedInfluences(tri(t), n, 3, p, w, joints, weights);
+        key = static_cast<float>(quadrics_.mergeCost(n, 3, p, joints, weights));
     }
     uint32_t bits;
     key = key > 0.0f ? key : 0.0f;  // also maps NaN to 0
@@ -316,35 +356,38 @@ bool CollapseBuilder::groupWedgesByChart() {
     return true;
 }
 
-bool CollapseBuilder::tryCollapse(uint32_t t) {
-    const uint32_t* kt = triNodes(t);
-    const uint32_t na = kt[0], nb = kt[1], nc = kt[2];
-    ++stamp_;
-    merged_[0] = na;
-    merged_[1] = nb;
-    merged_[2] = nc;
-    // The patch: fan(a), then the triangles of fan(b) without a, then those of fan(c) with
-    // neither (a node's fan holds exactly the live triangles that use it).
-    const Fan fa = fan_[na], fb = fan_[nb], fc = fan_[nc];
-    patch_.resize(fa.count + fb.count + fc.count);
+// The patch: the fans of merged_[0 .. fans), each without the triangles of an earlier one
+// (a node's fan holds exactly the live triangles that use it). Triangles with two or more
+// merged corners are removed (degenerate_); those with one are rebuilt around the new (or
+// kept) vertex (remapped_). Written to both lists, kept by the count (no branch).
+void CollapseBuilder::gatherPatch(uint32_t fans) {
+    size_t room = 0;
+    for (uint32_t k = 0; k < fans; ++k) room += fan_[merged_[k]].count;
+    patch_.resize(room);
     uint32_t* patch = patch_.data();
     size_t np = 0;
+    const uint32_t na = merged_[0], nb = merged_[1];
+    const Fan fa = fan_[na];
     for (uint32_t f = fa.first; f < fa.first + fa.count; ++f) patch[np++] = fan_pool_[f];
-    for (uint32_t f = fb.first; f < fb.first + fb.count; ++f) {
-        const uint32_t u = fan_pool_[f];
-        const uint32_t* ku = triNodes(u);
-        patch[np] = u;
-        np += (ku[0] != na) & (ku[1] != na) & (ku[2] != na);
+    if (fans > 1) {
+        const Fan fb = fan_[nb];
+        for (uint32_t f = fb.first; f < fb.first + fb.count; ++f) {
+            const uint32_t u = fan_pool_[f];
+            const uint32_t* ku = triNodes(u);
+            patch[np] = u;
+            np += (ku[0] != na) & (ku[1] != na) & (ku[2] != na);
+        }
     }
-    for (uint32_t f = fc.first; f < fc.first + fc.count; ++f) {
-        const uint32_t u = fan_pool_[f];
-        const uint32_t* ku = triNodes(u);
-        patch[np] = u;
-        np += (ku[0] != na) & (ku[1] != na) & (ku[2] != na) & (ku[0] != nb) & (ku[1] != nb) & (ku[2] != nb);
+    if (fans > 2) {
+        const Fan fc = fan_[merged_[2]];
+        for (uint32_t f = fc.first; f < fc.first + fc.count; ++f) {
+            const uint32_t u = fan_pool_[f];
+            const uint32_t* ku = triNodes(u);
+            patch[np] = u;
+            np += (ku[0] != na) & (ku[1] != na) & (ku[2] != na) & (ku[0] != nb) & (ku[1] != nb) & (ku[2] != nb);
+        }
     }
     patch_.resize(np);
-    // Two or more merged corners: removed with t (t and its edge neighbours); one: rebuilt
-    // around the new vertex. Written to both lists, kept by the count (no branch).
     degenerate_.resize(np);
     remapped_.resize(np);
     remapped_corner_.resize(np);
@@ -368,22 +411,14 @@ bool CollapseBuilder::tryCollapse(uint32_t t) {
     remapped_.resize(nr);
     remapped_corner_.resize(nr);
     degenerate_slot_.resize(nd);
-    if (options_.max_valence && nr > options_.max_valence) {
-        ++out_.stats.refused_valence;
-        return false;
-    }
-    if (nd != 4 || !ringIsOneCycle()) {
-        ++out_.stats.refused_topology;
-        return false;
-    }
-    single_chart_ = node_vertex_count_[na] == 1 && node_vertex_count_[nb] == 1 && node_vertex_count_[nc] == 1;
-    if (!single_chart_ && !groupWedgesByChart()) {
-        ++out_.stats.refused_seam;
-        return false;
-    }
-    const Vec3 p = (node_position_[na] + node_position_[nb] + node_position_[nc]) / 3.0f;
-    patch_cross_.resize(np);
-    patch_cross_len_.resize(np);
+}
+
+// Every remapped triangle, its merged corner moved to p: refused when one would get (near)
+// zero area or turn its normal past the limit. Keeps the bind-space cross products for the bounds.
+bool CollapseBuilder::normalsHold(const Vec3& p) {
+    const size_t nr = remapped_.size();
+    patch_cross_.resize(patch_.size());
+    patch_cross_len_.resize(patch_.size());
     for (size_t i = 0; i < nr; ++i) {
         const uint32_t* ku = triNodes(remapped_[i]);
         const Vec3* q[3] = {&node_position_[ku[0]], &node_position_[ku[1]], &node_position_[ku[2]]};
@@ -404,19 +439,49 @@ bool CollapseBuilder::tryCollapse(uint32_t t) {
             return false;
         }
     }
-    commit(t, p);
+    return true;
+}
+
+bool CollapseBuilder::tryCollapse(uint32_t t) {
+    const uint32_t* kt = triNodes(t);
+    const uint32_t na = kt[0], nb = kt[1], nc = kt[2];
+    ++stamp_;
+    merged_[0] = na;
+    merged_[1] = nb;
+    merged_[2] = nc;
+    gatherPatch(3);
+    const size_t nd = degenerate_.size(), nr = remapped_.size();
+    if (options_.max_valence && nr > options_.max_valence) {
+        ++out_.stats.refused_valence;
+        return false;
+    }
+    if (nd != 4 || !ringIsOneCycle()) {
+        ++out_.stats.refused_topology;
+        return false;
+    }
+    single_chart_ = node_vertex_count_[na] == 1 && node_vertex_count_[nb] == 1 && node_vertex_count_[nc] == 1;
+    if (!single_chart_ && !groupWedgesByChart()) {
+        ++out_.stats.refused_seam;
+        return false;
+    }
+    const Vec3 p = (node_position_[na] + node_position_[nb] + node_position_[nc]) / 3.0f;
+    if (!normalsHold(p)) return false;
+    const uint32_t corners[3] = {tri(t)[0], tri(t)[1], tri(t)[2]};
+    const uint32_t nodes[3] = {na, nb, nc};
+    commit(corners, nodes, 3, p);
+    for (uint32_t i = 0; i < out_.records.back().added_count; ++i) pushCandidate(out_.records.back().added_first + i);
     return true;
 }
 
 // The new vertex: barycenter and Power-Skinned weights (shared by every wedge: the merged
 // vertices' wedges agree on weights), normal and uv blended with the same W per chart.
 // One wedge per chart, created in the order the remapped triangles meet the charts.
-void CollapseBuilder::addNewVertices(const uint32_t* corners, const uint32_t* nodes, const Vec3& p) {
+void CollapseBuilder::addNewVertices(const uint32_t* corners, const uint32_t* nodes, uint32_t n, const Vec3& p) {
     SkinnedMesh& v = out_.vertices;
     const uint32_t new_node = static_cast<uint32_t>(node_position_.size());
     float w[3], weights[kMaxInfluences];
     uint16_t joints[kMaxInfluences];
-    mergedInfluences(corners, nodes, p, w, joints, weights);
+    mergedInfluences(corners, nodes, n, p, w, joints, weights);
     const auto addWedge = [&](float share, const Vec3& normal, const Vec2& uv, uint32_t fallback) {
         v.positions.push_back(p);
         if (v.hasNormals()) {
@@ -434,7 +499,7 @@ void CollapseBuilder::addNewVertices(const uint32_t* corners, const uint32_t* no
         float share = 0.0f;
         Vec3 normal(0.0f);
         Vec2 uv(0.0f);
-        for (uint32_t m = 0; m < 3; ++m) {
+        for (uint32_t m = 0; m < n; ++m) {
             share += w[m];
             if (v.hasNormals()) normal += v.normals[corners[m]] * w[m];
             if (v.hasUv0()) uv += v.uv0[corners[m]] * w[m];
@@ -454,13 +519,13 @@ void CollapseBuilder::addNewVertices(const uint32_t* corners, const uint32_t* no
         const uint32_t nw = static_cast<uint32_t>(wedge_vertex_.size());
         for (uint32_t l = 0; l < nw; ++l) {
             if (wedge_root_[l] != root) continue;
-            const uint32_t m = wedge_node_[l] == nodes[0] ? 0 : wedge_node_[l] == nodes[1] ? 1 : 2;
+            const uint32_t m = wedge_node_[l] == nodes[0] ? 0 : wedge_node_[l] == nodes[1] ? 1 : 2;  // < n
             if (member[m] == kNone) member[m] = wedge_vertex_[l];
         }
         float share = 0.0f;
         Vec3 normal(0.0f);
         Vec2 uv(0.0f);
-        for (uint32_t m = 0; m < 3; ++m) {
+        for (uint32_t m = 0; m < n; ++m) {
             if (member[m] == kNone) continue;
             share += w[m];
             if (v.hasNormals()) normal += v.normals[member[m]] * w[m];
@@ -486,6 +551,8 @@ void CollapseBuilder::addBounds(CollapseRecord& rec) {
         const uint32_t u = patch_[i];
         alive_[u] = 0;
         stale_keys_ += in_heap_[u];
+        if (edge_step_)
+            for (uint32_t j = 0; j < 3; ++j) stale_keys_ += edge_entries_[static_cast<size_t>(u) * 3 + j];
         const uint32_t c = creator_[u];
         if (c != kNone && std::find(parents_.begin() + rec.parents_first, parents_.end(), c) == parents_.end())
             parents_.push_back(c);
@@ -521,27 +588,23 @@ void CollapseBuilder::addBounds(CollapseRecord& rec) {
     out_.bounds.push_back(bounds);
 }
 
-void CollapseBuilder::commit(uint32_t t, const Vec3& p) {
-    SkinnedMesh& v = out_.vertices;
-    const uint32_t record = out_.recordCount();
-    const uint32_t new_node = static_cast<uint32_t>(node_position_.size());
-    const uint32_t corners[3] = {tri(t)[0], tri(t)[1], tri(t)[2]};
-    const uint32_t nodes[3] = {triNodes(t)[0], triNodes(t)[1], triNodes(t)[2]};
-
-    const uint32_t vertex_first = v.vertexCount();
-    addNewVertices(corners, nodes, p);
-
+// A record over the gathered patch: removed triangles, bounds, parents (added ones follow).
+CollapseRecord CollapseBuilder::beginRecord() {
     CollapseRecord rec;
-    rec.vertex_first = vertex_first;
-    rec.vertex_count = v.vertexCount() - vertex_first;
+    rec.vertex_first = out_.vertices.vertexCount();
     rec.removed_first = static_cast<uint32_t>(out_.removed_triangles.size());
     rec.removed_count = static_cast<uint32_t>(patch_.size());
     rec.added_first = out_.totalTriangleCount();
     rec.added_count = static_cast<uint32_t>(remapped_.size());
     rec.parents_first = static_cast<uint32_t>(parents_.size());
     addBounds(rec);
+    return rec;
+}
 
-    // Added triangles: the patch rebuilt around the new vertex (grown once, then filled).
+// Added triangles: the patch rebuilt around `node` (grown once, then filled). The merged
+// corner takes the new vertex of its chart, or (half-edge) the kept end's wedge it maps to.
+void CollapseBuilder::addRemapped(CollapseRecord& rec, uint32_t node, bool half_edge) {
+    const uint32_t record = out_.recordCount();
     const size_t na = remapped_.size(), first_added = rec.added_first;
     out_.triangles.resize((first_added + na) * 3);
     tri_nodes_.resize((first_added + na) * 3);
@@ -549,6 +612,11 @@ void CollapseBuilder::commit(uint32_t t, const Vec3& p) {
     alive_.resize(first_added + na, 1);
     in_heap_.resize(first_added + na, 0);
     creator_.resize(first_added + na, record);
+    if (edge_step_) {
+        edge_entries_.resize((first_added + na) * 3, 0);
+        edge_key_.resize((first_added + na) * 3, kNoKey);
+        edge_refused_.resize((first_added + na) * 3, 0);
+    }
     uint32_t* added = &out_.triangles[first_added * 3];
     uint32_t* added_nodes = &tri_nodes_[first_added * 3];
     uint32_t* added_material = &out_.triangle_material[first_added];
@@ -561,13 +629,18 @@ void CollapseBuilder::commit(uint32_t t, const Vec3& p) {
             added[r * 3 + j] = k[j];
             added_nodes[r * 3 + j] = kn[j];
         }
-        added[r * 3 + m] = single_chart_ ? vertex_first : wedge_new_vertex_[wedge_root_[wedgeOf(k[m])]];
-        added_nodes[r * 3 + m] = new_node;
+        added[r * 3 + m] = half_edge       ? vertex_wedge_[k[m]]
+                           : single_chart_ ? rec.vertex_first
+                                           : wedge_new_vertex_[wedge_root_[wedgeOf(k[m])]];
+        added_nodes[r * 3 + m] = node;
         added_material[r] = out_.triangle_material[u];
     }
     out_.records.push_back(rec);
+    triangles_left_ -= rec.removed_count - rec.added_count;
+}
 
-    // Fans: ring nodes drop their dead triangles, then take the new ones (they never grow).
+// Fans: ring nodes drop their dead triangles (before they take the new ones: never grow).
+void CollapseBuilder::dropDeadFromRing() {
     for (uint32_t y : ring_) {
         uint32_t* f = &fan_pool_[fan_[y].first];
         const uint32_t count = fan_[y].count;
@@ -579,8 +652,23 @@ void CollapseBuilder::commit(uint32_t t, const Vec3& p) {
         }
         fan_[y].count = kept;
     }
+}
+
+// The `n` merged nodes (their corners in the collapsed triangle or edge) become one new node at p.
+void CollapseBuilder::commit(const uint32_t* corners, const uint32_t* nodes, uint32_t n, const Vec3& p) {
+    SkinnedMesh& v = out_.vertices;
+    const uint32_t record = out_.recordCount();
+    const uint32_t new_node = static_cast<uint32_t>(node_position_.size());
+    const uint32_t vertex_first = v.vertexCount();
+    addNewVertices(corners, nodes, n, p);
+    CollapseRecord rec = beginRecord();
+    rec.vertex_first = vertex_first;
+    rec.vertex_count = v.vertexCount() - vertex_first;
+    addRemapped(rec, new_node, false);
+    dropDeadFromRing();
     node_position_.push_back(p);
     node_free_.push_back(1);
+    node_target_.push_back(1);
     node_vertex_count_.push_back(rec.vertex_count);
     fan_.push_back({static_cast<uint32_t>(fan_pool_.size()), rec.added_count});
     for (uint32_t i = 0; i < rec.added_count; ++i) {
@@ -588,33 +676,290 @@ void CollapseBuilder::commit(uint32_t t, const Vec3& p) {
         fan_pool_.push_back(nt);
         // Its two ring corners (the third is the new node); each fan takes nt in nt order.
         const uint32_t m = remapped_corner_[i];
-        for (const uint32_t n : {triNodes(nt)[kNextCorner[m]], triNodes(nt)[kPrevCorner[m]]})
-            fan_pool_[fan_[n].first + fan_[n].count++] = nt;
+        for (const uint32_t y : {triNodes(nt)[kNextCorner[m]], triNodes(nt)[kPrevCorner[m]]})
+            fan_pool_[fan_[y].first + fan_[y].count++] = nt;
     }
-    for (const uint32_t n : nodes) {
-        out_.node_successor[n] = new_node;
-        out_.node_merge_record[n] = record;
+    for (uint32_t m = 0; m < n; ++m) {
+        out_.node_successor[nodes[m]] = new_node;
+        out_.node_merge_record[nodes[m]] = record;
     }
     out_.node_successor.push_back(kNoRecord);
     out_.node_merge_record.push_back(kNoRecord);
-    if (options_.cost == CollapseCost::PoseQuadric) quadrics_.addMergedNode(new_node, nodes[0], nodes[1], nodes[2]);
-    for (uint32_t i = 0; i < rec.added_count; ++i) pushCandidate(rec.added_first + i);
+    if (options_.cost == CollapseCost::PoseQuadric) quadrics_.addMergedNode(new_node, nodes, n);
+}
+
+// `from` onto `to`: from's fan is removed, rebuilt around `to` with to's wedges (vertex_wedge_
+// maps each of from's wedges to one of to's); to keeps its place and takes from's quadric.
+void CollapseBuilder::commitHalfEdge(uint32_t from, uint32_t to) {
+    const uint32_t record = out_.recordCount();
+    CollapseRecord rec = beginRecord();
+    addRemapped(rec, to, true);
+    dropDeadFromRing();
+    // to's fan: its live triangles, then the added ones, moved to the end of the pool (it grows).
+    const Fan old = fan_[to];
+    const uint32_t first = static_cast<uint32_t>(fan_pool_.size());
+    for (uint32_t f = old.first; f < old.first + old.count; ++f)
+        if (alive_[fan_pool_[f]]) fan_pool_.push_back(fan_pool_[f]);
+    for (uint32_t i = 0; i < rec.added_count; ++i) fan_pool_.push_back(rec.added_first + i);
+    fan_[to] = {first, static_cast<uint32_t>(fan_pool_.size()) - first};
+    for (uint32_t i = 0; i < rec.added_count; ++i) {
+        const uint32_t nt = rec.added_first + i;
+        const uint32_t m = remapped_corner_[i];
+        for (const uint32_t y : {triNodes(nt)[kNextCorner[m]], triNodes(nt)[kPrevCorner[m]]})
+            fan_pool_[fan_[y].first + fan_[y].count++] = nt;
+    }
+    fan_[from].count = 0;
+    node_free_[from] = 0;
+    out_.node_successor[from] = to;
+    out_.node_merge_record[from] = record;
+    quadrics_.absorb(to, from);
+}
+
+// ---- Edge steps ----------------------------------------------------------------------------
+
+// Attribute terms of a half-edge collapse (in the spirit of Garland & Heckbert's extended
+// quadrics and meshoptimizer's attribute-aware simplifier): the moved vertex's normal and uv
+// are replaced by the kept end's, weighted by the area around it and the number of poses so
+// they add to the summed pose quadric in its units (normalized: the model's diagonal is 1).
+// Small weights: the geometric (pose-space) error leads, the attributes break near-ties.
+constexpr float kNormalWeight = 1e-4f;
+constexpr float kUvWeight = 1e-4f;
+
+float CollapseBuilder::attributeCost(uint32_t from_vertex, uint32_t to_vertex, uint32_t from_node) const {
+    const SkinnedMesh& v = out_.vertices;
+    float d = 0.0f;
+    if (v.hasNormals()) {
+        const Vec3 dn = v.normals[from_vertex] - v.normals[to_vertex];
+        d += kNormalWeight * glm::dot(dn, dn);
+    }
+    if (v.hasUv0()) {
+        const Vec2 du = v.uv0[from_vertex] - v.uv0[to_vertex];
+        d += kUvWeight * glm::dot(du, du);
+    }
+    return d * quadrics_.bindArea(from_node) * static_cast<float>(quadrics_.poseCount());
+}
+
+// A full-edge collapse adds a vertex per chart and a node: it must beat the best half-edge
+// by this factor (its key is its cost over the factor, so it keeps its place among the others).
+constexpr float kFullEdgeGain = 0.5f;
+
+// The cheapest allowed way to collapse edge (t, i) whose options are not in `refused`
+// (bit 1: half-edge a -> b, 2: b -> a, 4: full-edge). Half-edges first: a full-edge must be
+// cheaper by kFullEdgeGain to win.
+CollapseBuilder::EdgeChoice CollapseBuilder::evaluateEdge(uint32_t t, uint32_t i, uint32_t refused) const {
+    const uint32_t* kn = triNodes(t);
+    const uint32_t* k = tri(t);
+    const uint32_t a = kn[i], b = kn[kNextCorner[i]], va = k[i], vb = k[kNextCorner[i]];
+    const SkinnedMesh& v = out_.vertices;
+    EdgeChoice best;
+    const auto half = [&](uint32_t from, uint32_t to, uint32_t vf, uint32_t vt, uint32_t bit) {
+        if ((refused & bit) || !node_free_[from] || !node_target_[to]) return;
+        const uint32_t nodes[2] = {from, to};
+        const size_t s = static_cast<size_t>(vt) * kMaxInfluences;
+        const float c = static_cast<float>(quadrics_.mergeCost(nodes, 2, node_position_[to], &v.joints[s], &v.weights[s])) +
+                        attributeCost(vf, vt, from);
+        if (c < best.cost) best = {from, to, bit, node_position_[to], c};
+    };
+    half(a, b, va, vb, 1);
+    half(b, a, vb, va, 2);
+    if (!(refused & 4) && node_free_[a] && node_free_[b]) {
+        const uint32_t nodes[2] = {a, b}, corners[2] = {va, vb};
+        const Vec3 mid = (node_position_[a] + node_position_[b]) * 0.5f;
+        Vec3 spots[2] = {mid, mid};
+        uint32_t n = 1;
+        // The quadric's own optimum, when it lies near the edge (far off, it is a fold's artefact).
+        Vec3 x;
+        const float half_length = 0.5f * glm::length(node_position_[b] - node_position_[a]);
+        if (quadrics_.bindOptimum(nodes, 2, &x) && glm::length(x - mid) <= half_length) spots[n++] = x;
+        for (uint32_t s = 0; s < n; ++s) {
+            float w[3], weights[kMaxInfluences];
+            uint16_t joints[kMaxInfluences];
+            mergedInfluences(corners, nodes, 2, spots[s], w, joints, weights);
+            const float c = static_cast<float>(quadrics_.mergeCost(nodes, 2, spots[s], joints, weights));
+            if (c < kFullEdgeGain * best.cost) best = {a, kNone, 4, spots[s], c / kFullEdgeGain};
+        }
+    }
+    return best;
+}
+
+// Edge (t, i) enters the heap once per undirected edge: from the triangle where it runs from
+// the lower node to the higher (its twin runs the other way).
+void CollapseBuilder::pushEdge(uint32_t t, uint32_t i, uint32_t refused) {
+    const uint32_t* kn = triNodes(t);
+    const uint32_t a = kn[i], b = kn[kNextCorner[i]];
+    if (a > b || !(node_free_[a] | node_free_[b])) return;
+    const EdgeChoice c = evaluateEdge(t, i, refused);
+    if (!(c.cost < INFINITY)) return;
+    float key = c.cost > 0.0f ? c.cost : 0.0f;  // also maps NaN to 0
+    uint32_t bits;
+    std::memcpy(&bits, &key, sizeof bits);
+    const size_t id = static_cast<size_t>(t) * 3 + i;
+    if (edge_key_[id] != kNoKey) {
+        if (edge_key_[id] == bits && edge_refused_[id] == refused) return;  // its current entry stands
+        ++stale_keys_;  // the current entry is superseded
+    }
+    edge_key_[id] = bits;
+    edge_refused_[id] = static_cast<uint8_t>(refused);
+    ++edge_entries_[id];
+    const Candidate e = static_cast<uint64_t>(bits) << 32 | static_cast<uint32_t>(id);
+    if (heap_ready_) heap_.push(e);
+    else heap_.pushUnordered(e);
+}
+
+// Every edge at `node` (its quadric or fan changed): each live triangle's two edges through it.
+void CollapseBuilder::pushEdgesAround(uint32_t node) {
+    const Fan f = fan_[node];
+    for (uint32_t j = f.first; j < f.first + f.count; ++j) {
+        const uint32_t u = fan_pool_[j];
+        const uint32_t* ku = triNodes(u);
+        for (uint32_t c = 0; c < 3; ++c)
+            if (ku[c] == node || ku[kNextCorner[c]] == node) pushEdge(u, c, 0);
+    }
+}
+
+bool CollapseBuilder::tryEdge(uint32_t t, uint32_t i) {
+    const uint32_t refused = edge_refused_[static_cast<size_t>(t) * 3 + i];
+    const EdgeChoice c = evaluateEdge(t, i, refused);
+    if (!(c.cost < INFINITY)) return false;
+    const bool done = c.to != kNone ? tryHalfEdge(c.from, c.to) : tryFullEdge(t, i, c.p);
+    if (!done) pushEdge(t, i, refused | c.option);  // the next-best way, at its own cost
+    return done;
+}
+
+bool CollapseBuilder::tryHalfEdge(uint32_t from, uint32_t to) {
+    ++stamp_;
+    merged_[0] = from;
+    merged_[1] = to;
+    merged_[2] = kNone;
+    gatherPatch(1);  // from's fan: the two triangles on the edge die, the others turn to `to`
+    const size_t nd = degenerate_.size(), nr = remapped_.size();
+    if (nd != 2 || nr == 0) {
+        ++out_.stats.refused_topology;
+        return false;
+    }
+    if (options_.max_valence && fan_[to].count - 2 + nr > options_.max_valence) {
+        ++out_.stats.refused_valence;
+        return false;
+    }
+    // Link condition: from and to share exactly the two neighbours opposite the edge.
+    uint32_t opposite[2];
+    for (size_t d = 0; d < 2; ++d) {
+        const uint32_t* ku = triNodes(degenerate_[d]);
+        opposite[d] = isMerged(ku[0]) ? (isMerged(ku[1]) ? ku[2] : ku[1]) : ku[0];
+    }
+    ++node_stamp_;
+    const Fan ft = fan_[to];
+    for (uint32_t f = ft.first; f < ft.first + ft.count; ++f)
+        for (uint32_t j = 0; j < 3; ++j) ring_link_[triNodes(fan_pool_[f])[j]].out_stamp = node_stamp_;
+    ring_.clear();
+    for (size_t r = 0; r < nr; ++r) {
+        const uint32_t* ku = triNodes(remapped_[r]);
+        const uint32_t m = remapped_corner_[r];
+        for (const uint32_t x : {ku[kNextCorner[m]], ku[kPrevCorner[m]]}) {
+            if (ring_link_[x].out_stamp == node_stamp_ && x != opposite[0] && x != opposite[1]) {
+                ++out_.stats.refused_topology;
+                return false;
+            }
+            if (ring_link_[x].in_stamp != node_stamp_) {
+                ring_link_[x].in_stamp = node_stamp_;
+                ring_.push_back(x);
+            }
+        }
+    }
+    if (nr == 1) {  // from has three neighbours: (to, y, z) must not exist already (a tetrahedron)
+        for (uint32_t f = ft.first; f < ft.first + ft.count; ++f) {
+            const uint32_t* ku = triNodes(fan_pool_[f]);
+            const uint32_t hits = (ku[0] == opposite[0] || ku[0] == opposite[1]) +
+                                  (ku[1] == opposite[0] || ku[1] == opposite[1]) +
+                                  (ku[2] == opposite[0] || ku[2] == opposite[1]);
+            if (hits == 2) {
+                ++out_.stats.refused_topology;
+                return false;
+            }
+        }
+    }
+    // Wedges: each of from's wedges goes to the wedge of `to` it meets on the edge; one that
+    // meets two (a seam of `to` crossing from's chart) or none (a seam of `from` leaving the
+    // edge) would tear a chart: refused.
+    for (const uint32_t u : degenerate_) {
+        const uint32_t* k = tri(u);
+        const uint32_t* ku = triNodes(u);
+        uint32_t vf = kNone, vt = kNone;
+        for (uint32_t j = 0; j < 3; ++j) {
+            if (ku[j] == from) vf = k[j];
+            if (ku[j] == to) vt = k[j];
+        }
+        if (vertex_wedge_stamp_[vf] == stamp_ && vertex_wedge_[vf] != vt) {
+            ++out_.stats.refused_seam;
+            return false;
+        }
+        vertex_wedge_stamp_[vf] = stamp_;
+        vertex_wedge_[vf] = vt;
+    }
+    for (size_t r = 0; r < nr; ++r)
+        if (vertex_wedge_stamp_[tri(remapped_[r])[remapped_corner_[r]]] != stamp_) {
+            ++out_.stats.refused_seam;
+            return false;
+        }
+    if (!normalsHold(node_position_[to])) return false;
+    commitHalfEdge(from, to);
+    const CollapseRecord& rec = out_.records.back();
+    pushEdgesAround(to);
+    for (uint32_t i = 0; i < rec.added_count; ++i)  // the ring edge of each added triangle
+        pushEdge(rec.added_first + i, kNextCorner[remapped_corner_[i]], 0);
+    return true;
+}
+
+bool CollapseBuilder::tryFullEdge(uint32_t t, uint32_t i, const Vec3& p) {
+    const uint32_t a = triNodes(t)[i], b = triNodes(t)[kNextCorner[i]];
+    ++stamp_;
+    merged_[0] = a;
+    merged_[1] = b;
+    merged_[2] = kNone;
+    gatherPatch(2);
+    const size_t nd = degenerate_.size(), nr = remapped_.size();
+    if (options_.max_valence && nr > options_.max_valence) {
+        ++out_.stats.refused_valence;
+        return false;
+    }
+    if (nd != 2 || !ringIsOneCycle()) {
+        ++out_.stats.refused_topology;
+        return false;
+    }
+    single_chart_ = node_vertex_count_[a] == 1 && node_vertex_count_[b] == 1;
+    if (!single_chart_ && !groupWedgesByChart()) {
+        ++out_.stats.refused_seam;
+        return false;
+    }
+    if (!normalsHold(p)) return false;
+    const uint32_t corners[2] = {tri(t)[i], tri(t)[kNextCorner[i]]};
+    const uint32_t nodes[2] = {a, b};
+    commit(corners, nodes, 2, p);
+    const CollapseRecord& rec = out_.records.back();
+    for (uint32_t u = rec.added_first; u < rec.added_first + rec.added_count; ++u)
+        for (uint32_t c = 0; c < 3; ++c) pushEdge(u, c, 0);
+    return true;
 }
 
 void CollapseBuilder::run() {
     const SkinnedMesh& mesh = asset_.mesh;
     const uint32_t nt = mesh.triangleCount();
     const uint32_t nw = bgm_.weldedCount();
-    const uint32_t max_records = options_.max_records ? std::min(options_.max_records, nt / 4) : nt / 4;
+    edge_step_ = options_.step == CollapseStep::Edge;
+    triangles_left_ = nt;
+    const uint32_t most = edge_step_ ? nt / 2 : nt / 4;  // each step removes 2 (edge) or 4 (triangle) triangles
+    const uint32_t max_records = options_.max_records ? std::min(options_.max_records, most) : most;
     // Reserved before setupNodes() fills them: in the scratch block, a regrown array would
     // leave its first copy behind.
     const uint32_t node_capacity = nw + max_records + 1;
     node_position_.reserve(node_capacity);
     node_free_.reserve(node_capacity);
+    node_target_.reserve(node_capacity);
     node_vertex_count_.reserve(node_capacity);
     fan_.reserve(node_capacity);
     const size_t triangle_guess = triangleRoom(nt);
-    fan_pool_.reserve(bgm_.fan.size() + triangle_guess - nt);
+    // A half-edge collapse moves the kept end's fan to the pool's end (about 8 entries each).
+    fan_pool_.reserve(bgm_.fan.size() + triangle_guess - nt + (edge_step_ ? static_cast<size_t>(max_records) * 8 : 0));
     setupNodes();
     out_.node_successor.reserve(node_capacity);
     out_.node_successor.assign(nw, kNoRecord);
@@ -633,17 +978,51 @@ void CollapseBuilder::run() {
     in_heap_.assign(nt, 0);
     creator_.reserve(triangle_guess);
     creator_.assign(nt, kNone);
+    if (edge_step_) {
+        edge_entries_.reserve(triangle_guess * 3);
+        edge_entries_.assign(static_cast<size_t>(nt) * 3, 0);
+        edge_key_.reserve(triangle_guess * 3);
+        edge_key_.assign(static_cast<size_t>(nt) * 3, kNoKey);
+        edge_refused_.reserve(triangle_guess * 3);
+        edge_refused_.assign(static_cast<size_t>(nt) * 3, 0);
+    }
     heap_.reserve(triangle_guess);
     parents_.reserve(static_cast<size_t>(max_records) * 4);
     if (options_.cost == CollapseCost::PoseQuadric)
         quadrics_.init(asset_, bgm_, out_.pose_palettes, node_capacity);
     for (uint32_t t = 0; t < nt; ++t) {
         const uint32_t* w = &bgm_.welded_indices[static_cast<size_t>(t) * 3];
-        if (w[0] != w[1] && w[1] != w[2] && w[2] != w[0]) pushCandidate(t);
+        if (w[0] == w[1] || w[1] == w[2] || w[2] == w[0]) continue;
+        if (!edge_step_) pushCandidate(t);
+        else
+            for (uint32_t i = 0; i < 3; ++i) pushEdge(t, i, 0);
     }
     heap_.heapify();
     heap_ready_ = true;
-    while (!heap_.empty() && out_.recordCount() < max_records) {
+    // The floor (MeshLodOptions::min_triangles) and the triangles left (each record's net removal).
+    const uint32_t floor = options_.min_triangles ? options_.min_triangles : std::max(64u, (nt + 63) / 64);
+    const auto above = [&]() { return triangles_left_ > floor; };
+    while (edge_step_ && !heap_.empty() && out_.recordCount() < max_records && above()) {
+        const Candidate e = heap_.pop();
+        const uint32_t id = static_cast<uint32_t>(e), bits = static_cast<uint32_t>(e >> 32);
+        --edge_entries_[id];
+        if (!alive_[id / 3] || bits != edge_key_[id]) {
+            stale_keys_ -= stale_keys_ > 0;
+            continue;
+        }
+        edge_key_[id] = kNoKey;  // popped: the edge has no entry until pushed again
+        tryEdge(id / 3, id % 3);
+        if (stale_keys_ * 2 > heap_.size() && heap_.size() > 256) {
+            heap_.removeIf([&](uint64_t key) {
+                const uint32_t k = static_cast<uint32_t>(key);
+                const bool stale = !alive_[k / 3] || static_cast<uint32_t>(key >> 32) != edge_key_[k];
+                edge_entries_[k] -= stale;
+                return stale;
+            });
+            stale_keys_ = 0;
+        }
+    }
+    while (!edge_step_ && !heap_.empty() && out_.recordCount() < max_records && above()) {
         const uint32_t t = static_cast<uint32_t>(heap_.pop());
         in_heap_[t] = 0;
         if (!alive_[t]) {
@@ -657,8 +1036,15 @@ void CollapseBuilder::run() {
         }
     }
 
-    // Children: the inverse of the parent lists; dependencies = parents then children.
+    // Triangles of every progressive level.
     const uint32_t nr = out_.recordCount();
+    out_.triangles_at_level.resize(static_cast<size_t>(nr) + 1);
+    out_.triangles_at_level[0] = nt;
+    for (uint32_t r = 0; r < nr; ++r)
+        out_.triangles_at_level[r + 1] =
+            out_.triangles_at_level[r] - out_.records[r].removed_count + out_.records[r].added_count;
+
+    // Children: the inverse of the parent lists; dependencies = parents then children.
     std::vector<uint32_t> child_count(nr + 1, 0);
     for (uint32_t p : parents_) ++child_count[p + 1];
     for (uint32_t r = 0; r < nr; ++r) child_count[r + 1] += child_count[r];
@@ -699,7 +1085,7 @@ Result buildMeshLod(const Asset& asset, const MeshLodOptions& options, const cha
     out.stats.non_manifold_edges = bgm.non_manifold_edges;
     out.source_vertex_count = mesh.vertexCount();
     out.source_triangle_count = mesh.triangleCount();
-    const uint32_t reserve_records = mesh.triangleCount() / 4;
+    const uint32_t reserve_records = mesh.triangleCount() / (options.step == CollapseStep::Edge ? 2 : 4);
     SkinnedMesh& v = out.vertices;
     // Room reserved before filling, so nothing is copied again as it grows: a record adds
     // one vertex per chart, about two on the bundled assets.

@@ -30,14 +30,16 @@ std::vector<uint32_t> aliveTriangles(const MeshLod& lod, uint32_t level) {
 }  // namespace
 
 uint32_t MeshLod::triangleCountAtLevel(uint32_t level) const noexcept {
-    // Every collapse is interior: it removes 4 triangles more than it adds.
-    return source_triangle_count - 4 * std::min(level, recordCount());
+    if (triangles_at_level.empty()) return source_triangle_count;
+    return triangles_at_level[std::min(level, recordCount())];
 }
 
 uint32_t MeshLod::levelForTriangleCount(uint32_t count) const noexcept {
-    if (count >= source_triangle_count) return 0;
-    const uint32_t level = (source_triangle_count - count + 3) / 4;
-    return std::min(level, recordCount());
+    if (count >= source_triangle_count || triangles_at_level.empty()) return 0;
+    // Strictly decreasing: the first level at or below `count`.
+    const auto it = std::lower_bound(triangles_at_level.begin(), triangles_at_level.end(), count,
+                                     [](uint32_t have, uint32_t want) { return have > want; });
+    return std::min(static_cast<uint32_t>(it - triangles_at_level.begin()), recordCount());
 }
 
 Result MeshLod::levelForTriangleRatio(float ratio, uint32_t* out_level) const noexcept {

@@ -75,17 +75,50 @@ void PoseQuadrics::init(const Asset& asset, const BindGraphMesh& bgm, const Arra
     }
 }
 
-void PoseQuadrics::addMergedNode(uint32_t node, uint32_t a, uint32_t b, uint32_t c) {
+void PoseQuadrics::addMergedNode(uint32_t node, const uint32_t* merged, uint32_t n) {
     const size_t need = (static_cast<size_t>(node) + 1) * pose_count_ * kTerms;
     if (quadrics_.size() < need) quadrics_.resize(need);
     for (uint32_t p = 0; p < pose_count_; ++p) {
         float* dst = quadric(node, p);
-        const float *qa = quadric(a, p), *qb = quadric(b, p), *qc = quadric(c, p);
-        for (uint32_t k = 0; k < kTerms; ++k) dst[k] = qa[k] + qb[k] + qc[k];
+        const float* q0 = quadric(merged[0], p);
+        for (uint32_t k = 0; k < kTerms; ++k) dst[k] = q0[k];
+        for (uint32_t m = 1; m < n; ++m) {
+            const float* q = quadric(merged[m], p);
+            for (uint32_t k = 0; k < kTerms; ++k) dst[k] += q[k];
+        }
     }
 }
 
-double PoseQuadrics::mergeCost(uint32_t a, uint32_t b, uint32_t c, const Vec3& bind_position, const uint16_t* joints,
+void PoseQuadrics::absorb(uint32_t into, uint32_t from) {
+    for (uint32_t p = 0; p < pose_count_; ++p) {
+        float* dst = quadric(into, p);
+        const float* q = quadric(from, p);
+        for (uint32_t k = 0; k < kTerms; ++k) dst[k] += q[k];
+    }
+}
+
+bool PoseQuadrics::bindOptimum(const uint32_t* nodes, uint32_t n, Vec3* out) const noexcept {
+    double q[kTerms] = {};
+    for (uint32_t m = 0; m < n; ++m) {
+        const float* qm = quadric(nodes[m], 0);
+        for (uint32_t k = 0; k < kTerms; ++k) q[k] += qm[k];
+    }
+    // A x = -b with A symmetric (a11 a12 a13 a22 a23 a33), by Cramer's rule.
+    const double a11 = q[0], a12 = q[1], a13 = q[2], a22 = q[3], a23 = q[4], a33 = q[5];
+    const double c11 = a22 * a33 - a23 * a23, c12 = a13 * a23 - a12 * a33, c13 = a12 * a23 - a13 * a22;
+    const double det = a11 * c11 + a12 * c12 + a13 * c13;
+    const double trace = a11 + a22 + a33;
+    if (!(std::fabs(det) > 1e-3 * trace * trace * trace)) return false;  // flat or creased: no unique point
+    const double c22 = a11 * a33 - a13 * a13, c23 = a12 * a13 - a11 * a23, c33 = a11 * a22 - a12 * a12;
+    const double bx = -q[6], by = -q[7], bz = -q[8];
+    const Vec3 x(static_cast<float>((c11 * bx + c12 * by + c13 * bz) / det),
+                 static_cast<float>((c12 * bx + c22 * by + c23 * bz) / det),
+                 static_cast<float>((c13 * bx + c23 * by + c33 * bz) / det));
+    *out = x / inv_scale_ + center_;
+    return isFinite(out->x) && isFinite(out->y) && isFinite(out->z);
+}
+
+double PoseQuadrics::mergeCost(const uint32_t* nodes, uint32_t n, const Vec3& bind_position, const uint16_t* joints,
                                const float* weights) const noexcept {
     double total = 0.0;
     const Vec4 x(bind_position, 1.0f);
@@ -100,9 +133,13 @@ double PoseQuadrics::mergeCost(uint32_t a, uint32_t b, uint32_t c, const Vec3& b
             y = Vec3(acc);
         }
         const Vec3 v = (y - center_) * inv_scale_;
-        const float *qa = quadric(a, p), *qb = quadric(b, p), *qc = quadric(c, p);
         double q[kTerms];
-        for (uint32_t k = 0; k < kTerms; ++k) q[k] = static_cast<double>(qa[k]) + qb[k] + qc[k];
+        const float* q0 = quadric(nodes[0], p);
+        for (uint32_t k = 0; k < kTerms; ++k) q[k] = q0[k];
+        for (uint32_t m = 1; m < n; ++m) {
+            const float* qm = quadric(nodes[m], p);
+            for (uint32_t k = 0; k < kTerms; ++k) q[k] += qm[k];
+        }
         const double vx = v.x, vy = v.y, vz = v.z;
         total += q[0] * vx * vx + 2.0 * q[1] * vx * vy + 2.0 * q[2] * vx * vz + q[3] * vy * vy + 2.0 * q[4] * vy * vz +
                  q[5] * vz * vz + 2.0 * (q[6] * vx + q[7] * vy + q[8] * vz) + q[9];

@@ -25,12 +25,21 @@ public:
     void init(const Asset& asset, const BindGraphMesh& bgm, const Array<Mat4>& palettes, uint32_t node_capacity);
 
     uint32_t poseCount() const noexcept { return pose_count_; }
-    // Quadric of new node `node` = the sum of the merged nodes' quadrics.
-    void addMergedNode(uint32_t node, uint32_t a, uint32_t b, uint32_t c);
-    // Summed quadric of nodes a, b, c over every pose, at the position that `bind_position`
+    // Quadric of new node `node` = the sum of the `n` merged nodes' quadrics.
+    void addMergedNode(uint32_t node, const uint32_t* merged, uint32_t n);
+    // A half-edge collapse: `into` keeps its place and takes `from`'s quadric.
+    void absorb(uint32_t into, uint32_t from);
+    // Summed quadric of the `n` nodes over every pose, at the position that `bind_position`
     // with these influences takes in each pose.
-    double mergeCost(uint32_t a, uint32_t b, uint32_t c, const Vec3& bind_position, const uint16_t* joints,
+    double mergeCost(const uint32_t* nodes, uint32_t n, const Vec3& bind_position, const uint16_t* joints,
                      const float* weights) const noexcept;
+    // Bind-space minimizer of the nodes' summed bind-pose quadric; false when it is ill-conditioned.
+    bool bindOptimum(const uint32_t* nodes, uint32_t n, Vec3* out) const noexcept;
+    // Area around `node` in the bind pose (normalized units: the model's diagonal is 1).
+    float bindArea(uint32_t node) const noexcept {
+        const float* q = quadric(node, 0);
+        return q[0] + q[3] + q[5];  // trace of sum(area * n n^T) = sum(area)
+    }
 
 private:
     static constexpr uint32_t kTerms = 10;  // a11 a12 a13 a22 a23 a33 b1 b2 b3 c

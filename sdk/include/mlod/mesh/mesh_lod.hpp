@@ -34,8 +34,20 @@ enum class CollapseCost : uint32_t {
     PoseQuadric = 1,  // Mohr & Gleicher 2003: quadric error summed over poses sampled from the clips
 };
 
+// The kind of step each record makes (docs/mesh_lod.md, "Step kinds").
+enum class CollapseStep : uint32_t {
+    // Edge collapse: a free vertex onto a neighbour (half-edge: no new vertex; the neighbour
+    // may be locked, a boundary or a seam, and stays in place), or both ends of an edge into
+    // one new Power-Skinned vertex (full-edge) where that is lower error. Removes 2 triangles.
+    // PoseQuadric cost (plus normal and uv terms) picks the edge and the kind.
+    Edge = 0,
+    Triangle = 1,  // the paper's triangle collapse (4.2.3): 3 vertices into one, removes 4
+};
+
 struct MeshLodOptions {
-    CollapseCost cost = CollapseCost::PoseQuadric;  // measured 3-17x lower pose-space error (docs/mesh_lod.md)
+    CollapseStep step = CollapseStep::Edge;  // lower pose-space error per triangle removed (docs/mesh_lod.md)
+    CollapseCost cost = CollapseCost::PoseQuadric;  // measured 3-17x lower pose-space error (docs/mesh_lod.md);
+                                                    // Compactness orders triangle steps only
     EligibilityRule eligibility = EligibilityRule::BlendZoneLock;  // chosen by measurement (docs/mesh_lod.md)
     float tau = 0.5f;                       // eligibility threshold factor, > 0 (0.5: measured, docs/mesh_lod.md)
     uint32_t max_influences = 4;            // K for new vertices, 1..kMaxInfluences
@@ -45,18 +57,24 @@ struct MeshLodOptions {
     uint32_t pose_samples = 8;              // poses sampled over all clips (bind pose added), <= 4096: the
                                             // PoseQuadric cost (>= 1 there) and the levels' measured error
     uint32_t max_records = 0;               // stop after this many collapses; 0 = until none is possible
+    // Stop at this many triangles. 0: max(64, source / 64), the reach a dense character
+    // needs; below it the pose error of a level grows faster than its triangles fall (and a
+    // closed mesh ends as a tetrahedron). 1: as far as a manifold, crack-free mesh allows.
+    uint32_t min_triangles = 0;
 };
 
 constexpr uint32_t kNoRecord = 0xFFFFFFFFu;
 
-// One triangle collapse (t = (a, b, c) merged into the new vertex, one wedge per chart).
+// One step: a triangle collapse (t = (a, b, c) merged into the new vertex, one wedge per
+// chart), a full-edge collapse (both ends into the new vertex) or a half-edge collapse (one
+// end onto the other: vertex_count 0, the added triangles use the kept end's vertices).
 struct CollapseRecord {
     uint32_t vertex_first = 0;    // the new vertex's wedges: vertex ids [vertex_first, vertex_first + vertex_count)
     uint32_t vertex_count = 0;
     uint32_t removed_first = 0;   // into MeshLod::removed_triangles
     uint32_t removed_count = 0;   // t, its edge neighbours, and every patch triangle rebuilt around v
     uint32_t added_first = 0;     // triangle id of the first added triangle
-    uint32_t added_count = 0;     // removed_count - added_count == 4 (interior collapse)
+    uint32_t added_count = 0;     // removed_count - added_count: 4 (triangle step), 2 (edge step)
     uint32_t parents_first = 0;   // into MeshLod::dependencies: records that created a removed triangle
     uint32_t parents_count = 0;
     uint32_t children_first = 0;  // into MeshLod::dependencies: records that remove an added triangle
@@ -89,8 +107,8 @@ struct MeshLodStats {
 struct MeshLod {
     explicit MeshLod(MemoryResource* r = std::pmr::get_default_resource())
         : vertices(r), welded_of_vertex(r), triangles(r), triangle_material(r), materials(r), records(r),
-          removed_triangles(r), dependencies(r), bounds(r), node_successor(r), node_merge_record(r),
-          pose_palettes(r) {}
+          removed_triangles(r), dependencies(r), bounds(r), triangles_at_level(r), node_successor(r),
+          node_merge_record(r), pose_palettes(r) {}
     MeshLod(const MeshLod&) = delete;
     MeshLod& operator=(const MeshLod&) = delete;
     MeshLod(MeshLod&&) = default;
@@ -104,6 +122,7 @@ struct MeshLod {
     Array<uint32_t> removed_triangles;
     Array<uint32_t> dependencies;
     Array<RecordBounds> bounds;        // per record
+    Array<uint32_t> triangles_at_level; // recordCount() + 1 entries: triangles of each progressive level
     // Per welded node (welded_of_vertex ids): the node it was merged into and the record that
     // merged it (kNoRecord for both when no record does). Record ids grow along a chain, so a
     // source vertex's node at progressive level L is found by following successors while
