@@ -153,9 +153,17 @@ std::vector<Row>& rows() {
     return all;
 }
 
-void BM_MeshBuild(benchmark::State& state, const Asset* asset, CollapseCost cost) {
+// The modes measured: the default (edge step) and the paper's (triangle step, compactness order).
+MeshLodOptions modeOptions(bool paper, CollapseCost cost = CollapseCost::Compactness) {
     MeshLodOptions o;
-    o.cost = cost;
+    if (paper) {
+        o.step = CollapseStep::Triangle;
+        o.cost = cost;
+    }
+    return o;
+}
+
+void BM_MeshBuild(benchmark::State& state, const Asset* asset, MeshLodOptions o) {
     uint32_t final_triangles = 0, records = 0;
     MeshLodMemory mem;
     for (auto _ : state) {
@@ -175,10 +183,9 @@ void BM_MeshBuild(benchmark::State& state, const Asset* asset, CollapseCost cost
 }
 
 #if MLOD_HAVE_MESHOPTIMIZER
-void BM_MeshoptSimplify(benchmark::State& state, const Asset* asset) {
-    MeshLod lod;  // the final triangle count to match: BM_MeshBuild's (the paper's compactness order)
-    MeshLodOptions o;
-    o.cost = CollapseCost::Compactness;
+// To the final triangle count of the build with options `o` (the same run's BM_MeshBuild row).
+void BM_MeshoptSimplify(benchmark::State& state, const Asset* asset, MeshLodOptions o) {
+    MeshLod lod;
     buildMeshLod(*asset, o, "bench", Logger{}, lod);
     const size_t target = static_cast<size_t>(lod.triangleCountAtLevel(lod.recordCount())) * 3;
     const SkinnedMesh& m = asset->mesh;
@@ -198,8 +205,7 @@ void BM_MeshoptSimplify(benchmark::State& state, const Asset* asset) {
 void BM_MeshApplyUndo10(benchmark::State& state) {
     Asset a;
     test::makeTube(a, 8, static_cast<uint32_t>(state.range(0)));
-    MeshLodOptions o;
-    o.cost = CollapseCost::Compactness;
+    const MeshLodOptions o = modeOptions(state.range(1) != 0);
     MeshLod lod;
     buildMeshLod(a, o, "bench", Logger{}, lod);
     MeshLodState s;
@@ -215,19 +221,30 @@ void BM_MeshApplyUndo10(benchmark::State& state) {
     state.counters["tris"] = a.mesh.triangleCount();
     state.counters["records"] = lod.recordCount();
 }
-BENCHMARK(BM_MeshApplyUndo10)->Arg(1000)->Arg(10000)->Arg(100000)->Unit(benchmark::kNanosecond);
+// Second argument: 0 the default edge step, 1 the paper's triangle step.
+BENCHMARK(BM_MeshApplyUndo10)
+    ->ArgsProduct({{1000, 10000, 100000}, {0, 1}})
+    ->Unit(benchmark::kNanosecond);
 
 [[maybe_unused]] const int kRegistered = [] {
     for (const Row& r : rows()) {
         const Asset* a = r.asset.get();
-        benchmark::RegisterBenchmark(("BM_MeshBuild/" + r.name).c_str(), BM_MeshBuild, a, CollapseCost::Compactness)
+        // Default (edge step) and the paper's mode (triangle step, compactness), each beside
+        // meshopt_simplify to the same final triangle count; the triangle step by quadric too.
+        benchmark::RegisterBenchmark(("BM_MeshBuild/" + r.name).c_str(), BM_MeshBuild, a, modeOptions(false))
+            ->Unit(benchmark::kMillisecond);
+        benchmark::RegisterBenchmark(("BM_MeshBuildPaper/" + r.name).c_str(), BM_MeshBuild, a, modeOptions(true))
             ->Unit(benchmark::kMillisecond);
 #if MLOD_HAVE_MESHOPTIMIZER
-        benchmark::RegisterBenchmark(("BM_MeshoptSimplify/" + r.name).c_str(), BM_MeshoptSimplify, a)
+        benchmark::RegisterBenchmark(("BM_MeshoptSimplify/" + r.name).c_str(), BM_MeshoptSimplify, a,
+                                     modeOptions(false))
+            ->Unit(benchmark::kMillisecond);
+        benchmark::RegisterBenchmark(("BM_MeshoptSimplifyPaper/" + r.name).c_str(), BM_MeshoptSimplify, a,
+                                     modeOptions(true))
             ->Unit(benchmark::kMillisecond);
 #endif
-        benchmark::RegisterBenchmark(("BM_MeshBuildQuadric/" + r.name).c_str(), BM_MeshBuild, a,
-                                     CollapseCost::PoseQuadric)
+        benchmark::RegisterBenchmark(("BM_MeshBuildTriangleQuadric/" + r.name).c_str(), BM_MeshBuild, a,
+                                     modeOptions(true, CollapseCost::PoseQuadric))
             ->Unit(benchmark::kMillisecond);
     }
     return 0;
