@@ -17,7 +17,6 @@ Result readMeshLodOptions(const mlod_mesh_lod_desc* in, const char* function, co
         MLOD_READ_FIELD(in, in->struct_size, desc, flags);
         MLOD_READ_FIELD(in, in->struct_size, desc, pose_samples);
         MLOD_READ_FIELD(in, in->struct_size, desc, max_records);
-        MLOD_READ_FIELD(in, in->struct_size, desc, step);
     }
     if (desc.cost > MLOD_MESH_COST_COMPACTNESS)
         return fail(log, Result::InvalidArgument, "%s: %s: cost %u is not an MLOD_MESH_COST_* value", function, context,
@@ -28,14 +27,10 @@ Result readMeshLodOptions(const mlod_mesh_lod_desc* in, const char* function, co
     if ((desc.flags & ~MLOD_MESH_LOCK_SEAMS) != 0u)
         return fail(log, Result::InvalidArgument, "%s: %s: flags 0x%x has unknown bits (MLOD_MESH_LOCK_SEAMS only)",
                     function, context, desc.flags);
-    if (desc.step > MLOD_MESH_STEP_TRIANGLE)
-        return fail(log, Result::InvalidArgument, "%s: %s: step %u is not an MLOD_MESH_STEP_* value", function, context,
-                    desc.step);
     options.cost = desc.cost == MLOD_MESH_COST_COMPACTNESS ? CollapseCost::Compactness : CollapseCost::PoseQuadric;
-    // Compactness measures triangles: it orders the triangle step (MLOD_MESH_STEP_EDGE is 0, the default).
-    options.step = desc.step == MLOD_MESH_STEP_TRIANGLE || options.cost == CollapseCost::Compactness
-                       ? CollapseStep::Triangle
-                       : CollapseStep::Edge;
+    // The pose quadric orders edge steps (the default); compactness, a triangle measure, the
+    // paper's triangle steps.
+    options.step = options.cost == CollapseCost::Compactness ? CollapseStep::Triangle : CollapseStep::Edge;
     options.eligibility = static_cast<EligibilityRule>(desc.eligibility);
     if (desc.tau != 0.0f) options.tau = desc.tau;
     if (desc.max_influences != 0u) options.max_influences = desc.max_influences;

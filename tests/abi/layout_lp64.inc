@@ -110,7 +110,6 @@ CHECK_OFFSET(mlod_mesh_lod_desc, max_records, 36);
 CHECK_OFFSET(mlod_mesh_lod_desc, allocator, 40);
 CHECK_OFFSET(mlod_mesh_lod_desc, logger, 64);
 CHECK_OFFSET(mlod_mesh_lod_desc, shared_level_count, 80);
-CHECK_OFFSET(mlod_mesh_lod_desc, step, 84);
 CHECK_SIZE(mlod_mesh_lod_info, 24);
 CHECK_OFFSET(mlod_mesh_lod_info, struct_size, 0);
 CHECK_OFFSET(mlod_mesh_lod_info, vertex_count, 4);

@@ -144,24 +144,18 @@ void test_mesh_levels(test_state* t) {
     levels_with_cost(t, MLOD_MESH_COST_COMPACTNESS);
 }
 
-/* The step kinds: an edge step removes 2 triangles, a triangle step 4; compactness selects the
- * triangle step by itself; an unknown step is refused. */
+/* The step kinds: the pose quadric (default) orders edge steps, which remove 2 triangles
+ * each; compactness the paper's triangle steps, which remove 4. */
 void test_mesh_steps(test_state* t) {
     mlod_asset* asset = load_plain(t, CESIUM_MAN);
-    const mlod_mesh_step steps[3] = {MLOD_MESH_STEP_EDGE, MLOD_MESH_STEP_TRIANGLE, MLOD_MESH_STEP_EDGE};
-    const mlod_mesh_cost costs[3] = {MLOD_MESH_COST_POSE_QUADRIC, MLOD_MESH_COST_POSE_QUADRIC, MLOD_MESH_COST_COMPACTNESS};
-    const uint32_t per_step[3] = {2, 4, 4};
-    mlod_mesh_lod_desc desc;
+    const mlod_mesh_cost costs[2] = {MLOD_MESH_COST_POSE_QUADRIC, MLOD_MESH_COST_COMPACTNESS};
+    const uint32_t per_step[2] = {2, 4};
     mlod_mesh_lod* lod = NULL;
     mlod_mesh_lod_info info;
     int i;
     if (!asset) return;
-    for (i = 0; i < 3; ++i) {
-        MLOD_INIT(&desc);
-        desc.step = steps[i];
-        desc.cost = costs[i];
-        lod = NULL;
-        CHECK_RESULT(t, mlod_mesh_lod_create(asset, &desc, MLOD_HEADER_VERSION, &lod), MLOD_OK);
+    for (i = 0; i < 2; ++i) {
+        lod = make_lod(t, asset, costs[i], NULL, NULL);
         if (!lod) continue;
         MLOD_INIT(&info);
         CHECK_RESULT(t, mlod_mesh_lod_get_info(lod, &info), MLOD_OK);
@@ -169,11 +163,6 @@ void test_mesh_steps(test_state* t) {
         CHECK(t, info.source_triangle_count - info.min_triangle_count == per_step[i] * info.record_count);
         CHECK_RESULT(t, mlod_mesh_lod_destroy(lod), MLOD_OK);
     }
-    MLOD_INIT(&desc);
-    desc.step = 7;
-    lod = NULL;
-    CHECK_RESULT(t, mlod_mesh_lod_create(asset, &desc, MLOD_HEADER_VERSION, &lod), MLOD_ERROR_INVALID_ARGUMENT);
-    CHECK(t, lod == NULL);
     CHECK_RESULT(t, mlod_asset_destroy(asset), MLOD_OK);
 }
 

@@ -21,7 +21,8 @@ class Outputs(unittest.TestCase):
 
     def test_too_small_array_raises_and_is_untouched(self):
         small = np.full((10, 3), 7.0, dtype=np.float32)
-        with self.assertRaisesRegex(ValueError, r"positions: shape \(10, 3\), expected \(5225, 3\)"):
+        expected = r"positions: shape \(10, 3\), expected \(%d, 3\)" % self.crowd.vertex_buffer_size
+        with self.assertRaisesRegex(ValueError, expected):
             self.crowd.skin(self.id, positions=small)
         self.assertTrue((small == 7.0).all())
 

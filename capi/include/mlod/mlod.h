@@ -749,13 +749,8 @@ typedef struct mlod_mesh_state mlod_mesh_state;
 
 /* What orders the collapses. 0 is the default. */
 typedef uint32_t mlod_mesh_cost;
-#define MLOD_MESH_COST_POSE_QUADRIC 0u /* quadric error summed over poses sampled from the clips (default) */
-#define MLOD_MESH_COST_COMPACTNESS 1u  /* the paper's triangle compactness in the bind pose */
-
-/* The kind of step each record makes (docs/mesh_lod.md, step kinds). 0 is the default. */
-typedef uint32_t mlod_mesh_step;
-#define MLOD_MESH_STEP_EDGE 0u     /* half-edge or full-edge collapse, pose quadric order (default) */
-#define MLOD_MESH_STEP_TRIANGLE 1u /* the paper's triangle collapse (either cost) */
+#define MLOD_MESH_COST_POSE_QUADRIC 0u /* edge collapses by quadric error summed over poses sampled from the clips (default) */
+#define MLOD_MESH_COST_COMPACTNESS 1u  /* the paper's triangle collapses by compactness in the bind pose */
 
 /* Which vertices a collapse may merge (docs/mesh_lod.md, eligibility). 0 is the default. */
 typedef uint32_t mlod_mesh_eligibility;
@@ -780,8 +775,6 @@ typedef struct mlod_mesh_lod_desc {
     mlod_allocator allocator;          /* all zero -> malloc/free; also serves the mesh states */
     mlod_logger logger;                /* all zero -> the asset's logger */
     uint32_t shared_level_count;       /* shared levels (mlod_mesh_lod_get_shared_level), 0..256; 0 -> none */
-    mlod_mesh_step step;               /* appended: MLOD_MESH_STEP_*; 0 -> edge (triangle with
-                                          MLOD_MESH_COST_COMPACTNESS, a triangle measure) */
 } mlod_mesh_lod_desc;
 
 typedef struct mlod_mesh_lod_info {
