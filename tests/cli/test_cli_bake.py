@@ -6,7 +6,7 @@ files at the same triangle counts; the paper's literal rule at tau 1 frees almos
 CesiumMan vertex (with the triangle step, which needs three free vertices: one level) while
 the blend rule reaches every ratio; the same command twice is byte-identical.
 stdout is the one summary line. Bad values (unknown mode or rule, tau <= 0, NaN, inf, text)
-exit 2 with a message naming the option.
+exit 1 with a message naming the option.
 
 usage: test_cli_bake.py MLOD_EXE ASSET_DIR TMP_DIR
 """
