@@ -50,6 +50,7 @@ namespace Mlod
         public const uint HeaderVersion = (VersionMajor << 22) | (VersionMinor << 12) | VersionPatch;
         public const int LayerCount = 3;
         public const uint LodDistance = 0, LodScreenSize = 1; // mlod_lod_metric (MLOD_LOD_*)
+        public const uint SampleNlerp = 0x4, SkinUnitNormals = 0x8; // mlod_context_desc.flags
 
         [UnmanagedFunctionPointer(CallingConvention.Cdecl)]
         public delegate void LogFn(int level, IntPtr message, IntPtr userData);
