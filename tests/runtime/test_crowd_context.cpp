@@ -14,6 +14,7 @@ namespace {
 CrowdContextOptions smallOptions(uint32_t max_characters = 16) {
     CrowdContextOptions o;
     o.max_characters = max_characters;
+    o.metric = LodMetric::Distance;  // these tests check the distance ranges (screen error: test_screen_error.cpp)
     return o;
 }
 

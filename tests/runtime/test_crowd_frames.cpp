@@ -145,6 +145,7 @@ TEST_CASE("crowd incremental mesh mode follows distance and undoes to the source
     const auto& fx = cesiumCrowd();
     CrowdContextOptions o;
     o.max_characters = 3;
+    o.metric = LodMetric::Distance;  // follows the distance ranges
     o.mesh_mode = CrowdMeshMode::Incremental;
     o.max_update_interval = 1;  // every character re-posed (and re-meshed) every frame
     CrowdContext ctx;

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 
+#include "mlod/motion/motion_level_error.hpp"
 #include "mlod/runtime/lod_control.hpp"
 
 namespace mlod {
@@ -37,7 +38,9 @@ void levelVertices(const SharedMeshLevels& shared, uint32_t level, uint32_t vert
 }  // namespace
 
 CharacterType::CharacterType(MemoryResource* r)
-    : bind_clip_(r), skeleton_(r), reduced_(r), motion_(r), motion_map_(r), mesh_(r), shared_(r), streams_(r), stream_merge_(r) {}
+    : bind_clip_(r), skeleton_(r), reduced_(r), motion_(r), motion_map_(r), mesh_(r), shared_(r), streams_(r), stream_merge_(r),
+      errors_{Array<LevelError>(r), Array<LevelError>(r), Array<LevelError>(r)},
+      max_errors_{Array<float>(r), Array<float>(r), Array<float>(r)}, vertex_speed_(r) {}
 
 Result CharacterType::build(const Asset& asset, const CharacterTypeOptions& options, const char* context,
                          const Logger& log) {
@@ -140,7 +143,48 @@ Result CharacterType::build(const Asset& asset, const CharacterTypeOptions& opti
     level_count_[static_cast<uint32_t>(LodLayer::Skeleton)] = skeleton_levels;
     level_count_[static_cast<uint32_t>(LodLayer::Mesh)] = options.mesh_levels;
     level_count_[static_cast<uint32_t>(LodLayer::Motion)] = motion_levels;
+    res = measureLevelErrors(log);
+    if (!ok(res)) return res;
     built_ = true;
+    return Result::Ok;
+}
+
+Result CharacterType::measureLevelErrors(const Logger& log) {
+    MemoryResource* r = reduced_.get_allocator().resource();
+    const Asset& asset = *asset_;
+    const uint32_t clips = clipCount();
+    constexpr uint32_t kS = static_cast<uint32_t>(LodLayer::Skeleton);
+    constexpr uint32_t kM = static_cast<uint32_t>(LodLayer::Mesh);
+    constexpr uint32_t kK = static_cast<uint32_t>(LodLayer::Motion);
+    errors_[kS].assign(static_cast<size_t>(clips) * level_count_[kS], LevelError{});
+    errors_[kK].assign(static_cast<size_t>(clips) * level_count_[kK], LevelError{});
+    errors_[kM].assign(level_count_[kM], LevelError{});
+    vertex_speed_.assign(clips, 0.0f);
+    MotionLevelErrors motion(r);
+    const bool clipless = asset.clips.empty();  // one bind-pose level per layer: nothing to measure
+    for (uint32_t c = 0; c < clips; ++c) {
+        for (uint32_t l = 0; l < level_count_[kS]; ++l)
+            errors_[kS][errorRow(kS, c) + l] =
+                skeleton_.levelError(clipless ? kAllClips : static_cast<int32_t>(c), reducedSkeleton(c, l).level);
+        if (clipless) continue;
+        const Result res = measureMotionLevelErrors(asset, c, motion_[c], RotationBlend::Slerp, log, motion);
+        if (!ok(res)) return res;
+        for (uint32_t l = 0; l < level_count_[kK]; ++l)
+            errors_[kK][errorRow(kK, c) + l] = motion.levels[motion_map_[static_cast<size_t>(c) * level_count_[kK] + l]];
+        vertex_speed_[c] = motion.vertex_speed;
+    }
+    for (uint32_t l = 0; l < level_count_[kM]; ++l) errors_[kM][l] = shared_.levelError(l);
+    for (uint32_t layer = 0; layer < 3; ++layer) {
+        max_errors_[layer].resize(errors_[layer].size());
+        const uint32_t n = level_count_[layer];
+        for (size_t row = 0; row < errors_[layer].size(); row += n) {
+            float running = 0.0f;  // level 0 is full detail: 0 by definition
+            for (uint32_t l = 0; l < n; ++l) {
+                if (l > 0) running = std::max(running, errors_[layer][row + l].max_m);
+                max_errors_[layer][row + l] = running;
+            }
+        }
+    }
     return Result::Ok;
 }
 

@@ -22,7 +22,8 @@ size_t alignUp(size_t n, size_t a) noexcept { return (n + a - 1) / a * a; }
 
 CrowdContext::CrowdContext(MemoryResource* r)
     : resource_(r), types_(r), slots_(r), free_slots_(r), palettes_(r), mesh_states_(r), budget_live_(r),
-      budget_significance_(r), budget_costs_(r), budget_requested_(r), budget_levels_(r), budget_order_(r) {}
+      budget_significance_(r), budget_costs_(r), budget_requested_(r), budget_levels_(r), budget_order_(r),
+      budget_errors_(r), budget_ppu_(r) {}
 
 Result CrowdContext::create(const CharacterType* const* types, uint32_t type_count, const CrowdContextOptions& options,
                             const Logger& log) {
@@ -67,6 +68,10 @@ Result CrowdContext::create(const CharacterType* const* types, uint32_t type_cou
         max_vertices = std::max(max_vertices, types[t]->mesh().vertexCount());
     }
     for (uint32_t l = 0; l < kLodLayerCount; ++l) settings.level_count[l] = max_levels[l];
+    if (options.metric == LodMetric::ScreenError) {
+        const Result res = validateScreenErrorSettings(options.screen_error, log);
+        if (!ok(res)) return res;
+    }
 
     // Per-character arrays in elements: keep every size_t product exact on 32-bit targets too.
     const uint64_t palette_entries = static_cast<uint64_t>(options.max_characters) * max_joints;
@@ -101,6 +106,8 @@ Result CrowdContext::create(const CharacterType* const* types, uint32_t type_cou
     budget_requested_.resize(n);
     budget_levels_.resize(n);
     budget_order_.resize(n);
+    budget_errors_.resize(static_cast<size_t>(n) * max_levels);
+    budget_ppu_.resize(n);
 
     // updateRange: locals + model matrices, aligned inside (skinning reads the palette in place).
     const size_t update = alignUp(sizeof(Transform) * joint_count_, 64) + sizeof(Mat4) * joint_count_;

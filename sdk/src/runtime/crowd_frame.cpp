@@ -72,6 +72,12 @@ Result CrowdContext::beginFrame(const CrowdFrame& frame) noexcept {
         const CharacterType& type = typeOf(s);
         const uint32_t motion_levels = type.levelCount(kMotion);
         s.time = advanceTime(s.time, frame.dt * s.speed, type.clip(s.clip).duration, s.loop != 0);
+        s.stale_time += std::fabs(frame.dt * s.speed);
+        if (s.stale_frames < 255) ++s.stale_frames;
+        if (settings_.metric == LodMetric::ScreenError) {
+            chooseScreenErrorLevels(s, frame);
+            continue;
+        }
         const LodAlphas alphas = computeLodAlphas(settings_, frame.camera, LodCharacter{s.position, s.radius, s.bias});
         for (uint32_t l = 0; l < kLodLayerCount; ++l) {
             const bool driven = (options_.lod_layers >> l) & 1u;
@@ -89,6 +95,7 @@ Result CrowdContext::beginFrame(const CrowdFrame& frame) noexcept {
     }
     mesh_budget_ = frame.budget == CrowdBudget::Triangles || frame.budget == CrowdBudget::SkinnedVertices;
     applyBudget(frame);
+    projectErrors(frame);
     frame_phase_.store(kFrameBegun, std::memory_order_relaxed);
     return Result::Ok;
 }
@@ -128,6 +135,10 @@ void CrowdContext::applyBudget(const CrowdFrame& frame) noexcept {
     if (m == 0) return;
     if (!driven) {  // a layer held at full detail is not demoted; only report whether it fits
         budget_feasible_ = full_cost <= frame.budget_limit;
+        return;
+    }
+    if (settings_.metric == LodMetric::ScreenError) {
+        applyErrorBudget(frame, layer, m);
         return;
     }
     LodBudgetJob job;
@@ -172,7 +183,9 @@ Result CrowdContext::updateRange(uint32_t first, uint32_t count, void* scratch, 
         // Update-rate LoD: re-pose on the character's stagger frame, or at once when its
         // levels or desc changed (so outputs never mix levels).
         const bool relevelled = std::memcmp(s.level, s.posed_level, sizeof(s.level)) != 0;
-        s.updated = s.needs_update || relevelled || (frame_index_ + slot) % s.interval == 0;
+        const bool turn = settings_.metric == LodMetric::ScreenError ? heldPoseExpired(s)
+                                                                      : (frame_index_ + slot) % s.interval == 0;
+        s.updated = s.needs_update || relevelled || turn;
         if (s.updated) updateCharacter(slot, locals, model);
     }
     frame_phase_.store(kFrameUpdated, std::memory_order_relaxed);
@@ -184,6 +197,8 @@ void CrowdContext::updateCharacter(uint32_t slot, Transform* locals, Mat4* model
     std::memcpy(s.posed_level, s.level, sizeof(s.level));
     s.posed_clip = s.clip;
     s.needs_update = 0;
+    s.stale_time = 0.0f;
+    s.stale_frames = 0;
     const CharacterType& type = typeOf(s);
     const ReducedSkeleton& reduced = type.reducedSkeleton(s.clip, s.level[kSkeleton]);
     const MotionKeys& keys = type.motionKeys(s.clip, s.level[kMotion]);
@@ -209,6 +224,8 @@ void CrowdContext::updateCharacter(uint32_t slot, Transform* locals, Mat4* model
     const MeshLod& lod = type.mesh();
     const uint32_t coarsest = shared.record_level[shared.levelCount() - 1];
     uint32_t target = static_cast<uint32_t>(std::lround(static_cast<double>(s.alpha[kMesh]) * coarsest));
+    // ScreenError: the shared level's records are what its measured error covers.
+    if (settings_.metric == LodMetric::ScreenError) target = shared.record_level[mesh_level];
     // Under a mesh budget the character is charged its level's shared count: never finer than that.
     if (mesh_budget_) target = std::max(target, shared.record_level[mesh_level]);
     target = std::min(target, lod.recordCount());

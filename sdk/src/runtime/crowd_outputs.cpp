@@ -1,5 +1,6 @@
 // What a crowd frame hands the host: per-character LoD, palettes, index buffers, CPU
 // Power-Skinned vertices, and crowd-wide totals. Reads only; no allocation.
+#include <algorithm>
 #include <cmath>
 
 #include "mlod/runtime/crowd_context.hpp"
@@ -71,6 +72,7 @@ Result CrowdContext::characterLod(CharacterId id, CharacterLod* out) const noexc
     out->mesh_records = s.mesh_records;
     out->update_interval = s.interval;
     out->updated = s.updated != 0;
+    out->error_px = projectedErrorPx(s);
     return Result::Ok;
 }
 
@@ -160,12 +162,16 @@ CrowdStats CrowdContext::stats() const noexcept {
         st.triangles += s.triangles;
         st.full_triangles += type.mesh().source_triangle_count;
         st.full_vertices += type.mesh().source_vertex_count;
+        const float px = projectedErrorPx(s);
+        st.max_error_px = std::max(st.max_error_px, px);
+        st.mean_error_px += px;  // a sum until the end
         if (!s.updated) continue;  // kept last frame's pose: no joint evaluated, nothing to skin
         ++st.updated;
         st.joints +=
             type.reducedSkeleton(s.posed_clip, s.posed_level[static_cast<uint32_t>(LodLayer::Skeleton)]).kept_count;
         st.vertices += s.vertices;
     }
+    if (st.characters) st.mean_error_px /= static_cast<float>(st.characters);
     st.budget_feasible = budget_feasible_;
     st.budget_demoted = budget_demoted_;
     return st;

@@ -67,7 +67,7 @@ uint32_t lodLevelWithHysteresis(float alpha, uint32_t level_count, float margin,
 
 Result validateLodSettings(const LodControlSettings& settings, const Logger& log) noexcept {
     const bool screen = settings.metric == LodMetric::ScreenSize;
-    if (!screen && settings.metric != LodMetric::Distance) {
+    if (!screen && settings.metric != LodMetric::Distance && settings.metric != LodMetric::ScreenError) {
         return fail(log, Result::InvalidArgument, "lod settings: unknown metric %u",
                     static_cast<unsigned>(settings.metric));
     }
@@ -105,7 +105,7 @@ Result validateLodSettings(const LodControlSettings& settings, const Logger& log
 
 Result validateLodCamera(const LodCamera& camera, LodMetric metric, const Logger& log) noexcept {
     if (!isFinite(camera.eye)) return fail(log, Result::InvalidArgument, "lod camera: eye position is not finite");
-    if (metric != LodMetric::ScreenSize) return Result::Ok;
+    if (metric == LodMetric::Distance) return Result::Ok;
     if (!(camera.vertical_fov > 0.0f && camera.vertical_fov < kPi)) {
         return fail(log, Result::InvalidArgument, "lod camera: vertical_fov %g is outside (0, pi) radians",
                     static_cast<double>(camera.vertical_fov));
@@ -146,6 +146,8 @@ Result updateLodLevels(const LodControlSettings& settings, const LodCamera& came
     if (r == Result::Ok) r = validateLodCamera(camera, settings.metric, log);
     if (r == Result::Ok) r = validateLodCharacters(characters, count, settings.metric, log);
     if (r != Result::Ok) return r;
+    if (settings.metric == LodMetric::ScreenError)
+        return fail(log, Result::InvalidArgument, "lod update: the screen-error metric needs level errors (chooseScreenErrorLevels)");
     if (count > 0 && !states) return fail(log, Result::InvalidArgument, "lod update: states is null with count %zu", count);
     for (size_t i = 0; i < count; ++i) {
         const LodAlphas a = computeLodAlphas(settings, camera, characters[i]);

@@ -5,6 +5,7 @@
 #pragma once
 #include <cstdint>
 
+#include "mlod/core/level_error.hpp"
 #include "mlod/core/log.hpp"
 #include "mlod/core/model.hpp"
 #include "mlod/mesh/mesh_lod.hpp"
@@ -70,6 +71,18 @@ public:
     // Levels per layer, indexed by LodLayer (skeleton, mesh, motion).
     uint32_t levelCount(uint32_t layer) const noexcept { return level_count_[layer]; }
 
+    // Measured error of controller level `level` of `layer` (LevelError: skinned displacement
+    // against full detail over the clip; the mesh's is the same for every clip), and the
+    // controller's view of it: max_m made non-decreasing along the levels (levelMaxErrors).
+    LevelError levelError(uint32_t layer, uint32_t clip, uint32_t level) const noexcept {
+        return errors_[layer][errorRow(layer, clip) + level];
+    }
+    const float* levelMaxErrors(uint32_t layer, uint32_t clip) const noexcept {
+        return max_errors_[layer].data() + errorRow(layer, clip);
+    }
+    // Largest skinned vertex speed of `clip` at full detail (scene units per second of clip time).
+    float vertexSpeed(uint32_t clip) const noexcept { return vertex_speed_[clip]; }
+
 private:
     const Asset* asset_ = nullptr;
     CharacterTypeOptions options_;
@@ -83,7 +96,15 @@ private:
     Array<SkinningStream> streams_;   // [merge * mesh_levels + mesh level]; merge 0 = no joint removed
     Array<uint32_t> stream_merge_;    // clip-major: skeleton level -> its distinct joint merge
     uint32_t level_count_[3] = {1, 1, 1};
+    Array<LevelError> errors_[3];  // per layer: [clip * levels + level] (mesh: [level])
+    Array<float> max_errors_[3];   // the same rows, max_m non-decreasing
+    Array<float> vertex_speed_;    // per clip
     bool built_ = false;
+
+    size_t errorRow(uint32_t layer, uint32_t clip) const noexcept {
+        return layer == 1 ? 0 : static_cast<size_t>(clip) * level_count_[layer];
+    }
+    Result measureLevelErrors(const Logger& log);
 };
 
 }  // namespace mlod

@@ -23,6 +23,7 @@
 #include "mlod/mesh/mesh_lod_state.hpp"
 #include "mlod/motion/motion_sampler.hpp"
 #include "mlod/runtime/lod_control.hpp"
+#include "mlod/runtime/screen_error.hpp"
 #include "mlod/simd/skinning_kernels.hpp"
 
 namespace mlod {
@@ -51,7 +52,11 @@ constexpr uint32_t kLodLayerMaskAll = 7u;  // bit (1 << LodLayer): the controlle
 struct CrowdContextOptions {
     uint32_t max_characters = 1024;
     CrowdMeshMode mesh_mode = CrowdMeshMode::SharedLevels;
-    LodMetric metric = LodMetric::Distance;
+    // ScreenError (the default): each character's levels keep the sum of the layers' measured
+    // errors and of update-rate staleness, projected at its distance, within
+    // screen_error.pixel_tolerance (docs/lod_control.md). Distance and ScreenSize use the ranges.
+    LodMetric metric = LodMetric::ScreenError;
+    ScreenErrorSettings screen_error;
     // [near, far] per layer (skeleton, mesh, motion), in scene units or pixels (ScreenSize).
     LodRange range[kLodLayerCount] = {{5.0f, 60.0f}, {5.0f, 80.0f}, {10.0f, 100.0f}};
     float hysteresis = 0.02f;            // alpha margin; margin * levels < 0.5
@@ -64,7 +69,9 @@ struct CrowdContextOptions {
     // Update-rate LoD (beyond the paper, as engines' animation budgets do): a character at
     // motion level l is re-posed every 1 + l * (max - 1) / (levels - 1) frames (rounded),
     // staggered by slot; in between it keeps its palette and mesh, and its time still
-    // advances. 1 re-poses every character every frame.
+    // advances. 1 re-poses every character every frame. ScreenError: a character is re-posed
+    // once its held pose could drift (clip vertex speed x clip time held) past what its
+    // tolerance leaves, and at least every max_update_interval frames.
     uint32_t max_update_interval = 4;
 };
 
@@ -99,6 +106,7 @@ struct CharacterLod {
     uint32_t mesh_records = 0; // collapses applied
     uint32_t update_interval = 1;  // frames between re-posings (update-rate LoD)
     bool updated = false;      // re-posed by the last updateRange: skin it again (else its last output holds)
+    float error_px = 0.0f;     // projected error of what it shows (levels' errors + staleness), pixels
 };
 
 // Work of the last frame against full detail (every character re-posed with every joint and
@@ -112,6 +120,11 @@ struct CrowdStats {
     uint64_t vertices = 0, full_vertices = 0;
     bool budget_feasible = true;  // false: even the coarsest levels exceed the budget
     uint32_t budget_demoted = 0;  // characters the budget made coarser than their distance asks
+    // Projected error of what each character shows (the sum of its posed levels' measured
+    // errors plus the drift bound of a held pose, at the nearest point of its bounding sphere
+    // with the frame's camera), over the live characters; every metric reports it.
+    float max_error_px = 0.0f;
+    float mean_error_px = 0.0f;
 };
 
 class CrowdContext {
@@ -204,6 +217,10 @@ public:
         uint32_t mesh_records = 0;               // Incremental: target progressive level
         uint32_t triangles = 0;
         uint32_t vertices = 0;
+        float pixels_per_unit = 0.0f;            // this frame's projection at the character (screen_error.hpp)
+        float stale_time = 0.0f;                 // clip time played since the last posing, seconds
+        float stale_allowance = 0.0f;            // ScreenError: drift the tolerance leaves, scene units
+        uint8_t stale_frames = 0;                // frames since the last posing (saturates)
     };
 
 private:
@@ -214,6 +231,13 @@ private:
     // The frame's order (docs/crowd.md, "Frame order"), checked in this one place.
     enum class FrameCall : uint8_t { Begin, Update };
     Result checkFrameOrder(FrameCall call) const noexcept;
+    // crowd_screen_error.cpp: the ScreenError levels of one character, the error budget, the
+    // projection every metric reports, and the re-posing rule of held poses.
+    void chooseScreenErrorLevels(Slot& s, const CrowdFrame& frame) noexcept;
+    void applyErrorBudget(const CrowdFrame& frame, uint32_t layer, uint32_t live) noexcept;
+    void projectErrors(const CrowdFrame& frame) noexcept;
+    bool heldPoseExpired(const Slot& s) const noexcept;
+    float projectedErrorPx(const Slot& s) const noexcept;
     void updateCharacter(uint32_t slot, Transform* locals, Mat4* model) noexcept;
     template <typename Index>
     Result writeIndicesOf(CharacterId id, Index* out, size_t capacity, size_t* out_written) const noexcept;
@@ -247,6 +271,8 @@ private:
     Array<uint8_t> budget_requested_;
     Array<uint8_t> budget_levels_;
     Array<uint32_t> budget_order_;
+    Array<float> budget_errors_;  // ScreenError budget: per character, its levels' max errors
+    Array<float> budget_ppu_;
     bool budget_feasible_ = true;
     bool mesh_budget_ = false;  // this frame's budget charges triangles or skinned vertices
     uint32_t budget_demoted_ = 0;

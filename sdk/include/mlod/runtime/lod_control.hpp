@@ -24,6 +24,10 @@ constexpr float kMaxLodBias = 16.0f;
 enum class LodMetric : uint32_t {
     Distance = 0,    // ranges in scene units: near < far, alpha grows with distance
     ScreenSize = 1,  // ranges in pixels of projected height: near > far (large = full detail)
+    // Measured level errors projected at the character's distance within a pixel tolerance
+    // (screen_error.hpp; needs the levels' errors, so the crowd context runs it, not
+    // updateLodLevels). Ranges are read as Distance ranges, for the reported alphas only.
+    ScreenError = 2,
 };
 
 // One layer's interpolation range: [d_near, d_far] (Distance) or [h_near, h_far] (ScreenSize).
@@ -42,8 +46,8 @@ struct LodControlSettings {
 
 struct LodCamera {
     Vec3 eye{0.0f};
-    float vertical_fov = 1.0f;        // radians, in (0, pi); read in ScreenSize mode only
-    float viewport_height = 1080.0f;  // pixels, > 0; read in ScreenSize mode only
+    float vertical_fov = 1.0f;        // radians, in (0, pi); read in ScreenSize and ScreenError modes
+    float viewport_height = 1080.0f;  // pixels, > 0; read in ScreenSize and ScreenError modes
 };
 
 struct LodCharacter {
@@ -87,13 +91,14 @@ uint32_t lodLevelWithHysteresis(float alpha, uint32_t level_count, float margin,
 // ---- Validation (Result::InvalidArgument with a logger message naming the argument) ----
 
 Result validateLodSettings(const LodControlSettings& settings, const Logger& log) noexcept;
-// The eye always; fov and viewport height when `metric` is ScreenSize.
+// The eye always; fov and viewport height unless `metric` is Distance.
 Result validateLodCamera(const LodCamera& camera, LodMetric metric, const Logger& log) noexcept;
 Result validateLodCharacters(const LodCharacter* characters, size_t count, LodMetric metric,
                              const Logger& log) noexcept;
 
 // One frame for a crowd: validates everything, then writes states[i] (the new levels) and,
-// if out_alphas is not null, out_alphas[i]. On failure nothing is written.
+// if out_alphas is not null, out_alphas[i]. On failure nothing is written. ScreenError is
+// refused (InvalidArgument): it needs level errors, see chooseScreenErrorLevels.
 Result updateLodLevels(const LodControlSettings& settings, const LodCamera& camera,
                        const LodCharacter* characters, size_t count, LodState* states,
                        LodAlphas* out_alphas, const Logger& log) noexcept;

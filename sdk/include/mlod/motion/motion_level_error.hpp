@@ -1,0 +1,27 @@
+// The motion layer's LevelError (core/level_error_sampling.hpp): every materialized level of
+// a clip's motion LoD, on the full skeleton, skinned against level 0 (the full clip) at the
+// clip's keys and midpoints. Also the clip's largest vertex speed, which bounds what a pose
+// held by update-rate LoD drifts from the clip per second.
+#pragma once
+#include <cstdint>
+
+#include "mlod/core/level_error.hpp"
+#include "mlod/core/model.hpp"
+#include "mlod/motion/motion_level.hpp"
+#include "mlod/motion/motion_sampler.hpp"
+
+namespace mlod {
+
+struct MotionLevelErrors {
+    explicit MotionLevelErrors(MemoryResource* r = std::pmr::get_default_resource()) : levels(r) {}
+    Array<LevelError> levels;  // one per lod.levels entry; levels[0] is zero
+    float vertex_speed = 0.0f; // units per second of clip time, full detail
+};
+
+// `lod` must have been built from asset.clips[clip]. Sampled clamped (no wrap), rotations as
+// `rotation`. InvalidArgument (logged) when the asset has no mesh, the clip index is out of
+// range or the lod is not the clip's. Allocates scratch (two posed copies of the mesh).
+Result measureMotionLevelErrors(const Asset& asset, uint32_t clip, const ClipMotionLod& lod, RotationBlend rotation,
+                                const Logger& log, MotionLevelErrors& out);
+
+}  // namespace mlod

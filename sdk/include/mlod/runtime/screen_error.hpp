@@ -1,0 +1,81 @@
+// Screen-space error controller (LodMetric::ScreenError; docs/lod_control.md): per character,
+// per layer, the coarsest level whose measured error (LevelError::max_m, built once per
+// level) projected at the character's distance stays within a pixel tolerance, with the
+// three layers and update-rate staleness sharing one tolerance so that their sum stays
+// within it. Pure functions on caller-owned memory: no allocation, no state.
+#pragma once
+#include <cstdint>
+
+#include "mlod/runtime/lod_control.hpp"
+
+namespace mlod {
+
+constexpr float kDefaultPixelTolerance = 1.0f;
+constexpr float kMaxPixelTolerance = 1.0e4f;
+// Consumers of one tolerance, in the order they take their share.
+constexpr uint32_t kErrorConsumerCount = 4;  // skeleton, mesh, motion (LodLayer order), then staleness
+constexpr uint32_t kStaleness = 3;
+
+struct ScreenErrorSettings {
+    float pixel_tolerance = kDefaultPixelTolerance;  // > 0: the sum's bound, in pixels
+    // Relative weights of the split (skeleton, mesh, motion, staleness), each >= 0, not all 0:
+    // each consumer in turn gets weight / (sum of its and the later weights) of what the
+    // earlier ones left unused. Equal by default: no layer is known to matter more.
+    float share[kErrorConsumerCount] = {1.0f, 1.0f, 1.0f, 1.0f};
+    // Hysteresis: a layer only turns coarser when the new level uses at most (1 - margin) of
+    // its allowance; it turns finer as soon as its level exceeds the allowance. In [0, 1).
+    float margin = 0.1f;
+};
+
+// Model-space error (scene units) that projects to `pixels` at `distance` from the eye:
+// pixels * 2 tan(fov / 2) * distance / viewport_height (the pinhole camera's pixel footprint).
+float unitsForPixels(float pixels, float distance, const LodCamera& camera) noexcept;
+// The inverse: pixels covered by `units` at `distance` (0 when units is 0; distance > 0).
+float pixelsForUnits(float units, float distance, const LodCamera& camera) noexcept;
+// The distance the controller projects a character's error at: the nearest point of its
+// bounding sphere, max(0, d * 2^bias - radius) (a vertex there shows the error largest).
+float errorDistance(float distance, float radius, float bias) noexcept;
+
+// Coarsest level in [0, count) with errors[level] <= allowed, errors non-decreasing (0 when
+// none is; errors[0] is 0). Binary search: at most 8 steps for 255 levels.
+uint32_t coarsestLevelWithin(const float* errors, uint32_t count, float allowed) noexcept;
+// With hysteresis around `previous` (kLodLevelUnset or out of range: none), see margin above.
+uint32_t screenErrorLevel(const float* errors, uint32_t count, float allowed, float margin, uint8_t previous) noexcept;
+
+// One character's choice across the layers.
+struct ScreenErrorLayers {
+    const float* errors[kLodLayerCount] = {};  // per layer: non-decreasing max errors per level
+    uint32_t count[kLodLayerCount] = {1, 1, 1};
+};
+struct ScreenErrorChoice {
+    uint8_t level[kLodLayerCount] = {};
+    float error = 0.0f;      // sum of the chosen levels' errors, scene units
+    float staleness = 0.0f;  // what update-rate LoD may still add, scene units (>= 0)
+};
+// `allowed` = unitsForPixels(tolerance, errorDistance(...)). Layers outside `layer_mask`
+// stay at level 0 and leave their share to the later consumers. error + staleness <= allowed.
+ScreenErrorChoice chooseScreenErrorLevels(const ScreenErrorSettings& settings, const ScreenErrorLayers& layers,
+                                          float allowed, uint32_t layer_mask, const LodState& previous) noexcept;
+
+Result validateScreenErrorSettings(const ScreenErrorSettings& settings, const Logger& log) noexcept;
+
+// ---- Budget in screen-error mode (lod_error_budget.cpp) ----
+// Demotes characters from their requested levels until the total cost fits `budget`, always
+// taking the demotion step that adds the least projected error per unit of cost saved
+// (ties: the larger saving first, then the lower index). Costs non-increasing and errors
+// non-decreasing along each row. O((n + steps) log n), deterministic, no allocation.
+struct ErrorBudgetJob {
+    const float* pixels_per_unit = nullptr;     // n values >= 0: how much a unit of error shows
+    const float* level_errors = nullptr;        // n * level_count, row i = character i
+    const uint32_t* level_costs = nullptr;      // n * level_count
+    const uint8_t* requested_levels = nullptr;  // n levels
+    uint32_t character_count = 0;
+    uint32_t level_count = 0;  // 1..255
+    uint64_t budget = 0;
+    uint32_t* scratch = nullptr;  // n entries (the heap)
+    uint8_t* out_levels = nullptr;
+};
+// Same report and failure rules as allocateLodBudget (infeasible: all coarsest, InvalidArgument).
+Result allocateErrorBudget(const ErrorBudgetJob& job, const Logger& log, LodBudgetReport* out_report) noexcept;
+
+}  // namespace mlod

@@ -1,0 +1,111 @@
+// The crowd context's screen-error control (LodMetric::ScreenError, docs/lod_control.md):
+// per character the levels that keep its projected error within the tolerance, the budget
+// that trades error for cost, the projection every metric reports in its stats, and when a
+// held pose (update-rate LoD) must be re-posed. Called from beginFrame / updateRange; no
+// allocation.
+#include <algorithm>
+#include <cmath>
+
+#include "mlod/runtime/crowd_context.hpp"
+
+namespace mlod {
+
+namespace {
+
+// Projections are taken no nearer than this (scene units): a camera inside a character's
+// bounding sphere still gets a finite pixel scale for its stats.
+constexpr float kMinErrorDistance = 1e-3f;
+
+bool cameraProjects(const LodCamera& c) noexcept {
+    return c.vertical_fov > 0.0f && c.vertical_fov < 3.14159265f && c.viewport_height > 0.0f &&
+           std::isfinite(c.viewport_height);
+}
+
+}  // namespace
+
+void CrowdContext::chooseScreenErrorLevels(Slot& s, const CrowdFrame& frame) noexcept {
+    const float d = errorDistance(glm::length(s.position - frame.camera.eye), s.radius, s.bias);
+    const float allowed = unitsForPixels(options_.screen_error.pixel_tolerance, d, frame.camera);
+    ScreenErrorLayers layers;
+    for (uint32_t l = 0; l < kLodLayerCount; ++l) {
+        layers.errors[l] = typeOf(s).levelMaxErrors(l, s.clip);
+        layers.count[l] = typeOf(s).levelCount(l);
+    }
+    const ScreenErrorChoice c =
+        mlod::chooseScreenErrorLevels(options_.screen_error, layers, allowed, options_.lod_layers, s.hysteresis);
+    for (uint32_t l = 0; l < kLodLayerCount; ++l) {
+        const uint32_t n = typeOf(s).levelCount(l);
+        s.hysteresis.level[l] = c.level[l];
+        s.level[l] = c.level[l];
+        s.alpha[l] = n > 1 ? static_cast<float>(c.level[l]) / static_cast<float>(n - 1) : 0.0f;
+    }
+    s.stale_allowance = c.staleness;
+    s.pixels_per_unit = pixelsForUnits(1.0f, std::max(d, kMinErrorDistance), frame.camera);
+    // The interval this drift allowance gives at this frame's step (reported; the re-posing
+    // rule itself is heldPoseExpired).
+    const uint32_t max_interval = std::max(1u, std::min(options_.max_update_interval, 255u));
+    const double step = static_cast<double>(typeOf(s).vertexSpeed(s.clip)) * std::fabs(frame.dt * s.speed);
+    const double frames = step > 0.0 ? 1.0 + std::floor(static_cast<double>(c.staleness) / step) : max_interval;
+    s.interval = static_cast<uint8_t>(std::min<double>(frames, max_interval));
+}
+
+void CrowdContext::applyErrorBudget(const CrowdFrame& frame, uint32_t layer, uint32_t live) noexcept {
+    const uint32_t levels = settings_.level_count[layer];
+    for (uint32_t i = 0; i < live; ++i) {
+        const Slot& s = slots_[budget_live_[i]];
+        // The most levels of any type: a shorter row repeats its last error (as its costs repeat).
+        const uint32_t own = typeOf(s).levelCount(layer);
+        const float* errors = typeOf(s).levelMaxErrors(layer, s.clip);
+        float* row = &budget_errors_[static_cast<size_t>(i) * levels];
+        for (uint32_t l = 0; l < levels; ++l) row[l] = errors[l < own ? l : own - 1];
+        budget_ppu_[i] = std::isfinite(s.pixels_per_unit) ? s.pixels_per_unit : 0.0f;
+    }
+    ErrorBudgetJob job;
+    job.pixels_per_unit = budget_ppu_.data();
+    job.level_errors = budget_errors_.data();
+    job.level_costs = budget_costs_.data();
+    job.requested_levels = budget_requested_.data();
+    job.character_count = live;
+    job.level_count = levels;
+    job.budget = frame.budget_limit;
+    job.scratch = budget_order_.data();
+    job.out_levels = budget_levels_.data();
+    LodBudgetReport report;
+    const Result res = allocateErrorBudget(job, Logger{}, &report);
+    if (!ok(res) && report.feasible) {
+        logf(log_, LogLevel::Warning, "crowd frame: budget not applied (allocator refused the job)");
+        return;
+    }
+    budget_feasible_ = report.feasible;
+    budget_demoted_ = report.demoted_count;
+    for (uint32_t i = 0; i < live; ++i) {
+        Slot& s = slots_[budget_live_[i]];
+        const float* errors = typeOf(s).levelMaxErrors(layer, s.clip);
+        const uint32_t level = std::min<uint32_t>(budget_levels_[i], typeOf(s).levelCount(layer) - 1);
+        const float added = errors[level] - errors[s.level[layer]];
+        s.stale_allowance = std::max(0.0f, s.stale_allowance - added);  // the demotion eats the drift first
+        s.level[layer] = static_cast<uint8_t>(level);
+    }
+}
+
+void CrowdContext::projectErrors(const CrowdFrame& frame) noexcept {
+    const bool projects = cameraProjects(frame.camera);
+    for (Slot& s : slots_) {
+        if (!s.alive) continue;
+        const float d = errorDistance(glm::length(s.position - frame.camera.eye), s.radius, s.bias);
+        s.pixels_per_unit = projects ? pixelsForUnits(1.0f, std::max(d, kMinErrorDistance), frame.camera) : 0.0f;
+    }
+}
+
+bool CrowdContext::heldPoseExpired(const Slot& s) const noexcept {
+    if (s.stale_frames >= std::max(1u, std::min(options_.max_update_interval, 255u))) return true;
+    return typeOf(s).vertexSpeed(s.posed_clip) * s.stale_time > s.stale_allowance;
+}
+
+float CrowdContext::projectedErrorPx(const Slot& s) const noexcept {
+    float units = typeOf(s).vertexSpeed(s.posed_clip) * s.stale_time;
+    for (uint32_t l = 0; l < kLodLayerCount; ++l) units += typeOf(s).levelMaxErrors(l, s.posed_clip)[s.posed_level[l]];
+    return units > 0.0f ? units * s.pixels_per_unit : 0.0f;
+}
+
+}  // namespace mlod
