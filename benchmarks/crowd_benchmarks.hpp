@@ -9,6 +9,10 @@
 //        each layer's own gain against BM_Crowd/full/1000.
 //   BM_CrowdPose/<full|lod|skeleton|motion>/1000  the GPU-skinning host's frame: the same
 //        without CPU skinning (motion, reduced skeleton, palette, mesh level only).
+//   BM_CrowdError/<full|distance|0.5px|1px|2px|4px>/1000 and BM_CrowdErrorPose/...: the
+//        screen-error metric at each pixel tolerance beside the distance metric (BM_Crowd's
+//        frame, and its GPU-skinning variant); max_px is the largest error of a sampled frame
+//        measured independently (crowd_error_measure.hpp), ctrl_max_px the controller's own.
 #pragma once
 #include <benchmark/benchmark.h>
 
@@ -20,6 +24,7 @@
 #include <vector>
 
 #include "mlod/io/import.hpp"
+#include "crowd_error_measure.hpp"
 #include "mlod/runtime/crowd_context.hpp"
 #include "support/test_support.hpp"
 
@@ -93,11 +98,16 @@ struct CrowdRun {
     std::vector<CharacterId> ids;
     CrowdFrame frame;
 
+    CrowdContextOptions options;
+
     // Characters take the types in turn.
-    bool setUp(const std::vector<const CharacterType*>& types, uint32_t count, uint32_t layers) {
-        CrowdContextOptions o;
+    bool setUp(const std::vector<const CharacterType*>& types, uint32_t count, uint32_t layers,
+               LodMetric metric = LodMetric::ScreenError, float tolerance_px = kDefaultPixelTolerance) {
+        CrowdContextOptions& o = options;
         o.max_characters = count;
         o.lod_layers = layers;
+        o.metric = metric;
+        o.screen_error.pixel_tolerance = tolerance_px;
         if (types.empty() || !ok(ctx.create(types.data(), static_cast<uint32_t>(types.size()), o, Logger{})))
             return false;
         ids.resize(count);
@@ -137,12 +147,13 @@ struct CrowdRun {
 };
 
 inline void crowdFrames(benchmark::State& state, uint32_t count, uint32_t layers, uint32_t threads, bool skin = true,
-                        bool mixed = false) {
+                        bool mixed = false, LodMetric metric = LodMetric::ScreenError,
+                        float tolerance_px = kDefaultPixelTolerance, bool measure = false) {
     CharacterTypeFixture* fx = crowdAsset();
     auto run = std::make_unique<CrowdRun>();
     const std::vector<const CharacterType*> types =
         mixed ? mixedTypes() : (fx->ok ? std::vector<const CharacterType*>{&fx->crowd} : std::vector<const CharacterType*>{});
-    if (!run->setUp(types, count, layers)) {
+    if (!run->setUp(types, count, layers, metric, tolerance_px)) {
         state.SkipWithError(mixed ? "mixed crowd set-up failed" : "CesiumMan crowd set-up failed");
         return;
     }
@@ -166,6 +177,10 @@ inline void crowdFrames(benchmark::State& state, uint32_t count, uint32_t layers
     state.counters["verts%"] = 100.0 * static_cast<double>(st.vertices) / static_cast<double>(st.full_vertices);
     state.counters["chars/s"] =
         benchmark::Counter(static_cast<double>(count) * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+    if (measure) {
+        state.counters["ctrl_max_px"] = st.max_error_px;
+        state.counters["max_px"] = measureShownErrorPx(run->ctx, run->ids, run->frame, run->options);
+    }
 }
 
 inline void registerCrowdBenchmarks() {
@@ -200,6 +215,25 @@ inline void registerCrowdBenchmarks() {
                                      [l](benchmark::State& s) { crowdFrames(s, 1000, 1u << l, 1); })
             ->Unit(benchmark::kMillisecond)
             ->UseRealTime();
+    struct ErrorMode {
+        const char* name;
+        uint32_t layers;
+        LodMetric metric;
+        float tolerance;
+    };
+    const ErrorMode error_modes[] = {{"full", 0u, LodMetric::ScreenError, 1.0f},
+                                     {"distance", kLodLayerMaskAll, LodMetric::Distance, 1.0f},
+                                     {"0.5px", kLodLayerMaskAll, LodMetric::ScreenError, 0.5f},
+                                     {"1px", kLodLayerMaskAll, LodMetric::ScreenError, 1.0f},
+                                     {"2px", kLodLayerMaskAll, LodMetric::ScreenError, 2.0f},
+                                     {"4px", kLodLayerMaskAll, LodMetric::ScreenError, 4.0f}};
+    for (const bool skin : {true, false})
+        for (const ErrorMode& m : error_modes)
+            benchmark::RegisterBenchmark(
+                (std::string(skin ? "BM_CrowdError/" : "BM_CrowdErrorPose/") + m.name + "/1000").c_str(),
+                [m, skin](benchmark::State& s) { crowdFrames(s, 1000, m.layers, 1, skin, false, m.metric, m.tolerance, skin); })
+                ->Unit(benchmark::kMillisecond)
+                ->UseRealTime();
     const std::pair<const char*, uint32_t> pose_modes[] = {
         {"full", 0u}, {"lod", kLodLayerMaskAll}, {"skeleton", 1u << 0}, {"motion", 1u << 2}};
     for (const auto& [name, layers] : pose_modes)

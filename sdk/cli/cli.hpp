@@ -80,5 +80,6 @@ int runSkeleton(const Args& args);
 int runEval(const Args& args);
 int runBake(const Args& args);
 int runMotion(const Args& args);
+int runLod(const Args& args);
 
 }  // namespace mlod::cli

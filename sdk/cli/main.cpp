@@ -25,6 +25,10 @@ const CommandSpec kCommands[] = {
      mlod::cli::runBake},
     {"motion", "motion FILE [--clip NAME] [--cost pair|deviation|model] [--unit U] [--json]  motion LoD: keys and error per level",
      {{"--clip", kValue}, {"--cost", kValue}, {"--json", kFlag}, kUnitOption}, mlod::cli::runMotion},
+    {"lod", "lod FILE [--clip NAME] [--json] [--fov DEG] [--height PX] [--tolerance PX] [--radius R] [--unit U]  every layer's levels, their errors, the distance each is used from",
+     {{"--clip", kValue}, {"--fov", kValue}, {"--height", kValue}, {"--tolerance", kValue}, {"--radius", kValue},
+      {"--json", kFlag}, kUnitOption},
+     mlod::cli::runLod},
 };
 
 void usage(std::FILE* to) {

@@ -662,6 +662,11 @@ typedef struct mlod_motion_level_info {
     uint32_t struct_size; /* MLOD_INIT; minimal prefix: through key_count */
     uint32_t key_count;   /* keys of this level (level 0: the clip's) */
     uint32_t tree_level;  /* keys removed from the clip to get here */
+    /* Measured against level 0 on the full skeleton at the clip's keys and midpoints: skinned
+       vertex displacement (joint positions for an asset without a mesh), model-space units
+       (metres for glTF), max and RMS. Level 0: 0. */
+    float max_error_m;
+    float rms_error_m;
 } mlod_motion_level_info;
 
 /**
@@ -1244,8 +1249,12 @@ typedef uint32_t mlod_crowd_mesh_mode;
 #define MLOD_CROWD_MESH_INCREMENTAL 1u   /* per-character collapse/undo, continuous and view-dependent */
 
 typedef uint32_t mlod_lod_metric;
-#define MLOD_LOD_DISTANCE 0u    /* ranges in scene units, near < far (default) */
-#define MLOD_LOD_SCREEN_SIZE 1u /* ranges in pixels of projected height, near > far */
+#define MLOD_LOD_DEFAULT 0u      /* MLOD_LOD_SCREEN_ERROR (a desc shorter than pixel_tolerance, from a 0.1.0
+                                    header, reads 0 as distance, as it did then) */
+#define MLOD_LOD_SCREEN_SIZE 1u  /* ranges in pixels of projected height, near > far */
+#define MLOD_LOD_SCREEN_ERROR 2u /* each character's levels keep the sum of the layers' measured errors (and
+                                    update-rate staleness) within pixel_tolerance at its distance */
+#define MLOD_LOD_DISTANCE 3u     /* ranges in scene units, near < far (was 0 in 0.1.0 headers) */
 
 typedef uint32_t mlod_budget_kind;
 #define MLOD_BUDGET_NONE 0u
@@ -1271,7 +1280,7 @@ typedef struct mlod_context_desc {
     uint32_t struct_size;                     /* MLOD_INIT; minimal prefix: struct_size */
     uint32_t max_characters;                  /* pool size, 1..2^24; 0 -> 1024 */
     mlod_crowd_mesh_mode mesh_mode;           /* MLOD_CROWD_MESH_*; 0 -> shared levels */
-    mlod_lod_metric metric;                   /* MLOD_LOD_*; 0 -> distance */
+    mlod_lod_metric metric;                   /* MLOD_LOD_*; 0 -> screen error (docs/lod_control.md) */
     float range_near[MLOD_LAYER_COUNT];       /* per layer, alpha 0 at near and 1 at far; near == far == 0 -> */
     float range_far[MLOD_LAYER_COUNT];        /*   5-60, 5-80, 10-100 m (distance), 400-50, 400-40, 300-30 px */
     uint32_t level_count[MLOD_LAYER_COUNT];   /* mlod_context_create only (else 0: the types hold it):
@@ -1288,6 +1297,8 @@ typedef struct mlod_context_desc {
                                                  unused (level_count[MLOD_LAYER_MESH] sets the shared levels) */
     mlod_allocator allocator;                 /* all zero -> malloc/free */
     mlod_logger logger;                       /* all zero -> the asset's (the first type's) logger */
+    float pixel_tolerance;                    /* MLOD_LOD_SCREEN_ERROR: bound of each character's projected
+                                                 error, pixels, (0, 10000]; 0 -> 1.0 */
 } mlod_context_desc;
 
 typedef struct mlod_context_info {
@@ -1346,6 +1357,8 @@ typedef struct mlod_character_lod {
     uint32_t update_interval;          /* frames between re-posings (update-rate LoD) */
     uint32_t updated;                  /* 1: re-posed by the last update; 0: its palette and mesh are
                                           last time's, so the host may keep its skinned output */
+    float error_px;                    /* projected error of what it shows: its levels' measured errors
+                                          plus a held pose's drift bound, pixels at the frame's camera */
 } mlod_character_lod;
 
 typedef struct mlod_frame_stats {
@@ -1359,7 +1372,17 @@ typedef struct mlod_frame_stats {
     uint64_t vertices, full_vertices;
     uint32_t budget_feasible; /* 0: even the coarsest levels exceed the budget */
     uint32_t budget_demoted;  /* characters the budget made coarser than their distance asks */
+    float max_error_px;       /* over the live characters: mlod_character_lod.error_px (every metric) */
+    float mean_error_px;
 } mlod_frame_stats;
+
+/* The measured error of one level (docs/lod_control.md): skinned vertex displacement against
+   full detail over the clip, model-space units (metres for glTF). */
+typedef struct mlod_level_error {
+    uint32_t struct_size; /* MLOD_INIT; minimal prefix: through rms_error_m */
+    float max_error_m;    /* what the screen-error controller projects (made non-decreasing with the level) */
+    float rms_error_m;
+} mlod_level_error;
 
 /**
  * Create a crowd context over `type_count` character types (1..65536; characters name their
@@ -1568,6 +1591,19 @@ MLOD_API mlod_result MLOD_CALL mlod_context_get_stats(const mlod_context* contex
  */
 MLOD_API mlod_result MLOD_CALL mlod_context_get_level_histogram(const mlod_context* context, uint32_t layer,
                                                                 uint32_t* out_counts, uint32_t capacity);
+
+/**
+ * The measured error of level `level` of `layer` (MLOD_LAYER_*) for clip `clip`, as the
+ * context's controller reads it (max_error_m non-decreasing with the level; the mesh
+ * layer's is the same for every clip). Level 0 is 0.
+ * Returns:       MLOD_OK; MLOD_ERROR_INVALID_HANDLE; MLOD_ERROR_INVALID_ARGUMENT for an
+ *                unknown layer, a clip or level out of range, a NULL output or a short
+ *                struct_size (logged).
+ * Thread safety: reads.   Allocation: none.   Since: 0.1.0
+ */
+MLOD_API mlod_result MLOD_CALL mlod_context_get_level_error(const mlod_context* context, uint32_t layer,
+                                                            uint32_t clip, uint32_t level,
+                                                            mlod_level_error* out_error);
 
 #ifdef __cplusplus
 } /* extern "C" */

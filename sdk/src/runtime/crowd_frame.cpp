@@ -71,7 +71,10 @@ Result CrowdContext::beginFrame(const CrowdFrame& frame) noexcept {
         if (!s.alive) continue;
         const CharacterType& type = typeOf(s);
         const uint32_t motion_levels = type.levelCount(kMotion);
+        const float before = s.time;
         s.time = advanceTime(s.time, frame.dt * s.speed, type.clip(s.clip).duration, s.loop != 0);
+        // A wrap jumps from the clip's last pose to its first: a held pose's drift bound does not cover it.
+        if ((frame.dt * s.speed > 0.0f && s.time < before) || (frame.dt * s.speed < 0.0f && s.time > before)) s.wrapped = 1;
         s.stale_time += std::fabs(frame.dt * s.speed);
         if (s.stale_frames < 255) ++s.stale_frames;
         if (settings_.metric == LodMetric::ScreenError) {
@@ -199,6 +202,7 @@ void CrowdContext::updateCharacter(uint32_t slot, Transform* locals, Mat4* model
     s.needs_update = 0;
     s.stale_time = 0.0f;
     s.stale_frames = 0;
+    s.wrapped = 0;
     const CharacterType& type = typeOf(s);
     const ReducedSkeleton& reduced = type.reducedSkeleton(s.clip, s.level[kSkeleton]);
     const MotionKeys& keys = type.motionKeys(s.clip, s.level[kMotion]);

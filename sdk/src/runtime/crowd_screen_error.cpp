@@ -99,6 +99,7 @@ void CrowdContext::projectErrors(const CrowdFrame& frame) noexcept {
 
 bool CrowdContext::heldPoseExpired(const Slot& s) const noexcept {
     if (s.stale_frames >= std::max(1u, std::min(options_.max_update_interval, 255u))) return true;
+    if (s.wrapped || !((options_.lod_layers >> static_cast<uint32_t>(LodLayer::Motion)) & 1u)) return true;
     return typeOf(s).vertexSpeed(s.posed_clip) * s.stale_time > s.stale_allowance;
 }
 

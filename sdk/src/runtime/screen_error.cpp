@@ -42,7 +42,8 @@ ScreenErrorChoice chooseScreenErrorLevels(const ScreenErrorSettings& settings, c
     float remaining = allowed > 0.0f ? allowed : 0.0f;
     float weights_left = 0.0f;
     for (uint32_t c = 0; c < kErrorConsumerCount; ++c) {
-        const bool active = c == kStaleness || ((layer_mask >> c) & 1u);
+        // Staleness is update-rate LoD, part of the motion layer: off with it.
+        const bool active = ((layer_mask >> (c == kStaleness ? static_cast<uint32_t>(LodLayer::Motion) : c)) & 1u) != 0;
         weights_left += active ? settings.share[c] : 0.0f;
     }
     for (uint32_t l = 0; l < kLodLayerCount; ++l) {
@@ -56,7 +57,8 @@ ScreenErrorChoice chooseScreenErrorLevels(const ScreenErrorSettings& settings, c
         out.error += e;
         remaining = remaining > e ? remaining - e : 0.0f;
     }
-    out.staleness = remaining;  // whatever the layers left, the staleness may use
+    // Whatever the layers left, the staleness may use (none when the motion layer is held).
+    out.staleness = ((layer_mask >> static_cast<uint32_t>(LodLayer::Motion)) & 1u) ? remaining : 0.0f;
     return out;
 }
 

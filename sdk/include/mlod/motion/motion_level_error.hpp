@@ -1,7 +1,8 @@
 // The motion layer's LevelError (core/level_error_sampling.hpp): every materialized level of
 // a clip's motion LoD, on the full skeleton, skinned against level 0 (the full clip) at the
 // clip's keys and midpoints. Also the clip's largest vertex speed, which bounds what a pose
-// held by update-rate LoD drifts from the clip per second.
+// held by update-rate LoD drifts from the clip per second. An asset without a mesh is
+// measured on its joints' model-space positions instead (a BVH skeleton still gets errors).
 #pragma once
 #include <cstdint>
 
@@ -19,9 +20,13 @@ struct MotionLevelErrors {
 };
 
 // `lod` must have been built from asset.clips[clip]. Sampled clamped (no wrap), rotations as
-// `rotation`. InvalidArgument (logged) when the asset has no mesh, the clip index is out of
-// range or the lod is not the clip's. Allocates scratch (two posed copies of the mesh).
+// `rotation`. InvalidArgument (logged) when the clip index is out of range or the lod is not
+// the clip's. Allocates scratch (three posed copies of the mesh).
 Result measureMotionLevelErrors(const Asset& asset, uint32_t clip, const ClipMotionLod& lod, RotationBlend rotation,
                                 const Logger& log, MotionLevelErrors& out);
+// The same over any `count` levels of the clip; levels[0] is the reference (the full clip).
+Result measureMotionKeyErrors(const Asset& asset, uint32_t clip, const MotionKeys* levels, uint32_t count,
+                              RotationBlend rotation, const Logger& log, LevelError* out_errors,
+                              float* out_vertex_speed);
 
 }  // namespace mlod

@@ -221,6 +221,7 @@ public:
         float stale_time = 0.0f;                 // clip time played since the last posing, seconds
         float stale_allowance = 0.0f;            // ScreenError: drift the tolerance leaves, scene units
         uint8_t stale_frames = 0;                // frames since the last posing (saturates)
+        uint8_t wrapped = 0;                     // the looping time wrapped since the last posing
     };
 
 private:

@@ -53,7 +53,8 @@ struct ScreenErrorChoice {
     float staleness = 0.0f;  // what update-rate LoD may still add, scene units (>= 0)
 };
 // `allowed` = unitsForPixels(tolerance, errorDistance(...)). Layers outside `layer_mask`
-// stay at level 0 and leave their share to the later consumers. error + staleness <= allowed.
+// stay at level 0 and leave their share to the later consumers; staleness (update-rate LoD)
+// belongs to the motion layer and is 0 without it. error + staleness <= allowed.
 ScreenErrorChoice chooseScreenErrorLevels(const ScreenErrorSettings& settings, const ScreenErrorLayers& layers,
                                           float allowed, uint32_t layer_mask, const LodState& previous) noexcept;
 

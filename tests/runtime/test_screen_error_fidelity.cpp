@@ -1,0 +1,143 @@
+// The screen-error controller checked independently of the build-time numbers: on every
+// bundled skinned asset with a clip, characters from 1 to 200 m in screen-error mode are
+// compared with a full-detail context by the fidelity module (symmetric surface distance
+// between the displayed skinned meshes, the host keeping a character's last output when
+// update-rate LoD skips it); each must stay within the tolerance projected at its distance.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include "mlod/build/character_type.hpp"
+#include "mlod/fidelity/surface_distance.hpp"
+#include "mlod/io/import.hpp"
+#include "mlod/runtime/crowd_context.hpp"
+#include "support/test_support.hpp"
+
+using namespace mlod;
+
+namespace {
+
+constexpr float kFov = 1.0471976f;  // 60 degrees vertical
+constexpr float kHeight = 1080.0f;
+constexpr uint32_t kCharacters = 16;
+constexpr uint32_t kFrames = 6;
+
+struct Displayed {
+    std::vector<float> positions;  // the host's buffer: the last skinned output
+    std::vector<uint32_t> indices;
+};
+
+void display(const CrowdContext& ctx, CharacterId id, std::vector<unsigned char>& scratch, Displayed& d, bool force) {
+    CharacterLod lod;
+    REQUIRE(ctx.characterLod(id, &lod) == Result::Ok);
+    if (!lod.updated && !force) return;  // the host keeps last time's output
+    const uint32_t nv = ctx.vertexBufferSize();
+    d.positions.resize(static_cast<size_t>(nv) * 3);
+    SkinningOutput out;
+    out.positions = d.positions.data();
+    REQUIRE(ctx.skin(id, scratch.data(), scratch.size(), out, nv) == Result::Ok);
+    d.indices.resize(static_cast<size_t>(ctx.asset()->mesh().source_triangle_count) * 3);
+    size_t written = 0;
+    REQUIRE(ctx.writeIndices(id, d.indices.data(), d.indices.size(), &written) == Result::Ok);
+    d.indices.resize(written);
+}
+
+PosedMesh posed(const Displayed& d) {
+    PosedMesh m;
+    m.positions = reinterpret_cast<const Vec3*>(d.positions.data());
+    m.vertex_count = static_cast<uint32_t>(d.positions.size() / 3);
+    m.indices = d.indices.data();
+    m.triangle_count = static_cast<uint32_t>(d.indices.size() / 3);
+    return m;
+}
+
+// Worst measured error / allowed error over every character and measured frame.
+float worstRatio(const CharacterType& type, float tolerance_px, float* out_max_px) {
+    CrowdContextOptions lod_options;
+    lod_options.max_characters = kCharacters;
+    lod_options.metric = LodMetric::ScreenError;
+    lod_options.screen_error.pixel_tolerance = tolerance_px;
+    if (const char* m = std::getenv("MLOD_TEST_LAYERS")) lod_options.lod_layers = static_cast<uint32_t>(std::atoi(m));
+    if (const char* m = std::getenv("MLOD_TEST_LAYERS")) lod_options.lod_layers = static_cast<uint32_t>(std::atoi(m));
+    CrowdContextOptions full_options = lod_options;
+    full_options.lod_layers = 0;
+    full_options.max_update_interval = 1;
+    CrowdContext lod, full;
+    REQUIRE(lod.create(type, lod_options, Logger{}) == Result::Ok);
+    REQUIRE(full.create(type, full_options, Logger{}) == Result::Ok);
+    std::vector<CharacterId> lod_ids, full_ids;
+    std::vector<float> distance;
+    for (uint32_t i = 0; i < kCharacters; ++i) {
+        // 1 to 200 m, geometric (every decade of distance gets characters), around the camera.
+        const float d = std::pow(200.0f, static_cast<float>(i) / (kCharacters - 1));
+        const float a = 2.39996f * static_cast<float>(i);
+        CharacterDesc desc;
+        desc.clip = i % type.clipCount();
+        desc.time = 0.173f * static_cast<float>(i);
+        desc.position = Vec3(d * std::cos(a), 0.0f, d * std::sin(a));
+        CharacterId a_id = kNoCharacter, b_id = kNoCharacter;
+        REQUIRE(lod.spawn(desc, &a_id) == Result::Ok);
+        REQUIRE(full.spawn(desc, &b_id) == Result::Ok);
+        lod_ids.push_back(a_id);
+        full_ids.push_back(b_id);
+        distance.push_back(d);
+    }
+    std::vector<unsigned char> scratch(std::max(lod.scratchBytes(), full.scratchBytes()));
+    std::vector<Displayed> shown(kCharacters), reference(kCharacters);
+    SurfaceDistanceScratch distance_scratch;
+    SamplingOptions sampling;
+    sampling.samples = 1024;
+    float worst = 0.0f, max_px = 0.0f;
+    CrowdFrame frame;
+    frame.camera.vertical_fov = kFov;
+    frame.camera.viewport_height = kHeight;
+    frame.dt = 1.0f / 60.0f;
+    for (uint32_t f = 0; f < kFrames; ++f) {
+        for (CrowdContext* ctx : {&lod, &full}) {
+            REQUIRE(ctx->beginFrame(frame) == Result::Ok);
+            REQUIRE(ctx->updateRange(0, ctx->slotCount(), scratch.data(), scratch.size()) == Result::Ok);
+        }
+        for (uint32_t i = 0; i < kCharacters; ++i) {
+            display(lod, lod_ids[i], scratch, shown[i], f == 0);
+            display(full, full_ids[i], scratch, reference[i], true);
+        }
+        if (f % 2 == 0) continue;  // measure every other frame (held poses in between count)
+        for (uint32_t i = 0; i < kCharacters; ++i) {
+            SurfaceDistance sd;
+            REQUIRE(symmetricDistance(posed(shown[i]), posed(reference[i]), sampling, Logger{}, distance_scratch, sd) ==
+                    Result::Ok);
+            const double allowed = tolerance_px * 2.0 * std::tan(0.5 * kFov) * distance[i] / kHeight;
+            worst = std::max(worst, static_cast<float>(sd.max / allowed));
+            max_px = std::max(max_px, static_cast<float>(sd.max / allowed * tolerance_px));
+        }
+    }
+    if (out_max_px) *out_max_px = max_px;
+    return worst;
+}
+
+}  // namespace
+
+TEST_CASE("screen-error mode keeps every character within the tolerance on every bundled asset", "[screen_error]") {
+    const char* files[] = {"cesium-man/CesiumMan.glb",       "fox/Fox.glb",
+                           "quaternius-wizard/Wizard.glb",   "rigged-figure/RiggedFigure.glb",
+                           "rigged-simple/RiggedSimple.glb", "robot-expressive/RobotExpressive.glb",
+                           "simple-skin/SimpleSkin.gltf"};
+    const bool verbose = std::getenv("MLOD_TEST_VERBOSE") != nullptr;
+    for (const char* file : files) {
+        Asset asset;
+        REQUIRE(loadAsset(test::assetPath(file).c_str(), ImportOptions{}, Logger{}, asset) == Result::Ok);
+        CharacterType type;
+        REQUIRE(type.build(asset, CharacterTypeOptions{}, file, Logger{}) == Result::Ok);
+        for (float tolerance : {0.5f, 1.0f, 4.0f}) {
+            float max_px = 0.0f;
+            const float worst = worstRatio(type, tolerance, &max_px);
+            if (verbose) std::printf("%-40s %4.1f px: worst %.3f of the tolerance (%.3f px)\n", file, tolerance, worst, max_px);
+            INFO(file << " at " << tolerance << " px: worst character at " << worst << " of its tolerance");
+            CHECK(worst <= 1.0f);
+        }
+    }
+}
