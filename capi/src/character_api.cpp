@@ -125,6 +125,7 @@ MLOD_API mlod_result MLOD_CALL mlod_character_get_lod(const mlod_context* contex
         MLOD_WRITE_FIELD(out_lod, mesh_records, lod.mesh_records);
         MLOD_WRITE_FIELD(out_lod, update_interval, lod.update_interval);
         MLOD_WRITE_FIELD(out_lod, updated, lod.updated ? 1u : 0u);
+        MLOD_WRITE_FIELD(out_lod, error_px, lod.error_px);
         return Result::Ok;
     });
 }

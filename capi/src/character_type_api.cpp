@@ -116,4 +116,24 @@ MLOD_API mlod_result MLOD_CALL mlod_character_type_get_vertex_buffer(const mlod_
     });
 }
 
+MLOD_API mlod_result MLOD_CALL mlod_character_type_get_level_error(const mlod_character_type* type, uint32_t layer,
+                                                                   uint32_t clip, uint32_t level,
+                                                                   mlod_level_error* out_error) {
+    constexpr const char* fn = "mlod_character_type_get_level_error";
+    return typeCall(type, fn, [&](const mlod_character_type& t) -> Result {
+        const Result checked =
+            checkOutputStruct(t.log, fn, "out_error", out_error, MLOD_PREFIX_END(mlod_level_error, rms_error_m));
+        if (!ok(checked)) return checked;
+        const CharacterType& ct = t.type;
+        if (layer >= MLOD_LAYER_COUNT)
+            return fail(t.log, Result::InvalidArgument, "%s: layer %u is not an MLOD_LAYER_* value", fn, layer);
+        if (clip >= ct.clipCount() || level >= ct.levelCount(layer))
+            return fail(t.log, Result::InvalidArgument, "%s: %s: clip %u / level %u out of range (%u clips, %u levels)",
+                        fn, t.context(), clip, level, ct.clipCount(), ct.levelCount(layer));
+        out_error->max_error_m = ct.levelMaxErrors(layer, clip)[level];
+        out_error->rms_error_m = ct.levelError(layer, clip, level).rms_m;
+        return Result::Ok;
+    });
+}
+
 }  // extern "C"

@@ -23,6 +23,7 @@ constexpr LodRange kScreenDefaults[kLodLayerCount] = {{400.0f, 50.0f}, {400.0f, 
 
 mlod_context_desc copyDesc(const mlod_context_desc* in) noexcept {
     mlod_context_desc desc{};
+    desc.struct_size = in->struct_size;  // tells a 0.1.0 desc (metric 0 = distance) from a current one
     MLOD_READ_FIELD(in, in->struct_size, desc, max_characters);
     MLOD_READ_FIELD(in, in->struct_size, desc, mesh_mode);
     MLOD_READ_FIELD(in, in->struct_size, desc, metric);
@@ -37,6 +38,7 @@ mlod_context_desc copyDesc(const mlod_context_desc* in) noexcept {
     MLOD_READ_FIELD(in, in->struct_size, desc, mesh);
     MLOD_READ_FIELD(in, in->struct_size, desc, allocator);
     MLOD_READ_FIELD(in, in->struct_size, desc, logger);
+    MLOD_READ_FIELD(in, in->struct_size, desc, pixel_tolerance);
     return desc;
 }
 
@@ -46,9 +48,13 @@ Result readContextOptions(const mlod_context_desc& d, const char* function, cons
     if (d.mesh_mode > MLOD_CROWD_MESH_INCREMENTAL)
         return fail(log, Result::InvalidArgument, "%s: %s: mesh_mode %u is not an MLOD_CROWD_MESH_* value", function,
                     context, d.mesh_mode);
-    if (d.metric > MLOD_LOD_SCREEN_SIZE)
+    if (d.metric > MLOD_LOD_DISTANCE)
         return fail(log, Result::InvalidArgument, "%s: %s: metric %u is not an MLOD_LOD_* value", function, context,
                     d.metric);
+    if (!(d.pixel_tolerance >= 0.0f) || !(d.pixel_tolerance <= kMaxPixelTolerance))
+        return fail(log, Result::InvalidArgument, "%s: %s: pixel_tolerance %g is outside [0, %g] (0: 1 pixel)",
+                    function, context, static_cast<double>(d.pixel_tolerance),
+                    static_cast<double>(kMaxPixelTolerance));
     if ((d.flags & ~(MLOD_SAMPLE_NLERP | MLOD_SKIN_UNIT_NORMALS)) != 0u)
         return fail(log, Result::InvalidArgument,
                     "%s: %s: flags 0x%x has unknown bits (MLOD_SAMPLE_NLERP, MLOD_SKIN_UNIT_NORMALS only)",
@@ -61,7 +67,16 @@ Result readContextOptions(const mlod_context_desc& d, const char* function, cons
                     context, d.full_detail_layers);
     if (d.max_characters != 0u) options.max_characters = d.max_characters;
     options.mesh_mode = static_cast<CrowdMeshMode>(d.mesh_mode);
-    options.metric = static_cast<LodMetric>(d.metric);
+    // 0 is the default, screen error, for a desc that reaches pixel_tolerance; a shorter desc comes
+    // from a 0.1.0 header, where 0 meant distance, and keeps meaning it.
+    const bool current = d.struct_size >= MLOD_PREFIX_END(mlod_context_desc, pixel_tolerance);
+    switch (d.metric) {
+        case MLOD_LOD_SCREEN_SIZE: options.metric = LodMetric::ScreenSize; break;
+        case MLOD_LOD_SCREEN_ERROR: options.metric = LodMetric::ScreenError; break;
+        case MLOD_LOD_DISTANCE: options.metric = LodMetric::Distance; break;
+        default: options.metric = current ? LodMetric::ScreenError : LodMetric::Distance; break;
+    }
+    if (d.pixel_tolerance != 0.0f) options.screen_error.pixel_tolerance = d.pixel_tolerance;
     for (uint32_t l = 0; l < kLodLayerCount; ++l) {
         const bool unset = d.range_near[l] == 0.0f && d.range_far[l] == 0.0f;
         if (!unset) options.range[l] = LodRange{d.range_near[l], d.range_far[l]};

@@ -68,6 +68,8 @@ MLOD_API mlod_result MLOD_CALL mlod_context_get_stats(const mlod_context* contex
         MLOD_WRITE_FIELD(out_stats, full_vertices, s.full_vertices);
         MLOD_WRITE_FIELD(out_stats, budget_feasible, s.budget_feasible ? 1u : 0u);
         MLOD_WRITE_FIELD(out_stats, budget_demoted, s.budget_demoted);
+        MLOD_WRITE_FIELD(out_stats, max_error_px, s.max_error_px);
+        MLOD_WRITE_FIELD(out_stats, mean_error_px, s.mean_error_px);
         return Result::Ok;
     });
 }

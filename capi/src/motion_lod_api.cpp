@@ -8,6 +8,7 @@
 #include "boundary.hpp"
 #include "layer_common.hpp"
 #include "mlod/motion/motion_level.hpp"
+#include "mlod/motion/motion_level_error.hpp"
 #include "mlod/motion/motion_sampler.hpp"
 
 namespace mlod::capi {
@@ -18,7 +19,8 @@ constexpr uint32_t kMotionLodMagic = 0x4D4C4D4Fu;  // "MLMO"
 
 struct mlod_motion_lod {
     mlod_motion_lod(const mlod_asset* a, const mlod_allocator& allocator, const mlod_logger& logger) noexcept
-        : asset(a), host_logger(logger), log(mlod::capi::coreLogger(&host_logger)), resource(allocator), lod(&resource) {}
+        : asset(a), host_logger(logger), log(mlod::capi::coreLogger(&host_logger)), resource(allocator), lod(&resource),
+          errors(&resource) {}
     mlod_motion_lod(const mlod_motion_lod&) = delete;
     mlod_motion_lod& operator=(const mlod_motion_lod&) = delete;
 
@@ -29,6 +31,7 @@ struct mlod_motion_lod {
     mlod::Logger log;
     mlod::capi::HostMemoryResource resource;
     mlod::ClipMotionLod lod;
+    mlod::MotionLevelErrors errors;  // per materialized level, measured at create
 };
 
 namespace mlod::capi {
@@ -84,7 +87,8 @@ Result createLod(const mlod_asset& asset, const mlod_motion_lod_desc* in, mlod_m
     options.tree.cost = static_cast<MergeCost>(desc.cost);
     if (desc.point_distance > 0.0f) options.tree.point_distance = desc.point_distance;
     if (desc.materialized_levels > 0) options.materialized_levels = desc.materialized_levels;
-    const Result r = buildClipMotionLod(a.skeleton, a.clips[desc.clip_index], options, h.log, h.lod);
+    Result r = buildClipMotionLod(a.skeleton, a.clips[desc.clip_index], options, h.log, h.lod);
+    if (ok(r)) r = measureMotionLevelErrors(a, desc.clip_index, h.lod, RotationBlend::Slerp, h.log, h.errors);
     if (!ok(r)) return r;
     *out_lod = handle.release();
     return Result::Ok;
@@ -130,6 +134,8 @@ MLOD_API mlod_result MLOD_CALL mlod_motion_lod_get_level_info(const mlod_motion_
         const MotionKeys& keys = l.lod.levels[level];
         MLOD_WRITE_FIELD(out_info, key_count, keys.keyCount());
         MLOD_WRITE_FIELD(out_info, tree_level, keys.level);
+        MLOD_WRITE_FIELD(out_info, max_error_m, l.errors.levels[level].max_m);
+        MLOD_WRITE_FIELD(out_info, rms_error_m, l.errors.levels[level].rms_m);
         return Result::Ok;
     });
 }

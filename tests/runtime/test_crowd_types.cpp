@@ -110,6 +110,7 @@ std::vector<Outputs> runFrames(CrowdContext& ctx, const std::vector<CharacterId>
 TEST_CASE("eight contexts over one type on two threads give identical outputs", "[control][types]") {
     const CharacterType& type = bundledType(kThreeTypes[0]).crowd;
     CrowdContextOptions o;
+    o.metric = LodMetric::Distance;  // distance ranges (the screen-error budget: test_screen_error.cpp)
     o.max_characters = 24;
     std::vector<std::unique_ptr<CrowdContext>> contexts;
     std::vector<std::vector<CharacterId>> ids(8);
@@ -139,6 +140,7 @@ TEST_CASE("a mixed crowd of three types under one triangle budget, identical on 
     const CharacterType* types[3] = {&bundledType(kThreeTypes[0]).crowd, &bundledType(kThreeTypes[1]).crowd,
                                      &bundledType(kThreeTypes[2]).crowd};
     CrowdContextOptions o;
+    o.metric = LodMetric::Distance;  // distance ranges (the screen-error budget: test_screen_error.cpp)
     o.max_characters = 48;
     CrowdContext one, two;
     REQUIRE(one.create(types, 3, o, Logger{}) == Result::Ok);
@@ -265,6 +267,7 @@ TEST_CASE("a clip-less asset: one bind-pose clip, one skeleton and motion level,
     CHECK(type.levelCount(static_cast<uint32_t>(LodLayer::Mesh)) == 4);
     CHECK(type.clip(0).key_count == 1);
     CrowdContextOptions o;
+    o.metric = LodMetric::Distance;  // distance ranges (the screen-error budget: test_screen_error.cpp)
     o.max_characters = 8;
     CrowdContext ctx;
     REQUIRE(ctx.create(type, o, Logger{}) == Result::Ok);

@@ -1221,6 +1221,27 @@ MLOD_API mlod_result MLOD_CALL mlod_character_type_get_vertex_buffer(const mlod_
                                                                      float* out_uv0, uint16_t* out_joints,
                                                                      float* out_weights, uint32_t vertex_capacity);
 
+/* The measured error of one level (docs/lod_control.md): skinned vertex displacement against
+   full detail over the clip, model-space units (metres for glTF). */
+typedef struct mlod_level_error {
+    uint32_t struct_size; /* MLOD_INIT; minimal prefix: through rms_error_m */
+    float max_error_m;    /* what the screen-error controller projects (made non-decreasing with the level) */
+    float rms_error_m;
+} mlod_level_error;
+
+/**
+ * The measured error of level `level` of `layer` (MLOD_LAYER_*) for clip `clip`, as a
+ * screen-error controller reads it (max_error_m made non-decreasing with the level; the mesh
+ * layer's is the same for every clip). Level 0 is 0.
+ * Returns:       MLOD_OK; MLOD_ERROR_INVALID_HANDLE; MLOD_ERROR_INVALID_ARGUMENT for an
+ *                unknown layer, a clip or level out of range, a NULL output or a short
+ *                struct_size (logged).
+ * Thread safety: safe from any thread, concurrently.   Allocation: none.   Since: 0.1.0
+ */
+MLOD_API mlod_result MLOD_CALL mlod_character_type_get_level_error(const mlod_character_type* type, uint32_t layer,
+                                                                   uint32_t clip, uint32_t level,
+                                                                   mlod_level_error* out_error);
+
 /* ===== Crowd context (mlod_context): characters, camera, one frame across all layers ===== */
 
 /*
@@ -1375,14 +1396,6 @@ typedef struct mlod_frame_stats {
     float max_error_px;       /* over the live characters: mlod_character_lod.error_px (every metric) */
     float mean_error_px;
 } mlod_frame_stats;
-
-/* The measured error of one level (docs/lod_control.md): skinned vertex displacement against
-   full detail over the clip, model-space units (metres for glTF). */
-typedef struct mlod_level_error {
-    uint32_t struct_size; /* MLOD_INIT; minimal prefix: through rms_error_m */
-    float max_error_m;    /* what the screen-error controller projects (made non-decreasing with the level) */
-    float rms_error_m;
-} mlod_level_error;
 
 /**
  * Create a crowd context over `type_count` character types (1..65536; characters name their
@@ -1592,18 +1605,6 @@ MLOD_API mlod_result MLOD_CALL mlod_context_get_stats(const mlod_context* contex
 MLOD_API mlod_result MLOD_CALL mlod_context_get_level_histogram(const mlod_context* context, uint32_t layer,
                                                                 uint32_t* out_counts, uint32_t capacity);
 
-/**
- * The measured error of level `level` of `layer` (MLOD_LAYER_*) for clip `clip`, as the
- * context's controller reads it (max_error_m non-decreasing with the level; the mesh
- * layer's is the same for every clip). Level 0 is 0.
- * Returns:       MLOD_OK; MLOD_ERROR_INVALID_HANDLE; MLOD_ERROR_INVALID_ARGUMENT for an
- *                unknown layer, a clip or level out of range, a NULL output or a short
- *                struct_size (logged).
- * Thread safety: reads.   Allocation: none.   Since: 0.1.0
- */
-MLOD_API mlod_result MLOD_CALL mlod_context_get_level_error(const mlod_context* context, uint32_t layer,
-                                                            uint32_t clip, uint32_t level,
-                                                            mlod_level_error* out_error);
 
 #ifdef __cplusplus
 } /* extern "C" */

@@ -106,7 +106,7 @@ Result CrowdContext::create(const CharacterType* const* types, uint32_t type_cou
     budget_requested_.resize(n);
     budget_levels_.resize(n);
     budget_order_.resize(n);
-    budget_errors_.resize(static_cast<size_t>(n) * max_levels);
+    budget_errors_.resize(static_cast<size_t>(n) * budget_levels);
     budget_ppu_.resize(n);
 
     // updateRange: locals + model matrices, aligned inside (skinning reads the palette in place).
