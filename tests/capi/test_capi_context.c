@@ -3,6 +3,7 @@
  * as documented, and creation survives running out of memory at any point. Run with no
  * argument for every test, or with a test name (ctest registers each). */
 #include <math.h>
+#include <stddef.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -17,6 +18,7 @@ static mlod_context* make_context(test_state* t, const mlod_asset* asset, uint32
     MLOD_INIT(&desc);
     desc.max_characters = max_characters;
     desc.mesh_mode = mesh_mode;
+    desc.metric = MLOD_LOD_DISTANCE; /* these tests follow the distance ranges (screen error: context_screen_error) */
     if (heap) desc.allocator = counting_allocator(heap);
     if (log) desc.logger = capturing_logger(log);
     CHECK_RESULT(t, mlod_context_create(asset, &desc, MLOD_HEADER_VERSION, &ctx), MLOD_OK);
@@ -501,6 +503,121 @@ static void test_context_isa(test_state* t) {
     mlod_asset_destroy(asset);
 }
 
+/* The default metric is screen error: every character's projected error stays within the
+ * tolerance (stats and per character), and a desc of the 0.1.0 size still reads 0 as distance. */
+static void test_context_screen_error(test_state* t) {
+    enum { kCount = 24 };
+    mlod_asset* asset = load_plain(t, CESIUM_MAN);
+    mlod_context_desc desc;
+    mlod_context *ctx = NULL, *old = NULL, *distance = NULL;
+    mlod_context_info info;
+    mlod_frame_desc frame;
+    mlod_frame_stats stats;
+    mlod_character_id ids[kCount], old_ids[kCount], distance_ids[kCount];
+    mlod_character_type_desc tdesc;
+    mlod_character_type* type = NULL;
+    mlod_level_error error;
+    void* scratch = NULL;
+    uint32_t i, f, same_as_distance = 1, any_coarse = 0;
+    captured_log log;
+    captured_log_init(&log);
+    if (!asset) return;
+    MLOD_INIT(&desc);
+    desc.max_characters = kCount;
+    desc.pixel_tolerance = 2.0f;
+    CHECK_RESULT(t, mlod_context_create(asset, &desc, MLOD_HEADER_VERSION, &ctx), MLOD_OK);
+    desc.struct_size = (uint32_t)offsetof(mlod_context_desc, pixel_tolerance); /* a 0.1.0 caller */
+    CHECK_RESULT(t, mlod_context_create(asset, &desc, MLOD_HEADER_VERSION, &old), MLOD_OK);
+    MLOD_INIT(&desc);
+    desc.max_characters = kCount;
+    desc.metric = MLOD_LOD_DISTANCE;
+    CHECK_RESULT(t, mlod_context_create(asset, &desc, MLOD_HEADER_VERSION, &distance), MLOD_OK);
+    if (!ctx || !old || !distance) goto done;
+    MLOD_INIT(&info);
+    CHECK_RESULT(t, mlod_context_get_info(ctx, &info), MLOD_OK);
+    scratch = malloc(info.scratch_size);
+    for (i = 0; i < kCount; ++i) {
+        mlod_character_desc d;
+        MLOD_INIT(&d);
+        d.position[0] = 1.0f + 9.0f * (float)i; /* 1 to 208 m */
+        d.time = 0.05f * (float)i;
+        CHECK_RESULT(t, mlod_character_create(ctx, &d, &ids[i]), MLOD_OK);
+        CHECK_RESULT(t, mlod_character_create(old, &d, &old_ids[i]), MLOD_OK);
+        CHECK_RESULT(t, mlod_character_create(distance, &d, &distance_ids[i]), MLOD_OK);
+    }
+    for (f = 0; f < 10; ++f) {
+        frame_at(&frame, 0.0f, 1.7f, 0.0f, 1.0f / 60.0f);
+        CHECK_RESULT(t, mlod_context_begin_frame(ctx, &frame), MLOD_OK);
+        CHECK_RESULT(t, mlod_context_update_range(ctx, 0, kCount, scratch, info.scratch_size), MLOD_OK);
+        CHECK_RESULT(t, mlod_context_begin_frame(old, &frame), MLOD_OK);
+        CHECK_RESULT(t, mlod_context_update_range(old, 0, kCount, scratch, info.scratch_size), MLOD_OK);
+        CHECK_RESULT(t, mlod_context_begin_frame(distance, &frame), MLOD_OK);
+        CHECK_RESULT(t, mlod_context_update_range(distance, 0, kCount, scratch, info.scratch_size), MLOD_OK);
+        MLOD_INIT(&stats);
+        CHECK_RESULT(t, mlod_context_get_stats(ctx, &stats), MLOD_OK);
+        CHECK(t, stats.max_error_px <= 2.0f * 1.0001f && stats.mean_error_px <= stats.max_error_px);
+    }
+    for (i = 0; i < kCount; ++i) {
+        mlod_character_lod a, b, c;
+        MLOD_INIT(&a);
+        MLOD_INIT(&b);
+        MLOD_INIT(&c);
+        CHECK_RESULT(t, mlod_character_get_lod(ctx, ids[i], &a), MLOD_OK);
+        CHECK_RESULT(t, mlod_character_get_lod(old, old_ids[i], &b), MLOD_OK);
+        CHECK_RESULT(t, mlod_character_get_lod(distance, distance_ids[i], &c), MLOD_OK);
+        CHECK(t, a.error_px >= 0.0f && a.error_px <= 2.0f * 1.0001f);
+        any_coarse |= a.level[0] + a.level[1] + a.level[2] > 0;
+        same_as_distance &= b.level[0] == c.level[0] && b.level[1] == c.level[1] && b.level[2] == c.level[2];
+    }
+    CHECK(t, any_coarse);
+    CHECK(t, same_as_distance); /* the short desc's metric 0 is the distance metric */
+    /* The type's level errors: zero at full detail, non-decreasing, refused out of range. */
+    MLOD_INIT(&tdesc);
+    tdesc.logger = capturing_logger(&log);
+    CHECK_RESULT(t, mlod_character_type_create(asset, &tdesc, MLOD_HEADER_VERSION, &type), MLOD_OK);
+    if (type) {
+        uint32_t layer, l;
+        for (layer = 0; layer < MLOD_LAYER_COUNT; ++layer) {
+            float previous = 0.0f;
+            for (l = 0; l < 4; ++l) {
+                MLOD_INIT(&error);
+                CHECK_RESULT(t, mlod_character_type_get_level_error(type, layer, 0, l, &error), MLOD_OK);
+                CHECK(t, l > 0 || (error.max_error_m == 0.0f && error.rms_error_m == 0.0f));
+                CHECK(t, error.max_error_m >= previous && error.rms_error_m <= error.max_error_m);
+                previous = error.max_error_m;
+            }
+            CHECK(t, previous > 0.0f);
+        }
+        MLOD_INIT(&error);
+        CHECK_RESULT(t, mlod_character_type_get_level_error(type, 3, 0, 0, &error), MLOD_ERROR_INVALID_ARGUMENT);
+        CHECK_RESULT(t, mlod_character_type_get_level_error(type, 0, 1, 0, &error), MLOD_ERROR_INVALID_ARGUMENT);
+        CHECK_RESULT(t, mlod_character_type_get_level_error(type, 0, 0, 4, &error), MLOD_ERROR_INVALID_ARGUMENT);
+        CHECK(t, captured_log_contains(&log, "out of range"));
+        CHECK_RESULT(t, mlod_character_type_get_level_error(type, 0, 0, 0, NULL), MLOD_ERROR_INVALID_ARGUMENT);
+        error.struct_size = 4;
+        CHECK_RESULT(t, mlod_character_type_get_level_error(type, 0, 0, 0, &error), MLOD_ERROR_INVALID_ARGUMENT);
+        CHECK_RESULT(t, mlod_character_type_get_level_error(NULL, 0, 0, 0, &error), MLOD_ERROR_INVALID_HANDLE);
+    }
+    /* Bad tolerances and metrics are refused with a message. */
+    MLOD_INIT(&desc);
+    desc.logger = capturing_logger(&log);
+    desc.pixel_tolerance = -1.0f;
+    CHECK_RESULT(t, mlod_context_create(asset, &desc, MLOD_HEADER_VERSION, &ctx), MLOD_ERROR_INVALID_ARGUMENT);
+    CHECK(t, captured_log_contains(&log, "pixel_tolerance"));
+    desc.pixel_tolerance = 1e9f;
+    CHECK_RESULT(t, mlod_context_create(asset, &desc, MLOD_HEADER_VERSION, &ctx), MLOD_ERROR_INVALID_ARGUMENT);
+    desc.pixel_tolerance = 0.0f;
+    desc.metric = MLOD_LOD_DISTANCE + 1u;
+    CHECK_RESULT(t, mlod_context_create(asset, &desc, MLOD_HEADER_VERSION, &ctx), MLOD_ERROR_INVALID_ARGUMENT);
+done:
+    free(scratch);
+    mlod_character_type_destroy(type);
+    mlod_context_destroy(ctx);
+    mlod_context_destroy(old);
+    mlod_context_destroy(distance);
+    mlod_asset_destroy(asset);
+}
+
 int main(int argc, char** argv) {
     static const struct {
         const char* name;
@@ -510,7 +627,8 @@ int main(int argc, char** argv) {
                   {"context_ids", test_context_ids},
                   {"context_bad_arguments", test_context_bad_arguments},
                   {"context_out_of_memory", test_context_out_of_memory},
-                  {"context_isa", test_context_isa}};
+                  {"context_isa", test_context_isa},
+                  {"context_screen_error", test_context_screen_error}};
     test_state t = {0, 0};
     size_t i;
     int ran = 0;

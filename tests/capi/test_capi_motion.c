@@ -48,6 +48,9 @@ static void levels_asset(test_state* t, const char* path, mlod_motion_cost cost)
         if (level == 0) CHECK(t, li.key_count == clip.key_count && li.tree_level == 0);
         else CHECK(t, li.key_count < previous_keys && li.key_count >= 1);
         CHECK(t, li.tree_level == clip.key_count - li.key_count);
+        /* Skinned error against the full clip: zero at level 0, measured (positive) below it. */
+        if (level == 0) CHECK(t, li.max_error_m == 0.0f && li.rms_error_m == 0.0f);
+        else CHECK(t, li.max_error_m > 0.0f && li.rms_error_m > 0.0f && li.rms_error_m <= li.max_error_m);
         previous_keys = li.key_count;
     }
     /* Level 0 at every key time is that key, bit for bit (clamped: the last key stays). */
