@@ -152,6 +152,7 @@ Result meshOnly(const Asset& asset, const char* path, const Logger& log, ClipLev
 
 void printJson(const char* path, const Asset& asset, const std::vector<ClipLevels>& clips, float fov_deg,
                float height, float tolerance, float radius) {
+    const double unit = assetUnitMetres(asset);  // errors and distances are in the asset's units
     JsonWriter w(stdout);
     w.beginObject();
     w.key("file"); w.value(path);
@@ -165,7 +166,7 @@ void printJson(const char* path, const Asset& asset, const std::vector<ClipLevel
     for (const ClipLevels& c : clips) {
         w.beginObject();
         w.key("clip"); w.value(c.name);
-        w.key("vertex_speed_m_per_s"); w.value(static_cast<double>(c.vertex_speed));
+        w.key("vertex_speed_m_per_s"); w.value(unit * c.vertex_speed);
         for (uint32_t l = 0; l < kLodLayerCount; ++l) {
             w.key(kLayerNames[l]);
             w.beginArray();
@@ -174,11 +175,11 @@ void printJson(const char* path, const Asset& asset, const std::vector<ClipLevel
                 w.beginObject();
                 w.key("level"); w.value(static_cast<uint32_t>(v));
                 w.key(kCostNames[l]); w.value(lv.cost);
-                w.key("max_error_m"); w.value(static_cast<double>(lv.error.max_m));
-                w.key("rms_error_m"); w.value(static_cast<double>(lv.error.rms_m));
+                w.key("max_error_m"); w.value(unit * lv.error.max_m);
+                w.key("rms_error_m"); w.value(unit * lv.error.rms_m);
                 w.key("from_m");
                 if (lv.from < 0.0) w.null();
-                else w.value(lv.from);
+                else w.value(unit * lv.from);
                 w.endObject();
             }
             w.endArray();
@@ -190,23 +191,24 @@ void printJson(const char* path, const Asset& asset, const std::vector<ClipLevel
     w.finish();
 }
 
-void printText(const char* path, const std::vector<ClipLevels>& clips, float fov_deg, float height, float tolerance,
-               float radius) {
-    std::printf("file: %s (errors in mm; 'from': first distance the controller picks the level, %g deg vertical fov, "
-                "%g px high, %g px tolerance, radius %g)\n",
+void printText(const char* path, const Asset& asset, const std::vector<ClipLevels>& clips, float fov_deg, float height,
+               float tolerance, float radius) {
+    const double unit = assetUnitMetres(asset);
+    std::printf("file: %s (errors in mm; 'from': first distance in m at which the controller picks the level, %g deg "
+                "vertical fov, %g px high, %g px tolerance, bounding radius %g units)\n",
                 path, static_cast<double>(fov_deg), static_cast<double>(height), static_cast<double>(tolerance),
                 static_cast<double>(radius));
     for (const ClipLevels& c : clips) {
-        std::printf("clip '%s' (vertex speed %.3f units/s)\n", c.name.c_str(), static_cast<double>(c.vertex_speed));
+        std::printf("clip '%s' (vertex speed %.3f m/s)\n", c.name.c_str(), unit * c.vertex_speed);
         for (uint32_t l = 0; l < kLodLayerCount; ++l) {
             if (c.layers[l].empty()) continue;
             std::printf("  %-8s %5s %9s %10s %10s %10s\n", kLayerNames[l], "level", kCostNames[l], "max", "rms", "from");
             for (size_t v = 0; v < c.layers[l].size(); ++v) {
                 const Level& lv = c.layers[l][v];
                 char from[32] = "never";
-                if (lv.from >= 0.0) std::snprintf(from, sizeof from, "%.2f", lv.from);
+                if (lv.from >= 0.0) std::snprintf(from, sizeof from, "%.2f", unit * lv.from);
                 std::printf("  %-8s %5zu %9u %10.3f %10.3f %10s\n", "", v, lv.cost,
-                            static_cast<double>(lv.error.max_m) * 1000.0, static_cast<double>(lv.error.rms_m) * 1000.0,
+                            unit * lv.error.max_m * 1000.0, unit * lv.error.rms_m * 1000.0,
                             from);
             }
         }
@@ -260,7 +262,7 @@ int runLod(const Args& args) {
         distances(c, camera, tolerance, radius);
     }
     if (args.has("--json")) printJson(path, asset, clips, fov_deg, height, tolerance, radius);
-    else printText(path, clips, fov_deg, height, tolerance, radius);
+    else printText(path, asset, clips, fov_deg, height, tolerance, radius);
     return kExitOk;
 }
 

@@ -10,6 +10,7 @@
 #include "json_writer.hpp"
 #include "mlod/io/import.hpp"
 #include "mlod/motion/motion_level.hpp"
+#include "mlod/motion/motion_level_error.hpp"
 
 namespace mlod::cli {
 namespace {
@@ -22,6 +23,7 @@ struct ClipReport {
     uint32_t levels[6] = {};
     uint32_t level_count = 0;
     MotionErrorProfile profile;
+    std::vector<LevelError> skinned;  // per profiled level: LevelError (skinned vertices, or joints without a mesh)
 };
 
 bool parseCost(const std::string& s, MergeCost& out) {
@@ -42,8 +44,25 @@ Result analyse(const Asset& asset, const Clip& clip, const MotionTreeOptions& tr
     Result r = buildMotionTree(asset.skeleton, clip, tree_options, log, out.tree);
     if (!ok(r)) return r;
     out.level_count = standardLevels(out.tree, out.levels);
-    return measureErrorProfile(asset.skeleton, clip, out.tree, out.levels, out.level_count, error_options, log,
-                               out.profile);
+    r = measureErrorProfile(asset.skeleton, clip, out.tree, out.levels, out.level_count, error_options, log,
+                            out.profile);
+    if (!ok(r)) return r;
+    // The skinned error of the same levels against the full clip (what a screen-error controller reads).
+    Array<MotionKeys> keys;
+    keys.reserve(out.profile.levels.size() + 1);
+    keys.emplace_back();
+    r = buildLevelKeys(out.tree, clip, 0, log, keys.back());
+    for (size_t i = 0; ok(r) && i < out.profile.levels.size(); ++i) {
+        keys.emplace_back();
+        r = buildLevelKeys(out.tree, clip, out.profile.levels[i], log, keys.back());
+    }
+    if (!ok(r)) return r;
+    std::vector<LevelError> errors(keys.size());
+    const uint32_t index = static_cast<uint32_t>(&clip - asset.clips.data());
+    r = measureMotionKeyErrors(asset, index, keys.data(), static_cast<uint32_t>(keys.size()), RotationBlend::Slerp, log,
+                               errors.data(), nullptr);
+    out.skinned.assign(errors.begin() + 1, errors.end());
+    return r;
 }
 
 void printJsonClip(JsonWriter& w, const Asset& asset, const ClipReport& c, MergeCost cost, float probe) {
@@ -65,6 +84,8 @@ void printJsonClip(JsonWriter& w, const Asset& asset, const ClipReport& c, Merge
         w.key("max_error"); w.value(static_cast<double>(e.max_error));
         w.key("mean_error"); w.value(static_cast<double>(e.mean_error));
         w.key("p99_error"); w.value(static_cast<double>(e.p99_error));
+        w.key("max_error_m"); w.value(assetUnitMetres(asset) * static_cast<double>(c.skinned[i].max_m));
+        w.key("rms_error_m"); w.value(assetUnitMetres(asset) * static_cast<double>(c.skinned[i].rms_m));
         w.endObject();
     }
     w.endArray();

@@ -26,3 +26,8 @@ if(Python3_Interpreter_FOUND)
     COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/test_cli_options.py mlod
       $<TARGET_FILE:mlod_cli> ${PROJECT_SOURCE_DIR}/samples/assets ${CMAKE_CURRENT_BINARY_DIR}/tmp_options)
 endif()
+if(Python3_Interpreter_FOUND)
+  add_test(NAME "cli: mlod lod reports every layer's levels, errors and distances on every bundled asset"
+    COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/test_cli_lod.py
+      $<TARGET_FILE:mlod_cli> ${PROJECT_SOURCE_DIR}/samples/assets)
+endif()

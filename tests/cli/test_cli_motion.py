@@ -38,6 +38,11 @@ def check_report(failures, label, r, source_keys=None):
     for lv in levels:
         if not (lv["mean_error"] <= lv["p99_error"] + 1e-12 <= lv["max_error"] + 2e-12):
             failures.append(f"{label}: mean <= p99 <= max broken: {lv}")
+        # The skinned error (issue 10): metres, zero at level 0, rms <= max.
+        if not (0 <= lv["rms_error_m"] <= lv["max_error_m"] + 1e-12):
+            failures.append(f"{label}: rms_error_m <= max_error_m broken: {lv}")
+    if first["max_error_m"] != 0 or (r["source_keys"] > 2 and last["max_error_m"] <= 0):
+        failures.append(f"{label}: skinned error not zero at full detail or not measured at two keys: {first}, {last}")
 
 
 def main():
