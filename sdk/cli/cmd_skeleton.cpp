@@ -25,6 +25,27 @@ void printJson(const Asset& a, const SkeletonLod& lod, int32_t clip, const Reduc
     w.beginObject();
     w.key("kept"); w.value(r.kept_count);
     w.key("total"); w.value(a.skeleton.jointCount());
+    // Measured errors (metres, skinned vertices against full detail): this level's, then every level's.
+    const double unit = a.unit_metres;
+    const LevelError e = lod.levelError(clip, r.level);
+    w.key("level"); w.value(r.level);
+    w.key("max_error_m"); w.value(unit * e.max_m);
+    w.key("rms_error_m"); w.value(unit * e.rms_m);
+    w.key("levels");
+    w.beginArray();
+    ReducedSkeleton each;
+    each.resize(a.skeleton.jointCount());
+    for (uint32_t l = 0; l < lod.levelCount(clip); ++l) {
+        extractReducedSkeleton(lod.graph(), lod.dropOrder(clip), l, each);
+        const LevelError le = lod.levelError(clip, l);
+        w.beginObject();
+        w.key("level"); w.value(l);
+        w.key("kept"); w.value(each.kept_count);
+        w.key("max_error_m"); w.value(unit * le.max_m);
+        w.key("rms_error_m"); w.value(unit * le.rms_m);
+        w.endObject();
+    }
+    w.endArray();
     w.key("joints");
     w.beginArray();
     for (uint32_t j = 0; j < a.skeleton.jointCount(); ++j) {

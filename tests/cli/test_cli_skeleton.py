@@ -47,6 +47,12 @@ def main():
             check(doc["total"] == len(joints), f"{name} t={t}: total {doc['total']} != {len(joints)} joints")
             kept = {j["name"] for j in joints if j["kept"]}
             check(doc["kept"] == len(kept), f"{name} t={t}: kept {doc['kept']} != {len(kept)}")
+            # Measured level errors (issue 10): zero at level 0, non-decreasing, this level's among them.
+            levels = doc["levels"]
+            check(levels[0]["max_error_m"] == 0 and levels[0]["kept"] == len(joints), f"{name}: level 0 not exact")
+            check(all(b["max_error_m"] >= a["max_error_m"] and b["kept"] <= a["kept"] for a, b in zip(levels, levels[1:])),
+                  f"{name}: level errors fall or kept counts grow with the level")
+            check(levels[doc["level"]]["max_error_m"] == doc["max_error_m"], f"{name} t={t}: level error mismatch")
             for j in joints:
                 check(j["label"] in LABELS, f"{name}: label {j['label']!r}")
                 if j["label"] != "minor":
