@@ -42,6 +42,7 @@ typedef struct host_totals {
     uint32_t frames;
     uint32_t histogram[MLOD_LAYER_COUNT][16]; /* characters per level on the last frame */
     uint32_t level_count[MLOD_LAYER_COUNT];
+    float max_error_px;     /* the largest mlod_frame_stats.max_error_px of any frame */
     uint32_t state_bytes;   /* per character, from mlod_context_info */
     uint32_t palette_bytes;
 } host_totals;

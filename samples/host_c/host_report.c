@@ -5,10 +5,11 @@
 static const char* const kLayerNames[MLOD_LAYER_COUNT] = {"skeleton", "mesh", "motion"};
 
 void host_print_frame(uint32_t frame, double seconds, const mlod_frame_stats* s) {
-    printf("frame %4u  %7.3f ms  joints %5.1f%%  triangles %5.1f%%  skinned vertices %5.1f%%\n", frame,
-           seconds * 1e3, 100.0 * (double)s->joints / (double)s->full_joints,
+    printf("frame %4u  %7.3f ms  joints %5.1f%%  triangles %5.1f%%  skinned vertices %5.1f%%  error max %.2f px"
+           " mean %.2f px\n",
+           frame, seconds * 1e3, 100.0 * (double)s->joints / (double)s->full_joints,
            100.0 * (double)s->triangles / (double)s->full_triangles,
-           100.0 * (double)s->vertices / (double)s->full_vertices);
+           100.0 * (double)s->vertices / (double)s->full_vertices, (double)s->max_error_px, (double)s->mean_error_px);
 }
 
 static double percent(double part, double whole) { return whole > 0.0 ? 100.0 * part / whole : 0.0; }
@@ -25,6 +26,8 @@ void host_print_report(const host_options* o, const host_totals* lod, const host
                o->incremental ? "incremental" : "shared",
                o->skin ? "CPU skinning of every re-posed character" : "no CPU skinning");
     }
+    printf("metric: screen error (the default), %.2f px tolerance at 1080 px, 60 deg; largest projected error of"
+           " any frame %.3f px\n", 1.0, lod->max_error_px);
     printf("per character: %u bytes of LoD state, %u bytes of palette output\n", lod->state_bytes,
            lod->palette_bytes);
     printf("characters per level (last frame; level 0 = full detail):\n");

@@ -86,6 +86,7 @@ static int run_crowd(const host_options* o, const host_types* types, int full_de
     desc.max_characters = o->characters;
     desc.mesh_mode = o->incremental ? MLOD_CROWD_MESH_INCREMENTAL : MLOD_CROWD_MESH_SHARED_LEVELS;
     desc.full_detail_layers = full_detail ? 0x7u : 0u;
+    /* desc.metric stays 0: screen error, each character within desc.pixel_tolerance (0: 1 px) */
     /* desc.logger stays zero: the context logs through the first type's (deduplicating) logger */
     TRY(mlod_context_create_for_types((const mlod_character_type* const*)types->types, types->count, &desc,
                                       MLOD_HEADER_VERSION, &ctx));
@@ -132,6 +133,7 @@ static int run_crowd(const host_options* o, const host_types* types, int full_de
         f.eye[1] = 1.7f;
         f.eye[2] = 70.0f * s;
         f.dt = 1.0f / 60.0f;
+        f.vertical_fov = 1.0471976f; /* 60 degrees at f.viewport_height = 0: 1080 px */
         start = clock();
         TRY(mlod_context_begin_frame(ctx, &f));
         for (i = 0; i < o->jobs; ++i) {
@@ -168,6 +170,7 @@ static int run_crowd(const host_options* o, const host_types* types, int full_de
         totals->full_triangles += (double)stats.full_triangles;
         totals->vertices += (double)stats.vertices;
         totals->full_vertices += (double)stats.full_vertices;
+        if (stats.max_error_px > totals->max_error_px) totals->max_error_px = stats.max_error_px;
         ++totals->frames;
         if (!o->quiet && !full_detail && (frame % 50 == 0 || frame + 1 == o->frames))
             host_print_frame(frame, seconds, &stats);
