@@ -69,8 +69,8 @@ Result CrowdContext::create(const CharacterType* const* types, uint32_t type_cou
     }
     for (uint32_t l = 0; l < kLodLayerCount; ++l) settings.level_count[l] = max_levels[l];
     if (options.metric == LodMetric::ScreenError) {
-        const Result res = validateScreenErrorSettings(options.screen_error, log);
-        if (!ok(res)) return res;
+        const Result checked = validateScreenErrorSettings(options.screen_error, log);
+        if (!ok(checked)) return checked;
     }
 
     // Per-character arrays in elements: keep every size_t product exact on 32-bit targets too.
