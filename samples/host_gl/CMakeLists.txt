@@ -41,6 +41,13 @@ if(MLOD_BUILD_TESTS)
            COMMAND mlod_host_gl --check --identical --tolerance 0.5 --characters 40 --size 320x240)
   set_tests_properties("host_gl: headless crowd renders deterministically" PROPERTIES
     PASS_REGULAR_EXPRESSION "check passed" LABELS gl)
+  # The independent check of the screen-error controller: full detail and LoD of the same
+  # crowd and frame, each character's own silhouette compared (4x supersampled); the largest
+  # shift must stay within the tolerance the controller was given (mlod's default, 1 px).
+  add_test(NAME "host_gl: LoD silhouettes within the screen-error tolerance"
+           COMMAND mlod_host_gl --check --tolerance 1 --characters 40 --size 320x240)
+  set_tests_properties("host_gl: LoD silhouettes within the screen-error tolerance" PROPERTIES
+    PASS_REGULAR_EXPRESSION "check passed" LABELS gl)
   add_test(NAME "host_gl: missing asset" COMMAND mlod_host_gl --check --tolerance 1 ${PROJECT_SOURCE_DIR}/no/such.glb)
   set_tests_properties("host_gl: missing asset" PROPERTIES PASS_REGULAR_EXPRESSION "no/such.glb: file not found")
   add_test(NAME "host_gl: bad option" COMMAND mlod_host_gl --characters 0 --out x)

@@ -50,6 +50,8 @@ bool Crowd::create(const std::vector<CharacterType>& types, const CrowdOptions& 
     desc.max_characters = options.max_characters;
     desc.mesh_mode = options.incremental ? MLOD_CROWD_MESH_INCREMENTAL : MLOD_CROWD_MESH_SHARED_LEVELS;
     desc.full_detail_layers = options.full_detail ? 0x7u : 0u;
+    desc.metric = MLOD_LOD_SCREEN_ERROR;  // the frames give the camera's fov and viewport height
+    desc.pixel_tolerance = options.pixel_tolerance;
     desc.logger.log = logToStderr;
     const mlod_result r =
         mlod_context_create_for_types(built.data(), uint32_t(built.size()), &desc, MLOD_HEADER_VERSION, &context_);
@@ -173,6 +175,14 @@ void Crowd::drawIds(Renderer& renderer) {
         style.color[2] = float((id >> 16) & 0xFF) / 255.0f;
         renderer.drawMesh(*types_[m.type].gpu, indexBufferOf(m), m.index_count, m.model, m.palette_base, style);
     }
+}
+
+void Crowd::drawOne(Renderer& renderer, size_t member) const {
+    const CrowdMember& m = members_[member];
+    MeshStyle style;
+    style.mode = MeshStyle::kFlat;
+    style.color[0] = style.color[1] = style.color[2] = 1.0f;
+    renderer.drawMesh(*types_[m.type].gpu, indexBufferOf(m), m.index_count, m.model, m.palette_base, style);
 }
 
 mlod_frame_stats Crowd::stats() const {

@@ -34,6 +34,8 @@ struct CrowdOptions {
     bool full_detail = false;  // every layer held at level 0 (the reference)
     bool incremental = false;  // MLOD_CROWD_MESH_INCREMENTAL
     uint32_t jobs = 4;         // update_range calls per frame, as a job system would split them
+    float pixel_tolerance = 0; // MLOD_LOD_SCREEN_ERROR: each character's projected error bound, pixels;
+                               // 0 -> mlod's default
 };
 
 struct CrowdMember {
@@ -62,6 +64,10 @@ public:
     void draw(Renderer& renderer, bool tint_by_level);
     // Every character in one flat color (silhouette renders): color i + 1 encodes member i.
     void drawIds(Renderer& renderer);
+    // Member i alone in white (its own silhouette, nothing in front); palettes uploaded first
+    // with uploadPalettes.
+    void drawOne(Renderer& renderer, size_t member) const;
+    void uploadPalettes(Renderer& renderer) const { renderer.uploadPalettes(palettes_.data(), palettes_.size() / 16); }
 
     const std::vector<CrowdMember>& members() const { return members_; }
     const GpuMesh& mesh(uint32_t type) const { return *types_[type].gpu; }

@@ -6,7 +6,7 @@
 
 #define HOST_GL_FUNCTIONS(X)                                                                                  \
     X(PFNGLGETERRORPROC, GetError) X(PFNGLGETSTRINGPROC, GetString) X(PFNGLFINISHPROC, Finish)                \
-    X(PFNGLCLEARPROC, Clear) X(PFNGLCLEARCOLORPROC, ClearColor) X(PFNGLVIEWPORTPROC, Viewport)                \
+    X(PFNGLCLEARPROC, Clear) X(PFNGLCLEARCOLORPROC, ClearColor) X(PFNGLVIEWPORTPROC, Viewport) X(PFNGLSCISSORPROC, Scissor) \
     X(PFNGLENABLEPROC, Enable) X(PFNGLDISABLEPROC, Disable) X(PFNGLDEPTHFUNCPROC, DepthFunc)                  \
     X(PFNGLDEPTHMASKPROC, DepthMask) X(PFNGLPOLYGONMODEPROC, PolygonMode)                                     \
     X(PFNGLPOLYGONOFFSETPROC, PolygonOffset) X(PFNGLLINEWIDTHPROC, LineWidth) X(PFNGLBLENDFUNCPROC, BlendFunc) \

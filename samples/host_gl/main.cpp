@@ -27,18 +27,21 @@ struct Options {
     bool window = false;
     bool check = false;
     bool identical = false;  // --check with both crowds at full detail: must render the same
-    float tolerance = 0;  // --check: the largest silhouette shift allowed, pixels
+    float tolerance = 1.0f;  // the screen-error controller's bound; --check: the silhouette shift allowed
+    float crowd_tolerance = 4.0f;  // crowd.png's bound
     int width = 320, height = 240;  // --check image size
 };
 
 int usage() {
     std::fprintf(stderr,
-                 "usage: mlod_host_gl [--out DIR] [--check --tolerance PX [--size WxH]] [--window]\n"
+                 "usage: mlod_host_gl [--out DIR] [--check [--size WxH]] [--tolerance PX] [--crowd-tolerance PX] [--window]\n"
                  "                    [--characters N] [--incremental] [ASSET.glb ...]\n"
                  "  --out DIR        write crowd.png, lod_strip.png, skeleton_strip.png, motion_strip.png,\n"
                  "                   error.png (headless)\n"
+                 "  --tolerance PX   the screen-error controller's bound (default 1 pixel; error.png, --check)\n"
+                 "  --crowd-tolerance PX  crowd.png's bound (default 4 pixels, so that the levels show)\n"
                  "  --check          render a small crowd at full detail and with LoD, print the measures,\n"
-                 "                   fail when the silhouette shift exceeds --tolerance\n"
+                 "                   fail when the silhouette shift exceeds the tolerance\n"
                  "  --identical      with --check: both crowds at full detail (the renders must match)\n"
                  "  --window         a window with a free camera (needs a display and GLFW)\n"
                  "  ASSET            character types (default: the bundled CesiumMan, Wizard, RiggedFigure)\n");
@@ -63,6 +66,12 @@ bool parse(int argc, char** argv, Options& o) {
                 std::fprintf(stderr, "mlod_host_gl: --tolerance takes pixels > 0\n");
                 return false;
             }
+        } else if (a == "--crowd-tolerance" && has_value) {
+            o.crowd_tolerance = std::strtof(argv[++i], nullptr);
+            if (!(o.crowd_tolerance > 0)) {
+                std::fprintf(stderr, "mlod_host_gl: --crowd-tolerance takes pixels > 0\n");
+                return false;
+            }
         } else if (a == "--size" && has_value) {
             if (std::sscanf(argv[++i], "%dx%d", &o.width, &o.height) != 2 || o.width < 16 || o.height < 16 ||
                 o.width > 8192 || o.height > 8192) {
@@ -79,10 +88,6 @@ bool parse(int argc, char** argv, Options& o) {
         } else o.assets.push_back(a);
     }
     if (o.out_dir.empty() && !o.check && !o.window) return false;
-    if (o.check && !(o.tolerance > 0)) {
-        std::fprintf(stderr, "mlod_host_gl: --check needs --tolerance PX\n");
-        return false;
-    }
     if (o.assets.empty())
         for (const char* a : {"cesium-man/CesiumMan.glb", "quaternius-wizard/Wizard.glb",
                               "rigged-figure/RiggedFigure.glb"})
@@ -144,6 +149,8 @@ int main(int argc, char** argv) {
     job.characters = o.characters;
     job.incremental = o.incremental;
     job.lod = !o.identical;
+    job.pixel_tolerance = o.tolerance;
+    job.crowd_tolerance = o.crowd_tolerance;
     job.out_dir = o.out_dir;
 
     if (o.window) {
@@ -164,9 +171,11 @@ int main(int argc, char** argv) {
                 std::fprintf(stderr, "mlod_host_gl: %s\n", error.c_str());
             } else {
                 std::printf("check%s: %dx%d, %u characters; covered %.1f%% of the pixels; differing %.2f%%; "
-                            "largest silhouette shift %.1f px (tolerance %.1f px)\n",
-                            o.identical ? " (full detail twice)" : "", m.width, m.height, o.characters, 100 * m.covered_share, 100 * m.differing_share,
-                            m.max_silhouette_shift, double(o.tolerance));
+                            "largest silhouette shift %.1f px (tolerance %.1f px; mlod's largest projected "
+                            "error %.2f px)\n",
+                            o.identical ? " (full detail twice)" : "", m.width, m.height, o.characters,
+                            100 * m.covered_share, 100 * m.differing_share, m.max_silhouette_shift,
+                            double(o.tolerance), m.predicted_max_error);
                 const bool ok = m.width == o.width && m.height == o.height && m.covered_share > 0.01 &&
                                 m.max_silhouette_shift <= o.tolerance &&
                                 (!o.identical || (m.max_silhouette_shift == 0 && m.differing_share == 0));

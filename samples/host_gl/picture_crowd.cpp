@@ -16,6 +16,7 @@ bool writeCrowdPicture(const PictureJob& job, std::string& error) {
     CrowdOptions options;
     options.max_characters = job.characters;
     options.incremental = job.incremental;
+    options.pixel_tolerance = job.crowd_tolerance;
     CrowdLayout layout;
     layout.characters = job.characters;
     if (!crowd.create(job.types, options, error) || !spawnCrowd(crowd, job.types, layout, camera, error) ||
@@ -37,8 +38,8 @@ bool writeCrowdPicture(const PictureJob& job, std::string& error) {
         ++per_level[l];
         if (m.type == 0) tris[l] = m.lod.triangles;
     }
-    const int scale = 2, row = 22, box_w = 360;
-    img.fillRect(12, 12, box_w, 34 + row * int(levels) + 26, Rgba{255, 255, 255, 255});
+    const int scale = 2, row = 22, box_w = 440;
+    img.fillRect(12, 12, box_w, 34 + row * int(levels) + 48, Rgba{255, 255, 255, 255});
     char line[160];
     std::snprintf(line, sizeof line, "%zu characters, %u types, 1-200 m", crowd.members().size(), crowd.typeCount());
     img.drawText(22, 20, line, Rgba{20, 20, 20, 255}, scale);
@@ -52,5 +53,8 @@ bool writeCrowdPicture(const PictureJob& job, std::string& error) {
     std::snprintf(line, sizeof line, "triangles %.0f%% of full detail",
                   s.full_triangles ? 100.0 * double(s.triangles) / double(s.full_triangles) : 0.0);
     img.drawText(22, 46 + row * int(levels) + 2, line, Rgba{20, 20, 20, 255}, scale);
+    std::snprintf(line, sizeof line, "screen error <= %.1f px (max %.2f)", double(job.crowd_tolerance),
+                  double(s.max_error_px));
+    img.drawText(22, 46 + row * int(levels) + 24, line, Rgba{20, 20, 20, 255}, scale);
     return img.writePng(job.out_dir + "/crowd.png", error);
 }

@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cstdio>
 
 #include "pictures.hpp"
@@ -28,6 +29,57 @@ void renderBoth(Renderer& r, Crowd& crowd, const Camera& camera, Image& shaded, 
     crowd.drawIds(r);
     ids = r.finish();
 }
+// Supersampling of the silhouette renders: a silhouette shift is measured in 1/4 pixels, so
+// rasterizing a sub-pixel part (a staff, a finger) at one pixel's resolution does not count
+// as a shift of a whole pixel.
+constexpr int kSilhouetteSupersampling = 4;
+
+// The largest silhouette shift over the characters, in pixels: each character alone in both
+// crowds (nothing in front of it), inside a box around its bounding sphere, at
+// kSilhouetteSupersampling times the camera's resolution.
+double largestSilhouetteShift(Renderer& r, const Crowd& full, const Crowd& lod, Camera camera) {
+    const int ss = kSilhouetteSupersampling;
+    camera.width *= ss, camera.height *= ss;
+    const M4 view_projection = camera.viewProjection();
+    const float focal = view_projection.m[5] * 0.5f * float(camera.height);  // pixels per unit at depth 1
+    r.begin(camera.width, camera.height, 0, Rgba{0, 0, 0, 255});
+    r.setViewProjection(view_projection);
+    double worst = 0;
+    for (size_t i = 0; i < full.members().size(); ++i) {
+        const CrowdMember& m = full.members()[i];
+        const GpuMesh& mesh = full.mesh(m.type);
+        const V3 lo = v3(mesh.boundsMin()[0], mesh.boundsMin()[1], mesh.boundsMin()[2]);
+        const V3 hi = v3(mesh.boundsMax()[0], mesh.boundsMax()[1], mesh.boundsMax()[2]);
+        // A sphere around any pose: the bind box's half diagonal r0, centred r0 above the
+        // feet, radius 1.5 r0 (the bind shape may lie along another axis than the pose).
+        const float r0 = 0.5f * length(hi - lo);
+        const V3 center = v3(m.model.m[12], m.model.m[13] + r0, m.model.m[14]);
+        float clip[4];
+        transformClip(view_projection, center, clip);
+        int x0 = 0, y0 = 0, x1 = camera.width, y1 = camera.height;
+        if (clip[3] > 1.5f * r0) {
+            const float px = (clip[0] / clip[3] * 0.5f + 0.5f) * float(camera.width);
+            const float py = (0.5f - clip[1] / clip[3] * 0.5f) * float(camera.height);
+            const float pr = 1.5f * r0 * focal / clip[3] + 2.0f;
+            x0 = std::max(0, int(px - pr)), y0 = std::max(0, int(py - pr));
+            x1 = std::min(camera.width, int(px + pr) + 1), y1 = std::min(camera.height, int(py + pr) + 1);
+        } else if (clip[3] < -1.5f * r0) {
+            continue;  // behind the camera
+        }
+        if (x1 <= x0 || y1 <= y0) continue;
+        Image a, b;
+        r.beginRegion(x0, y0, x1 - x0, y1 - y0, Rgba{0, 0, 0, 255});
+        full.uploadPalettes(r);
+        full.drawOne(r, i);
+        a = r.readRegion(x0, y0, x1 - x0, y1 - y0);
+        r.beginRegion(x0, y0, x1 - x0, y1 - y0, Rgba{0, 0, 0, 255});
+        lod.uploadPalettes(r);
+        lod.drawOne(r, i);
+        b = r.readRegion(x0, y0, x1 - x0, y1 - y0);
+        worst = std::max(worst, silhouetteShift(a, b) / ss);
+    }
+    return worst;
+}
 }  // namespace
 
 bool measureError(const PictureJob& job, int width, int height, ErrorMeasure& out, Image* picture,
@@ -39,6 +91,7 @@ bool measureError(const PictureJob& job, int width, int height, ErrorMeasure& ou
     CrowdOptions options;
     options.max_characters = job.characters;
     options.incremental = job.incremental;
+    options.pixel_tolerance = job.pixel_tolerance;
     CrowdOptions full_options = options;
     full_options.full_detail = true;
     options.full_detail = !job.lod;
@@ -50,18 +103,19 @@ bool measureError(const PictureJob& job, int width, int height, ErrorMeasure& ou
     Image full_shaded, full_ids, lod_shaded, lod_ids;
     renderBoth(*job.renderer, full, camera, full_shaded, full_ids);
     renderBoth(*job.renderer, lod, camera, lod_shaded, lod_ids);
-    const SilhouetteDiff d = compareRenders(full_shaded, lod_shaded, full_ids, lod_ids);
+    const SilhouetteDiff d = compareRenders(full_shaded, lod_shaded, full_ids);
     out.differing_share = d.differing_share;
     out.covered_share = d.covered_share;
-    out.max_silhouette_shift = d.max_shift;
+    out.max_silhouette_shift = largestSilhouetteShift(*job.renderer, full, lod, camera);
     out.width = full_shaded.width(), out.height = full_shaded.height();
+    out.predicted_max_error = lod.stats().max_error_px;
     if (picture) {
         const mlod_frame_stats s = lod.stats();
         char line[200];
-        std::snprintf(line, sizeof line, "LoD: %.0f%% of triangles, %.0f%% of joints\n%.2f%% of pixels differ\nlargest silhouette shift %.1f px",
+        std::snprintf(line, sizeof line, "LoD: %.0f%% of triangles, %.0f%% of joints\n%.2f%% of pixels differ\nlargest silhouette shift %.1f px\ntolerance %.1f px, mlod's bound %.2f px",
                       s.full_triangles ? 100.0 * double(s.triangles) / double(s.full_triangles) : 0.0,
                       s.full_joints ? 100.0 * double(s.joints) / double(s.full_joints) : 0.0,
-                      100 * d.differing_share, d.max_shift);
+                      100 * d.differing_share, out.max_silhouette_shift, double(job.pixel_tolerance), double(s.max_error_px));
         char title[200];
         std::snprintf(title, sizeof title, "%zu characters, 1-200 m, %dx%d, 60 deg vertical fov: the same frame twice",
                       lod.members().size(), width, height);
@@ -82,7 +136,8 @@ bool writeErrorPicture(const PictureJob& job, std::string& error) {
     ErrorMeasure m;
     Image picture;
     if (!measureError(job, 640, 360, m, &picture, error)) return false;
-    std::printf("host_gl: error.png: %.2f%% of the pixels differ, largest silhouette shift %.1f px (640x360)\n",
-                100 * m.differing_share, m.max_silhouette_shift);
+    std::printf("host_gl: error.png: %.2f%% of the pixels differ, largest silhouette shift %.1f px (640x360; "
+                "screen-error tolerance %.1f px, mlod's largest projected error %.2f px)\n",
+                100 * m.differing_share, m.max_silhouette_shift, double(job.pixel_tolerance), m.predicted_max_error);
     return picture.writePng(job.out_dir + "/error.png", error);
 }

@@ -165,6 +165,30 @@ Image Renderer::finish() {
     return out;
 }
 
+void Renderer::beginRegion(int x, int y, int w, int h, Rgba background) {
+    gl::BindFramebuffer(GL_FRAMEBUFFER, fbo_);
+    gl::Enable(GL_SCISSOR_TEST);
+    gl::Scissor(x, height_ - y - h, w, h);
+    gl::ClearColor(background.r / 255.0f, background.g / 255.0f, background.b / 255.0f, 1.0f);
+    gl::Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+}
+
+Image Renderer::readRegion(int x, int y, int w, int h) {
+    const int gy = height_ - y - h;
+    gl::BindFramebuffer(GL_READ_FRAMEBUFFER, fbo_);
+    gl::BindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo_);
+    gl::BlitFramebuffer(x, gy, x + w, gy + h, x, gy, x + w, gy + h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    gl::BindFramebuffer(GL_READ_FRAMEBUFFER, resolve_fbo_);
+    Image flipped(w, h), out(w, h);
+    gl::PixelStorei(GL_PACK_ALIGNMENT, 1);
+    gl::ReadPixels(x, gy, w, h, GL_RGBA, GL_UNSIGNED_BYTE, flipped.data());
+    for (int j = 0; j < h; ++j)
+        for (int i = 0; i < w; ++i) out.at(i, j) = flipped.at(i, h - 1 - j);
+    gl::Disable(GL_SCISSOR_TEST);
+    gl::BindFramebuffer(GL_FRAMEBUFFER, fbo_);
+    return out;
+}
+
 Renderer::~Renderer() {
     if (!gl::DeleteProgram) return;
     releaseTargets();

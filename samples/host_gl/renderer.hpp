@@ -43,6 +43,10 @@ public:
     // GL_LINES, GL_LINE_STRIP or GL_POINTS; drawn over everything when on_top.
     void drawFlat(const std::vector<FlatVertex>& vertices, GLenum primitive, float size, bool on_top);
     Image finish();
+    // Clears the rectangle (rows from the top) of the current picture; later draws go only there.
+    void beginRegion(int x, int y, int w, int h, Rgba background);
+    // Reads the rectangle back (multisampled pictures are resolved first) and ends the region.
+    Image readRegion(int x, int y, int w, int h);
 
 private:
     GLuint skinned_ = 0, flat_ = 0;

@@ -4,7 +4,6 @@
 #include <cmath>
 #include <cstdlib>
 #include <limits>
-#include <map>
 #include <vector>
 
 namespace {
@@ -68,62 +67,44 @@ std::vector<float> distanceTo(const std::vector<uint8_t>& inside, int w, int h) 
     return g;
 }
 
-struct Box {
-    int x0 = std::numeric_limits<int>::max(), y0 = std::numeric_limits<int>::max(), x1 = -1, y1 = -1;
-    bool differs = false;
-    void add(int x, int y) { x0 = std::min(x0, x), y0 = std::min(y0, y), x1 = std::max(x1, x), y1 = std::max(y1, y); }
-};
 }  // namespace
 
-SilhouetteDiff compareRenders(const Image& shaded_reference, const Image& shaded_test, const Image& ids_reference,
-                              const Image& ids_test) {
+double silhouetteShift(const Image& a, const Image& b) {
+    const int w = a.width(), h = a.height();
+    std::vector<uint8_t> in_a(size_t(w) * h), in_b(size_t(w) * h);
+    bool any_a = false, any_b = false;
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            const size_t i = size_t(y) * w + x;
+            in_a[i] = (a.at(x, y).r | a.at(x, y).g | a.at(x, y).b) != 0;
+            in_b[i] = (b.at(x, y).r | b.at(x, y).g | b.at(x, y).b) != 0;
+            any_a |= in_a[i] != 0, any_b |= in_b[i] != 0;
+        }
+    if (!any_a && !any_b) return 0;
+    if (!any_a || !any_b) return std::hypot(double(w), double(h));
+    const std::vector<float> to_a = distanceTo(in_a, w, h), to_b = distanceTo(in_b, w, h);
+    float worst = 0;
+    for (size_t i = 0; i < in_a.size(); ++i) {
+        if (in_a[i]) worst = std::max(worst, to_b[i]);
+        if (in_b[i]) worst = std::max(worst, to_a[i]);
+    }
+    return std::sqrt(double(worst));
+}
+
+SilhouetteDiff compareRenders(const Image& shaded_reference, const Image& shaded_test, const Image& ids_reference) {
     SilhouetteDiff out;
     const int w = shaded_reference.width(), h = shaded_reference.height();
     size_t differing = 0, covered = 0;
-    std::map<uint32_t, Box> boxes;  // per character seen in either id render
     for (int y = 0; y < h; ++y)
         for (int x = 0; x < w; ++x) {
             const Rgba &a = shaded_reference.at(x, y), &b = shaded_test.at(x, y);
             if (std::abs(a.r - b.r) > kColorThreshold || std::abs(a.g - b.g) > kColorThreshold ||
                 std::abs(a.b - b.b) > kColorThreshold)
                 ++differing;
-            const uint32_t ia = idAt(ids_reference, x, y), ib = idAt(ids_test, x, y);
-            if (ia) ++covered, boxes[ia].add(x, y);
-            if (ib) boxes[ib].add(x, y);
-            if (ia != ib) {
-                if (ia) boxes[ia].differs = true;
-                if (ib) boxes[ib].differs = true;
-            }
+            if (idAt(ids_reference, x, y)) ++covered;
         }
     out.differing_share = double(differing) / (double(w) * h);
     out.covered_share = double(covered) / (double(w) * h);
-
-    // For each character whose pixels differ: the farthest pixel of its silhouette in one
-    // render from its silhouette in the other (both directions), within its box.
-    for (const auto& [id, box] : boxes) {
-        if (!box.differs) continue;
-        const int bw = box.x1 - box.x0 + 1, bh = box.y1 - box.y0 + 1;
-        std::vector<uint8_t> in_a(size_t(bw) * bh), in_b(size_t(bw) * bh);
-        bool any_a = false, any_b = false;
-        for (int y = 0; y < bh; ++y)
-            for (int x = 0; x < bw; ++x) {
-                const size_t i = size_t(y) * bw + x;
-                in_a[i] = idAt(ids_reference, box.x0 + x, box.y0 + y) == id;
-                in_b[i] = idAt(ids_test, box.x0 + x, box.y0 + y) == id;
-                any_a |= in_a[i] != 0, any_b |= in_b[i] != 0;
-            }
-        if (!any_a || !any_b) {  // visible in one render only: it moved by its whole extent
-            out.max_shift = std::max(out.max_shift, std::hypot(double(bw), double(bh)));
-            continue;
-        }
-        const std::vector<float> to_a = distanceTo(in_a, bw, bh), to_b = distanceTo(in_b, bw, bh);
-        float worst = 0;
-        for (size_t i = 0; i < in_a.size(); ++i) {
-            if (in_a[i]) worst = std::max(worst, to_b[i]);
-            if (in_b[i]) worst = std::max(worst, to_a[i]);
-        }
-        out.max_shift = std::max(out.max_shift, std::sqrt(double(worst)));
-    }
     return out;
 }
 

@@ -37,7 +37,7 @@ M4 panelViewProjection(V3 lo, V3 hi, int width, int height) {
 
 Image composeStrip(const std::vector<Image>& panels, const std::vector<std::string>& captions,
                    const std::string& title) {
-    const int gap = 8, top = 34, caption_h = 64, scale = 2;
+    const int gap = 8, top = 34, caption_h = 84, scale = 2;
     int w = gap, h = 0;
     for (const Image& p : panels) w += p.width() + gap, h = std::max(h, p.height());
     Image out(w, top + h + caption_h, Rgba{255, 255, 255, 255});
