@@ -49,7 +49,7 @@ namespace Mlod
         public const uint VersionMajor = 0, VersionMinor = 1, VersionPatch = 0;
         public const uint HeaderVersion = (VersionMajor << 22) | (VersionMinor << 12) | VersionPatch;
         public const int LayerCount = 3;
-        public const uint LodDistance = 0, LodScreenSize = 1; // mlod_lod_metric (MLOD_LOD_*)
+        public const uint LodDefault = 0, LodScreenSize = 1, LodScreenError = 2, LodDistance = 3; // MLOD_LOD_*
         public const uint SampleNlerp = 0x4, SkinUnitNormals = 0x8; // mlod_context_desc.flags
 
         [UnmanagedFunctionPointer(CallingConvention.Cdecl)]
@@ -88,7 +88,8 @@ namespace Mlod
         [StructLayout(LayoutKind.Sequential)] public struct mlod_motion_lod_desc {
             public uint struct_size; public uint clip_index; public uint cost; public float point_distance;
             public uint materialized_levels; public mlod_allocator allocator; public mlod_logger logger; }
-        [StructLayout(LayoutKind.Sequential)] public struct mlod_motion_level_info { public uint struct_size; public uint key_count; public uint tree_level; }
+        [StructLayout(LayoutKind.Sequential)] public struct mlod_motion_level_info { public uint struct_size; public uint key_count; public uint tree_level; public float max_error_m; public float rms_error_m; }
+        [StructLayout(LayoutKind.Sequential)] public struct mlod_level_error { public uint struct_size; public float max_error_m; public float rms_error_m; }
         [StructLayout(LayoutKind.Sequential)] public struct mlod_mesh_lod_desc {
             public uint struct_size; public uint cost; public uint eligibility; public float tau; public uint max_influences;
             public float max_normal_change_degrees; public uint max_valence; public uint flags; public uint pose_samples;
@@ -116,7 +117,7 @@ namespace Mlod
             public fixed float range_near[LayerCount]; public fixed float range_far[LayerCount];
             public fixed uint level_count[LayerCount]; public float hysteresis; public uint full_detail_layers;
             public uint flags; public uint isa; public uint max_update_interval; public IntPtr mesh;
-            public mlod_allocator allocator; public mlod_logger logger; }
+            public mlod_allocator allocator; public mlod_logger logger; public float pixel_tolerance; }
         [StructLayout(LayoutKind.Sequential)] public struct mlod_context_info {
             public uint struct_size; public uint max_characters; public uint live_characters; public uint joint_count;
             public uint vertex_buffer_size; public uint max_index_count; public uint scratch_size;
@@ -131,17 +132,18 @@ namespace Mlod
         [StructLayout(LayoutKind.Sequential)] public struct mlod_character_lod {
             public uint struct_size; public fixed uint level[LayerCount]; public fixed float alpha[LayerCount];
             public uint kept_joints; public uint triangles; public uint vertices; public uint motion_keys;
-            public uint mesh_records; public uint update_interval; public uint updated; }
+            public uint mesh_records; public uint update_interval; public uint updated; public float error_px; }
         [StructLayout(LayoutKind.Sequential)] public struct mlod_frame_stats {
             public uint struct_size; public uint characters; public uint updated; public uint reserved; public ulong joints;
             public ulong full_joints; public ulong triangles; public ulong full_triangles; public ulong vertices;
-            public ulong full_vertices; public uint budget_feasible; public uint budget_demoted; }
+            public ulong full_vertices; public uint budget_feasible; public uint budget_demoted;
+            public float max_error_px; public float mean_error_px; }
 
         /// <summary>Every struct above, for the layout test.</summary>
         public static readonly Type[] Structs = {
             typeof(mlod_allocator), typeof(mlod_logger), typeof(mlod_limits), typeof(mlod_asset_load_desc), typeof(mlod_material_range),
             typeof(mlod_clip_data), typeof(mlod_asset_create_desc), typeof(mlod_asset_info), typeof(mlod_clip_info),
-            typeof(mlod_skeleton_lod_desc), typeof(mlod_motion_lod_desc), typeof(mlod_motion_level_info),
+            typeof(mlod_skeleton_lod_desc), typeof(mlod_motion_lod_desc), typeof(mlod_motion_level_info), typeof(mlod_level_error),
             typeof(mlod_mesh_lod_desc), typeof(mlod_mesh_lod_info), typeof(mlod_mesh_record_info),
             typeof(mlod_mesh_state_level), typeof(mlod_mesh_view), typeof(mlod_mesh_shared_level),
             typeof(mlod_character_type_desc), typeof(mlod_character_type_info),
@@ -168,6 +170,7 @@ namespace Mlod
         [DllImport(Library, CallingConvention = Cdecl)] public static extern int mlod_character_type_create(AssetHandle asset, ref mlod_character_type_desc desc, uint headerVersion, out IntPtr type);
         [DllImport(Library, CallingConvention = Cdecl)] public static extern int mlod_character_type_destroy(IntPtr type);
         [DllImport(Library, CallingConvention = Cdecl)] public static extern int mlod_character_type_get_info(CharacterTypeHandle type, ref mlod_character_type_info info);
+        [DllImport(Library, CallingConvention = Cdecl)] public static extern int mlod_character_type_get_level_error(CharacterTypeHandle type, uint layer, uint clip, uint level, ref mlod_level_error error);
         [DllImport(Library, CallingConvention = Cdecl)] public static extern int mlod_context_create_for_types(IntPtr[] types, uint typeCount, ref mlod_context_desc desc, uint headerVersion, out IntPtr context);
         /// <summary>Deprecated in mlod.h: mlod_character_type_create, then mlod_context_create_for_types.</summary>
         [DllImport(Library, CallingConvention = Cdecl)] public static extern int mlod_context_create(AssetHandle asset, ref mlod_context_desc desc, uint headerVersion, out IntPtr context);
@@ -286,6 +289,15 @@ namespace Mlod
             Calls.Check(Native.mlod_character_type_get_info(Handle, ref Info), "mlod_character_type_get_info");
         }
 
+        /// <summary>The measured error of a level of a layer (MLOD_LAYER_*) for a clip.</summary>
+        public Native.mlod_level_error GetLevelError(uint layer, uint clip, uint level)
+        {
+            var error = Native.Init<Native.mlod_level_error>();
+            Calls.Begin();
+            Calls.Check(Native.mlod_character_type_get_level_error(Handle, layer, clip, level, ref error), "mlod_character_type_get_level_error");
+            return error;
+        }
+
         /// <summary>Destroyed once every context over it is disposed too.</summary>
         public void Dispose() { Handle.Dispose(); }
     }
@@ -344,6 +356,7 @@ namespace Mlod
         public float[] RangeNear, RangeFar; // per layer; null -> defaults
         public uint[] LevelCounts;          // per layer; null -> defaults
         public float Hysteresis;
+        public float PixelTolerance; // the screen-error metric's bound, pixels; 0 -> default
     }
 
     public struct Character
@@ -443,6 +456,7 @@ namespace Mlod
             desc.flags = options.Flags;
             desc.isa = options.Isa;
             desc.max_update_interval = options.MaxUpdateInterval;
+            desc.pixel_tolerance = options.PixelTolerance;
             desc.logger = Calls.Logger();
             return desc;
         }

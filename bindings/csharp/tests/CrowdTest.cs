@@ -182,6 +182,8 @@ public static class CrowdTest
                 var full = Expect(() => fresh.Spawn(new Character()));
                 Check(full != null && full.Code == Result.LimitExceeded, "a full pool throws LimitExceeded");
             }
+            Check(fine.GetLevelError(1, 0, 0).max_error_m == 0 && fine.GetLevelError(1, 0, 3).max_error_m > 0,
+                  "types: measured level errors, 0 at full detail");
             var bad = Expect(() => crowd.Spawn(new Character { Type = 2 }));
             Check(bad != null && bad.Code == Result.InvalidArgument, "types: an unknown type index throws InvalidArgument");
         }

@@ -22,8 +22,10 @@ class MeshMode(enum.IntEnum):
 
 
 class Metric(enum.IntEnum):
-    DISTANCE = 0
+    DEFAULT = 0       # SCREEN_ERROR
     SCREEN_SIZE = 1
+    SCREEN_ERROR = 2
+    DISTANCE = 3      # was 0 in 0.1.0 headers (the library reads a shorter desc that way)
 
 
 class Budget(enum.IntEnum):
@@ -134,7 +136,9 @@ SkeletonLodDesc = _struct("mlod_skeleton_lod_desc", [("struct_size", u32), ("all
 MotionLodDesc = _struct("mlod_motion_lod_desc", [
     ("struct_size", u32), ("clip_index", u32), ("cost", u32), ("point_distance", f32), ("materialized_levels", u32),
     ("allocator", Allocator), ("logger", Logger)])
-MotionLevelInfo = _struct("mlod_motion_level_info", [("struct_size", u32), ("key_count", u32), ("tree_level", u32)])
+MotionLevelInfo = _struct("mlod_motion_level_info", [
+    ("struct_size", u32), ("key_count", u32), ("tree_level", u32), ("max_error_m", f32), ("rms_error_m", f32)])
+LevelError = _struct("mlod_level_error", [("struct_size", u32), ("max_error_m", f32), ("rms_error_m", f32)])
 MeshLodDesc = _struct("mlod_mesh_lod_desc", [
     ("struct_size", u32), ("cost", u32), ("eligibility", u32), ("tau", f32), ("max_influences", u32),
     ("max_normal_change_degrees", f32), ("max_valence", u32), ("flags", u32), ("pose_samples", u32),
@@ -161,7 +165,7 @@ ContextDesc = _struct("mlod_context_desc", [
     ("struct_size", u32), ("max_characters", u32), ("mesh_mode", u32), ("metric", u32), ("range_near", f32 * L3),
     ("range_far", f32 * L3), ("level_count", u32 * L3), ("hysteresis", f32), ("full_detail_layers", u32),
     ("flags", u32), ("isa", u32), ("max_update_interval", u32), ("mesh", ctypes.POINTER(MeshLodDesc)),
-    ("allocator", Allocator), ("logger", Logger)])
+    ("allocator", Allocator), ("logger", Logger), ("pixel_tolerance", f32)])
 ContextInfo = _struct("mlod_context_info", [
     ("struct_size", u32), ("max_characters", u32), ("live_characters", u32), ("joint_count", u32),
     ("vertex_buffer_size", u32), ("max_index_count", u32), ("scratch_size", u32), ("level_count", u32 * L3),
@@ -174,14 +178,14 @@ FrameDesc = _struct("mlod_frame_desc", [
     ("budget", u32), ("reserved", u32 * 2), ("budget_limit", u64)])
 CharacterLod = _struct("mlod_character_lod", [
     ("struct_size", u32), ("level", u32 * L3), ("alpha", f32 * L3), ("kept_joints", u32), ("triangles", u32),
-    ("vertices", u32), ("motion_keys", u32), ("mesh_records", u32), ("update_interval", u32), ("updated", u32)])
+    ("vertices", u32), ("motion_keys", u32), ("mesh_records", u32), ("update_interval", u32), ("updated", u32), ("error_px", f32)])
 FrameStats = _struct("mlod_frame_stats", [
     ("struct_size", u32), ("characters", u32), ("updated", u32), ("reserved", u32), ("joints", u64),
     ("full_joints", u64), ("triangles", u64), ("full_triangles", u64), ("vertices", u64), ("full_vertices", u64),
-    ("budget_feasible", u32), ("budget_demoted", u32)])
+    ("budget_feasible", u32), ("budget_demoted", u32), ("max_error_px", f32), ("mean_error_px", f32)])
 
 STRUCTS = [Allocator, Logger, Limits, AssetLoadDesc, MaterialRange, ClipData, AssetCreateDesc, AssetInfo, ClipInfo,
-           SkeletonLodDesc, MotionLodDesc, MotionLevelInfo, MeshLodDesc, MeshLodInfo, MeshRecordInfo, MeshStateLevel,
+           SkeletonLodDesc, MotionLodDesc, MotionLevelInfo, LevelError, MeshLodDesc, MeshLodInfo, MeshRecordInfo, MeshStateLevel,
            MeshView, MeshSharedLevel, CharacterTypeDesc, CharacterTypeInfo, ContextDesc, ContextInfo, CharacterDesc, FrameDesc, CharacterLod, FrameStats]
 
 
@@ -276,6 +280,7 @@ SIGNATURES = {
     "mlod_character_type_destroy": (R, [vp]),
     "mlod_character_type_get_info": (R, [vp, P(CharacterTypeInfo)]),
     "mlod_character_type_get_vertex_buffer": (R, [vp, vp, vp, vp, vp, vp, u32]),
+    "mlod_character_type_get_level_error": (R, [vp, u32, u32, u32, P(LevelError)]),
     "mlod_context_create_for_types": (R, [P(vp), u32, P(ContextDesc), u32, P(vp)]),
     "mlod_context_create": (R, [vp, P(ContextDesc), u32, P(vp)]),
     "mlod_context_destroy": (R, [vp]),

@@ -48,6 +48,12 @@ class CharacterType(Handle):
     def vertex_buffer_size(self) -> int:
         return self.info["vertex_buffer_size"]
 
+    def level_error(self, layer: int, clip: int, level: int) -> Dict[str, float]:
+        """The measured error of `level` of `layer` for `clip` (max_error_m, rms_error_m)."""
+        out = _abi.new(_abi.LevelError)
+        self._lib.call("mlod_character_type_get_level_error", self._handle, layer, clip, level, ctypes.byref(out))
+        return _abi.as_dict(out)
+
     def vertex_buffer(self) -> Dict[str, np.ndarray]:
         """The vertex buffer every index buffer of this type's characters refers to."""
         out = vertex_buffer_arrays(self.vertex_buffer_size)

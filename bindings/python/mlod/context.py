@@ -17,8 +17,9 @@ class Skinned(NamedTuple):
 
 
 def _context_desc(lib, max_characters, mesh_mode, metric, ranges, level_counts, hysteresis, full_detail_layers,
-                  flags, isa, max_update_interval, mesh):
+                  flags, isa, max_update_interval, mesh, pixel_tolerance=0.0):
     desc = _abi.new(_abi.ContextDesc, max_characters=max_characters, mesh_mode=mesh_mode, metric=metric,
+                    pixel_tolerance=pixel_tolerance,
                     hysteresis=hysteresis, full_detail_layers=full_detail_layers, flags=flags, isa=isa,
                     max_update_interval=max_update_interval, logger=lib.logger())
     if ranges is not None:
@@ -42,22 +43,24 @@ class Context(Handle):
 
     @classmethod
     def _create(cls, asset, max_characters: int = 1024, mesh_mode: int = _abi.MeshMode.SHARED_LEVELS,
-                metric: int = _abi.Metric.DISTANCE, ranges: Optional[Sequence[Tuple[float, float]]] = None,
+                metric: int = _abi.Metric.DEFAULT, pixel_tolerance: float = 0.0, ranges: Optional[Sequence[Tuple[float, float]]] = None,
                 level_counts: Sequence[int] = (0, 0, 0), hysteresis: float = 0.0, full_detail_layers: int = 0,
                 flags: int = 0, isa: int = _abi.Isa.BEST, max_update_interval: int = 0,
                 mesh: Optional[MeshOptions] = None) -> "Context":
         """Every field of mlod_context_desc; 0 (or None) means the library's default.
-        ranges: per layer (near, far), metres for DISTANCE, pixels for SCREEN_SIZE."""
+        ranges: per layer (near, far), metres for DISTANCE, pixels for SCREEN_SIZE;
+        pixel_tolerance: the SCREEN_ERROR (default) metric's bound, pixels."""
         lib = asset._lib
         desc, _keep = _context_desc(lib, max_characters, mesh_mode, metric, ranges, level_counts, hysteresis,
-                                    full_detail_layers, flags, isa, max_update_interval, mesh)
+                                    full_detail_layers, flags, isa, max_update_interval, mesh, pixel_tolerance)
         handle = ctypes.c_void_p()
         lib.call("mlod_context_create", asset._handle, ctypes.byref(desc), _abi.HEADER_VERSION, ctypes.byref(handle))
         return cls._wrap(lib, handle, asset, [])
 
     @classmethod
     def for_types(cls, types: Sequence[CharacterType], max_characters: int = 1024,
-                  mesh_mode: int = _abi.MeshMode.SHARED_LEVELS, metric: int = _abi.Metric.DISTANCE,
+                  mesh_mode: int = _abi.MeshMode.SHARED_LEVELS, metric: int = _abi.Metric.DEFAULT,
+                  pixel_tolerance: float = 0.0,
                   ranges: Optional[Sequence[Tuple[float, float]]] = None, hysteresis: float = 0.0,
                   full_detail_layers: int = 0, flags: int = 0, isa: int = _abi.Isa.BEST,
                   max_update_interval: int = 0) -> "Context":
@@ -68,7 +71,7 @@ class Context(Handle):
             raise TypeError("types: expected a non-empty sequence of CharacterType")
         lib = types[0]._lib
         desc, _ = _context_desc(lib, max_characters, mesh_mode, metric, ranges, (0, 0, 0), hysteresis,
-                                full_detail_layers, flags, isa, max_update_interval, None)
+                                full_detail_layers, flags, isa, max_update_interval, None, pixel_tolerance)
         handles = (ctypes.c_void_p * len(types))(*[t._handle for t in types])
         handle = ctypes.c_void_p()
         lib.call("mlod_context_create_for_types", handles, len(types), ctypes.byref(desc), _abi.HEADER_VERSION,

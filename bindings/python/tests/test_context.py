@@ -59,6 +59,17 @@ class Crowd(unittest.TestCase):
             self.asset.create_context(metric=mlod.Metric.DISTANCE, ranges=[(10, 5), (5, 80), (10, 100)])
         self.assertEqual(caught.exception.code, mlod.Result.INVALID_ARGUMENT)
 
+    def test_screen_error_metric_bounds_the_projected_error(self):
+        with self.asset.create_context(max_characters=40, metric=mlod.Metric.SCREEN_ERROR,
+                                       pixel_tolerance=2.0) as crowd:
+            ids = [crowd.spawn(position=(1.0 + 5.0 * i, 0.0, 0.0)) for i in range(40)]
+            crowd.begin_frame(eye=(0.0, 1.5, 0.0), dt=1 / 30, vertical_fov=1.0, viewport_height=1080)
+            crowd.update()
+            lods = [crowd.lod(c) for c in ids]
+            self.assertTrue(all(lod["error_px"] <= 2.0 + 1e-3 for lod in lods))
+            self.assertGreater(sum(lods[-1]["level"]), 0)  # 196 m away: coarser than full detail
+            self.assertLessEqual(crowd.stats()["max_error_px"], 2.0 + 1e-3)
+
     def test_budget_set_and_move(self):
         with self.asset.create_context(max_characters=10, metric=mlod.Metric.DISTANCE) as crowd:
             ids = [crowd.spawn(position=(2.0 + i, 0.0, 0.0)) for i in range(10)]

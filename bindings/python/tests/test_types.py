@@ -21,6 +21,10 @@ class Types(unittest.TestCase):
         self.assertEqual(self.fine.joint_count, 19)
         self.assertEqual(self.fine.info["level_count"], (4, 4, 4))
         self.assertEqual(self.coarse.info["level_count"], (2, 2, 2))
+        errors = [self.fine.level_error(mlod.Layer.MESH, 0, level)["max_error_m"] for level in range(4)]
+        self.assertEqual(errors[0], 0.0)
+        self.assertEqual(errors, sorted(errors))
+        self.assertGreater(errors[-1], 0.0)
         vb = self.fine.vertex_buffer()
         self.assertEqual(vb["positions"].shape, (self.fine.vertex_buffer_size, 3))
         self.assertTrue(np.allclose(vb["weights"].sum(axis=1), 1.0, atol=1e-5))

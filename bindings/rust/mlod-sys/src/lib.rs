@@ -40,8 +40,10 @@ pub const MLOD_LAYER_MOTION: u32 = 2;
 pub const MLOD_LAYER_COUNT: usize = 3;
 pub const MLOD_CROWD_MESH_SHARED_LEVELS: u32 = 0;
 pub const MLOD_CROWD_MESH_INCREMENTAL: u32 = 1;
-pub const MLOD_LOD_DISTANCE: u32 = 0;
+pub const MLOD_LOD_DEFAULT: u32 = 0; // MLOD_LOD_SCREEN_ERROR
 pub const MLOD_LOD_SCREEN_SIZE: u32 = 1;
+pub const MLOD_LOD_SCREEN_ERROR: u32 = 2;
+pub const MLOD_LOD_DISTANCE: u32 = 3; // was 0 in 0.1.0 headers
 pub const MLOD_BUDGET_NONE: u32 = 0;
 pub const MLOD_BUDGET_JOINTS: u32 = 1;
 pub const MLOD_BUDGET_TRIANGLES: u32 = 2;
@@ -139,7 +141,9 @@ c_struct!(desc mlod_skeleton_lod_desc = "mlod_skeleton_lod_desc" { allocator: ml
 c_struct!(desc mlod_motion_lod_desc = "mlod_motion_lod_desc" {
     clip_index: u32, cost: u32, point_distance: f32, materialized_levels: u32, allocator: mlod_allocator,
     logger: mlod_logger });
-c_struct!(desc mlod_motion_level_info = "mlod_motion_level_info" { key_count: u32, tree_level: u32 });
+c_struct!(desc mlod_motion_level_info = "mlod_motion_level_info" {
+    key_count: u32, tree_level: u32, max_error_m: f32, rms_error_m: f32 });
+c_struct!(desc mlod_level_error = "mlod_level_error" { max_error_m: f32, rms_error_m: f32 });
 c_struct!(desc mlod_mesh_lod_desc = "mlod_mesh_lod_desc" {
     cost: u32, eligibility: u32, tau: f32, max_influences: u32, max_normal_change_degrees: f32, max_valence: u32,
     flags: u32, pose_samples: u32, max_records: u32, allocator: mlod_allocator, logger: mlod_logger,
@@ -162,7 +166,7 @@ c_struct!(desc mlod_character_type_info = "mlod_character_type_info" {
 c_struct!(desc mlod_context_desc = "mlod_context_desc" {
     max_characters: u32, mesh_mode: u32, metric: u32, range_near: L3f, range_far: L3f, level_count: L3u,
     hysteresis: f32, full_detail_layers: u32, flags: u32, isa: u32, max_update_interval: u32,
-    mesh: *const mlod_mesh_lod_desc, allocator: mlod_allocator, logger: mlod_logger });
+    mesh: *const mlod_mesh_lod_desc, allocator: mlod_allocator, logger: mlod_logger, pixel_tolerance: f32 });
 c_struct!(desc mlod_context_info = "mlod_context_info" {
     max_characters: u32, live_characters: u32, joint_count: u32, vertex_buffer_size: u32, max_index_count: u32,
     scratch_size: u32, level_count: L3u, state_bytes_per_character: u32, palette_bytes_per_character: u32,
@@ -175,10 +179,11 @@ c_struct!(desc mlod_frame_desc = "mlod_frame_desc" {
     budget_limit: u64 });
 c_struct!(desc mlod_character_lod = "mlod_character_lod" {
     level: L3u, alpha: L3f, kept_joints: u32, triangles: u32, vertices: u32, motion_keys: u32, mesh_records: u32,
-    update_interval: u32, updated: u32 });
+    update_interval: u32, updated: u32, error_px: f32 });
 c_struct!(desc mlod_frame_stats = "mlod_frame_stats" {
     characters: u32, updated: u32, reserved: u32, joints: u64, full_joints: u64, triangles: u64,
-    full_triangles: u64, vertices: u64, full_vertices: u64, budget_feasible: u32, budget_demoted: u32 });
+    full_triangles: u64, vertices: u64, full_vertices: u64, budget_feasible: u32, budget_demoted: u32,
+    max_error_px: f32, mean_error_px: f32 });
 
 /// (C name, size, field offsets) of every struct declared above, for the layout test.
 pub fn layouts() -> Vec<(&'static str, usize, Vec<(&'static str, usize)>)> {
@@ -188,7 +193,7 @@ pub fn layouts() -> Vec<(&'static str, usize, Vec<(&'static str, usize)>)> {
     vec![
         one::<mlod_allocator>(), one::<mlod_logger>(), one::<mlod_limits>(), one::<mlod_asset_load_desc>(), one::<mlod_material_range>(),
         one::<mlod_clip_data>(), one::<mlod_asset_create_desc>(), one::<mlod_asset_info>(), one::<mlod_clip_info>(),
-        one::<mlod_skeleton_lod_desc>(), one::<mlod_motion_lod_desc>(), one::<mlod_motion_level_info>(),
+        one::<mlod_skeleton_lod_desc>(), one::<mlod_motion_lod_desc>(), one::<mlod_motion_level_info>(), one::<mlod_level_error>(),
         one::<mlod_mesh_lod_desc>(), one::<mlod_mesh_lod_info>(), one::<mlod_mesh_record_info>(),
         one::<mlod_mesh_state_level>(), one::<mlod_mesh_view>(), one::<mlod_mesh_shared_level>(),
         one::<mlod_character_type_desc>(), one::<mlod_character_type_info>(),
@@ -344,6 +349,8 @@ extern "C" {
     pub fn mlod_character_type_get_vertex_buffer(kind: *const mlod_character_type, out_positions: *mut f32,
                                                  out_normals: *mut f32, out_uv0: *mut f32, out_joints: *mut u16,
                                                  out_weights: *mut f32, vertex_capacity: u32) -> mlod_result;
+    pub fn mlod_character_type_get_level_error(kind: *const mlod_character_type, layer: u32, clip: u32, level: u32,
+                                               out: *mut mlod_level_error) -> mlod_result;
     pub fn mlod_context_create_for_types(types: *const *const mlod_character_type, type_count: u32,
                                          desc: *const mlod_context_desc, header_version: u32,
                                          out: *mut *mut mlod_context) -> mlod_result;

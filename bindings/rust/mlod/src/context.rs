@@ -30,6 +30,8 @@ pub struct ContextOptions {
     pub flags: u32,
     pub isa: u32,
     pub max_update_interval: u32,
+    /// The screen-error metric's bound, pixels (0: the default).
+    pub pixel_tolerance: f32,
 }
 
 impl ContextOptions {
@@ -50,6 +52,7 @@ impl ContextOptions {
         d.flags = self.flags;
         d.isa = self.isa;
         d.max_update_interval = self.max_update_interval;
+        d.pixel_tolerance = self.pixel_tolerance;
         d.logger = logger();
         d
     }

@@ -30,7 +30,7 @@ pub use context::{Character, CharacterId, CharacterLod, Context, ContextInfo, Co
 pub use error::{Error, ErrorKind, Result};
 pub use layers::{MeshLod, MeshLodInfo, MeshState, MeshStateLevel, MotionLod, ReducedSkeleton, SkeletonLod};
 pub use mlod_sys as sys;
-pub use types::{CharacterType, CharacterTypeInfo};
+pub use types::{CharacterType, CharacterTypeInfo, LevelError};
 
 /// The linked library's version (sys::MLOD_HEADER_VERSION layout).
 pub fn library_version() -> u32 {

@@ -9,6 +9,7 @@ use mlod_sys as sys;
 use sys::Sized32;
 
 pub use sys::mlod_character_type_info as CharacterTypeInfo;
+pub use sys::mlod_level_error as LevelError;
 
 pub struct CharacterType<'a> {
     raw: NonNull<sys::mlod_character_type>,
@@ -43,6 +44,15 @@ impl<'a> CharacterType<'a> {
 
     pub fn info(&self) -> &CharacterTypeInfo {
         &self.info
+    }
+
+    /// The measured error of `level` of `layer` (MLOD_LAYER_*) for `clip`.
+    pub fn level_error(&self, layer: u32, clip: u32, level: u32) -> Result<LevelError> {
+        let mut out = LevelError::init();
+        check("mlod_character_type_get_level_error", || unsafe {
+            sys::mlod_character_type_get_level_error(self.raw(), layer, clip, level, &mut out)
+        })?;
+        Ok(out)
     }
 
     /// The vertex buffer this type's index buffers refer to: positions (3 floats per vertex)

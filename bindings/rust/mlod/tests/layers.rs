@@ -76,6 +76,8 @@ fn mixed_types_share_one_crowd() {
     let fine = CharacterType::new(&asset, [0, 0, 0]).unwrap();
     let coarse = CharacterType::new(&asset, [2, 2, 2]).unwrap();
     assert_eq!(coarse.info().level_count, [2, 2, 2]);
+    assert_eq!(fine.level_error(mlod::sys::MLOD_LAYER_MESH, 0, 0).unwrap().max_error_m, 0.0);
+    assert!(fine.level_error(mlod::sys::MLOD_LAYER_MESH, 0, 3).unwrap().max_error_m > 0.0);
     let options = ContextOptions { max_characters: 4, metric: mlod::sys::MLOD_LOD_DISTANCE, ..Default::default() };
     let mut crowd = Context::for_types(&[&fine, &coarse], &options).unwrap();
     assert_eq!(crowd.info().type_count, 2);
