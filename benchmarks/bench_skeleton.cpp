@@ -133,6 +133,33 @@ void BM_PoseFull(benchmark::State& state) {
 }
 BENCHMARK(BM_PoseFull)->Unit(benchmark::kNanosecond);
 
+// Local-to-model alone: core localToModel against the loop it replaced (frozen here as
+// the yardstick: one joint at a time, toMatrix then glm's 4x4 product).
+void yardstickLocalToModel(const Skeleton& skeleton, const Transform* locals, Mat4* out_model) {
+    for (uint32_t j = 0; j < skeleton.jointCount(); ++j) {
+        const Mat4 local = toMatrix(locals[j]);
+        const int32_t p = skeleton.parents[j];
+        out_model[j] = p == kNoParent ? local : out_model[p] * local;
+    }
+}
+
+void BM_LocalToModel(benchmark::State& state, bool yardstick) {
+    const Fixture& f = fixture();
+    const Skeleton& s = f.asset.skeleton;
+    std::vector<Transform> locals(s.jointCount());
+    sampleClip(f.asset.clips[0], s.jointCount(), 0.37f, true, locals.data());
+    std::vector<Mat4> model(s.jointCount());
+    for (auto _ : state) {
+        if (yardstick) yardstickLocalToModel(s, locals.data(), model.data());
+        else localToModel(s, locals.data(), model.data());
+        benchmark::DoNotOptimize(model.data());
+        benchmark::ClobberMemory();
+    }
+    state.counters["joints"] = s.jointCount();
+}
+BENCHMARK_CAPTURE(BM_LocalToModel, yardstick, true)->Unit(benchmark::kNanosecond);
+BENCHMARK_CAPTURE(BM_LocalToModel, soa, false)->Unit(benchmark::kNanosecond);
+
 void BM_PoseReduced(benchmark::State& state) {
     const Fixture& f = fixture();
     const ReducedSkeleton& reduced = f.reduced[state.range(0) / 20 - 1];

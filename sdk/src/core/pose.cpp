@@ -47,16 +47,72 @@ void sampleClip(const Clip& clip, uint32_t joint_count, float time, bool loop, T
     }
 }
 
+void toMatrices4(const Transform* const t[4], Mat4 out[4]) noexcept {
+    // glm::mat4_cast, then each column times its scale (toMatrix), with the lanes as the
+    // inner index so every statement is one 4-wide operation.
+    float qx[4], qy[4], qz[4], qw[4], sx[4], sy[4], sz[4];
+    for (int i = 0; i < 4; ++i) {
+        qx[i] = t[i]->rotation.x, qy[i] = t[i]->rotation.y, qz[i] = t[i]->rotation.z, qw[i] = t[i]->rotation.w;
+        sx[i] = t[i]->scale.x, sy[i] = t[i]->scale.y, sz[i] = t[i]->scale.z;
+    }
+    float m[12][4];  // columns 0..2, rows x y z w
+    for (int i = 0; i < 4; ++i) {
+        const float qxx = qx[i] * qx[i], qyy = qy[i] * qy[i], qzz = qz[i] * qz[i];
+        const float qxz = qx[i] * qz[i], qxy = qx[i] * qy[i], qyz = qy[i] * qz[i];
+        const float qwx = qw[i] * qx[i], qwy = qw[i] * qy[i], qwz = qw[i] * qz[i];
+        m[0][i] = (1.0f - 2.0f * (qyy + qzz)) * sx[i];
+        m[1][i] = (2.0f * (qxy + qwz)) * sx[i];
+        m[2][i] = (2.0f * (qxz - qwy)) * sx[i];
+        m[3][i] = 0.0f * sx[i];
+        m[4][i] = (2.0f * (qxy - qwz)) * sy[i];
+        m[5][i] = (1.0f - 2.0f * (qxx + qzz)) * sy[i];
+        m[6][i] = (2.0f * (qyz + qwx)) * sy[i];
+        m[7][i] = 0.0f * sy[i];
+        m[8][i] = (2.0f * (qxz + qwy)) * sz[i];
+        m[9][i] = (2.0f * (qyz - qwx)) * sz[i];
+        m[10][i] = (1.0f - 2.0f * (qxx + qyy)) * sz[i];
+        m[11][i] = 0.0f * sz[i];
+    }
+    for (int i = 0; i < 4; ++i) {
+        float* o = &out[i][0][0];
+        for (int e = 0; e < 12; ++e) o[e] = m[e][i];
+        o[12] = t[i]->translation.x, o[13] = t[i]->translation.y, o[14] = t[i]->translation.z, o[15] = 1.0f;
+    }
+}
+
+Mat4 mul4(const Mat4& a, const Mat4& b) noexcept {
+    Mat4 r;
+    const float* pa = &a[0][0];
+    const float* pb = &b[0][0];
+    float* pr = &r[0][0];
+    for (int c = 0; c < 4; ++c) {
+        const float* bc = pb + 4 * c;
+        float col[4];
+        for (int e = 0; e < 4; ++e)  // ((a0 b0 + a1 b1) + a2 b2) + a3 b3: glm's order
+            col[e] = pa[e] * bc[0] + pa[4 + e] * bc[1] + pa[8 + e] * bc[2] + pa[12 + e] * bc[3];
+        for (int e = 0; e < 4; ++e) pr[4 * c + e] = col[e];
+    }
+    return r;
+}
+
 void localToModel(const Skeleton& skeleton, const Transform* locals, Mat4* out_model) noexcept {
-    for (uint32_t j = 0; j < skeleton.jointCount(); ++j) {
-        const Mat4 local = toMatrix(locals[j]);
-        const int32_t p = skeleton.parents[j];
-        out_model[j] = p == kNoParent ? local : out_model[p] * local;
+    const uint32_t n = skeleton.jointCount();
+    for (uint32_t j0 = 0; j0 < n; j0 += 4) {
+        const uint32_t count = n - j0 < 4 ? n - j0 : 4;
+        const Transform* t[4];
+        for (uint32_t i = 0; i < 4; ++i) t[i] = &locals[j0 + (i < count ? i : 0)];
+        Mat4 local[4];
+        toMatrices4(t, local);
+        // In order: a parent may be one of the same four, already finished above it.
+        for (uint32_t i = 0; i < count; ++i) {
+            const int32_t p = skeleton.parents[j0 + i];
+            out_model[j0 + i] = p == kNoParent ? local[i] : mul4(out_model[p], local[i]);
+        }
     }
 }
 
 void skinningPalette(const Skeleton& skeleton, const Mat4* model, Mat4* out_palette) noexcept {
-    for (uint32_t j = 0; j < skeleton.jointCount(); ++j) out_palette[j] = model[j] * skeleton.inverse_bind[j];
+    for (uint32_t j = 0; j < skeleton.jointCount(); ++j) out_palette[j] = mul4(model[j], skeleton.inverse_bind[j]);
 }
 
 void skinMesh(const SkinnedMesh& mesh, const Mat4* palette, Vec3* out_positions, Vec3* out_normals) noexcept {

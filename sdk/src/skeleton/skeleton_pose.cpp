@@ -40,27 +40,41 @@ void sampleKeptJoints(const Clip& clip, const ReducedSkeleton& reduced, float ti
 
 void reducedLocalToModel(const SkeletalGraph& graph, const ReducedSkeleton& reduced, const Transform* locals,
                          Mat4* out_model) noexcept {
-    for (uint32_t k = 0; k < reduced.kept_count; ++k) {
-        const Transform& l = locals[reduced.kept[k]];
-        const int32_t fold = reduced.kept_fold[k];
-        Mat4 local;
-        if (fold < 0) {
-            local = toMatrix(l);
-        } else if (graph.foldIsSimilarity(static_cast<uint32_t>(fold))) {
-            // (T_f R_f s_f) * (T R S) = (T_f + s_f R_f T) (R_f R) (s_f S): no extra matrix product.
-            // The translation goes through the fold's matrix (cheaper than rotating by a quaternion).
-            const uint32_t e = static_cast<uint32_t>(fold);
-            const Transform& f = graph.foldTransform(e);
-            Transform c;
-            c.rotation = f.rotation * l.rotation;
-            c.scale = f.scale.x * l.scale;
-            local = toMatrix(c);
-            local[3] = graph.fold(e) * Vec4(l.translation, 1.0f);
-        } else {
-            local = graph.fold(static_cast<uint32_t>(fold)) * toMatrix(l);
+    // Four kept joints at a time: their (folded) local transforms to matrices in SoA lanes
+    // (core toMatrices4), then fold fix-ups and the parent products in order (core mul4,
+    // glm's bits).
+    const uint32_t kc = reduced.kept_count;
+    for (uint32_t k0 = 0; k0 < kc; k0 += 4) {
+        const uint32_t count = kc - k0 < 4 ? kc - k0 : 4;
+        Transform composite[4];
+        const Transform* t[4];
+        for (uint32_t i = 0; i < 4; ++i) {
+            const uint32_t k = k0 + (i < count ? i : 0);
+            const Transform& l = locals[reduced.kept[k]];
+            const int32_t fold = reduced.kept_fold[k];
+            t[i] = &l;
+            if (fold >= 0 && graph.foldIsSimilarity(static_cast<uint32_t>(fold))) {
+                // (T_f R_f s_f) * (T R S) = (T_f + s_f R_f T) (R_f R) (s_f S): no extra matrix product.
+                const Transform& f = graph.foldTransform(static_cast<uint32_t>(fold));
+                composite[i].rotation = f.rotation * l.rotation;
+                composite[i].scale = f.scale.x * l.scale;
+                t[i] = &composite[i];
+            }
         }
-        const int32_t p = reduced.kept_parent[k];
-        out_model[k] = p == kNoParent ? local : out_model[p] * local;
+        Mat4 local[4];
+        toMatrices4(t, local);
+        for (uint32_t i = 0; i < count; ++i) {
+            const uint32_t k = k0 + i;
+            const int32_t fold = reduced.kept_fold[k];
+            if (fold >= 0) {
+                const uint32_t e = static_cast<uint32_t>(fold);
+                // The translation goes through the fold's matrix (cheaper than rotating by a quaternion).
+                if (graph.foldIsSimilarity(e)) local[i][3] = graph.fold(e) * Vec4(locals[reduced.kept[k]].translation, 1.0f);
+                else local[i] = mul4(graph.fold(e), local[i]);
+            }
+            const int32_t p = reduced.kept_parent[k];
+            out_model[k] = p == kNoParent ? local[i] : mul4(out_model[p], local[i]);
+        }
     }
 }
 
@@ -68,7 +82,7 @@ void reducedSkinningPalette(const Skeleton& skeleton, const ReducedSkeleton& red
                             Mat4* out_palette) noexcept {
     for (uint32_t k = 0; k < reduced.kept_count; ++k) {
         const uint32_t j = reduced.kept[k];
-        out_palette[j] = model[k] * skeleton.inverse_bind[j];
+        out_palette[j] = mul4(model[k], skeleton.inverse_bind[j]);
     }
     const uint32_t gone = reduced.joint_count - reduced.kept_count;
     for (uint32_t i = 0; i < gone; ++i) {

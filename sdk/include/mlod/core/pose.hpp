@@ -20,8 +20,17 @@ ClipSamplePoint clipSamplePoint(const Clip& clip, float time, bool loop) noexcep
 // Times wrap into [0, duration) when `loop`, clamp otherwise; before the first key the first key holds.
 void sampleClip(const Clip& clip, uint32_t joint_count, float time, bool loop, Transform* out_locals) noexcept;
 
-// Local joint transforms to model space (parents first).
+// Local joint transforms to model space (parents first). Four joints at a time: their
+// matrices are built in SoA lanes (toMatrices4), then each is multiplied by its parent's
+// model matrix (mul4); bit-identical to toMatrix and glm's product one joint at a time.
 void localToModel(const Skeleton& skeleton, const Transform* locals, Mat4* out_model) noexcept;
+
+// out[i] = toMatrix(*t[i]) for four transforms, computed in lanes of four (one vector
+// operation per step on SSE2 / NEON; no intrinsics: the compiler vectorizes the lane loops).
+void toMatrices4(const Transform* const t[4], Mat4 out[4]) noexcept;
+
+// a * b with glm's operation order (the same bits as operator*), on 4-float columns.
+Mat4 mul4(const Mat4& a, const Mat4& b) noexcept;
 
 // palette[j] = model[j] * inverse_bind[j].
 void skinningPalette(const Skeleton& skeleton, const Mat4* model, Mat4* out_palette) noexcept;
