@@ -3,6 +3,7 @@
 // and the optional shared levels; mlod_mesh_state (one per character) wraps a MeshLodState,
 // sized at creation so level changes and index writes never allocate (mesh_lod_handle.hpp).
 // Selective / view-dependent calls: mesh_selective_api.cpp; shared levels: mesh_shared_levels_api.cpp.
+#include <cstddef>
 #include <cstring>
 
 #include "influence_copy.hpp"
@@ -222,6 +223,42 @@ MLOD_API mlod_result MLOD_CALL mlod_mesh_state_write_indices(const mlod_mesh_sta
         const Result r = index_size == 4
                              ? s.state.writeIndices(static_cast<uint32_t*>(out_indices), index_capacity, &written)
                              : s.state.writeIndices(static_cast<uint16_t*>(out_indices), index_capacity, &written);
+        if (!ok(r)) return fail(l.log, Result::Internal, "%s: %s: writing the index buffer failed", fn, context(l));
+        if (out_index_count) *out_index_count = static_cast<uint32_t>(written);
+        return Result::Ok;
+    });
+}
+
+// mlod_material_range and MaterialRange are the same three 32-bit fields, so the state
+// writes the caller's ranges in place (no copy, no allocation).
+static_assert(sizeof(mlod_material_range) == sizeof(MaterialRange) &&
+                  offsetof(mlod_material_range, first_triangle) == offsetof(MaterialRange, first_triangle) &&
+                  offsetof(mlod_material_range, triangle_count) == offsetof(MaterialRange, triangle_count) &&
+                  offsetof(mlod_material_range, material) == offsetof(MaterialRange, material),
+              "mlod_material_range must match mlod::MaterialRange");
+
+MLOD_API mlod_result MLOD_CALL mlod_mesh_state_write_indices_by_material(const mlod_mesh_state* state,
+                                                                         void* out_indices, uint32_t index_size,
+                                                                         uint32_t index_capacity,
+                                                                         mlod_material_range* out_ranges,
+                                                                         uint32_t range_capacity,
+                                                                         uint32_t* out_index_count) {
+    constexpr const char* fn = "mlod_mesh_state_write_indices_by_material";
+    return stateCall(state, fn, [&](const mlod_mesh_state& s, const mlod_mesh_lod& l) -> Result {
+        const Result check =
+            checkIndexOutput(l, fn, out_indices, index_size, index_capacity, s.state.triangleCount() * 3u);
+        if (!ok(check)) return check;
+        const uint32_t range_count = static_cast<uint32_t>(l.lod.materials.size());
+        if (range_count > 0 && (!out_ranges || range_capacity < range_count))
+            return fail(l.log, Result::InvalidArgument, "%s: %s: %s (the mesh has %u material ranges)", fn, context(l),
+                        out_ranges ? "range_capacity is too small" : "out_ranges is NULL", range_count);
+        MaterialRange* ranges = reinterpret_cast<MaterialRange*>(out_ranges);
+        size_t written = 0;
+        const Result r = index_size == 4
+                             ? s.state.writeIndicesByMaterial(static_cast<uint32_t*>(out_indices), index_capacity, ranges,
+                                                              range_capacity, &written)
+                             : s.state.writeIndicesByMaterial(static_cast<uint16_t*>(out_indices), index_capacity,
+                                                              ranges, range_capacity, &written);
         if (!ok(r)) return fail(l.log, Result::Internal, "%s: %s: writing the index buffer failed", fn, context(l));
         if (out_index_count) *out_index_count = static_cast<uint32_t>(written);
         return Result::Ok;

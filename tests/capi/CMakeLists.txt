@@ -12,7 +12,7 @@ set(capi_tests version result_strings load_cesium_man too_small_buffers missing_
     host_data_round_trip host_data_rejected host_data_out_of_memory host_data_wide_influences
     skeleton_sweep skeleton_palette skeleton_bad_arguments skeleton_out_of_memory
     motion_levels motion_cursor motion_bad_arguments motion_out_of_memory
-    mesh_levels mesh_steps mesh_vertex_buffer mesh_bad_arguments mesh_out_of_memory
+    mesh_levels mesh_steps mesh_state_material_ranges mesh_vertex_buffer mesh_bad_arguments mesh_out_of_memory
     mesh_records mesh_selective mesh_view_dependent mesh_shared_levels mesh_selective_bad_arguments
     mesh_shared_levels_out_of_memory)
 foreach(name IN LISTS capi_tests)

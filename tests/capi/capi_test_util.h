@@ -80,6 +80,7 @@ void test_motion_bad_arguments(test_state* t);
 void test_motion_out_of_memory(test_state* t);
 void test_mesh_levels(test_state* t);
 void test_mesh_steps(test_state* t);
+void test_mesh_state_material_ranges(test_state* t);
 void test_mesh_vertex_buffer(test_state* t);
 void test_mesh_bad_arguments(test_state* t);
 void test_mesh_out_of_memory(test_state* t);

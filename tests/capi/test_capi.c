@@ -527,6 +527,7 @@ static const named_test kTests[] = {
     {"motion_out_of_memory", test_motion_out_of_memory},
     {"mesh_levels", test_mesh_levels},
     {"mesh_steps", test_mesh_steps},
+    {"mesh_state_material_ranges", test_mesh_state_material_ranges},
     {"mesh_vertex_buffer", test_mesh_vertex_buffer},
     {"mesh_bad_arguments", test_mesh_bad_arguments},
     {"mesh_out_of_memory", test_mesh_out_of_memory},

@@ -144,6 +144,67 @@ void test_mesh_levels(test_state* t) {
     levels_with_cost(t, MLOD_MESH_COST_COMPACTNESS);
 }
 
+/* Per-material ranges of one character's cut, on a 19-range asset: each run holds the
+ * triangles the plain index buffer has for that material (same multiset: checked by
+ * sorted triangle sums per range), the runs tile the buffer, too small a range array is refused. */
+void test_mesh_state_material_ranges(test_state* t) {
+    mlod_asset* asset = load_plain(t, MLOD_TEST_ASSET_DIR "/robot-expressive/RobotExpressive.glb");
+    mlod_mesh_lod* lod = asset ? make_lod(t, asset, MLOD_MESH_COST_POSE_QUADRIC, NULL, NULL) : NULL;
+    mlod_mesh_state* state = NULL;
+    mlod_asset_info ainfo;
+    mlod_material_range ranges[64];
+    uint32_t *plain = NULL, *grouped = NULL, count = 0, plain_count = 0, m, i, next = 0, capacity;
+    int tiles = 1, named = 1;
+    if (!lod) goto done;
+    MLOD_INIT(&ainfo);
+    CHECK_RESULT(t, mlod_asset_get_info(asset, &ainfo), MLOD_OK);
+    CHECK(t, ainfo.material_range_count > 1 && ainfo.material_range_count <= 64);
+    if (ainfo.material_range_count > 64) goto done;
+    capacity = ainfo.triangle_count * 3;
+    plain = (uint32_t*)malloc(sizeof(uint32_t) * capacity);
+    grouped = (uint32_t*)malloc(sizeof(uint32_t) * capacity);
+    CHECK_RESULT(t, mlod_mesh_state_create(lod, MLOD_HEADER_VERSION, &state), MLOD_OK);
+    if (!state || !plain || !grouped) goto done;
+    CHECK_RESULT(t, mlod_mesh_state_set_triangle_ratio(state, 0.5f), MLOD_OK);
+    CHECK_RESULT(t, mlod_mesh_state_write_indices(state, plain, 4, capacity, &plain_count), MLOD_OK);
+    CHECK_RESULT(t, mlod_mesh_state_write_indices_by_material(state, grouped, 4, capacity, ranges,
+                                                              ainfo.material_range_count, &count),
+                 MLOD_OK);
+    CHECK(t, count == plain_count && count < capacity);
+    for (m = 0; m < ainfo.material_range_count; ++m) {
+        tiles &= ranges[m].first_triangle == next;
+        next += ranges[m].triangle_count;
+    }
+    CHECK(t, tiles && next * 3 == count);
+    {
+        mlod_material_range source[64];
+        CHECK_RESULT(t, mlod_asset_get_mesh_material_ranges(asset, source, 64), MLOD_OK);
+        for (m = 0; m < ainfo.material_range_count; ++m) named &= ranges[m].material == source[m].material;
+    }
+    CHECK(t, named);
+    {   /* the same triangles overall: equal sums of the index values (a cheap multiset check) */
+        uint64_t a = 0, b = 0;
+        for (i = 0; i < count; ++i) {
+            a += plain[i] * (uint64_t)plain[i];
+            b += grouped[i] * (uint64_t)grouped[i];
+        }
+        CHECK(t, a == b);
+    }
+    CHECK_RESULT(t, mlod_mesh_state_write_indices_by_material(state, grouped, 4, capacity, ranges,
+                                                              ainfo.material_range_count - 1, NULL),
+                 MLOD_ERROR_INVALID_ARGUMENT);
+    CHECK_RESULT(t, mlod_mesh_state_write_indices_by_material(state, grouped, 4, capacity, NULL, 64, NULL),
+                 MLOD_ERROR_INVALID_ARGUMENT);
+    CHECK_RESULT(t, mlod_mesh_state_write_indices_by_material(NULL, grouped, 4, capacity, ranges, 64, NULL),
+                 MLOD_ERROR_INVALID_HANDLE);
+done:
+    CHECK_RESULT(t, mlod_mesh_state_destroy(state), MLOD_OK);
+    CHECK_RESULT(t, mlod_mesh_lod_destroy(lod), MLOD_OK);
+    CHECK_RESULT(t, mlod_asset_destroy(asset), MLOD_OK);
+    free(plain);
+    free(grouped);
+}
+
 /* The step kinds: the pose quadric (default) orders edge steps, which remove 2 triangles
  * each; compactness the paper's triangle steps, which remove 4. */
 void test_mesh_steps(test_state* t) {

@@ -1,5 +1,7 @@
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <set>
 #include <vector>
 
 #include "mesh/mesh_test_util.hpp"
@@ -159,4 +161,71 @@ TEST_CASE("Mesh LoD state: 16-bit index output and the active vertex list", "[me
     for (uint32_t v : i32) used[v] = 1;
     for (uint32_t i = 0; i < s.vertexCount(); ++i) listed[s.activeVertices()[i]]++;
     CHECK(used == listed);
+}
+
+TEST_CASE("Mesh LoD state: per-material index ranges at any cut, both step kinds", "[mesh]") {
+    Asset a;
+    test::makeIcosphere(a, 3);
+    const uint32_t third = a.mesh.triangleCount() / 3;
+    a.mesh.materials.push_back({0, third, 4});
+    a.mesh.materials.push_back({third, a.mesh.triangleCount() - third, 7});
+    for (const CollapseStep kind : {CollapseStep::Edge, CollapseStep::Triangle}) {
+        MeshLodOptions o;
+        o.step = kind;
+        o.eligibility = EligibilityRule::All;
+        MeshLod lod;
+        REQUIRE(ok(buildMeshLod(a, o, "ico2", Logger{}, lod)));
+        REQUIRE(lod.recordCount() > 10);
+        MeshLodState s;
+        s.init(lod);
+        std::vector<uint32_t> idx(a.mesh.indices.size());
+        std::vector<uint16_t> idx16(a.mesh.indices.size());
+        MaterialRange ranges[2], ranges16[2];
+        const auto check = [&]() {
+            size_t n = 0, n16 = 0;
+            REQUIRE(ok(s.writeIndicesByMaterial(idx.data(), idx.size(), ranges, 2, &n)));
+            REQUIRE(ok(s.writeIndicesByMaterial(idx16.data(), idx16.size(), ranges16, 2, &n16)));
+            REQUIRE(n == static_cast<size_t>(s.triangleCount()) * 3);
+            CHECK(n16 == n);
+            CHECK(std::equal(idx.begin(), idx.begin() + n, idx16.begin()));
+            CHECK(ranges[0].material == 4);
+            CHECK(ranges[1].material == 7);
+            CHECK(ranges[0].first_triangle == 0);
+            CHECK(ranges[1].first_triangle == ranges[0].triangle_count);
+            CHECK(ranges[0].triangle_count + ranges[1].triangle_count == s.triangleCount());
+            // Each run holds exactly the active triangles of its material (as a multiset).
+            for (uint32_t m = 0; m < 2; ++m) {
+                std::multiset<std::vector<uint32_t>> want, got;
+                for (uint32_t i = 0; i < s.triangleCount(); ++i) {
+                    const uint32_t t = s.activeTriangles()[i];
+                    if (lod.triangle_material[t] == m)
+                        want.insert({lod.triangles[t * 3], lod.triangles[t * 3 + 1], lod.triangles[t * 3 + 2]});
+                }
+                for (uint32_t i = ranges[m].first_triangle; i < ranges[m].first_triangle + ranges[m].triangle_count; ++i)
+                    got.insert({idx[i * 3], idx[i * 3 + 1], idx[i * 3 + 2]});
+                CHECK(want == got);
+            }
+        };
+        check();
+        CHECK(ranges[0].triangle_count == third);
+        for (uint32_t level : {lod.recordCount() / 3, lod.recordCount()}) {
+            REQUIRE(ok(s.setLevel(level)));
+            check();
+        }
+        // A selective cut: undo a few records that have no applied child, none of them the last.
+        uint32_t undone = 0;
+        for (uint32_t r = lod.recordCount() - 1; r-- > 0 && undone < 5;)
+            if (s.canUndo(r)) {
+                REQUIRE(ok(s.undo(r)));
+                ++undone;
+            }
+        REQUIRE(undone > 0);
+        CHECK_FALSE(s.isProgressive());
+        check();
+        // Too few ranges, no ranges, short buffer: refused.
+        size_t n = 0;
+        CHECK(s.writeIndicesByMaterial(idx.data(), idx.size(), ranges, 1, &n) == Result::InvalidArgument);
+        CHECK(s.writeIndicesByMaterial(idx.data(), idx.size(), nullptr, 2, &n) == Result::InvalidArgument);
+        CHECK(s.writeIndicesByMaterial(idx.data(), 3, ranges, 2, &n) == Result::InvalidArgument);
+    }
 }

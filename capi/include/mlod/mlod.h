@@ -911,6 +911,28 @@ MLOD_API mlod_result MLOD_CALL mlod_mesh_state_write_indices(const mlod_mesh_sta
                                                              uint32_t* out_index_count);
 
 /**
+ * The same index buffer grouped by material range, for a multi-material host drawing one
+ * character's own cut: the current triangles of the asset's first material range first
+ * (in the state's order), then the second, ...; out_ranges gets one mlod_material_range per
+ * material range of the asset's mesh (mlod_asset_get_info().material_range_count entries,
+ * in the asset's order) naming its run in this buffer (first_triangle, triangle_count; the
+ * runs follow each other and cover it; material as the asset's). A mesh without material
+ * ranges gets exactly mlod_mesh_state_write_indices' buffer and no range (out_ranges may
+ * then be NULL). out_index_count may be NULL.
+ * Returns:       MLOD_OK; MLOD_ERROR_INVALID_HANDLE; MLOD_ERROR_INVALID_ARGUMENT as
+ *                mlod_mesh_state_write_indices, or for a NULL out_ranges / range_capacity
+ *                below the range count (logged; outputs untouched).
+ * Thread safety: one thread at a time per state (reads may share it).
+ * Allocation:    none (O(triangle count)).   Since: 0.1.0
+ */
+MLOD_API mlod_result MLOD_CALL mlod_mesh_state_write_indices_by_material(const mlod_mesh_state* state,
+                                                                         void* out_indices, uint32_t index_size,
+                                                                         uint32_t index_capacity,
+                                                                         mlod_material_range* out_ranges,
+                                                                         uint32_t range_capacity,
+                                                                         uint32_t* out_index_count);
+
+/**
  * The vertices the current level uses (ids into the build's vertex buffer, each once, in
  * no particular but deterministic order) into out_vertices of vertex_capacity entries.
  * out_vertices may be NULL to read only the count; out_vertex_count may be NULL.

@@ -181,6 +181,47 @@ Result MeshLodState::writeIndices(uint32_t* out, size_t capacity, size_t* out_wr
     return Result::Ok;
 }
 
+// Counting sort by material range: one pass counts into the caller's ranges, one places
+// (first_triangle serves as the cursor, then is restored from the counts).
+template <class Index>
+Result MeshLodState::writeGrouped(Index* out, size_t capacity, MaterialRange* out_ranges, uint32_t range_capacity,
+                                  size_t* out_written) const noexcept {
+    if (!lod_) return Result::InvalidArgument;
+    const uint32_t range_count = static_cast<uint32_t>(lod_->materials.size());
+    if (range_count == 0) return writeIndices(out, capacity, out_written);
+    const size_t need = static_cast<size_t>(triangle_count_) * 3;
+    if (!out || capacity < need || !out_ranges || range_capacity < range_count) return Result::InvalidArgument;
+    if (sizeof(Index) == 2)
+        for (uint32_t i = 0; i < vertex_count_; ++i)
+            if (active_vertices_[i] > 0xFFFFu) return Result::InvalidArgument;
+    for (uint32_t m = 0; m < range_count; ++m) out_ranges[m] = {0, 0, lod_->materials[m].material};
+    for (uint32_t i = 0; i < triangle_count_; ++i) ++out_ranges[lod_->triangle_material[active_triangles_[i]]].triangle_count;
+    uint32_t first = 0;
+    for (uint32_t m = 0; m < range_count; ++m) {
+        out_ranges[m].first_triangle = first;
+        first += out_ranges[m].triangle_count;
+    }
+    for (uint32_t i = 0; i < triangle_count_; ++i) {
+        const uint32_t t = active_triangles_[i];
+        const size_t at = static_cast<size_t>(out_ranges[lod_->triangle_material[t]].first_triangle++) * 3;
+        const uint32_t* k = &lod_->triangles[static_cast<size_t>(t) * 3];
+        for (uint32_t j = 0; j < 3; ++j) out[at + j] = static_cast<Index>(k[j]);
+    }
+    for (uint32_t m = 0; m < range_count; ++m) out_ranges[m].first_triangle -= out_ranges[m].triangle_count;
+    if (out_written) *out_written = need;
+    return Result::Ok;
+}
+
+Result MeshLodState::writeIndicesByMaterial(uint32_t* out, size_t capacity, MaterialRange* out_ranges,
+                                            uint32_t range_capacity, size_t* out_written) const noexcept {
+    return writeGrouped(out, capacity, out_ranges, range_capacity, out_written);
+}
+
+Result MeshLodState::writeIndicesByMaterial(uint16_t* out, size_t capacity, MaterialRange* out_ranges,
+                                            uint32_t range_capacity, size_t* out_written) const noexcept {
+    return writeGrouped(out, capacity, out_ranges, range_capacity, out_written);
+}
+
 Result MeshLodState::writeIndices(uint16_t* out, size_t capacity, size_t* out_written) const noexcept {
     const size_t need = static_cast<size_t>(triangle_count_) * 3;
     if (!lod_ || !out || capacity < need) return Result::InvalidArgument;

@@ -67,6 +67,17 @@ public:
     // InvalidArgument if capacity is too small, or (16-bit) a used vertex id exceeds 65535.
     Result writeIndices(uint32_t* out, size_t capacity, size_t* out_written) const noexcept;
     Result writeIndices(uint16_t* out, size_t capacity, size_t* out_written) const noexcept;
+    // The same buffer grouped by material range, for a multi-material host: the active
+    // triangles of range 0 first (in active order), then range 1, ...; out_ranges gets one
+    // MaterialRange per lod.materials entry (its material, and first_triangle /
+    // triangle_count of its run in this buffer; the runs follow each other and cover it).
+    // Without ranges it equals writeIndices and writes no range. O(triangleCount()), no
+    // allocation. InvalidArgument as writeIndices, or when range_capacity is below
+    // lod.materials.size() (out_ranges null included); nothing is written then.
+    Result writeIndicesByMaterial(uint32_t* out, size_t capacity, MaterialRange* out_ranges, uint32_t range_capacity,
+                                  size_t* out_written) const noexcept;
+    Result writeIndicesByMaterial(uint16_t* out, size_t capacity, MaterialRange* out_ranges, uint32_t range_capacity,
+                                  size_t* out_written) const noexcept;
 
     const MeshLod* lod() const noexcept { return lod_; }
     // Bytes of the arrays init() sized (what one character's state costs besides the object).
@@ -85,6 +96,9 @@ private:
     void refVertex(uint32_t v) noexcept;
     void unrefVertex(uint32_t v) noexcept;
     uint32_t recordVisibility(uint32_t record, const MeshLodView& view) const noexcept;
+    template <class Index>
+    Result writeGrouped(Index* out, size_t capacity, MaterialRange* out_ranges, uint32_t range_capacity,
+                        size_t* out_written) const noexcept;
 
     const MeshLod* lod_ = nullptr;
     Array<uint8_t> applied_;
