@@ -13,6 +13,7 @@ option(MLOD_BUILD_TESTS "Build the tests" ${PROJECT_IS_TOP_LEVEL})
 option(MLOD_BUILD_BENCHMARKS "Build the Google Benchmark suite" ${PROJECT_IS_TOP_LEVEL})
 option(MLOD_BUILD_SAMPLES "Build the sample hosts" ${PROJECT_IS_TOP_LEVEL})
 option(MLOD_FORCE_SCALAR "Use only the scalar reference kernels" OFF)
+option(MLOD_BUILD_FUZZERS "Build the libFuzzer targets (clang; the fuzz preset)" OFF)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(MlodModule)

@@ -31,7 +31,7 @@ foreach(area IN ITEMS core io skeleton mesh motion simd build runtime fidelity)
   mlod_add_test_suite(${area})
 endforeach()
 
-foreach(dir IN ITEMS capi abi package cli export)
+foreach(dir IN ITEMS capi abi package cli export fuzz)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

@@ -51,3 +51,10 @@ target_compile_definitions(mlod_test_capi_hardening PRIVATE MLOD_TEST_ASSET_DIR=
 foreach(name load_by_content load_bvh_unit load_limits pool_and_frame_order)
   add_test(NAME "capi: ${name}" COMMAND mlod_test_capi_hardening ${name})
 endforeach()
+
+# Allocation-failure sweeps: every creation path, the k-th allocation failing for every k.
+mlod_add_c99_executable(mlod_test_capi_alloc_sweep test_capi_alloc_sweep.c capi_test_util.c)
+target_compile_definitions(mlod_test_capi_alloc_sweep PRIVATE MLOD_TEST_ASSET_DIR="${PROJECT_SOURCE_DIR}/samples/assets")
+foreach(name sweep_loads sweep_layers sweep_children sweep_crowd)
+  add_test(NAME "capi: ${name}" COMMAND mlod_test_capi_alloc_sweep ${name})
+endforeach()
