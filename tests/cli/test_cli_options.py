@@ -35,10 +35,15 @@ def expect(label, p, code, stderr_has=None, stdout_has=None):
 def check_mlod(exe, assets, tmp):
     fox = os.path.join(assets, "fox", "Fox.glb")
     bvh = os.path.join(assets, "mocap-cmu-bvh", "131_01.bvh")
-    expect("mlod --help", run(exe, "--help"), OK, stdout_has="usage: mlod")
+    p = run(exe, "--help")
+    expect("mlod --help", p, OK, stdout_has="usage: mlod")
     expect("mlod (no command)", run(exe), USAGE, stderr_has="usage: mlod")
     expect("mlod nope", run(exe, "nope"), USAGE, stderr_has="unknown command")
-    for command in ("info", "skeleton", "eval", "bake", "motion"):
+    # Every command `mlod --help` lists (new ones included) follows the same rules.
+    commands = [line.split()[1] for line in p.stdout.splitlines() if line.startswith("  mlod ")]
+    if not {"info", "skeleton", "eval", "bake", "motion"} <= set(commands):
+        failures.append(f"mlod --help lists {commands}")
+    for command in commands:
         expect(f"{command} --help", run(exe, command, "--help"), OK, stdout_has=f"usage: mlod {command}")
         expect(f"{command} -h", run(exe, command, fox, "-h"), OK, stdout_has=f"usage: mlod {command}")
         expect(f"{command} --bogus", run(exe, command, fox, "--bogus"), USAGE, stderr_has="'--bogus'")
