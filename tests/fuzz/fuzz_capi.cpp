@@ -116,7 +116,7 @@ void run(Bytes& in) {
     if (!from_asset && chosen.empty()) chosen.push_back(pick % kTypes);
     desc.max_characters = 1 + in.u8() % 8;
     desc.mesh_mode = in.u8() % 3;
-    desc.metric = in.u8() % 3;
+    desc.metric = in.u8() % 5;  // 4: unknown, refused
     for (uint32_t l = 0; l < MLOD_LAYER_COUNT; ++l) {
         if (from_asset) desc.level_count[l] = in.u8() % 7;
         if (in.u8() < 32) {
@@ -125,6 +125,7 @@ void run(Bytes& in) {
         }
     }
     desc.hysteresis = in.u8() < 200 ? 0.0f : in.f();
+    if (in.u8() < 32) desc.pixel_tolerance = in.f();
     desc.full_detail_layers = in.u8() % 9;
     desc.flags = in.u8() % 3;
     desc.isa = in.u8() % 4;  // what this machine runs (AVX-512 refusal is another issue's test)
