@@ -62,7 +62,7 @@ struct Fixture {
             for (uint32_t l = 0; l < order.levelCount(); ++l)
                 if (std::fabs(order.removedCount(l) - target) < std::fabs(order.removedCount(best) - target)) best = l;
             reduced[i].resize(asset.skeleton.jointCount());
-            extractReducedSkeleton(lod.graph(), order, best, reduced[i]);
+            lod.extractLevel(0, best, reduced[i]);
         }
     }
 };
@@ -84,7 +84,6 @@ void BM_SkeletonBuild(benchmark::State& state) {
         benchmark::ClobberMemory();
     }
     state.counters["joints"] = f.asset.skeleton.jointCount();
-    state.counters["closure_edges"] = static_cast<double>(graph.closureEdges().size());
     state.counters["levels"] = order.levelCount();
 }
 BENCHMARK(BM_SkeletonBuild)->Unit(benchmark::kMicrosecond);

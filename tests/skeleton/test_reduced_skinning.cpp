@@ -46,22 +46,46 @@ double bindPoseError(const Asset& a, const SkeletalGraph& g, const ReducedSkelet
     return worst / test::bindDiagonal(a.mesh);
 }
 
-void checkLayerOnRig(const Asset& a, const char* what) {
+// The CPU path (merged influences) against the GPU path (original weights), both through
+// the reduced palette at the clip's keys: the largest vertex distance, relative to the diagonal.
+double cpuVsGpu(const Asset& a, const SkeletonLod& lod, const ReducedSkeleton& r, const Clip& clip) {
+    const uint32_t nj = a.skeleton.jointCount(), nv = a.mesh.vertexCount();
+    std::vector<Transform> locals(a.skeleton.bind_local.begin(), a.skeleton.bind_local.end());
+    std::vector<Mat4> model(nj), palette(nj);
+    SkinnedMesh merged = a.mesh;
+    remapMeshInfluences(a.mesh, r, merged.joints.data(), merged.weights.data());
+    std::vector<Vec3> gpu(nv), cpu(nv);
+    double worst = 0.0;
+    for (uint32_t k = 0; k < clip.key_count; ++k) {
+        sampleKeptJoints(clip, r, clip.keyTime(k), false, locals.data());
+        reducedLocalToModel(lod.graph(), r, locals.data(), model.data());
+        reducedSkinningPalette(a.skeleton, r, model.data(), palette.data());
+        skinMesh(a.mesh, palette.data(), gpu.data(), nullptr);
+        skinMesh(merged, palette.data(), cpu.data(), nullptr);
+        for (uint32_t v = 0; v < nv; ++v) worst = std::max(worst, static_cast<double>(glm::length(gpu[v] - cpu[v])));
+    }
+    return worst / test::bindDiagonal(a.mesh);
+}
+
+void checkLayerOnRig(const Asset& a, const char* what, const SkeletonLodOptions& options) {
     SkeletonLod lod;
-    REQUIRE(lod.build(a, Logger{}) == Result::Ok);
+    REQUIRE(lod.build(a, options, Logger{}) == Result::Ok);
+    const bool paper = options.hold == SkeletonHold::BindPose;
     const SkeletalGraph& g = lod.graph();
     const bool report = std::getenv("MLOD_SKELETON_REPORT") != nullptr;
     for (int32_t clip = kAllClips; clip < static_cast<int32_t>(a.clips.size()); ++clip) {
         const DropOrder& order = lod.dropOrder(clip);
-        INFO(what << " clip " << clip);
-        CHECK(test::sweepProblems(g, order).empty());
+        INFO(what << (paper ? " paper" : " held") << " clip " << clip);
+        CHECK(test::sweepProblems(lod, clip).empty());
         ReducedSkeleton r;
         r.resize(a.skeleton.jointCount());
         test::PoseError previous;
         for (uint32_t level = 0; level < order.levelCount(); ++level) {
-            extractReducedSkeleton(g, order, level, r);
+            lod.extractLevel(clip, level, r);
             INFO("level " << level << " kept " << r.kept_count);
-            if (a.hasMesh()) CHECK(bindPoseError(a, g, r) < 1e-5);
+            // Bind freeze: the bind pose is reproduced exactly, every removed joint merges.
+            if (a.hasMesh() && paper) CHECK(bindPoseError(a, g, r) < 1e-5);
+            if (a.hasMesh() && clip != kAllClips) CHECK(cpuVsGpu(a, lod, r, a.clips[clip]) < 1e-6);
             // Merged weights: only kept joints, sorted, still summing to 1.
             for (uint32_t v = 0; v < a.mesh.vertexCount(); ++v) {
                 uint16_t joints[kMaxInfluences];
@@ -71,7 +95,7 @@ void checkLayerOnRig(const Asset& a, const char* what) {
                 float sum = 0.0f;
                 for (uint32_t s = 0; s < kMaxInfluences; ++s) {
                     sum += weights[s];
-                    if (weights[s] > 0.0f) CHECK(r.isKept(joints[s]));
+                    if (weights[s] > 0.0f) CHECK((r.isKept(joints[s]) || (!paper && r.merge[joints[s]] == joints[s])));
                     if (s > 0) CHECK(weights[s] <= weights[s - 1]);
                 }
                 CHECK(sum == Approx(1.0f).margin(1e-6));
@@ -79,9 +103,12 @@ void checkLayerOnRig(const Asset& a, const char* what) {
             if (clip == kAllClips || !a.hasMesh()) continue;
             const test::PoseError e = test::skeletonPoseError(a, g, r, a.clips[clip]);
             if (level == 0) CHECK(e.max == 0.0);  // nothing removed: bit-identical to the reference
-            // Removing more joints never brings the mesh closer (tolerance: float noise).
+            // Removing more joints never brings the mesh closer (tolerance: float noise); the
+            // build's measured errors agree (made non-decreasing, so at least this level's).
             CHECK(e.max >= previous.max - 1e-6);
             CHECK(e.rms >= previous.rms - 1e-6);
+            const double diag = test::bindDiagonal(a.mesh);
+            CHECK(lod.levelError(clip, level).max_m >= e.max * diag * (1.0 - 1e-4) - 1e-6);
             if (report)
                 std::printf("%s clip %-12s level %2u t>=%.4f kept %3u/%3u  rms %.3e  max %.3e\n", what,
                             a.clips[clip].name.c_str(), level, order.levelThreshold(level), r.kept_count,
@@ -96,13 +123,15 @@ void checkLayerOnRig(const Asset& a, const char* what) {
 TEST_CASE("reduced skeletons reproduce the bind mesh and degrade monotonically: biped", "[skeleton]") {
     Asset a;
     test::makeBiped(a);
-    checkLayerOnRig(a, "biped");
+    checkLayerOnRig(a, "biped", test::paperMode());
+    checkLayerOnRig(a, "biped", SkeletonLodOptions{});
 }
 
 TEST_CASE("reduced skeletons reproduce the bind mesh and degrade monotonically: tube", "[skeleton]") {
     Asset a;
     test::makeTube(a, 12, 2000, 24);
-    checkLayerOnRig(a, "tube");
+    checkLayerOnRig(a, "tube", test::paperMode());
+    checkLayerOnRig(a, "tube", SkeletonLodOptions{});
 }
 
 TEST_CASE("kept-joint sampling matches core sampleClip bit for bit", "[skeleton]") {
@@ -127,11 +156,11 @@ TEST_CASE("kept-joint sampling matches core sampleClip bit for bit", "[skeleton]
     }
 }
 
-TEST_CASE("removed joints get their kept ancestor's palette matrix exactly", "[skeleton]") {
+TEST_CASE("bind freeze: removed joints get their kept ancestor's palette matrix exactly", "[skeleton]") {
     Asset a;
     test::makeBiped(a);
     SkeletonLod lod;
-    REQUIRE(lod.build(a, Logger{}) == Result::Ok);
+    REQUIRE(lod.build(a, test::paperMode(), Logger{}) == Result::Ok);
     ReducedSkeleton r;
     r.resize(a.skeleton.jointCount());
     REQUIRE(lod.extract(kAllClips, 0.6f, r, Logger{}) == Result::Ok);
@@ -168,7 +197,7 @@ TEST_CASE("influence remap merges joints that now share a matrix", "[skeleton]")
     REQUIRE(order.build(g, energies, Logger{}) == Result::Ok);
     ReducedSkeleton r;
     r.resize(4);
-    REQUIRE(extractReducedSkeleton(g, order, 1.0f, r, Logger{}) == Result::Ok);
+    REQUIRE(extractReducedSkeleton(g, order, test::BindHeld(g).pose(), 1.0f, r, Logger{}) == Result::Ok);
     const uint16_t joints[kMaxInfluences] = {1, 3, 2, 0, 0, 0, 0, 0};
     const float weights[kMaxInfluences] = {0.4f, 0.35f, 0.25f, 0, 0, 0, 0, 0};
     uint16_t oj[kMaxInfluences];
@@ -228,16 +257,16 @@ TEST_CASE("counter-rotation: removing more joints can bring the mesh closer", "[
         REQUIRE(valid == Result::Ok);
     }
     SkeletonLod lod;
-    REQUIRE(lod.build(a, Logger{}) == Result::Ok);
+    REQUIRE(lod.build(a, test::paperMode(), Logger{}) == Result::Ok);
     const DropOrder& order = lod.dropOrder(0);
     REQUIRE(order.levelCount() == 4);
     REQUIRE(order.order()[0] == 3);  // C (still) first, exactly
     REQUIRE(order.order()[1] == 2);  // then B
     ReducedSkeleton r;
     r.resize(5);
-    extractReducedSkeleton(lod.graph(), order, 2, r);
+    lod.extractLevel(0, 2, r);
     const test::PoseError only_b = test::skeletonPoseError(a, lod.graph(), r, a.clips[0]);
-    extractReducedSkeleton(lod.graph(), order, 3, r);
+    lod.extractLevel(0, 3, r);
     const test::PoseError a_and_b = test::skeletonPoseError(a, lod.graph(), r, a.clips[0]);
     CHECK(only_b.max > 0.0);
     CHECK(a_and_b.max < only_b.max);

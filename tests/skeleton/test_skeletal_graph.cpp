@@ -37,15 +37,13 @@ TEST_CASE("sub-chains and the transitive closure of the biped", "[skeleton]") {
         CHECK(!g.removable(c.top));
         CHECK(!g.removable(c.bottom));
         CHECK(c.member_count >= 1);
-        // Members are MINOR, top-down, each the parent of the next.
-        int32_t above = c.top;
+        // Members are MINOR: the parents walked up from the bottom, then the top.
+        int32_t below = c.bottom;
         for (uint32_t i = 0; i < c.member_count; ++i) {
-            const uint16_t m = g.chainMembers()[c.first_member + i];
-            CHECK(g.removable(m));
-            CHECK(g.parents()[m] == above);
-            above = m;
+            below = g.parents()[below];
+            CHECK(g.removable(static_cast<uint32_t>(below)));
         }
-        CHECK(g.parents()[c.bottom] == above);
+        CHECK(g.parents()[below] == c.top);
         if (c.bottom == jointNamed(a.skeleton, "hand_l")) {
             found_arm = true;
             CHECK(c.top == jointNamed(a.skeleton, "chest"));
@@ -58,20 +56,54 @@ TEST_CASE("sub-chains and the transitive closure of the biped", "[skeleton]") {
     const uint32_t hand = jointNamed(a.skeleton, "hand_l");
     CHECK(g.upEdgeCount(hand) == 4);
     CHECK(g.upEdgeCount(jointNamed(a.skeleton, "upper_arm_l")) == 2);
-    for (uint32_t e = 0; e < g.closureEdges().size(); ++e) {
-        const ClosureEdge& edge = g.closureEdges()[e];
-        CHECK(g.edgeIndex(edge.descendant, edge.hops) == e);
+    std::vector<ClosureEdge> edges;
+    closureEdges(g, edges);
+    size_t expected = 0;
+    for (uint32_t j = 0; j < a.skeleton.jointCount(); ++j) expected += g.upEdgeCount(j);
+    CHECK(edges.size() == expected);
+    for (size_t e = 0; e < edges.size(); ++e) {
+        const ClosureEdge& edge = edges[e];
+        CHECK(edge.hops <= g.upEdgeCount(edge.descendant));
+        if (edge.hops > 1) CHECK((edges[e - 1].descendant == edge.descendant && edges[e - 1].hops == edge.hops - 1));
         CHECK(g.stats().depth[edge.descendant] - g.stats().depth[edge.ancestor] == edge.hops);
         const Vec3 pa(glm::inverse(a.skeleton.inverse_bind[edge.ancestor])[3]);
         const Vec3 pd(glm::inverse(a.skeleton.inverse_bind[edge.descendant])[3]);
         CHECK(edge.length == Approx(glm::length(pd - pa)).margin(1e-5));
-        // The fold is the bind transform of the skipped joints: the product of their bind locals.
-        Mat4 product(1.0f);
-        int32_t p = a.skeleton.parents[edge.descendant];
-        for (uint32_t h = 1; h < edge.hops; ++h, p = a.skeleton.parents[p])
-            product = toMatrix(a.skeleton.bind_local[p]) * product;
-        for (int c = 0; c < 4; ++c)
-            for (int r = 0; r < 4; ++r) CHECK(g.fold(e)[c][r] == Approx(product[c][r]).margin(1e-5));
+    }
+}
+
+TEST_CASE("folds of kept children compose the removed joints' held locals", "[skeleton]") {
+    Asset a;
+    test::makeBiped(a);
+    for (const SkeletonLodOptions& options : {SkeletonLodOptions{}, test::paperMode()}) {
+        SkeletonLod lod;
+        REQUIRE(lod.build(a, options, Logger{}) == Result::Ok);
+        ReducedSkeleton r;
+        r.resize(a.skeleton.jointCount());
+        REQUIRE(lod.extract(0, 1.0f, r, Logger{}) == Result::Ok);
+        const HeldPose held = lod.heldPose(0);
+        uint32_t folded = 0;
+        for (uint32_t k = 0; k < r.kept_count; ++k) {
+            const int32_t f = r.kept_fold[k];
+            const uint32_t j = r.kept[k];
+            if (f < 0) {
+                CHECK((a.skeleton.parents[j] == kNoParent || r.isKept(static_cast<uint32_t>(a.skeleton.parents[j]))));
+                continue;
+            }
+            ++folded;
+            CHECK(f == a.skeleton.parents[j]);
+            // The product of the held locals from the kept parent (exclusive) down to f.
+            Mat4 product(1.0f);
+            for (int32_t p = f; p != r.parentOriginal(k); p = a.skeleton.parents[p]) product = held.matrix[p] * product;
+            for (int c = 0; c < 4; ++c)
+                for (int row = 0; row < 4; ++row) CHECK(r.fold(static_cast<uint32_t>(f))[c][row] == Approx(product[c][row]).margin(1e-5));
+            if (r.foldIsSimilarity(static_cast<uint32_t>(f))) {
+                const Mat4 trs = toMatrix(r.foldTransform(static_cast<uint32_t>(f)));
+                for (int c = 0; c < 4; ++c)
+                    for (int row = 0; row < 4; ++row) CHECK(trs[c][row] == Approx(product[c][row]).margin(1e-5));
+            }
+        }
+        CHECK(folded > 0);
     }
 }
 
@@ -79,10 +111,10 @@ TEST_CASE("threshold sweep on the biped: homotopy, nesting, t=0 all, t=1 non-MIN
     Asset a;
     test::makeBiped(a);
     SkeletonLod lod;
-    REQUIRE(lod.build(a, Logger{}) == Result::Ok);
+    REQUIRE(lod.build(a, test::paperMode(), Logger{}) == Result::Ok);
     for (int32_t clip : {kAllClips, 0}) {
         const DropOrder& order = lod.dropOrder(clip);
-        CHECK(test::sweepProblems(lod.graph(), order).empty());
+        CHECK(test::sweepProblems(lod, clip).empty());
         // The biped's chains are straight at bind: the MST is exactly the nearest-kept-ancestor tree.
         CHECK(test::mstDisagreements(lod.graph(), order) == 0);
         // Every hub keeps its children count (no MINOR joint of the biped branches).
@@ -132,16 +164,17 @@ TEST_CASE("drop order: ascending energy, ties by index, one level per distinct e
 
     ReducedSkeleton r;
     r.resize(6);
-    REQUIRE(extractReducedSkeleton(g, order, 0.3f, r, Logger{}) == Result::Ok);
+    const test::BindHeld held(g);
+    REQUIRE(extractReducedSkeleton(g, order, held.pose(), 0.3f, r, Logger{}) == Result::Ok);
     REQUIRE(r.kept_count == 3);  // root, m3, leaf
     CHECK(r.kept[1] == 3);
     CHECK(r.parentOriginal(1) == 0);
-    CHECK(r.kept_fold[1] == static_cast<int32_t>(g.edgeIndex(3, 3)));
+    CHECK(r.kept_fold[1] == 2);  // the removed parent whose fold applies
     CHECK(r.remap[1] == 0);
     CHECK(r.remap[2] == 0);
     CHECK(r.remap[4] == 3);
     CHECK(r.parentOriginal(2) == 3);
-    CHECK(r.kept_fold[2] == static_cast<int32_t>(g.edgeIndex(5, 2)));
+    CHECK(r.kept_fold[2] == 4);
     CHECK(r.removed[0] == 1);
     CHECK(r.removed[2] == 4);
 }
@@ -152,7 +185,7 @@ TEST_CASE("zero energies everywhere: any t > 0 removes every MINOR joint", "[ske
     a.clips.clear();
     test::CapturedLog log;
     SkeletonLod lod;
-    REQUIRE(lod.build(a, log.logger()) == Result::Ok);
+    REQUIRE(lod.build(a, test::paperMode(), log.logger()) == Result::Ok);
     CHECK(log.contains("no clips"));
     CHECK(lod.dropOrder(kAllClips).levelCount() == 2);
     ReducedSkeleton r;
@@ -161,7 +194,7 @@ TEST_CASE("zero energies everywhere: any t > 0 removes every MINOR joint", "[ske
     CHECK(r.kept_count == 17);
     REQUIRE(lod.extract(kAllClips, 0.0f, r, log.logger()) == Result::Ok);
     CHECK(r.kept_count == a.skeleton.jointCount());
-    CHECK(test::sweepProblems(lod.graph(), lod.dropOrder(kAllClips)).empty());
+    CHECK(test::sweepProblems(lod, kAllClips).empty());
 }
 
 TEST_CASE("a folded-back chain: where the MST and the nearest kept ancestor part", "[skeleton]") {
@@ -182,7 +215,7 @@ TEST_CASE("a folded-back chain: where the MST and the nearest kept ancestor part
     CHECK(test::mstDisagreements(g, order) > 0);
     ReducedSkeleton r;
     r.resize(5);
-    REQUIRE(extractReducedSkeleton(g, order, 0.0f, r, Logger{}) == Result::Ok);
+    REQUIRE(extractReducedSkeleton(g, order, test::BindHeld(g).pose(), 0.0f, r, Logger{}) == Result::Ok);
     CHECK(r.parentOriginal(r.compact[c]) == b);
     CHECK(test::homotopyProblems(g, r).empty());
 }
@@ -255,10 +288,16 @@ TEST_CASE("building twice gives bit-identical graphs and orders", "[skeleton]") 
     SkeletonLod x, y;
     REQUIRE(x.build(a, Logger{}) == Result::Ok);
     REQUIRE(y.build(a, Logger{}) == Result::Ok);
-    REQUIRE(x.graph().closureEdges().size() == y.graph().closureEdges().size());
-    for (uint32_t e = 0; e < x.graph().closureEdges().size(); ++e)
-        CHECK(std::memcmp(&x.graph().fold(e), &y.graph().fold(e), sizeof(Mat4)) == 0);
-    CHECK(x.dropOrder(kAllClips).order() == y.dropOrder(kAllClips).order());
+    const size_t n = a.skeleton.jointCount();
+    for (int32_t clip : {kAllClips, 0}) {
+        CHECK(std::memcmp(x.heldPose(clip).matrix, y.heldPose(clip).matrix, n * sizeof(Mat4)) == 0);
+        CHECK(std::memcmp(x.removalCosts(clip), y.removalCosts(clip), n * sizeof(float)) == 0);
+        CHECK(x.dropOrder(clip).order() == y.dropOrder(clip).order());
+        for (uint32_t level = 0; level < x.levelCount(clip); ++level) {
+            const LevelError ex = x.levelError(clip, level), ey = y.levelError(clip, level);
+            CHECK(std::memcmp(&ex, &ey, sizeof(LevelError)) == 0);
+        }
+    }
     for (uint32_t j = 0; j < a.skeleton.jointCount(); ++j)
         CHECK(x.energies().max_over_clips[j] == y.energies().max_over_clips[j]);
 }

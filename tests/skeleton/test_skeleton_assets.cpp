@@ -57,8 +57,9 @@ TEST_CASE("skeleton layer on every bundled asset with clips", "[skeleton]") {
         test::CapturedLog log;
         REQUIRE(loadAsset(path.c_str(), ImportOptions{}, log.logger(), a) == Result::Ok);
         REQUIRE(!a.clips.empty());
-        SkeletonLod lod;
-        REQUIRE(lod.build(a, log.logger()) == Result::Ok);
+        SkeletonLod lod, held;
+        REQUIRE(lod.build(a, test::paperMode(), log.logger()) == Result::Ok);
+        REQUIRE(held.build(a, log.logger()) == Result::Ok);
         CHECK(log.count(LogLevel::Error) == 0);
         const SkeletalGraph& g = lod.graph();
 
@@ -69,7 +70,8 @@ TEST_CASE("skeleton layer on every bundled asset with clips", "[skeleton]") {
         uint32_t mst_differ = 0;
         for (int32_t clip = kAllClips; clip < static_cast<int32_t>(a.clips.size()); ++clip) {
             INFO("clip " << clip);
-            CHECK(test::sweepProblems(g, lod.dropOrder(clip)).empty());
+            CHECK(test::sweepProblems(lod, clip).empty());
+            CHECK(test::sweepProblems(held, clip).empty());
             mst_differ += test::mstDisagreements(g, lod.dropOrder(clip));
         }
         if (reporting()) {
@@ -87,8 +89,10 @@ TEST_CASE("skeleton layer on every bundled asset with clips", "[skeleton]") {
                     for (int row = 0; row < 4; ++row)
                         mismatch = std::max(mismatch, std::fabs(static_cast<double>(m[c][row] - common[c][row])));
             }
+            std::vector<ClosureEdge> closure;
+            closureEdges(g, closure);
             std::printf("%-40s joints %3u minor %3u chains %3zu closure %4zu levels(all) %3u mst-differ %u rest-vs-bind %.2e\n", file,
-                        a.skeleton.jointCount(), minor, g.subChains().size(), g.closureEdges().size(),
+                        a.skeleton.jointCount(), minor, g.subChains().size(), closure.size(),
                         lod.dropOrder(kAllClips).levelCount(), mst_differ, mismatch);
         }
         if (!a.hasMesh()) continue;  // BVH: skeleton and motion only
@@ -122,7 +126,7 @@ TEST_CASE("an asset without clips: zero energies, a warning, extraction still wo
     CHECK(log.contains("no clips"));
     CHECK(log.contains("male_base_mesh.glb"));
     for (uint32_t j = 0; j < a.skeleton.jointCount(); ++j) CHECK(lod.clipEnergies(kAllClips)[j] == 0.0f);
-    CHECK(test::sweepProblems(lod.graph(), lod.dropOrder(kAllClips)).empty());
+    CHECK(test::sweepProblems(lod, kAllClips).empty());  // no clip: both modes hold the bind pose
     ReducedSkeleton r;
     r.resize(a.skeleton.jointCount());
     for (float t : {0.0f, 0.5f, 1.0f}) {

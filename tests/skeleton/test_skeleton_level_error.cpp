@@ -8,6 +8,11 @@
 #include <string>
 #include <vector>
 
+#include <cstdio>
+#include <cstdlib>
+
+#include "skeleton/skeleton_pose_error.hpp"
+#include "skeleton/skeleton_test_helpers.hpp"
 #include "mlod/core/pose.hpp"
 #include "mlod/io/import.hpp"
 #include "mlod/skeleton/skeleton_error.hpp"
@@ -33,7 +38,7 @@ LevelError referenceError(const Asset& a, const SkeletonLod& lod, uint32_t clip,
     const uint32_t np = a.hasMesh() ? a.mesh.vertexCount() : nj;
     ReducedSkeleton r;
     r.resize(nj);
-    extractReducedSkeleton(lod.graph(), lod.dropOrder(static_cast<int32_t>(clip)), level, r);
+    lod.extractLevel(static_cast<int32_t>(clip), level, r);
     std::vector<Transform> locals(nj), reduced_locals(a.skeleton.bind_local.begin(), a.skeleton.bind_local.end());
     std::vector<Mat4> model(nj), palette(nj), reduced_model(nj), reduced_palette(nj);
     std::vector<Vec3> full(np), lodded(np);
@@ -135,4 +140,67 @@ TEST_CASE("skeleton level errors: key sampling is bounded and keeps the first an
     CHECK(errorSampleKeys(c, 3, 3, 3, 1, keys) == 5);
     c.key_count = 0;
     CHECK(errorSampleKeys(c, 3, 3, 3, 1, keys) == 0);
+}
+
+namespace {
+
+// Independent error of one level (core reference skinning over every key of the clip), metres.
+test::PoseError independentError(const Asset& a, const SkeletonLod& lod, uint32_t clip, uint32_t level) {
+    ReducedSkeleton r;
+    r.resize(a.skeleton.jointCount());
+    lod.extractLevel(static_cast<int32_t>(clip), level, r);
+    test::PoseError e = test::skeletonPoseError(a, lod.graph(), r, a.clips[clip]);
+    const double diag = test::bindDiagonal(a.mesh);
+    e.rms *= diag;
+    e.max *= diag;
+    return e;
+}
+
+uint32_t keptAt(const SkeletonLod& lod, int32_t clip, uint32_t level, uint32_t joints) {
+    return joints - lod.dropOrder(clip).removedCount(level);
+}
+
+}  // namespace
+
+TEST_CASE("held pose and measured order against the paper at half the joints, every skinned clip",
+          "[skeleton][level_error]") {
+    const char* const skinned[] = {"cesium-man/CesiumMan.glb",         "fox/Fox.glb",
+                                   "quaternius-wizard/Wizard.glb",     "rigged-figure/RiggedFigure.glb",
+                                   "rigged-simple/RiggedSimple.glb",   "robot-expressive/RobotExpressive.glb",
+                                   "simple-skin/SimpleSkin.gltf"};
+    const bool report = std::getenv("MLOD_SKELETON_REPORT") != nullptr;
+    for (const char* file : skinned) {
+        INFO(file);
+        Asset a;
+        REQUIRE(loadAsset(test::assetPath(file).c_str(), ImportOptions{}, Logger{}, a) == Result::Ok);
+        SkeletonLod held, paper;
+        REQUIRE(held.build(a, Logger{}) == Result::Ok);
+        REQUIRE(paper.build(a, test::paperMode(), Logger{}) == Result::Ok);
+        const uint32_t n = a.skeleton.jointCount();
+        for (uint32_t c = 0; c < a.clips.size(); ++c) {
+            const int32_t clip = static_cast<int32_t>(c);
+            INFO("clip " << a.clips[c].name);
+            // The held level keeping half the joints (the first at or below n / 2), or its coarsest.
+            uint32_t h = held.levelCount(clip) - 1;
+            for (uint32_t l = 0; l < held.levelCount(clip); ++l)
+                if (2 * keptAt(held, clip, l, n) <= n) {
+                    h = l;
+                    break;
+                }
+            const uint32_t kept = keptAt(held, clip, h, n);
+            // The paper's level at the same joint count: the first keeping no more (or its coarsest).
+            uint32_t p = paper.levelCount(clip) - 1;
+            for (uint32_t l = 0; l < paper.levelCount(clip); ++l)
+                if (keptAt(paper, clip, l, n) <= kept) {
+                    p = l;
+                    break;
+                }
+            const test::PoseError eh = independentError(a, held, c, h);
+            const test::PoseError ep = independentError(a, paper, c, p);
+            if (report)
+                std::printf("| %s | %s | %u | %u | %.4f | %.4f | %u | %.4f | %.4f | %.3f |\n", file, a.clips[c].name.c_str(), n,
+                            kept, eh.rms, eh.max, keptAt(paper, clip, p, n), ep.rms, ep.max,
+                            ep.rms > 0 ? eh.rms / ep.rms : 0.0);
+        }
+    }
 }

@@ -112,12 +112,12 @@ Result CharacterType::build(const Asset& asset, const CharacterTypeOptions& opti
         const ReducedSkeleton& rs = reduced_[i];
         uint32_t found = static_cast<uint32_t>(merges.size() / joints);
         for (uint32_t m = 0; m < merges.size() / joints; ++m)
-            if (std::equal(rs.remap.begin(), rs.remap.end(), merges.begin() + static_cast<std::ptrdiff_t>(m) * joints,
+            if (std::equal(rs.merge.begin(), rs.merge.end(), merges.begin() + static_cast<std::ptrdiff_t>(m) * joints,
                            [](uint16_t a, uint32_t b) { return a == b; })) {
                 found = m;
                 break;
             }
-        if (found == merges.size() / joints) merges.insert(merges.end(), rs.remap.begin(), rs.remap.end());
+        if (found == merges.size() / joints) merges.insert(merges.end(), rs.merge.begin(), rs.merge.end());
         stream_merge_[i] = found;
     }
     const uint32_t merge_count = static_cast<uint32_t>(merges.size() / joints);

@@ -1,4 +1,4 @@
-// Sub-chains, transitive closure with fold transforms, drop order and the MST cross-check.
+// Labels and sub-chains, the drop order with its levels, and the MST cross-check.
 #include "mlod/skeleton/skeletal_graph.hpp"
 
 #include <algorithm>
@@ -9,29 +9,9 @@
 #include <glm/gtc/matrix_inverse.hpp>
 
 namespace mlod {
-namespace {
-
-// True when m = T * R * (s I) with s > 0 (to float precision), returning that as a Transform.
-bool asSimilarity(const Mat4& m, Transform& out) noexcept {
-    out = fromMatrix(m);
-    const Vec3 s = out.scale;
-    if (!(s.x > 0.0f) || std::fabs(s.x - s.y) > 1e-5f * s.x || std::fabs(s.x - s.z) > 1e-5f * s.x) return false;
-    out.scale = Vec3(s.x);
-    const Mat4 back = toMatrix(out);
-    float largest = 1.0f, diff = 0.0f;
-    for (int c = 0; c < 4; ++c)
-        for (int r = 0; r < 4; ++r) {
-            largest = std::max(largest, std::fabs(m[c][r]));
-            diff = std::max(diff, std::fabs(m[c][r] - back[c][r]));
-        }
-    return diff <= 1e-5f * largest;
-}
-
-}  // namespace
 
 SkeletalGraph::SkeletalGraph(MemoryResource* r)
-    : resource_(r), stats_(r), labels_(r), parents_(r), chains_(r), chain_members_(r), edges_(r), edge_base_(r),
-      folds_(r), fold_trs_(r), fold_similarity_(r) {}
+    : resource_(r), stats_(r), labels_(r), parents_(r), inverse_bind_(r), chain_top_(r), chains_(r) {}
 
 Result SkeletalGraph::build(const Skeleton& skeleton, const Logger& log) {
     const uint32_t n = skeleton.jointCount();
@@ -40,93 +20,82 @@ Result SkeletalGraph::build(const Skeleton& skeleton, const Logger& log) {
         return fail(log, Result::InvalidArgument, "skeletal graph: %u joints with %zu inverse binds (at most 65535)",
                     n, skeleton.inverse_bind.size());
     parents_.assign(skeleton.parents.begin(), skeleton.parents.end());
+    inverse_bind_.assign(skeleton.inverse_bind.begin(), skeleton.inverse_bind.end());
     computeSkeletonStats(skeleton, stats_);
     labels_.resize(n);
     labelJoints(stats_, labels_.data());
 
-    // Bind model matrices from the inverse binds (not from bind_local): the fold must make
-    // a removed joint's palette equal its kept ancestor's, and the palette uses inverse_bind.
-    Array<glm::dmat4> bind_model(n, resource_);
-    for (uint32_t j = 0; j < n; ++j) bind_model[j] = glm::affineInverse(glm::dmat4(skeleton.inverse_bind[j]));
-
-    // Closure: every joint links to each ancestor up to and including the first non-MINOR one.
-    edge_base_.resize(n + 1);
-    uint32_t edge_count = 0;
-    for (uint32_t j = 0; j < n; ++j) {
-        edge_base_[j] = edge_count;
-        if (parents_[j] == kNoParent) continue;
-        int32_t a = parents_[j];
-        ++edge_count;
-        while (labels_[a] == JointLabel::Minor) {  // a MINOR joint is never a root
-            a = parents_[a];
-            ++edge_count;
-        }
-    }
-    edge_base_[n] = edge_count;
-    edges_.resize(edge_count);
-    folds_.resize(edge_count);
-    fold_trs_.resize(edge_count);
-    fold_similarity_.resize(edge_count);
+    // First non-MINOR proper ancestor of every joint, parents first: O(joints).
+    chain_top_.assign(n, kNoParent);
     for (uint32_t j = 0; j < n; ++j) {
         const int32_t p = parents_[j];
-        if (p == kNoParent) continue;
-        const glm::dvec3 pos_j(bind_model[j][3]);
-        int32_t a = p;
-        for (uint32_t hops = 1;; ++hops) {
-            const uint32_t e = edge_base_[j] + hops - 1;
-            edges_[e].ancestor = static_cast<uint16_t>(a);
-            edges_[e].descendant = static_cast<uint16_t>(j);
-            edges_[e].hops = static_cast<uint16_t>(hops);
-            edges_[e].length = static_cast<float>(glm::length(pos_j - glm::dvec3(bind_model[a][3])));
-            // rel_bind(a -> p) = invBind(a) * bindModel(p), in double so long chains stay exact to float.
-            folds_[e] = hops == 1 ? Mat4(1.0f) : Mat4(glm::dmat4(skeleton.inverse_bind[a]) * bind_model[p]);
-            fold_similarity_[e] = hops == 1 ? 1 : asSimilarity(folds_[e], fold_trs_[e]);
-            if (hops == 1) fold_trs_[e] = Transform{};
-            if (labels_[a] != JointLabel::Minor) break;
-            a = parents_[a];
-        }
+        if (p != kNoParent) chain_top_[j] = labels_[p] == JointLabel::Minor ? chain_top_[p] : p;
     }
-
-    // Sub-chains: one per non-MINOR joint whose parent is MINOR (its path up to the next non-MINOR).
+    // Sub-chains: one per non-MINOR joint whose parent is MINOR (its path up to the next
+    // non-MINOR). Ends and length only: listing members would be quadratic where chains share joints.
     chains_.clear();
-    chain_members_.clear();
     for (uint32_t b = 0; b < n; ++b) {
         if (labels_[b] == JointLabel::Minor || parents_[b] == kNoParent) continue;
         if (labels_[parents_[b]] != JointLabel::Minor) continue;
         SubChain c;
         c.bottom = static_cast<uint16_t>(b);
-        c.first_member = static_cast<uint32_t>(chain_members_.size());
-        int32_t a = parents_[b];
-        while (labels_[a] == JointLabel::Minor) {
-            chain_members_.push_back(static_cast<uint16_t>(a));
-            a = parents_[a];
-        }
-        c.top = static_cast<uint16_t>(a);
-        c.member_count = static_cast<uint32_t>(chain_members_.size()) - c.first_member;
-        std::reverse(chain_members_.begin() + c.first_member, chain_members_.end());
+        c.top = static_cast<uint16_t>(chain_top_[b]);
+        c.member_count = upEdgeCount(b) - 1;
         chains_.push_back(c);
     }
     return Result::Ok;
 }
 
+uint32_t SkeletalGraph::upEdgeCount(uint32_t joint) const noexcept {
+    const int32_t top = chain_top_[joint];
+    return top == kNoParent ? 0 : stats_.depth[joint] - stats_.depth[static_cast<uint32_t>(top)];
+}
+
+void closureEdges(const SkeletalGraph& graph, std::vector<ClosureEdge>& out) {
+    const uint32_t n = graph.jointCount();
+    const int32_t* parents = graph.parents();
+    out.clear();
+    std::vector<glm::dvec3> position(n);
+    for (uint32_t j = 0; j < n; ++j) position[j] = glm::dvec3(glm::affineInverse(glm::dmat4(graph.inverseBind(j)))[3]);
+    for (uint32_t j = 0; j < n; ++j) {
+        if (parents[j] == kNoParent) continue;
+        int32_t a = parents[j];
+        for (uint32_t hops = 1;; ++hops) {
+            ClosureEdge e;
+            e.ancestor = static_cast<uint16_t>(a);
+            e.descendant = static_cast<uint16_t>(j);
+            e.hops = static_cast<uint16_t>(std::min<uint32_t>(hops, 0xFFFFu));
+            e.length = static_cast<float>(glm::length(position[j] - position[a]));
+            out.push_back(e);
+            if (graph.label(static_cast<uint32_t>(a)) != JointLabel::Minor) break;
+            a = parents[a];
+        }
+    }
+}
+
 DropOrder::DropOrder(MemoryResource* r) : normalized_(r), order_(r), rank_(r), level_removed_(r), level_threshold_(r) {}
 
-Result DropOrder::build(const SkeletalGraph& graph, const float* energies, const Logger& log) {
+Result DropOrder::build(const SkeletalGraph& graph, const float* energies, const Logger& log,
+                        const uint8_t* removable_mask) {
     const uint32_t n = graph.jointCount();
     for (uint32_t j = 0; j < n; ++j)
         if (!isFinite(energies[j]) || energies[j] < 0.0f)
             return fail(log, Result::InvalidArgument, "drop order: joint %u has energy %g (must be finite and >= 0)",
                         j, static_cast<double>(energies[j]));
+    auto removable = [&](uint32_t j) { return removable_mask ? removable_mask[j] != 0 : graph.removable(j); };
+    for (uint32_t j = 0; j < n; ++j)
+        if (removable(j) && graph.parents()[j] == kNoParent)
+            return fail(log, Result::InvalidArgument, "drop order: joint %u is a root and cannot be removed", j);
     max_minor_energy_ = 0.0f;
     for (uint32_t j = 0; j < n; ++j)
-        if (graph.removable(j)) max_minor_energy_ = std::max(max_minor_energy_, energies[j]);
+        if (removable(j)) max_minor_energy_ = std::max(max_minor_energy_, energies[j]);
     normalized_.resize(n);
     for (uint32_t j = 0; j < n; ++j)
         normalized_[j] = max_minor_energy_ > 0.0f ? energies[j] / max_minor_energy_ : 0.0f;
 
     order_.clear();
     for (uint32_t j = 0; j < n; ++j)
-        if (graph.removable(j)) order_.push_back(static_cast<uint16_t>(j));
+        if (removable(j)) order_.push_back(static_cast<uint16_t>(j));
     std::sort(order_.begin(), order_.end(), [this](uint16_t a, uint16_t b) {
         return normalized_[a] != normalized_[b] ? normalized_[a] < normalized_[b] : a < b;
     });
@@ -134,11 +103,19 @@ Result DropOrder::build(const SkeletalGraph& graph, const float* energies, const
     for (uint32_t i = 0; i < order_.size(); ++i) rank_[order_[i]] = i;
 
     // A level per distinct normalized energy: a threshold removes whole groups of equals.
+    uint32_t distinct = 0;
+    for (uint32_t i = 0; i < order_.size(); ++i)
+        distinct += i + 1 == order_.size() || normalized_[order_[i + 1]] != normalized_[order_[i]];
+    // Past the cap, group: keep the ends of kMaxSkeletonLevels - 1 evenly spaced groups of values.
+    const uint32_t levels = std::min(distinct, kMaxSkeletonLevels - 1);
     level_removed_.assign(1, 0);
     level_threshold_.assign(1, 0.0f);
-    for (uint32_t i = 0; i < order_.size(); ++i) {
+    for (uint32_t i = 0, seen = 0; i < order_.size(); ++i) {
         const float value = normalized_[order_[i]];
         if (i + 1 < order_.size() && normalized_[order_[i + 1]] == value) continue;
+        ++seen;  // distinct values passed so far; a level ends at every distinct/levels of them
+        if (static_cast<uint64_t>(seen) * levels / distinct == static_cast<uint64_t>(seen - 1) * levels / distinct)
+            continue;
         level_removed_.push_back(i + 1);
         level_threshold_.push_back(value);
     }
@@ -155,7 +132,8 @@ uint32_t DropOrder::levelFor(float threshold) const noexcept {
 
 void minimumSpanningTreeParents(const SkeletalGraph& graph, const uint8_t* kept, int32_t* out_parents) {
     const uint32_t n = graph.jointCount();
-    const Array<ClosureEdge>& edges = graph.closureEdges();
+    std::vector<ClosureEdge> edges;
+    closureEdges(graph, edges);
     std::vector<uint32_t> candidates;
     for (uint32_t e = 0; e < edges.size(); ++e)
         if (kept[edges[e].ancestor] && kept[edges[e].descendant]) candidates.push_back(e);

@@ -2,25 +2,83 @@
 
 #include <algorithm>
 
+#include "mlod/skeleton/removal_cost.hpp"
 #include "mlod/skeleton/skeleton_error.hpp"
 
 namespace mlod {
 namespace {
 
-struct LevelSource {
-    const SkeletalGraph* graph;
-    const DropOrder* order;
-};
-
-void extractLevel(const void* context, uint32_t level, ReducedSkeleton& out) {
-    const LevelSource& s = *static_cast<const LevelSource*>(context);
-    extractReducedSkeleton(*s.graph, *s.order, level, out);
+void extractLevelOf(const void* context, uint32_t level, ReducedSkeleton& out) {
+    const auto& s = *static_cast<const std::pair<const SkeletonLod*, int32_t>*>(context);
+    s.first->extractLevel(s.second, level, out);
 }
 
 }  // namespace
 
 SkeletonLod::SkeletonLod(MemoryResource* r)
-    : energies_(r), graph_(r), orders_(r), errors_(r), error_first_(r) {}
+    : energies_(r), graph_(r), orders_(r), costs_(r), held_trs_(r), held_matrix_(r), held_similar_(r), errors_(r),
+      error_first_(r) {}
+
+Result SkeletonLod::build(const Asset& asset, const SkeletonLodOptions& options, const Logger& log) {
+    options_ = options;
+    orders_.clear();
+    Result r = graph_.build(asset.skeleton, log);
+    if (ok(r)) r = computeJointEnergies(asset, log, energies_);
+    const uint32_t clips = energies_.clip_count;
+    const uint32_t n = asset.skeleton.jointCount();
+    MemoryResource* resource = orders_.get_allocator().resource();
+    if (ok(r)) {
+        const size_t entries = static_cast<size_t>(clips + 1) * n;
+        held_trs_.resize(entries);
+        held_matrix_.resize(entries);
+        held_similar_.resize(entries);
+        costs_.resize(entries);
+        ErrorPoints points(resource);
+        Array<uint8_t> moves(n, resource), removable(n, resource);
+        if (options.order == SkeletonOrder::MeasuredCost) {
+            buildErrorPoints(asset, points);
+            computeMovingJoints(asset, points, moves.data());
+        }
+        orders_.reserve(clips + 1);
+        for (uint32_t o = 0; ok(r) && o <= clips; ++o) {
+            const uint32_t first = o == 0 ? 0 : o - 1, count = o == 0 ? clips : 1;
+            const size_t base = static_cast<size_t>(o) * n;
+            computeHeldPose(asset.skeleton, asset.clips.data() + first, count, options.hold, held_trs_.data() + base,
+                            held_matrix_.data() + base, held_similar_.data() + base);
+            float* cost = costs_.data() + base;
+            const uint8_t* mask = nullptr;
+            if (options.order == SkeletonOrder::MeasuredCost) {
+                const HeldPose held{held_trs_.data() + base, held_matrix_.data() + base, held_similar_.data() + base};
+                // Roots and hubs (the branch points the topology needs) stay unless they move no vertex.
+                for (uint32_t j = 0; j < n; ++j) {
+                    const JointLabel label = graph_.label(j);
+                    const bool hub = label == JointLabel::Major || label == JointLabel::Extreme;
+                    removable[j] = asset.skeleton.parents[j] != kNoParent && (!hub || !moves[j]);
+                }
+                computeRemovalScores(asset, points, held, removable.data(), first, count, cost);
+                mask = removable.data();
+            } else {
+                const float* e = o == 0 ? energies_.max_over_clips.data() : energies_.clip(o - 1);
+                std::copy(e, e + n, cost);
+            }
+            orders_.emplace_back(resource);  // each order in the asset's resource
+            r = orders_.back().build(graph_, cost, log, mask);
+        }
+    }
+    if (ok(r)) measureErrors(asset);
+    if (!ok(r)) {
+        orders_.clear();
+        errors_.clear();
+        error_first_.clear();
+        costs_.clear();
+        held_trs_.clear();
+        held_matrix_.clear();
+        held_similar_.clear();
+        energies_ = JointEnergies(energies_.per_clip.get_allocator().resource());
+        graph_ = SkeletalGraph(resource);
+    }
+    return r;
+}
 
 void SkeletonLod::measureErrors(const Asset& asset) {
     MemoryResource* resource = errors_.get_allocator().resource();
@@ -33,50 +91,34 @@ void SkeletonLod::measureErrors(const Asset& asset) {
         const uint32_t levels = orders_[o].levelCount();
         error_first_[o] = static_cast<uint32_t>(errors_.size());
         errors_.resize(errors_.size() + levels);
-        LevelSource source{&graph_, &orders_[o]};
+        const std::pair<const SkeletonLod*, int32_t> source{this, static_cast<int32_t>(o) - 1};
         LevelError* out = errors_.data() + error_first_[o];
-        measureLevelErrors(asset, graph_, points, levels, o == 0 ? 0 : o - 1, o == 0 ? clips : 1, extractLevel,
+        measureLevelErrors(asset, graph_, points, levels, o == 0 ? 0 : o - 1, o == 0 ? clips : 1, extractLevelOf,
                            &source, out);
         makeNonDecreasing(out, levels);
     }
 }
 
 LevelError SkeletonLod::levelError(int32_t clip, uint32_t level) const noexcept {
-    const size_t o = static_cast<size_t>(clip + 1);
+    const size_t o = slot(clip);
     if (o >= error_first_.size()) return LevelError{};
     const uint32_t last = orders_[o].levelCount() - 1;
     return errors_[error_first_[o] + std::min(level, last)];
-}
-
-Result SkeletonLod::build(const Asset& asset, const Logger& log) {
-    orders_.clear();
-    Result r = graph_.build(asset.skeleton, log);
-    if (ok(r)) r = computeJointEnergies(asset, log, energies_);
-    const uint32_t clips = energies_.clip_count;
-    if (ok(r)) {
-        MemoryResource* resource = orders_.get_allocator().resource();
-        orders_.reserve(clips + 1);
-        for (uint32_t c = 0; c <= clips; ++c) orders_.emplace_back(resource);  // each order in the asset's resource
-        r = orders_[0].build(graph_, energies_.max_over_clips.data(), log);
-        for (uint32_t c = 0; ok(r) && c < clips; ++c) r = orders_[1 + c].build(graph_, energies_.clip(c), log);
-    }
-    if (ok(r)) measureErrors(asset);
-    if (!ok(r)) {
-        orders_.clear();
-        errors_.clear();
-        error_first_.clear();
-        energies_ = JointEnergies(energies_.per_clip.get_allocator().resource());
-        graph_ = SkeletalGraph(orders_.get_allocator().resource());
-    }
-    return r;
 }
 
 const float* SkeletonLod::clipEnergies(int32_t clip) const noexcept {
     return clip == kAllClips ? energies_.max_over_clips.data() : energies_.clip(static_cast<uint32_t>(clip));
 }
 
-const DropOrder& SkeletonLod::dropOrder(int32_t clip) const noexcept {
-    return orders_[static_cast<size_t>(clip + 1)];
+const DropOrder& SkeletonLod::dropOrder(int32_t clip) const noexcept { return orders_[slot(clip)]; }
+
+const float* SkeletonLod::removalCosts(int32_t clip) const noexcept {
+    return costs_.data() + slot(clip) * graph_.jointCount();
+}
+
+HeldPose SkeletonLod::heldPose(int32_t clip) const noexcept {
+    const size_t base = slot(clip) * graph_.jointCount();
+    return HeldPose{held_trs_.data() + base, held_matrix_.data() + base, held_similar_.data() + base};
 }
 
 Result SkeletonLod::findClip(const Asset& asset, const char* name, const Logger& log, int32_t& out_clip) {
@@ -93,7 +135,11 @@ Result SkeletonLod::extract(int32_t clip, float threshold, ReducedSkeleton& out,
     if (clip != kAllClips && (clip < 0 || static_cast<uint32_t>(clip) >= clipCount()))
         return fail(log, Result::InvalidArgument, "skeleton LoD: clip index %d is out of range (%u clip(s))", clip,
                     clipCount());
-    return extractReducedSkeleton(graph_, dropOrder(clip), threshold, out, log);
+    return extractReducedSkeleton(graph_, dropOrder(clip), heldPose(clip), threshold, out, log);
+}
+
+void SkeletonLod::extractLevel(int32_t clip, uint32_t level, ReducedSkeleton& out) const noexcept {
+    extractReducedSkeleton(graph_, dropOrder(clip), heldPose(clip), level, out);
 }
 
 }  // namespace mlod

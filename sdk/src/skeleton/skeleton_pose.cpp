@@ -38,7 +38,7 @@ void sampleKeptJoints(const Clip& clip, const ReducedSkeleton& reduced, float ti
     }
 }
 
-void reducedLocalToModel(const SkeletalGraph& graph, const ReducedSkeleton& reduced, const Transform* locals,
+void reducedLocalToModel(const SkeletalGraph& /*graph*/, const ReducedSkeleton& reduced, const Transform* locals,
                          Mat4* out_model) noexcept {
     // Four kept joints at a time: their (folded) local transforms to matrices in SoA lanes
     // (core toMatrices4), then fold fix-ups and the parent products in order (core mul4,
@@ -53,9 +53,9 @@ void reducedLocalToModel(const SkeletalGraph& graph, const ReducedSkeleton& redu
             const Transform& l = locals[reduced.kept[k]];
             const int32_t fold = reduced.kept_fold[k];
             t[i] = &l;
-            if (fold >= 0 && graph.foldIsSimilarity(static_cast<uint32_t>(fold))) {
+            if (fold >= 0 && reduced.foldIsSimilarity(static_cast<uint32_t>(fold))) {
                 // (T_f R_f s_f) * (T R S) = (T_f + s_f R_f T) (R_f R) (s_f S): no extra matrix product.
-                const Transform& f = graph.foldTransform(static_cast<uint32_t>(fold));
+                const Transform& f = reduced.foldTransform(static_cast<uint32_t>(fold));
                 composite[i].rotation = f.rotation * l.rotation;
                 composite[i].scale = f.scale.x * l.scale;
                 t[i] = &composite[i];
@@ -69,8 +69,8 @@ void reducedLocalToModel(const SkeletalGraph& graph, const ReducedSkeleton& redu
             if (fold >= 0) {
                 const uint32_t e = static_cast<uint32_t>(fold);
                 // The translation goes through the fold's matrix (cheaper than rotating by a quaternion).
-                if (graph.foldIsSimilarity(e)) local[i][3] = graph.fold(e) * Vec4(locals[reduced.kept[k]].translation, 1.0f);
-                else local[i] = mul4(graph.fold(e), local[i]);
+                if (reduced.foldIsSimilarity(e)) local[i][3] = reduced.fold(e) * Vec4(locals[reduced.kept[k]].translation, 1.0f);
+                else local[i] = mul4(reduced.fold(e), local[i]);
             }
             const int32_t p = reduced.kept_parent[k];
             out_model[k] = p == kNoParent ? local[i] : mul4(out_model[p], local[i]);
@@ -87,7 +87,9 @@ void reducedSkinningPalette(const Skeleton& skeleton, const ReducedSkeleton& red
     const uint32_t gone = reduced.joint_count - reduced.kept_count;
     for (uint32_t i = 0; i < gone; ++i) {
         const uint32_t r = reduced.removed[i];
-        out_palette[r] = out_palette[reduced.remap[r]];  // the ancestor is kept, so already written
+        // Held pose: M_A * (F_R * invBind(R)); where that is A's own entry, A's (bitwise).
+        out_palette[r] = reduced.merge[r] != r ? out_palette[reduced.merge[r]]
+                                               : mul4(model[reduced.compact[r]], reduced.removed_bind[r]);
     }
 }
 
@@ -98,7 +100,7 @@ uint32_t remapInfluences(const ReducedSkeleton& reduced, const uint16_t* joints,
     uint32_t count = 0;
     for (uint32_t s = 0; s < kMaxInfluences; ++s) {
         if (weights[s] == 0.0f) continue;
-        const uint16_t target = reduced.remap[joints[s]];
+        const uint16_t target = reduced.merge[joints[s]];
         uint32_t i = 0;
         while (i < count && j[i] != target) ++i;
         if (i == count) {

@@ -1,13 +1,17 @@
 // Multiresolution skeletal graph (ALGORITHMS.md 1.3, paper 4.1.3).
 //
-// SkeletalGraph (energy independent, one per skeleton): labels, kinematic sub-chains,
-// the transitive closure of each sub-chain with bind-pose edge lengths, and for every
-// closure edge the bind transform that folds the removed joints it skips.
-// DropOrder (one per energy vector: a clip, or the max over all clips): the order in
-// which MINOR joints drop as the threshold rises and the distinct levels it passes.
+// SkeletalGraph (energy independent, one per skeleton): labels, parents, inverse binds and
+// the kinematic sub-chains. The transitive closure of a sub-chain is implicit (an ancestor
+// walk; closureEdges() lists it for the paper's MST cross-check only): it is quadratic in a
+// chain's length, so no build stage stores it. The folds of removed joints are composed
+// per extraction from the held pose (reduced_skeleton.hpp).
+// DropOrder (one per cost vector: a clip, or all clips): the order in which removable
+// joints drop as the threshold rises and the distinct levels it passes.
 // Both are built once at load (they allocate), then immutable and shareable.
+// Cost: O(joints) time and memory each.
 #pragma once
 #include <cstdint>
+#include <vector>
 
 #include "mlod/core/log.hpp"
 #include "mlod/core/model.hpp"
@@ -15,18 +19,17 @@
 
 namespace mlod {
 
-// A path of MINOR joints between two non-MINOR ends (top is an ancestor of bottom).
-// Members are listed top-down in SkeletalGraph::chainMembers(). When a MINOR joint has
-// several children, the chains through it share it (each chain is still a path).
+// A path of MINOR joints between two non-MINOR ends (top is an ancestor of bottom). Its
+// members are the parents walked up from bottom, member_count of them, until top. When a
+// MINOR joint has several children, the chains through it share it (each is still a path).
 struct SubChain {
     uint16_t top = 0;
     uint16_t bottom = 0;
-    uint32_t first_member = 0;
     uint32_t member_count = 0;  // >= 1: direct non-MINOR -> non-MINOR links are not chains
 };
 
 // One ancestor/descendant pair of a sub-chain (or a direct link between two non-MINOR
-// joints). Edges of one descendant are contiguous, nearest ancestor first.
+// joints): the paper's transitive closure, listed only by closureEdges().
 struct ClosureEdge {
     uint16_t ancestor = 0;
     uint16_t descendant = 0;
@@ -38,8 +41,8 @@ class SkeletalGraph {
 public:
     explicit SkeletalGraph(MemoryResource* r = std::pmr::get_default_resource());
 
-    // Builds everything from the skeleton (which must pass validateAsset). Allocates.
-    // InvalidArgument for an empty skeleton.
+    // Builds everything from the skeleton (which must pass validateAsset). Allocates
+    // O(joints). InvalidArgument for an empty skeleton or one of more than 65535 joints.
     Result build(const Skeleton& skeleton, const Logger& log);
 
     uint32_t jointCount() const noexcept { return static_cast<uint32_t>(parents_.size()); }
@@ -47,54 +50,57 @@ public:
     JointLabel label(uint32_t joint) const noexcept { return labels_[joint]; }
     const JointLabel* labels() const noexcept { return labels_.data(); }
     const int32_t* parents() const noexcept { return parents_.data(); }
+    // MINOR by its label (the paper's rule). A drop order may also remove joints that move
+    // no vertex (DropOrder::removable).
     bool removable(uint32_t joint) const noexcept { return labels_[joint] == JointLabel::Minor; }
+    const Mat4& inverseBind(uint32_t joint) const noexcept { return inverse_bind_[joint]; }
 
     const Array<SubChain>& subChains() const noexcept { return chains_; }
-    const Array<uint16_t>& chainMembers() const noexcept { return chain_members_; }
-    const Array<ClosureEdge>& closureEdges() const noexcept { return edges_; }
-    // Closure edge from `descendant` up to the ancestor `hops` edges above it
-    // (1 <= hops <= upEdgeCount(descendant)).
-    uint32_t edgeIndex(uint32_t descendant, uint32_t hops) const noexcept { return edge_base_[descendant] + hops - 1; }
-    uint32_t upEdgeCount(uint32_t joint) const noexcept { return edge_base_[joint + 1] - edge_base_[joint]; }
-    // rel_bind(ancestor -> parent(descendant)) of an edge: the bind transform of the
-    // removed joints it skips, so local' = fold * local. Identity when hops == 1.
-    const Mat4& fold(uint32_t edge) const noexcept { return folds_[edge]; }
-    // The same fold as translation, rotation and one uniform scale, when it is one (bind
-    // transforms almost always are): composing TRS is cheaper than a matrix product.
-    bool foldIsSimilarity(uint32_t edge) const noexcept { return fold_similarity_[edge] != 0; }
-    const Transform& foldTransform(uint32_t edge) const noexcept { return fold_trs_[edge]; }
+    // Edges of the closure from `joint` up to the first non-MINOR ancestor (inclusive).
+    uint32_t upEdgeCount(uint32_t joint) const noexcept;
 
 private:
     MemoryResource* resource_;
     SkeletonStats stats_;
     Array<JointLabel> labels_;
     Array<int32_t> parents_;
+    Array<Mat4> inverse_bind_;
+    Array<int32_t> chain_top_;  // first non-MINOR proper ancestor, kNoParent for roots
     Array<SubChain> chains_;
-    Array<uint16_t> chain_members_;
-    Array<ClosureEdge> edges_;
-    Array<uint32_t> edge_base_;  // jointCount() + 1 entries
-    Array<Mat4> folds_;
-    Array<Transform> fold_trs_;
-    Array<uint8_t> fold_similarity_;
 };
 
-// The order MINOR joints drop for one energy vector, and the levels it passes.
-// normalized(j) = E(j) / max over MINOR joints of E (0 for all when that max is 0).
-// At threshold t, a MINOR joint is removed iff t > 0 and normalized(j) <= t, so t = 0
-// keeps every joint and t = 1 keeps exactly the non-MINOR ones; kept sets are nested.
+// The paper's transitive closure of every sub-chain, each descendant's edges contiguous,
+// nearest ancestor first, with bind-pose lengths (from the inverse binds). O(closure size),
+// which is quadratic in a MINOR chain's length: for the MST cross-check and tests only.
+void closureEdges(const SkeletalGraph& graph, std::vector<ClosureEdge>& out);
+
+// Most levels one drop order has (level 0 included): past kMaxSkeletonLevels distinct
+// values, consecutive values are grouped into one level so every per-level cost (errors,
+// reduced skeletons) stays bounded.
+constexpr uint32_t kMaxSkeletonLevels = 64;
+
+// The order removable joints drop for one cost vector (energies in the paper's mode,
+// measured removal costs by default), and the levels it passes.
+// normalized(j) = E(j) / max over removable joints of E (0 for all when that max is 0).
+// At threshold t, a removable joint is removed iff t > 0 and normalized(j) <= t (when the
+// levels are grouped: iff normalized(j) <= the threshold of the level t reaches), so t = 0
+// keeps every joint and t = 1 keeps exactly the others; kept sets are nested.
 class DropOrder {
 public:
-    static constexpr uint32_t kNever = 0xFFFFFFFFu;  // dropRank of a non-MINOR joint
+    static constexpr uint32_t kNever = 0xFFFFFFFFu;  // dropRank of a joint that stays
 
     explicit DropOrder(MemoryResource* r = std::pmr::get_default_resource());
 
     // energies: graph.jointCount() non-negative finite values (a clip's, or the max over
-    // clips). InvalidArgument naming the joint otherwise. Allocates.
-    Result build(const SkeletalGraph& graph, const float* energies, const Logger& log);
+    // clips). removable: per joint, 1 when it may drop (null: the graph's MINOR joints);
+    // never a root. InvalidArgument naming the joint otherwise. Allocates O(joints).
+    Result build(const SkeletalGraph& graph, const float* energies, const Logger& log,
+                 const uint8_t* removable = nullptr);
 
     float maxMinorEnergy() const noexcept { return max_minor_energy_; }
     float normalized(uint32_t joint) const noexcept { return normalized_[joint]; }
-    // MINOR joints, least energetic first (ties: lower joint index first).
+    bool removable(uint32_t joint) const noexcept { return rank_[joint] != kNever; }
+    // Removable joints, least costly first (ties: lower joint index first).
     const Array<uint16_t>& order() const noexcept { return order_; }
     // Position of the joint in order(), or kNever.
     uint32_t dropRank(uint32_t joint) const noexcept { return rank_[joint]; }
@@ -122,7 +128,7 @@ private:
 // the skeleton's roots. out_parents[j]: the MST neighbour towards the root, kNoParent for
 // roots and for disabled joints. The paper's extraction rule; reduced skeletons use the
 // nearest kept ancestor instead (see docs/skeleton_lod.md), which this cross-checks.
-// Load-time / test use: allocates.
+// Test use (builds closureEdges(): quadratic in a chain's length): allocates.
 void minimumSpanningTreeParents(const SkeletalGraph& graph, const uint8_t* kept, int32_t* out_parents);
 
 }  // namespace mlod

@@ -1,6 +1,7 @@
 // Pose evaluation on the kept joints of a ReducedSkeleton, the full-size skinning palette
-// it drives (GPU path: weights unchanged) and the influence remap (CPU path: a vertex's
-// influences on joints that now share a matrix are merged). Per frame: no allocation.
+// it drives (GPU path: weights unchanged; removed joints at their held pose) and the
+// influence merge (CPU path: a vertex's influences on joints whose palette entries are one
+// matrix are merged; the others keep their own). Per frame: no allocation.
 #pragma once
 #include <cstdint>
 
@@ -21,13 +22,14 @@ void sampleKeptJoints(const Clip& clip, const ReducedSkeleton& reduced, float ti
 void reducedLocalToModel(const SkeletalGraph& graph, const ReducedSkeleton& reduced, const Transform* locals,
                          Mat4* out_model) noexcept;
 
-// Palette for ALL original joints: kept[k] gets model[k] * inverse_bind, a removed joint
-// its kept ancestor's matrix (bitwise the same), so the original weights skin unchanged.
+// Palette for ALL original joints: kept[k] gets model[k] * inverse_bind, a removed joint R
+// model[A] * removed_bind[R] at its held pose (its kept ancestor A's entry, bitwise, where
+// the two are one matrix), so the original weights skin unchanged.
 void reducedSkinningPalette(const Skeleton& skeleton, const ReducedSkeleton& reduced, const Mat4* model,
                             Mat4* out_palette) noexcept;
 
-// Remaps one vertex's kMaxInfluences slots (sorted, zero-padded) through reduced.remap,
-// merges slots that land on one joint, and writes them back sorted by weight (ties:
+// Remaps one vertex's kMaxInfluences slots (sorted, zero-padded) through reduced.merge,
+// merges slots that land on one joint (so skinning with the palette above is unchanged), and writes them back sorted by weight (ties:
 // lower joint first), zero-padded. Weights still sum to what they summed to. Returns the
 // number of non-zero slots. In and out may alias.
 uint32_t remapInfluences(const ReducedSkeleton& reduced, const uint16_t* joints, const float* weights,
