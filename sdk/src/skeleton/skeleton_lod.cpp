@@ -48,14 +48,14 @@ Result SkeletonLod::build(const Asset& asset, const SkeletonLodOptions& options,
             float* cost = costs_.data() + base;
             const uint8_t* mask = nullptr;
             if (options.order == SkeletonOrder::MeasuredCost) {
-                const HeldPose held{held_trs_.data() + base, held_matrix_.data() + base, held_similar_.data() + base};
                 // Roots and hubs (the branch points the topology needs) stay unless they move no vertex.
                 for (uint32_t j = 0; j < n; ++j) {
                     const JointLabel label = graph_.label(j);
                     const bool hub = label == JointLabel::Major || label == JointLabel::Extreme;
                     removable[j] = asset.skeleton.parents[j] != kNoParent && (!hub || !moves[j]);
                 }
-                computeRemovalScores(asset, points, held, removable.data(), first, count, cost);
+                computeRemovalScores(asset, points, held_trs_.data() + base, held_matrix_.data() + base,
+                                     removable.data(), first, count, cost);
                 mask = removable.data();
             } else {
                 const float* e = o == 0 ? energies_.max_over_clips.data() : energies_.clip(o - 1);

@@ -10,7 +10,9 @@
 // point). It is a quadratic form in per-subtree weighted moments (of p and of its current
 // displacement), so one step costs O(joints) per sampled key and the next joint removed is
 // the one adding least. A joint's score is the running total (non-decreasing), which the
-// DropOrder ranks by.
+// DropOrder ranks by. The joint removed at a step holds the local fitted to its subtree's
+// points by weighted least squares (Horn's closed form, translation and rotation; the held
+// scale stays), starting from the clip mean; the fit is what the step's error is measured at.
 // Cost: O(points * influences) once, then O(removable * joints * keys) for the greedy. When
 // removable * joints * keys would exceed kGreedyBudget even at 2 keys, one step is taken
 // (every joint costed against full detail alone): O(joints * keys).
@@ -31,7 +33,8 @@ void computeMovingJoints(const Asset& asset, const ErrorPoints& points, uint8_t*
 // out_score[j] for every joint with removable[j] != 0: non-decreasing in the greedy removal
 // order (mean over sampled keys of the summed squared displacement, square metres); 0 for the
 // others. Clips [clip_first, clip_first + clip_count); no clip: all 0. Allocates scratch.
-void computeRemovalScores(const Asset& asset, const ErrorPoints& points, const HeldPose& held,
+// held_trs / held_local (jointCount() each): the held pose in, refit for every removed joint out.
+void computeRemovalScores(const Asset& asset, const ErrorPoints& points, Transform* held_trs, Mat4* held_local,
                           const uint8_t* removable, uint32_t clip_first, uint32_t clip_count, float* out_score);
 
 }  // namespace mlod
