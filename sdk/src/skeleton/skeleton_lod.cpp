@@ -54,8 +54,7 @@ Result SkeletonLod::build(const Asset& asset, const SkeletonLodOptions& options,
                     const bool hub = label == JointLabel::Major || label == JointLabel::Extreme;
                     removable[j] = asset.skeleton.parents[j] != kNoParent && (!hub || !moves[j]);
                 }
-                computeRemovalScores(asset, points, held_trs_.data() + base, held_matrix_.data() + base,
-                                     removable.data(), first, count, cost);
+                computeRemovalScores(asset, points, held_matrix_.data() + base, removable.data(), first, count, cost);
                 mask = removable.data();
             } else {
                 const float* e = o == 0 ? energies_.max_over_clips.data() : energies_.clip(o - 1);

@@ -18,7 +18,7 @@
 namespace mlod {
 
 constexpr uint32_t kMaxErrorKeysPerClip = 64;
-constexpr uint64_t kErrorWorkBudget = uint64_t{1} << 27;  // levels * keys * (joints + point influences)
+constexpr uint64_t kErrorWorkBudget = uint64_t{1} << 26;  // levels * keys * (joints + point influences)
 
 // The points errors are measured on, in bind (model) space, with up to kMaxInfluences
 // influences each (zero-padded): the mesh's vertices, or the joints' bind positions.
