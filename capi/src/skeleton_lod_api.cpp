@@ -98,11 +98,19 @@ Result createLod(const mlod_asset& asset, const mlod_skeleton_lod_desc* in, mlod
     mlod_skeleton_lod_desc desc{};
     MLOD_READ_FIELD(in, in->struct_size, desc, allocator);
     MLOD_READ_FIELD(in, in->struct_size, desc, logger);
+    MLOD_READ_FIELD(in, in->struct_size, desc, hold);
+    MLOD_READ_FIELD(in, in->struct_size, desc, order);
+    if (desc.hold > MLOD_SKELETON_HOLD_BIND || desc.order > MLOD_SKELETON_ORDER_ENERGY)
+        return fail(log, Result::InvalidArgument, "%s: %s: unknown skeleton hold %u or order %u", kCreate,
+                    asset.context(), desc.hold, desc.order);
+    SkeletonLodOptions options;
+    options.hold = desc.hold == MLOD_SKELETON_HOLD_BIND ? SkeletonHold::BindPose : SkeletonHold::ClipMean;
+    options.order = desc.order == MLOD_SKELETON_ORDER_ENERGY ? SkeletonOrder::Energy : SkeletonOrder::MeasuredCost;
     Result failure = Result::Ok;
     HandleGuard<mlod_skeleton_lod> handle(
         newLayerHandle<mlod_skeleton_lod>(asset, desc.allocator, desc.logger, log, kCreate, "skeleton LoD", failure));
     if (!handle.get()) return failure;
-    const Result r = handle.get()->lod.build(asset.asset, handle.get()->log);
+    const Result r = handle.get()->lod.build(asset.asset, options, handle.get()->log);
     if (!ok(r)) return r;
     *out_lod = handle.release();
     return Result::Ok;
@@ -157,6 +165,29 @@ MLOD_API mlod_result MLOD_CALL mlod_skeleton_lod_get_level_count(const mlod_skel
         const Result r = checkClip(l, fn, clip);
         if (!ok(r)) return r;
         *out_level_count = l.lod.dropOrder(clip).levelCount();
+        return Result::Ok;
+    });
+}
+
+MLOD_API mlod_result MLOD_CALL mlod_skeleton_lod_get_level_info(const mlod_skeleton_lod* lod, int32_t clip,
+                                                                uint32_t level, mlod_skeleton_level_info* out_info) {
+    constexpr const char* fn = "mlod_skeleton_lod_get_level_info";
+    return lodQuery(lod, fn, [&](const mlod_skeleton_lod& l) -> Result {
+        const Result checked = checkOutputStruct(l.log, fn, "out_info", out_info,
+                                                  MLOD_PREFIX_END(mlod_skeleton_level_info, kept_count));
+        if (!ok(checked)) return checked;
+        const Result r = checkClip(l, fn, clip);
+        if (!ok(r)) return r;
+        const uint32_t levels = l.lod.levelCount(clip);
+        if (level >= levels)
+            return fail(l.log, Result::NotFound, "%s: %s: level %u does not exist (clip %d has %u)", fn, context(l), level,
+                        clip, levels);
+        const DropOrder& order = l.lod.dropOrder(clip);
+        const LevelError e = l.lod.levelError(clip, level);
+        MLOD_WRITE_FIELD(out_info, kept_count, jointCount(l) - order.removedCount(level));
+        MLOD_WRITE_FIELD(out_info, threshold, order.levelThreshold(level));
+        MLOD_WRITE_FIELD(out_info, max_error_m, e.max_m);
+        MLOD_WRITE_FIELD(out_info, rms_error_m, e.rms_m);
         return Result::Ok;
     });
 }

@@ -1,5 +1,6 @@
-// `mlod skeleton FILE [--clip NAME] [--threshold T] [--json]`: the skeleton LoD at one
-// threshold: every joint's label, energy, kept flag and new parent.
+// `mlod skeleton FILE [--clip NAME] [--threshold T] [--hold mean|bind] [--order measured|energy]
+// [--json]`: the skeleton LoD at one threshold: every joint's label, energy, kept flag and new
+// parent (a dropped joint: the kept joint that carries it), and every level's measured error.
 #include <cerrno>
 #include <cstdio>
 #include <cstdlib>
@@ -12,9 +13,9 @@
 namespace mlod::cli {
 namespace {
 
-
+// Kept: its new parent (null for a root). Dropped: the kept ancestor carrying it (never null).
 const char* parentName(const Asset& a, const ReducedSkeleton& r, uint32_t joint) {
-    if (!r.isKept(joint)) return nullptr;
+    if (!r.isKept(joint)) return a.skeleton.names[r.remap[joint]].c_str();
     const int32_t p = r.parentOriginal(r.compact[joint]);
     return p == kNoParent ? nullptr : a.skeleton.names[p].c_str();
 }
@@ -31,16 +32,16 @@ void printJson(const Asset& a, const SkeletonLod& lod, int32_t clip, const Reduc
     w.key("level"); w.value(r.level);
     w.key("max_error_m"); w.value(unit * e.max_m);
     w.key("rms_error_m"); w.value(unit * e.rms_m);
+    w.key("hold"); w.value(lod.options().hold == SkeletonHold::BindPose ? "bind" : "mean");
+    w.key("order"); w.value(lod.options().order == SkeletonOrder::Energy ? "energy" : "measured");
     w.key("levels");
     w.beginArray();
-    ReducedSkeleton each;
-    each.resize(a.skeleton.jointCount());
     for (uint32_t l = 0; l < lod.levelCount(clip); ++l) {
-        extractReducedSkeleton(lod.graph(), lod.dropOrder(clip), l, each);
         const LevelError le = lod.levelError(clip, l);
         w.beginObject();
         w.key("level"); w.value(l);
-        w.key("kept"); w.value(each.kept_count);
+        w.key("kept"); w.value(a.skeleton.jointCount() - lod.dropOrder(clip).removedCount(l));
+        w.key("threshold"); w.value(static_cast<double>(lod.dropOrder(clip).levelThreshold(l)));
         w.key("max_error_m"); w.value(unit * le.max_m);
         w.key("rms_error_m"); w.value(unit * le.rms_m);
         w.endObject();
@@ -54,7 +55,7 @@ void printJson(const Asset& a, const SkeletonLod& lod, int32_t clip, const Reduc
         w.key("label"); w.value(jointLabelName(lod.graph().label(j)));
         w.key("energy"); w.value(static_cast<double>(energy[j]));
         w.key("kept"); w.value(r.isKept(j));
-        w.key("parent"); w.value(parentName(a, r, j));  // null for roots and removed joints
+        w.key("parent"); w.value(parentName(a, r, j));  // null for roots only
         w.endObject();
     }
     w.endArray();
@@ -64,15 +65,18 @@ void printJson(const Asset& a, const SkeletonLod& lod, int32_t clip, const Reduc
 
 void printText(const Asset& a, const SkeletonLod& lod, int32_t clip, float threshold, const ReducedSkeleton& r) {
     const float* energy = lod.clipEnergies(clip);
-    std::printf("%-28s %-13s %12s  %-4s  %s\n", "joint", "label", "energy", "kept", "parent");
+    std::printf("%-28s %-13s %12s  %-4s  %s\n", "joint", "label", "energy", "kept", "parent (dropped: carried by)");
     for (uint32_t j = 0; j < a.skeleton.jointCount(); ++j) {
         const char* parent = parentName(a, r, j);
         std::printf("%-28s %-13s %12.6f  %-4s  %s\n", a.skeleton.names[j].c_str(),
                     jointLabelName(lod.graph().label(j)), static_cast<double>(energy[j]), r.isKept(j) ? "yes" : "no",
-                    r.isKept(j) ? (parent ? parent : "(root)") : "-");
+                    parent ? parent : "(root)");
     }
-    std::printf("kept %u of %u joints at threshold %g (energy: %s)\n", r.kept_count, a.skeleton.jointCount(),
-                static_cast<double>(threshold), clip == kAllClips ? "max over all clips" : a.clips[clip].name.c_str());
+    const LevelError e = lod.levelError(clip, r.level);
+    std::printf("kept %u of %u joints at threshold %g, level %u of %u (%s): error max %.4g m, rms %.4g m\n",
+                r.kept_count, a.skeleton.jointCount(), static_cast<double>(threshold), r.level, lod.levelCount(clip),
+                clip == kAllClips ? "all clips" : a.clips[clip].name.c_str(), a.unit_metres * e.max_m,
+                a.unit_metres * e.rms_m);
 }
 
 }  // namespace
@@ -82,15 +86,20 @@ int runSkeleton(const Args& args) {
     const Logger log = stderrLogger();
     float threshold = 0.5f;
     ImportOptions import_options;
-    if (!optionFloat(args, "--threshold", 0.0f, 1.0f, threshold) || !importOptions(args, import_options))
+    int hold = 0, order = 0;  // the defaults: held clip mean, measured order
+    if (!optionFloat(args, "--threshold", 0.0f, 1.0f, threshold) || !importOptions(args, import_options) ||
+        !optionChoice(args, "--hold", {"mean", "bind"}, hold) || !optionChoice(args, "--order", {"measured", "energy"}, order))
         return kExitUsage;
+    SkeletonLodOptions options;
+    options.hold = hold == 1 ? SkeletonHold::BindPose : SkeletonHold::ClipMean;
+    options.order = order == 1 ? SkeletonOrder::Energy : SkeletonOrder::MeasuredCost;
     Asset asset;
     if (!ok(loadAsset(args.positional[0].c_str(), import_options, log, asset))) return kExitInput;
     int32_t clip = kAllClips;
     if (const std::string* name = args.get("--clip"))
         if (!ok(SkeletonLod::findClip(asset, name->c_str(), log, clip))) return kExitInput;
     SkeletonLod lod;
-    if (!ok(lod.build(asset, log))) return kExitInput;
+    if (!ok(lod.build(asset, options, log))) return kExitInput;
     ReducedSkeleton reduced;
     reduced.resize(asset.skeleton.jointCount());
     if (!ok(lod.extract(clip, threshold, reduced, log))) return kExitInput;

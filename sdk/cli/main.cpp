@@ -15,8 +15,9 @@ constexpr OptionKind kFlag = OptionKind::Flag, kValue = OptionKind::Value, kRepe
 const CommandSpec kCommands[] = {
     {"info", "info FILE [--unit U] [--json]            joints, mesh and clips as the file stores them",
      {{"--json", kFlag}, kUnitOption}, mlod::cli::runInfo},
-    {"skeleton", "skeleton FILE [--clip NAME] [--threshold T] [--unit U] [--json]  skeleton LoD: labels, energies, kept joints",
-     {{"--clip", kValue}, {"--threshold", kValue}, {"--json", kFlag}, kUnitOption}, mlod::cli::runSkeleton},
+    {"skeleton", "skeleton FILE [--clip NAME] [--threshold T] [--hold mean|bind] [--order measured|energy] [--unit U] [--json]  skeleton LoD: labels, energies, kept joints, level errors",
+     {{"--clip", kValue}, {"--threshold", kValue}, {"--hold", kValue}, {"--order", kValue}, {"--json", kFlag}, kUnitOption},
+     mlod::cli::runSkeleton},
     {"eval", "eval ORIGINAL CANDIDATE [--clip NAME] [--mesh N] [--frames N] [--samples N] [--unit U] [--json]  pose-space error",
      {{"--clip", kValue}, {"--mesh", kValue}, {"--frames", kValue}, {"--samples", kValue}, {"--json", kFlag}, kUnitOption},
      mlod::cli::runEval},

@@ -10,7 +10,7 @@ target_compile_definitions(mlod_test_capi PRIVATE
 set(capi_tests version result_strings load_cesium_man too_small_buffers missing_file bad_files
     version_mismatch struct_size invalid_handles default_allocator load_out_of_memory
     host_data_round_trip host_data_rejected host_data_out_of_memory host_data_wide_influences
-    skeleton_sweep skeleton_palette skeleton_bad_arguments skeleton_out_of_memory
+    skeleton_sweep skeleton_palette skeleton_level_info skeleton_bad_arguments skeleton_out_of_memory
     motion_levels motion_cursor motion_bad_arguments motion_out_of_memory
     mesh_levels mesh_steps mesh_state_material_ranges mesh_vertex_buffer mesh_bad_arguments mesh_out_of_memory
     mesh_records mesh_selective mesh_view_dependent mesh_shared_levels mesh_selective_bad_arguments

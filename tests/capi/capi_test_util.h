@@ -72,6 +72,7 @@ void test_host_data_out_of_memory(test_state* t);
 void test_host_data_wide_influences(test_state* t);
 void test_skeleton_sweep(test_state* t);
 void test_skeleton_palette(test_state* t);
+void test_skeleton_level_info(test_state* t);
 void test_skeleton_bad_arguments(test_state* t);
 void test_skeleton_out_of_memory(test_state* t);
 void test_motion_levels(test_state* t);

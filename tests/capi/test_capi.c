@@ -519,6 +519,7 @@ static const named_test kTests[] = {
     {"host_data_wide_influences", test_host_data_wide_influences},
     {"skeleton_sweep", test_skeleton_sweep},
     {"skeleton_palette", test_skeleton_palette},
+    {"skeleton_level_info", test_skeleton_level_info},
     {"skeleton_bad_arguments", test_skeleton_bad_arguments},
     {"skeleton_out_of_memory", test_skeleton_out_of_memory},
     {"motion_levels", test_motion_levels},

@@ -8,12 +8,19 @@
 
 #include "capi_test_util.h"
 
+/* The paper's mode: bind freeze, energy order (labels decide what may go). */
+static int paper_mode = 0;
+
 static mlod_skeleton_lod* make_lod(test_state* t, const mlod_asset* asset, counting_heap* heap, captured_log* log) {
     mlod_skeleton_lod_desc desc;
     mlod_skeleton_lod* lod = NULL;
     MLOD_INIT(&desc);
     if (heap) desc.allocator = counting_allocator(heap);
     if (log) desc.logger = capturing_logger(log);
+    if (paper_mode) {
+        desc.hold = MLOD_SKELETON_HOLD_BIND;
+        desc.order = MLOD_SKELETON_ORDER_ENERGY;
+    }
     CHECK_RESULT(t, mlod_skeleton_lod_create(asset, &desc, MLOD_HEADER_VERSION, &lod), MLOD_OK);
     return lod;
 }
@@ -53,8 +60,9 @@ static void check_reduced(test_state* t, const mlod_reduced_skeleton* reduced, c
             while (a >= 0 && !kept_mask[a]) a = parents[a];
             if (a < 0 || remap[j] != (uint16_t)a) remap_ok = 0;
         }
-        if (labels[j] != MLOD_LABEL_MINOR && !kept_mask[j]) labels_ok = 0;
-        if (threshold == 1.0f && labels[j] == MLOD_LABEL_MINOR && kept_mask[j]) labels_ok = 0;
+        if (labels[j] == MLOD_LABEL_ROOT && !kept_mask[j]) labels_ok = 0;
+        if (paper_mode && labels[j] != MLOD_LABEL_MINOR && !kept_mask[j]) labels_ok = 0;
+        if (paper_mode && threshold == 1.0f && labels[j] == MLOD_LABEL_MINOR && kept_mask[j]) labels_ok = 0;
     }
     CHECK(t, tree_ok);
     CHECK(t, remap_ok);
@@ -117,8 +125,100 @@ done:
 }
 
 void test_skeleton_sweep(test_state* t) {
-    sweep_asset(t, CESIUM_MAN);
-    sweep_asset(t, CMU_BVH);
+    for (paper_mode = 0; paper_mode <= 1; ++paper_mode) {
+        sweep_asset(t, CESIUM_MAN);
+        sweep_asset(t, CMU_BVH);
+    }
+    paper_mode = 0;
+}
+
+/* Level info: kept counts fall, measured errors rise with the level, 0 at level 0; the held
+ * pose beats the paper's bind freeze at the coarsest common joint count; bad arguments. */
+void test_skeleton_level_info(test_state* t) {
+    mlod_asset* asset = load_plain(t, CESIUM_MAN);
+    mlod_skeleton_lod* lods[2];
+    mlod_skeleton_level_info info, previous;
+    mlod_skeleton_lod_desc desc;
+    mlod_skeleton_lod* none = NULL;
+    captured_log log;
+    float rms_at_half[2] = {0.0f, 0.0f};
+    const uint32_t n = joint_count_of(asset);
+    uint32_t levels, level;
+    int mode;
+    if (!asset) return;
+    for (mode = 0; mode <= 1; ++mode) {
+        int clip;
+        paper_mode = mode;
+        lods[mode] = make_lod(t, asset, NULL, NULL);
+        if (!lods[mode]) return;
+        for (clip = MLOD_ALL_CLIPS; clip <= 0; ++clip) {
+            int rising = 1;
+            CHECK_RESULT(t, mlod_skeleton_lod_get_level_count(lods[mode], clip, &levels), MLOD_OK);
+            CHECK(t, levels >= 2);
+            for (level = 0; level < levels; ++level) {
+                MLOD_INIT(&info);
+                CHECK_RESULT(t, mlod_skeleton_lod_get_level_info(lods[mode], clip, level, &info), MLOD_OK);
+                if (level == 0) {
+                    CHECK(t, info.kept_count == n && info.max_error_m == 0.0f && info.rms_error_m == 0.0f);
+                    CHECK(t, info.threshold == 0.0f);
+                } else {
+                    rising &= info.kept_count < previous.kept_count && info.threshold >= previous.threshold;
+                    rising &= info.max_error_m >= previous.max_error_m && info.rms_error_m >= previous.rms_error_m;
+                    rising &= info.rms_error_m <= info.max_error_m;
+                }
+                if (clip == 0 && 2 * info.kept_count <= n && rms_at_half[mode] == 0.0f) rms_at_half[mode] = info.rms_error_m;
+                previous = info;
+            }
+            CHECK(t, rising);
+            CHECK(t, previous.max_error_m > 0.0f); /* CesiumMan's walk moves what the coarsest level removes */
+            MLOD_INIT(&info);
+            CHECK_RESULT(t, mlod_skeleton_lod_get_level_info(lods[mode], clip, levels, &info), MLOD_ERROR_NOT_FOUND);
+        }
+    }
+    paper_mode = 0;
+    /* Both reach half the joints on CesiumMan; the held pose and measured order do far better. */
+    CHECK(t, rms_at_half[0] > 0.0f && rms_at_half[1] > 0.0f);
+    CHECK(t, rms_at_half[0] * 4.0f <= rms_at_half[1]);
+    /* A prefix through kept_count only: the errors are not written. */
+    memset(&info, 0xAB, sizeof info);
+    info.struct_size = 8;
+    CHECK_RESULT(t, mlod_skeleton_lod_get_level_info(lods[0], 0, 1, &info), MLOD_OK);
+    CHECK(t, info.kept_count < n);
+    {
+        uint32_t untouched;
+        memset(&untouched, 0xAB, sizeof untouched);
+        CHECK(t, memcmp(&info.max_error_m, &untouched, sizeof untouched) == 0);
+    }
+    info.struct_size = 4;
+    CHECK_RESULT(t, mlod_skeleton_lod_get_level_info(lods[0], 0, 1, &info), MLOD_ERROR_INVALID_ARGUMENT);
+    CHECK_RESULT(t, mlod_skeleton_lod_get_level_info(lods[0], 0, 1, NULL), MLOD_ERROR_INVALID_ARGUMENT);
+    MLOD_INIT(&info);
+    CHECK_RESULT(t, mlod_skeleton_lod_get_level_info(lods[0], 7, 0, &info), MLOD_ERROR_NOT_FOUND);
+    CHECK_RESULT(t, mlod_skeleton_lod_get_level_info(NULL, 0, 0, &info), MLOD_ERROR_INVALID_HANDLE);
+    /* Unknown hold or order: refused, named in the message. */
+    captured_log_init(&log);
+    MLOD_INIT(&desc);
+    desc.logger = capturing_logger(&log);
+    desc.hold = 7;
+    CHECK_RESULT(t, mlod_skeleton_lod_create(asset, &desc, MLOD_HEADER_VERSION, &none), MLOD_ERROR_INVALID_ARGUMENT);
+    CHECK(t, none == NULL && captured_log_contains(&log, "hold"));
+    desc.hold = 0;
+    desc.order = 2;
+    CHECK_RESULT(t, mlod_skeleton_lod_create(asset, &desc, MLOD_HEADER_VERSION, &none), MLOD_ERROR_INVALID_ARGUMENT);
+    CHECK(t, none == NULL);
+    /* A desc without the appended fields (an older caller) gets the defaults. */
+    MLOD_INIT(&desc);
+    desc.struct_size = (uint32_t)offsetof(mlod_skeleton_lod_desc, hold);
+    CHECK_RESULT(t, mlod_skeleton_lod_create(asset, &desc, MLOD_HEADER_VERSION, &none), MLOD_OK);
+    MLOD_INIT(&info);
+    CHECK_RESULT(t, mlod_skeleton_lod_get_level_info(none, 0, 1, &info), MLOD_OK);
+    MLOD_INIT(&previous);
+    CHECK_RESULT(t, mlod_skeleton_lod_get_level_info(lods[0], 0, 1, &previous), MLOD_OK);
+    CHECK(t, info.kept_count == previous.kept_count && info.rms_error_m == previous.rms_error_m);
+    CHECK_RESULT(t, mlod_skeleton_lod_destroy(none), MLOD_OK);
+    CHECK_RESULT(t, mlod_skeleton_lod_destroy(lods[0]), MLOD_OK);
+    CHECK_RESULT(t, mlod_skeleton_lod_destroy(lods[1]), MLOD_OK);
+    CHECK_RESULT(t, mlod_asset_destroy(asset), MLOD_OK);
 }
 
 /* Column-major 4x4 from 10-float TRS (scale, then rotate, then translate). */
@@ -228,8 +328,10 @@ done:
 }
 
 void test_skeleton_palette(test_state* t) {
+    paper_mode = 1; /* bit-for-bit shared matrices are the bind freeze's property */
     palette_asset(t, CESIUM_MAN);
     palette_asset(t, CMU_BVH);
+    paper_mode = 0;
 }
 
 void test_skeleton_bad_arguments(test_state* t) {

@@ -1,10 +1,12 @@
 #!/usr/bin/env python3
 """`mlod skeleton --json` on every bundled asset and BVH file (stdlib only).
 
-For each file and a sweep of thresholds: the JSON has the documented shape, `kept` counts
-the kept joints, every kept joint's parent is a kept joint (or null for a root), hubs and
-end effectors are always kept, minor joints only drop as the threshold rises, t=0 keeps every
-joint and t=1 keeps exactly the non-minor ones. Bad thresholds and unknown clips exit 2.
+For each file and a sweep of thresholds in the paper's mode (--hold bind --order energy): the
+JSON has the documented shape, `kept` counts the kept joints, every kept joint's parent is a
+kept joint (null only for a root), a dropped joint's parent is the kept joint carrying it,
+hubs and end effectors are always kept, minor joints only drop as the threshold rises, t=0
+keeps every joint and t=1 keeps exactly the non-minor ones. In the default mode: the levels'
+max_error_m / rms_error_m rise with the level from 0. Bad values and unknown clips exit 2.
 
 usage: test_cli_skeleton.py MLOD_EXE ASSET_DIR
 """
@@ -38,7 +40,7 @@ def main():
         name = os.path.relpath(path, asset_dir)
         previous_kept = None
         for t in THRESHOLDS:
-            r = run(exe, path, "--threshold", t, "--json")
+            r = run(exe, path, "--threshold", t, "--json", "--hold", "bind", "--order", "energy")
             check(r.returncode == 0, f"{name} t={t}: exit {r.returncode}: {r.stderr.strip()}")
             if r.returncode != 0:
                 break
@@ -57,9 +59,11 @@ def main():
                 check(j["label"] in LABELS, f"{name}: label {j['label']!r}")
                 if j["label"] != "minor":
                     check(j["kept"], f"{name} t={t}: non-minor {j['name']} dropped")
+                check(j["parent"] is None or j["parent"] in kept,
+                      f"{name} t={t}: parent {j['parent']} of {j['name']} is not kept")
+                check((j["parent"] is None) == (j["label"] == "root"),
+                      f"{name} t={t}: {j['name']} ({j['label']}) has parent {j['parent']!r}")
                 if j["kept"]:
-                    check(j["parent"] is None or j["parent"] in kept,
-                          f"{name} t={t}: parent {j['parent']} of {j['name']} is not kept")
                     check(j["parent"] is not None or j["label"] == "root" or j["label"] != "minor",
                           f"{name} t={t}: kept minor {j['name']} has no parent")
             if t == "0":
@@ -71,10 +75,24 @@ def main():
                 check(kept <= previous_kept, f"{name} t={t}: kept set grew")
             previous_kept = kept
 
+        r = run(exe, path, "--json")  # the default mode: measured errors per level
+        check(r.returncode == 0, f"{name} default mode: exit {r.returncode}: {r.stderr.strip()}")
+        if r.returncode == 0:
+            doc = json.loads(r.stdout)
+            levels = doc["levels"]
+            check(doc["hold"] == "mean" and doc["order"] == "measured", f"{name}: default mode {doc['hold']}/{doc['order']}")
+            check(levels[0]["max_error_m"] == 0 and levels[0]["rms_error_m"] == 0 and levels[0]["kept"] == doc["total"],
+                  f"{name}: level 0 {levels[0]}")
+            for a, b in zip(levels, levels[1:]):
+                check(b["kept"] < a["kept"] and b["max_error_m"] >= a["max_error_m"] and b["rms_error_m"] >= a["rms_error_m"],
+                      f"{name}: levels {a} -> {b}")
+            roots = [j for j in doc["joints"] if j["parent"] is None]
+            check(all(j["kept"] and j["label"] == "root" for j in roots), f"{name}: a null parent that is not a kept root")
+
     some = os.path.join(asset_dir, "cesium-man", "CesiumMan.glb")
     # A bad value is a usage error (1); a clip the file lacks is bad input (2).
     for bad, code in ((["--threshold", "1.5"], 1), (["--threshold", "-0.1"], 1), (["--threshold", "nan"], 1),
-                      (["--clip", "NoSuchClip"], 2)):
+                      (["--clip", "NoSuchClip"], 2), (["--hold", "frozen"], 1), (["--order", "random"], 1)):
         r = run(exe, some, *bad)
         check(r.returncode == code and r.stderr.strip() != "",
               f"{' '.join(bad)}: exit {r.returncode} (expected {code}), stderr {r.stderr!r}")

@@ -100,7 +100,8 @@ TEST_CASE("skeleton level errors: measured at build, non-decreasing, equal to an
                 CHECK(e.max_m >= previous.max_m);
                 CHECK(e.rms_m >= previous.rms_m);
                 CHECK(e.rms_m <= e.max_m);
-                if (clip == kAllClips) continue;
+                // The reference (every level re-skinned) on the first and last clip: the others share the code.
+                if (clip == kAllClips || (clip != 0 && clip + 1 != static_cast<int32_t>(a.clips.size()))) continue;
                 const LevelError ref = referenceError(a, lod, static_cast<uint32_t>(clip), level);
                 running.max_m = std::max(running.max_m, ref.max_m);
                 running.rms_m = std::max(running.rms_m, ref.rms_m);

@@ -482,8 +482,11 @@ MLOD_API mlod_result MLOD_CALL mlod_asset_get_clip_keys(const mlod_asset* asset,
  * mlod_reduced_skeleton (sized once), refilled by mlod_reduced_skeleton_extract for a
  * (clip, threshold) without allocating, read back with mlod_reduced_skeleton_get_joints
  * and turned into a full-size skinning palette by mlod_reduced_skeleton_evaluate_palette.
- * A threshold t in [0, 1] removes the MINOR joints whose normalized energy is <= t (t = 0
- * keeps every joint, t = 1 keeps exactly the non-MINOR ones; kept sets are nested in t).
+ * A threshold t in [0, 1] removes the joints whose normalized cost is <= t (t = 0 keeps
+ * every joint, t = 1 keeps exactly the ones that always stay; kept sets are nested in t).
+ * By default a removed joint holds the clip's mean local and joints drop by measured cost;
+ * the paper's bind freeze and energy order are desc options. Every level has a measured
+ * error (mlod_skeleton_lod_get_level_info).
  */
 
 typedef struct mlod_skeleton_lod mlod_skeleton_lod;
@@ -505,11 +508,33 @@ typedef uint32_t mlod_joint_label;
 #define MLOD_SAMPLE_CLAMP 0x2u /* times outside [0, duration] clamp to the ends (not with LOOP) */
 #define MLOD_SAMPLE_NLERP 0x4u /* motion sampling only: normalized lerp instead of slerp */
 
+/* What a removed joint holds (mlod_skeleton_lod_desc.hold). */
+#define MLOD_SKELETON_HOLD_CLIP_MEAN 0u /* the mean of its local over the clip's keys (default) */
+#define MLOD_SKELETON_HOLD_BIND 1u      /* its bind pose (the paper's freeze) */
+/* The order joints drop in (mlod_skeleton_lod_desc.order). */
+#define MLOD_SKELETON_ORDER_MEASURED 0u /* least skinned displacement first, greedy (default) */
+#define MLOD_SKELETON_ORDER_ENERGY 1u   /* MINOR joints by normalized energy (the paper) */
+
 typedef struct mlod_skeleton_lod_desc {
     uint32_t struct_size;     /* MLOD_INIT; minimal prefix: struct_size */
     mlod_allocator allocator; /* all zero -> malloc/free; also serves the reduced skeletons */
     mlod_logger logger;       /* all zero -> the asset's logger */
+    /* Appended (0 = the default): */
+    uint32_t hold;            /* MLOD_SKELETON_HOLD_* */
+    uint32_t order;           /* MLOD_SKELETON_ORDER_* */
 } mlod_skeleton_lod_desc;
+
+/* One level of a clip's drop order (mlod_skeleton_lod_get_level_info). */
+typedef struct mlod_skeleton_level_info {
+    uint32_t struct_size;  /* MLOD_INIT; minimal prefix: through kept_count */
+    uint32_t kept_count;   /* joints the level keeps */
+    float threshold;       /* the smallest threshold that reaches it (0 at level 0) */
+    /* Measured against full detail at build over the clip's sampled keys (every clip's for
+     * MLOD_ALL_CLIPS): the skinned displacement of the mesh vertices (the joints without a
+     * mesh), model-space units (metres for glTF). Non-decreasing with the level, 0 at level 0. */
+    float max_error_m;     /* largest displacement of any vertex at any sampled key */
+    float rms_error_m;     /* root mean square over vertices and sampled keys */
+} mlod_skeleton_level_info;
 
 /**
  * Build the skeleton layer of an asset: labels, energies of every clip, the skeletal
@@ -517,7 +542,8 @@ typedef struct mlod_skeleton_lod_desc {
  * An asset without clips gets zero energies (warning logged) and still reduces.
  * Returns:       MLOD_OK; MLOD_ERROR_INVALID_HANDLE for a NULL or foreign asset;
  *                MLOD_ERROR_VERSION_MISMATCH; MLOD_ERROR_INVALID_ARGUMENT for a NULL
- *                desc/out_lod, a zero struct_size or a half-set allocator;
+ *                desc/out_lod, a zero struct_size, a half-set allocator or an unknown
+ *                hold or order (logged);
  *                MLOD_ERROR_OUT_OF_MEMORY. On failure nothing is left allocated.
  * Thread safety: safe from any thread; the result is immutable and shareable.
  * Allocation:    the object, from desc->allocator.   Since: 0.1.0
@@ -567,6 +593,19 @@ MLOD_API mlod_result MLOD_CALL mlod_skeleton_lod_get_energies(const mlod_skeleto
  */
 MLOD_API mlod_result MLOD_CALL mlod_skeleton_lod_get_level_count(const mlod_skeleton_lod* lod, int32_t clip,
                                                                  uint32_t* out_level_count);
+
+/**
+ * Level `level` of clip `clip`'s drop order (MLOD_ALL_CLIPS: every clip together): its
+ * kept joint count, threshold and measured error. Fields past out_info->struct_size are
+ * not written.
+ * Returns:       MLOD_OK; MLOD_ERROR_INVALID_HANDLE; MLOD_ERROR_NOT_FOUND for an unknown
+ *                clip or a level >= the level count; MLOD_ERROR_INVALID_ARGUMENT for a NULL
+ *                out_info or a struct_size short of kept_count (each logged).
+ * Thread safety: safe from any thread, concurrently.
+ * Allocation:    none.   Since: 0.1.0
+ */
+MLOD_API mlod_result MLOD_CALL mlod_skeleton_lod_get_level_info(const mlod_skeleton_lod* lod, int32_t clip,
+                                                                uint32_t level, mlod_skeleton_level_info* out_info);
 
 /**
  * Per-character storage for one reduced skeleton of `lod` (plus the scratch that palette

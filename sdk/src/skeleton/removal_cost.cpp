@@ -7,9 +7,9 @@
 #include "mlod/core/pose.hpp"
 
 namespace mlod {
-void computeMovingJoints(const Asset& asset, const ErrorPoints& points, uint8_t* out_moves) {
+void computeMovingJoints(const Asset& asset, const ErrorPoints& points, MemoryResource* scratch, uint8_t* out_moves) {
     const uint32_t nj = asset.skeleton.jointCount();
-    Array<double> weight(nj, 0.0, asset.resource);
+    Array<double> weight(nj, 0.0, scratch);
     for (uint32_t p = 0; p < points.count(); ++p)
         for (uint32_t s = 0; s < points.slots; ++s) {
             const size_t slot = static_cast<size_t>(p) * kMaxInfluences + s;
@@ -21,11 +21,12 @@ void computeMovingJoints(const Asset& asset, const ErrorPoints& points, uint8_t*
 }
 
 void computeRemovalScores(const Asset& asset, const ErrorPoints& points, const Mat4* held_local,
-                          const uint8_t* removable, uint32_t clip_first, uint32_t clip_count, float* out_score) {
+                          const uint8_t* removable, uint32_t clip_first, uint32_t clip_count, MemoryResource* scratch,
+                          float* out_score) {
     const Skeleton& sk = asset.skeleton;
     const int32_t* parents = sk.parents.data();
     const uint32_t nj = sk.jointCount();
-    MemoryResource* res = asset.resource;
+    MemoryResource* res = scratch;
     std::fill(out_score, out_score + nj, 0.0f);
     uint32_t candidates = 0;
     for (uint32_t j = 0; j < nj; ++j) candidates += removable[j] != 0;
@@ -51,7 +52,7 @@ void computeRemovalScores(const Asset& asset, const ErrorPoints& points, const M
     const uint64_t influences = static_cast<uint64_t>(points.count()) * points.slots;
     for (uint32_t c = clip_first; c < clip_first + clip_count; ++c) {
         const uint32_t total = errorSampleKeys(asset.clips[c], 1, nj, influences, clip_count, keys);
-        const uint32_t m = static_cast<uint32_t>(std::min<uint64_t>(total, per_clip));
+        const uint32_t m = static_cast<uint32_t>(std::min<uint64_t>({total, per_clip, uint64_t{kGreedyKeysPerClip}}));
         for (uint32_t i = 0; i < m; ++i) {  // evenly among the error keys
             sample_clip.push_back(c);
             sample_key.push_back(keys[m == 1 ? 0 : static_cast<uint64_t>(i) * (total - 1) / (m - 1)]);

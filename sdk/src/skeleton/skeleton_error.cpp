@@ -66,16 +66,16 @@ uint32_t errorSampleKeys(const Clip& clip, uint32_t levels, uint32_t joints, uin
 
 void measureLevelErrors(const Asset& asset, const SkeletalGraph& graph, const ErrorPoints& points,
                         uint32_t level_count, uint32_t clip_first, uint32_t clip_count, ExtractLevelFn extract,
-                        const void* extract_context, LevelError* out) {
+                        const void* extract_context, MemoryResource* scratch, LevelError* out) {
     const Skeleton& sk = asset.skeleton;
     const uint32_t nj = sk.jointCount(), np = points.count();
-    Array<Transform> locals(nj, asset.resource), reduced_locals(sk.bind_local.begin(), sk.bind_local.end(),
-                                                                   asset.resource);
-    Array<Mat4> model(nj, asset.resource), palette(nj, asset.resource), reduced_palette(nj, asset.resource);
-    Array<Vec3> full(np, asset.resource);
-    Array<double> sum_sq(level_count, 0.0, asset.resource);
-    Array<float> worst(level_count, 0.0f, asset.resource);
-    ReducedSkeleton reduced(asset.resource);
+    Array<Transform> locals(nj, scratch), reduced_locals(sk.bind_local.begin(), sk.bind_local.end(),
+                                                                   scratch);
+    Array<Mat4> model(nj, scratch), palette(nj, scratch), reduced_palette(nj, scratch);
+    Array<Vec3> full(np, scratch);
+    Array<double> sum_sq(level_count, 0.0, scratch);
+    Array<float> worst(level_count, 0.0f, scratch);
+    ReducedSkeleton reduced(scratch);
     reduced.resize(nj);
     uint32_t keys[kMaxErrorKeysPerClip];
     uint64_t samples = 0;

@@ -37,7 +37,7 @@ Result SkeletonLod::build(const Asset& asset, const SkeletonLodOptions& options,
         Array<uint8_t> moves(n, resource), removable(n, resource);
         if (options.order == SkeletonOrder::MeasuredCost) {
             buildErrorPoints(asset, points);
-            computeMovingJoints(asset, points, moves.data());
+            computeMovingJoints(asset, points, resource, moves.data());
         }
         orders_.reserve(clips + 1);
         for (uint32_t o = 0; ok(r) && o <= clips; ++o) {
@@ -54,7 +54,8 @@ Result SkeletonLod::build(const Asset& asset, const SkeletonLodOptions& options,
                     const bool hub = label == JointLabel::Major || label == JointLabel::Extreme;
                     removable[j] = asset.skeleton.parents[j] != kNoParent && (!hub || !moves[j]);
                 }
-                computeRemovalScores(asset, points, held_matrix_.data() + base, removable.data(), first, count, cost);
+                computeRemovalScores(asset, points, held_matrix_.data() + base, removable.data(), first, count, resource,
+                                     cost);
                 mask = removable.data();
             } else {
                 const float* e = o == 0 ? energies_.max_over_clips.data() : energies_.clip(o - 1);
@@ -93,7 +94,7 @@ void SkeletonLod::measureErrors(const Asset& asset) {
         const std::pair<const SkeletonLod*, int32_t> source{this, static_cast<int32_t>(o) - 1};
         LevelError* out = errors_.data() + error_first_[o];
         measureLevelErrors(asset, graph_, points, levels, o == 0 ? 0 : o - 1, o == 0 ? clips : 1, extractLevelOf,
-                           &source, out);
+                           &source, resource, out);
         makeNonDecreasing(out, levels);
     }
 }

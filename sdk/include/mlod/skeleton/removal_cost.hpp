@@ -10,7 +10,8 @@
 // joint adding least (ties: lowest index); its score is the running total (non-decreasing),
 // which the DropOrder ranks by.
 // Cost: per step and sampled key, O(joints + point influences * depth). The greedy runs when
-// removable * keys * that walk fits kGreedyBudget at 2 keys per clip; otherwise one step
+// removable * keys * that walk fits kGreedyBudget at 2 keys per clip (at most
+// kGreedyKeysPerClip keys, fewer to stay within the budget); otherwise one step
 // (every joint against full detail alone). Memory O(keys * (joints + points)).
 #pragma once
 #include <cstdint>
@@ -21,17 +22,19 @@
 
 namespace mlod {
 
-constexpr uint64_t kGreedyBudget = uint64_t{1} << 27;  // removable * sampled keys * (joints + point-influence walks)
+constexpr uint64_t kGreedyBudget = uint64_t{1} << 26;  // removable * sampled keys * (joints + point-influence walks)
 constexpr uint32_t kGreedyPoints = 1024;  // points (an even stride of them) the greedy measures
+constexpr uint32_t kGreedyKeysPerClip = 32;  // keys per clip the greedy ranks on (an even subset of the error keys)
 
 // out_moves[j]: 1 when some point has weight on j or a descendant (the joint moves a vertex).
-void computeMovingJoints(const Asset& asset, const ErrorPoints& points, uint8_t* out_moves);
+void computeMovingJoints(const Asset& asset, const ErrorPoints& points, MemoryResource* scratch, uint8_t* out_moves);
 
 // out_score[j] for every joint with removable[j] != 0: non-decreasing in the greedy removal
 // order (mean over sampled keys of the summed squared displacement, square metres); 0 for the
 // others. Clips [clip_first, clip_first + clip_count); no clip: all 0. Allocates scratch.
 // held_local: the held local of every joint (as a matrix).
 void computeRemovalScores(const Asset& asset, const ErrorPoints& points, const Mat4* held_local,
-                          const uint8_t* removable, uint32_t clip_first, uint32_t clip_count, float* out_score);
+                          const uint8_t* removable, uint32_t clip_first, uint32_t clip_count, MemoryResource* scratch,
+                          float* out_score);
 
 }  // namespace mlod

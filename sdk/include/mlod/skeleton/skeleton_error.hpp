@@ -18,7 +18,7 @@
 namespace mlod {
 
 constexpr uint32_t kMaxErrorKeysPerClip = 64;
-constexpr uint64_t kErrorWorkBudget = uint64_t{1} << 26;  // levels * keys * (joints + point influences)
+constexpr uint64_t kErrorWorkBudget = uint64_t{1} << 25;  // levels * keys * (joints + point influences)
 
 // The points errors are measured on, in bind (model) space, with up to kMaxInfluences
 // influences each (zero-padded): the mesh's vertices, or the joints' bind positions.
@@ -50,7 +50,7 @@ uint32_t errorSampleKeys(const Clip& clip, uint32_t levels, uint32_t joints, uin
 using ExtractLevelFn = void (*)(const void* context, uint32_t level, ReducedSkeleton& out);
 void measureLevelErrors(const Asset& asset, const SkeletalGraph& graph, const ErrorPoints& points,
                         uint32_t level_count, uint32_t clip_first, uint32_t clip_count, ExtractLevelFn extract,
-                        const void* extract_context, LevelError* out);
+                        const void* extract_context, MemoryResource* scratch, LevelError* out);
 
 // Makes errors non-decreasing with the level (each becomes the max of itself and every finer
 // level's): a conservative bound, so a coarser level never reports less than a finer one.
