@@ -14,32 +14,6 @@ constexpr const char* kCreate = "mlod_asset_create";
 constexpr const char* kHost = "host data";
 constexpr uint32_t kMaxJoints = 65535;  // joint indices are uint16
 
-mlod_asset_create_desc readCreateDesc(const mlod_asset_create_desc* in) noexcept {
-    const uint32_t n = in->struct_size;
-    mlod_asset_create_desc d{};
-    MLOD_READ_FIELD(in, n, d, joint_count);
-    MLOD_READ_FIELD(in, n, d, joint_names);
-    MLOD_READ_FIELD(in, n, d, joint_parents);
-    MLOD_READ_FIELD(in, n, d, bind_pose);
-    MLOD_READ_FIELD(in, n, d, inverse_bind_matrices);
-    MLOD_READ_FIELD(in, n, d, vertex_count);
-    MLOD_READ_FIELD(in, n, d, influences_per_vertex);
-    MLOD_READ_FIELD(in, n, d, positions);
-    MLOD_READ_FIELD(in, n, d, normals);
-    MLOD_READ_FIELD(in, n, d, uv0);
-    MLOD_READ_FIELD(in, n, d, joints);
-    MLOD_READ_FIELD(in, n, d, weights);
-    MLOD_READ_FIELD(in, n, d, indices);
-    MLOD_READ_FIELD(in, n, d, index_count);
-    MLOD_READ_FIELD(in, n, d, material_range_count);
-    MLOD_READ_FIELD(in, n, d, material_ranges);
-    MLOD_READ_FIELD(in, n, d, clips);
-    MLOD_READ_FIELD(in, n, d, clip_count);
-    MLOD_READ_FIELD(in, n, d, allocator);
-    MLOD_READ_FIELD(in, n, d, logger);
-    return d;
-}
-
 // Rejects the arrays the rest cannot do without; the content is validateAsset's job.
 Result checkRequiredArrays(const mlod_asset_create_desc& d, const Logger& log) {
     if (!d.joint_parents) return fail(log, Result::InvalidArgument, "%s: %s: joint_parents is NULL", kCreate, kHost);
@@ -194,12 +168,12 @@ MLOD_API mlod_result MLOD_CALL mlod_asset_create(const mlod_asset_create_desc* d
     readPrefixField(desc, desc->struct_size, offsetof(mlod_asset_create_desc, logger), host_logger);
     const Logger log = coreLogger(&host_logger);
     return guarded(log, kCreate, [&]() -> Result {
-        if (desc->struct_size < MLOD_PREFIX_END(mlod_asset_create_desc, bind_pose))
-            return fail(log, Result::InvalidArgument, "%s: desc->struct_size is %u (at least %zu; use MLOD_INIT)",
-                        kCreate, desc->struct_size, MLOD_PREFIX_END(mlod_asset_create_desc, bind_pose));
+        mlod_asset_create_desc d;
+        const Result read = readDesc(log, kCreate, "desc", desc, MLOD_PREFIX_END(mlod_asset_create_desc, bind_pose), d);
+        if (!ok(read)) return read;
         const Result v = checkHeaderVersion(header_version, log, kCreate);
         if (!ok(v)) return v;
-        return createInto(readCreateDesc(desc), out_asset, log);
+        return createInto(d, out_asset, log);
     });
 }
 

@@ -26,18 +26,9 @@ constexpr const char* kLoad = "mlod_asset_load";
 
 // The host's limits over the defaults (0 keeps a default); InvalidArgument for a bad struct.
 Result readLimits(const mlod_limits& in, const char* path, const Logger& log, InputLimits& out) {
-    if (in.struct_size < MLOD_PREFIX_END(mlod_limits, struct_size))
-        return fail(log, Result::InvalidArgument, "%s: %s: desc->limits->struct_size is %u (use MLOD_INIT)", kLoad, path,
-                    in.struct_size);
-    mlod_limits l{};
-    MLOD_READ_FIELD(&in, in.struct_size, l, max_joints);
-    MLOD_READ_FIELD(&in, in.struct_size, l, max_chain_depth);
-    MLOD_READ_FIELD(&in, in.struct_size, l, max_vertices);
-    MLOD_READ_FIELD(&in, in.struct_size, l, max_triangles);
-    MLOD_READ_FIELD(&in, in.struct_size, l, max_clip_keys);
-    MLOD_READ_FIELD(&in, in.struct_size, l, max_clip_seconds);
-    MLOD_READ_FIELD(&in, in.struct_size, l, max_sample_rate);
-    MLOD_READ_FIELD(&in, in.struct_size, l, max_file_bytes);
+    mlod_limits l;
+    const Result read = readDesc(log, kLoad, "desc->limits", &in, sizeof(uint32_t), l);
+    if (!ok(read)) return read;
     if (!(l.max_clip_seconds >= 0.0f) || !(l.max_sample_rate >= 0.0f))
         return fail(log, Result::InvalidArgument, "%s: %s: desc->limits: a negative or NaN time limit", kLoad, path);
     if (l.max_joints) out.max_joints = l.max_joints;
@@ -52,13 +43,9 @@ Result readLimits(const mlod_limits& in, const char* path, const Logger& log, In
 }
 
 Result loadInto(const mlod_asset_load_desc* in, mlod_asset** out_asset, const Logger& caller_log) {
-    mlod_asset_load_desc desc{};
-    MLOD_READ_FIELD(in, in->struct_size, desc, path);
-    MLOD_READ_FIELD(in, in->struct_size, desc, resample_rate);
-    MLOD_READ_FIELD(in, in->struct_size, desc, allocator);
-    MLOD_READ_FIELD(in, in->struct_size, desc, logger);
-    MLOD_READ_FIELD(in, in->struct_size, desc, bvh_unit_metres);
-    MLOD_READ_FIELD(in, in->struct_size, desc, limits);
+    mlod_asset_load_desc desc;
+    const Result read = readDesc(caller_log, kLoad, "desc", in, MLOD_PREFIX_END(mlod_asset_load_desc, path), desc);
+    if (!ok(read)) return read;
     if (!desc.path) return fail(caller_log, Result::InvalidArgument, "%s: desc->path is NULL", kLoad);
     if (!isFinite(desc.resample_rate) || desc.resample_rate < 0.0f)
         return fail(caller_log, Result::InvalidArgument, "%s: %s: resample_rate %g is not a rate (>= 0; 0 -> automatic)",
@@ -96,9 +83,9 @@ MLOD_API mlod_result MLOD_CALL mlod_asset_load(const mlod_asset_load_desc* desc,
     readPrefixField(desc, desc->struct_size, offsetof(mlod_asset_load_desc, logger), host_logger);
     const Logger log = coreLogger(&host_logger);
     return guarded(log, kLoad, [&]() -> Result {
-        if (desc->struct_size < MLOD_PREFIX_END(mlod_asset_load_desc, path))
-            return fail(log, Result::InvalidArgument, "%s: desc->struct_size is %u (at least %zu; use MLOD_INIT)", kLoad,
-                        desc->struct_size, MLOD_PREFIX_END(mlod_asset_load_desc, path));
+        const Result size = checkStructSize<mlod_asset_load_desc>(log, kLoad, "desc", desc->struct_size,
+                                                                  MLOD_PREFIX_END(mlod_asset_load_desc, path));
+        if (!ok(size)) return size;  // before the version: a short desc is the first thing to say
         const Result v = checkHeaderVersion(header_version, log, kLoad);
         if (!ok(v)) return v;
         return loadInto(desc, out_asset, log);

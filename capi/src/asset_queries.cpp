@@ -56,26 +56,24 @@ extern "C" {
 MLOD_API mlod_result MLOD_CALL mlod_asset_get_info(const mlod_asset* asset, mlod_asset_info* out_info) {
     constexpr const char* fn = "mlod_asset_get_info";
     return query(asset, fn, [&](const mlod_asset& h) -> Result {
-        const Result checked = checkOutputStruct(h.log, fn, "out_info", out_info,
-                                                  MLOD_PREFIX_END(mlod_asset_info, joint_count));
-        if (!ok(checked)) return checked;
         const Asset& a = h.asset;
         uint32_t flags = 0;
         if (a.hasMesh()) flags |= MLOD_ASSET_HAS_MESH;
         if (a.mesh.hasNormals()) flags |= MLOD_ASSET_HAS_NORMALS;
         if (a.mesh.hasUv0()) flags |= MLOD_ASSET_HAS_UV0;
-        MLOD_WRITE_FIELD(out_info, joint_count, a.skeleton.jointCount());
-        MLOD_WRITE_FIELD(out_info, vertex_count, a.mesh.vertexCount());
-        MLOD_WRITE_FIELD(out_info, triangle_count, a.mesh.triangleCount());
-        MLOD_WRITE_FIELD(out_info, clip_count, a.clips.size());
-        MLOD_WRITE_FIELD(out_info, max_influences, a.mesh.max_influences);
-        MLOD_WRITE_FIELD(out_info, material_range_count, a.mesh.materials.size());
-        MLOD_WRITE_FIELD(out_info, source_vertex_count, a.source.vertices);
-        MLOD_WRITE_FIELD(out_info, source_triangle_count, a.source.triangles);
-        MLOD_WRITE_FIELD(out_info, rigid_attachment_count, a.source.rigid_attachments);
-        MLOD_WRITE_FIELD(out_info, flags, flags);
-        MLOD_WRITE_FIELD(out_info, unit_metres, a.unit_metres);
-        return Result::Ok;
+        mlod_asset_info info{};
+        info.joint_count = a.skeleton.jointCount();
+        info.vertex_count = a.mesh.vertexCount();
+        info.triangle_count = a.mesh.triangleCount();
+        info.clip_count = static_cast<uint32_t>(a.clips.size());
+        info.max_influences = a.mesh.max_influences;
+        info.material_range_count = static_cast<uint32_t>(a.mesh.materials.size());
+        info.source_vertex_count = a.source.vertices;
+        info.source_triangle_count = a.source.triangles;
+        info.rigid_attachment_count = a.source.rigid_attachments;
+        info.flags = flags;
+        info.unit_metres = a.unit_metres;
+        return writeOutput(h.log, fn, "out_info", out_info, MLOD_PREFIX_END(mlod_asset_info, joint_count), info);
     });
 }
 
@@ -256,18 +254,16 @@ MLOD_API mlod_result MLOD_CALL mlod_asset_get_clip_info(const mlod_asset* asset,
                                                         mlod_clip_info* out_info) {
     constexpr const char* fn = "mlod_asset_get_clip_info";
     return query(asset, fn, [&](const mlod_asset& h) -> Result {
-        const Result checked = checkOutputStruct(h.log, fn, "out_info", out_info,
-                                                  MLOD_PREFIX_END(mlod_clip_info, key_count));
-        if (!ok(checked)) return checked;
         const Result r = checkIndex(h, fn, clip_index, h.asset.clips.size(), "clip");
         if (!ok(r)) return r;
         const Clip& c = h.asset.clips[clip_index];
-        MLOD_WRITE_FIELD(out_info, key_count, c.key_count);
-        MLOD_WRITE_FIELD(out_info, name, c.name.c_str());
-        MLOD_WRITE_FIELD(out_info, duration, c.duration);
-        MLOD_WRITE_FIELD(out_info, sample_rate, c.sample_rate);
-        MLOD_WRITE_FIELD(out_info, first_key_time, c.first_key_time);
-        return Result::Ok;
+        mlod_clip_info info{};
+        info.key_count = c.key_count;
+        info.name = c.name.c_str();
+        info.duration = c.duration;
+        info.sample_rate = c.sample_rate;
+        info.first_key_time = c.first_key_time;
+        return writeOutput(h.log, fn, "out_info", out_info, MLOD_PREFIX_END(mlod_clip_info, key_count), info);
     });
 }
 

@@ -1,4 +1,4 @@
-// The C boundary: version checks, reading a desc's known prefix, and the catch-all that
+// The C boundary: version checks, reading and writing versioned structs, and the catch-all that
 // keeps every exception (std::bad_alloc from the host allocator, or a bug) out of C.
 #pragma once
 #include <cstddef>
@@ -6,6 +6,7 @@
 #include <new>
 #include <type_traits>
 
+#include "desc_fields.hpp"
 #include "mlod/core/log.hpp"
 #include "mlod/mlod.h"
 
@@ -37,36 +38,62 @@ mlod_result guarded(const Logger& log, const char* function, Body&& body) noexce
 }
 
 // Copies field `offset` of a caller struct of `size` bytes into `dst` when the field lies
-// wholly inside the caller's prefix; otherwise leaves `dst` (zero) alone.
+// wholly inside the caller's prefix; otherwise leaves `dst` (zero) alone. For the one field
+// read before a desc is checked: its logger.
 template <class Field>
 void readPrefixField(const void* src, uint32_t size, size_t offset, Field& dst) noexcept {
     if (offset + sizeof(Field) <= size) std::memcpy(&dst, static_cast<const char*>(src) + offset, sizeof(Field));
 }
 
-// Writes a field into a caller struct of `size` bytes only when it fits wholly.
-template <class Field>
-void writePrefixField(void* dst, uint32_t size, size_t offset, const Field& value) noexcept {
-    if (offset + sizeof(Field) <= size) std::memcpy(static_cast<char*>(dst) + offset, &value, sizeof(Field));
-}
+// The end of `field` in struct `Type`: the minimal struct_size that includes it.
+#define MLOD_PREFIX_END(Type, field) (offsetof(Type, field) + sizeof(Type::field))
 
-// An output struct argument: non-null with a struct_size of at least `minimal` (the prefix
-// the call always writes). InvalidArgument, logged naming `function` and `name`, otherwise.
-template <class Struct>
-Result checkOutputStruct(const Logger& log, const char* function, const char* name, const Struct* out,
-                         size_t minimal) noexcept {
-    if (!out) return fail(log, Result::InvalidArgument, "%s: %s is NULL", function, name);
-    if (out->struct_size < minimal)
+// A caller's struct_size for a versioned struct: at least `minimal` (the prefix the call
+// needs) and not ending inside a field (a field is read or written whole, or not at all).
+// InvalidArgument, logged naming `function` and `name`, otherwise.
+template <class T>
+Result checkStructSize(const Logger& log, const char* function, const char* name, uint32_t size,
+                       size_t minimal) noexcept {
+    if (size < minimal)
         return fail(log, Result::InvalidArgument, "%s: %s->struct_size is %u (at least %zu; use MLOD_INIT)", function,
-                    name, out->struct_size, minimal);
+                    name, size, minimal);
+    for (const FieldSpan& f : DescFields<T>::list)
+        if (f.offset < size && size < f.end)
+            return fail(log, Result::InvalidArgument, "%s: %s->struct_size is %u, which ends inside a field (use MLOD_INIT)",
+                        function, name, size);
     return Result::Ok;
 }
 
-// The end of `field` in struct `Type`: the minimal struct_size that includes it.
-#define MLOD_PREFIX_END(Type, field) (offsetof(Type, field) + sizeof(Type::field))
-#define MLOD_READ_FIELD(src, size, dst, field) \
-    ::mlod::capi::readPrefixField((src), (size), offsetof(std::remove_reference_t<decltype(dst)>, field), (dst).field)
-#define MLOD_WRITE_FIELD(dst, field, value)                                                              \
-    ::mlod::capi::writePrefixField((dst), (dst)->struct_size, offsetof(std::remove_pointer_t<decltype(dst)>, field), \
-                                   static_cast<decltype((dst)->field)>(value))
+// Reads a versioned desc: the caller's struct_size prefix (what its header knew) is copied
+// into `out`, which starts zeroed, so every field past it reads as zero ("default"). A newer
+// caller's fields past ours are ignored. NULL, a size below `minimal` or one ending inside a
+// field is refused (InvalidArgument, logged).
+template <class T>
+Result readDesc(const Logger& log, const char* function, const char* name, const T* in, size_t minimal,
+                T& out) noexcept {
+    out = T{};
+    if (!in) return fail(log, Result::InvalidArgument, "%s: %s is NULL", function, name);
+    const Result r = checkStructSize<T>(log, function, name, in->struct_size, minimal);
+    if (!ok(r)) return r;
+    std::memcpy(&out, in, in->struct_size < sizeof(T) ? in->struct_size : sizeof(T));
+    return Result::Ok;
+}
+
+// Writes a versioned output: the fields of `value` that lie inside the caller's struct_size
+// (its own struct_size untouched). NULL, a size below `minimal` or one ending inside a field
+// is refused and nothing is written.
+template <class T>
+Result writeOutput(const Logger& log, const char* function, const char* name, T* out, size_t minimal,
+                   const T& value) noexcept {
+    if (!out) return fail(log, Result::InvalidArgument, "%s: %s is NULL", function, name);
+    const uint32_t size = out->struct_size;
+    const Result r = checkStructSize<T>(log, function, name, size, minimal);
+    if (!ok(r)) return r;
+    const size_t skip = sizeof(uint32_t);  // struct_size
+    const size_t end = size < sizeof(T) ? size : sizeof(T);
+    if (end > skip)
+        std::memcpy(reinterpret_cast<char*>(out) + skip, reinterpret_cast<const char*>(&value) + skip, end - skip);
+    return Result::Ok;
+}
 
 }  // namespace mlod::capi

@@ -14,20 +14,9 @@ constexpr uint32_t kKnownCharacterFlags = MLOD_CHARACTER_CLAMP | MLOD_CHARACTER_
 // by the context, which logs.
 Result readCharacterDesc(const mlod_context& c, const mlod_character_desc* in, const char* function,
                          CharacterDesc& out) {
-    if (!in) return fail(c.log, Result::InvalidArgument, "%s: desc is NULL", function);
-    if (in->struct_size < sizeof(uint32_t))
-        return fail(c.log, Result::InvalidArgument, "%s: desc->struct_size is %u (use MLOD_INIT)", function,
-                    in->struct_size);
-    mlod_character_desc d{};
-    MLOD_READ_FIELD(in, in->struct_size, d, clip);
-    MLOD_READ_FIELD(in, in->struct_size, d, time);
-    MLOD_READ_FIELD(in, in->struct_size, d, speed);
-    MLOD_READ_FIELD(in, in->struct_size, d, position);
-    MLOD_READ_FIELD(in, in->struct_size, d, yaw);
-    MLOD_READ_FIELD(in, in->struct_size, d, radius);
-    MLOD_READ_FIELD(in, in->struct_size, d, lod_bias);
-    MLOD_READ_FIELD(in, in->struct_size, d, flags);
-    MLOD_READ_FIELD(in, in->struct_size, d, type);
+    mlod_character_desc d;
+    const Result read = readDesc(c.log, function, "desc", in, sizeof(uint32_t), d);
+    if (!ok(read)) return read;
     if ((d.flags & ~kKnownCharacterFlags) != 0u)
         return fail(c.log, Result::InvalidArgument, "%s: flags 0x%x has unknown bits (MLOD_CHARACTER_* only)",
                     function, d.flags);
@@ -75,22 +64,20 @@ MLOD_API mlod_result MLOD_CALL mlod_character_get(const mlod_context* context, m
         CharacterDesc d;
         const Result r = c.context.character(id, &d);
         if (!ok(r)) return r;
-        if (!out_desc || out_desc->struct_size < sizeof(uint32_t))
-            return fail(c.log, Result::InvalidArgument, "%s: out_desc is NULL or its struct_size is 0 (use MLOD_INIT)", fn);
-        const float position[3] = {d.position.x, d.position.y, d.position.z};
-        uint32_t flags = (d.loop ? 0u : MLOD_CHARACTER_CLAMP) | (d.view_dependent ? MLOD_CHARACTER_VIEW_DEPENDENT : 0u);
-        if (d.speed == 0.0f) flags |= MLOD_CHARACTER_PAUSED;
-        MLOD_WRITE_FIELD(out_desc, clip, d.clip);
-        MLOD_WRITE_FIELD(out_desc, time, d.time);
-        MLOD_WRITE_FIELD(out_desc, speed, d.speed == 0.0f ? 1.0f : d.speed);
-        if (out_desc->struct_size >= MLOD_PREFIX_END(mlod_character_desc, position))
-            std::memcpy(out_desc->position, position, sizeof(position));
-        MLOD_WRITE_FIELD(out_desc, yaw, d.yaw);
-        MLOD_WRITE_FIELD(out_desc, radius, d.radius);
-        MLOD_WRITE_FIELD(out_desc, lod_bias, d.bias);
-        MLOD_WRITE_FIELD(out_desc, flags, flags);
-        MLOD_WRITE_FIELD(out_desc, type, d.type);
-        return Result::Ok;
+        mlod_character_desc out{};
+        out.flags = (d.loop ? 0u : MLOD_CHARACTER_CLAMP) | (d.view_dependent ? MLOD_CHARACTER_VIEW_DEPENDENT : 0u);
+        if (d.speed == 0.0f) out.flags |= MLOD_CHARACTER_PAUSED;
+        out.clip = d.clip;
+        out.time = d.time;
+        out.speed = d.speed == 0.0f ? 1.0f : d.speed;
+        out.position[0] = d.position.x;
+        out.position[1] = d.position.y;
+        out.position[2] = d.position.z;
+        out.yaw = d.yaw;
+        out.radius = d.radius;
+        out.lod_bias = d.bias;
+        out.type = d.type;
+        return writeOutput(c.log, fn, "out_desc", out_desc, sizeof(uint32_t), out);
     });
 }
 
@@ -112,21 +99,20 @@ MLOD_API mlod_result MLOD_CALL mlod_character_get_lod(const mlod_context* contex
         CharacterLod lod;
         Result r = c.context.characterLod(id, &lod);
         if (!ok(r)) return r;
-        const Result checked = checkOutputStruct(c.log, fn, "out_lod", out_lod,
-                                                  MLOD_PREFIX_END(mlod_character_lod, level));
-        if (!ok(checked)) return checked;
-        for (uint32_t l = 0; l < kLodLayerCount; ++l) out_lod->level[l] = lod.level[l];
-        if (out_lod->struct_size >= MLOD_PREFIX_END(mlod_character_lod, alpha))
-            for (uint32_t l = 0; l < kLodLayerCount; ++l) out_lod->alpha[l] = lod.alpha[l];
-        MLOD_WRITE_FIELD(out_lod, kept_joints, lod.kept_joints);
-        MLOD_WRITE_FIELD(out_lod, triangles, lod.triangles);
-        MLOD_WRITE_FIELD(out_lod, vertices, lod.vertices);
-        MLOD_WRITE_FIELD(out_lod, motion_keys, lod.motion_keys);
-        MLOD_WRITE_FIELD(out_lod, mesh_records, lod.mesh_records);
-        MLOD_WRITE_FIELD(out_lod, update_interval, lod.update_interval);
-        MLOD_WRITE_FIELD(out_lod, updated, lod.updated ? 1u : 0u);
-        MLOD_WRITE_FIELD(out_lod, error_px, lod.error_px);
-        return Result::Ok;
+        mlod_character_lod out{};
+        for (uint32_t l = 0; l < kLodLayerCount; ++l) {
+            out.level[l] = lod.level[l];
+            out.alpha[l] = lod.alpha[l];
+        }
+        out.kept_joints = lod.kept_joints;
+        out.triangles = lod.triangles;
+        out.vertices = lod.vertices;
+        out.motion_keys = lod.motion_keys;
+        out.mesh_records = lod.mesh_records;
+        out.update_interval = lod.update_interval;
+        out.updated = lod.updated ? 1u : 0u;
+        out.error_px = lod.error_px;
+        return writeOutput(c.log, fn, "out_lod", out_lod, MLOD_PREFIX_END(mlod_character_lod, level), out);
     });
 }
 

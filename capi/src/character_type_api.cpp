@@ -43,13 +43,11 @@ constexpr const char* kCreate = "mlod_character_type_create";
 
 Result createType(const mlod_asset& asset, const mlod_character_type_desc* in, mlod_character_type** out,
                   const Logger& log) {
-    mlod_character_type_desc desc{};
-    MLOD_READ_FIELD(in, in->struct_size, desc, level_count);
-    MLOD_READ_FIELD(in, in->struct_size, desc, mesh);
-    MLOD_READ_FIELD(in, in->struct_size, desc, allocator);
-    MLOD_READ_FIELD(in, in->struct_size, desc, logger);
+    mlod_character_type_desc desc;
+    Result r = readDesc(log, kCreate, "desc", in, sizeof(uint32_t), desc);
+    if (!ok(r)) return r;
     CharacterTypeOptions options;
-    Result r = readCharacterTypeOptions(desc.level_count, desc.mesh, kCreate, asset.context(), log, options);
+    r = readCharacterTypeOptions(desc.level_count, desc.mesh, kCreate, asset.context(), log, options);
     if (!ok(r)) return r;
     Result failure = Result::Ok;
     HandleGuard<mlod_character_type> handle(newLayerHandle<mlod_character_type>(
@@ -92,16 +90,14 @@ MLOD_API mlod_result MLOD_CALL mlod_character_type_get_info(const mlod_character
                                                             mlod_character_type_info* out_info) {
     constexpr const char* fn = "mlod_character_type_get_info";
     return typeCall(type, fn, [&](const mlod_character_type& t) -> Result {
-        const Result checked =
-            checkOutputStruct(t.log, fn, "out_info", out_info, MLOD_PREFIX_END(mlod_character_type_info, level_count));
-        if (!ok(checked)) return checked;
         const CharacterType& ct = t.type;
-        out_info->joint_count = ct.jointCount();
-        out_info->clip_count = ct.clipCount();
-        out_info->vertex_buffer_size = ct.mesh().vertexCount();
-        out_info->max_index_count = 3 * ct.mesh().source_triangle_count;  // no level has more
-        for (uint32_t l = 0; l < MLOD_LAYER_COUNT; ++l) out_info->level_count[l] = ct.levelCount(l);
-        return Result::Ok;
+        mlod_character_type_info info{};
+        info.joint_count = ct.jointCount();
+        info.clip_count = ct.clipCount();
+        info.vertex_buffer_size = ct.mesh().vertexCount();
+        info.max_index_count = 3 * ct.mesh().source_triangle_count;  // no level has more
+        for (uint32_t l = 0; l < MLOD_LAYER_COUNT; ++l) info.level_count[l] = ct.levelCount(l);
+        return writeOutput(t.log, fn, "out_info", out_info, MLOD_PREFIX_END(mlod_character_type_info, level_count), info);
     });
 }
 
@@ -121,18 +117,20 @@ MLOD_API mlod_result MLOD_CALL mlod_character_type_get_level_error(const mlod_ch
                                                                    mlod_level_error* out_error) {
     constexpr const char* fn = "mlod_character_type_get_level_error";
     return typeCall(type, fn, [&](const mlod_character_type& t) -> Result {
-        const Result checked =
-            checkOutputStruct(t.log, fn, "out_error", out_error, MLOD_PREFIX_END(mlod_level_error, rms_error_m));
-        if (!ok(checked)) return checked;
+        constexpr size_t kMinimal = MLOD_PREFIX_END(mlod_level_error, rms_error_m);
+        if (!out_error) return fail(t.log, Result::InvalidArgument, "%s: out_error is NULL", fn);
+        const Result size = checkStructSize<mlod_level_error>(t.log, fn, "out_error", out_error->struct_size, kMinimal);
+        if (!ok(size)) return size;
         const CharacterType& ct = t.type;
         if (layer >= MLOD_LAYER_COUNT)
             return fail(t.log, Result::InvalidArgument, "%s: layer %u is not an MLOD_LAYER_* value", fn, layer);
         if (clip >= ct.clipCount() || level >= ct.levelCount(layer))
             return fail(t.log, Result::InvalidArgument, "%s: %s: clip %u / level %u out of range (%u clips, %u levels)",
                         fn, t.context(), clip, level, ct.clipCount(), ct.levelCount(layer));
-        out_error->max_error_m = ct.levelMaxErrors(layer, clip)[level];
-        out_error->rms_error_m = ct.levelError(layer, clip, level).rms_m;
-        return Result::Ok;
+        mlod_level_error error{};
+        error.max_error_m = ct.levelMaxErrors(layer, clip)[level];
+        error.rms_error_m = ct.levelError(layer, clip, level).rms_m;
+        return writeOutput(t.log, fn, "out_error", out_error, kMinimal, error);
     });
 }
 

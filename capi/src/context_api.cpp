@@ -21,27 +21,6 @@ uint32_t saturate32(size_t n) noexcept { return n > UINT32_MAX ? UINT32_MAX : st
 // (the distance defaults are CrowdContextOptions' own).
 constexpr LodRange kScreenDefaults[kLodLayerCount] = {{400.0f, 50.0f}, {400.0f, 40.0f}, {300.0f, 30.0f}};
 
-mlod_context_desc copyDesc(const mlod_context_desc* in) noexcept {
-    mlod_context_desc desc{};
-    desc.struct_size = in->struct_size;  // tells a 0.1.0 desc (metric 0 = distance) from a current one
-    MLOD_READ_FIELD(in, in->struct_size, desc, max_characters);
-    MLOD_READ_FIELD(in, in->struct_size, desc, mesh_mode);
-    MLOD_READ_FIELD(in, in->struct_size, desc, metric);
-    MLOD_READ_FIELD(in, in->struct_size, desc, range_near);
-    MLOD_READ_FIELD(in, in->struct_size, desc, range_far);
-    MLOD_READ_FIELD(in, in->struct_size, desc, level_count);
-    MLOD_READ_FIELD(in, in->struct_size, desc, hysteresis);
-    MLOD_READ_FIELD(in, in->struct_size, desc, full_detail_layers);
-    MLOD_READ_FIELD(in, in->struct_size, desc, flags);
-    MLOD_READ_FIELD(in, in->struct_size, desc, isa);
-    MLOD_READ_FIELD(in, in->struct_size, desc, max_update_interval);
-    MLOD_READ_FIELD(in, in->struct_size, desc, mesh);
-    MLOD_READ_FIELD(in, in->struct_size, desc, allocator);
-    MLOD_READ_FIELD(in, in->struct_size, desc, logger);
-    MLOD_READ_FIELD(in, in->struct_size, desc, pixel_tolerance);
-    return desc;
-}
-
 // The run-time fields of a context desc; zero keeps CrowdContextOptions' default.
 Result readContextOptions(const mlod_context_desc& d, const char* function, const char* context, const Logger& log,
                           CrowdContextOptions& options) {
@@ -92,10 +71,12 @@ Result readContextOptions(const mlod_context_desc& d, const char* function, cons
 }
 
 Result createContext(const mlod_asset& asset, const mlod_context_desc* in, mlod_context** out, const Logger& log) {
-    const mlod_context_desc desc = copyDesc(in);
+    mlod_context_desc desc;
+    Result r = readDesc(log, kCreate, "desc", in, sizeof(uint32_t), desc);
+    if (!ok(r)) return r;
     CharacterTypeOptions build;
     CrowdContextOptions options;
-    Result r = readContextOptions(desc, kCreate, asset.context(), log, options);
+    r = readContextOptions(desc, kCreate, asset.context(), log, options);
     if (!ok(r)) return r;
     r = readCharacterTypeOptions(desc.level_count, desc.mesh, kCreate, asset.context(), log, build);
     if (!ok(r)) return r;
@@ -114,7 +95,9 @@ Result createContext(const mlod_asset& asset, const mlod_context_desc* in, mlod_
 
 Result createForTypes(const mlod_character_type* const* types, uint32_t type_count, const mlod_context_desc* in,
                       mlod_context** out, const Logger& log) {
-    const mlod_context_desc desc = copyDesc(in);
+    mlod_context_desc desc;
+    Result r = readDesc(log, kCreateForTypes, "desc", in, sizeof(uint32_t), desc);
+    if (!ok(r)) return r;
     if (desc.mesh || desc.level_count[0] || desc.level_count[1] || desc.level_count[2])
         return fail(log, Result::InvalidArgument,
                     "%s: desc->level_count and desc->mesh must be 0 (the character types hold their build options)",
@@ -123,7 +106,7 @@ Result createForTypes(const mlod_character_type* const* types, uint32_t type_cou
         return fail(log, Result::InvalidArgument, "%s: %u character types%s (1..%u)", kCreateForTypes, type_count,
                     types ? "" : " at NULL", kMaxCrowdTypes);
     CrowdContextOptions options;
-    Result r = readContextOptions(desc, kCreateForTypes, "crowd context", log, options);
+    r = readContextOptions(desc, kCreateForTypes, "crowd context", log, options);
     if (!ok(r)) return r;
     mlod_allocator allocator{};
     if (!resolveAllocator(desc.allocator, log, kCreateForTypes, allocator)) return Result::InvalidArgument;
@@ -186,27 +169,23 @@ MLOD_API mlod_result MLOD_CALL mlod_context_destroy(mlod_context* context) {
 MLOD_API mlod_result MLOD_CALL mlod_context_get_info(const mlod_context* context, mlod_context_info* out_info) {
     constexpr const char* fn = "mlod_context_get_info";
     return contextCall(context, fn, [&](const mlod_context& c) -> Result {
-        const Result checked = checkOutputStruct(c.log, fn, "out_info", out_info,
-                                                  MLOD_PREFIX_END(mlod_context_info, scratch_size));
-        if (!ok(checked)) return checked;
         const CrowdContext& ctx = c.context;
         uint32_t max_indices = 0;  // no level of any type has more than its source triangles
         for (uint32_t t = 0; t < ctx.typeCount(); ++t)
             max_indices = std::max(max_indices, 3 * ctx.type(t).mesh().source_triangle_count);
-        MLOD_WRITE_FIELD(out_info, max_characters, ctx.slotCount());
-        MLOD_WRITE_FIELD(out_info, live_characters, ctx.liveCount());
-        MLOD_WRITE_FIELD(out_info, joint_count, ctx.jointCount());
-        MLOD_WRITE_FIELD(out_info, vertex_buffer_size, ctx.vertexBufferSize());
-        MLOD_WRITE_FIELD(out_info, max_index_count, max_indices);
-        MLOD_WRITE_FIELD(out_info, scratch_size, saturate32(ctx.scratchBytes()));
-        if (out_info->struct_size >= MLOD_PREFIX_END(mlod_context_info, level_count))
-            for (uint32_t l = 0; l < kLodLayerCount; ++l)
-                out_info->level_count[l] = ctx.levelCount(static_cast<LodLayer>(l));
-        MLOD_WRITE_FIELD(out_info, state_bytes_per_character, saturate32(ctx.stateBytesPerCharacter()));
-        MLOD_WRITE_FIELD(out_info, palette_bytes_per_character, saturate32(ctx.paletteBytesPerCharacter()));
-        MLOD_WRITE_FIELD(out_info, isa, static_cast<uint32_t>(ctx.isa()) + 1u);  // MLOD_ISA_SCALAR = Isa::Scalar + 1
-        MLOD_WRITE_FIELD(out_info, type_count, ctx.typeCount());
-        return Result::Ok;
+        mlod_context_info info{};
+        info.max_characters = ctx.slotCount();
+        info.live_characters = ctx.liveCount();
+        info.joint_count = ctx.jointCount();
+        info.vertex_buffer_size = ctx.vertexBufferSize();
+        info.max_index_count = max_indices;
+        info.scratch_size = saturate32(ctx.scratchBytes());
+        for (uint32_t l = 0; l < kLodLayerCount; ++l) info.level_count[l] = ctx.levelCount(static_cast<LodLayer>(l));
+        info.state_bytes_per_character = saturate32(ctx.stateBytesPerCharacter());
+        info.palette_bytes_per_character = saturate32(ctx.paletteBytesPerCharacter());
+        info.isa = static_cast<uint32_t>(ctx.isa()) + 1u;  // MLOD_ISA_SCALAR = Isa::Scalar + 1
+        info.type_count = ctx.typeCount();
+        return writeOutput(c.log, fn, "out_info", out_info, MLOD_PREFIX_END(mlod_context_info, scratch_size), info);
     });
 }
 

@@ -11,17 +11,9 @@ extern "C" {
 MLOD_API mlod_result MLOD_CALL mlod_context_begin_frame(mlod_context* context, const mlod_frame_desc* desc) {
     constexpr const char* fn = "mlod_context_begin_frame";
     return contextCall(context, fn, [&](mlod_context& c) -> Result {
-        if (!desc) return fail(c.log, Result::InvalidArgument, "%s: desc is NULL", fn);
-        if (desc->struct_size < MLOD_PREFIX_END(mlod_frame_desc, dt))
-            return fail(c.log, Result::InvalidArgument, "%s: desc->struct_size is %u (at least %zu; use MLOD_INIT)", fn,
-                        desc->struct_size, MLOD_PREFIX_END(mlod_frame_desc, dt));
-        mlod_frame_desc d{};
-        MLOD_READ_FIELD(desc, desc->struct_size, d, eye);
-        MLOD_READ_FIELD(desc, desc->struct_size, d, dt);
-        MLOD_READ_FIELD(desc, desc->struct_size, d, vertical_fov);
-        MLOD_READ_FIELD(desc, desc->struct_size, d, viewport_height);
-        MLOD_READ_FIELD(desc, desc->struct_size, d, budget);
-        MLOD_READ_FIELD(desc, desc->struct_size, d, budget_limit);
+        mlod_frame_desc d;
+        const Result read = readDesc(c.log, fn, "desc", desc, MLOD_PREFIX_END(mlod_frame_desc, dt), d);
+        if (!ok(read)) return read;
         CrowdFrame frame;
         frame.camera.eye = Vec3(d.eye[0], d.eye[1], d.eye[2]);
         if (d.vertical_fov != 0.0f) frame.camera.vertical_fov = d.vertical_fov;
@@ -54,23 +46,21 @@ MLOD_API mlod_result MLOD_CALL mlod_context_get_vertex_buffer(const mlod_context
 MLOD_API mlod_result MLOD_CALL mlod_context_get_stats(const mlod_context* context, mlod_frame_stats* out_stats) {
     constexpr const char* fn = "mlod_context_get_stats";
     return contextCall(context, fn, [&](const mlod_context& c) -> Result {
-        const Result checked = checkOutputStruct(c.log, fn, "out_stats", out_stats,
-                                                  MLOD_PREFIX_END(mlod_frame_stats, characters));
-        if (!ok(checked)) return checked;
         const CrowdStats s = c.context.stats();
-        MLOD_WRITE_FIELD(out_stats, characters, s.characters);
-        MLOD_WRITE_FIELD(out_stats, updated, s.updated);
-        MLOD_WRITE_FIELD(out_stats, joints, s.joints);
-        MLOD_WRITE_FIELD(out_stats, full_joints, s.full_joints);
-        MLOD_WRITE_FIELD(out_stats, triangles, s.triangles);
-        MLOD_WRITE_FIELD(out_stats, full_triangles, s.full_triangles);
-        MLOD_WRITE_FIELD(out_stats, vertices, s.vertices);
-        MLOD_WRITE_FIELD(out_stats, full_vertices, s.full_vertices);
-        MLOD_WRITE_FIELD(out_stats, budget_feasible, s.budget_feasible ? 1u : 0u);
-        MLOD_WRITE_FIELD(out_stats, budget_demoted, s.budget_demoted);
-        MLOD_WRITE_FIELD(out_stats, max_error_px, s.max_error_px);
-        MLOD_WRITE_FIELD(out_stats, mean_error_px, s.mean_error_px);
-        return Result::Ok;
+        mlod_frame_stats out{};
+        out.characters = s.characters;
+        out.updated = s.updated;
+        out.joints = s.joints;
+        out.full_joints = s.full_joints;
+        out.triangles = s.triangles;
+        out.full_triangles = s.full_triangles;
+        out.vertices = s.vertices;
+        out.full_vertices = s.full_vertices;
+        out.budget_feasible = s.budget_feasible ? 1u : 0u;
+        out.budget_demoted = s.budget_demoted;
+        out.max_error_px = s.max_error_px;
+        out.mean_error_px = s.mean_error_px;
+        return writeOutput(c.log, fn, "out_stats", out_stats, MLOD_PREFIX_END(mlod_frame_stats, characters), out);
     });
 }
 

@@ -40,10 +40,9 @@ void copyVectors(const Array<V>& in, float* out) noexcept {
 }
 
 Result createLod(const mlod_asset& asset, const mlod_mesh_lod_desc* in, mlod_mesh_lod** out_lod, const Logger& log) {
-    mlod_mesh_lod_desc desc{};  // the fields this file owns; the build options: readMeshLodOptions
-    MLOD_READ_FIELD(in, in->struct_size, desc, allocator);
-    MLOD_READ_FIELD(in, in->struct_size, desc, logger);
-    MLOD_READ_FIELD(in, in->struct_size, desc, shared_level_count);
+    mlod_mesh_lod_desc desc;  // this file reads the hooks and shared levels; the build options: readMeshLodOptions
+    Result read = readDesc(log, kCreate, "desc", in, sizeof(uint32_t), desc);
+    if (!ok(read)) return read;
     if (!asset.asset.hasMesh())
         return fail(log, Result::NotFound, "%s: %s: the asset has no mesh", kCreate, asset.context());
     MeshLodOptions options;
@@ -87,16 +86,14 @@ MLOD_API mlod_result MLOD_CALL mlod_mesh_lod_destroy(mlod_mesh_lod* lod) {
 MLOD_API mlod_result MLOD_CALL mlod_mesh_lod_get_info(const mlod_mesh_lod* lod, mlod_mesh_lod_info* out_info) {
     constexpr const char* fn = "mlod_mesh_lod_get_info";
     return lodQuery(lod, fn, [&](const mlod_mesh_lod& l) -> Result {
-        const Result checked = checkOutputStruct(l.log, fn, "out_info", out_info,
-                                                  MLOD_PREFIX_END(mlod_mesh_lod_info, vertex_count));
-        if (!ok(checked)) return checked;
         const MeshLod& m = l.lod;
-        MLOD_WRITE_FIELD(out_info, vertex_count, m.vertexCount());
-        MLOD_WRITE_FIELD(out_info, source_vertex_count, m.source_vertex_count);
-        MLOD_WRITE_FIELD(out_info, source_triangle_count, m.source_triangle_count);
-        MLOD_WRITE_FIELD(out_info, record_count, m.recordCount());
-        MLOD_WRITE_FIELD(out_info, min_triangle_count, m.triangleCountAtLevel(m.recordCount()));
-        return Result::Ok;
+        mlod_mesh_lod_info info{};
+        info.vertex_count = m.vertexCount();
+        info.source_vertex_count = m.source_vertex_count;
+        info.source_triangle_count = m.source_triangle_count;
+        info.record_count = m.recordCount();
+        info.min_triangle_count = m.triangleCountAtLevel(m.recordCount());
+        return writeOutput(l.log, fn, "out_info", out_info, MLOD_PREFIX_END(mlod_mesh_lod_info, vertex_count), info);
     });
 }
 

@@ -6,17 +6,10 @@ namespace mlod::capi {
 
 Result readMeshLodOptions(const mlod_mesh_lod_desc* in, const char* function, const char* context, const Logger& log,
                           MeshLodOptions& options) {
-    mlod_mesh_lod_desc desc{};
+    mlod_mesh_lod_desc desc{};  // NULL: every option at its default
     if (in) {
-        MLOD_READ_FIELD(in, in->struct_size, desc, cost);
-        MLOD_READ_FIELD(in, in->struct_size, desc, eligibility);
-        MLOD_READ_FIELD(in, in->struct_size, desc, tau);
-        MLOD_READ_FIELD(in, in->struct_size, desc, max_influences);
-        MLOD_READ_FIELD(in, in->struct_size, desc, max_normal_change_degrees);
-        MLOD_READ_FIELD(in, in->struct_size, desc, max_valence);
-        MLOD_READ_FIELD(in, in->struct_size, desc, flags);
-        MLOD_READ_FIELD(in, in->struct_size, desc, pose_samples);
-        MLOD_READ_FIELD(in, in->struct_size, desc, max_records);
+        const Result read = readDesc(log, function, "mesh desc", in, sizeof(uint32_t), desc);
+        if (!ok(read)) return read;
     }
     if (desc.cost > MLOD_MESH_COST_COMPACTNESS)
         return fail(log, Result::InvalidArgument, "%s: %s: cost %u is not an MLOD_MESH_COST_* value", function, context,

@@ -46,14 +46,9 @@ Result refuseUndo(const mlod_mesh_lod& l, const MeshLodState& state, const char*
 // The caller's view -> MeshLodView; InvalidArgument (logged) for a short struct, unknown
 // flags or a non-finite value.
 Result readView(const mlod_mesh_lod& l, const char* fn, const mlod_mesh_view* in, MeshLodView& out) {
-    if (!in) return fail(l.log, Result::InvalidArgument, "%s: view is NULL", fn);
-    if (in->struct_size < MLOD_PREFIX_END(mlod_mesh_view, eye))
-        return fail(l.log, Result::InvalidArgument, "%s: view->struct_size is %u (at least %zu; use MLOD_INIT)", fn,
-                    in->struct_size, MLOD_PREFIX_END(mlod_mesh_view, eye));
-    mlod_mesh_view view{};
-    MLOD_READ_FIELD(in, in->struct_size, view, flags);
-    MLOD_READ_FIELD(in, in->struct_size, view, eye);
-    MLOD_READ_FIELD(in, in->struct_size, view, planes);
+    mlod_mesh_view view;
+    const Result read = readDesc(l.log, fn, "view", in, MLOD_PREFIX_END(mlod_mesh_view, eye), view);
+    if (!ok(read)) return read;
     if ((view.flags & ~MLOD_MESH_VIEW_FRUSTUM) != 0u)
         return fail(l.log, Result::InvalidArgument, "%s: view->flags 0x%x has unknown bits (MLOD_MESH_VIEW_FRUSTUM only)",
                     fn, view.flags);
@@ -90,21 +85,21 @@ MLOD_API mlod_result MLOD_CALL mlod_mesh_lod_get_record(const mlod_mesh_lod* lod
                                                         mlod_mesh_record_info* out_info) {
     constexpr const char* fn = "mlod_mesh_lod_get_record";
     return lodQuery(lod, fn, [&](const mlod_mesh_lod& l) -> Result {
-        if (!out_info) return fail(l.log, Result::InvalidArgument, "%s: out_info is NULL", fn);
         constexpr size_t kMinimal = MLOD_PREFIX_END(mlod_mesh_record_info, added_triangle_count);
-        if (out_info->struct_size < kMinimal)
-            return fail(l.log, Result::InvalidArgument, "%s: out_info->struct_size is %u (at least %zu; use MLOD_INIT)",
-                        fn, out_info->struct_size, kMinimal);
+        if (!out_info) return fail(l.log, Result::InvalidArgument, "%s: out_info is NULL", fn);
+        const Result size = checkStructSize<mlod_mesh_record_info>(l.log, fn, "out_info", out_info->struct_size, kMinimal);
+        if (!ok(size)) return size;
         const Result r = checkRecord(l, fn, record);
         if (!ok(r)) return r;
         const CollapseRecord& rec = l.lod.records[record];
-        MLOD_WRITE_FIELD(out_info, removed_triangle_count, rec.removed_count);
-        MLOD_WRITE_FIELD(out_info, added_triangle_count, rec.added_count);
-        MLOD_WRITE_FIELD(out_info, vertex_first, rec.vertex_first);
-        MLOD_WRITE_FIELD(out_info, vertex_count, rec.vertex_count);
-        MLOD_WRITE_FIELD(out_info, parent_count, rec.parents_count);
-        MLOD_WRITE_FIELD(out_info, child_count, rec.children_count);
-        return Result::Ok;
+        mlod_mesh_record_info info{};
+        info.removed_triangle_count = rec.removed_count;
+        info.added_triangle_count = rec.added_count;
+        info.vertex_first = rec.vertex_first;
+        info.vertex_count = rec.vertex_count;
+        info.parent_count = rec.parents_count;
+        info.child_count = rec.children_count;
+        return writeOutput(l.log, fn, "out_info", out_info, kMinimal, info);
     });
 }
 
@@ -178,18 +173,14 @@ MLOD_API mlod_result MLOD_CALL mlod_mesh_state_get_level(const mlod_mesh_state* 
                                                          mlod_mesh_state_level* out_level) {
     constexpr const char* fn = "mlod_mesh_state_get_level";
     return stateCall(state, fn, [&](const mlod_mesh_state& s, const mlod_mesh_lod& l) -> Result {
-        if (!out_level) return fail(l.log, Result::InvalidArgument, "%s: out_level is NULL", fn);
-        constexpr size_t kMinimal = MLOD_PREFIX_END(mlod_mesh_state_level, level);
-        if (out_level->struct_size < kMinimal)
-            return fail(l.log, Result::InvalidArgument, "%s: out_level->struct_size is %u (at least %zu; use MLOD_INIT)",
-                        fn, out_level->struct_size, kMinimal);
         const MeshLodState& m = s.state;
-        MLOD_WRITE_FIELD(out_level, level, m.level());
-        MLOD_WRITE_FIELD(out_level, applied_count, m.appliedCount());
-        MLOD_WRITE_FIELD(out_level, progressive, m.isProgressive() ? 1u : 0u);
-        MLOD_WRITE_FIELD(out_level, triangle_count, m.triangleCount());
-        MLOD_WRITE_FIELD(out_level, vertex_count, m.vertexCount());
-        return Result::Ok;
+        mlod_mesh_state_level level{};
+        level.level = m.level();
+        level.applied_count = m.appliedCount();
+        level.progressive = m.isProgressive() ? 1u : 0u;
+        level.triangle_count = m.triangleCount();
+        level.vertex_count = m.vertexCount();
+        return writeOutput(l.log, fn, "out_level", out_level, MLOD_PREFIX_END(mlod_mesh_state_level, level), level);
     });
 }
 

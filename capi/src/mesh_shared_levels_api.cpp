@@ -37,18 +37,18 @@ MLOD_API mlod_result MLOD_CALL mlod_mesh_lod_get_shared_level(const mlod_mesh_lo
                                                               mlod_mesh_shared_level* out_level) {
     constexpr const char* fn = "mlod_mesh_lod_get_shared_level";
     return lodQuery(lod, fn, [&](const mlod_mesh_lod& l) -> Result {
-        if (!out_level) return fail(l.log, Result::InvalidArgument, "%s: out_level is NULL", fn);
         constexpr size_t kMinimal = MLOD_PREFIX_END(mlod_mesh_shared_level, triangle_count);
-        if (out_level->struct_size < kMinimal)
-            return fail(l.log, Result::InvalidArgument, "%s: out_level->struct_size is %u (at least %zu; use MLOD_INIT)",
-                        fn, out_level->struct_size, kMinimal);
+        if (!out_level) return fail(l.log, Result::InvalidArgument, "%s: out_level is NULL", fn);
+        const Result size = checkStructSize<mlod_mesh_shared_level>(l.log, fn, "out_level", out_level->struct_size, kMinimal);
+        if (!ok(size)) return size;
         const Result r = checkSharedLevel(l, fn, level);
         if (!ok(r)) return r;
-        MLOD_WRITE_FIELD(out_level, triangle_count, l.shared.levelTriangleCount(level));
-        MLOD_WRITE_FIELD(out_level, record_level, l.shared.record_level[level]);
-        MLOD_WRITE_FIELD(out_level, max_error_m, l.shared.levelError(level).max_m);
-        MLOD_WRITE_FIELD(out_level, rms_error_m, l.shared.levelError(level).rms_m);
-        return Result::Ok;
+        mlod_mesh_shared_level info{};
+        info.triangle_count = l.shared.levelTriangleCount(level);
+        info.record_level = l.shared.record_level[level];
+        info.max_error_m = l.shared.levelError(level).max_m;
+        info.rms_error_m = l.shared.levelError(level).rms_m;
+        return writeOutput(l.log, fn, "out_level", out_level, kMinimal, info);
     });
 }
 

@@ -60,13 +60,9 @@ Result checkLevel(const mlod_motion_lod& l, const char* function, uint32_t level
 
 Result createLod(const mlod_asset& asset, const mlod_motion_lod_desc* in, mlod_motion_lod** out_lod,
                  const Logger& log) {
-    mlod_motion_lod_desc desc{};
-    MLOD_READ_FIELD(in, in->struct_size, desc, clip_index);
-    MLOD_READ_FIELD(in, in->struct_size, desc, cost);
-    MLOD_READ_FIELD(in, in->struct_size, desc, point_distance);
-    MLOD_READ_FIELD(in, in->struct_size, desc, materialized_levels);
-    MLOD_READ_FIELD(in, in->struct_size, desc, allocator);
-    MLOD_READ_FIELD(in, in->struct_size, desc, logger);
+    mlod_motion_lod_desc desc;
+    const Result read = readDesc(log, kCreate, "desc", in, sizeof(uint32_t), desc);
+    if (!ok(read)) return read;
     const Asset& a = asset.asset;
     if (desc.clip_index >= a.clips.size())
         return fail(log, Result::NotFound, "%s: %s: clip %u does not exist (the asset has %zu)", kCreate,
@@ -126,17 +122,19 @@ MLOD_API mlod_result MLOD_CALL mlod_motion_lod_get_level_info(const mlod_motion_
                                                               mlod_motion_level_info* out_info) {
     constexpr const char* fn = "mlod_motion_lod_get_level_info";
     return lodCall(lod, fn, [&](const mlod_motion_lod& l) -> Result {
-        const Result checked = checkOutputStruct(l.log, fn, "out_info", out_info,
-                                                  MLOD_PREFIX_END(mlod_motion_level_info, key_count));
-        if (!ok(checked)) return checked;
+        constexpr size_t kMinimal = MLOD_PREFIX_END(mlod_motion_level_info, key_count);
+        if (!out_info) return fail(l.log, Result::InvalidArgument, "%s: out_info is NULL", fn);
+        const Result size = checkStructSize<mlod_motion_level_info>(l.log, fn, "out_info", out_info->struct_size, kMinimal);
+        if (!ok(size)) return size;
         const Result r = checkLevel(l, fn, level);
         if (!ok(r)) return r;
         const MotionKeys& keys = l.lod.levels[level];
-        MLOD_WRITE_FIELD(out_info, key_count, keys.keyCount());
-        MLOD_WRITE_FIELD(out_info, tree_level, keys.level);
-        MLOD_WRITE_FIELD(out_info, max_error_m, l.errors.levels[level].max_m);
-        MLOD_WRITE_FIELD(out_info, rms_error_m, l.errors.levels[level].rms_m);
-        return Result::Ok;
+        mlod_motion_level_info info{};
+        info.key_count = keys.keyCount();
+        info.tree_level = keys.level;
+        info.max_error_m = l.errors.levels[level].max_m;
+        info.rms_error_m = l.errors.levels[level].rms_m;
+        return writeOutput(l.log, fn, "out_info", out_info, kMinimal, info);
     });
 }
 

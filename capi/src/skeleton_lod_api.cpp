@@ -95,11 +95,9 @@ constexpr const char* kCreate = "mlod_skeleton_lod_create";
 
 Result createLod(const mlod_asset& asset, const mlod_skeleton_lod_desc* in, mlod_skeleton_lod** out_lod,
                  const Logger& log) {
-    mlod_skeleton_lod_desc desc{};
-    MLOD_READ_FIELD(in, in->struct_size, desc, allocator);
-    MLOD_READ_FIELD(in, in->struct_size, desc, logger);
-    MLOD_READ_FIELD(in, in->struct_size, desc, hold);
-    MLOD_READ_FIELD(in, in->struct_size, desc, order);
+    mlod_skeleton_lod_desc desc;
+    const Result read = readDesc(log, kCreate, "desc", in, sizeof(uint32_t), desc);
+    if (!ok(read)) return read;
     if (desc.hold > MLOD_SKELETON_HOLD_BIND || desc.order > MLOD_SKELETON_ORDER_ENERGY)
         return fail(log, Result::InvalidArgument, "%s: %s: unknown skeleton hold %u or order %u", kCreate,
                     asset.context(), desc.hold, desc.order);
@@ -173,9 +171,10 @@ MLOD_API mlod_result MLOD_CALL mlod_skeleton_lod_get_level_info(const mlod_skele
                                                                 uint32_t level, mlod_skeleton_level_info* out_info) {
     constexpr const char* fn = "mlod_skeleton_lod_get_level_info";
     return lodQuery(lod, fn, [&](const mlod_skeleton_lod& l) -> Result {
-        const Result checked = checkOutputStruct(l.log, fn, "out_info", out_info,
-                                                  MLOD_PREFIX_END(mlod_skeleton_level_info, kept_count));
-        if (!ok(checked)) return checked;
+        constexpr size_t kMinimal = MLOD_PREFIX_END(mlod_skeleton_level_info, kept_count);
+        if (!out_info) return fail(l.log, Result::InvalidArgument, "%s: out_info is NULL", fn);
+        const Result size = checkStructSize<mlod_skeleton_level_info>(l.log, fn, "out_info", out_info->struct_size, kMinimal);
+        if (!ok(size)) return size;
         const Result r = checkClip(l, fn, clip);
         if (!ok(r)) return r;
         const uint32_t levels = l.lod.levelCount(clip);
@@ -184,11 +183,12 @@ MLOD_API mlod_result MLOD_CALL mlod_skeleton_lod_get_level_info(const mlod_skele
                         clip, levels);
         const DropOrder& order = l.lod.dropOrder(clip);
         const LevelError e = l.lod.levelError(clip, level);
-        MLOD_WRITE_FIELD(out_info, kept_count, jointCount(l) - order.removedCount(level));
-        MLOD_WRITE_FIELD(out_info, threshold, order.levelThreshold(level));
-        MLOD_WRITE_FIELD(out_info, max_error_m, e.max_m);
-        MLOD_WRITE_FIELD(out_info, rms_error_m, e.rms_m);
-        return Result::Ok;
+        mlod_skeleton_level_info info{};
+        info.kept_count = jointCount(l) - order.removedCount(level);
+        info.threshold = order.levelThreshold(level);
+        info.max_error_m = e.max_m;
+        info.rms_error_m = e.rms_m;
+        return writeOutput(l.log, fn, "out_info", out_info, kMinimal, info);
     });
 }
 

@@ -40,7 +40,7 @@ endforeach()
 mlod_add_c99_executable(mlod_test_capi_types test_capi_types.c capi_test_util.c)
 target_compile_definitions(mlod_test_capi_types PRIVATE MLOD_TEST_ASSET_DIR="${PROJECT_SOURCE_DIR}/samples/assets"
   MLOD_TEST_TMP_DIR="${capi_tmp_dir}")
-foreach(name type_shared type_mixed type_clipless type_bad_arguments type_out_of_memory)
+foreach(name type_shared type_mixed type_clipless type_bad_arguments type_out_of_memory versioned_struct_sizes)
   add_test(NAME "capi: ${name}" COMMAND mlod_test_capi_types ${name})
 endforeach()
 

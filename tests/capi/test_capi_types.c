@@ -349,6 +349,65 @@ static void test_type_out_of_memory(test_state* t) {
     mlod_asset_destroy(asset);
 }
 
+/* One reader for every versioned struct: a struct_size that ends inside a field is refused
+ * (in and out), an older caller's shorter struct reads its missing fields as zero, a newer
+ * caller's longer struct has its unknown tail ignored. */
+static void test_versioned_struct_sizes(test_state* t) {
+    mlod_asset* asset = load_plain(t, RIGGED_FIGURE);
+    mlod_character_type* type = NULL;
+    mlod_context* ctx = NULL;
+    mlod_context_desc desc;
+    mlod_context_info info;
+    mlod_character_desc d;
+    mlod_character_id id = 0;
+    captured_log log;
+    struct {
+        mlod_character_desc desc;
+        uint32_t future[4]; /* a newer header's fields */
+    } newer;
+    if (!asset) return;
+    captured_log_init(&log);
+    type = make_type(t, asset, NULL);
+    if (!type) goto done;
+    MLOD_INIT(&desc);
+    desc.max_characters = 4;
+    desc.logger = capturing_logger(&log);
+    CHECK_RESULT(t, mlod_context_create_for_types((const mlod_character_type* const*)&type, 1, &desc,
+                                                  MLOD_HEADER_VERSION, &ctx), MLOD_OK);
+    if (!ctx) goto done;
+    /* In: 6 bytes end inside `clip`; offsetof(position) + 4 inside the position array. */
+    MLOD_INIT(&d);
+    d.struct_size = 6;
+    CHECK_RESULT(t, mlod_character_create(ctx, &d, &id), MLOD_ERROR_INVALID_ARGUMENT);
+    CHECK(t, captured_log_contains(&log, "desc->struct_size is 6, which ends inside a field"));
+    d.struct_size = (uint32_t)(offsetof(mlod_character_desc, position) + 4);
+    CHECK_RESULT(t, mlod_character_create(ctx, &d, &id), MLOD_ERROR_INVALID_ARGUMENT);
+    /* An older caller that stops before `type`: type reads as 0; position still read. */
+    MLOD_INIT(&d);
+    d.position[0] = 3.0f;
+    d.type = 7; /* past the caller's struct_size: never read */
+    d.struct_size = (uint32_t)offsetof(mlod_character_desc, type);
+    CHECK_RESULT(t, mlod_character_create(ctx, &d, &id), MLOD_OK);
+    /* A newer caller's unknown fields are ignored. */
+    memset(&newer, 0xFF, sizeof(newer));
+    MLOD_INIT(&newer.desc);
+    newer.desc.struct_size = (uint32_t)sizeof(newer);
+    CHECK_RESULT(t, mlod_character_create(ctx, &newer.desc, &id), MLOD_OK);
+    /* Out: a size inside level_count is refused and nothing is written; an older one gets its prefix. */
+    memset(&info, 0xAB, sizeof(info));
+    info.struct_size = (uint32_t)(offsetof(mlod_context_info, level_count) + 4);
+    CHECK_RESULT(t, mlod_context_get_info(ctx, &info), MLOD_ERROR_INVALID_ARGUMENT);
+    CHECK(t, info.max_characters == 0xABABABABu);
+    info.struct_size = (uint32_t)offsetof(mlod_context_info, type_count);
+    CHECK_RESULT(t, mlod_context_get_info(ctx, &info), MLOD_OK);
+    CHECK(t, info.max_characters == 4 && info.live_characters == 2 && info.type_count == 0xABABABABu);
+    CHECK(t, info.struct_size == (uint32_t)offsetof(mlod_context_info, type_count));
+done:
+    mlod_context_destroy(ctx);
+    mlod_character_type_destroy(type);
+    mlod_asset_destroy(asset);
+}
+
 int main(int argc, char** argv) {
     static const struct {
         const char* name;
@@ -357,7 +416,8 @@ int main(int argc, char** argv) {
                   {"type_mixed", test_type_mixed},
                   {"type_clipless", test_type_clipless},
                   {"type_bad_arguments", test_type_bad_arguments},
-                  {"type_out_of_memory", test_type_out_of_memory}};
+                  {"type_out_of_memory", test_type_out_of_memory},
+                  {"versioned_struct_sizes", test_versioned_struct_sizes}};
     test_state t = {0, 0};
     size_t i;
     int ran = 0;

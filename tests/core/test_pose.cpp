@@ -152,6 +152,33 @@ TEST_CASE("skinMesh of a two-joint case matches a hand computation", "[core][pos
     CHECK(glm::length(position - Vec3(1.5f, 0.0f, 0.0f)) < 1e-6f);
 }
 
+TEST_CASE("skinVertex: a normal the blend collapses to zero length keeps its bind direction", "[core][pose]") {
+    // Two joints whose palettes cancel on the normal: half the identity, half a mirror.
+    SkinnedMesh mesh;
+    mesh.resizeVertices(1, true, false);
+    mesh.positions[0] = Vec3(1.0f, 2.0f, 3.0f);
+    mesh.normals[0] = Vec3(0.0f, 0.0f, 1.0f);
+    mesh.joints[0] = 0;
+    mesh.weights[0] = 0.5f;
+    mesh.joints[1] = 1;
+    mesh.weights[1] = 0.5f;
+    Mat4 mirror(-1.0f);
+    mirror[3][3] = 1.0f;
+    const Mat4 palette[2] = {Mat4(1.0f), mirror};
+    Vec3 position, normal;
+    skinVertex(mesh, 0, palette, &position, &normal);
+    CHECK(position == Vec3(0.0f));
+    CHECK(normal == mesh.normals[0]);
+    // skinMesh is skinVertex (unit normals) over every vertex.
+    Vec3 p2, n2;
+    skinMesh(mesh, palette, &p2, &n2);
+    CHECK(p2 == position);
+    CHECK(n2 == normal);
+    // Blended (not unit) normals are the blend itself: here zero.
+    skinVertex(mesh, 0, palette, &position, &normal, false);
+    CHECK(normal == Vec3(0.0f));
+}
+
 TEST_CASE("clipSamplePoint snaps key times and splits the rest", "[core][pose]") {
     Clip c = twoJointClip();
     c.sample_rate = 30.0f;  // k / 30 * 30 is not k in float for every k

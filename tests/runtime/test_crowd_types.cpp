@@ -7,6 +7,7 @@
 #include <thread>
 
 #include "crowd_test_util.hpp"
+#include "mlod/core/pose.hpp"
 
 using namespace mlod;
 using test::bundledType;
@@ -283,4 +284,41 @@ TEST_CASE("a clip-less asset: one bind-pose clip, one skeleton and motion level,
     bool coarser = false;
     for (size_t i = 0; i < ids.size(); ++i) coarser |= frames.back().lods[8 * i + 2] > 0;
     CHECK(coarser);
+}
+
+TEST_CASE("incremental-mode CPU skinning is the core reference loop, bit for bit, for every type",
+          "[control][types][skinning]") {
+    // Blended normals (the default) here; unit normals: the zero-length case in tests/core/test_pose.cpp.
+    const CharacterType* types[3] = {&bundledType(kThreeTypes[0]).crowd, &bundledType(kThreeTypes[1]).crowd,
+                                     &bundledType(kThreeTypes[2]).crowd};
+    CrowdContextOptions o;
+    o.max_characters = 9;
+    o.mesh_mode = CrowdMeshMode::Incremental;
+    CrowdContext ctx;
+    REQUIRE(ctx.create(types, 3, o, Logger{}) == Result::Ok);
+    const std::vector<CharacterId> ids = spawnMixed(ctx, 9);
+    runFrames(ctx, ids, 3, 1, frameAt(Vec3(0.0f)));
+    std::vector<float> positions(3 * static_cast<size_t>(ctx.vertexBufferSize())), normals(positions.size());
+    std::vector<uint32_t> indices(3 * 100000);
+    for (CharacterId id : ids) {
+        uint32_t t = 0;
+        REQUIRE(ctx.characterType(id, &t) == Result::Ok);
+        const SkinnedMesh& mesh = types[t]->mesh().vertices;
+        const Mat4* palette = nullptr;
+        REQUIRE(ctx.palette(id, &palette) == Result::Ok);
+        SkinningOutput out;
+        out.positions = positions.data();
+        out.normals = mesh.hasNormals() ? normals.data() : nullptr;
+        REQUIRE(ctx.skin(id, nullptr, 0, out, ctx.vertexBufferSize()) == Result::Ok);
+        size_t written = 0;
+        REQUIRE(ctx.writeIndices(id, indices.data(), indices.size(), &written) == Result::Ok);
+        REQUIRE(written > 0);
+        for (size_t i = 0; i < written; ++i) {
+            const uint32_t v = indices[i];
+            Vec3 p, n;
+            skinVertex(mesh, v, palette, &p, mesh.hasNormals() ? &n : nullptr, /*unit_normal=*/false);  // the default
+            REQUIRE(std::memcmp(&positions[3 * static_cast<size_t>(v)], &p, sizeof(Vec3)) == 0);
+            if (mesh.hasNormals()) REQUIRE(std::memcmp(&normals[3 * static_cast<size_t>(v)], &n, sizeof(Vec3)) == 0);
+        }
+    }
 }

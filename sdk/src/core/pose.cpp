@@ -115,23 +115,30 @@ void skinningPalette(const Skeleton& skeleton, const Mat4* model, Mat4* out_pale
     for (uint32_t j = 0; j < skeleton.jointCount(); ++j) out_palette[j] = mul4(model[j], skeleton.inverse_bind[j]);
 }
 
+void skinVertex(const SkinnedMesh& mesh, uint32_t v, const Mat4* palette, Vec3* out_position, Vec3* out_normal,
+                bool unit_normal) noexcept {
+    const size_t base = static_cast<size_t>(v) * kMaxInfluences;
+    Mat4 m(0.0f);
+    for (uint32_t s = 0; s < kMaxInfluences; ++s) {
+        const float w = mesh.weights[base + s];
+        if (w == 0.0f) break;  // influences are sorted, largest first
+        m += palette[mesh.joints[base + s]] * w;
+    }
+    *out_position = Vec3(m * Vec4(mesh.positions[v], 1.0f));
+    if (!out_normal) return;
+    const Vec3 n = glm::mat3(m) * mesh.normals[v];
+    if (!unit_normal) {
+        *out_normal = n;
+        return;
+    }
+    const float len = glm::length(n);
+    *out_normal = len > 0.0f ? n / len : mesh.normals[v];
+}
+
 void skinMesh(const SkinnedMesh& mesh, const Mat4* palette, Vec3* out_positions, Vec3* out_normals) noexcept {
     const bool normals = out_normals && mesh.hasNormals();
-    for (uint32_t v = 0; v < mesh.vertexCount(); ++v) {
-        const size_t base = static_cast<size_t>(v) * kMaxInfluences;
-        Mat4 m(0.0f);
-        for (uint32_t s = 0; s < kMaxInfluences; ++s) {
-            const float w = mesh.weights[base + s];
-            if (w == 0.0f) break;  // influences are sorted, largest first
-            m += palette[mesh.joints[base + s]] * w;
-        }
-        out_positions[v] = Vec3(m * Vec4(mesh.positions[v], 1.0f));
-        if (normals) {
-            const Vec3 n = glm::mat3(m) * mesh.normals[v];
-            const float len = glm::length(n);
-            out_normals[v] = len > 0.0f ? n / len : mesh.normals[v];
-        }
-    }
+    for (uint32_t v = 0; v < mesh.vertexCount(); ++v)
+        skinVertex(mesh, v, palette, &out_positions[v], normals ? &out_normals[v] : nullptr);
 }
 
 }  // namespace mlod

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "mlod/core/pose.hpp"
 #include "mlod/runtime/crowd_context.hpp"
 
 namespace mlod {
@@ -11,8 +12,8 @@ namespace {
 
 constexpr uint32_t kMesh = static_cast<uint32_t>(LodLayer::Mesh);
 
-// Linear blend skinning of the listed vertices of `mesh` (all kMaxInfluences slots), written
-// at their ids: the Incremental mode's active vertex list changes every frame, so it is
+// The reference skinning (core skinVertex) of the listed vertices of `mesh`, written at
+// their ids: the Incremental mode's active vertex list changes every frame, so it is
 // skinned per vertex instead of through a prebuilt stream.
 void skinVertexList(const SkinnedMesh& mesh, const uint32_t* vertices, uint32_t count, const Mat4* palette,
                     const SkinningOutput& out) noexcept {
@@ -20,18 +21,11 @@ void skinVertexList(const SkinnedMesh& mesh, const uint32_t* vertices, uint32_t 
     unsigned char* normals = reinterpret_cast<unsigned char*>(out.normals);
     for (uint32_t i = 0; i < count; ++i) {
         const uint32_t v = vertices[i];
-        Mat4 m(0.0f);
-        for (uint32_t k = 0; k < kMaxInfluences; ++k) {
-            const float w = mesh.weights[static_cast<size_t>(v) * kMaxInfluences + k];
-            if (w > 0.0f) m += palette[mesh.joints[static_cast<size_t>(v) * kMaxInfluences + k]] * w;
-        }
-        const Vec3 p = Vec3(m * Vec4(mesh.positions[v], 1.0f));
+        Vec3 p, n;
+        skinVertex(mesh, v, palette, &p, normals ? &n : nullptr, out.unit_normals);
         float* po = reinterpret_cast<float*>(positions + static_cast<size_t>(v) * out.position_stride);
         po[0] = p.x, po[1] = p.y, po[2] = p.z;
         if (normals) {
-            Vec3 n = glm::mat3(m) * mesh.normals[v];
-            const float len = std::sqrt(glm::dot(n, n));
-            if (out.unit_normals && len > 0.0f) n /= len;
             float* no = reinterpret_cast<float*>(normals + static_cast<size_t>(v) * out.normal_stride);
             no[0] = n.x, no[1] = n.y, no[2] = n.z;
         }

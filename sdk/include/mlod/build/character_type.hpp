@@ -5,6 +5,7 @@
 #pragma once
 #include <cstdint>
 
+#include "mlod/core/assert.hpp"
 #include "mlod/core/level_error.hpp"
 #include "mlod/core/log.hpp"
 #include "mlod/core/model.hpp"
@@ -47,12 +48,14 @@ public:
 
     const SkeletonLod& skeletonLod() const noexcept { return skeleton_; }
     const ReducedSkeleton& reducedSkeleton(uint32_t clip, uint32_t level) const noexcept {
+        MLOD_ASSERT(clip < clipCount() && level < options_.skeleton_levels);
         return reduced_[static_cast<size_t>(clip) * options_.skeleton_levels + level];
     }
     const ClipMotionLod& motion(uint32_t clip) const noexcept { return motion_[clip]; }
     // The materialized keys of controller motion level `level` (0 .. levelCount(Motion) - 1)
     // of `clip`: the fewest keys that still honour the level's detail (short clips repeat).
     const MotionKeys& motionKeys(uint32_t clip, uint32_t level) const noexcept {
+        MLOD_ASSERT(clip < clipCount() && level < options_.motion_levels);
         return motion_[clip].levels[motion_map_[static_cast<size_t>(clip) * options_.motion_levels + level]];
     }
     const MeshLod& mesh() const noexcept { return mesh_; }
@@ -61,6 +64,7 @@ public:
     // joints that skeleton level of `clip` removed merged onto their kept ancestors (the
     // skeleton layer's CPU path: fewer influences per vertex, same result).
     const SkinningStream& levelStream(uint32_t clip, uint32_t skeleton_level, uint32_t mesh_level) const noexcept {
+        MLOD_ASSERT(clip < clipCount() && skeleton_level < options_.skeleton_levels && mesh_level < options_.mesh_levels);
         const uint32_t merge = stream_merge_[static_cast<size_t>(clip) * options_.skeleton_levels + skeleton_level];
         return streams_[static_cast<size_t>(merge) * options_.mesh_levels + mesh_level];
     }

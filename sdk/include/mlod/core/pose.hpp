@@ -35,7 +35,17 @@ Mat4 mul4(const Mat4& a, const Mat4& b) noexcept;
 // palette[j] = model[j] * inverse_bind[j].
 void skinningPalette(const Skeleton& skeleton, const Mat4* model, Mat4* out_palette) noexcept;
 
-// Linear blend skinning of every vertex; out_normals may be null (normals renormalized).
+// The reference linear-blend skinning of vertex `v`: the weighted sum of its influences'
+// palette matrices (influences sorted, largest first: the first zero weight ends them)
+// applied to its bind position and, when out_normal is not null, to its bind normal: the
+// blended normal as is, or with unit_normal divided by its length (a normal the blend
+// collapses to zero length keeps its bind direction). Every CPU path and SIMD kernel is
+// tested against this one loop (docs/skinning.md: blended by default, unit on request).
+void skinVertex(const SkinnedMesh& mesh, uint32_t v, const Mat4* palette, Vec3* out_position, Vec3* out_normal,
+                bool unit_normal = true) noexcept;
+
+// skinVertex (unit normals) over every vertex; out_normals may be null (or ignored when the
+// mesh has none).
 void skinMesh(const SkinnedMesh& mesh, const Mat4* palette, Vec3* out_positions, Vec3* out_normals) noexcept;
 
 }  // namespace mlod

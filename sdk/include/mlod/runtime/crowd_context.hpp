@@ -19,6 +19,7 @@
 #include <cstdint>
 
 #include "mlod/build/character_type.hpp"
+#include "mlod/core/assert.hpp"
 #include "mlod/core/log.hpp"
 #include "mlod/mesh/mesh_lod_state.hpp"
 #include "mlod/motion/motion_sampler.hpp"
@@ -243,7 +244,10 @@ private:
     template <typename Index>
     Result writeIndicesOf(CharacterId id, Index* out, size_t capacity, size_t* out_written) const noexcept;
 
-    const CharacterType& typeOf(const Slot& s) const noexcept { return *types_[s.type]; }
+    const CharacterType& typeOf(const Slot& s) const noexcept {
+        MLOD_ASSERT(s.type < types_.size());  // checked at spawn, fixed after
+        return *types_[s.type];
+    }
 
     MemoryResource* resource_;
     bool created_ = false;
