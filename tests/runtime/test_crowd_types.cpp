@@ -195,6 +195,7 @@ TEST_CASE("a mixed crowd of three types under one triangle budget, identical on 
 TEST_CASE("mixed crowds: a character names a type of its context, fixed at creation", "[control][types]") {
     const CharacterType* types[2] = {&bundledType(kThreeTypes[0]).crowd, &bundledType(kThreeTypes[2]).crowd};
     CrowdContextOptions o;
+    o.metric = LodMetric::Distance;  // the camera walks set the levels by distance here
     o.max_characters = 4;
     CrowdContext ctx;
     test::CapturedLog log;
@@ -223,6 +224,7 @@ TEST_CASE("mixed crowds in incremental mesh mode re-init a slot's state for its 
     const CharacterType* types[3] = {&bundledType(kThreeTypes[0]).crowd, &bundledType(kThreeTypes[1]).crowd,
                                      &bundledType(kThreeTypes[2]).crowd};
     CrowdContextOptions o;
+    o.metric = LodMetric::Distance;  // the camera walks set the levels by distance here
     o.max_characters = 12;
     o.mesh_mode = CrowdMeshMode::Incremental;
     CrowdContext ctx;
@@ -292,6 +294,7 @@ TEST_CASE("incremental-mode CPU skinning is the core reference loop, bit for bit
     const CharacterType* types[3] = {&bundledType(kThreeTypes[0]).crowd, &bundledType(kThreeTypes[1]).crowd,
                                      &bundledType(kThreeTypes[2]).crowd};
     CrowdContextOptions o;
+    o.metric = LodMetric::Distance;  // the camera walks set the levels by distance here
     o.max_characters = 9;
     o.mesh_mode = CrowdMeshMode::Incremental;
     CrowdContext ctx;
