@@ -21,13 +21,15 @@ struct CrowdFixture {
 
 // A bundled asset (path under samples/assets) built once with default options.
 inline const CrowdFixture& bundledType(const char* path) {
-    static std::vector<std::pair<std::string, CrowdFixture*>> built;  // test-only cache
-    for (const auto& entry : built)
+    // Test-only cache, never destroyed (as cesiumCrowd below): the fixtures stay reachable
+    // until exit, so LeakSanitizer does not see them orphaned by the vector's destructor.
+    static auto* built = new std::vector<std::pair<std::string, CrowdFixture*>>;
+    for (const auto& entry : *built)
         if (entry.first == path) return *entry.second;
     auto* f = new CrowdFixture;
     REQUIRE(loadAsset(assetPath(path).c_str(), ImportOptions{}, Logger{}, f->asset) == Result::Ok);
     REQUIRE(f->crowd.build(f->asset, CharacterTypeOptions{}, path, Logger{}) == Result::Ok);
-    built.emplace_back(path, f);
+    built->emplace_back(path, f);
     return *f;
 }
 
