@@ -7,7 +7,7 @@
 #   motion    multiresolution motion tree and its sampler
 #   fidelity  pose-space error between two skinned characters (ALGORITHMS.md 6)
 #   export    glTF writer (LoD levels chained with MSFT_lod)
-#   build     the offline side: a character type (every layer's run-time data, built once)
+#   offline   the offline side: a character type (every layer's run-time data, built once)
 #   runtime   LoD control and the crowd context (per frame: no allocation)
 
 mlod_add_module(base DIRS src/core DEPS glm::glm)
@@ -21,10 +21,10 @@ mlod_add_module(simd DIRS src/simd DEPS mlod::base)
 include(${CMAKE_CURRENT_SOURCE_DIR}/src/simd/simd.cmake)
 mlod_add_module(fidelity DIRS src/fidelity DEPS mlod::base)
 mlod_add_module(export DIRS src/io/export DEPS mlod::base PRIVATE_DEPS TinyGLTF::TinyGLTF PRECOMPILE <tiny_gltf.h>)
-mlod_add_module(build DIRS src/build DEPS mlod::skeleton mlod::mesh mlod::motion mlod::simd)
-mlod_add_module(runtime DIRS src/runtime DEPS mlod::build)
+mlod_add_module(offline DIRS src/offline DEPS mlod::skeleton mlod::mesh mlod::motion mlod::simd)
+mlod_add_module(runtime DIRS src/runtime DEPS mlod::offline)
 
-set(MLOD_MODULES base gltf bvh io skeleton mesh motion simd fidelity export build runtime)
+set(MLOD_MODULES base gltf bvh io skeleton mesh motion simd fidelity export offline runtime)
 add_library(mlod_core INTERFACE)
 add_library(mlod::core ALIAS mlod_core)
 foreach(m IN LISTS MLOD_MODULES)

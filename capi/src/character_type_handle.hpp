@@ -4,7 +4,7 @@
 #pragma once
 #include "asset_handle.hpp"
 #include "boundary.hpp"
-#include "mlod/build/character_type.hpp"
+#include "mlod/offline/character_type.hpp"
 
 namespace mlod::capi {
 constexpr uint32_t kTypeMagic = 0x4D4C5459u;  // "MLTY"

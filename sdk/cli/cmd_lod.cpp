@@ -14,7 +14,7 @@
 
 #include "cli.hpp"
 #include "json_writer.hpp"
-#include "mlod/build/character_type.hpp"
+#include "mlod/offline/character_type.hpp"
 #include "mlod/io/import.hpp"
 #include "mlod/motion/motion_level_error.hpp"
 #include "mlod/runtime/screen_error.hpp"

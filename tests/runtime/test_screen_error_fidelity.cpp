@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "mlod/build/character_type.hpp"
+#include "mlod/offline/character_type.hpp"
 #include "mlod/fidelity/surface_distance.hpp"
 #include "mlod/io/import.hpp"
 #include "mlod/runtime/crowd_context.hpp"

@@ -18,7 +18,7 @@
 #include <cstddef>
 #include <cstdint>
 
-#include "mlod/build/character_type.hpp"
+#include "mlod/offline/character_type.hpp"
 #include "mlod/core/assert.hpp"
 #include "mlod/core/log.hpp"
 #include "mlod/mesh/mesh_lod_state.hpp"

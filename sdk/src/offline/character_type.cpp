@@ -1,5 +1,5 @@
 // Build of the crowd run-time's per-asset data: everything a frame reads, made once.
-#include "mlod/build/character_type.hpp"
+#include "mlod/offline/character_type.hpp"
 
 #include <algorithm>
 
