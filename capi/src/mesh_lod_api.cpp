@@ -4,7 +4,6 @@
 // sized at creation so level changes and index writes never allocate (mesh_lod_handle.hpp).
 // Selective / view-dependent calls: mesh_selective_api.cpp; shared levels: mesh_shared_levels_api.cpp.
 #include <cstddef>
-#include <cstring>
 
 #include "influence_copy.hpp"
 #include "asset_handle.hpp"
@@ -272,7 +271,7 @@ MLOD_API mlod_result MLOD_CALL mlod_mesh_state_get_active_vertices(const mlod_me
             return fail(l.log, Result::InvalidArgument,
                         "%s: %s: vertex_capacity is %u but the level uses %u vertices", fn, context(l),
                         vertex_capacity, count);
-        if (out_vertices && count > 0) std::memcpy(out_vertices, s.state.activeVertices(), sizeof(uint32_t) * count);
+        if (out_vertices && count > 0) s.state.writeActiveVertices(out_vertices);  // ascending ids
         if (out_vertex_count) *out_vertex_count = count;
         return Result::Ok;
     });

@@ -25,6 +25,18 @@ constexpr StepMode kStepModes[] = {{CollapseStep::Edge, CollapseCost::PoseQuadri
                                    {CollapseStep::Triangle, CollapseCost::PoseQuadric, "triangle/quadric"}};
 inline uint32_t trianglesPerStep(CollapseStep step) { return step == CollapseStep::Edge ? 2 : 4; }
 
+// The state's active triangle / vertex ids, ascending (the order writeIndices uses).
+inline std::vector<uint32_t> activeTriangles(const MeshLodState& s) {
+    std::vector<uint32_t> out(s.triangleCount());
+    out.resize(s.writeActiveTriangles(out.data()));
+    return out;
+}
+inline std::vector<uint32_t> activeVertices(const MeshLodState& s) {
+    std::vector<uint32_t> out(s.vertexCount());
+    out.resize(s.writeActiveVertices(out.data()));
+    return out;
+}
+
 // Two joints (root at y = 0, child at y = 0); weights blend from joint 0 (y = -1) to joint 1
 // (y = +1) over |y| < blend, rigid outside. A clip "bend" rotates the child about Z.
 inline void setupTwoJointRig(Asset& a) {
@@ -125,11 +137,13 @@ inline std::string checkMeshInvariants(const MeshLod& lod, const MeshLodState& s
     std::vector<uint32_t> idx(static_cast<size_t>(n) * 3);
     size_t written = 0;
     if (!ok(state.writeIndices(idx.data(), idx.size(), &written)) || written != idx.size()) return "writeIndices failed";
+    const std::vector<uint32_t> active = activeTriangles(state), vertices = activeVertices(state);
+    if (active.size() != n || vertices.size() != state.vertexCount()) return "active counts disagree with the bits";
     std::map<std::pair<uint32_t, uint32_t>, uint32_t> edges;
     for (uint32_t t = 0; t < n; ++t) {
         const uint32_t* k = &idx[t * 3];
         // Created triangles must have area; the source's own degenerate ones are the input's business.
-        const bool created = state.activeTriangles()[t] >= lod.source_triangle_count;
+        const bool created = active[t] >= lod.source_triangle_count;
         const Vec3 a = lod.vertices.positions[k[0]], b = lod.vertices.positions[k[1]], c = lod.vertices.positions[k[2]];
         if (created && glm::length(glm::cross(b - a, c - a)) == 0.0f) return "zero-area triangle " + std::to_string(t);
         const uint32_t w[3] = {lod.welded_of_vertex[k[0]], lod.welded_of_vertex[k[1]], lod.welded_of_vertex[k[2]]};
@@ -145,8 +159,14 @@ inline std::string checkMeshInvariants(const MeshLod& lod, const MeshLodState& s
     const uint32_t boundary = countBoundaryEdges(idx.data(), n, lod.welded_of_vertex.data());
     if (boundary > boundary_edges)
         return "boundary edges grew: " + std::to_string(boundary) + " > " + std::to_string(boundary_edges);
-    for (uint32_t i = 0; i < state.vertexCount(); ++i) {
-        const uint32_t v = state.activeVertices()[i];
+    // The used vertices are exactly those the index buffer references.
+    std::vector<uint8_t> referenced(lod.vertexCount(), 0);
+    for (uint32_t v : idx) referenced[v] = 1;
+    for (uint32_t v : vertices) referenced[v] |= 2;
+    for (uint32_t v = 0; v < lod.vertexCount(); ++v)
+        if (referenced[v] == 1 || referenced[v] == 2)
+            return "vertex " + std::to_string(v) + (referenced[v] == 1 ? " is used but not active" : " is active but unused");
+    for (uint32_t v : vertices) {
         double sum = 0.0;
         uint32_t used = 0;
         for (uint32_t s = 0; s < kMaxInfluences; ++s) {

@@ -173,7 +173,7 @@ TEST_CASE("Mesh LoD: ineligible vertices never move", "[mesh]") {
         s.init(lod);
         REQUIRE(ok(s.setLevel(lod.recordCount())));
         std::vector<uint8_t> used(lod.vertexCount(), 0);
-        for (uint32_t i = 0; i < s.vertexCount(); ++i) used[s.activeVertices()[i]] = 1;
+        for (uint32_t v : test::activeVertices(s)) used[v] = 1;
         uint32_t locked = 0;
         for (uint32_t v = 0; v < a.mesh.vertexCount(); ++v)
             if (!eligible[v]) {

@@ -20,10 +20,11 @@ namespace {
 // error (which includes the bind pose) is at least this.
 float nearestKeptDistance(const MeshLod& lod, const MeshLodState& s) {
     float worst = 0.0f;
+    const std::vector<uint32_t> active = test::activeVertices(s);
     for (uint32_t v = 0; v < lod.source_vertex_count; ++v) {
         float best = INFINITY;
-        for (uint32_t i = 0; i < s.vertexCount(); ++i)
-            best = std::min(best, glm::length(lod.vertices.positions[s.activeVertices()[i]] - lod.vertices.positions[v]));
+        for (uint32_t a : active)
+            best = std::min(best, glm::length(lod.vertices.positions[a] - lod.vertices.positions[v]));
         worst = std::max(worst, best);
     }
     return worst;

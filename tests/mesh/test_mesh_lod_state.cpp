@@ -16,8 +16,8 @@ namespace {
 // Triangle area facing +Z (toward an eye far out on +Z) vs facing -Z, in the current mesh.
 void facingCounts(const MeshLod& lod, const MeshLodState& s, uint32_t& front, uint32_t& back) {
     front = back = 0;
-    for (uint32_t i = 0; i < s.triangleCount(); ++i) {
-        const uint32_t* k = &lod.triangles[s.activeTriangles()[i] * 3];
+    for (uint32_t t : test::activeTriangles(s)) {
+        const uint32_t* k = &lod.triangles[t * 3];
         const Vec3 a = lod.vertices.positions[k[0]], b = lod.vertices.positions[k[1]], c = lod.vertices.positions[k[2]];
         const float nz = glm::cross(b - a, c - a).z;
         if (nz > 0.0f) ++front;
@@ -87,8 +87,8 @@ TEST_CASE("View-dependent LoD collapses back-facing and off-screen patches first
     fs.init(lod);
     auto frontHalves = [&](const MeshLodState& st, uint32_t& left, uint32_t& right) {
         left = right = 0;
-        for (uint32_t i = 0; i < st.triangleCount(); ++i) {
-            const uint32_t* k = &lod.triangles[st.activeTriangles()[i] * 3];
+        for (uint32_t t : test::activeTriangles(st)) {
+            const uint32_t* k = &lod.triangles[t * 3];
             const Vec3 p0 = lod.vertices.positions[k[0]], p1 = lod.vertices.positions[k[1]], p2 = lod.vertices.positions[k[2]];
             if (glm::cross(p1 - p0, p2 - p0).z <= 0.0f) continue;
             (p0.x + p1.x + p2.x > 0.0f ? right : left)++;
@@ -159,7 +159,7 @@ TEST_CASE("Mesh LoD state: 16-bit index output and the active vertex list", "[me
     // The active vertex list is exactly the set of vertices the index buffer uses.
     std::vector<uint8_t> used(lod.vertexCount(), 0), listed(lod.vertexCount(), 0);
     for (uint32_t v : i32) used[v] = 1;
-    for (uint32_t i = 0; i < s.vertexCount(); ++i) listed[s.activeVertices()[i]]++;
+    for (uint32_t v : test::activeVertices(s)) listed[v]++;
     CHECK(used == listed);
 }
 
@@ -196,8 +196,7 @@ TEST_CASE("Mesh LoD state: per-material index ranges at any cut, both step kinds
             // Each run holds exactly the active triangles of its material (as a multiset).
             for (uint32_t m = 0; m < 2; ++m) {
                 std::multiset<std::vector<uint32_t>> want, got;
-                for (uint32_t i = 0; i < s.triangleCount(); ++i) {
-                    const uint32_t t = s.activeTriangles()[i];
+                for (uint32_t t : test::activeTriangles(s)) {
                     if (lod.triangle_material[t] == m)
                         want.insert({lod.triangles[t * 3], lod.triangles[t * 3 + 1], lod.triangles[t * 3 + 2]});
                 }

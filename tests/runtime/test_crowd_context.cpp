@@ -4,6 +4,7 @@
 #include <memory_resource>
 
 #include "crowd_test_util.hpp"
+#include "mlod/core/bits.hpp"
 #include "mlod/core/pose.hpp"
 
 using namespace mlod;
@@ -205,7 +206,7 @@ TEST_CASE("crowd budget keeps the crowd's triangles within the limit, nearest fi
     CHECK(ctx.stats().joints <= f.budget_limit);
 }
 
-TEST_CASE("crowd per-character state stays within 512 bytes in shared-level mode", "[control]") {
+TEST_CASE("crowd per-character state: within 512 bytes with shared levels, 40 KB in incremental mode", "[control]") {
     const auto& fx = cesiumCrowd();
     CrowdContext shared, incremental;
     REQUIRE(shared.create(fx.crowd, smallOptions(2), Logger{}) == Result::Ok);
@@ -213,8 +214,15 @@ TEST_CASE("crowd per-character state stays within 512 bytes in shared-level mode
     o.mesh_mode = CrowdMeshMode::Incremental;
     REQUIRE(incremental.create(fx.crowd, o, Logger{}) == Result::Ok);
     CHECK(shared.stateBytesPerCharacter() <= 512);
-    CHECK(incremental.stateBytesPerCharacter() > 10 * shared.stateBytesPerCharacter());
     CHECK(shared.paletteBytesPerCharacter() == fx.asset.skeleton.jointCount() * sizeof(Mat4));
+    // Incremental (issue 13): one bit per record, per triangle of any level and per vertex
+    // of the build's buffer (docs/mesh_lod.md, "Per-character state"), besides the slot.
+    // Measured 3,816 bytes for CesiumMan (was 238,832 with per-triangle and per-vertex lists).
+    const MeshLod& lod = fx.crowd.mesh();
+    const size_t bits = bitWords(lod.recordCount()) + bitWords(lod.totalTriangleCount()) + bitWords(lod.vertexCount());
+    CHECK(incremental.stateBytesPerCharacter() ==
+          shared.stateBytesPerCharacter() + sizeof(MeshLodState) + bits * sizeof(uint64_t));
+    CHECK(incremental.stateBytesPerCharacter() <= 40 * 1024);
 }
 
 TEST_CASE("crowd context allocates nothing after create, through its memory resource", "[control]") {

@@ -165,6 +165,8 @@ TEST_CASE("crowd incremental mesh mode follows distance and undoes to the source
     std::vector<unsigned char> scratch(ctx.scratchBytes());
     const uint32_t source = fx.crowd.mesh().source_triangle_count;
     uint32_t previous = source + 1;
+    std::vector<uint32_t> ia(3 * fx.crowd.mesh().totalTriangleCount()), ib(ia.size());
+    size_t na = 0, nb = 0;
     for (float z = 30.0f; z >= -60.0f; z -= 10.0f) {  // moving away: triangles only go down
         test::runFrame(ctx, frameAt(Vec3(0.0f, 1.0f, z)), scratch);
         CharacterLod la, lb;
@@ -173,17 +175,19 @@ TEST_CASE("crowd incremental mesh mode follows distance and undoes to the source
         CHECK(la.triangles <= previous);
         CHECK(la.triangles == lb.triangles);  // same count, chosen by view
         previous = la.triangles;
+        if (z == 0.0f) {  // 40 m: about half the records; the view picks which
+            REQUIRE(ctx.writeIndices(a, ia.data(), ia.size(), &na) == Result::Ok);
+            REQUIRE(ctx.writeIndices(b, ib.data(), ib.size(), &nb) == Result::Ok);
+            CHECK(na == nb);
+            CHECK(na < 3 * static_cast<size_t>(source));
+            // Triangles come in ascending id order, so a different buffer is a different set.
+            CHECK(!std::equal(ia.begin(), ia.begin() + static_cast<std::ptrdiff_t>(na), ib.begin()));
+        }
     }
     CHECK(previous < source / 2);
-    std::vector<uint32_t> ia(3 * fx.crowd.mesh().totalTriangleCount()), ib(ia.size());
-    size_t na = 0, nb = 0;
-    REQUIRE(ctx.writeIndices(a, ia.data(), ia.size(), &na) == Result::Ok);
-    REQUIRE(ctx.writeIndices(b, ib.data(), ib.size(), &nb) == Result::Ok);
-    CHECK(na == nb);
-    CHECK(!std::equal(ia.begin(), ia.begin() + static_cast<std::ptrdiff_t>(na), ib.begin()));  // the view picked
     test::runFrame(ctx, frameAt(Vec3(0.0f, 1.0f, 39.0f)), scratch);  // right next to them
-    // Progressive undo restores the source index buffer exactly; a view-dependent cut
-    // restores the same triangles (undone in dependency order, not in reverse of applying).
+    // Progressive undo restores the source index buffer exactly; so does undoing a
+    // view-dependent cut (in dependency order, not in reverse of applying).
     REQUIRE(ctx.writeIndices(c, ia.data(), ia.size(), &na) == Result::Ok);
     REQUIRE(na == fx.asset.mesh.indices.size());
     CHECK(std::equal(ia.begin(), ia.begin() + static_cast<std::ptrdiff_t>(na), fx.asset.mesh.indices.begin()));
@@ -195,4 +199,69 @@ TEST_CASE("crowd incremental mesh mode follows distance and undoes to the source
     };
     REQUIRE(ctx.writeIndices(a, ia.data(), ia.size(), &na) == Result::Ok);
     CHECK(sortedTriangles(ia.data(), na) == sortedTriangles(fx.asset.mesh.indices.data(), fx.asset.mesh.indices.size()));
+    // The outputs depend only on the applied records, so that cut's buffer is the source's too, in order.
+    REQUIRE(na == fx.asset.mesh.indices.size());
+    CHECK(std::equal(ia.begin(), ia.begin() + static_cast<std::ptrdiff_t>(na), fx.asset.mesh.indices.begin()));
+}
+
+TEST_CASE("crowd incremental mode at the shared levels' records equals the shared-level mode, bit for bit",
+          "[control][skinning]") {
+    // Screen error: an incremental character applies exactly its shared level's records, so
+    // both modes show the same mesh; a loose tolerance so that most characters reduce it.
+    const auto& fx = cesiumCrowd();
+    CrowdContextOptions o;
+    o.max_characters = 40;
+    o.screen_error.pixel_tolerance = 16.0f;
+    CrowdContext shared, incremental;
+    REQUIRE(shared.create(fx.crowd, o, Logger{}) == Result::Ok);
+    o.mesh_mode = CrowdMeshMode::Incremental;
+    REQUIRE(incremental.create(fx.crowd, o, Logger{}) == Result::Ok);
+    std::vector<CharacterId> ids;
+    for (CrowdContext* ctx : {&shared, &incremental}) {
+        ids.clear();
+        for (uint32_t i = 0; i < 40; ++i) {
+            CharacterDesc d;
+            d.position = Vec3(2.0f * static_cast<float>(i % 5), 0.0f, 2.0f + 3.0f * static_cast<float>(i));
+            d.time = 0.07f * static_cast<float>(i);
+            CharacterId id = kNoCharacter;
+            REQUIRE(ctx->spawn(d, &id) == Result::Ok);
+            ids.push_back(id);
+        }
+    }
+    std::vector<unsigned char> scratch(shared.scratchBytes());
+    for (int frame = 0; frame < 8; ++frame)  // the camera walks into the crowd and back: levels change both ways
+        for (CrowdContext* ctx : {&shared, &incremental})
+            test::runFrame(*ctx, frameAt(Vec3(0.0f, 1.7f, frame < 4 ? 10.0f * frame : 70.0f - 10.0f * frame)), scratch);
+    const uint32_t nv = shared.vertexBufferSize();
+    std::vector<float> pa(6 * static_cast<size_t>(nv)), pb(pa.size());
+    std::vector<uint32_t> ia(3 * fx.crowd.mesh().totalTriangleCount()), ib(ia.size());
+    uint32_t reduced = 0;
+    for (CharacterId id : ids) {
+        CharacterLod la, lb;
+        REQUIRE(shared.characterLod(id, &la) == Result::Ok);
+        REQUIRE(incremental.characterLod(id, &lb) == Result::Ok);
+        REQUIRE(std::memcmp(la.level, lb.level, sizeof(la.level)) == 0);
+        CHECK(la.mesh_records == lb.mesh_records);
+        CHECK(la.triangles == lb.triangles);
+        CHECK(la.vertices == lb.vertices);
+        reduced += la.level[static_cast<uint32_t>(LodLayer::Mesh)] > 0;
+        size_t na = 0, nb = 0;
+        REQUIRE(shared.writeIndices(id, ia.data(), ia.size(), &na) == Result::Ok);
+        REQUIRE(incremental.writeIndices(id, ib.data(), ib.size(), &nb) == Result::Ok);
+        REQUIRE(na == nb);
+        if (fx.crowd.mesh().materials.size() <= 1)  // one range: the same ascending triangle order
+            CHECK(std::equal(ia.begin(), ia.begin() + static_cast<std::ptrdiff_t>(na), ib.begin()));
+        std::fill(pa.begin(), pa.end(), 0.0f);
+        std::fill(pb.begin(), pb.end(), 0.0f);
+        SkinningOutput out;
+        out.position_stride = out.normal_stride = 6 * sizeof(float);
+        out.positions = pa.data();
+        out.normals = pa.data() + 3;
+        REQUIRE(shared.skin(id, scratch.data(), scratch.size(), out, nv) == Result::Ok);
+        out.positions = pb.data();
+        out.normals = pb.data() + 3;
+        REQUIRE(incremental.skin(id, scratch.data(), scratch.size(), out, nv) == Result::Ok);
+        CHECK(std::memcmp(pa.data(), pb.data(), pa.size() * sizeof(float)) == 0);
+    }
+    CHECK(reduced > 10);
 }

@@ -3,6 +3,7 @@
 // under one budget across them, identically for any thread split; a clip-less asset stands
 // in its bind pose.
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <thread>
 
@@ -288,9 +289,10 @@ TEST_CASE("a clip-less asset: one bind-pose clip, one skeleton and motion level,
     CHECK(coarser);
 }
 
-TEST_CASE("incremental-mode CPU skinning is the core reference loop, bit for bit, for every type",
+TEST_CASE("incremental-mode CPU skinning goes through the SIMD kernels: the reference within 1e-5, only active vertices",
           "[control][types][skinning]") {
     // Blended normals (the default) here; unit normals: the zero-length case in tests/core/test_pose.cpp.
+    // Exactness against skinWith on the same stream: tests/simd/test_skinning_selection.cpp.
     const CharacterType* types[3] = {&bundledType(kThreeTypes[0]).crowd, &bundledType(kThreeTypes[1]).crowd,
                                      &bundledType(kThreeTypes[2]).crowd};
     CrowdContextOptions o;
@@ -301,27 +303,49 @@ TEST_CASE("incremental-mode CPU skinning is the core reference loop, bit for bit
     REQUIRE(ctx.create(types, 3, o, Logger{}) == Result::Ok);
     const std::vector<CharacterId> ids = spawnMixed(ctx, 9);
     runFrames(ctx, ids, 3, 1, frameAt(Vec3(0.0f)));
+    const float kUntouched = 12345.0f;
     std::vector<float> positions(3 * static_cast<size_t>(ctx.vertexBufferSize())), normals(positions.size());
     std::vector<uint32_t> indices(3 * 100000);
+    bool reduced = false;
     for (CharacterId id : ids) {
         uint32_t t = 0;
         REQUIRE(ctx.characterType(id, &t) == Result::Ok);
         const SkinnedMesh& mesh = types[t]->mesh().vertices;
+        const float tolerance = 1e-5f * test::bindDiagonal(bundledType(kThreeTypes[t]).asset.mesh);
         const Mat4* palette = nullptr;
         REQUIRE(ctx.palette(id, &palette) == Result::Ok);
+        std::fill(positions.begin(), positions.end(), kUntouched);
+        std::fill(normals.begin(), normals.end(), kUntouched);
         SkinningOutput out;
         out.positions = positions.data();
         out.normals = mesh.hasNormals() ? normals.data() : nullptr;
-        REQUIRE(ctx.skin(id, nullptr, 0, out, ctx.vertexBufferSize()) == Result::Ok);
+        REQUIRE(ctx.skin(id, nullptr, 0, out, ctx.vertexBufferSize()) == Result::Ok);  // no scratch needed
         size_t written = 0;
         REQUIRE(ctx.writeIndices(id, indices.data(), indices.size(), &written) == Result::Ok);
         REQUIRE(written > 0);
-        for (size_t i = 0; i < written; ++i) {
-            const uint32_t v = indices[i];
+        std::vector<uint8_t> used(mesh.vertexCount(), 0);
+        for (size_t i = 0; i < written; ++i) used[indices[i]] = 1;
+        CharacterLod lod;
+        REQUIRE(ctx.characterLod(id, &lod) == Result::Ok);
+        reduced |= lod.mesh_records > 0;
+        CHECK(static_cast<uint32_t>(std::count(used.begin(), used.end(), 1)) == lod.vertices);
+        float worst = 0.0f, worst_normal = 0.0f;
+        for (uint32_t v = 0; v < mesh.vertexCount(); ++v) {
+            const float* pv = &positions[3 * static_cast<size_t>(v)];
+            if (!used[v]) {  // not in the current mesh: left as it was
+                REQUIRE(pv[0] == kUntouched);
+                continue;
+            }
             Vec3 p, n;
             skinVertex(mesh, v, palette, &p, mesh.hasNormals() ? &n : nullptr, /*unit_normal=*/false);  // the default
-            REQUIRE(std::memcmp(&positions[3 * static_cast<size_t>(v)], &p, sizeof(Vec3)) == 0);
-            if (mesh.hasNormals()) REQUIRE(std::memcmp(&normals[3 * static_cast<size_t>(v)], &n, sizeof(Vec3)) == 0);
+            for (int k = 0; k < 3; ++k) {
+                worst = std::max(worst, std::fabs(pv[k] - p[k]));
+                if (mesh.hasNormals())
+                    worst_normal = std::max(worst_normal, std::fabs(normals[3 * static_cast<size_t>(v) + k] - n[k]));
+            }
         }
+        CHECK(worst <= tolerance);
+        CHECK(worst_normal <= 1e-5f);
     }
+    CHECK(reduced);  // some character skinned a reduced mesh
 }

@@ -1618,8 +1618,9 @@ MLOD_API mlod_result MLOD_CALL mlod_character_write_indices(const mlod_context* 
  * level's index buffer applies: its type's vertex buffer); other entries are left untouched. Strides are in bytes
  * (>= 12; e.g. an interleaved vertex). Shared-level mode uses the SIMD kernel chosen at
  * creation over the level's stream (K influences, removed joints merged); incremental mode
- * skins the active vertex list with a scalar loop over every influence slot (scratch unused,
- * may be NULL). Before a character's first update its palette is the identity (bind pose).
+ * runs the same kernel over the character's active vertices, from its type's stream of every
+ * vertex (scratch unused, may be NULL). Before a character's first update its palette is the
+ * identity (bind pose).
  * Returns:       MLOD_OK; MLOD_ERROR_INVALID_HANDLE; MLOD_ERROR_INVALID_ARGUMENT for a NULL
  *                or short scratch, NULL positions, a stride below 12 or not a multiple of 4,
  *                vertex_capacity below its type's vertex_buffer_size, normals the mesh does not have.

@@ -1131,6 +1131,7 @@ Result buildMeshLod(const Asset& asset, const MeshLodOptions& options, const cha
         widest = std::max(widest, n);
     }
     v.max_influences = widest;
+    indexMeshLodTopology(out);
 
     if (out.stats.eligible_vertices == 0)
         logf(log, LogLevel::Warning, "%s: no vertex is eligible for collapse (rule %u, tau %g): the mesh LoD has one level",

@@ -124,6 +124,8 @@ MeshLodMemory meshLodMemory(const MeshLod& lod) noexcept {
     m.record_bytes = sizeof(CollapseRecord) * lod.records.size() + sizeof(RecordBounds) * lod.bounds.size() +
                      sizeof(uint32_t) * (lod.removed_triangles.size() + lod.dependencies.size()) +
                      added * (3 * sizeof(uint32_t) + sizeof(uint32_t));
+    m.topology_bytes = sizeof(uint32_t) * (lod.vertex_triangle_first.size() + lod.vertex_triangles.size() +
+                                           lod.record_vertex_first.size() + lod.record_vertices.size());
     return m;
 }
 

@@ -24,17 +24,17 @@ Result MeshLodState::setViewDependent(uint32_t count, const MeshLodView& view) n
     const uint32_t nr = lod_->recordCount();
     // 1. Refine the patches facing the eye (newest first, so children go before parents).
     for (uint32_t r = nr; r-- > 0;)
-        if (applied_[r] && recordVisibility(r, view) == 2 && canUndo(r)) undoRecord(r);
+        if (testBit(applied_, r) && recordVisibility(r, view) == 2 && canUndo(r)) undoRecord(r);
     // 2. Coarsen down to `count`: hidden patches, then turned-away ones, then the rest, each in build order.
     for (uint32_t pass = 0; pass < 3 && triangle_count_ > count; ++pass)
         for (uint32_t r = 0; r < nr && triangle_count_ > count; ++r)
-            if (!applied_[r] && recordVisibility(r, view) <= pass && canApply(r)) applyRecord(r);
+            if (!testBit(applied_, r) && recordVisibility(r, view) <= pass && canApply(r)) applyRecord(r);
     // 3. Too coarse (patches collapsed for an earlier view): give triangles back, most visible first.
     for (uint32_t pass = 0; pass < 3; ++pass)
         for (uint32_t r = nr; r-- > 0;) {
             const CollapseRecord& rec = lod_->records[r];
             if (triangle_count_ + rec.removed_count - rec.added_count > count) continue;
-            if (applied_[r] && recordVisibility(r, view) >= 2 - pass && canUndo(r)) undoRecord(r);
+            if (testBit(applied_, r) && recordVisibility(r, view) >= 2 - pass && canUndo(r)) undoRecord(r);
         }
     return Result::Ok;
 }

@@ -39,6 +39,7 @@ void levelVertices(const SharedMeshLevels& shared, uint32_t level, uint32_t vert
 
 CharacterType::CharacterType(MemoryResource* r)
     : bind_clip_(r), skeleton_(r), reduced_(r), motion_(r), motion_map_(r), mesh_(r), shared_(r), streams_(r), stream_merge_(r),
+      vertex_streams_(r),
       errors_{Array<LevelError>(r), Array<LevelError>(r), Array<LevelError>(r)},
       max_errors_{Array<float>(r), Array<float>(r), Array<float>(r)}, vertex_speed_(r) {}
 
@@ -140,6 +141,19 @@ Result CharacterType::build(const Asset& asset, const CharacterTypeOptions& opti
             res = streams_.back().build(mesh_.vertices, joints, stream_options, context, log);
             if (!ok(res)) return res;
         }
+    vertex_streams_.clear();
+    vertex_streams_.reserve(merge_count);
+    for (uint32_t m = 0; m < merge_count; ++m) {
+        SkinningStreamOptions stream_options;
+        stream_options.influence_limit = options.influence_limit;
+        if (m > 0) {
+            stream_options.joint_remap = &merges[static_cast<size_t>(m) * joints];
+            stream_options.joint_remap_size = joints;
+        }
+        vertex_streams_.emplace_back(r);
+        res = vertex_streams_.back().build(mesh_.vertices, joints, stream_options, context, log);
+        if (!ok(res)) return res;
+    }
     level_count_[static_cast<uint32_t>(LodLayer::Skeleton)] = skeleton_levels;
     level_count_[static_cast<uint32_t>(LodLayer::Mesh)] = options.mesh_levels;
     level_count_[static_cast<uint32_t>(LodLayer::Motion)] = motion_levels;

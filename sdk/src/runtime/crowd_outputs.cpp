@@ -5,32 +5,13 @@
 
 #include "mlod/core/pose.hpp"
 #include "mlod/runtime/crowd_context.hpp"
+#include "mlod/simd/skinning_selection.hpp"
 
 namespace mlod {
 
 namespace {
 
 constexpr uint32_t kMesh = static_cast<uint32_t>(LodLayer::Mesh);
-
-// The reference skinning (core skinVertex) of the listed vertices of `mesh`, written at
-// their ids: the Incremental mode's active vertex list changes every frame, so it is
-// skinned per vertex instead of through a prebuilt stream.
-void skinVertexList(const SkinnedMesh& mesh, const uint32_t* vertices, uint32_t count, const Mat4* palette,
-                    const SkinningOutput& out) noexcept {
-    unsigned char* positions = reinterpret_cast<unsigned char*>(out.positions);
-    unsigned char* normals = reinterpret_cast<unsigned char*>(out.normals);
-    for (uint32_t i = 0; i < count; ++i) {
-        const uint32_t v = vertices[i];
-        Vec3 p, n;
-        skinVertex(mesh, v, palette, &p, normals ? &n : nullptr, out.unit_normals);
-        float* po = reinterpret_cast<float*>(positions + static_cast<size_t>(v) * out.position_stride);
-        po[0] = p.x, po[1] = p.y, po[2] = p.z;
-        if (normals) {
-            float* no = reinterpret_cast<float*>(normals + static_cast<size_t>(v) * out.normal_stride);
-            no[0] = n.x, no[1] = n.y, no[2] = n.z;
-        }
-    }
-}
 
 template <typename Index>
 Result writeLevelIndices(const uint32_t* indices, size_t count, Index* out, size_t capacity, size_t* out_written,
@@ -120,24 +101,23 @@ Result CrowdContext::skin(CharacterId id, void* scratch, size_t scratch_bytes, c
     if (output.order != SkinOutputOrder::Original)
         return fail(log_, Result::InvalidArgument, "crowd skin: only vertex-id output order is supported");
     const Mat4* pal = &palettes_[static_cast<size_t>(slot) * joint_count_];
+    const uint32_t skeleton_level = s.posed_level[static_cast<uint32_t>(LodLayer::Skeleton)];
     if (!mesh_states_.empty()) {
-        const MeshLod& lod = type.mesh();
-        if (!output.positions || output.position_stride < 3 * sizeof(float) ||
-            (output.normals && (!lod.vertices.hasNormals() || output.normal_stride < 3 * sizeof(float))))
-            return fail(log_, Result::InvalidArgument,
-                        "crowd skin: null positions, a stride below 12 bytes, or normals the mesh does not have");
-        const MeshLodState& state = mesh_states_[slot];
-        SkinningOutput out = output;
-        out.unit_normals = options_.unit_normals;
-        skinVertexList(lod.vertices, state.activeVertices(), state.vertexCount(), pal, out);
-        return Result::Ok;
+        // Incremental: the active vertices of the state, through the same kernels, from the
+        // type's stream of every vertex (no scratch needed).
+        SkinningJob job;
+        job.stream = &type.vertexStream(s.posed_clip, skeleton_level);
+        job.palette = pal;
+        job.palette_size = type.jointCount();
+        job.output = output;
+        job.output.unit_normals = options_.unit_normals;
+        return skinSelectedWith(kernels_, job, mesh_states_[slot].activeVertexBits(), log_);
     }
     if (!scratch || scratch_bytes < scratch_bytes_)
         return fail(log_, Result::InvalidArgument, "crowd skin: scratch of %zu bytes, %zu needed",
                     scratch ? scratch_bytes : size_t{0}, scratch_bytes_);
     SkinningJob job;
-    job.stream = &type.levelStream(s.posed_clip, s.posed_level[static_cast<uint32_t>(LodLayer::Skeleton)],
-                                   s.posed_level[kMesh]);
+    job.stream = &type.levelStream(s.posed_clip, skeleton_level, s.posed_level[kMesh]);
     job.palette = pal;
     job.palette_size = type.jointCount();
     job.output = output;

@@ -108,7 +108,8 @@ struct MeshLod {
     explicit MeshLod(MemoryResource* r = std::pmr::get_default_resource())
         : vertices(r), welded_of_vertex(r), triangles(r), triangle_material(r), materials(r), records(r),
           removed_triangles(r), dependencies(r), bounds(r), triangles_at_level(r), node_successor(r),
-          node_merge_record(r), pose_palettes(r) {}
+          node_merge_record(r), pose_palettes(r), vertex_triangle_first(r), vertex_triangles(r),
+          record_vertex_first(r), record_vertices(r) {}
     MeshLod(const MeshLod&) = delete;
     MeshLod& operator=(const MeshLod&) = delete;
     MeshLod(MeshLod&&) = default;
@@ -134,6 +135,19 @@ struct MeshLod {
     Array<Mat4> pose_palettes;
     uint32_t pose_count = 0;
     uint32_t pose_joint_count = 0;
+    // Derived from the fields above by indexMeshLodTopology (buildMeshLod calls it; a loader
+    // that fills the fields itself calls it after), read by MeshLodState so that a
+    // character's state holds only bits (docs/mesh_lod.md, "Per-character state"):
+    //   vertex v: the triangles (of every level, ascending ids) that use it, at
+    //     vertex_triangles[vertex_triangle_first[v] .. vertex_triangle_first[v + 1]);
+    //   record r: the vertices of its removed triangles that no added triangle uses (they
+    //     may fall out of use when r is applied), at record_vertices[record_vertex_first[2r]
+    //     .. [2r + 1]), then those of its added triangles that no removed one uses (they may
+    //     fall out of use when r is undone), up to record_vertex_first[2r + 2].
+    Array<uint32_t> vertex_triangle_first;  // vertexCount() + 1 entries
+    Array<uint32_t> vertex_triangles;
+    Array<uint32_t> record_vertex_first;    // 2 * recordCount() + 1 entries
+    Array<uint32_t> record_vertices;
     uint32_t source_vertex_count = 0;
     uint32_t source_triangle_count = 0;
     MeshLodOptions options;            // as built
@@ -169,10 +183,15 @@ void extractLevelIndices(const MeshLod& lod, uint32_t level, Array<uint32_t>& ou
 // ascending id order), for writers and metrics that take an ordinary mesh.
 void extractLevelMesh(const MeshLod& lod, uint32_t level, SkinnedMesh& out);
 
+// Fills the derived topology arrays of `lod` (see MeshLod) from its triangles and records.
+// Allocates; O(triangles + records).
+void indexMeshLodTopology(MeshLod& lod);
+
 struct MeshLodMemory {
     size_t source_bytes = 0;      // source vertices (all attributes, 8 slots) + source index bytes
     size_t record_bytes = 0;      // records, removed ids, dependencies, bounds, added triangles + materials
     size_t new_vertex_bytes = 0;  // the vertices the records create
+    size_t topology_bytes = 0;    // the derived arrays MeshLodState reads (indexMeshLodTopology)
 };
 MeshLodMemory meshLodMemory(const MeshLod& lod) noexcept;
 

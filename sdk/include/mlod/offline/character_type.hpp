@@ -69,6 +69,13 @@ public:
         return streams_[static_cast<size_t>(merge) * options_.mesh_levels + mesh_level];
     }
     uint32_t streamCount() const noexcept { return static_cast<uint32_t>(streams_.size()); }
+    // The stream of every vertex of mesh().vertices (stream index = vertex id), with the
+    // same joint merge as levelStream: what the incremental mesh mode skins a character's
+    // active vertices from (skinSelectedWith), whatever records it has applied.
+    const SkinningStream& vertexStream(uint32_t clip, uint32_t skeleton_level) const noexcept {
+        MLOD_ASSERT(clip < clipCount() && skeleton_level < options_.skeleton_levels);
+        return vertex_streams_[stream_merge_[static_cast<size_t>(clip) * options_.skeleton_levels + skeleton_level]];
+    }
     // Vertices of each shared mesh level (ids into mesh().vertices).
     uint32_t levelVertexCount(uint32_t mesh_level) const noexcept { return streams_[mesh_level].vertexCount(); }
 
@@ -99,6 +106,7 @@ private:
     SharedMeshLevels shared_;
     Array<SkinningStream> streams_;   // [merge * mesh_levels + mesh level]; merge 0 = no joint removed
     Array<uint32_t> stream_merge_;    // clip-major: skeleton level -> its distinct joint merge
+    Array<SkinningStream> vertex_streams_;  // [merge]: every vertex of mesh_.vertices
     uint32_t level_count_[3] = {1, 1, 1};
     Array<LevelError> errors_[3];  // per layer: [clip * levels + level] (mesh: [level])
     Array<float> max_errors_[3];   // the same rows, max_m non-decreasing

@@ -1,0 +1,75 @@
+// The derived, immutable topology a per-character MeshLodState reads: which triangles use
+// each vertex, and which vertices each record may take out of use. With it a state holds
+// one bit per record, triangle and vertex and nothing else (docs/mesh_lod.md).
+#include <algorithm>
+
+#include "mlod/mesh/mesh_lod.hpp"
+
+namespace mlod {
+
+namespace {
+
+// Appends the vertices of triangles `from` (ids, count) that no triangle of `other` uses.
+// Both sets are a record's few triangles, so a linear search is the cheapest.
+void appendOnlyIn(const MeshLod& lod, const uint32_t* from, uint32_t from_count, const uint32_t* other,
+                  uint32_t other_count, Array<uint32_t>& out) {
+    const size_t start = out.size();
+    for (uint32_t i = 0; i < from_count; ++i)
+        for (uint32_t k = 0; k < 3; ++k) {
+            const uint32_t v = lod.triangles[static_cast<size_t>(from[i]) * 3 + k];
+            bool shared = std::find(out.begin() + static_cast<std::ptrdiff_t>(start), out.end(), v) != out.end();
+            for (uint32_t j = 0; j < other_count && !shared; ++j) {
+                const uint32_t* t = &lod.triangles[static_cast<size_t>(other[j]) * 3];
+                shared = t[0] == v || t[1] == v || t[2] == v;
+            }
+            if (!shared) out.push_back(v);
+        }
+}
+
+}  // namespace
+
+void indexMeshLodTopology(MeshLod& lod) {
+    MemoryResource* r = lod.triangles.get_allocator().resource();
+    const uint32_t nv = lod.vertexCount();
+    const uint32_t nt = lod.totalTriangleCount();
+    // Vertex -> triangles: a counting sort of the corners by vertex (triangle ids ascend within one).
+    lod.vertex_triangle_first.assign(static_cast<size_t>(nv) + 1, 0);
+    for (uint32_t v : lod.triangles) ++lod.vertex_triangle_first[v + 1];
+    for (uint32_t v = 0; v < nv; ++v) lod.vertex_triangle_first[v + 1] += lod.vertex_triangle_first[v];
+    lod.vertex_triangles.resize(lod.triangles.size());
+    Array<uint32_t> cursor(lod.vertex_triangle_first.begin(), lod.vertex_triangle_first.end() - 1, r);
+    for (uint32_t t = 0; t < nt; ++t)
+        for (uint32_t k = 0; k < 3; ++k) {
+            const uint32_t v = lod.triangles[static_cast<size_t>(t) * 3 + k];
+            // A triangle with a repeated vertex (a degenerate source one) is listed once.
+            if (k > 0 && lod.triangles[static_cast<size_t>(t) * 3 + k - 1] == v) continue;
+            if (k == 2 && lod.triangles[static_cast<size_t>(t) * 3] == v) continue;
+            lod.vertex_triangles[cursor[v]++] = t;
+        }
+    // Repeated corners left slots unused: close the gaps (each list keeps its order).
+    uint32_t at = 0;
+    for (uint32_t v = 0; v < nv; ++v) {
+        const uint32_t first = lod.vertex_triangle_first[v];
+        lod.vertex_triangle_first[v] = at;
+        for (uint32_t i = first; i < cursor[v]; ++i) lod.vertex_triangles[at++] = lod.vertex_triangles[i];
+    }
+    lod.vertex_triangle_first[nv] = at;
+    lod.vertex_triangles.resize(at);
+
+    const uint32_t nr = lod.recordCount();
+    lod.record_vertex_first.assign(2 * static_cast<size_t>(nr) + 1, 0);
+    lod.record_vertices.clear();
+    Array<uint32_t> added(r);
+    for (uint32_t i = 0; i < nr; ++i) {
+        const CollapseRecord& rec = lod.records[i];
+        added.resize(rec.added_count);
+        for (uint32_t k = 0; k < rec.added_count; ++k) added[k] = rec.added_first + k;
+        const uint32_t* removed = lod.removed_triangles.data() + rec.removed_first;
+        appendOnlyIn(lod, removed, rec.removed_count, added.data(), rec.added_count, lod.record_vertices);
+        lod.record_vertex_first[2 * static_cast<size_t>(i) + 1] = static_cast<uint32_t>(lod.record_vertices.size());
+        appendOnlyIn(lod, added.data(), rec.added_count, removed, rec.removed_count, lod.record_vertices);
+        lod.record_vertex_first[2 * static_cast<size_t>(i) + 2] = static_cast<uint32_t>(lod.record_vertices.size());
+    }
+}
+
+}  // namespace mlod
