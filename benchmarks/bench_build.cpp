@@ -1,5 +1,7 @@
 // The offline side against the run-time's creation, in one run so the ratios hold:
 //   BM_CharacterTypeBuild/<asset>   every layer of a bundled asset (what a type costs, once)
+//   BM_TypeCacheLoad/<asset>        the same type loaded from its cache file's bytes in memory
+//                                   (every check and the validation included; the file read is not)
 //   BM_ContextCreate/<characters>   a context over CesiumMan's prebuilt type (pool only)
 //   build/release/benchmarks/bench_build --benchmark_min_time=0.3
 #include <benchmark/benchmark.h>
@@ -7,8 +9,10 @@
 #include <cstdio>
 #include <cstdlib>
 #include <string>
+#include <vector>
 
 #include "mlod/io/import.hpp"
+#include "mlod/offline/type_cache.hpp"
 #include "mlod/runtime/crowd_context.hpp"
 #include "support/test_support.hpp"
 
@@ -22,7 +26,8 @@ struct BundledAsset {
 };
 constexpr BundledAsset kAssets[] = {{"cesium-man/CesiumMan.glb", "CesiumMan"},
                                     {"fox/Fox.glb", "Fox"},
-                                    {"rigged-figure/RiggedFigure.glb", "RiggedFigure"}};
+                                    {"rigged-figure/RiggedFigure.glb", "RiggedFigure"},
+                                    {"robot-expressive/RobotExpressive.glb", "RobotExpressive"}};
 
 void loadOrDie(const char* relative, Asset& asset) {
     const std::string path = test::assetPath(relative);
@@ -40,6 +45,25 @@ void BM_CharacterTypeBuild(benchmark::State& state, const char* relative) {
         if (!ok(type.build(asset, CharacterTypeOptions{}, relative, Logger{}))) state.SkipWithError("build failed");
         benchmark::DoNotOptimize(&type);
     }
+}
+
+void BM_TypeCacheLoad(benchmark::State& state, const char* relative) {
+    Asset asset;
+    loadOrDie(relative, asset);
+    std::vector<unsigned char> bytes;
+    {
+        CharacterType built;
+        if (!ok(built.build(asset, CharacterTypeOptions{}, relative, Logger{}))) std::abort();
+        bytes.resize(typeCacheSize(built));
+        if (!ok(writeTypeCache(built, bytes.data(), bytes.size(), Logger{}))) std::abort();
+    }
+    for (auto _ : state) {
+        CharacterType type;
+        if (!ok(loadTypeCache(bytes.data(), bytes.size(), InputLimits{}, relative, Logger{}, type)))
+            state.SkipWithError("load failed");
+        benchmark::DoNotOptimize(&type);
+    }
+    state.counters["file_MB"] = static_cast<double>(bytes.size()) / 1e6;
 }
 
 void BM_ContextCreate(benchmark::State& state) {
@@ -66,6 +90,9 @@ int main(int argc, char** argv) {
     for (const BundledAsset& a : kAssets)
         benchmark::RegisterBenchmark((std::string("BM_CharacterTypeBuild/") + a.name).c_str(), BM_CharacterTypeBuild,
                                      a.path)
+            ->Unit(benchmark::kMillisecond);
+    for (const BundledAsset& a : kAssets)
+        benchmark::RegisterBenchmark((std::string("BM_TypeCacheLoad/") + a.name).c_str(), BM_TypeCacheLoad, a.path)
             ->Unit(benchmark::kMillisecond);
     benchmark::Initialize(&argc, argv);
     if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;

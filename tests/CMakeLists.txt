@@ -27,7 +27,7 @@ function(mlod_add_test_suite area)
   catch_discover_tests(mlod_tests_${area} TEST_PREFIX "${area}: ")
 endfunction()
 
-foreach(area IN ITEMS core io skeleton mesh motion simd build runtime fidelity)
+foreach(area IN ITEMS core io skeleton mesh motion simd build offline runtime fidelity)
   mlod_add_test_suite(${area})
 endforeach()
 
@@ -43,4 +43,9 @@ if(TARGET mlod_tests_io)
   target_link_libraries(mlod_tests_io PRIVATE TinyGLTF::TinyGLTF)
   # test_import_content_and_limits checks the content sniffer (sdk/src/core/file_bytes.hpp).
   target_include_directories(mlod_tests_io PRIVATE ${PROJECT_SOURCE_DIR}/sdk/src)
+endif()
+
+# The cache tests forge files with the encoder's member offsets (sdk/src/offline).
+if(TARGET mlod_tests_offline)
+  target_include_directories(mlod_tests_offline PRIVATE ${PROJECT_SOURCE_DIR}/sdk/src)
 endif()

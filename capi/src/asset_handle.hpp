@@ -40,6 +40,10 @@ mlod_asset* newAsset(const mlod_allocator& allocator, const mlod_logger& logger)
 // Clears the tag, destroys the asset and returns the handle's memory to its allocator.
 void deleteAsset(mlod_asset* a) noexcept;
 
+// mlod_limits over the InputLimits defaults (0 keeps a default); InvalidArgument (logged,
+// naming `function` and `path`) for a bad struct or a negative time limit.
+Result readLimits(const mlod_limits& in, const char* function, const char* path, const Logger& log, InputLimits& out);
+
 // Owns a handle under construction; deletes it unless released (failure paths, exceptions).
 class AssetGuard {
 public:

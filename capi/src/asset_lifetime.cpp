@@ -12,6 +12,24 @@ mlod_asset* newAsset(const mlod_allocator& allocator, const mlod_logger& logger)
     return memory ? new (memory) mlod_asset(allocator, logger) : nullptr;
 }
 
+// The host's limits over the defaults (0 keeps a default); InvalidArgument for a bad struct.
+Result readLimits(const mlod_limits& in, const char* function, const char* path, const Logger& log, InputLimits& out) {
+    mlod_limits l;
+    const Result read = readDesc(log, function, "desc->limits", &in, sizeof(uint32_t), l);
+    if (!ok(read)) return read;
+    if (!(l.max_clip_seconds >= 0.0f) || !(l.max_sample_rate >= 0.0f))
+        return fail(log, Result::InvalidArgument, "%s: %s: desc->limits: a negative or NaN time limit", function, path);
+    if (l.max_joints) out.max_joints = l.max_joints;
+    if (l.max_chain_depth) out.max_chain_depth = l.max_chain_depth;
+    if (l.max_vertices) out.max_vertices = l.max_vertices;
+    if (l.max_triangles) out.max_triangles = l.max_triangles;
+    if (l.max_clip_keys) out.max_clip_keys = l.max_clip_keys;
+    if (l.max_clip_seconds > 0.0f) out.max_clip_seconds = l.max_clip_seconds;
+    if (l.max_sample_rate > 0.0f) out.max_sample_rate = l.max_sample_rate;
+    if (l.max_file_bytes) out.max_file_bytes = l.max_file_bytes;
+    return Result::Ok;
+}
+
 void deleteAsset(mlod_asset* a) noexcept {
     if (!a) return;
     const mlod_allocator allocator = a->resource.allocator();
@@ -23,24 +41,6 @@ void deleteAsset(mlod_asset* a) noexcept {
 namespace {
 
 constexpr const char* kLoad = "mlod_asset_load";
-
-// The host's limits over the defaults (0 keeps a default); InvalidArgument for a bad struct.
-Result readLimits(const mlod_limits& in, const char* path, const Logger& log, InputLimits& out) {
-    mlod_limits l;
-    const Result read = readDesc(log, kLoad, "desc->limits", &in, sizeof(uint32_t), l);
-    if (!ok(read)) return read;
-    if (!(l.max_clip_seconds >= 0.0f) || !(l.max_sample_rate >= 0.0f))
-        return fail(log, Result::InvalidArgument, "%s: %s: desc->limits: a negative or NaN time limit", kLoad, path);
-    if (l.max_joints) out.max_joints = l.max_joints;
-    if (l.max_chain_depth) out.max_chain_depth = l.max_chain_depth;
-    if (l.max_vertices) out.max_vertices = l.max_vertices;
-    if (l.max_triangles) out.max_triangles = l.max_triangles;
-    if (l.max_clip_keys) out.max_clip_keys = l.max_clip_keys;
-    if (l.max_clip_seconds > 0.0f) out.max_clip_seconds = l.max_clip_seconds;
-    if (l.max_sample_rate > 0.0f) out.max_sample_rate = l.max_sample_rate;
-    if (l.max_file_bytes) out.max_file_bytes = l.max_file_bytes;
-    return Result::Ok;
-}
 
 Result loadInto(const mlod_asset_load_desc* in, mlod_asset** out_asset, const Logger& caller_log) {
     mlod_asset_load_desc desc;
@@ -59,7 +59,7 @@ Result loadInto(const mlod_asset_load_desc* in, mlod_asset** out_asset, const Lo
     options.resample_rate = desc.resample_rate;
     if (desc.bvh_unit_metres != 0.0f) options.bvh_unit_metres = desc.bvh_unit_metres;
     Result r = checkImportOptions(options, desc.path, caller_log);
-    if (ok(r) && desc.limits) r = readLimits(*desc.limits, desc.path, caller_log, options.limits);
+    if (ok(r) && desc.limits) r = readLimits(*desc.limits, kLoad, desc.path, caller_log, options.limits);
     if (!ok(r)) return r;
     r = loadAsset(desc.path, options, handle.get()->log, handle.get()->asset);
     if (!ok(r)) return r;

@@ -97,6 +97,8 @@ MLOD_API mlod_result MLOD_CALL mlod_character_type_get_info(const mlod_character
         info.vertex_buffer_size = ct.mesh().vertexCount();
         info.max_index_count = 3 * ct.mesh().source_triangle_count;  // no level has more
         for (uint32_t l = 0; l < MLOD_LAYER_COUNT; ++l) info.level_count[l] = ct.levelCount(l);
+        info.flags = MLOD_ASSET_HAS_MESH | (ct.mesh().vertices.hasNormals() ? MLOD_ASSET_HAS_NORMALS : 0u) |
+                     (ct.mesh().vertices.hasUv0() ? MLOD_ASSET_HAS_UV0 : 0u);
         return writeOutput(t.log, fn, "out_info", out_info, MLOD_PREFIX_END(mlod_character_type_info, level_count), info);
     });
 }

@@ -1,5 +1,5 @@
-// The object behind mlod_character_type*: one built CharacterType (every layer's run-time
-// data) drawing from the host's allocator. Immutable once created: any number of contexts on
+// The object behind mlod_character_type*: one built (or loaded) CharacterType (every layer's
+// run-time data) drawing from the host's allocator. Immutable once created: any number of contexts on
 // any threads read it at once.
 #pragma once
 #include "asset_handle.hpp"
@@ -17,10 +17,11 @@ struct mlod_character_type {
     mlod_character_type(const mlod_character_type&) = delete;
     mlod_character_type& operator=(const mlod_character_type&) = delete;
 
-    const char* context() const noexcept { return asset ? asset->context() : "character type"; }
+    // The type's name once built or loaded (the asset's path, or the cache file's).
+    const char* context() const noexcept { return type.built() ? type.name() : asset ? asset->context() : "character type"; }
 
     uint32_t magic = mlod::capi::kTypeMagic;
-    const mlod_asset* asset;  // built from it; must outlive the type
+    const mlod_asset* asset;  // built from it (NULL when loaded); only read during the build
     mlod_logger host_logger;
     mlod::Logger log;
     mlod::capi::HostMemoryResource resource;

@@ -230,7 +230,20 @@ struct DescFields<mlod_character_type_info> {
         MLOD_FIELD(mlod_character_type_info, clip_count),
         MLOD_FIELD(mlod_character_type_info, vertex_buffer_size),
         MLOD_FIELD(mlod_character_type_info, max_index_count),
-        MLOD_FIELD(mlod_character_type_info, level_count)};
+        MLOD_FIELD(mlod_character_type_info, level_count),
+        MLOD_FIELD(mlod_character_type_info, flags)};
+};
+
+template <>
+struct DescFields<mlod_character_type_load_desc> {
+    static constexpr FieldSpan list[] = {
+        MLOD_FIELD(mlod_character_type_load_desc, struct_size),
+        MLOD_FIELD(mlod_character_type_load_desc, path),
+        MLOD_FIELD(mlod_character_type_load_desc, data),
+        MLOD_FIELD(mlod_character_type_load_desc, size),
+        MLOD_FIELD(mlod_character_type_load_desc, allocator),
+        MLOD_FIELD(mlod_character_type_load_desc, logger),
+        MLOD_FIELD(mlod_character_type_load_desc, limits)};
 };
 
 template <>
@@ -353,6 +366,8 @@ constexpr bool fieldsCoverStruct() {
 }
 
 static_assert(fieldsCoverStruct<mlod_limits>(), "mlod_limits: a field is missing from DescFields");
+static_assert(fieldsCoverStruct<mlod_character_type_load_desc>(),
+              "mlod_character_type_load_desc: a field is missing from DescFields");
 static_assert(fieldsCoverStruct<mlod_asset_load_desc>(), "mlod_asset_load_desc: a field is missing from DescFields");
 static_assert(fieldsCoverStruct<mlod_asset_create_desc>(), "mlod_asset_create_desc: a field is missing from DescFields");
 static_assert(fieldsCoverStruct<mlod_asset_info>(), "mlod_asset_info: a field is missing from DescFields");

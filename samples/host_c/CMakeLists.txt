@@ -29,5 +29,9 @@ if(MLOD_BUILD_TESTS)
     add_test(NAME "host_c: options and exit codes as the CLI's; --compare warns once"
       COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tests/cli/test_cli_options.py host
         $<TARGET_FILE:mlod_host_c> ${PROJECT_SOURCE_DIR}/samples/assets)
+    # A type cooked by `mlod cook` (an .mlod cache file) runs as its glTF does, mixed with glTF types.
+    add_test(NAME "host_c: a cooked .mlod type runs as its glTF, alone and mixed"
+      COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tests/cli/test_cli_cook.py $<TARGET_FILE:mlod_cli>
+        ${PROJECT_SOURCE_DIR}/samples/assets ${CMAKE_CURRENT_BINARY_DIR}/tmp_cook_host $<TARGET_FILE:mlod_host_c>)
   endif()
 endif()

@@ -10,7 +10,8 @@ static void usage(FILE* to) {
             "                   [--incremental] [--compare] [--quiet] [--checksum FILE]\n"
             "  Runs a crowd of N characters (default 1000) on a grid from 1 to 200 m for the given\n"
             "  frames (default 300) while the camera walks through it, and prints the LoD table.\n"
-            "  Each ASSET (up to 16) is one character type; the characters take them in turn,\n"
+            "  Each ASSET (up to 16; glTF, or an .mlod cache file from mlod cook) is one character\n"
+            "  type; the characters take them in turn,\n"
             "  in one context under one controller.\n"
             "  --checksum FILE runs the bindings' shared scenario instead (first ASSET) and writes its hash.\n");
 }

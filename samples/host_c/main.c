@@ -191,18 +191,46 @@ fail:
     return status;
 }
 
-/* Loads every asset and builds its character type once (the runs share them). */
+/* True when the file starts with the LoD cache file's magic (mlod cook's output). */
+static int is_cache_file(const char* path) {
+    char head[8] = {0};
+    FILE* f = fopen(path, "rb");
+    size_t n;
+    if (!f) return 0;
+    n = fread(head, 1, sizeof head, f);
+    fclose(f);
+    return n == sizeof head && memcmp(head, "MLODTYPE", 8) == 0;
+}
+
+/* Loads every asset and builds its character type once (the runs share them); an LoD cache
+ * file (mlod cook) is loaded as a built type instead, told by its content. */
 static int load_types(const host_options* o, host_log* log, host_types* types) {
     uint32_t t;
     for (t = 0; t < o->asset_count; ++t) {
         mlod_asset_load_desc load;
         mlod_asset_info asset_info;
         mlod_character_type_desc type_desc;
+        types->count = t + 1;
+        if (is_cache_file(o->asset_paths[t])) {
+            mlod_character_type_load_desc cached;
+            mlod_character_type_info type_info;
+            if (o->checksum) {
+                fprintf(stderr, "mlod_host_c: %s: --checksum needs a glTF asset, not a cache file\n", o->asset_paths[t]);
+                return 1;
+            }
+            MLOD_INIT(&cached);
+            cached.path = o->asset_paths[t];
+            cached.logger = stderr_logger(log);
+            TRY(mlod_character_type_load(&cached, MLOD_HEADER_VERSION, &types->types[t]));
+            MLOD_INIT(&type_info);
+            TRY(mlod_character_type_get_info(types->types[t], &type_info));
+            types->has_normals[t] = (type_info.flags & MLOD_ASSET_HAS_NORMALS) != 0u;
+            continue;
+        }
         MLOD_INIT(&load);
         load.path = o->asset_paths[t];
         load.logger = stderr_logger(log);
         TRY(mlod_asset_load(&load, MLOD_HEADER_VERSION, &types->assets[t]));
-        types->count = t + 1;
         MLOD_INIT(&asset_info);
         TRY(mlod_asset_get_info(types->assets[t], &asset_info));
         types->has_normals[t] = (asset_info.flags & MLOD_ASSET_HAS_NORMALS) != 0u;

@@ -10,6 +10,7 @@
 
 #include "mlod/core/log.hpp"
 #include "mlod/io/import.hpp"
+#include "mlod/offline/character_type.hpp"
 
 namespace mlod::cli {
 
@@ -75,7 +76,18 @@ bool optionChoice(const Args& args, const char* name, const std::vector<const ch
 // The import options the command line sets (--unit); false as above.
 bool importOptions(const Args& args, ImportOptions& out);
 
+// Build options (build_options.cpp): --step, --cost, --eligibility, --tau for the mesh layer;
+// with --skeleton-levels, --mesh-levels, --motion-levels for a character type. False (message
+// printed) on a bad value; unset options keep their defaults.
+bool parseMeshOptions(const Args& args, MeshLodOptions* out);
+bool parseTypeOptions(const Args& args, CharacterTypeOptions* out);
+
+// True when the file at `path` starts with the LoD cache file's magic (told by content, not
+// by name); false when it does not or cannot be read (the glTF path then reports why).
+bool isCacheFile(const char* path);
+
 int runInfo(const Args& args);
+int runCook(const Args& args);
 int runSkeleton(const Args& args);
 int runEval(const Args& args);
 int runBake(const Args& args);

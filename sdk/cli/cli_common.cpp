@@ -7,6 +7,7 @@
 #include <cstring>
 
 #include "cli.hpp"
+#include "mlod/offline/type_cache.hpp"
 
 namespace mlod::cli {
 namespace {
@@ -171,6 +172,15 @@ bool importOptions(const Args& args, ImportOptions& out) {
     }
     out.bvh_unit_metres = metres;
     return true;
+}
+
+bool isCacheFile(const char* path) {
+    unsigned char head[8] = {};
+    std::FILE* f = std::fopen(path, "rb");
+    if (!f) return false;
+    const size_t n = std::fread(head, 1, sizeof head, f);
+    std::fclose(f);
+    return isTypeCache(head, n);
 }
 
 }  // namespace mlod::cli

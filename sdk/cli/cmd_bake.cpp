@@ -30,47 +30,6 @@ bool parseRatio(const std::string& text, float* out) {
     return true;
 }
 
-// Reads the mesh-layer options that bake exposes; unset ones keep MeshLodOptions' defaults.
-bool parseMeshOptions(const Args& args, MeshLodOptions* out) {
-    if (const std::string* cost = args.get("--cost")) {
-        if (*cost == "compactness") out->cost = CollapseCost::Compactness;
-        else if (*cost == "quadric") out->cost = CollapseCost::PoseQuadric;
-        else {
-            std::fprintf(stderr, "mlod bake: --cost '%s' is not compactness or quadric\n", cost->c_str());
-            return false;
-        }
-    }
-    // Compactness measures triangles: it orders the triangle step unless --step says otherwise.
-    if (out->cost == CollapseCost::Compactness) out->step = CollapseStep::Triangle;
-    if (const std::string* step = args.get("--step")) {
-        if (*step == "edge") out->step = CollapseStep::Edge;
-        else if (*step == "triangle") out->step = CollapseStep::Triangle;
-        else {
-            std::fprintf(stderr, "mlod bake: --step '%s' is not edge or triangle\n", step->c_str());
-            return false;
-        }
-    }
-    if (const std::string* rule = args.get("--eligibility")) {
-        if (*rule == "literal") out->eligibility = EligibilityRule::PaperLiteral;
-        else if (*rule == "blend") out->eligibility = EligibilityRule::BlendZoneLock;
-        else if (*rule == "all") out->eligibility = EligibilityRule::All;
-        else {
-            std::fprintf(stderr, "mlod bake: --eligibility '%s' is not literal, blend or all\n", rule->c_str());
-            return false;
-        }
-    }
-    if (const std::string* tau = args.get("--tau")) {
-        char* end = nullptr;
-        const float t = std::strtof(tau->c_str(), &end);
-        if (tau->empty() || *end != '\0' || !(t > 0.0f) || !std::isfinite(t)) {
-            std::fprintf(stderr, "mlod bake: --tau '%s' is not a finite number > 0\n", tau->c_str());
-            return false;
-        }
-        out->tau = t;
-    }
-    return true;
-}
-
 }  // namespace
 
 int runBake(const Args& args) {

@@ -5,6 +5,7 @@
 // level for a character of bounding radius R. A file with a mesh and clips is built exactly
 // as a crowd context builds it (CharacterType, default options); a file without a mesh gets
 // its skeleton and motion levels measured on its joints, one without clips its mesh levels.
+// An LoD cache file (mlod cook; told by its magic) reports the type it holds, as built.
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -15,6 +16,7 @@
 #include "cli.hpp"
 #include "json_writer.hpp"
 #include "mlod/offline/character_type.hpp"
+#include "mlod/offline/type_cache.hpp"
 #include "mlod/io/import.hpp"
 #include "mlod/motion/motion_level_error.hpp"
 #include "mlod/runtime/screen_error.hpp"
@@ -84,10 +86,8 @@ void distances(ClipLevels& c, const LodCamera& camera, float tolerance, float ra
     }
 }
 
-Result fromCharacterType(const Asset& asset, const char* path, const Logger& log, std::vector<ClipLevels>& out) {
-    CharacterType type;
-    Result r = type.build(asset, CharacterTypeOptions{}, path, log);
-    if (!ok(r)) return r;
+void typeLevels(const CharacterType& type, std::vector<ClipLevels>& out) {
+    out.resize(type.clipCount());
     for (uint32_t c = 0; c < type.clipCount(); ++c) {
         ClipLevels& cl = out[c];
         for (uint32_t l = 0; l < kLodLayerCount; ++l) {
@@ -103,6 +103,13 @@ Result fromCharacterType(const Asset& asset, const char* path, const Logger& log
         }
         cl.vertex_speed = type.vertexSpeed(c);
     }
+}
+
+Result fromCharacterType(const Asset& asset, const char* path, const Logger& log, std::vector<ClipLevels>& out) {
+    CharacterType type;
+    Result r = type.build(asset, CharacterTypeOptions{}, path, log);
+    if (!ok(r)) return r;
+    typeLevels(type, out);
     return Result::Ok;
 }
 
@@ -150,13 +157,13 @@ Result meshOnly(const Asset& asset, const char* path, const Logger& log, ClipLev
     return Result::Ok;
 }
 
-void printJson(const char* path, const Asset& asset, const std::vector<ClipLevels>& clips, float fov_deg,
-               float height, float tolerance, float radius) {
-    const double unit = assetUnitMetres(asset);  // errors and distances are in the asset's units
+// Errors and distances are in the asset's units, `unit` metres each.
+void printJson(const char* path, double unit, const std::vector<ClipLevels>& clips, float fov_deg, float height,
+               float tolerance, float radius) {
     JsonWriter w(stdout);
     w.beginObject();
     w.key("file"); w.value(path);
-    w.key("unit_m"); w.value(static_cast<double>(assetUnitMetres(asset)));
+    w.key("unit_m"); w.value(unit);
     w.key("fov_deg"); w.value(static_cast<double>(fov_deg));
     w.key("height_px"); w.value(static_cast<double>(height));
     w.key("tolerance_px"); w.value(static_cast<double>(tolerance));
@@ -191,9 +198,8 @@ void printJson(const char* path, const Asset& asset, const std::vector<ClipLevel
     w.finish();
 }
 
-void printText(const char* path, const Asset& asset, const std::vector<ClipLevels>& clips, float fov_deg, float height,
+void printText(const char* path, double unit, const std::vector<ClipLevels>& clips, float fov_deg, float height,
                float tolerance, float radius) {
-    const double unit = assetUnitMetres(asset);
     std::printf("file: %s (errors in mm; 'from': first distance in m at which the controller picks the level, %g deg "
                 "vertical fov, %g px high, %g px tolerance, bounding radius %g units)\n",
                 path, static_cast<double>(fov_deg), static_cast<double>(height), static_cast<double>(tolerance),
@@ -234,25 +240,37 @@ int runLod(const Args& args) {
     if (!importOptions(args, import_options)) return kExitUsage;
     const char* path = args.positional[0].c_str();
     const Logger log = stderrLogger();
-    Asset asset;
-    if (!ok(loadAsset(path, import_options, log, asset))) return kExitInput;
-    if (asset.clips.empty() && !asset.hasMesh()) {
-        std::fprintf(stderr, "mlod: error: %s: the file has neither a mesh nor a clip: no level to report\n", path);
-        return kExitInput;
+    std::vector<ClipLevels> clips;
+    double unit = 1.0;
+    if (isCacheFile(path)) {
+        CharacterType type;
+        if (!ok(loadTypeCacheFile(path, InputLimits{}, log, type))) return kExitInput;
+        typeLevels(type, clips);
+        for (uint32_t c = 0; c < type.clipCount(); ++c) clips[c].name = type.clip(c).name.c_str();
+        unit = type.unitMetres();
+    } else {
+        Asset asset;
+        if (!ok(loadAsset(path, import_options, log, asset))) return kExitInput;
+        if (asset.clips.empty() && !asset.hasMesh()) {
+            std::fprintf(stderr, "mlod: error: %s: the file has neither a mesh nor a clip: no level to report\n", path);
+            return kExitInput;
+        }
+        clips.resize(asset.clips.empty() ? 1 : asset.clips.size());
+        Result r = asset.clips.empty() ? meshOnly(asset, path, log, clips[0])
+                   : asset.hasMesh()   ? fromCharacterType(asset, path, log, clips)
+                                       : jointsOnly(asset, log, clips);
+        if (!ok(r)) return kExitInput;
+        for (size_t c = 0; c < asset.clips.size(); ++c) clips[c].name = asset.clips[c].name.c_str();
+        unit = assetUnitMetres(asset);
     }
-    std::vector<ClipLevels> clips(asset.clips.empty() ? 1 : asset.clips.size());
-    for (size_t c = 0; c < asset.clips.size(); ++c) clips[c].name = asset.clips[c].name.c_str();
-    Result r = asset.clips.empty() ? meshOnly(asset, path, log, clips[0])
-               : asset.hasMesh()   ? fromCharacterType(asset, path, log, clips)
-                                   : jointsOnly(asset, log, clips);
-    if (!ok(r)) return kExitInput;
     if (const std::string* name = args.get("--clip")) {
-        const int32_t only = asset.findClip(name->c_str());
-        if (only < 0) {
+        size_t only = 0;
+        while (only < clips.size() && clips[only].name != *name) ++only;
+        if (only == clips.size()) {
             std::fprintf(stderr, "mlod: error: %s: no clip named '%s'\n", path, name->c_str());
             return kExitInput;
         }
-        clips = {clips[static_cast<size_t>(only)]};
+        clips = {clips[only]};
     }
     LodCamera camera;
     camera.vertical_fov = fov_deg * 3.14159265f / 180.0f;
@@ -261,8 +279,8 @@ int runLod(const Args& args) {
         for (auto& layer : c.layers) finish(layer);
         distances(c, camera, tolerance, radius);
     }
-    if (args.has("--json")) printJson(path, asset, clips, fov_deg, height, tolerance, radius);
-    else printText(path, asset, clips, fov_deg, height, tolerance, radius);
+    if (args.has("--json")) printJson(path, unit, clips, fov_deg, height, tolerance, radius);
+    else printText(path, unit, clips, fov_deg, height, tolerance, radius);
     return kExitOk;
 }
 

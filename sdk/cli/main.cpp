@@ -13,7 +13,7 @@ using mlod::cli::OptionKind;
 constexpr OptionKind kFlag = OptionKind::Flag, kValue = OptionKind::Value, kRepeated = OptionKind::Repeated;
 
 const CommandSpec kCommands[] = {
-    {"info", "info FILE [--unit U] [--json]            joints, mesh and clips as the file stores them",
+    {"info", "info FILE [--unit U] [--json]            joints, mesh and clips as the file stores them (glTF, BVH or an .mlod cache file)",
      {{"--json", kFlag}, kUnitOption}, mlod::cli::runInfo},
     {"skeleton", "skeleton FILE [--clip NAME] [--threshold T] [--hold mean|bind] [--order measured|energy] [--unit U] [--json]  skeleton LoD: labels, energies, kept joints, level errors",
      {{"--clip", kValue}, {"--threshold", kValue}, {"--hold", kValue}, {"--order", kValue}, {"--json", kFlag}, kUnitOption},
@@ -24,6 +24,10 @@ const CommandSpec kCommands[] = {
     {"bake", "bake IN -o OUT.glb --ratio R [--ratio R ...] [--step edge|triangle] [--cost compactness|quadric] [--eligibility literal|blend|all] [--tau X]  full mesh + one simplified level per ratio (MSFT_lod)",
      {{"-o", kValue}, {"--ratio", kRepeated}, {"--step", kValue}, {"--cost", kValue}, {"--eligibility", kValue}, {"--tau", kValue}},
      mlod::cli::runBake},
+    {"cook", "cook IN -o OUT.mlod [--step edge|triangle] [--cost compactness|quadric] [--eligibility literal|blend|all] [--tau X] [--skeleton-levels N] [--mesh-levels N] [--motion-levels N] [--unit U]  build the character type once and write it as an LoD cache file",
+     {{"-o", kValue}, {"--step", kValue}, {"--cost", kValue}, {"--eligibility", kValue}, {"--tau", kValue},
+      {"--skeleton-levels", kValue}, {"--mesh-levels", kValue}, {"--motion-levels", kValue}, kUnitOption},
+     mlod::cli::runCook},
     {"motion", "motion FILE [--clip NAME] [--cost pair|deviation|model] [--unit U] [--json]  motion LoD: keys and error per level",
      {{"--clip", kValue}, {"--cost", kValue}, {"--json", kFlag}, kUnitOption}, mlod::cli::runMotion},
     {"lod", "lod FILE [--clip NAME] [--json] [--fov DEG] [--height PX] [--tolerance PX] [--radius R] [--unit U]  every layer's levels, their errors, the distance each is used from",

@@ -44,6 +44,14 @@ foreach(name type_shared type_mixed type_clipless type_bad_arguments type_out_of
   add_test(NAME "capi: ${name}" COMMAND mlod_test_capi_types ${name})
 endforeach()
 
+# The LoD cache file: save and load, round trip, bad files and arguments, allocation failures.
+mlod_add_c99_executable(mlod_test_capi_type_cache test_capi_type_cache.c capi_test_util.c)
+target_compile_definitions(mlod_test_capi_type_cache PRIVATE MLOD_TEST_ASSET_DIR="${PROJECT_SOURCE_DIR}/samples/assets"
+  MLOD_TEST_TMP_DIR="${capi_tmp_dir}")
+foreach(name type_cache_round_trip type_cache_bad type_cache_out_of_memory)
+  add_test(NAME "capi: ${name}" COMMAND mlod_test_capi_type_cache ${name})
+endforeach()
+
 # Issue 14 (hardening) through the ABI: content sniffing, load options, limits, frame order.
 mlod_add_c99_executable(mlod_test_capi_hardening test_capi_hardening.c capi_test_util.c)
 target_compile_definitions(mlod_test_capi_hardening PRIVATE MLOD_TEST_ASSET_DIR="${PROJECT_SOURCE_DIR}/samples/assets"

@@ -31,3 +31,8 @@ if(Python3_Interpreter_FOUND)
     COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/test_cli_lod.py
       $<TARGET_FILE:mlod_cli> ${PROJECT_SOURCE_DIR}/samples/assets)
 endif()
+if(Python3_Interpreter_FOUND)
+  add_test(NAME "cli: mlod cook writes a cache file that info and lod read as the glTF; refusals"
+    COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/test_cli_cook.py
+      $<TARGET_FILE:mlod_cli> ${PROJECT_SOURCE_DIR}/samples/assets ${CMAKE_CURRENT_BINARY_DIR}/tmp_cook)
+endif()

@@ -52,6 +52,7 @@ endif()
 mlod_fuzz_target(gltf fuzz_gltf.cpp LIBS mlod::gltf TinyGLTF::TinyGLTF)
 mlod_fuzz_target(bvh fuzz_bvh.cpp LIBS mlod::bvh)
 mlod_fuzz_target(capi fuzz_capi.cpp LIBS mlod FUZZ_LIBS mlod_capi_static)
+mlod_fuzz_target(cache fuzz_cache.cpp LIBS mlod::core)
 
 # The regression corpus (and, for the importers, the seeds) replayed in every ctest run.
 add_test(NAME "fuzz: glTF regression corpus and seeds replay cleanly"
@@ -62,3 +63,5 @@ add_test(NAME "fuzz: BVH regression corpus and seeds replay cleanly"
   COMMAND fuzz_replay_bvh ${fuzz_corpus}/bvh ${PROJECT_SOURCE_DIR}/tests/data/bad ${PROJECT_SOURCE_DIR}/tests/data/bvh)
 add_test(NAME "fuzz: C API call-sequence regression corpus replays cleanly"
   COMMAND fuzz_replay_capi ${fuzz_corpus}/capi)
+add_test(NAME "fuzz: cache file regression corpus and seeds replay cleanly"
+  COMMAND fuzz_replay_cache ${fuzz_corpus}/cache)

@@ -1236,11 +1236,13 @@ typedef struct mlod_character_type_info {
     uint32_t vertex_buffer_size;            /* the type's vertex buffer (source vertices, then new ones) */
     uint32_t max_index_count;               /* an index buffer of any level fits this many indices */
     uint32_t level_count[MLOD_LAYER_COUNT];
+    uint32_t flags;                         /* MLOD_ASSET_HAS_* of the type's mesh (a loaded type has no asset to ask) */
 } mlod_character_type_info;
 
 /**
- * Build a character type from `asset` (allocates; the expensive step). The asset must outlive
- * the type; the type must outlive every context made over it.
+ * Build a character type from `asset` (allocates; the expensive step). The type copies what
+ * it needs: the asset may be destroyed after this call. The type must outlive every context
+ * made over it. A built type can be cooked to a cache file (mlod_character_type_save).
  * Returns:       MLOD_OK; MLOD_ERROR_INVALID_HANDLE for a NULL or foreign asset;
  *                MLOD_ERROR_VERSION_MISMATCH; MLOD_ERROR_NOT_FOUND when the asset has no mesh;
  *                MLOD_ERROR_INVALID_ARGUMENT for a NULL desc/out_type, a zero struct_size, a
@@ -1302,6 +1304,65 @@ typedef struct mlod_level_error {
 MLOD_API mlod_result MLOD_CALL mlod_character_type_get_level_error(const mlod_character_type* type, uint32_t layer,
                                                                    uint32_t clip, uint32_t level,
                                                                    mlod_level_error* out_error);
+
+/* ===== LoD cache file: a built type written once (mlod cook), loaded without building ===== */
+
+/*
+ * A character type can be written to a versioned, little-endian, checksummed file (or
+ * memory) and loaded back: the loaded type is the built one bit for bit, with no asset
+ * behind it, at a small fraction of the build's cost (docs/cache_format.md). The loader
+ * treats the bytes as untrusted: every count, offset and index is checked, and a file of
+ * another format version or of a library with another data layout is refused (cook again).
+ */
+
+typedef struct mlod_character_type_load_desc {
+    uint32_t struct_size;       /* MLOD_INIT; minimal prefix: through size */
+    const char* path;           /* a cache file (UTF-8); NULL -> read `data` */
+    const void* data;           /* the bytes of a cache file when path is NULL; only read during the call */
+    size_t size;                /* bytes at data */
+    mlod_allocator allocator;   /* all zero -> malloc/free */
+    mlod_logger logger;         /* all zero -> silent; also used by later calls on the type */
+    const mlod_limits* limits;  /* NULL -> the defaults (max_file_bytes bounds a file; the others its content) */
+} mlod_character_type_load_desc;
+
+/**
+ * Load a character type from a cache file or from its bytes in memory. The type is
+ * self-contained (no asset); it serves contexts and queries as a built one does.
+ * Returns:       MLOD_OK; MLOD_ERROR_VERSION_MISMATCH for a header_version of another major,
+ *                or a file of another format version or data layout; MLOD_ERROR_INVALID_ARGUMENT
+ *                for a NULL desc/out_type, a short struct_size, neither or both of path and
+ *                data, a half-set allocator; MLOD_ERROR_FILE_NOT_FOUND, _IO for the file;
+ *                MLOD_ERROR_INVALID_FORMAT (not a cache file, truncated, checksum mismatch,
+ *                malformed); MLOD_ERROR_INVALID_DATA (an index, count or invariant broken);
+ *                MLOD_ERROR_LIMIT_EXCEEDED past desc->limits; MLOD_ERROR_OUT_OF_MEMORY. Each
+ *                logged, naming the file (or "memory") and the problem. Nothing is left
+ *                allocated on failure.
+ * Thread safety: safe from any thread.
+ * Allocation:    the type, from desc->allocator (a file is read into a temporary buffer of
+ *                the C++ heap).   Since: 0.1.0
+ */
+MLOD_API mlod_result MLOD_CALL mlod_character_type_load(const mlod_character_type_load_desc* desc,
+                                                        uint32_t header_version, mlod_character_type** out_type);
+
+/**
+ * Write the type's cache file at `path` (replaced whole; a temporary beside it is renamed).
+ * Returns:       MLOD_OK; MLOD_ERROR_INVALID_HANDLE; MLOD_ERROR_INVALID_ARGUMENT for a NULL
+ *                path; MLOD_ERROR_IO when the file cannot be written; MLOD_ERROR_OUT_OF_MEMORY
+ *                (each logged to the type's logger).
+ * Thread safety: safe from any thread, concurrently (the type is only read).
+ * Allocation:    the file's bytes, from the type's allocator, freed before returning.   Since: 0.1.0
+ */
+MLOD_API mlod_result MLOD_CALL mlod_character_type_save(const mlod_character_type* type, const char* path);
+
+/**
+ * Write the type's cache file into memory. With out_data NULL, only *out_size is set (the
+ * bytes needed); otherwise capacity must hold them. The same type gives the same bytes.
+ * Returns:       MLOD_OK; MLOD_ERROR_INVALID_HANDLE; MLOD_ERROR_INVALID_ARGUMENT for a NULL
+ *                out_size or a capacity below the size (logged; nothing written).
+ * Thread safety: safe from any thread, concurrently.   Allocation: none.   Since: 0.1.0
+ */
+MLOD_API mlod_result MLOD_CALL mlod_character_type_save_to_memory(const mlod_character_type* type, void* out_data,
+                                                                  size_t capacity, size_t* out_size);
 
 /* ===== Crowd context (mlod_context): characters, camera, one frame across all layers ===== */
 

@@ -8,9 +8,7 @@
 
 namespace mlod {
 
-namespace {
-
-Result checkOptions(const CharacterTypeOptions& o, const char* context, const Logger& log) {
+Result checkCharacterTypeOptions(const CharacterTypeOptions& o, const char* context, const Logger& log) {
     const uint32_t levels[3] = {o.skeleton_levels, o.motion_levels, o.mesh_levels};
     const char* names[3] = {"skeleton", "motion", "mesh"};
     for (uint32_t i = 0; i < 3; ++i)
@@ -22,6 +20,8 @@ Result checkOptions(const CharacterTypeOptions& o, const char* context, const Lo
                     o.influence_limit, kMaxInfluences);
     return Result::Ok;
 }
+
+namespace {
 
 // Ascending ids of the vertices a shared level's index buffer uses.
 void levelVertices(const SharedMeshLevels& shared, uint32_t level, uint32_t vertex_count, Array<uint8_t>& used,
@@ -38,8 +38,8 @@ void levelVertices(const SharedMeshLevels& shared, uint32_t level, uint32_t vert
 }  // namespace
 
 CharacterType::CharacterType(MemoryResource* r)
-    : bind_clip_(r), skeleton_(r), reduced_(r), motion_(r), motion_map_(r), mesh_(r), shared_(r), streams_(r), stream_merge_(r),
-      vertex_streams_(r),
+    : name_(r), source_(r), skeleton_data_(r), clips_(r), skeleton_(r), reduced_(r), motion_(r), motion_map_(r), mesh_(r),
+      shared_(r), streams_(r), stream_merge_(r), vertex_streams_(r),
       errors_{Array<LevelError>(r), Array<LevelError>(r), Array<LevelError>(r)},
       max_errors_{Array<float>(r), Array<float>(r), Array<float>(r)}, vertex_speed_(r) {}
 
@@ -47,21 +47,40 @@ Result CharacterType::build(const Asset& asset, const CharacterTypeOptions& opti
                          const Logger& log) {
     if (!context) context = "asset";
     built_ = false;
-    Result res = checkOptions(options, context, log);
+    Result res = checkCharacterTypeOptions(options, context, log);
     if (!ok(res)) return res;
     if (asset.mesh.vertexCount() == 0 || asset.mesh.indices.empty())
         return fail(log, Result::NotFound, "%s: crowd: the asset has no skinned mesh", context);
     MemoryResource* r = reduced_.get_allocator().resource();
-    asset_ = &asset;
+    name_ = context;
+    source_ = context;
+    unit_metres_ = asset.unit_metres;
     options_ = options;
     const bool clipless = asset.clips.empty();
+    Clip bind_clip(r);  // a clip-less asset's one clip: the bind pose
     if (clipless) {  // one bind-pose clip; nothing to reduce on the skeleton or motion layers
         options_.skeleton_levels = 1;
         options_.motion_levels = 1;
-        bind_clip_.name = "bind pose";
-        bind_clip_.duration = 0.0f;
-        bind_clip_.key_count = 1;
-        bind_clip_.keys.assign(asset.skeleton.bind_local.begin(), asset.skeleton.bind_local.end());
+        bind_clip.name = "bind pose";
+        bind_clip.duration = 0.0f;
+        bind_clip.key_count = 1;
+        bind_clip.keys.assign(asset.skeleton.bind_local.begin(), asset.skeleton.bind_local.end());
+    }
+    auto sourceClip = [&](uint32_t c) -> const Clip& { return clipless ? bind_clip : asset.clips[c]; };
+    skeleton_data_.names.assign(asset.skeleton.names.begin(), asset.skeleton.names.end());
+    skeleton_data_.parents.assign(asset.skeleton.parents.begin(), asset.skeleton.parents.end());
+    skeleton_data_.bind_local.assign(asset.skeleton.bind_local.begin(), asset.skeleton.bind_local.end());
+    skeleton_data_.inverse_bind.assign(asset.skeleton.inverse_bind.begin(), asset.skeleton.inverse_bind.end());
+    skeleton_data_.rotation_range.assign(asset.skeleton.rotation_range.begin(), asset.skeleton.rotation_range.end());
+    clips_.clear();
+    for (uint32_t c = 0; c < (clipless ? 1u : static_cast<uint32_t>(asset.clips.size())); ++c) {
+        const Clip& from = sourceClip(c);
+        ClipInfo& info = clips_.emplace_back(r);
+        info.name = from.name;
+        info.duration = from.duration;
+        info.sample_rate = from.sample_rate;
+        info.first_key_time = from.first_key_time;
+        info.key_count = from.key_count;
     }
 
     res = skeleton_.build(asset, log);
@@ -89,7 +108,7 @@ Result CharacterType::build(const Asset& asset, const CharacterTypeOptions& opti
     motion_options.materialized_levels = motion_levels;
     for (uint32_t c = 0; c < clips; ++c) {
         motion_.emplace_back(r);
-        res = buildClipMotionLod(asset.skeleton, clip(c), motion_options, log, motion_.back());
+        res = buildClipMotionLod(asset.skeleton, sourceClip(c), motion_options, log, motion_.back());
         if (!ok(res)) return res;
         for (uint32_t l = 0; l < motion_levels; ++l) {
             const float alpha =
@@ -157,15 +176,14 @@ Result CharacterType::build(const Asset& asset, const CharacterTypeOptions& opti
     level_count_[static_cast<uint32_t>(LodLayer::Skeleton)] = skeleton_levels;
     level_count_[static_cast<uint32_t>(LodLayer::Mesh)] = options.mesh_levels;
     level_count_[static_cast<uint32_t>(LodLayer::Motion)] = motion_levels;
-    res = measureLevelErrors(log);
+    res = measureLevelErrors(asset, log);
     if (!ok(res)) return res;
     built_ = true;
     return Result::Ok;
 }
 
-Result CharacterType::measureLevelErrors(const Logger& log) {
+Result CharacterType::measureLevelErrors(const Asset& asset, const Logger& log) {
     MemoryResource* r = reduced_.get_allocator().resource();
-    const Asset& asset = *asset_;
     const uint32_t clips = clipCount();
     constexpr uint32_t kS = static_cast<uint32_t>(LodLayer::Skeleton);
     constexpr uint32_t kM = static_cast<uint32_t>(LodLayer::Mesh);

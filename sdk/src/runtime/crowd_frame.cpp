@@ -211,7 +211,7 @@ void CrowdContext::updateCharacter(uint32_t slot, Transform* locals, Mat4* model
     sample.rotation = options_.rotation;
     sampleMotionJoints(keys, s.time, sample, &s.cursor, reduced.kept.data(), reduced.kept_count, locals);
     reducedLocalToModel(type.skeletonLod().graph(), reduced, locals, model);
-    reducedSkinningPalette(type.asset().skeleton, reduced, model,
+    reducedSkinningPalette(type.skeleton(), reduced, model,
                            &palettes_[static_cast<size_t>(slot) * joint_count_]);
 
     const SharedMeshLevels& shared = type.sharedLevels();

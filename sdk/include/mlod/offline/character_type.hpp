@@ -2,6 +2,8 @@
 // creation and immutable afterwards: the skeleton layer with a few reduced skeletons per
 // clip, the motion tree of every clip with its materialized levels, the mesh LoD with its
 // shared level index buffers, and one CPU skinning stream per shared mesh level.
+// Self-contained: it copies what it needs of the asset (skeleton, clip timings), so a type
+// loaded from a cache file (type_cache.hpp) answers every call a built one does.
 #pragma once
 #include <cstdint>
 
@@ -17,6 +19,16 @@
 
 namespace mlod {
 
+// What the run time reads of a clip: its name and timing (the keys live in the motion levels).
+struct ClipInfo {
+    explicit ClipInfo(MemoryResource* r = std::pmr::get_default_resource()) : name(r) {}
+    String name;
+    float duration = 0.0f;
+    float sample_rate = 30.0f;
+    float first_key_time = 0.0f;
+    uint32_t key_count = 0;
+};
+
 struct CharacterTypeOptions {
     uint32_t skeleton_levels = 4;  // reduced skeletons per clip at thresholds i / (n - 1); 1..255
     uint32_t motion_levels = 4;    // materialized motion levels per clip; 1..255
@@ -26,25 +38,36 @@ struct CharacterTypeOptions {
     MeshLodOptions mesh;
 };
 
+// InvalidArgument (logged, naming `context`) for a level count or influence limit out of range.
+Result checkCharacterTypeOptions(const CharacterTypeOptions& options, const char* context, const Logger& log);
+
 class CharacterType {
 public:
     explicit CharacterType(MemoryResource* r = std::pmr::get_default_resource());
     CharacterType(const CharacterType&) = delete;
     CharacterType& operator=(const CharacterType&) = delete;
 
-    // Builds every layer of `asset` (which must pass validateAsset, have a mesh (NotFound
-    // otherwise) and outlive this object). Allocates. `context` names the asset in messages.
+    // Builds every layer of `asset` (which must pass validateAsset and have a mesh: NotFound
+    // otherwise). Allocates; the asset is not referenced afterwards. `context` names the
+    // asset in messages and becomes the type's name().
     // An asset without clips gets one clip of its bind pose (a single key), and one level
     // on the skeleton and motion layers: its characters stand in the bind pose.
     Result build(const Asset& asset, const CharacterTypeOptions& options, const char* context, const Logger& log);
 
-    bool built() const noexcept { return built_; }  // build() succeeded
-    const Asset& asset() const noexcept { return *asset_; }
+    bool built() const noexcept { return built_; }  // build() (or a cache load) succeeded
+    // The name in messages: the context given to build, or the cache file's path once loaded.
+    const char* name() const noexcept { return name_.c_str(); }
+    // What the type was built from (build's context; kept in a cache file).
+    const char* source() const noexcept { return source_.c_str(); }
     const CharacterTypeOptions& options() const noexcept { return options_; }
-    uint32_t jointCount() const noexcept { return asset_->skeleton.jointCount(); }
+    // One model-space unit in metres (Asset::unit_metres): what the level errors are in.
+    float unitMetres() const noexcept { return unit_metres_; }
+    // The asset's skeleton, copied at build.
+    const Skeleton& skeleton() const noexcept { return skeleton_data_; }
+    uint32_t jointCount() const noexcept { return skeleton_data_.jointCount(); }
     uint32_t clipCount() const noexcept { return static_cast<uint32_t>(motion_.size()); }
     // Clip `c` of the type: the asset's, or the bind-pose clip of a clip-less asset.
-    const Clip& clip(uint32_t c) const noexcept { return asset_->clips.empty() ? bind_clip_ : asset_->clips[c]; }
+    const ClipInfo& clip(uint32_t c) const noexcept { return clips_[c]; }
 
     const SkeletonLod& skeletonLod() const noexcept { return skeleton_; }
     const ReducedSkeleton& reducedSkeleton(uint32_t clip, uint32_t level) const noexcept {
@@ -95,9 +118,14 @@ public:
     float vertexSpeed(uint32_t clip) const noexcept { return vertex_speed_[clip]; }
 
 private:
-    const Asset* asset_ = nullptr;
+    friend struct CacheAccess;  // the cache file (sdk/src/offline/type_cache_fields.hpp): every member
+
+    String name_;    // not in the cache file: where this copy came from
+    String source_;
     CharacterTypeOptions options_;
-    Clip bind_clip_;                  // a clip-less asset's one clip: the bind pose
+    float unit_metres_ = 1.0f;
+    Skeleton skeleton_data_;
+    Array<ClipInfo> clips_;
     SkeletonLod skeleton_;
     Array<ReducedSkeleton> reduced_;  // clip-major: [clip * skeleton_levels + level]
     Array<ClipMotionLod> motion_;
@@ -116,7 +144,7 @@ private:
     size_t errorRow(uint32_t layer, uint32_t clip) const noexcept {
         return layer == 1 ? 0 : static_cast<size_t>(clip) * level_count_[layer];
     }
-    Result measureLevelErrors(const Logger& log);
+    Result measureLevelErrors(const Asset& asset, const Logger& log);
 };
 
 }  // namespace mlod

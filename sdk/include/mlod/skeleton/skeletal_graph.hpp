@@ -60,6 +60,7 @@ public:
     uint32_t upEdgeCount(uint32_t joint) const noexcept;
 
 private:
+    friend struct CacheAccess;  // the type cache file (sdk/src/offline/type_cache_fields.hpp)
     MemoryResource* resource_;
     SkeletonStats stats_;
     Array<JointLabel> labels_;
@@ -115,6 +116,7 @@ public:
     uint32_t levelFor(float threshold) const noexcept;
 
 private:
+    friend struct CacheAccess;  // the type cache file (sdk/src/offline/type_cache_fields.hpp)
     float max_minor_energy_ = 0.0f;
     Array<float> normalized_;
     Array<uint16_t> order_;

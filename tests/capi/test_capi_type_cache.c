@@ -1,0 +1,266 @@
+/* The LoD cache file through mlod.h only (C99): a type saved to memory and to a file loads
+ * back (after its asset is gone) with the same info, vertex buffer, level errors, the same
+ * bytes when saved again and the same crowd outputs; bad files, bad arguments, limits and
+ * allocation failures are refused as documented, naming the file. */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "capi_test_util.h"
+
+#define RIGGED_FIGURE MLOD_TEST_ASSET_DIR "/rigged-figure/RiggedFigure.glb"
+#define CACHE_PATH MLOD_TEST_TMP_DIR "/type_cache_test.mlod"
+
+static mlod_character_type* build(test_state* t, const char* path) {
+    mlod_asset* asset = load_plain(t, path);
+    mlod_character_type_desc desc;
+    mlod_character_type* type = NULL;
+    if (!asset) return NULL;
+    MLOD_INIT(&desc);
+    CHECK_RESULT(t, mlod_character_type_create(asset, &desc, MLOD_HEADER_VERSION, &type), MLOD_OK);
+    mlod_asset_destroy(asset); /* the type is self-contained */
+    return type;
+}
+
+static unsigned char* save(test_state* t, const mlod_character_type* type, size_t* out_size) {
+    unsigned char* bytes;
+    *out_size = 0;
+    CHECK_RESULT(t, mlod_character_type_save_to_memory(type, NULL, 0, out_size), MLOD_OK);
+    bytes = (unsigned char*)malloc(*out_size);
+    CHECK_RESULT(t, mlod_character_type_save_to_memory(type, bytes, *out_size, out_size), MLOD_OK);
+    return bytes;
+}
+
+static mlod_result load(const char* path, const void* data, size_t size, const mlod_limits* limits,
+                        counting_heap* heap, captured_log* log, mlod_character_type** out) {
+    mlod_character_type_load_desc desc;
+    MLOD_INIT(&desc);
+    desc.path = path;
+    desc.data = data;
+    desc.size = size;
+    desc.limits = limits;
+    if (heap) desc.allocator = counting_allocator(heap);
+    if (log) desc.logger = capturing_logger(log);
+    return mlod_character_type_load(&desc, MLOD_HEADER_VERSION, out);
+}
+
+/* FNV-1a over every palette, index buffer and skinned position of a few frames. */
+static uint64_t crowd_hash(test_state* t, const mlod_character_type* type) {
+    mlod_context_desc desc;
+    mlod_context_info info;
+    mlod_context* ctx = NULL;
+    mlod_character_id ids[8];
+    uint64_t hash = 1469598103934665603ull;
+    float *palette, *positions;
+    uint32_t* indices;
+    void* scratch;
+    uint32_t i, f;
+    MLOD_INIT(&desc);
+    desc.max_characters = 8;
+    CHECK_RESULT(t, mlod_context_create_for_types(&type, 1, &desc, MLOD_HEADER_VERSION, &ctx), MLOD_OK);
+    if (!ctx) return 0;
+    MLOD_INIT(&info);
+    CHECK_RESULT(t, mlod_context_get_info(ctx, &info), MLOD_OK);
+    palette = (float*)malloc(sizeof(float) * 16 * info.joint_count);
+    positions = (float*)malloc(sizeof(float) * 3 * info.vertex_buffer_size);
+    indices = (uint32_t*)malloc(sizeof(uint32_t) * info.max_index_count);
+    scratch = malloc(info.scratch_size);
+    for (i = 0; i < 8; ++i) {
+        mlod_character_desc d;
+        MLOD_INIT(&d);
+        d.position[0] = 2.0f * (float)i;
+        d.position[2] = 3.0f + 6.0f * (float)i;
+        d.time = 0.2f * (float)i;
+        CHECK_RESULT(t, mlod_character_create(ctx, &d, &ids[i]), MLOD_OK);
+    }
+    for (f = 0; f < 3; ++f) {
+        mlod_frame_desc frame;
+        MLOD_INIT(&frame);
+        frame.eye[1] = 1.0f;
+        frame.eye[2] = -4.0f - 20.0f * (float)f;
+        frame.dt = 1.0f / 30.0f;
+        CHECK_RESULT(t, mlod_context_begin_frame(ctx, &frame), MLOD_OK);
+        CHECK_RESULT(t, mlod_context_update_range(ctx, 0, info.max_characters, scratch, info.scratch_size), MLOD_OK);
+        for (i = 0; i < 8; ++i) {
+            uint32_t n = 0, b;
+            const unsigned char* bytes;
+            CHECK_RESULT(t, mlod_character_write_indices(ctx, ids[i], 4, indices, info.max_index_count, &n), MLOD_OK);
+            for (bytes = (const unsigned char*)indices, b = 0; b < 4 * n; ++b) hash = (hash ^ bytes[b]) * 1099511628211ull;
+            CHECK_RESULT(t, mlod_character_get_palette(ctx, ids[i], palette, info.joint_count), MLOD_OK);
+            for (bytes = (const unsigned char*)palette, b = 0; b < 64 * info.joint_count; ++b)
+                hash = (hash ^ bytes[b]) * 1099511628211ull;
+            memset(positions, 0, sizeof(float) * 3 * info.vertex_buffer_size);
+            CHECK_RESULT(t, mlod_character_skin(ctx, ids[i], scratch, info.scratch_size, positions, 12, NULL, 0,
+                                                info.vertex_buffer_size), MLOD_OK);
+            for (bytes = (const unsigned char*)positions, b = 0; b < 12 * info.vertex_buffer_size; ++b)
+                hash = (hash ^ bytes[b]) * 1099511628211ull;
+        }
+    }
+    free(palette);
+    free(positions);
+    free(indices);
+    free(scratch);
+    mlod_context_destroy(ctx);
+    return hash;
+}
+
+static int same_queries(test_state* t, const mlod_character_type* a, const mlod_character_type* b) {
+    mlod_character_type_info ia, ib;
+    uint32_t layer, level, same = 1;
+    float *va, *vb;
+    MLOD_INIT(&ia);
+    MLOD_INIT(&ib);
+    CHECK_RESULT(t, mlod_character_type_get_info(a, &ia), MLOD_OK);
+    CHECK_RESULT(t, mlod_character_type_get_info(b, &ib), MLOD_OK);
+    if (memcmp(&ia, &ib, sizeof ia) != 0) return 0;
+    va = (float*)malloc(sizeof(float) * 3 * ia.vertex_buffer_size);
+    vb = (float*)malloc(sizeof(float) * 3 * ia.vertex_buffer_size);
+    CHECK_RESULT(t, mlod_character_type_get_vertex_buffer(a, va, NULL, NULL, NULL, NULL, ia.vertex_buffer_size), MLOD_OK);
+    CHECK_RESULT(t, mlod_character_type_get_vertex_buffer(b, vb, NULL, NULL, NULL, NULL, ia.vertex_buffer_size), MLOD_OK);
+    if (memcmp(va, vb, sizeof(float) * 3 * ia.vertex_buffer_size) != 0) same = 0;
+    for (layer = 0; layer < MLOD_LAYER_COUNT; ++layer)
+        for (level = 0; level < ia.level_count[layer]; ++level) {
+            mlod_level_error ea, eb;
+            MLOD_INIT(&ea);
+            MLOD_INIT(&eb);
+            CHECK_RESULT(t, mlod_character_type_get_level_error(a, layer, 0, level, &ea), MLOD_OK);
+            CHECK_RESULT(t, mlod_character_type_get_level_error(b, layer, 0, level, &eb), MLOD_OK);
+            if (memcmp(&ea, &eb, sizeof ea) != 0) same = 0;
+        }
+    free(va);
+    free(vb);
+    return (int)same;
+}
+
+static void test_type_cache_round_trip(test_state* t) {
+    mlod_character_type *built = build(t, RIGGED_FIGURE), *from_memory = NULL, *from_file = NULL;
+    unsigned char *bytes, *again = NULL;
+    size_t size = 0, size_again = 0;
+    if (!built) return;
+    bytes = save(t, built, &size);
+    CHECK(t, size > 64 && memcmp(bytes, "MLODTYPE", 8) == 0);
+    CHECK_RESULT(t, load(NULL, bytes, size, NULL, NULL, NULL, &from_memory), MLOD_OK);
+    CHECK_RESULT(t, mlod_character_type_save(built, CACHE_PATH), MLOD_OK);
+    CHECK_RESULT(t, load(CACHE_PATH, NULL, 0, NULL, NULL, NULL, &from_file), MLOD_OK);
+    if (from_memory && from_file) {
+        CHECK(t, same_queries(t, built, from_memory));
+        CHECK(t, same_queries(t, built, from_file));
+        again = save(t, from_file, &size_again);
+        CHECK(t, size_again == size && memcmp(again, bytes, size) == 0);
+        CHECK(t, crowd_hash(t, built) == crowd_hash(t, from_memory));
+        CHECK(t, crowd_hash(t, built) == crowd_hash(t, from_file));
+    }
+    free(bytes);
+    free(again);
+    mlod_character_type_destroy(from_memory);
+    mlod_character_type_destroy(from_file);
+    mlod_character_type_destroy(built);
+}
+
+static void test_type_cache_bad(test_state* t) {
+    mlod_character_type *built = build(t, RIGGED_FIGURE), *out = NULL;
+    mlod_character_type_load_desc desc;
+    mlod_limits limits;
+    unsigned char* bytes;
+    size_t size = 0, small = 0;
+    captured_log log;
+    if (!built) return;
+    bytes = save(t, built, &size);
+
+    CHECK_RESULT(t, mlod_character_type_load(NULL, MLOD_HEADER_VERSION, &out), MLOD_ERROR_INVALID_ARGUMENT);
+    MLOD_INIT(&desc);
+    desc.data = bytes;
+    desc.size = size;
+    CHECK_RESULT(t, mlod_character_type_load(&desc, MLOD_HEADER_VERSION + (1u << 22), &out), MLOD_ERROR_VERSION_MISMATCH);
+    desc.struct_size = 8;
+    CHECK_RESULT(t, mlod_character_type_load(&desc, MLOD_HEADER_VERSION, &out), MLOD_ERROR_INVALID_ARGUMENT);
+    captured_log_init(&log);
+    CHECK_RESULT(t, load(CACHE_PATH, bytes, size, NULL, NULL, &log, &out), MLOD_ERROR_INVALID_ARGUMENT);
+    CHECK(t, captured_log_contains(&log, "exactly one of desc->path and desc->data"));
+    CHECK_RESULT(t, load(NULL, NULL, 0, NULL, NULL, NULL, &out), MLOD_ERROR_INVALID_ARGUMENT);
+    captured_log_init(&log);
+    CHECK_RESULT(t, load(MLOD_TEST_TMP_DIR "/no_such.mlod", NULL, 0, NULL, NULL, &log, &out), MLOD_ERROR_FILE_NOT_FOUND);
+    CHECK(t, captured_log_contains(&log, "no_such.mlod"));
+    captured_log_init(&log);
+    CHECK_RESULT(t, load(RIGGED_FIGURE, NULL, 0, NULL, NULL, &log, &out), MLOD_ERROR_INVALID_FORMAT);
+    CHECK(t, captured_log_contains(&log, "RiggedFigure.glb: not an mlod cache file"));
+    captured_log_init(&log);
+    CHECK_RESULT(t, load(NULL, bytes, size / 2, NULL, NULL, &log, &out), MLOD_ERROR_INVALID_FORMAT);
+    CHECK(t, captured_log_contains(&log, "memory: cache file:"));
+    bytes[8] ^= 0x7; /* the format version */
+    captured_log_init(&log);
+    CHECK_RESULT(t, load(NULL, bytes, size, NULL, NULL, &log, &out), MLOD_ERROR_VERSION_MISMATCH);
+    CHECK(t, captured_log_contains(&log, "format version"));
+    bytes[8] ^= 0x7;
+    bytes[size - 3] ^= 0x10;
+    CHECK_RESULT(t, load(NULL, bytes, size, NULL, NULL, NULL, &out), MLOD_ERROR_INVALID_FORMAT);
+    bytes[size - 3] ^= 0x10;
+    MLOD_INIT(&limits);
+    limits.max_joints = 3;
+    captured_log_init(&log);
+    CHECK_RESULT(t, load(NULL, bytes, size, &limits, NULL, &log, &out), MLOD_ERROR_LIMIT_EXCEEDED);
+    CHECK(t, captured_log_contains(&log, "max_joints"));
+    MLOD_INIT(&limits);
+    limits.max_file_bytes = 100;
+    CHECK_RESULT(t, load(NULL, bytes, size, &limits, NULL, NULL, &out), MLOD_ERROR_LIMIT_EXCEEDED);
+    CHECK(t, out == NULL);
+
+    CHECK_RESULT(t, mlod_character_type_save_to_memory(built, bytes, size - 1, &small), MLOD_ERROR_INVALID_ARGUMENT);
+    CHECK(t, small == 0);
+    CHECK_RESULT(t, mlod_character_type_save_to_memory(built, NULL, 0, NULL), MLOD_ERROR_INVALID_ARGUMENT);
+    CHECK_RESULT(t, mlod_character_type_save_to_memory(NULL, NULL, 0, &small), MLOD_ERROR_INVALID_HANDLE);
+    CHECK_RESULT(t, mlod_character_type_save(built, NULL), MLOD_ERROR_INVALID_ARGUMENT);
+    CHECK_RESULT(t, mlod_character_type_save(built, MLOD_TEST_TMP_DIR "/no_dir/x.mlod"), MLOD_ERROR_IO);
+    CHECK_RESULT(t, mlod_character_type_save(NULL, CACHE_PATH), MLOD_ERROR_INVALID_HANDLE);
+    free(bytes);
+    mlod_character_type_destroy(built);
+}
+
+/* The k-th allocation of a load fails, for every k: OUT_OF_MEMORY and nothing left allocated. */
+static void test_type_cache_out_of_memory(test_state* t) {
+    mlod_character_type* built = build(t, RIGGED_FIGURE);
+    unsigned char* bytes;
+    size_t size = 0;
+    long k, total;
+    counting_heap heap;
+    mlod_character_type* out = NULL;
+    if (!built) return;
+    bytes = save(t, built, &size);
+    counting_heap_init(&heap);
+    CHECK_RESULT(t, load(NULL, bytes, size, NULL, &heap, NULL, &out), MLOD_OK);
+    total = heap.total_allocs;
+    mlod_character_type_destroy(out);
+    CHECK(t, heap.live_blocks == 0 && total > 10);
+    for (k = 0; k < total; k += 1 + total / 200) {
+        counting_heap_init(&heap);
+        heap.fail_after = k;
+        out = NULL;
+        CHECK_RESULT(t, load(NULL, bytes, size, NULL, &heap, NULL, &out), MLOD_ERROR_OUT_OF_MEMORY);
+        CHECK(t, out == NULL && heap.live_blocks == 0 && heap.size_mismatches == 0);
+    }
+    free(bytes);
+    mlod_character_type_destroy(built);
+}
+
+int main(int argc, char** argv) {
+    static const struct {
+        const char* name;
+        void (*run)(test_state*);
+    } kTests[] = {{"type_cache_round_trip", test_type_cache_round_trip},
+                  {"type_cache_bad", test_type_cache_bad},
+                  {"type_cache_out_of_memory", test_type_cache_out_of_memory}};
+    test_state t = {0, 0};
+    size_t i;
+    int ran = 0;
+    for (i = 0; i < sizeof(kTests) / sizeof(kTests[0]); ++i) {
+        if (argc > 1 && strcmp(argv[1], kTests[i].name) != 0) continue;
+        kTests[i].run(&t);
+        ++ran;
+    }
+    if (!ran) {
+        fprintf(stderr, "unknown test %s\n", argc > 1 ? argv[1] : "");
+        return 2;
+    }
+    printf("%d passed, %d failed\n", t.checks - t.failures, t.failures);
+    return t.failures ? 1 : 0;
+}
