@@ -4,8 +4,8 @@
 //        level's own stream (skinWith) against the active vertices of a MeshLodState at the
 //        same records, from the type's stream of every vertex (skinSelectedWith).
 //   BM_IncrementalCrowd/<shared|incremental>/<screen1px|screen4px|distance>/1000   the host_c
-//        frame: 1000 CesiumMan on host_c's grid (1 to 200 m), its camera walk (200 frames, then
-//        again), beginFrame + updateRange + the outputs an engine takes (an index buffer when
+//        frame: 1000 CesiumMan on host_c's grid (1 to 200 m), its camera walk (each repetition
+//        the whole walk, 200 frames, one per iteration), beginFrame + updateRange + the outputs an engine takes (an index buffer when
 //        the mesh changed, skinning of the re-posed characters). Screen error at 1 px (the
 //        default: the meshes stay at full detail) and 4 px (they reduce), where an incremental
 //        character applies exactly its shared level's records; the distance metric (today's
@@ -112,7 +112,7 @@ void crowdFrames(benchmark::State& state, bool incremental, LodMetric metric, fl
         state.SkipWithError("CesiumMan type build failed");
         return;
     }
-    constexpr uint32_t kCount = 1000, kWalk = 200;
+    constexpr uint32_t kCount = 1000, kWalk = 200;  // kWalk: the registered iteration count
     CrowdContextOptions o;
     o.max_characters = kCount;
     o.metric = metric;
@@ -202,6 +202,7 @@ int main(int argc, char** argv) {
             benchmark::RegisterBenchmark(
                 ("BM_IncrementalCrowd/" + std::string(incremental ? "incremental" : "shared") + "/" + m.name + "/1000").c_str(),
                 crowdFrames, incremental, m.metric, m.tolerance_px)
+                ->Iterations(200)  // one iteration a frame: every repetition is host_c's whole walk
                 ->Unit(benchmark::kMillisecond);
     benchmark::Initialize(&argc, argv);
     if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;

@@ -14,15 +14,16 @@ using namespace mlod;
 
 namespace {
 
-// Runs of selected vertices of every length 1..9 with gaps of every length 1..5 (and a
-// selected first and last vertex), so spans are entered and left mid-run.
-std::vector<uint64_t> patternBits(uint32_t n) {
+// Runs of selected vertices of every length 1..max_run with gaps of every length 1..5 (and
+// a selected first and last vertex), so spans and words are entered and left mid-run: the
+// short runs are gathered, the long ones (within a word or across words) go as contiguous pieces.
+std::vector<uint64_t> patternBits(uint32_t n, uint32_t max_run) {
     std::vector<uint64_t> bits(bitWords(n), 0);
     uint32_t v = 0, run = 1, gap = 1;
     while (v < n) {
         for (uint32_t i = v; i < v + run && i < n; ++i) bits[i >> 6] |= uint64_t{1} << (i & 63);
         v += run + gap;
-        run = run % 9 + 1;
+        run = run % max_run + 1;
         gap = gap % 5 + 1;
     }
     bits[(n - 1) >> 6] |= uint64_t{1} << ((n - 1) & 63);
@@ -42,9 +43,10 @@ TEST_CASE("selected skinning writes exactly the selected vertices, bit-identical
     SkinningStream stream;
     REQUIRE(ok(stream.build(a.mesh, a.skeleton.jointCount(), SkinningStreamOptions{}, "CesiumMan", Logger{})));
     REQUIRE(stream.spanCount() > 1);
-    const std::vector<uint64_t> bits = patternBits(nv);
+    for (uint32_t max_run : {9u, 150u})
     for (Isa isa : test::availableIsas()) {
-        INFO("isa " << isaName(isa));
+        INFO("isa " << isaName(isa) << ", runs up to " << max_run);
+        const std::vector<uint64_t> bits = patternBits(nv, max_run);
         const SkinningKernels kernels = test::forcedKernels(isa);
         for (SkinOutputOrder order : {SkinOutputOrder::Original, SkinOutputOrder::Grouped}) {
             for (bool unit : {false, true}) {

@@ -163,13 +163,22 @@ Result MeshLodState::writeAll(Index* out, size_t capacity, size_t* out_written) 
     if (sizeof(Index) == 2 && !fitsIndex16()) return Result::InvalidArgument;
     const uint32_t* tri = lod_->triangles.data();
     Index* o = out;
-    forEachSetBit(triangles_.data(), wordsFor(lod_->totalTriangleCount()), [&](uint32_t t) {
-        const uint32_t* k = tri + static_cast<size_t>(t) * 3;
-        o[0] = static_cast<Index>(k[0]);
-        o[1] = static_cast<Index>(k[1]);
-        o[2] = static_cast<Index>(k[2]);
-        o += 3;
-    });
+    for (size_t w = 0; w < wordsFor(lod_->totalTriangleCount()); ++w) {
+        uint64_t bits = triangles_[w];
+        if (bits == ~uint64_t{0}) {  // 64 active triangles in a row (most words near full detail): one copy
+            const uint32_t* k = tri + w * 64 * 3;
+            for (uint32_t i = 0; i < 64 * 3; ++i) o[i] = static_cast<Index>(k[i]);
+            o += 64 * 3;
+            continue;
+        }
+        for (; bits; bits &= bits - 1) {
+            const uint32_t* k = tri + (w * 64 + lowestSetBit(bits)) * 3;
+            o[0] = static_cast<Index>(k[0]);
+            o[1] = static_cast<Index>(k[1]);
+            o[2] = static_cast<Index>(k[2]);
+            o += 3;
+        }
+    }
     if (out_written) *out_written = need;
     return Result::Ok;
 }

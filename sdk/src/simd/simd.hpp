@@ -55,6 +55,10 @@ struct KernelSpan {
     const float* weights;
     uint32_t first_output;   // when outputs is null
     const uint32_t* outputs; // null: contiguous from first_output
+    // null: the span's vertices in order. Otherwise a gather (skinSelectedWith): vertex_count
+    // indices into the span's vertices, each vertex read at its index and written to its own
+    // output (first_output + index, or outputs[index]).
+    const uint32_t* inputs = nullptr;
 };
 
 struct KernelArgs {
@@ -169,10 +173,33 @@ inline void skinRun(const float* palette, const KernelSpan& s, unsigned char* po
     }
 }
 
+// A gather (KernelSpan::inputs): the listed vertices of the span, 12 bytes per output.
+template <class Ops, uint32_t C, NormalMode N>
+inline void skinGather(const float* palette, const KernelSpan& s, unsigned char* positions, size_t position_stride,
+                       unsigned char* normals, size_t normal_stride) noexcept {
+    using V = typename Ops::V;
+    const uint16_t* j = s.joints;
+    const float* w = s.weights;
+    const float* a = s.attributes;
+    const uint32_t* inputs = s.inputs;
+    const uint32_t* outputs = s.outputs;
+    const uint32_t count = s.vertex_count;
+    const size_t first = s.first_output;
+    for (uint32_t k = 0; k < count; ++k) {
+        const size_t i = inputs[k];
+        V p, n;
+        skinVertex<Ops, C, N>(palette, j + i * C, C > 1 ? w + i * C : w, a + i * kAttributeFloats, p, n);
+        const size_t o = outputs ? outputs[i] : first + i;
+        Ops::store3(reinterpret_cast<float*>(positions + o * position_stride), p);
+        if (N != NormalMode::None) Ops::store3(reinterpret_cast<float*>(normals + o * normal_stride), n);
+    }
+}
+
 template <class Ops, uint32_t C, NormalMode N>
 inline void skinSpanAs(const KernelArgs& args, const KernelSpan& s) noexcept {
     unsigned char* normals = N == NormalMode::None ? nullptr : args.normals;
     const size_t ps = args.position_stride, ns = args.normal_stride;
+    if (s.inputs) return skinGather<Ops, C, N>(args.palette, s, args.positions, ps, normals, ns);
     if (s.outputs) skinRun<Ops, C, N, false, true>(args.palette, s, args.positions, ps, normals, ns);
     else if (ps == 12 && (N == NormalMode::None || ns == 12))
         skinRun<Ops, C, N, true, false>(args.palette, s, args.positions, 12, normals, 12);
