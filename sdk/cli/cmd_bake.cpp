@@ -1,9 +1,13 @@
 // `mlod bake IN -o OUT.glb --ratio R [--ratio R ...] [--step edge|triangle] [--cost compactness|quadric]
 // [--eligibility literal|blend|all] [--tau X]`: simplifies the asset's mesh with the
-// mesh layer's collapse records and writes a glTF holding the full mesh plus one coarser
-// level per ratio, chained with MSFT_lod (docs/export.md), with the skin and every clip.
+// mesh layer's collapse records and writes the input glTF (.glb, .gltf or .vrm) again with
+// the full mesh plus one coarser level per ratio, chained with MSFT_lod, in place of the mesh;
+// its nodes, materials, textures, images, samplers, animations and extensions are kept
+// (docs/export.md). Never overwrites its input.
 #include <algorithm>
 #include <cctype>
+#include <filesystem>
+#include <system_error>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -13,6 +17,7 @@
 #include "cli.hpp"
 #include "mlod/io/export.hpp"
 #include "mlod/io/import.hpp"
+#include "mlod/mesh/mesh_level_error.hpp"
 #include "mlod/mesh/mesh_lod.hpp"
 
 namespace mlod::cli {
@@ -28,6 +33,38 @@ bool parseRatio(const std::string& text, float* out) {
     }
     *out = r;
     return true;
+}
+
+// True when both name one existing file (symlinks, relative paths and hard links included).
+bool sameFile(const std::string& a, const std::string& b) {
+    std::error_code ec;
+    const bool same = std::filesystem::equivalent(a, b, ec);
+    return !ec && same;
+}
+
+// The bounding sphere the coverage hints assume: half the bind-pose box diagonal.
+float boundingRadius(const SkinnedMesh& mesh) {
+    Vec3 lo = mesh.positions[0], hi = mesh.positions[0];
+    for (const Vec3& p : mesh.positions) {
+        lo = glm::min(lo, p);
+        hi = glm::max(hi, p);
+    }
+    return 0.5f * glm::length(hi - lo);
+}
+
+// MSFT_screencoverage from the levels' measured errors: level i hands over to level i + 1
+// where level i + 1's error projects to the pixel tolerance (CoverageCamera's assumptions,
+// docs/export.md); strictly decreasing, the coarsest never culled.
+void setCoverageFromErrors(float radius, LodExportData& data) {
+    const CoverageCamera camera;
+    for (size_t i = 0; i < data.levels.size(); ++i) {
+        float hint = 0.0f;
+        if (i + 1 < data.levels.size()) {
+            hint = screenCoverageForError(data.levels[i + 1].max_error_m, radius, camera);
+            if (i > 0) hint = std::min(hint, std::nextafter(data.levels[i - 1].screen_coverage, 0.0f));
+        }
+        data.levels[i].screen_coverage = hint;
+    }
 }
 
 }  // namespace
@@ -46,8 +83,8 @@ int runBake(const Args& args) {
                                                                                                : out_path->find_last_of('.'));
     std::string lower_ext = ext;
     for (char& ch : lower_ext) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
-    if (lower_ext != ".glb" && lower_ext != ".gltf") {
-        std::fprintf(stderr, "mlod bake: -o %s: the output must end in .glb or .gltf\n", out_path->c_str());
+    if (lower_ext != ".glb" && lower_ext != ".gltf" && lower_ext != ".vrm") {
+        std::fprintf(stderr, "mlod bake: -o %s: the output must end in .glb, .vrm or .gltf\n", out_path->c_str());
         return kExitUsage;
     }
     const std::vector<std::string> ratio_args = args.all("--ratio");
@@ -70,6 +107,12 @@ int runBake(const Args& args) {
 
     const Logger log = stderrLogger();
     const char* in_path = args.positional[0].c_str();
+    // The writer also refuses a .bin or image of the input (exportLodGltf with keep_source).
+    if (sameFile(in_path, *out_path)) {
+        std::fprintf(stderr, "mlod bake: -o %s is the input file %s: refusing to overwrite the input\n",
+                     out_path->c_str(), in_path);
+        return kExitInput;
+    }
     Asset asset;
     if (!ok(loadAsset(in_path, ImportOptions{}, log, asset))) return kExitInput;
     if (!asset.hasMesh()) {
@@ -102,15 +145,17 @@ int runBake(const Args& args) {
         LodExportLevel out(asset.resource);
         extractLevelIndices(lod, level, out.indices, out.materials);
         out.ratio = achieved;
+        out.max_error_m = measureMeshLevelError(lod, level).max_m;
+        // A coarser level never claims less error than a finer one (as the controller reads them).
+        if (!data.levels.empty()) out.max_error_m = std::max(out.max_error_m, data.levels.back().max_error_m);
         data.levels.push_back(std::move(out));
         previous_level = level;
     }
-    // Switch to a level when the character's screen coverage falls to that level's triangle
-    // ratio (triangles per covered pixel stay about level 0's); the coarsest is never culled.
-    for (size_t i = 0; i < data.levels.size(); ++i)
-        data.levels[i].screen_coverage = i + 1 < data.levels.size() ? data.levels[i + 1].ratio : 0.0f;
+    setCoverageFromErrors(boundingRadius(asset.mesh), data);
 
-    if (!ok(exportLodGltf(out_path->c_str(), asset, data, ExportOptions{}, log))) return kExitInput;
+    ExportOptions export_options;
+    export_options.keep_source = in_path;
+    if (!ok(exportLodGltf(out_path->c_str(), asset, data, export_options, log))) return kExitInput;
     std::printf("%s: %zu levels (", out_path->c_str(), data.levels.size());
     for (size_t i = 0; i < data.levels.size(); ++i)
         std::printf("%s%zu triangles", i ? ", " : "", data.levels[i].indices.size() / 3);

@@ -21,6 +21,17 @@ void printJson(const Asset& a) {
     w.key("max_influences"); w.value(a.mesh.max_influences);
     w.key("rigid_attachments"); w.value(a.source.rigid_attachments);
     w.key("unit_m"); w.value(static_cast<double>(a.unit_metres));
+    w.key("materials");
+    w.beginArray();
+    for (const String& name : a.material_names) {
+        w.beginObject();
+        w.key("name"); w.value(name.c_str());
+        w.endObject();
+    }
+    w.endArray();
+    w.key("textures"); w.value(a.source.textures);
+    w.key("images"); w.value(a.source.images);
+    w.key("samplers"); w.value(a.source.samplers);
     w.key("clips");
     w.beginArray();
     for (const Clip& c : a.clips) {
@@ -45,6 +56,9 @@ void printText(const Asset& a) {
         std::printf("influences: up to %u per vertex; %u rigid attachment(s)\n", a.mesh.max_influences,
                     a.source.rigid_attachments);
     std::printf("unit:       %g m\n", static_cast<double>(a.unit_metres));
+    std::printf("materials:  %zu (%u textures, %u images, %u samplers)\n", a.material_names.size(), a.source.textures,
+                a.source.images, a.source.samplers);
+    for (const String& name : a.material_names) std::printf("  %s\n", name.empty() ? "(unnamed)" : name.c_str());
     std::printf("clips:      %zu\n", a.clips.size());
     for (const Clip& c : a.clips)
         std::printf("  %-24s %5u keys  %8.4f s  %6.2f Hz\n", c.name.empty() ? "(unnamed)" : c.name.c_str(),

@@ -21,7 +21,7 @@ const CommandSpec kCommands[] = {
     {"eval", "eval ORIGINAL CANDIDATE [--clip NAME] [--mesh N] [--frames N] [--samples N] [--unit U] [--json]  pose-space error",
      {{"--clip", kValue}, {"--mesh", kValue}, {"--frames", kValue}, {"--samples", kValue}, {"--json", kFlag}, kUnitOption},
      mlod::cli::runEval},
-    {"bake", "bake IN -o OUT.glb --ratio R [--ratio R ...] [--step edge|triangle] [--cost compactness|quadric] [--eligibility literal|blend|all] [--tau X]  full mesh + one simplified level per ratio (MSFT_lod)",
+    {"bake", "bake IN -o OUT.glb|.gltf|.vrm --ratio R [--ratio R ...] [--step edge|triangle] [--cost compactness|quadric] [--eligibility literal|blend|all] [--tau X]  the input file again, its mesh replaced by the full mesh + one simplified level per ratio (MSFT_lod); materials, textures, nodes, animations and extensions kept; never overwrites IN",
      {{"-o", kValue}, {"--ratio", kRepeated}, {"--step", kValue}, {"--cost", kValue}, {"--eligibility", kValue}, {"--tau", kValue}},
      mlod::cli::runBake},
     {"cook", "cook IN -o OUT.mlod [--step edge|triangle] [--cost compactness|quadric] [--eligibility literal|blend|all] [--tau X] [--skeleton-levels N] [--mesh-levels N] [--motion-levels N] [--unit U]  build the character type once and write it as an LoD cache file",

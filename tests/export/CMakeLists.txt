@@ -27,9 +27,30 @@ set_tests_properties("export: mlod bake writes a 3-level file" PROPERTIES
                      FIXTURES_REQUIRED mlod_export_dir FIXTURES_SETUP mlod_export_files
                      PASS_REGULAR_EXPRESSION "baked_cesium_man.glb: 3 levels")
 
-add_test(NAME "export: gltf-validator reports no error"
+# Setup 3: `mlod bake` keeps what the input holds besides the mesh (materials, textures, images,
+# samplers, nodes, animations, extensions; a VRM avatar), checked against the input, and its
+# files join the validation set; it refuses to overwrite its input and leaves no partial file.
+find_package(Python3 COMPONENTS Interpreter)
+foreach(mode bundled avatar)
+  if(NOT Python3_Interpreter_FOUND)
+    break()
+  endif()
+  if(mode STREQUAL "bundled")
+    set(what "every bundled asset keeps its materials, textures, samplers, image bytes and nodes")
+  else()
+    set(what "a VRM avatar keeps its extensions and references; overwrite and bad input refused")
+  endif()
+  add_test(NAME "export: mlod bake: ${what}"
+           COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tests/cli/test_cli_bake_keep.py ${mode}
+                   $<TARGET_FILE:mlod_cli> ${PROJECT_SOURCE_DIR}/samples/assets ${validation_dir}
+                   ${CMAKE_CURRENT_BINARY_DIR}/tmp_bake_${mode})
+  set_tests_properties("export: mlod bake: ${what}" PROPERTIES
+                       FIXTURES_REQUIRED mlod_export_dir FIXTURES_SETUP mlod_export_files)
+endforeach()
+
+add_test(NAME "export: gltf-validator reports no error or warning"
          COMMAND ${MLOD_NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/validate.mjs ${validation_dir})
-set_tests_properties("export: gltf-validator reports no error" PROPERTIES FIXTURES_REQUIRED mlod_export_files)
+set_tests_properties("export: gltf-validator reports no error or warning" PROPERTIES FIXTURES_REQUIRED mlod_export_files)
 
 # The harness itself must be able to fail: a file with a dangling mesh index has errors.
 add_test(NAME "export: gltf-validator flags a broken file"

@@ -1,6 +1,7 @@
-// Runs Khronos's glTF-Validator over the given .glb/.gltf files (or every such file in
+// Runs Khronos's glTF-Validator over the given .glb/.gltf/.vrm files (or every such file in
 // the given directories) and prints each report's counts and its errors and warnings.
-// Exit: 0 when no file has an error, 1 when one does, 2 on bad usage or a missing install.
+// Exit: 0 when no file has an error or a warning, 1 when one does, 2 on bad usage or a
+// missing install.
 // Usage: node tests/export/validate.mjs [--json] PATH...
 import { readFile, readdir, stat } from 'node:fs/promises';
 import path from 'node:path';
@@ -25,7 +26,7 @@ if (inputs.length === 0) {
 async function expand(p) {
   const s = await stat(p);
   if (!s.isDirectory()) return [p];
-  const names = (await readdir(p)).filter((n) => /\.(glb|gltf)$/i.test(n)).sort();
+  const names = (await readdir(p)).filter((n) => /\.(glb|gltf|vrm)$/i.test(n)).sort();
   return names.map((n) => path.join(p, n));
 }
 
@@ -39,7 +40,7 @@ for (const input of inputs) {
   }
 }
 if (files.length === 0) {
-  console.error(`validate.mjs: no .glb or .gltf file in ${inputs.join(' ')}`);
+  console.error(`validate.mjs: no .glb, .gltf or .vrm file in ${inputs.join(' ')}`);
   process.exit(2);
 }
 
@@ -73,7 +74,7 @@ for (const file of files) {
         console.log(`  ${severity} ${m.code} ${m.pointer ?? ''}: ${m.message}`);
     }
   }
-  if (issues.numErrors > 0) ++failed;
+  if (issues.numErrors > 0 || issues.numWarnings > 0) ++failed;
 }
-console.log(`validate.mjs: ${files.length} file(s), ${failed} with errors`);
+console.log(`validate.mjs: ${files.length} file(s), ${failed} with errors or warnings`);
 process.exit(failed > 0 ? 1 : 0);

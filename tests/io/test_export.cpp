@@ -469,3 +469,83 @@ TEST_CASE("export: unwritable or unknown output paths fail with the path in the 
         CHECK(log.contains("not valid"));
     }
 }
+
+TEST_CASE("export: screen coverage from a measured error is pi (r T / e)^2 / (W H), in [0, 1]", "[io]") {
+    const CoverageCamera camera;  // 1920 x 1080, 1 px
+    const float c = screenCoverageForError(0.1f, 1.0f, camera);
+    CHECK(c == Approx(3.14159265 * 100.0 / (1920.0 * 1080.0)).epsilon(1e-5));
+    // Twice the error: a quarter of the coverage; twice the tolerance: four times.
+    CHECK(screenCoverageForError(0.2f, 1.0f, camera) == Approx(c / 4).epsilon(1e-5));
+    CoverageCamera loose = camera;
+    loose.pixel_tolerance = 2.0f;
+    CHECK(screenCoverageForError(0.1f, 1.0f, loose) == Approx(c * 4).epsilon(1e-5));
+    CHECK(screenCoverageForError(0.0f, 1.0f, camera) == 1.0f);   // an exact level: any size
+    CHECK(screenCoverageForError(1e-6f, 1.0f, camera) == 1.0f);  // clamped
+    CHECK(screenCoverageForError(std::nanf(""), 1.0f, camera) == 1.0f);
+}
+
+TEST_CASE("export: keep_source needs an asset imported from that file", "[io]") {
+    const std::string out = tempPath("keep.glb");
+    RemoveOnExit cleanup{{out}};
+    LodExportData d;
+    ExportOptions options;
+    options.keep_source = nullptr;
+    SECTION("a generated asset has no node map of the file") {
+        Asset biped;
+        test::makeBiped(biped);
+        test::makeDroppedTriangleLevels(biped, 2, d);
+        const std::string source = test::assetPath("cesium-man/CesiumMan.glb");
+        options.keep_source = source.c_str();
+        test::CapturedLog log;
+        CHECK(exportLodGltf(out.c_str(), biped, d, options, log.logger()) == Result::InvalidArgument);
+        CHECK(log.contains("node map"));
+    }
+    SECTION("another file than the asset's") {
+        Asset fox;
+        REQUIRE(ok(loadAsset(test::assetPath("fox/Fox.glb").c_str(), ImportOptions{}, Logger{}, fox)));
+        test::makeDroppedTriangleLevels(fox, 2, d);
+        const std::string source = test::assetPath("rigged-simple/RiggedSimple.glb");
+        options.keep_source = source.c_str();
+        test::CapturedLog log;
+        CHECK(exportLodGltf(out.c_str(), fox, d, options, log.logger()) == Result::InvalidArgument);
+        CHECK(log.contains("RiggedSimple.glb"));
+    }
+    SECTION("a source that is not there") {
+        Asset fox;
+        REQUIRE(ok(loadAsset(test::assetPath("fox/Fox.glb").c_str(), ImportOptions{}, Logger{}, fox)));
+        test::makeDroppedTriangleLevels(fox, 2, d);
+        options.keep_source = "/nonexistent-mlod-dir/Fox.glb";
+        test::CapturedLog log;
+        CHECK(exportLodGltf(out.c_str(), fox, d, options, log.logger()) == Result::FileNotFound);
+        CHECK(log.contains("/nonexistent-mlod-dir/Fox.glb"));
+    }
+    CHECK(readBytes(out).empty());
+    CHECK(readBytes(out + ".partial").empty());
+}
+
+TEST_CASE("export: keep_source keeps the file's materials and nodes and is deterministic", "[io]") {
+    const std::string source = test::assetPath("quaternius-wizard/Wizard.glb");
+    Asset wizard;
+    REQUIRE(ok(loadAsset(source.c_str(), ImportOptions{}, Logger{}, wizard)));
+    CHECK(wizard.material_names.size() == 2);
+    CHECK(wizard.source.textures == 2);
+    CHECK(wizard.source.images == 2);
+    CHECK(wizard.source_joint_nodes.size() == wizard.skeleton.jointCount());
+    CHECK(wizard.source_mesh_nodes.size() == 6);  // the body and five rigid attachments
+    LodExportData d;
+    test::makeDroppedTriangleLevels(wizard, 3, d);
+    ExportOptions options;
+    options.keep_source = source.c_str();
+    const std::string a = tempPath("keep_a.glb"), b = tempPath("keep_b.glb");
+    RemoveOnExit cleanup{{a, b}};
+    REQUIRE(ok(exportLodGltf(a.c_str(), wizard, d, options, Logger{})));
+    REQUIRE(ok(exportLodGltf(b.c_str(), wizard, d, options, Logger{})));
+    CHECK(readBytes(a) == readBytes(b));
+    Asset back;
+    REQUIRE(ok(loadAsset(a.c_str(), ImportOptions{}, Logger{}, back)));
+    REQUIRE(back.material_names.size() == wizard.material_names.size());
+    for (size_t i = 0; i < back.material_names.size(); ++i) CHECK(back.material_names[i] == wizard.material_names[i]);
+    CHECK(back.source.images == 2);
+    CHECK(back.clips.size() == wizard.clips.size());
+    CHECK(back.mesh.triangleCount() == wizard.mesh.triangleCount());  // level 0 only (MSFT_lod)
+}

@@ -43,6 +43,9 @@ void clearAsset(Asset& a) {
     a.mesh.max_influences = 0;
     a.clips.clear();
     a.source = SourceStats{};
+    a.material_names.clear();
+    a.source_joint_nodes.clear();
+    a.source_mesh_nodes.clear();
     a.unit_metres = 1.0f;
 }
 

@@ -90,11 +90,16 @@ struct SourceStats {
     uint32_t rigid_attachments = 0;  // mesh nodes bound with weight 1 to a joint
     uint32_t dropped_morph_targets = 0;
     uint32_t renormalized_vertices = 0;  // vertices whose weights were off by more than 1e-3
+    uint32_t materials = 0;  // glTF: the file's materials, textures, images and samplers (kept by mlod bake)
+    uint32_t textures = 0;
+    uint32_t images = 0;
+    uint32_t samplers = 0;
 };
 
 struct Asset {
     explicit Asset(MemoryResource* r = std::pmr::get_default_resource())
-        : resource(r), source_path(r), skeleton(r), mesh(r), clips(r) {}
+        : resource(r), source_path(r), skeleton(r), mesh(r), clips(r), material_names(r), source_joint_nodes(r),
+          source_mesh_nodes(r) {}
     Asset(const Asset&) = delete;
     Asset& operator=(const Asset&) = delete;
 
@@ -105,6 +110,13 @@ struct Asset {
     Array<Clip> clips;
     SourceStats source;
     float unit_metres = 1.0f;  // one length unit in metres: 1 for glTF and host data, the chosen unit for BVH
+    // glTF imports only (empty otherwise): the file's material names (MaterialRange::material
+    // indexes them), the file's node of each joint, and the mesh nodes `mesh` stands for (the
+    // ones merged into it and coarser MSFT_lod levels), so a writer can keep the rest of the
+    // file (exportLodGltf with ExportOptions::keep_source, mlod bake).
+    Array<String> material_names;
+    Array<int32_t> source_joint_nodes;
+    Array<int32_t> source_mesh_nodes;
 
     bool hasMesh() const noexcept { return !mesh.positions.empty(); }
     // Index of the clip named `name`, or -1.

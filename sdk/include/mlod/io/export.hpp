@@ -26,6 +26,9 @@ struct LodExportLevel {
     // fraction of the screen (and less than the previous level's hint); in [0, 1], strictly
     // decreasing from level to level; 0 on the last level means "never culled".
     float screen_coverage = 0.0f;
+    // The level's measured pose-space error (LevelError::max_m, metres) when known, written as
+    // the node's extras.mlod_max_error_m; negative: unknown (not written).
+    float max_error_m = -1.0f;
 };
 
 // What the writer needs from the mesh layer: one vertex buffer shared by every level
@@ -61,10 +64,33 @@ struct ExportOptions {
     // exactly (a player then keeps the node's bind value); a clip keeps at least one channel.
     bool omit_constant_channels = true;
     bool pretty_json = false;    // .gltf only
+    // Path of the glTF file `asset` was imported from (loadAsset/importGltf with default
+    // options), or null. When set, the output keeps that file: its nodes (same indices, the
+    // merged mesh nodes without their mesh), materials, textures, images, samplers, cameras,
+    // animations, scenes and the extensions and extras of all of them, and replaces only the
+    // meshes the asset's mesh stands for by the LoD chain (docs/export.md says what is kept,
+    // remapped and dropped; each drop is logged as a warning). write_clips and
+    // omit_constant_channels do not apply: the file's own animations are kept.
+    const char* keep_source = nullptr;
 };
 
-// Writes `path` as binary glTF (.glb) or as .gltf plus a .bin beside it (same base name, each
-// character outside [A-Za-z0-9._-] made '_'), chosen by the extension (case-insensitive). Checks `lods` first: InvalidArgument with a
+// The camera bake assumes when it turns measured errors into MSFT_screencoverage hints.
+struct CoverageCamera {
+    float viewport_width = 1920.0f;   // pixels
+    float viewport_height = 1080.0f;  // pixels
+    float pixel_tolerance = 1.0f;     // the screen-error controller's default (docs/lod_control.md)
+};
+
+// The screen coverage (projected bounding-sphere disc area / viewport area, small-angle
+// pinhole) at which a level with measured error `error_m` projects to the camera's pixel
+// tolerance, for a character of bounding radius `radius_m`: pi (r T / e)^2 / (W H). The field
+// of view cancels. Clamped to [0, 1]; 1 when error_m <= 0 (the level is exact).
+float screenCoverageForError(float error_m, float radius_m, const CoverageCamera& camera) noexcept;
+
+// Writes `path` as binary glTF (.glb, or .vrm: a VRM avatar is a GLB) or as .gltf plus a .bin
+// beside it (same base name, each character outside [A-Za-z0-9._-] made '_'), chosen by the
+// extension (case-insensitive). Files are written under a temporary name (path + ".partial")
+// and renamed into place, so a failure never leaves a partial file. Checks `lods` first: InvalidArgument with a
 // message on bad data (no level, an index past the vertices, weights not summing to 1, a
 // joint past the skeleton, non-finite values, bad ratios or hints); IoError naming the path
 // when the file cannot be written (a partly written file is removed). Deterministic.

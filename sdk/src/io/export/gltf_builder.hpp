@@ -40,6 +40,8 @@ private:
 // several roots), and the skin. Returns the skin index; *out_scene_roots gets the nodes the
 // scene must list.
 int addSkin(GltfBuilder& b, const Skeleton& skeleton, std::vector<int>& out_scene_roots);
+// The skeleton's inverse binds as a MAT4 accessor (last rows made exactly 0, 0, 0, 1).
+int addInverseBinds(GltfBuilder& b, const Skeleton& skeleton);
 
 // One glTF animation per clip; joint j's node is node j.
 void addAnimations(GltfBuilder& b, const Asset& asset, const ExportOptions& options);

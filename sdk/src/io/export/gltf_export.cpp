@@ -1,7 +1,5 @@
 // exportLodGltf: checks the input, builds the glTF model and writes it (.glb or .gltf + .bin).
 #include <cctype>
-#include <cerrno>
-#include <cstdio>
 #include <cstring>
 #include <new>
 #include <sstream>
@@ -10,6 +8,8 @@
 #include <nlohmann/json.hpp>
 
 #include "io/export/gltf_builder.hpp"
+#include "io/export/gltf_keep.hpp"
+#include "io/export/gltf_write.hpp"
 #include "mlod/io/export.hpp"
 
 namespace mlod {
@@ -23,65 +23,43 @@ bool endsWithNoCase(const std::string& s, const char* suffix) {
     return true;
 }
 
-// Writes `bytes` to `path` whole, or removes what it began and says why.
-Result writeFile(const std::string& path, const void* bytes, size_t size, const Logger& log) {
-    FILE* f = std::fopen(path.c_str(), "wb");
-    if (!f) return fail(log, Result::IoError, "%s: cannot write: %s", path.c_str(), std::strerror(errno));
-    const bool written = std::fwrite(bytes, 1, size, f) == size;
-    const int write_errno = errno;
-    const bool closed = std::fclose(f) == 0;
-    if (written && closed) return Result::Ok;
-    std::remove(path.c_str());
-    return fail(log, Result::IoError, "%s: writing failed: %s", path.c_str(),
-                std::strerror(written ? errno : write_errno));
-}
+}  // namespace
 
-// The .gltf's JSON with its buffer in the file `bin_uri` (tinygltf's stream writer would inline
-// it as a data URI, and its file writer cannot report why a write failed).
-Result gltfJson(tinygltf::Model& model, const std::string& bin_uri, bool pretty, std::string& out) {
+namespace exporter {
+
+Result modelJson(tinygltf::Model& model, const std::string& bin_uri, bool pretty, nlohmann::json& out) {
     std::vector<unsigned char> data;
     data.swap(model.buffers[0].data);
     std::ostringstream stream;
     tinygltf::TinyGLTF writer;
-    const bool written = writer.WriteGltfSceneToStream(&model, stream, false, false);
+    const bool written = writer.WriteGltfSceneToStream(&model, stream, pretty, false);
     data.swap(model.buffers[0].data);
     if (!written) return Result::Internal;
-    nlohmann::json json = nlohmann::json::parse(stream.str(), nullptr, false);
-    if (json.is_discarded() || !json.contains("buffers")) return Result::Internal;
-    json["buffers"][0]["uri"] = bin_uri;
-    json["buffers"][0]["byteLength"] = model.buffers[0].data.size();
-    out = json.dump(pretty ? 2 : -1);
+    out = nlohmann::json::parse(stream.str(), nullptr, false);
+    if (out.is_discarded() || !out.contains("buffers")) return Result::Internal;
+    nlohmann::json& buffer = out["buffers"][0];
+    buffer.erase("uri");
+    if (!bin_uri.empty()) buffer["uri"] = bin_uri;
+    buffer["byteLength"] = model.buffers[0].data.size();
     return Result::Ok;
 }
 
+Result writeDocument(const nlohmann::json& document, const std::vector<unsigned char>& bin, const std::string& path,
+                     bool binary, bool pretty, const Logger& log) {
+    const std::string json = document.dump(binary || !pretty ? -1 : 2);
+    return binary ? writeGlb(path, json, bin, log) : writeGltfAndBin(path, json, bin, log);
+}
+
+}  // namespace exporter
+
+namespace {
+
 Result writeModel(tinygltf::Model& model, const std::string& path, bool binary, const ExportOptions& options,
                   const Logger& log) {
-    if (binary) {
-        std::ostringstream glb;
-        tinygltf::TinyGLTF writer;
-        if (!writer.WriteGltfSceneToStream(&model, glb, false, true))
-            return fail(log, Result::Internal, "%s: tinygltf could not serialize the model", path.c_str());
-        const std::string bytes = glb.str();
-        return writeFile(path, bytes.data(), bytes.size(), log);
-    }
-    const size_t slash = path.find_last_of('/');
-    const size_t name_at = slash == std::string::npos ? 0 : slash + 1;
-    // The .bin's URI must need no percent-encoding (tinygltf 2.7 does not decode URIs), so
-    // characters outside [A-Za-z0-9._-] in the base name become '_'.
-    std::string bin_uri = path.substr(name_at, path.size() - 5 - name_at);
-    for (char& ch : bin_uri)
-        if (!std::isalnum(static_cast<unsigned char>(ch)) && ch != '.' && ch != '_' && ch != '-') ch = '_';
-    bin_uri += ".bin";
-    const std::string bin_path = path.substr(0, name_at) + bin_uri;
-    std::string json;
-    if (!ok(gltfJson(model, bin_uri, options.pretty_json, json)))
+    nlohmann::json json;
+    if (!ok(exporter::modelJson(model, binary ? std::string() : exporter::binUriFor(path), options.pretty_json, json)))
         return fail(log, Result::Internal, "%s: tinygltf could not serialize the model", path.c_str());
-    const std::vector<unsigned char>& data = model.buffers[0].data;
-    Result r = writeFile(bin_path, data.data(), data.size(), log);
-    if (!ok(r)) return r;
-    r = writeFile(path, json.data(), json.size(), log);
-    if (!ok(r)) std::remove(bin_path.c_str());
-    return r;
+    return exporter::writeDocument(json, model.buffers[0].data, path, binary, options.pretty_json, log);
 }
 
 }  // namespace
@@ -90,9 +68,9 @@ Result exportLodGltf(const char* path, const Asset& asset, const LodExportData& 
                      const Logger& log) {
     if (!path || !*path) return fail(log, Result::InvalidArgument, "(no path): an output path is required");
     const std::string out = path;
-    const bool binary = endsWithNoCase(out, ".glb");
+    const bool binary = endsWithNoCase(out, ".glb") || endsWithNoCase(out, ".vrm");
     if (!binary && !endsWithNoCase(out, ".gltf"))
-        return fail(log, Result::InvalidArgument, "%s: unknown output type (expected .glb or .gltf)", path);
+        return fail(log, Result::InvalidArgument, "%s: unknown output type (expected .glb, .vrm or .gltf)", path);
     if (!ok(validateAsset(asset, path, log)))
         return fail(log, Result::InvalidArgument, "%s: the asset to export is not valid (see above)", path);
     Result r = validateLodExportData(lods, asset.skeleton.jointCount(), path, log);
@@ -100,6 +78,13 @@ Result exportLodGltf(const char* path, const Asset& asset, const LodExportData& 
     // tinygltf and nlohmann::json throw on allocation failure (and nlohmann on bad UTF-8, which
     // utf8Sanitized rules out); nothing of ours throws, and nothing may escape to the caller.
     try {
+        if (options.keep_source) {
+            nlohmann::json document;
+            std::vector<unsigned char> bin;
+            r = exporter::buildKeptDocument(out, binary, asset, lods, options, log, document, bin);
+            if (!ok(r)) return r;
+            return exporter::writeDocument(document, bin, out, binary, options.pretty_json, log);
+        }
         exporter::GltfBuilder builder;
         std::vector<int> scene_roots;
         const int skin = exporter::addSkin(builder, asset.skeleton, scene_roots);

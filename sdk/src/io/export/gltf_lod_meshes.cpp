@@ -80,6 +80,8 @@ int addLodMeshes(GltfBuilder& b, const LodExportData& lods, uint32_t joint_count
         node.skin = skin;
         tinygltf::Value::Object extras;
         extras["mlod_ratio"] = tinygltf::Value(static_cast<double>(lods.levels[i].ratio));
+        if (lods.levels[i].max_error_m >= 0.0f)
+            extras["mlod_max_error_m"] = tinygltf::Value(static_cast<double>(lods.levels[i].max_error_m));
         node.extras = tinygltf::Value(std::move(extras));
         m.nodes.push_back(std::move(node));
         level_nodes.push_back(static_cast<int>(m.nodes.size() - 1));

@@ -16,6 +16,16 @@ void setNodeTransform(tinygltf::Node& node, const Transform& t) {
 
 }  // namespace
 
+int addInverseBinds(GltfBuilder& b, const Skeleton& skeleton) {
+    // glTF wants inverse binds affine with an exact (0, 0, 0, 1) last row.
+    std::vector<Mat4> inverse_bind(skeleton.inverse_bind.begin(), skeleton.inverse_bind.end());
+    for (Mat4& ib : inverse_bind) {
+        ib[0][3] = ib[1][3] = ib[2][3] = 0.0f;
+        ib[3][3] = 1.0f;
+    }
+    return b.addMat4(inverse_bind.data(), inverse_bind.size());
+}
+
 int addSkin(GltfBuilder& b, const Skeleton& skeleton, std::vector<int>& out_scene_roots) {
     tinygltf::Model& m = b.model();
     const uint32_t n = skeleton.jointCount();
@@ -35,13 +45,7 @@ int addSkin(GltfBuilder& b, const Skeleton& skeleton, std::vector<int>& out_scen
     tinygltf::Skin skin;
     skin.joints.resize(n);
     for (uint32_t j = 0; j < n; ++j) skin.joints[j] = static_cast<int>(j);
-    // glTF wants inverse binds affine with an exact (0, 0, 0, 1) last row.
-    std::vector<Mat4> inverse_bind(skeleton.inverse_bind.begin(), skeleton.inverse_bind.end());
-    for (Mat4& ib : inverse_bind) {
-        ib[0][3] = ib[1][3] = ib[2][3] = 0.0f;
-        ib[3][3] = 1.0f;
-    }
-    skin.inverseBindMatrices = b.addMat4(inverse_bind.data(), inverse_bind.size());
+    skin.inverseBindMatrices = addInverseBinds(b, skeleton);
 
     if (roots.size() == 1) {
         skin.skeleton = roots[0];

@@ -131,3 +131,16 @@ Result validateLodExportData(const LodExportData& d, uint32_t joint_count, const
 }
 
 }  // namespace mlod
+
+namespace mlod {
+
+float screenCoverageForError(float error_m, float radius_m, const CoverageCamera& camera) noexcept {
+    if (!(error_m > 0.0f)) return 1.0f;
+    // At distance d a pixel spans 2 tan(fov/2) d / H and the sphere's projected radius is
+    // H r / (2 tan(fov/2) d): the error is T pixels where that radius is r T / e pixels.
+    const double disc = static_cast<double>(radius_m) * camera.pixel_tolerance / error_m;
+    const double coverage = kPi * disc * disc / (static_cast<double>(camera.viewport_width) * camera.viewport_height);
+    return coverage >= 1.0 || !(coverage == coverage) ? 1.0f : static_cast<float>(coverage);
+}
+
+}  // namespace mlod

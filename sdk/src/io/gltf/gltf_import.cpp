@@ -7,6 +7,25 @@
 namespace mlod {
 namespace {
 
+// What a writer needs to keep the rest of the file (Asset::material_names and the source maps).
+void recordSource(const tinygltf::Model& model, const gltf::NodeGraph& graph, const std::vector<bool>& lod_hidden,
+                  const std::vector<int>& merged_nodes, Asset& out) {
+    out.source.materials = static_cast<uint32_t>(model.materials.size());
+    out.source.textures = static_cast<uint32_t>(model.textures.size());
+    out.source.images = static_cast<uint32_t>(model.images.size());
+    out.source.samplers = static_cast<uint32_t>(model.samplers.size());
+    for (const tinygltf::Material& m : model.materials) out.material_names.emplace_back(m.name.c_str());
+    for (int node : graph.node_of_joint) out.source_joint_nodes.push_back(node);
+    // The mesh stands for the merged nodes and for every coarser MSFT_lod level of them.
+    size_t next = 0;
+    for (size_t n = 0; n < model.nodes.size(); ++n) {
+        const bool merged = next < merged_nodes.size() && merged_nodes[next] == static_cast<int>(n);
+        if (merged) ++next;
+        const bool coarser = n < lod_hidden.size() && lod_hidden[n] && model.nodes[n].mesh >= 0;
+        if (merged || coarser) out.source_mesh_nodes.push_back(static_cast<int32_t>(n));
+    }
+}
+
 Result importModel(const tinygltf::Model& model, const char* path, const ImportOptions& options, const Logger& log,
                    Asset& out) {
     Result r;
@@ -21,8 +40,10 @@ Result importModel(const tinygltf::Model& model, const char* path, const ImportO
     std::vector<gltf::SkinBinding> skins;
     r = gltf::buildSkeleton(c, graph, out.skeleton, skins);
     if (!ok(r)) return r;
-    r = gltf::buildMesh(c, graph, skins, out.skeleton, out.mesh, out.source);
+    std::vector<int> merged_nodes;
+    r = gltf::buildMesh(c, graph, skins, out.skeleton, out.mesh, out.source, merged_nodes);
     if (!ok(r)) return r;
+    recordSource(model, graph, c.lod_hidden, merged_nodes, out);
     r = gltf::buildClips(c, graph, out.skeleton, options, out);
     if (!ok(r)) return r;
     out.source_path = path;

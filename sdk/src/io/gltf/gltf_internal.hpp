@@ -108,8 +108,9 @@ struct UvTransform {
 Result uvTransformOf(const Context& c, int material, UvTransform& out);
 
 // --- gltf_mesh.cpp -----------------------------------------------------------------
+// `merged_nodes` gets the mesh nodes whose triangles went into `mesh`, ascending.
 Result buildMesh(const Context& c, const NodeGraph& graph, const std::vector<SkinBinding>& skins,
-                 const Skeleton& skeleton, SkinnedMesh& mesh, SourceStats& stats);
+                 const Skeleton& skeleton, SkinnedMesh& mesh, SourceStats& stats, std::vector<int>& merged_nodes);
 
 // --- gltf_animation.cpp ------------------------------------------------------------
 Result buildClips(const Context& c, const NodeGraph& graph, const Skeleton& skeleton,

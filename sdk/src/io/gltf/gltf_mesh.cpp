@@ -297,8 +297,9 @@ Result appendParts(const Context& c, std::vector<Part>& parts, SkinnedMesh& mesh
 }  // namespace
 
 Result buildMesh(const Context& c, const NodeGraph& g, const std::vector<SkinBinding>& skins,
-                 const Skeleton& skeleton, SkinnedMesh& mesh, SourceStats& stats) {
+                 const Skeleton& skeleton, SkinnedMesh& mesh, SourceStats& stats, std::vector<int>& merged_nodes) {
     const tinygltf::Model& m = c.model;
+    merged_nodes.clear();
     Result r = countSource(c, stats);
     if (!ok(r)) return r;
     if (stats.dropped_morph_targets > 0)
@@ -327,6 +328,7 @@ Result buildMesh(const Context& c, const NodeGraph& g, const std::vector<SkinBin
             continue;
         }
         if (n.skin < 0) ++stats.rigid_attachments;
+        merged_nodes.push_back(static_cast<int>(node));
         const std::vector<tinygltf::Primitive>& primitives = m.meshes[static_cast<size_t>(n.mesh)].primitives;
         for (size_t pi = 0; pi < primitives.size(); ++pi) {
             if (!isTriangleMode(primitiveMode(primitives[pi]))) {
