@@ -222,8 +222,17 @@ def test_vrm(exe, assets, out_dir, tmp):
                                                                  "constraint": {"roll": {"source": hips}}}}
     doc["materials"][0]["extensions"] = {"VRMC_materials_mtoon": {"specVersion": "1.0",
                                                                  "shadeMultiplyTexture": {"index": 0}}}
-    doc["meshes"][doc["nodes"][mesh_node]["mesh"]]["extensions"] = {"EXT_mlod_test_mesh": {"tag": 7}}
-    doc["extensionsUsed"] = ["VRMC_vrm", "VRMC_node_constraint", "VRMC_materials_mtoon", "EXT_mlod_test_mesh"]
+    mesh = doc["meshes"][doc["nodes"][mesh_node]["mesh"]]
+    mesh["extensions"] = {"EXT_mlod_test_mesh": {"tag": 7}}
+    # A material-variant mapping stays with its primitive; another primitive extension describes
+    # the replaced geometry and goes (named on stderr).
+    mesh["primitives"][0]["extensions"] = {"KHR_materials_variants": {"mappings": [{"material": 0, "variants": [0]}]},
+                                           "EXT_mlod_test_primitive": {"geometry": 1}}
+    mesh["primitives"][0]["extras"] = {"part": "body"}
+    doc["extensions"]["KHR_materials_variants"] = {"variants": [{"name": "plain"}]}
+    doc["textures"][0]["extensions"] = {"EXT_mlod_test_texture": {"source": 0}}
+    doc["extensionsUsed"] = ["VRMC_vrm", "VRMC_node_constraint", "VRMC_materials_mtoon", "EXT_mlod_test_mesh",
+                             "KHR_materials_variants", "EXT_mlod_test_primitive", "EXT_mlod_test_texture"]
     src = os.path.join(tmp, "avatar.vrm")
     write_glb(src, doc, bin_chunk)
     out = os.path.join(out_dir, "kept_avatar.vrm")
@@ -232,6 +241,7 @@ def test_vrm(exe, assets, out_dir, tmp):
         failures.append(f"VRM bake: exit {p.returncode}: {p.stderr}")
         return
     check("morph-target binds dropped" in p.stderr, f"VRM: the dropped morph binds are not said: {p.stderr}")
+    p_stderr = p.stderr
     a, b = check_kept(exe, "avatar.vrm", src, out)
     out_names = [n.get("name") for n in b["nodes"]]
     vrm = b.get("extensions", {}).get("VRMC_vrm")
@@ -255,8 +265,18 @@ def test_vrm(exe, assets, out_dir, tmp):
         mesh = b["meshes"][b["nodes"][node]["mesh"]]
         check(mesh.get("extensions", {}).get("EXT_mlod_test_mesh") == {"tag": 7},
               f"VRM: level node {node}'s mesh lost the mesh extension")
-    for e in ("VRMC_vrm", "VRMC_node_constraint", "VRMC_materials_mtoon", "EXT_mlod_test_mesh"):
+        for p in mesh["primitives"]:
+            check(p.get("extensions", {}).get("KHR_materials_variants") ==
+                  {"mappings": [{"material": 0, "variants": [0]}]} and p.get("extras") == {"part": "body"},
+                  f"VRM: level node {node}'s primitive lost its variants mapping or extras: {p}")
+            check("EXT_mlod_test_primitive" not in p.get("extensions", {}), "VRM: a geometry extension survived")
+    check(b["textures"][0].get("extensions") == {"EXT_mlod_test_texture": {"source": 0}}, "VRM: texture extension lost")
+    for e in ("VRMC_vrm", "VRMC_node_constraint", "VRMC_materials_mtoon", "EXT_mlod_test_mesh", "KHR_materials_variants",
+              "EXT_mlod_test_texture"):
         check(e in b.get("extensionsUsed", []), f"VRM: {e} missing from extensionsUsed")
+    check("EXT_mlod_test_primitive" not in b.get("extensionsUsed", []) and
+          "extension EXT_mlod_test_primitive dropped: it was on a mesh primitive bake rewrites" in p_stderr,
+          f"VRM: the dropped primitive extension is listed or not said: {p_stderr}")
 
 
 def test_texture_transform_and_data_uris(exe, assets, out_dir, tmp):

@@ -4,20 +4,10 @@
 // node, material, texture or image, whose indices bake keeps.
 #include <set>
 
-#include "io/export/gltf_keep.hpp"
+#include "io/export/gltf_keep_parts.hpp"
 
 namespace mlod::exporter {
 namespace {
-
-using json = nlohmann::json;
-
-bool indexIn(const json& v, size_t limit, size_t& out) {
-    if (!v.is_number_unsigned() && !v.is_number_integer()) return false;
-    const int64_t i = v.get<int64_t>();
-    if (i < 0 || static_cast<uint64_t>(i) >= limit) return false;
-    out = static_cast<size_t>(i);
-    return true;
-}
 
 // A source mesh reference: level 0's mesh for a rewritten mesh, the kept copy's index, or -1.
 int meshFor(const json& ref, const VrmRemap& m) {
