@@ -80,6 +80,9 @@ bool importOptions(const Args& args, ImportOptions& out);
 // with --skeleton-levels, --mesh-levels, --motion-levels for a character type. False (message
 // printed) on a bad value; unset options keep their defaults.
 bool parseMeshOptions(const Args& args, MeshLodOptions* out);
+// The value of option `name` as a finite number > 0 into `value` (kept when the option is
+// absent); false with a message naming the option otherwise.
+bool parsePositive(const Args& args, const char* name, float& value);
 bool parseTypeOptions(const Args& args, CharacterTypeOptions* out);
 
 // True when the file at `path` starts with the LoD cache file's magic (told by content, not

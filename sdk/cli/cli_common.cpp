@@ -183,4 +183,18 @@ bool isCacheFile(const char* path) {
     return isTypeCache(head, n);
 }
 
+bool parsePositive(const Args& args, const char* name, float& value) {
+    const std::string* text = args.get(name);
+    if (!text) return true;
+    char* end = nullptr;
+    errno = 0;
+    const float v = std::strtof(text->c_str(), &end);
+    if (errno != 0 || !end || *end != '\0' || !(v > 0.0f) || !std::isfinite(v)) {
+        std::fprintf(stderr, "mlod: error: %s '%s' is not a positive number\n", name, text->c_str());
+        return false;
+    }
+    value = v;
+    return true;
+}
+
 }  // namespace mlod::cli

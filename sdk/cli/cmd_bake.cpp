@@ -1,5 +1,5 @@
 // `mlod bake IN -o OUT.glb --ratio R [--ratio R ...] [--step edge|triangle] [--cost compactness|quadric]
-// [--eligibility literal|blend|all] [--tau X]`: simplifies the asset's mesh with the
+// [--eligibility literal|blend|all] [--tau X] [--tolerance PX] [--width PX] [--height PX]`: simplifies the asset's mesh with the
 // mesh layer's collapse records and writes the input glTF (.glb, .gltf or .vrm) again with
 // the full mesh plus one coarser level per ratio, chained with MSFT_lod, in place of the mesh;
 // its nodes, materials, textures, images, samplers, animations and extensions are kept
@@ -19,6 +19,7 @@
 #include "mlod/io/import.hpp"
 #include "mlod/mesh/mesh_level_error.hpp"
 #include "mlod/mesh/mesh_lod.hpp"
+#include "mlod/runtime/screen_error.hpp"
 
 namespace mlod::cli {
 namespace {
@@ -55,8 +56,7 @@ float boundingRadius(const SkinnedMesh& mesh) {
 // MSFT_screencoverage from the levels' measured errors: level i hands over to level i + 1
 // where level i + 1's error projects to the pixel tolerance (CoverageCamera's assumptions,
 // docs/export.md); strictly decreasing, the coarsest never culled.
-void setCoverageFromErrors(float radius, LodExportData& data) {
-    const CoverageCamera camera;
+void setCoverageFromErrors(float radius, const CoverageCamera& camera, LodExportData& data) {
     for (size_t i = 0; i < data.levels.size(); ++i) {
         float hint = 0.0f;
         if (i + 1 < data.levels.size()) {
@@ -100,6 +100,12 @@ int runBake(const Args& args) {
     }
     MeshLodOptions mesh_options;
     if (!parseMeshOptions(args, &mesh_options)) return kExitUsage;
+    // The camera the MSFT_screencoverage hints assume (docs/export.md).
+    CoverageCamera camera;
+    camera.pixel_tolerance = kDefaultPixelTolerance;
+    if (!parsePositive(args, "--tolerance", camera.pixel_tolerance) ||
+        !parsePositive(args, "--width", camera.viewport_width) || !parsePositive(args, "--height", camera.viewport_height))
+        return kExitUsage;
     // Level 0 is always the full mesh (MSFT_lod's top node); the ratios add coarser levels.
     ratios.push_back(1.0f);
     std::sort(ratios.begin(), ratios.end(), [](float a, float b) { return a > b; });
@@ -151,7 +157,7 @@ int runBake(const Args& args) {
         data.levels.push_back(std::move(out));
         previous_level = level;
     }
-    setCoverageFromErrors(boundingRadius(asset.mesh), data);
+    setCoverageFromErrors(boundingRadius(asset.mesh), camera, data);
 
     ExportOptions export_options;
     export_options.keep_source = in_path;

@@ -1,5 +1,6 @@
 #!/usr/bin/env python3
-"""`mlod bake`'s mesh-layer options (--step, --cost, --eligibility, --tau) (stdlib only).
+"""`mlod bake`'s mesh-layer options (--step, --cost, --eligibility, --tau) and the coverage
+camera (--tolerance, --width, --height: MSFT_screencoverage scales with T^2 / (W H)) (stdlib only).
 
 Valid options reach the mesh layer: the two steps and the two cost modes give different
 files at the same triangle counts; the paper's literal rule at tau 1 frees almost no
@@ -10,12 +11,22 @@ exit 1 with a message naming the option.
 
 usage: test_cli_bake.py MLOD_EXE ASSET_DIR TMP_DIR
 """
+import json
 import os
 import re
+import struct
 import subprocess
 import sys
 
 SUMMARY = re.compile(r"^\S+: (\d+) levels \(([^)]*)\), \d+ joints, \d+ clips\n$")
+
+
+def coverage_of(path):
+    with open(path, "rb") as f:
+        data = f.read()
+    doc = json.loads(data[20:20 + struct.unpack_from("<I", data, 12)[0]])
+    top = next(n for n in doc["nodes"] if "MSFT_lod" in n.get("extensions", {}))
+    return top["extras"]["MSFT_screencoverage"]
 
 
 def bake(exe, src, out, *extra):
@@ -57,7 +68,25 @@ def main():
         if outputs["all"][1] == outputs["blend"][1]:
             failures.append("--eligibility all and blend wrote identical files")
 
-    bad = [("--step", "vertex"), ("--step", ""), ("--cost", "fast"), ("--cost", ""), ("--eligibility", "paper"), ("--tau", "0"), ("--tau", "-1"),
+    # The coverage camera: twice the pixel tolerance is four times every coverage hint (below 1),
+    # half the viewport area twice them.
+    hints = {}
+    for label, extra in [("default", []), ("tolerance", ["--tolerance", "2"]),
+                         ("small", ["--width", "960", "--height", "1080"])]:
+        out = os.path.join(tmp, "bake_cov_%s.glb" % label)
+        p = bake(exe, man, out, *extra)
+        if p.returncode != 0:
+            failures.append(f"coverage {label}: exit {p.returncode} {p.stderr}")
+            continue
+        hints[label] = coverage_of(out)
+    if len(hints) == 3:
+        for label, factor in (("tolerance", 4.0), ("small", 2.0)):
+            for d, h in zip(hints["default"][:-1], hints[label][:-1]):
+                if not (abs(h - min(1.0, d * factor)) <= 1e-6 * max(1.0, h)):
+                    failures.append(f"coverage {label}: {hints[label]} is not {factor} x {hints['default']}")
+                    break
+
+    bad = [("--tolerance", "0"), ("--width", "-1"), ("--height", "x"), ("--step", "vertex"), ("--step", ""), ("--cost", "fast"), ("--cost", ""), ("--eligibility", "paper"), ("--tau", "0"), ("--tau", "-1"),
            ("--tau", "nan"), ("--tau", "inf"), ("--tau", "1x")]
     for option, value in bad:
         out = os.path.join(tmp, "bake_bad.glb")
