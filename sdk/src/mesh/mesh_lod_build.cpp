@@ -268,7 +268,7 @@ void CollapseBuilder::pushCandidate(uint32_t t) {
         float w[3], weights[kMaxInfluences];
         uint16_t joints[kMaxInfluences];
         mergedInfluences(tri(t), n, 3, p, w, joints, weights);
-        key = static_cast<float>(quadrics_.mergeCost(n, 3, p, joints, weights));
+        key = quadrics_.mergeCost(n, 3, p, joints, weights);
     }
     uint32_t bits;
     key = key > 0.0f ? key : 0.0f;  // also maps NaN to 0
@@ -494,6 +494,7 @@ void CollapseBuilder::addNewVertices(const uint32_t* corners, const uint32_t* no
         out_.welded_of_vertex.push_back(new_node);
         vertex_wedge_.push_back(0);
         vertex_wedge_stamp_.push_back(0);
+        if (options_.cost == CollapseCost::PoseQuadric) quadrics_.addVertex(p, joints, weights);
     };
     if (single_chart_) {  // each merged node's one vertex is t's corner
         float share = 0.0f;
@@ -750,14 +751,10 @@ CollapseBuilder::EdgeChoice CollapseBuilder::evaluateEdge(uint32_t t, uint32_t i
     const uint32_t* kn = triNodes(t);
     const uint32_t* k = tri(t);
     const uint32_t a = kn[i], b = kn[kNextCorner[i]], va = k[i], vb = k[kNextCorner[i]];
-    const SkinnedMesh& v = out_.vertices;
     EdgeChoice best;
     const auto half = [&](uint32_t from, uint32_t to, uint32_t vf, uint32_t vt, uint32_t bit) {
         if ((refused & bit) || !node_free_[from] || !node_target_[to]) return;
-        const uint32_t nodes[2] = {from, to};
-        const size_t s = static_cast<size_t>(vt) * kMaxInfluences;
-        const float c = static_cast<float>(quadrics_.mergeCost(nodes, 2, node_position_[to], &v.joints[s], &v.weights[s])) +
-                        attributeCost(vf, vt, from);
+        const float c = quadrics_.halfEdgeCost(from, to, vt, node_position_[to]) + attributeCost(vf, vt, from);
         if (c < best.cost) best = {from, to, bit, node_position_[to], c};
     };
     half(a, b, va, vb, 1);
@@ -775,7 +772,7 @@ CollapseBuilder::EdgeChoice CollapseBuilder::evaluateEdge(uint32_t t, uint32_t i
             float w[3], weights[kMaxInfluences];
             uint16_t joints[kMaxInfluences];
             mergedInfluences(corners, nodes, 2, spots[s], w, joints, weights);
-            const float c = static_cast<float>(quadrics_.mergeCost(nodes, 2, spots[s], joints, weights));
+            const float c = quadrics_.mergeCost(nodes, 2, spots[s], joints, weights);
             if (c < kFullEdgeGain * best.cost) best = {a, kNone, 4, spots[s], c / kFullEdgeGain};
         }
     }
@@ -989,7 +986,7 @@ void CollapseBuilder::run() {
     heap_.reserve(triangle_guess);
     parents_.reserve(static_cast<size_t>(max_records) * 4);
     if (options_.cost == CollapseCost::PoseQuadric)
-        quadrics_.init(asset_, bgm_, out_.pose_palettes, node_capacity);
+        quadrics_.init(asset_, bgm_, out_.pose_palettes, node_capacity, vertex_wedge_.capacity());
     for (uint32_t t = 0; t < nt; ++t) {
         const uint32_t* w = &bgm_.welded_indices[static_cast<size_t>(t) * 3];
         if (w[0] == w[1] || w[1] == w[2] || w[2] == w[0]) continue;

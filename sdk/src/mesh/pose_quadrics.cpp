@@ -25,12 +25,43 @@ void samplePosePalettes(const Asset& asset, uint32_t pose_samples, Array<Mat4>& 
     }
 }
 
+namespace {
+
+// One pose's summed quadric at normalized position (x, y, z), in double with one fixed
+// operation order (the bind pose and every lane alike).
+inline double evaluate(const double* q, double x, double y, double z) noexcept {
+    return q[0] * x * x + 2.0 * q[1] * x * y + 2.0 * q[2] * x * z + q[3] * y * y + 2.0 * q[4] * y * z + q[5] * z * z +
+           2.0 * (q[6] * x + q[7] * y + q[8] * z) + q[9];
+}
+
+// Per lane of one block: out[l] = (sum of the N nodes' quadrics)(v[l]); v is x, y, z x kLanes.
+// Lane-innermost loops: the compiler turns each into a few vector instructions.
+template <uint32_t N>
+inline void evaluateBlock(const float* const* q, const float* v, double* out) noexcept {
+    constexpr uint32_t L = PoseQuadrics::kLanes;
+    double t[10][L];
+    for (uint32_t k = 0; k < 10; ++k)
+        for (uint32_t l = 0; l < L; ++l) {
+            double a = q[0][k * L + l];
+            for (uint32_t m = 1; m < N; ++m) a += q[m][k * L + l];
+            t[k][l] = a;
+        }
+    for (uint32_t l = 0; l < L; ++l) {
+        const double x = v[l], y = v[L + l], z = v[2 * L + l];
+        out[l] = t[0][l] * x * x + 2.0 * t[1][l] * x * y + 2.0 * t[2][l] * x * z + t[3][l] * y * y +
+                 2.0 * t[4][l] * y * z + t[5][l] * z * z + 2.0 * (t[6][l] * x + t[7][l] * y + t[8][l] * z) + t[9][l];
+    }
+}
+
+}  // namespace
+
 void PoseQuadrics::init(const Asset& asset, const BindGraphMesh& bgm, const Array<Mat4>& palettes,
-                        uint32_t node_capacity) {
+                        uint32_t node_capacity, size_t vertex_capacity) {
     const SkinnedMesh& mesh = asset.mesh;
     joint_count_ = asset.skeleton.jointCount();
     pose_count_ = joint_count_ ? static_cast<uint32_t>(palettes.size() / joint_count_) : 1;
-    palettes_ = palettes.data();
+    blocks_ = (pose_count_ - 1 + kLanes - 1) / kLanes;
+    node_stride_ = kBindStride + blocks_ * kBlockFloats;
 
     // Normalized coordinates keep float quadrics well conditioned.
     Vec3 lo(INFINITY), hi(-INFINITY);
@@ -42,16 +73,33 @@ void PoseQuadrics::init(const Asset& asset, const BindGraphMesh& bgm, const Arra
     const float diag = glm::length(hi - lo);
     inv_scale_ = diag > 0.0f ? 1.0f / diag : 1.0f;
 
+    // Sampled poses' matrices side by side; padded lanes take the identity (finite positions
+    // that zero quadrics turn into zero cost).
+    lane_palettes_.assign(static_cast<size_t>(joint_count_) * blocks_ * 12 * kLanes, 0.0f);
+    for (uint32_t j = 0; j < joint_count_; ++j)
+        for (uint32_t b = 0; b < blocks_; ++b) {
+            float* dst = &lane_palettes_[(static_cast<size_t>(j) * blocks_ + b) * 12 * kLanes];
+            for (uint32_t l = 0; l < kLanes; ++l) {
+                const uint32_t pose = 1 + b * kLanes + l;
+                const Mat4 m = pose < pose_count_ ? palettes[static_cast<size_t>(pose) * joint_count_ + j] : Mat4(1.0f);
+                for (uint32_t r = 0; r < 3; ++r)
+                    for (uint32_t c = 0; c < 4; ++c) dst[(r * 4 + c) * kLanes + l] = m[c][r];
+            }
+        }
+
     // Room for every node, zeroed for the source ones only (addMergedNode writes the rest).
-    quadrics_.reserve(static_cast<size_t>(node_capacity) * pose_count_ * kTerms);
-    quadrics_.assign(static_cast<size_t>(bgm.weldedCount()) * pose_count_ * kTerms, 0.0f);
+    quadrics_.reserve(static_cast<size_t>(node_capacity) * node_stride_);
+    quadrics_.assign(static_cast<size_t>(bgm.weldedCount()) * node_stride_, 0.0f);
     std::vector<Vec3> skinned(mesh.vertexCount());
     for (uint32_t p = 0; p < pose_count_; ++p) {
         if (p == 0) {
             skinned.assign(mesh.positions.begin(), mesh.positions.end());
         } else {
-            skinMesh(mesh, &palettes_[static_cast<size_t>(p) * joint_count_], skinned.data(), nullptr);
+            skinMesh(mesh, &palettes[static_cast<size_t>(p) * joint_count_], skinned.data(), nullptr);
         }
+        // Where pose p's terms go in each node: the bind block, or lane (p - 1) of a block.
+        const size_t offset = p == 0 ? 0 : kBindStride + static_cast<size_t>((p - 1) / kLanes) * kBlockFloats + (p - 1) % kLanes;
+        const size_t step = p == 0 ? 1 : kLanes;
         for (Vec3& v : skinned) v = (v - center_) * inv_scale_;  // once per vertex, not per corner
         for (uint32_t t = 0; t < bgm.triangleCount(); ++t) {
             const uint32_t* w = &bgm.welded_indices[static_cast<size_t>(t) * 3];
@@ -68,39 +116,65 @@ void PoseQuadrics::init(const Asset& asset, const BindGraphMesh& bgm, const Arra
             const float terms[kTerms] = {n.x * n.x, n.x * n.y, n.x * n.z, n.y * n.y, n.y * n.z,
                                          n.z * n.z, n.x * d,   n.y * d,   n.z * d,   d * d};
             for (uint32_t i = 0; i < 3; ++i) {
-                float* dst = quadric(w[i], p);
-                for (uint32_t k = 0; k < kTerms; ++k) dst[k] += area * terms[k];
+                float* dst = bind(w[i]) + offset;
+                for (uint32_t k = 0; k < kTerms; ++k) dst[k * step] += area * terms[k];
             }
         }
     }
+
+    // Every source vertex skinned once in every sampled pose (half-edge costs read these).
+    vertex_lanes_.clear();
+    vertex_lanes_.reserve(vertex_capacity * blocks_ * 3 * kLanes);
+    for (uint32_t v = 0; v < mesh.vertexCount(); ++v)
+        addVertex(mesh.positions[v], &mesh.joints[static_cast<size_t>(v) * kMaxInfluences],
+                  &mesh.weights[static_cast<size_t>(v) * kMaxInfluences]);
 }
 
 void PoseQuadrics::addMergedNode(uint32_t node, const uint32_t* merged, uint32_t n) {
-    const size_t need = (static_cast<size_t>(node) + 1) * pose_count_ * kTerms;
+    const size_t need = (static_cast<size_t>(node) + 1) * node_stride_;
     if (quadrics_.size() < need) quadrics_.resize(need);
-    for (uint32_t p = 0; p < pose_count_; ++p) {
-        float* dst = quadric(node, p);
-        const float* q0 = quadric(merged[0], p);
-        for (uint32_t k = 0; k < kTerms; ++k) dst[k] = q0[k];
-        for (uint32_t m = 1; m < n; ++m) {
-            const float* q = quadric(merged[m], p);
-            for (uint32_t k = 0; k < kTerms; ++k) dst[k] += q[k];
-        }
+    float* dst = bind(node);
+    const float* q0 = bind(merged[0]);
+    for (uint32_t k = 0; k < node_stride_; ++k) dst[k] = q0[k];
+    for (uint32_t m = 1; m < n; ++m) {
+        const float* q = bind(merged[m]);
+        for (uint32_t k = 0; k < node_stride_; ++k) dst[k] += q[k];
     }
 }
 
 void PoseQuadrics::absorb(uint32_t into, uint32_t from) {
-    for (uint32_t p = 0; p < pose_count_; ++p) {
-        float* dst = quadric(into, p);
-        const float* q = quadric(from, p);
-        for (uint32_t k = 0; k < kTerms; ++k) dst[k] += q[k];
+    float* dst = bind(into);
+    const float* q = bind(from);
+    for (uint32_t k = 0; k < node_stride_; ++k) dst[k] += q[k];
+}
+
+// glm's (M * (x, 1)) * w, term by term in its order: the same bits as the reference skinning.
+void PoseQuadrics::skinBlock(const Vec3& x, const uint16_t* joints, const float* weights, uint32_t b,
+                             float* out) const noexcept {
+    float acc[3][kLanes] = {};
+    for (uint32_t s = 0; s < kMaxInfluences && weights[s] > 0.0f; ++s) {
+        const float* m = &lane_palettes_[(static_cast<size_t>(joints[s]) * blocks_ + b) * 12 * kLanes];
+        const float w = weights[s];
+        for (uint32_t r = 0; r < 3; ++r)
+            for (uint32_t l = 0; l < kLanes; ++l)
+                acc[r][l] += ((m[(r * 4) * kLanes + l] * x.x + m[(r * 4 + 1) * kLanes + l] * x.y) +
+                              (m[(r * 4 + 2) * kLanes + l] * x.z + m[(r * 4 + 3) * kLanes + l])) * w;
     }
+    for (uint32_t r = 0; r < 3; ++r)
+        for (uint32_t l = 0; l < kLanes; ++l) out[r * kLanes + l] = (acc[r][l] - center_[r]) * inv_scale_;
+}
+
+void PoseQuadrics::addVertex(const Vec3& bind_position, const uint16_t* joints, const float* weights) {
+    const size_t at = vertex_lanes_.size();
+    vertex_lanes_.resize(at + static_cast<size_t>(blocks_) * 3 * kLanes);
+    for (uint32_t b = 0; b < blocks_; ++b)
+        skinBlock(bind_position, joints, weights, b, &vertex_lanes_[at + static_cast<size_t>(b) * 3 * kLanes]);
 }
 
 bool PoseQuadrics::bindOptimum(const uint32_t* nodes, uint32_t n, Vec3* out) const noexcept {
     double q[kTerms] = {};
     for (uint32_t m = 0; m < n; ++m) {
-        const float* qm = quadric(nodes[m], 0);
+        const float* qm = bind(nodes[m]);
         for (uint32_t k = 0; k < kTerms; ++k) q[k] += qm[k];
     }
     // A x = -b with A symmetric (a11 a12 a13 a22 a23 a33), by Cramer's rule.
@@ -118,33 +192,53 @@ bool PoseQuadrics::bindOptimum(const uint32_t* nodes, uint32_t n, Vec3* out) con
     return isFinite(out->x) && isFinite(out->y) && isFinite(out->z);
 }
 
-double PoseQuadrics::mergeCost(const uint32_t* nodes, uint32_t n, const Vec3& bind_position, const uint16_t* joints,
-                               const float* weights) const noexcept {
-    double total = 0.0;
-    const Vec4 x(bind_position, 1.0f);
-    for (uint32_t p = 0; p < pose_count_; ++p) {
-        Vec3 y;
-        if (p == 0) {
-            y = bind_position;
-        } else {
-            const Mat4* palette = &palettes_[static_cast<size_t>(p) * joint_count_];
-            Vec4 acc(0.0f);
-            for (uint32_t s = 0; s < kMaxInfluences && weights[s] > 0.0f; ++s) acc += (palette[joints[s]] * x) * weights[s];
-            y = Vec3(acc);
-        }
-        const Vec3 v = (y - center_) * inv_scale_;
-        double q[kTerms];
-        const float* q0 = quadric(nodes[0], p);
-        for (uint32_t k = 0; k < kTerms; ++k) q[k] = q0[k];
-        for (uint32_t m = 1; m < n; ++m) {
-            const float* qm = quadric(nodes[m], p);
-            for (uint32_t k = 0; k < kTerms; ++k) q[k] += qm[k];
-        }
-        const double vx = v.x, vy = v.y, vz = v.z;
-        total += q[0] * vx * vx + 2.0 * q[1] * vx * vy + 2.0 * q[2] * vx * vz + q[3] * vy * vy + 2.0 * q[4] * vy * vz +
-                 q[5] * vz * vz + 2.0 * (q[6] * vx + q[7] * vy + q[8] * vz) + q[9];
+double PoseQuadrics::bindCost(const uint32_t* nodes, uint32_t n, const Vec3& bind_position) const noexcept {
+    double q[kTerms];
+    const float* q0 = bind(nodes[0]);
+    for (uint32_t k = 0; k < kTerms; ++k) q[k] = q0[k];
+    for (uint32_t m = 1; m < n; ++m) {
+        const float* qm = bind(nodes[m]);
+        for (uint32_t k = 0; k < kTerms; ++k) q[k] += qm[k];
     }
-    return total > 0.0 ? total : 0.0;
+    const Vec3 v = (bind_position - center_) * inv_scale_;
+    return evaluate(q, v.x, v.y, v.z);
+}
+
+// The poses' costs added in pose order (bind pose first): the same sum on every run.
+double PoseQuadrics::addLanes(double total, uint32_t b, const double* cost) const noexcept {
+    const uint32_t valid = std::min(kLanes, pose_count_ - 1 - b * kLanes);
+    for (uint32_t l = 0; l < valid; ++l) total += cost[l];
+    return total;
+}
+
+float PoseQuadrics::mergeCost(const uint32_t* nodes, uint32_t n, const Vec3& bind_position, const uint16_t* joints,
+                              const float* weights) const noexcept {
+    double total = bindCost(nodes, n, bind_position);
+    for (uint32_t b = 0; b < blocks_; ++b) {
+        float v[3 * kLanes];
+        skinBlock(bind_position, joints, weights, b, v);
+        const float* q[3] = {block(nodes[0], b), n > 1 ? block(nodes[1], b) : nullptr, n > 2 ? block(nodes[2], b) : nullptr};
+        double cost[kLanes];
+        if (n == 3) evaluateBlock<3>(q, v, cost);
+        else if (n == 2) evaluateBlock<2>(q, v, cost);
+        else evaluateBlock<1>(q, v, cost);
+        total = addLanes(total, b, cost);
+    }
+    return static_cast<float>(total > 0.0 ? total : 0.0);
+}
+
+float PoseQuadrics::halfEdgeCost(uint32_t from, uint32_t to, uint32_t to_vertex, const Vec3& bind_position) const
+    noexcept {
+    const uint32_t nodes[2] = {from, to};
+    const float* vl = &vertex_lanes_[static_cast<size_t>(to_vertex) * blocks_ * 3 * kLanes];
+    double total = bindCost(nodes, 2, bind_position);
+    for (uint32_t b = 0; b < blocks_; ++b) {
+        const float* q[2] = {block(from, b), block(to, b)};
+        double cost[kLanes];
+        evaluateBlock<2>(q, vl + static_cast<size_t>(b) * 3 * kLanes, cost);
+        total = addLanes(total, b, cost);
+    }
+    return static_cast<float>(total > 0.0 ? total : 0.0);
 }
 
 }  // namespace mlod

@@ -3,6 +3,14 @@
 // The cost of merging vertices into a new one is the sum, over poses, of their summed
 // quadric evaluated at the new vertex's own skinned position (its Power-Skinned weights).
 // Internal to the mesh module (the collapse builder's PoseQuadric cost).
+//
+// Layout for speed (the build evaluates tens of thousands of candidates): the sampled poses
+// (all but the bind pose) sit side by side in blocks of kLanes, structure of arrays, so one
+// candidate is evaluated in every pose of a block at once by plain loops the compiler
+// vectorizes; every vertex's skinned position in those poses is kept once (a half-edge
+// collapse lands on an existing vertex: no skinning per candidate). Each pose's cost is
+// evaluated in double and added in pose order, exactly as one pose at a time would: the
+// same bits on every run and at any vector width.
 #pragma once
 #include <cstdint>
 #include <vector>
@@ -19,42 +27,63 @@ void samplePosePalettes(const Asset& asset, uint32_t pose_samples, Array<Mat4>& 
 
 class PoseQuadrics {
 public:
+    static constexpr uint32_t kLanes = 8;  // sampled poses per block (8 floats: one AVX register, two SSE)
+
     // Accumulates the quadrics of the welded source vertices in every pose of `palettes`
-    // (samplePosePalettes: pose-major, pose 0 the bind pose). Room is reserved for
-    // `node_capacity` vertices (source welded + new).
-    void init(const Asset& asset, const BindGraphMesh& bgm, const Array<Mat4>& palettes, uint32_t node_capacity);
+    // (samplePosePalettes: pose-major, pose 0 the bind pose) and skins every source vertex
+    // once per pose. Room is reserved for `node_capacity` nodes (source welded + new) and
+    // `vertex_capacity` vertices.
+    void init(const Asset& asset, const BindGraphMesh& bgm, const Array<Mat4>& palettes, uint32_t node_capacity,
+              size_t vertex_capacity);
 
     uint32_t poseCount() const noexcept { return pose_count_; }
     // Quadric of new node `node` = the sum of the `n` merged nodes' quadrics.
     void addMergedNode(uint32_t node, const uint32_t* merged, uint32_t n);
     // A half-edge collapse: `into` keeps its place and takes `from`'s quadric.
     void absorb(uint32_t into, uint32_t from);
+    // The next vertex (ids follow the mesh's: call once per vertex added, in order): its
+    // skinned position in every pose, for later half-edge costs onto it.
+    void addVertex(const Vec3& bind_position, const uint16_t* joints, const float* weights);
     // Summed quadric of the `n` nodes over every pose, at the position that `bind_position`
     // with these influences takes in each pose.
-    double mergeCost(const uint32_t* nodes, uint32_t n, const Vec3& bind_position, const uint16_t* joints,
-                     const float* weights) const noexcept;
+    float mergeCost(const uint32_t* nodes, uint32_t n, const Vec3& bind_position, const uint16_t* joints,
+                    const float* weights) const noexcept;
+    // mergeCost of {from, to} at vertex `to_vertex` of `to` (bind position `bind_position`),
+    // from the vertex's kept skinned positions.
+    float halfEdgeCost(uint32_t from, uint32_t to, uint32_t to_vertex, const Vec3& bind_position) const noexcept;
     // Bind-space minimizer of the nodes' summed bind-pose quadric; false when it is ill-conditioned.
     bool bindOptimum(const uint32_t* nodes, uint32_t n, Vec3* out) const noexcept;
     // Area around `node` in the bind pose (normalized units: the model's diagonal is 1).
     float bindArea(uint32_t node) const noexcept {
-        const float* q = quadric(node, 0);
+        const float* q = bind(node);
         return q[0] + q[3] + q[5];  // trace of sum(area * n n^T) = sum(area)
     }
 
 private:
-    static constexpr uint32_t kTerms = 10;  // a11 a12 a13 a22 a23 a33 b1 b2 b3 c
-    float* quadric(uint32_t node, uint32_t pose) noexcept {
-        return &quadrics_[(static_cast<size_t>(node) * pose_count_ + pose) * kTerms];
-    }
-    const float* quadric(uint32_t node, uint32_t pose) const noexcept {
-        return &quadrics_[(static_cast<size_t>(node) * pose_count_ + pose) * kTerms];
-    }
+    static constexpr uint32_t kTerms = 10;      // a11 a12 a13 a22 a23 a33 b1 b2 b3 c
+    static constexpr uint32_t kBindStride = 16; // the bind pose's terms, padded: blocks start on 64 bytes
+    static constexpr uint32_t kBlockFloats = kTerms * kLanes;
+    // Per node: the bind pose's kTerms (padded to kBindStride), then per block kTerms x kLanes.
+    float* bind(uint32_t node) noexcept { return &quadrics_[static_cast<size_t>(node) * node_stride_]; }
+    const float* bind(uint32_t node) const noexcept { return &quadrics_[static_cast<size_t>(node) * node_stride_]; }
+    const float* block(uint32_t node, uint32_t b) const noexcept { return bind(node) + kBindStride + b * kBlockFloats; }
+    float* block(uint32_t node, uint32_t b) noexcept { return bind(node) + kBindStride + b * kBlockFloats; }
+    // Normalized skinned positions of `bind_position` in the sampled poses of block b: (x, y, z) x kLanes.
+    void skinBlock(const Vec3& bind_position, const uint16_t* joints, const float* weights, uint32_t b,
+                   float* out) const noexcept;
+    double bindCost(const uint32_t* nodes, uint32_t n, const Vec3& bind_position) const noexcept;
+    double addLanes(double total, uint32_t b, const double* cost) const noexcept;
+
     uint32_t pose_count_ = 0;
+    uint32_t blocks_ = 0;       // ceil((pose_count_ - 1) / kLanes); padded lanes have zero quadrics
+    uint32_t node_stride_ = kBindStride;
     uint32_t joint_count_ = 0;
     Vec3 center_{0.0f};
     float inv_scale_ = 1.0f;
-    const Mat4* palettes_ = nullptr;  // pose-major, joint_count_ each; pose 0 is the bind pose
+    // Per joint, per block: rows 0-2 of the skinning matrix (column-major m[c][r] at [r * 4 + c]) x kLanes.
+    std::vector<float> lane_palettes_;
     std::vector<float> quadrics_;
+    std::vector<float> vertex_lanes_;  // per vertex: blocks_ x 3 x kLanes (skinBlock)
 };
 
 }  // namespace mlod
