@@ -108,6 +108,7 @@ private:
     static constexpr uint32_t kNoKey = 0xFFFFFFFFu;  // a negative NaN: no key is ever that
     EdgeChoice evaluateEdge(uint32_t t, uint32_t i, uint32_t refused) const;
     void pushEdge(uint32_t t, uint32_t i, uint32_t refused);
+    void pushRingEdge(uint32_t old_t, uint32_t t, uint32_t i);
     void pushEdgesAround(uint32_t node);
     bool tryEdge(uint32_t t, uint32_t i);
     bool tryHalfEdge(uint32_t from, uint32_t to);
@@ -803,6 +804,23 @@ void CollapseBuilder::pushEdge(uint32_t t, uint32_t i, uint32_t refused) {
     else heap_.pushUnordered(e);
 }
 
+// The ring edge (t, i) of an added triangle that replaced old_t: the same two nodes, corner
+// vertices and quadrics as (old_t, i), so its current key (when it has one, with nothing
+// refused) stands for the new edge as is: pushEdge(t, i, 0) would evaluate the same way.
+void CollapseBuilder::pushRingEdge(uint32_t old_t, uint32_t t, uint32_t i) {
+    const size_t old_id = static_cast<size_t>(old_t) * 3 + i;
+    const uint32_t bits = edge_key_[old_id];
+    if (bits == kNoKey || edge_refused_[old_id] != 0) {
+        pushEdge(t, i, 0);
+        return;
+    }
+    const size_t id = static_cast<size_t>(t) * 3 + i;
+    edge_key_[id] = bits;
+    edge_refused_[id] = 0;
+    ++edge_entries_[id];
+    heap_.push(static_cast<uint64_t>(bits) << 32 | static_cast<uint32_t>(id));
+}
+
 // Every edge at `node` (its quadric or fan changed): each live triangle's two edges through it.
 void CollapseBuilder::pushEdgesAround(uint32_t node) {
     const Fan f = fan_[node];
@@ -903,7 +921,7 @@ bool CollapseBuilder::tryHalfEdge(uint32_t from, uint32_t to) {
     const CollapseRecord& rec = out_.records.back();
     pushEdgesAround(to);
     for (uint32_t i = 0; i < rec.added_count; ++i)  // the ring edge of each added triangle
-        pushEdge(rec.added_first + i, kNextCorner[remapped_corner_[i]], 0);
+        pushRingEdge(remapped_[i], rec.added_first + i, kNextCorner[remapped_corner_[i]]);
     return true;
 }
 
@@ -933,8 +951,12 @@ bool CollapseBuilder::tryFullEdge(uint32_t t, uint32_t i, const Vec3& p) {
     const uint32_t nodes[2] = {a, b};
     commit(corners, nodes, 2, p);
     const CollapseRecord& rec = out_.records.back();
-    for (uint32_t u = rec.added_first; u < rec.added_first + rec.added_count; ++u)
-        for (uint32_t c = 0; c < 3; ++c) pushEdge(u, c, 0);
+    for (uint32_t r = 0; r < rec.added_count; ++r)
+        for (uint32_t c = 0; c < 3; ++c) {
+            const uint32_t u = rec.added_first + r;
+            if (c == kNextCorner[remapped_corner_[r]]) pushRingEdge(remapped_[r], u, c);
+            else pushEdge(u, c, 0);
+        }
     return true;
 }
 
