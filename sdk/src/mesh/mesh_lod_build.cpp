@@ -31,7 +31,7 @@ size_t scratchBytes(uint32_t source_vertices, uint32_t source_triangles) {
     const size_t nodes = nv + records + 1, triangles = triangleRoom(source_triangles);
     const size_t bind_graph = nv * (4 + 4 + 4 + 12 + 1 + 4) + nt * (12 + 4 + 12);
     const size_t per_node = nodes * (sizeof(Vec3) + 1 + 4 + 8 + 12);
-    const size_t per_triangle = triangles * (12 + 1 + 1 + 4 + 8 + 4 + 3 * 8) + nt * 12;  // 3 * 8: edge keys
+    const size_t per_triangle = triangles * (12 + 1 + 1 + 4 + 8 + 4 + 3 * 10) + nt * 12;  // 3 * 10: per edge
     const size_t per_vertex = (nv + records * 2) * 8 + nv;
     constexpr size_t kSmallScratch = 16 * 1024;  // patch lists, wedge groups, alignment
     return bind_graph + per_node + per_triangle + per_vertex + records * 16 + kSmallScratch;
@@ -102,11 +102,14 @@ private:
     struct EdgeChoice {
         uint32_t from = kNone, to = kNone;  // half-edge from -> to; to == kNone: full-edge into p
         uint32_t option = 0;                // its bit in the refused mask (evaluateEdge)
+        uint32_t spot = 0;                  // full-edge: 0 the midpoint, 1 the quadric's optimum
         Vec3 p{0.0f};
         float cost = INFINITY;
     };
     static constexpr uint32_t kNoKey = 0xFFFFFFFFu;  // a negative NaN: no key is ever that
     EdgeChoice evaluateEdge(uint32_t t, uint32_t i, uint32_t refused) const;
+    // The choice an edge's current heap entry was keyed with (edge_choice_), rebuilt without costing.
+    EdgeChoice storedChoice(uint32_t t, uint32_t i) const;
     void pushEdge(uint32_t t, uint32_t i, uint32_t refused);
     void pushRingEdge(uint32_t old_t, uint32_t t, uint32_t i);
     void pushEdgesAround(uint32_t node);
@@ -170,6 +173,9 @@ private:
     // quadric grows under a half-edge collapse, so an edge's key can change while it lives).
     Scratch<uint32_t> edge_entries_{scratch_}, edge_key_{scratch_};
     Scratch<uint8_t> edge_refused_{scratch_};  // options already refused (evaluateEdge's bits)
+    // The current entry's choice: its option bit, and (bit 3) the full-edge's spot. An entry
+    // is current only while nothing it was costed from changed (any change re-pushes it).
+    Scratch<uint8_t> edge_choice_{scratch_};
     bool edge_step_ = false;
     uint32_t triangles_left_ = 0;  // of the progressive level the records built so far
     size_t stale_keys_ = 0;
@@ -618,6 +624,7 @@ void CollapseBuilder::addRemapped(CollapseRecord& rec, uint32_t node, bool half_
         edge_entries_.resize((first_added + na) * 3, 0);
         edge_key_.resize((first_added + na) * 3, kNoKey);
         edge_refused_.resize((first_added + na) * 3, 0);
+        edge_choice_.resize((first_added + na) * 3, 0);
     }
     uint32_t* added = &out_.triangles[first_added * 3];
     uint32_t* added_nodes = &tri_nodes_[first_added * 3];
@@ -756,7 +763,7 @@ CollapseBuilder::EdgeChoice CollapseBuilder::evaluateEdge(uint32_t t, uint32_t i
     const auto half = [&](uint32_t from, uint32_t to, uint32_t vf, uint32_t vt, uint32_t bit) {
         if ((refused & bit) || !node_free_[from] || !node_target_[to]) return;
         const float c = quadrics_.halfEdgeCost(from, to, vt, node_position_[to]) + attributeCost(vf, vt, from);
-        if (c < best.cost) best = {from, to, bit, node_position_[to], c};
+        if (c < best.cost) best = {from, to, bit, 0, node_position_[to], c};
     };
     half(a, b, va, vb, 1);
     half(b, a, vb, va, 2);
@@ -774,7 +781,7 @@ CollapseBuilder::EdgeChoice CollapseBuilder::evaluateEdge(uint32_t t, uint32_t i
             uint16_t joints[kMaxInfluences];
             mergedInfluences(corners, nodes, 2, spots[s], w, joints, weights);
             const float c = quadrics_.mergeCost(nodes, 2, spots[s], joints, weights);
-            if (c < kFullEdgeGain * best.cost) best = {a, kNone, 4, spots[s], c / kFullEdgeGain};
+            if (c < kFullEdgeGain * best.cost) best = {a, kNone, 4, s, spots[s], c / kFullEdgeGain};
         }
     }
     return best;
@@ -787,11 +794,18 @@ void CollapseBuilder::pushEdge(uint32_t t, uint32_t i, uint32_t refused) {
     const uint32_t a = kn[i], b = kn[kNextCorner[i]];
     if (a > b || !(node_free_[a] | node_free_[b])) return;
     const EdgeChoice c = evaluateEdge(t, i, refused);
-    if (!(c.cost < INFINITY)) return;
+    const size_t id = static_cast<size_t>(t) * 3 + i;
+    if (!(c.cost < INFINITY)) {  // no way left: a current entry would pop a stale choice
+        if (edge_key_[id] != kNoKey) {
+            edge_key_[id] = kNoKey;
+            ++stale_keys_;
+        }
+        return;
+    }
     float key = c.cost > 0.0f ? c.cost : 0.0f;  // also maps NaN to 0
     uint32_t bits;
     std::memcpy(&bits, &key, sizeof bits);
-    const size_t id = static_cast<size_t>(t) * 3 + i;
+    edge_choice_[id] = static_cast<uint8_t>(c.option | c.spot << 3);
     if (edge_key_[id] != kNoKey) {
         if (edge_key_[id] == bits && edge_refused_[id] == refused) return;  // its current entry stands
         ++stale_keys_;  // the current entry is superseded
@@ -817,6 +831,7 @@ void CollapseBuilder::pushRingEdge(uint32_t old_t, uint32_t t, uint32_t i) {
     const size_t id = static_cast<size_t>(t) * 3 + i;
     edge_key_[id] = bits;
     edge_refused_[id] = 0;
+    edge_choice_[id] = edge_choice_[old_id];
     ++edge_entries_[id];
     heap_.push(static_cast<uint64_t>(bits) << 32 | static_cast<uint32_t>(id));
 }
@@ -832,10 +847,29 @@ void CollapseBuilder::pushEdgesAround(uint32_t node) {
     }
 }
 
+CollapseBuilder::EdgeChoice CollapseBuilder::storedChoice(uint32_t t, uint32_t i) const {
+    const uint32_t code = edge_choice_[static_cast<size_t>(t) * 3 + i];
+    const uint32_t a = triNodes(t)[i], b = triNodes(t)[kNextCorner[i]];
+    EdgeChoice c;
+    c.option = code & 7u;
+    c.cost = 0.0f;  // not needed: the entry's key was its cost
+    if (c.option == 1 || c.option == 2) {
+        c.from = c.option == 1 ? a : b;
+        c.to = c.option == 1 ? b : a;
+        c.p = node_position_[c.to];
+        return c;
+    }
+    c.from = a;
+    c.spot = code >> 3;
+    c.p = (node_position_[a] + node_position_[b]) * 0.5f;
+    const uint32_t nodes[2] = {a, b};
+    if (c.spot == 1) quadrics_.bindOptimum(nodes, 2, &c.p);  // as evaluateEdge found it (same bind quadrics)
+    return c;
+}
+
 bool CollapseBuilder::tryEdge(uint32_t t, uint32_t i) {
     const uint32_t refused = edge_refused_[static_cast<size_t>(t) * 3 + i];
-    const EdgeChoice c = evaluateEdge(t, i, refused);
-    if (!(c.cost < INFINITY)) return false;
+    const EdgeChoice c = storedChoice(t, i);
     const bool done = c.to != kNone ? tryHalfEdge(c.from, c.to) : tryFullEdge(t, i, c.p);
     if (!done) pushEdge(t, i, refused | c.option);  // the next-best way, at its own cost
     return done;
@@ -1004,6 +1038,8 @@ void CollapseBuilder::run() {
         edge_key_.assign(static_cast<size_t>(nt) * 3, kNoKey);
         edge_refused_.reserve(triangle_guess * 3);
         edge_refused_.assign(static_cast<size_t>(nt) * 3, 0);
+        edge_choice_.reserve(triangle_guess * 3);
+        edge_choice_.assign(static_cast<size_t>(nt) * 3, 0);
     }
     heap_.reserve(triangle_guess);
     parents_.reserve(static_cast<size_t>(max_records) * 4);
