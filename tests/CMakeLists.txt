@@ -37,6 +37,11 @@ foreach(dir IN ITEMS capi abi package cli export fuzz)
   endif()
 endforeach()
 
+# The pose quadrics' lane kernels are internal to the mesh module (sdk/src/mesh/pose_quadric_lanes.hpp).
+if(TARGET mlod_tests_mesh)
+  target_include_directories(mlod_tests_mesh PRIVATE ${PROJECT_SOURCE_DIR}/sdk/src)
+endif()
+
 # The glTF importer tests read raw node transforms and positions through tinygltf as an
 # independent reference for rigid-attachment placement.
 if(TARGET mlod_tests_io)

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "mesh/pose_quadric_lanes.hpp"
 #include "mlod/core/pose.hpp"
 
 namespace mlod {
@@ -34,25 +35,6 @@ inline double evaluate(const double* q, double x, double y, double z) noexcept {
            2.0 * (q[6] * x + q[7] * y + q[8] * z) + q[9];
 }
 
-// Per lane of one block: out[l] = (sum of the N nodes' quadrics)(v[l]); v is x, y, z x kLanes.
-// Lane-innermost loops: the compiler turns each into a few vector instructions.
-template <uint32_t N>
-inline void evaluateBlock(const float* const* q, const float* v, double* out) noexcept {
-    constexpr uint32_t L = PoseQuadrics::kLanes;
-    double t[10][L];
-    for (uint32_t k = 0; k < 10; ++k)
-        for (uint32_t l = 0; l < L; ++l) {
-            double a = q[0][k * L + l];
-            for (uint32_t m = 1; m < N; ++m) a += q[m][k * L + l];
-            t[k][l] = a;
-        }
-    for (uint32_t l = 0; l < L; ++l) {
-        const double x = v[l], y = v[L + l], z = v[2 * L + l];
-        out[l] = t[0][l] * x * x + 2.0 * t[1][l] * x * y + 2.0 * t[2][l] * x * z + t[3][l] * y * y +
-                 2.0 * t[4][l] * y * z + t[5][l] * z * z + 2.0 * (t[6][l] * x + t[7][l] * y + t[8][l] * z) + t[9][l];
-    }
-}
-
 }  // namespace
 
 void PoseQuadrics::init(const Asset& asset, const BindGraphMesh& bgm, const Array<Mat4>& palettes,
@@ -61,6 +43,7 @@ void PoseQuadrics::init(const Asset& asset, const BindGraphMesh& bgm, const Arra
     joint_count_ = asset.skeleton.jointCount();
     pose_count_ = joint_count_ ? static_cast<uint32_t>(palettes.size() / joint_count_) : 1;
     blocks_ = (pose_count_ - 1 + kLanes - 1) / kLanes;
+    kernels_ = &poseLaneKernels();
     node_stride_ = kBindStride + blocks_ * kBlockFloats;
 
     // Normalized coordinates keep float quadrics well conditioned.
@@ -148,20 +131,9 @@ void PoseQuadrics::absorb(uint32_t into, uint32_t from) {
     for (uint32_t k = 0; k < node_stride_; ++k) dst[k] += q[k];
 }
 
-// glm's (M * (x, 1)) * w, term by term in its order: the same bits as the reference skinning.
 void PoseQuadrics::skinBlock(const Vec3& x, const uint16_t* joints, const float* weights, uint32_t b,
                              float* out) const noexcept {
-    float acc[3][kLanes] = {};
-    for (uint32_t s = 0; s < kMaxInfluences && weights[s] > 0.0f; ++s) {
-        const float* m = &lane_palettes_[(static_cast<size_t>(joints[s]) * blocks_ + b) * 12 * kLanes];
-        const float w = weights[s];
-        for (uint32_t r = 0; r < 3; ++r)
-            for (uint32_t l = 0; l < kLanes; ++l)
-                acc[r][l] += ((m[(r * 4) * kLanes + l] * x.x + m[(r * 4 + 1) * kLanes + l] * x.y) +
-                              (m[(r * 4 + 2) * kLanes + l] * x.z + m[(r * 4 + 3) * kLanes + l])) * w;
-    }
-    for (uint32_t r = 0; r < 3; ++r)
-        for (uint32_t l = 0; l < kLanes; ++l) out[r * kLanes + l] = (acc[r][l] - center_[r]) * inv_scale_;
+    kernels_->skin(lane_palettes_.data(), blocks_, b, x, joints, weights, center_, inv_scale_, out);
 }
 
 void PoseQuadrics::addVertex(const Vec3& bind_position, const uint16_t* joints, const float* weights) {
@@ -219,9 +191,7 @@ float PoseQuadrics::mergeCost(const uint32_t* nodes, uint32_t n, const Vec3& bin
         skinBlock(bind_position, joints, weights, b, v);
         const float* q[3] = {block(nodes[0], b), n > 1 ? block(nodes[1], b) : nullptr, n > 2 ? block(nodes[2], b) : nullptr};
         double cost[kLanes];
-        if (n == 3) evaluateBlock<3>(q, v, cost);
-        else if (n == 2) evaluateBlock<2>(q, v, cost);
-        else evaluateBlock<1>(q, v, cost);
+        kernels_->cost(q, n, v, cost);
         total = addLanes(total, b, cost);
     }
     return static_cast<float>(total > 0.0 ? total : 0.0);
@@ -235,7 +205,7 @@ float PoseQuadrics::halfEdgeCost(uint32_t from, uint32_t to, uint32_t to_vertex,
     for (uint32_t b = 0; b < blocks_; ++b) {
         const float* q[2] = {block(from, b), block(to, b)};
         double cost[kLanes];
-        evaluateBlock<2>(q, vl + static_cast<size_t>(b) * 3 * kLanes, cost);
+        kernels_->cost(q, 2, vl + static_cast<size_t>(b) * 3 * kLanes, cost);
         total = addLanes(total, b, cost);
     }
     return static_cast<float>(total > 0.0 ? total : 0.0);

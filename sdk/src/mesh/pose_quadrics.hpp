@@ -6,15 +6,16 @@
 //
 // Layout for speed (the build evaluates tens of thousands of candidates): the sampled poses
 // (all but the bind pose) sit side by side in blocks of kLanes, structure of arrays, so one
-// candidate is evaluated in every pose of a block at once by plain loops the compiler
-// vectorizes; every vertex's skinned position in those poses is kept once (a half-edge
-// collapse lands on an existing vertex: no skinning per candidate). Each pose's cost is
-// evaluated in double and added in pose order, exactly as one pose at a time would: the
-// same bits on every run and at any vector width.
+// candidate is costed in every pose of a block at once (pose_quadric_lanes.hpp); every
+// vertex's skinned position in those poses is kept once (a half-edge collapse lands on an
+// existing vertex: no skinning per candidate). Each pose's cost is evaluated in double and
+// added in pose order, exactly as one pose at a time would: the same bits on every run and
+// at any vector width.
 #pragma once
 #include <cstdint>
 #include <vector>
 
+#include "mesh/pose_quadric_lanes.hpp"
 #include "mlod/core/model.hpp"
 #include "mlod/mesh/bind_graph_mesh.hpp"
 
@@ -27,7 +28,7 @@ void samplePosePalettes(const Asset& asset, uint32_t pose_samples, Array<Mat4>& 
 
 class PoseQuadrics {
 public:
-    static constexpr uint32_t kLanes = 8;  // sampled poses per block (8 floats: one AVX register, two SSE)
+    static constexpr uint32_t kLanes = kPoseLanes;
 
     // Accumulates the quadrics of the welded source vertices in every pose of `palettes`
     // (samplePosePalettes: pose-major, pose 0 the bind pose) and skins every source vertex
@@ -74,6 +75,7 @@ private:
     double bindCost(const uint32_t* nodes, uint32_t n, const Vec3& bind_position) const noexcept;
     double addLanes(double total, uint32_t b, const double* cost) const noexcept;
 
+    const PoseLaneKernels* kernels_ = nullptr;
     uint32_t pose_count_ = 0;
     uint32_t blocks_ = 0;       // ceil((pose_count_ - 1) / kLanes); padded lanes have zero quadrics
     uint32_t node_stride_ = kBindStride;

@@ -1,0 +1,93 @@
+#include "mesh/pose_quadric_lanes.hpp"
+
+namespace mlod {
+namespace {
+
+constexpr uint32_t L = kPoseLanes;
+
+// The loops below are inlined into each kernel, so each is compiled for that kernel's ISA.
+#if defined(__GNUC__)
+#define MLOD_LANES_INLINE inline __attribute__((always_inline))
+#else
+#define MLOD_LANES_INLINE inline
+#endif
+
+// glm's (M * (x, 1)) * w, term by term in its order: the same bits as the reference skinning.
+MLOD_LANES_INLINE void skinBlock(const float* palettes, uint32_t blocks, uint32_t b, const Vec3& x, const uint16_t* joints,
+                      const float* weights, const Vec3& center, float inv_scale, float* out) noexcept {
+    float acc[3][L] = {};
+    for (uint32_t s = 0; s < kMaxInfluences && weights[s] > 0.0f; ++s) {
+        const float* m = &palettes[(static_cast<size_t>(joints[s]) * blocks + b) * 12 * L];
+        const float w = weights[s];
+        for (uint32_t r = 0; r < 3; ++r)
+            for (uint32_t l = 0; l < L; ++l)
+                acc[r][l] += ((m[(r * 4) * L + l] * x.x + m[(r * 4 + 1) * L + l] * x.y) +
+                              (m[(r * 4 + 2) * L + l] * x.z + m[(r * 4 + 3) * L + l])) * w;
+    }
+    for (uint32_t r = 0; r < 3; ++r)
+        for (uint32_t l = 0; l < L; ++l) out[r * L + l] = (acc[r][l] - center[r]) * inv_scale;
+}
+
+// One pose's summed quadric at (x, y, z) in double, in the bind pose's operation order.
+template <uint32_t N>
+MLOD_LANES_INLINE void costBlock(const float* const* q, const float* v, double* out) noexcept {
+    double t[10][L];
+    for (uint32_t k = 0; k < 10; ++k)
+        for (uint32_t l = 0; l < L; ++l) {
+            double a = q[0][k * L + l];
+            for (uint32_t m = 1; m < N; ++m) a += q[m][k * L + l];
+            t[k][l] = a;
+        }
+    for (uint32_t l = 0; l < L; ++l) {
+        const double x = v[l], y = v[L + l], z = v[2 * L + l];
+        out[l] = t[0][l] * x * x + 2.0 * t[1][l] * x * y + 2.0 * t[2][l] * x * z + t[3][l] * y * y +
+                 2.0 * t[4][l] * y * z + t[5][l] * z * z + 2.0 * (t[6][l] * x + t[7][l] * y + t[8][l] * z) + t[9][l];
+    }
+}
+
+MLOD_LANES_INLINE void costAny(const float* const* q, uint32_t n, const float* v, double* out) noexcept {
+    if (n == 2) costBlock<2>(q, v, out);
+    else if (n == 3) costBlock<3>(q, v, out);
+    else costBlock<1>(q, v, out);
+}
+
+void skinBaseline(const float* palettes, uint32_t blocks, uint32_t b, const Vec3& x, const uint16_t* joints,
+                  const float* weights, const Vec3& center, float inv_scale, float* out) noexcept {
+    skinBlock(palettes, blocks, b, x, joints, weights, center, inv_scale, out);
+}
+void costBaseline(const float* const* q, uint32_t n, const float* v, double* out) noexcept { costAny(q, n, v, out); }
+
+#if defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__)) && !defined(MLOD_FORCE_SCALAR)
+#define MLOD_POSE_LANES_AVX2 1
+// The same loops, vectorized 256 bits wide. "avx2" without "fma": no contraction, no other rounding.
+__attribute__((target("avx2"))) void skinAvx2(const float* palettes, uint32_t blocks, uint32_t b, const Vec3& x,
+                                              const uint16_t* joints, const float* weights, const Vec3& center,
+                                              float inv_scale, float* out) noexcept {
+    skinBlock(palettes, blocks, b, x, joints, weights, center, inv_scale, out);
+}
+__attribute__((target("avx2"))) void costAvx2(const float* const* q, uint32_t n, const float* v, double* out) noexcept {
+    costAny(q, n, v, out);
+}
+#endif
+
+}  // namespace
+
+const PoseLaneKernels& poseLaneKernelsBaseline() noexcept {
+    static const PoseLaneKernels kernels{skinBaseline, costBaseline};
+    return kernels;
+}
+
+const PoseLaneKernels* poseLaneKernelsAvx2() noexcept {
+#ifdef MLOD_POSE_LANES_AVX2
+    static const PoseLaneKernels kernels{skinAvx2, costAvx2};
+    if (__builtin_cpu_supports("avx2")) return &kernels;
+#endif
+    return nullptr;
+}
+
+const PoseLaneKernels& poseLaneKernels() noexcept {
+    static const PoseLaneKernels& kernels = poseLaneKernelsAvx2() ? *poseLaneKernelsAvx2() : poseLaneKernelsBaseline();
+    return kernels;  // chosen once, immutable
+}
+
+}  // namespace mlod

@@ -1,0 +1,115 @@
+// The pose quadrics' lane kernels (sdk/src/mesh/pose_quadric_lanes.hpp): the AVX2 build of
+// each loop gives the baseline's bits (the mesh LoD must not depend on the CPU), and a lane
+// skins exactly as the reference mat4 * vec4 does.
+#include <catch2/catch.hpp>
+
+#include <cstring>
+#include <random>
+#include <vector>
+
+#include "mesh/pose_quadric_lanes.hpp"
+
+using namespace mlod;
+
+namespace {
+
+constexpr uint32_t L = kPoseLanes;
+
+struct LaneInputs {
+    std::vector<float> palettes, quadrics;
+    std::vector<uint16_t> joints;
+    std::vector<float> weights;
+    std::vector<Vec3> points;
+    std::vector<Mat4> matrices;  // per joint, per pose of block 0
+};
+
+// Random palettes (2 blocks, 5 joints), quadric blocks with wide magnitudes and points.
+LaneInputs makeInputs(uint32_t seed) {
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<float> u(-1.0f, 1.0f), e(-8.0f, 2.0f);
+    LaneInputs in;
+    const uint32_t joints = 5, blocks = 2;
+    in.palettes.resize(static_cast<size_t>(joints) * blocks * 12 * L);
+    in.matrices.resize(static_cast<size_t>(joints) * L);
+    for (uint32_t j = 0; j < joints; ++j)
+        for (uint32_t b = 0; b < blocks; ++b)
+            for (uint32_t l = 0; l < L; ++l) {
+                Mat4 m(1.0f);
+                for (uint32_t c = 0; c < 4; ++c)
+                    for (uint32_t r = 0; r < 3; ++r) m[c][r] = u(rng) * (c == 3 ? 3.0f : 1.0f);
+                for (uint32_t r = 0; r < 3; ++r)
+                    for (uint32_t c = 0; c < 4; ++c) in.palettes[((j * blocks + b) * 12 + r * 4 + c) * L + l] = m[c][r];
+                if (b == 0) in.matrices[j * L + l] = m;
+            }
+    in.quadrics.resize(3 * 10 * L);
+    for (float& q : in.quadrics) q = u(rng) * std::pow(10.0f, e(rng));
+    for (uint32_t i = 0; i < 64; ++i) {
+        in.points.push_back(Vec3(u(rng), u(rng), u(rng)) * 2.0f);
+        float w[kMaxInfluences] = {};
+        uint16_t jt[kMaxInfluences] = {};
+        const uint32_t n = 1 + i % 4;
+        float sum = 0.0f;
+        for (uint32_t s = 0; s < n; ++s) {
+            w[s] = 0.1f + 0.9f * std::fabs(u(rng));
+            jt[s] = static_cast<uint16_t>((i + s * 3) % joints);
+            sum += w[s];
+        }
+        for (uint32_t s = 0; s < n; ++s) w[s] /= sum;
+        in.weights.insert(in.weights.end(), w, w + kMaxInfluences);
+        in.joints.insert(in.joints.end(), jt, jt + kMaxInfluences);
+    }
+    return in;
+}
+
+}  // namespace
+
+TEST_CASE("pose quadric lanes: a lane skins as mat4 * vec4 times the weight, summed over influences", "[mesh][quadric]") {
+    const LaneInputs in = makeInputs(7);
+    const PoseLaneKernels& k = poseLaneKernelsBaseline();
+    const Vec3 center(0.25f, -0.5f, 0.125f);
+    const float inv_scale = 0.75f;
+    for (size_t i = 0; i < in.points.size(); ++i) {
+        float out[3 * L];
+        k.skin(in.palettes.data(), 2, 0, in.points[i], &in.joints[i * kMaxInfluences], &in.weights[i * kMaxInfluences],
+               center, inv_scale, out);
+        for (uint32_t l = 0; l < L; ++l) {
+            Vec4 acc(0.0f);
+            for (uint32_t s = 0; s < kMaxInfluences && in.weights[i * kMaxInfluences + s] > 0.0f; ++s)
+                acc += (in.matrices[in.joints[i * kMaxInfluences + s] * L + l] * Vec4(in.points[i], 1.0f)) *
+                       in.weights[i * kMaxInfluences + s];
+            const Vec3 want = (Vec3(acc) - center) * inv_scale;
+            CHECK(out[l] == want.x);
+            CHECK(out[L + l] == want.y);
+            CHECK(out[2 * L + l] == want.z);
+        }
+    }
+}
+
+TEST_CASE("pose quadric lanes: the AVX2 kernels give the baseline's bits", "[mesh][quadric]") {
+    const PoseLaneKernels* avx2 = poseLaneKernelsAvx2();
+    if (!avx2) {
+        WARN("no AVX2 kernels in this build or on this CPU: nothing to compare");
+        return;
+    }
+    const PoseLaneKernels& base = poseLaneKernelsBaseline();
+    for (uint32_t seed = 1; seed <= 4; ++seed) {
+        const LaneInputs in = makeInputs(seed);
+        const Vec3 center(0.1f, 0.2f, -0.3f);
+        for (size_t i = 0; i < in.points.size(); ++i)
+            for (uint32_t b = 0; b < 2; ++b) {
+                float va[3 * L], vb[3 * L];
+                const uint16_t* j = &in.joints[i * kMaxInfluences];
+                const float* w = &in.weights[i * kMaxInfluences];
+                base.skin(in.palettes.data(), 2, b, in.points[i], j, w, center, 1.3f, va);
+                avx2->skin(in.palettes.data(), 2, b, in.points[i], j, w, center, 1.3f, vb);
+                REQUIRE(std::memcmp(va, vb, sizeof va) == 0);
+                const float* q[3] = {&in.quadrics[0], &in.quadrics[10 * L], &in.quadrics[20 * L]};
+                for (uint32_t n = 1; n <= 3; ++n) {
+                    double ca[L], cb[L];
+                    base.cost(q, n, va, ca);
+                    avx2->cost(q, n, va, cb);
+                    REQUIRE(std::memcmp(ca, cb, sizeof ca) == 0);
+                }
+            }
+    }
+}
