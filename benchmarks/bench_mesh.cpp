@@ -1,7 +1,9 @@
 // Skinned-mesh LoD: the paper's Table 1 (BindGraphMesh + whole collapse sequence) on the
 // bundled characters, on RiggedFigure refined to the paper's sizes (982, 3928, 7186
 // triangles), and on a 100k-triangle tube; meshoptimizer's simplifier to the same final
-// triangle count side by side; and the run-time cost of applying or undoing 10 collapses.
+// triangle count side by side; the shared levels' extraction and measured errors (the pass
+// the character type runs after the build, timed apart); and the run-time cost of applying
+// or undoing 10 collapses.
 //   build/mesh-rel/benchmarks/bench_mesh --benchmark_counters_tabular=true
 #include <benchmark/benchmark.h>
 
@@ -16,6 +18,7 @@
 #include "mlod/mesh/mesh_lod.hpp"
 #include "mlod/mesh/mesh_lod_state.hpp"
 #include "mlod/mesh/power_skinning.hpp"
+#include "mlod/mesh/shared_mesh_levels.hpp"
 #include "support/generated_rigs.hpp"
 #include "support/test_support.hpp"
 
@@ -182,6 +185,21 @@ void BM_MeshBuild(benchmark::State& state, const Asset* asset, MeshLodOptions o)
     state.counters["bytes_ratio"] = static_cast<double>(mem.record_bytes + mem.new_vertex_bytes) / mem.source_bytes;
 }
 
+// What the character type adds after the build (not in BM_MeshBuild): 4 shared levels, each
+// one's index buffer and its measured pose-space error (measureMeshLevelError) over the
+// build's sampled poses.
+void BM_MeshSharedLevels(benchmark::State& state, const Asset* asset, MeshLodOptions o) {
+    MeshLod lod;
+    buildMeshLod(*asset, o, "bench", Logger{}, lod);
+    for (auto _ : state) {
+        SharedMeshLevels levels;
+        buildSharedMeshLevels(lod, 4, Logger{}, levels);
+        benchmark::DoNotOptimize(levels.errors.data());
+    }
+    state.counters["tris"] = asset->mesh.triangleCount();
+    state.counters["records"] = lod.recordCount();
+}
+
 #if MLOD_HAVE_MESHOPTIMIZER
 // To the final triangle count of the build with options `o` (the same run's BM_MeshBuild row).
 void BM_MeshoptSimplify(benchmark::State& state, const Asset* asset, MeshLodOptions o) {
@@ -245,6 +263,9 @@ BENCHMARK(BM_MeshApplyUndo10)
 #endif
         benchmark::RegisterBenchmark(("BM_MeshBuildTriangleQuadric/" + r.name).c_str(), BM_MeshBuild, a,
                                      modeOptions(true, CollapseCost::PoseQuadric))
+            ->Unit(benchmark::kMillisecond);
+        benchmark::RegisterBenchmark(("BM_MeshSharedLevels/" + r.name).c_str(), BM_MeshSharedLevels, a,
+                                     modeOptions(false))
             ->Unit(benchmark::kMillisecond);
     }
     return 0;
