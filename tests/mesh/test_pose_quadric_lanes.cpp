@@ -1,6 +1,6 @@
 // The pose quadrics' lane kernels (sdk/src/mesh/pose_quadric_lanes.hpp): the AVX2 build of
-// each loop gives the baseline's bits (the mesh LoD must not depend on the CPU), and a lane
-// skins exactly as the reference mat4 * vec4 does.
+// each loop gives the baseline's bits (the mesh LoD must not depend on the CPU), a lane
+// skins exactly as mat4 * vec4 does, and a lane's plane quadric is the scalar one's.
 #include <catch2/catch.hpp>
 
 #include <cstring>
@@ -85,6 +85,34 @@ TEST_CASE("pose quadric lanes: a lane skins as mat4 * vec4 times the weight, sum
     }
 }
 
+TEST_CASE("pose quadric lanes: a lane's plane quadric is the scalar one of that pose's triangle", "[mesh][quadric]") {
+    const PoseLaneKernels& k = poseLaneKernelsBaseline();
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+    float v[3][3 * L];
+    for (auto& corner : v)
+        for (float& x : corner) x = u(rng);
+    for (uint32_t c = 0; c < 3; ++c) v[c][L + 5] = v[c][5] = v[c][2 * L + 5] = 0.25f;  // lane 5: no area
+    std::vector<float> d(3 * 10 * L, 0.0f);
+    k.addPlanes(v[0], v[1], v[2], L, &d[0], &d[10 * L], &d[20 * L]);
+    for (uint32_t l = 0; l < L; ++l) {
+        const Vec3 q0(v[0][l], v[0][L + l], v[0][2 * L + l]), q1(v[1][l], v[1][L + l], v[1][2 * L + l]),
+            q2(v[2][l], v[2][L + l], v[2][2 * L + l]);
+        const Vec3 cr = glm::cross(q1 - q0, q2 - q0);
+        const float len = glm::length(cr);
+        if (!(len > 0.0f)) {
+            for (uint32_t t = 0; t < 10; ++t) CHECK(d[t * L + l] == 0.0f);
+            continue;
+        }
+        const Vec3 n = cr / len;
+        const float dd = -glm::dot(n, q0), area = 0.5f * len;
+        const float want[10] = {n.x * n.x, n.x * n.y, n.x * n.z, n.y * n.y, n.y * n.z,
+                                n.z * n.z, n.x * dd,  n.y * dd,  n.z * dd,  dd * dd};
+        for (uint32_t node = 0; node < 3; ++node)
+            for (uint32_t t = 0; t < 10; ++t) CHECK(d[(node * 10 + t) * L + l] == area * want[t]);
+    }
+}
+
 TEST_CASE("pose quadric lanes: the AVX2 kernels give the baseline's bits", "[mesh][quadric]") {
     const PoseLaneKernels* avx2 = poseLaneKernelsAvx2();
     if (!avx2) {
@@ -103,6 +131,21 @@ TEST_CASE("pose quadric lanes: the AVX2 kernels give the baseline's bits", "[mes
                 base.skin(in.palettes.data(), 2, b, in.points[i], j, w, center, 1.3f, va);
                 avx2->skin(in.palettes.data(), 2, b, in.points[i], j, w, center, 1.3f, vb);
                 REQUIRE(std::memcmp(va, vb, sizeof va) == 0);
+                float ra[3 * L], rb[3 * L];
+                base.skinReference(in.palettes.data(), 2, b, in.points[i], j, w, center, 1.3f, ra);
+                avx2->skinReference(in.palettes.data(), 2, b, in.points[i], j, w, center, 1.3f, rb);
+                REQUIRE(std::memcmp(ra, rb, sizeof ra) == 0);
+                if (i >= 2) {  // a triangle of this point's and the two before's positions (some lanes masked)
+                    float p0[3 * L], p1[3 * L];
+                    base.skin(in.palettes.data(), 2, b, in.points[i - 1], j, w, center, 1.3f, p0);
+                    base.skin(in.palettes.data(), 2, b, in.points[i - 2], j, w, center, 1.3f, p1);
+                    std::vector<float> da(3 * 10 * L, 0.5f), db(3 * 10 * L, 0.5f);
+                    const uint32_t valid = 1 + static_cast<uint32_t>(i % L);
+                    base.addPlanes(va, p0, p1, valid, &da[0], &da[10 * L], &da[20 * L]);
+                    avx2->addPlanes(va, p0, p1, valid, &db[0], &db[10 * L], &db[20 * L]);
+                    REQUIRE(std::memcmp(da.data(), db.data(), da.size() * sizeof(float)) == 0);
+                    for (uint32_t l = valid; l < L; ++l) CHECK(da[9 * L + l] == 0.5f);  // masked lanes add nothing
+                }
                 const float* q[3] = {&in.quadrics[0], &in.quadrics[10 * L], &in.quadrics[20 * L]};
                 for (uint32_t n = 1; n <= 3; ++n) {
                     double ca[L], cb[L];

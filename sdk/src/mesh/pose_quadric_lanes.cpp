@@ -1,5 +1,7 @@
 #include "mesh/pose_quadric_lanes.hpp"
 
+#include <cmath>
+
 namespace mlod {
 namespace {
 
@@ -26,6 +28,48 @@ MLOD_LANES_INLINE void skinBlock(const float* palettes, uint32_t blocks, uint32_
     }
     for (uint32_t r = 0; r < 3; ++r)
         for (uint32_t l = 0; l < L; ++l) out[r * L + l] = (acc[r][l] - center[r]) * inv_scale;
+}
+
+// skinVertex's order: m = sum of palette[j] * w (stopping at the first zero weight), then
+// glm's m * (x, 1).
+MLOD_LANES_INLINE void skinReferenceBlock(const float* palettes, uint32_t blocks, uint32_t b, const Vec3& x,
+                                          const uint16_t* joints, const float* weights, const Vec3& center,
+                                          float inv_scale, float* out) noexcept {
+    float m[12][L] = {};
+    for (uint32_t s = 0; s < kMaxInfluences; ++s) {
+        const float w = weights[s];
+        if (w == 0.0f) break;
+        const float* p = &palettes[(static_cast<size_t>(joints[s]) * blocks + b) * 12 * L];
+        for (uint32_t k = 0; k < 12; ++k)
+            for (uint32_t l = 0; l < L; ++l) m[k][l] += p[k * L + l] * w;
+    }
+    for (uint32_t r = 0; r < 3; ++r)
+        for (uint32_t l = 0; l < L; ++l)
+            out[r * L + l] =
+                ((m[r * 4][l] * x.x + m[r * 4 + 1][l] * x.y) + (m[r * 4 + 2][l] * x.z + m[r * 4 + 3][l]) - center[r]) *
+                inv_scale;
+}
+
+// The bind pose's plane quadric, lane by lane in its order (glm cross, length, dot).
+MLOD_LANES_INLINE void addPlanesBlock(const float* v0, const float* v1, const float* v2, uint32_t valid, float* d0,
+                                      float* d1, float* d2) noexcept {
+    float terms[10][L];
+    for (uint32_t l = 0; l < L; ++l) {
+        const float ax = v1[l] - v0[l], ay = v1[L + l] - v0[L + l], az = v1[2 * L + l] - v0[2 * L + l];
+        const float bx = v2[l] - v0[l], by = v2[L + l] - v0[L + l], bz = v2[2 * L + l] - v0[2 * L + l];
+        const float cx = ay * bz - by * az, cy = az * bx - bz * ax, cz = ax * by - bx * ay;
+        const float len = std::sqrt((cx * cx + cy * cy) + cz * cz);
+        const bool use = l < valid && len > 0.0f;
+        const float safe = use ? len : 1.0f;  // no 0 / 0 in lanes that add nothing
+        const float nx = cx / safe, ny = cy / safe, nz = cz / safe;
+        const float d = -((nx * v0[l] + ny * v0[L + l]) + nz * v0[2 * L + l]);
+        const float area = 0.5f * len;
+        const float t[10] = {nx * nx, nx * ny, nx * nz, ny * ny, ny * nz, nz * nz, nx * d, ny * d, nz * d, d * d};
+        for (uint32_t k = 0; k < 10; ++k) terms[k][l] = use ? area * t[k] : 0.0f;  // +0 leaves a sum's bits as they are
+    }
+    for (float* dst : {d0, d1, d2})
+        for (uint32_t k = 0; k < 10; ++k)
+            for (uint32_t l = 0; l < L; ++l) dst[k * L + l] += terms[k][l];
 }
 
 // One pose's summed quadric at (x, y, z) in double, in the bind pose's operation order.
@@ -56,6 +100,14 @@ void skinBaseline(const float* palettes, uint32_t blocks, uint32_t b, const Vec3
     skinBlock(palettes, blocks, b, x, joints, weights, center, inv_scale, out);
 }
 void costBaseline(const float* const* q, uint32_t n, const float* v, double* out) noexcept { costAny(q, n, v, out); }
+void skinReferenceBaseline(const float* palettes, uint32_t blocks, uint32_t b, const Vec3& x, const uint16_t* joints,
+                           const float* weights, const Vec3& center, float inv_scale, float* out) noexcept {
+    skinReferenceBlock(palettes, blocks, b, x, joints, weights, center, inv_scale, out);
+}
+void addPlanesBaseline(const float* v0, const float* v1, const float* v2, uint32_t valid, float* d0, float* d1,
+                       float* d2) noexcept {
+    addPlanesBlock(v0, v1, v2, valid, d0, d1, d2);
+}
 
 #if defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__)) && !defined(MLOD_FORCE_SCALAR)
 #define MLOD_POSE_LANES_AVX2 1
@@ -68,18 +120,27 @@ __attribute__((target("avx2"))) void skinAvx2(const float* palettes, uint32_t bl
 __attribute__((target("avx2"))) void costAvx2(const float* const* q, uint32_t n, const float* v, double* out) noexcept {
     costAny(q, n, v, out);
 }
+__attribute__((target("avx2"))) void skinReferenceAvx2(const float* palettes, uint32_t blocks, uint32_t b,
+                                                       const Vec3& x, const uint16_t* joints, const float* weights,
+                                                       const Vec3& center, float inv_scale, float* out) noexcept {
+    skinReferenceBlock(palettes, blocks, b, x, joints, weights, center, inv_scale, out);
+}
+__attribute__((target("avx2"))) void addPlanesAvx2(const float* v0, const float* v1, const float* v2, uint32_t valid,
+                                                   float* d0, float* d1, float* d2) noexcept {
+    addPlanesBlock(v0, v1, v2, valid, d0, d1, d2);
+}
 #endif
 
 }  // namespace
 
 const PoseLaneKernels& poseLaneKernelsBaseline() noexcept {
-    static const PoseLaneKernels kernels{skinBaseline, costBaseline};
+    static const PoseLaneKernels kernels{skinBaseline, costBaseline, skinReferenceBaseline, addPlanesBaseline};
     return kernels;
 }
 
 const PoseLaneKernels* poseLaneKernelsAvx2() noexcept {
 #ifdef MLOD_POSE_LANES_AVX2
-    static const PoseLaneKernels kernels{skinAvx2, costAvx2};
+    static const PoseLaneKernels kernels{skinAvx2, costAvx2, skinReferenceAvx2, addPlanesAvx2};
     if (__builtin_cpu_supports("avx2")) return &kernels;
 #endif
     return nullptr;

@@ -21,6 +21,15 @@ struct PoseLaneKernels {
     // out[l] = (sum of the n nodes' quadric blocks q[0 .. n))(v[l]) in double, n in 1..3;
     // a block is 10 terms x kPoseLanes floats.
     void (*cost)(const float* const* q, uint32_t n, const float* v, double* out) noexcept;
+    // The reference skinning (skinVertex: the influences' matrices blended, then applied) of
+    // `x` in each pose of block b, normalized as skin() does.
+    void (*skinReference)(const float* palettes, uint32_t blocks, uint32_t b, const Vec3& x, const uint16_t* joints,
+                          const float* weights, const Vec3& center, float inv_scale, float* out) noexcept;
+    // One triangle's area-weighted plane quadric in each pose of a block (corners v0 v1 v2,
+    // each (x, y, z) x kPoseLanes) added to the quadric blocks d0 d1 d2 of its three nodes;
+    // lanes past `valid` and lanes where the triangle has no area add nothing.
+    void (*addPlanes)(const float* v0, const float* v1, const float* v2, uint32_t valid, float* d0, float* d1,
+                      float* d2) noexcept;
 };
 
 // The kernels for this CPU (AVX2 when it has it, baseline otherwise).

@@ -73,35 +73,45 @@ void PoseQuadrics::init(const Asset& asset, const BindGraphMesh& bgm, const Arra
     // Room for every node, zeroed for the source ones only (addMergedNode writes the rest).
     quadrics_.reserve(static_cast<size_t>(node_capacity) * node_stride_);
     quadrics_.assign(static_cast<size_t>(bgm.weldedCount()) * node_stride_, 0.0f);
-    std::vector<Vec3> skinned(mesh.vertexCount());
-    for (uint32_t p = 0; p < pose_count_; ++p) {
-        if (p == 0) {
-            skinned.assign(mesh.positions.begin(), mesh.positions.end());
-        } else {
-            skinMesh(mesh, &palettes[static_cast<size_t>(p) * joint_count_], skinned.data(), nullptr);
+    // The bind pose as stored; the sampled poses a block at a time, lane by lane in the
+    // same operations as one pose at a time (the reference skinning, then each plane).
+    std::vector<Vec3> bind_positions(mesh.vertexCount());
+    for (uint32_t v = 0; v < mesh.vertexCount(); ++v) bind_positions[v] = (mesh.positions[v] - center_) * inv_scale_;
+    for (uint32_t t = 0; t < bgm.triangleCount(); ++t) {
+        const uint32_t* w = &bgm.welded_indices[static_cast<size_t>(t) * 3];
+        if (w[0] == w[1] || w[1] == w[2] || w[2] == w[0]) continue;
+        const Vec3& q0 = bind_positions[mesh.indices[t * 3]];
+        const Vec3& q1 = bind_positions[mesh.indices[t * 3 + 1]];
+        const Vec3& q2 = bind_positions[mesh.indices[t * 3 + 2]];
+        const Vec3 cr = glm::cross(q1 - q0, q2 - q0);
+        const float len = glm::length(cr);
+        if (!(len > 0.0f)) continue;
+        const Vec3 n = cr / len;
+        const float d = -glm::dot(n, q0);
+        const float area = 0.5f * len;
+        const float terms[kTerms] = {n.x * n.x, n.x * n.y, n.x * n.z, n.y * n.y, n.y * n.z,
+                                     n.z * n.z, n.x * d,   n.y * d,   n.z * d,   d * d};
+        for (uint32_t i = 0; i < 3; ++i) {
+            float* dst = bind(w[i]);
+            for (uint32_t k = 0; k < kTerms; ++k) dst[k] += area * terms[k];
         }
-        // Where pose p's terms go in each node: the bind block, or lane (p - 1) of a block.
-        const size_t offset = p == 0 ? 0 : kBindStride + static_cast<size_t>((p - 1) / kLanes) * kBlockFloats + (p - 1) % kLanes;
-        const size_t step = p == 0 ? 1 : kLanes;
-        for (Vec3& v : skinned) v = (v - center_) * inv_scale_;  // once per vertex, not per corner
+    }
+    std::vector<float> skinned(static_cast<size_t>(mesh.vertexCount()) * 3 * kLanes);
+    for (uint32_t b = 0; b < blocks_; ++b) {
+        for (uint32_t v = 0; v < mesh.vertexCount(); ++v)
+            kernels_->skinReference(lane_palettes_.data(), blocks_, b, mesh.positions[v],
+                                    &mesh.joints[static_cast<size_t>(v) * kMaxInfluences],
+                                    &mesh.weights[static_cast<size_t>(v) * kMaxInfluences], center_, inv_scale_,
+                                    &skinned[static_cast<size_t>(v) * 3 * kLanes]);
+        const uint32_t valid = std::min(kLanes, pose_count_ - 1 - b * kLanes);
         for (uint32_t t = 0; t < bgm.triangleCount(); ++t) {
             const uint32_t* w = &bgm.welded_indices[static_cast<size_t>(t) * 3];
             if (w[0] == w[1] || w[1] == w[2] || w[2] == w[0]) continue;
-            const Vec3& q0 = skinned[mesh.indices[t * 3]];
-            const Vec3& q1 = skinned[mesh.indices[t * 3 + 1]];
-            const Vec3& q2 = skinned[mesh.indices[t * 3 + 2]];
-            const Vec3 cr = glm::cross(q1 - q0, q2 - q0);
-            const float len = glm::length(cr);
-            if (!(len > 0.0f)) continue;
-            const Vec3 n = cr / len;
-            const float d = -glm::dot(n, q0);
-            const float area = 0.5f * len;
-            const float terms[kTerms] = {n.x * n.x, n.x * n.y, n.x * n.z, n.y * n.y, n.y * n.z,
-                                         n.z * n.z, n.x * d,   n.y * d,   n.z * d,   d * d};
-            for (uint32_t i = 0; i < 3; ++i) {
-                float* dst = bind(w[i]) + offset;
-                for (uint32_t k = 0; k < kTerms; ++k) dst[k * step] += area * terms[k];
-            }
+            const uint32_t* k = &mesh.indices[static_cast<size_t>(t) * 3];
+            kernels_->addPlanes(&skinned[static_cast<size_t>(k[0]) * 3 * kLanes],
+                                &skinned[static_cast<size_t>(k[1]) * 3 * kLanes],
+                                &skinned[static_cast<size_t>(k[2]) * 3 * kLanes], valid, block(w[0], b), block(w[1], b),
+                                block(w[2], b));
         }
     }
 
