@@ -1,7 +1,6 @@
 // The derived, immutable topology a per-character MeshLodState reads: which triangles use
 // each vertex, and which vertices each record may take out of use. With it a state holds
 // one bit per record, triangle and vertex and nothing else (docs/mesh_lod.md).
-#include <algorithm>
 
 #include "mlod/mesh/mesh_lod.hpp"
 
@@ -9,20 +8,20 @@ namespace mlod {
 
 namespace {
 
-// Appends the vertices of triangles `from` (ids, count) that no triangle of `other` uses.
-// Both sets are a record's few triangles, so a linear search is the cheapest.
+// Appends the vertices of triangles `from` (ids, count) that no triangle of `other` uses, in
+// the order first met. Per vertex stamps (a fresh `stamp` per call) mark the vertices of
+// `other` and those already appended: linear in the records' corners, not quadratic.
 void appendOnlyIn(const MeshLod& lod, const uint32_t* from, uint32_t from_count, const uint32_t* other,
-                  uint32_t other_count, Array<uint32_t>& out) {
-    const size_t start = out.size();
+                  uint32_t other_count, uint32_t stamp, uint32_t* in_other, uint32_t* appended,
+                  Array<uint32_t>& out) {
+    for (uint32_t j = 0; j < other_count; ++j)
+        for (uint32_t k = 0; k < 3; ++k) in_other[lod.triangles[static_cast<size_t>(other[j]) * 3 + k]] = stamp;
     for (uint32_t i = 0; i < from_count; ++i)
         for (uint32_t k = 0; k < 3; ++k) {
             const uint32_t v = lod.triangles[static_cast<size_t>(from[i]) * 3 + k];
-            bool shared = std::find(out.begin() + static_cast<std::ptrdiff_t>(start), out.end(), v) != out.end();
-            for (uint32_t j = 0; j < other_count && !shared; ++j) {
-                const uint32_t* t = &lod.triangles[static_cast<size_t>(other[j]) * 3];
-                shared = t[0] == v || t[1] == v || t[2] == v;
-            }
-            if (!shared) out.push_back(v);
+            if (in_other[v] == stamp || appended[v] == stamp) continue;
+            appended[v] = stamp;
+            out.push_back(v);
         }
 }
 
@@ -60,14 +59,18 @@ void indexMeshLodTopology(MeshLod& lod) {
     lod.record_vertex_first.assign(2 * static_cast<size_t>(nr) + 1, 0);
     lod.record_vertices.clear();
     Array<uint32_t> added(r);
+    Array<uint32_t> in_other(nv, 0, r), appended(nv, 0, r);
+    uint32_t stamp = 0;
     for (uint32_t i = 0; i < nr; ++i) {
         const CollapseRecord& rec = lod.records[i];
         added.resize(rec.added_count);
         for (uint32_t k = 0; k < rec.added_count; ++k) added[k] = rec.added_first + k;
         const uint32_t* removed = lod.removed_triangles.data() + rec.removed_first;
-        appendOnlyIn(lod, removed, rec.removed_count, added.data(), rec.added_count, lod.record_vertices);
+        appendOnlyIn(lod, removed, rec.removed_count, added.data(), rec.added_count, ++stamp, in_other.data(),
+                     appended.data(), lod.record_vertices);
         lod.record_vertex_first[2 * static_cast<size_t>(i) + 1] = static_cast<uint32_t>(lod.record_vertices.size());
-        appendOnlyIn(lod, added.data(), rec.added_count, removed, rec.removed_count, lod.record_vertices);
+        appendOnlyIn(lod, added.data(), rec.added_count, removed, rec.removed_count, ++stamp, in_other.data(),
+                     appended.data(), lod.record_vertices);
         lod.record_vertex_first[2 * static_cast<size_t>(i) + 2] = static_cast<uint32_t>(lod.record_vertices.size());
     }
 }
