@@ -148,9 +148,12 @@ TEST_CASE("pose quadric lanes: the AVX2 kernels give the baseline's bits", "[mes
                 }
                 const float* q[3] = {&in.quadrics[0], &in.quadrics[10 * L], &in.quadrics[20 * L]};
                 for (uint32_t n = 1; n <= 3; ++n) {
-                    double ca[L], cb[L];
-                    base.cost(q, n, va, ca);
-                    avx2->cost(q, n, va, cb);
+                    double ta[10 * L], tb[10 * L], ca[L], cb[L];
+                    base.sum(q, n, ta);
+                    avx2->sum(q, n, tb);
+                    REQUIRE(std::memcmp(ta, tb, sizeof ta) == 0);
+                    base.cost(ta, va, ca);
+                    avx2->cost(ta, va, cb);
                     REQUIRE(std::memcmp(ca, cb, sizeof ca) == 0);
                 }
             }

@@ -107,7 +107,7 @@ private:
         float cost = INFINITY;
     };
     static constexpr uint32_t kNoKey = 0xFFFFFFFFu;  // a negative NaN: no key is ever that
-    EdgeChoice evaluateEdge(uint32_t t, uint32_t i, uint32_t refused) const;
+    EdgeChoice evaluateEdge(uint32_t t, uint32_t i, uint32_t refused);
     // The choice an edge's current heap entry was keyed with (edge_choice_), rebuilt without costing.
     EdgeChoice storedChoice(uint32_t t, uint32_t i) const;
     void pushEdge(uint32_t t, uint32_t i, uint32_t refused);
@@ -755,19 +755,23 @@ constexpr float kFullEdgeGain = 0.5f;
 // The cheapest allowed way to collapse edge (t, i) whose options are not in `refused`
 // (bit 1: half-edge a -> b, 2: b -> a, 4: full-edge). Half-edges first: a full-edge must be
 // cheaper by kFullEdgeGain to win.
-CollapseBuilder::EdgeChoice CollapseBuilder::evaluateEdge(uint32_t t, uint32_t i, uint32_t refused) const {
+CollapseBuilder::EdgeChoice CollapseBuilder::evaluateEdge(uint32_t t, uint32_t i, uint32_t refused) {
     const uint32_t* kn = triNodes(t);
     const uint32_t* k = tri(t);
     const uint32_t a = kn[i], b = kn[kNextCorner[i]], va = k[i], vb = k[kNextCorner[i]];
     EdgeChoice best;
+    const bool ab = !(refused & 1) && node_free_[a] && node_target_[b];
+    const bool ba = !(refused & 2) && node_free_[b] && node_target_[a];
+    const bool full = !(refused & 4) && node_free_[a] && node_free_[b];
+    if (!(ab | ba | full)) return best;
+    quadrics_.sumPair(a, b);  // every way below costs the same pair
     const auto half = [&](uint32_t from, uint32_t to, uint32_t vf, uint32_t vt, uint32_t bit) {
-        if ((refused & bit) || !node_free_[from] || !node_target_[to]) return;
-        const float c = quadrics_.halfEdgeCost(from, to, vt, node_position_[to]) + attributeCost(vf, vt, from);
+        const float c = quadrics_.pairCostAt(vt, node_position_[to]) + attributeCost(vf, vt, from);
         if (c < best.cost) best = {from, to, bit, 0, node_position_[to], c};
     };
-    half(a, b, va, vb, 1);
-    half(b, a, vb, va, 2);
-    if (!(refused & 4) && node_free_[a] && node_free_[b]) {
+    if (ab) half(a, b, va, vb, 1);
+    if (ba) half(b, a, vb, va, 2);
+    if (full) {
         const uint32_t nodes[2] = {a, b}, corners[2] = {va, vb};
         const Vec3 mid = (node_position_[a] + node_position_[b]) * 0.5f;
         Vec3 spots[2] = {mid, mid};
@@ -775,12 +779,12 @@ CollapseBuilder::EdgeChoice CollapseBuilder::evaluateEdge(uint32_t t, uint32_t i
         // The quadric's own optimum, when it lies near the edge (far off, it is a fold's artefact).
         Vec3 x;
         const float half_length = 0.5f * glm::length(node_position_[b] - node_position_[a]);
-        if (quadrics_.bindOptimum(nodes, 2, &x) && glm::length(x - mid) <= half_length) spots[n++] = x;
+        if (quadrics_.pairOptimum(&x) && glm::length(x - mid) <= half_length) spots[n++] = x;
         for (uint32_t s = 0; s < n; ++s) {
             float w[3], weights[kMaxInfluences];
             uint16_t joints[kMaxInfluences];
             mergedInfluences(corners, nodes, 2, spots[s], w, joints, weights);
-            const float c = quadrics_.mergeCost(nodes, 2, spots[s], joints, weights);
+            const float c = quadrics_.pairCost(spots[s], joints, weights);
             if (c < kFullEdgeGain * best.cost) best = {a, kNone, 4, s, spots[s], c / kFullEdgeGain};
         }
     }

@@ -72,34 +72,31 @@ MLOD_LANES_INLINE void addPlanesBlock(const float* v0, const float* v1, const fl
             for (uint32_t l = 0; l < L; ++l) dst[k * L + l] += terms[k][l];
 }
 
-// One pose's summed quadric at (x, y, z) in double, in the bind pose's operation order.
-template <uint32_t N>
-MLOD_LANES_INLINE void costBlock(const float* const* q, const float* v, double* out) noexcept {
-    double t[10][L];
+// Node by node, in node order (the bind pose's order).
+MLOD_LANES_INLINE void sumBlock(const float* const* q, uint32_t n, double* t) noexcept {
     for (uint32_t k = 0; k < 10; ++k)
-        for (uint32_t l = 0; l < L; ++l) {
-            double a = q[0][k * L + l];
-            for (uint32_t m = 1; m < N; ++m) a += q[m][k * L + l];
-            t[k][l] = a;
-        }
-    for (uint32_t l = 0; l < L; ++l) {
-        const double x = v[l], y = v[L + l], z = v[2 * L + l];
-        out[l] = t[0][l] * x * x + 2.0 * t[1][l] * x * y + 2.0 * t[2][l] * x * z + t[3][l] * y * y +
-                 2.0 * t[4][l] * y * z + t[5][l] * z * z + 2.0 * (t[6][l] * x + t[7][l] * y + t[8][l] * z) + t[9][l];
-    }
+        for (uint32_t l = 0; l < L; ++l) t[k * L + l] = q[0][k * L + l];
+    for (uint32_t m = 1; m < n; ++m)
+        for (uint32_t k = 0; k < 10; ++k)
+            for (uint32_t l = 0; l < L; ++l) t[k * L + l] += q[m][k * L + l];
 }
 
-MLOD_LANES_INLINE void costAny(const float* const* q, uint32_t n, const float* v, double* out) noexcept {
-    if (n == 2) costBlock<2>(q, v, out);
-    else if (n == 3) costBlock<3>(q, v, out);
-    else costBlock<1>(q, v, out);
+// One pose's summed quadric at (x, y, z) in double, in the bind pose's operation order.
+MLOD_LANES_INLINE void costBlock(const double* t, const float* v, double* out) noexcept {
+    for (uint32_t l = 0; l < L; ++l) {
+        const double x = v[l], y = v[L + l], z = v[2 * L + l];
+        out[l] = t[0 * L + l] * x * x + 2.0 * t[1 * L + l] * x * y + 2.0 * t[2 * L + l] * x * z +
+                 t[3 * L + l] * y * y + 2.0 * t[4 * L + l] * y * z + t[5 * L + l] * z * z +
+                 2.0 * (t[6 * L + l] * x + t[7 * L + l] * y + t[8 * L + l] * z) + t[9 * L + l];
+    }
 }
 
 void skinBaseline(const float* palettes, uint32_t blocks, uint32_t b, const Vec3& x, const uint16_t* joints,
                   const float* weights, const Vec3& center, float inv_scale, float* out) noexcept {
     skinBlock(palettes, blocks, b, x, joints, weights, center, inv_scale, out);
 }
-void costBaseline(const float* const* q, uint32_t n, const float* v, double* out) noexcept { costAny(q, n, v, out); }
+void sumBaseline(const float* const* q, uint32_t n, double* t) noexcept { sumBlock(q, n, t); }
+void costBaseline(const double* t, const float* v, double* out) noexcept { costBlock(t, v, out); }
 void skinReferenceBaseline(const float* palettes, uint32_t blocks, uint32_t b, const Vec3& x, const uint16_t* joints,
                            const float* weights, const Vec3& center, float inv_scale, float* out) noexcept {
     skinReferenceBlock(palettes, blocks, b, x, joints, weights, center, inv_scale, out);
@@ -117,8 +114,11 @@ __attribute__((target("avx2"))) void skinAvx2(const float* palettes, uint32_t bl
                                               float inv_scale, float* out) noexcept {
     skinBlock(palettes, blocks, b, x, joints, weights, center, inv_scale, out);
 }
-__attribute__((target("avx2"))) void costAvx2(const float* const* q, uint32_t n, const float* v, double* out) noexcept {
-    costAny(q, n, v, out);
+__attribute__((target("avx2"))) void sumAvx2(const float* const* q, uint32_t n, double* t) noexcept {
+    sumBlock(q, n, t);
+}
+__attribute__((target("avx2"))) void costAvx2(const double* t, const float* v, double* out) noexcept {
+    costBlock(t, v, out);
 }
 __attribute__((target("avx2"))) void skinReferenceAvx2(const float* palettes, uint32_t blocks, uint32_t b,
                                                        const Vec3& x, const uint16_t* joints, const float* weights,
@@ -134,13 +134,13 @@ __attribute__((target("avx2"))) void addPlanesAvx2(const float* v0, const float*
 }  // namespace
 
 const PoseLaneKernels& poseLaneKernelsBaseline() noexcept {
-    static const PoseLaneKernels kernels{skinBaseline, costBaseline, skinReferenceBaseline, addPlanesBaseline};
+    static const PoseLaneKernels kernels{skinBaseline, sumBaseline, costBaseline, skinReferenceBaseline, addPlanesBaseline};
     return kernels;
 }
 
 const PoseLaneKernels* poseLaneKernelsAvx2() noexcept {
 #ifdef MLOD_POSE_LANES_AVX2
-    static const PoseLaneKernels kernels{skinAvx2, costAvx2, skinReferenceAvx2, addPlanesAvx2};
+    static const PoseLaneKernels kernels{skinAvx2, sumAvx2, costAvx2, skinReferenceAvx2, addPlanesAvx2};
     if (__builtin_cpu_supports("avx2")) return &kernels;
 #endif
     return nullptr;

@@ -18,9 +18,11 @@ struct PoseLaneKernels {
     // block, rows 0-2 of the skinning matrix (m[c][r] at [r * 4 + c]) x kPoseLanes.
     void (*skin)(const float* palettes, uint32_t blocks, uint32_t b, const Vec3& x, const uint16_t* joints,
                  const float* weights, const Vec3& center, float inv_scale, float* out) noexcept;
-    // out[l] = (sum of the n nodes' quadric blocks q[0 .. n))(v[l]) in double, n in 1..3;
-    // a block is 10 terms x kPoseLanes floats.
-    void (*cost)(const float* const* q, uint32_t n, const float* v, double* out) noexcept;
+    // t = the sum in double of the n nodes' quadric blocks q[0 .. n) (n in 1..3; a block is
+    // 10 terms x kPoseLanes floats), added in node order.
+    void (*sum)(const float* const* q, uint32_t n, double* t) noexcept;
+    // out[l] = summed quadric t (10 terms x kPoseLanes) at v[l], in double.
+    void (*cost)(const double* t, const float* v, double* out) noexcept;
     // The reference skinning (skinVertex: the influences' matrices blended, then applied) of
     // `x` in each pose of block b, normalized as skin() does.
     void (*skinReference)(const float* palettes, uint32_t blocks, uint32_t b, const Vec3& x, const uint16_t* joints,

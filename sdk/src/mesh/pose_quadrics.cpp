@@ -159,6 +159,12 @@ bool PoseQuadrics::bindOptimum(const uint32_t* nodes, uint32_t n, Vec3* out) con
         const float* qm = bind(nodes[m]);
         for (uint32_t k = 0; k < kTerms; ++k) q[k] += qm[k];
     }
+    return solveOptimum(q, out);
+}
+
+bool PoseQuadrics::pairOptimum(Vec3* out) const noexcept { return solveOptimum(pair_bind_, out); }
+
+bool PoseQuadrics::solveOptimum(const double* q, Vec3* out) const noexcept {
     // A x = -b with A symmetric (a11 a12 a13 a22 a23 a33), by Cramer's rule.
     const double a11 = q[0], a12 = q[1], a13 = q[2], a22 = q[3], a23 = q[4], a33 = q[5];
     const double c11 = a22 * a33 - a23 * a23, c12 = a13 * a23 - a12 * a33, c13 = a12 * a23 - a13 * a22;
@@ -200,22 +206,49 @@ float PoseQuadrics::mergeCost(const uint32_t* nodes, uint32_t n, const Vec3& bin
         float v[3 * kLanes];
         skinBlock(bind_position, joints, weights, b, v);
         const float* q[3] = {block(nodes[0], b), n > 1 ? block(nodes[1], b) : nullptr, n > 2 ? block(nodes[2], b) : nullptr};
-        double cost[kLanes];
-        kernels_->cost(q, n, v, cost);
+        double t[kTerms * kLanes], cost[kLanes];
+        kernels_->sum(q, n, t);
+        kernels_->cost(t, v, cost);
         total = addLanes(total, b, cost);
     }
     return static_cast<float>(total > 0.0 ? total : 0.0);
 }
 
-float PoseQuadrics::halfEdgeCost(uint32_t from, uint32_t to, uint32_t to_vertex, const Vec3& bind_position) const
-    noexcept {
-    const uint32_t nodes[2] = {from, to};
-    const float* vl = &vertex_lanes_[static_cast<size_t>(to_vertex) * blocks_ * 3 * kLanes];
-    double total = bindCost(nodes, 2, bind_position);
+void PoseQuadrics::sumPair(uint32_t a, uint32_t b) noexcept {
+    const float* qa = bind(a);
+    const float* qb = bind(b);
+    for (uint32_t k = 0; k < kTerms; ++k) pair_bind_[k] = static_cast<double>(qa[k]) + static_cast<double>(qb[k]);
+    pair_lanes_.resize(static_cast<size_t>(blocks_) * kTerms * kLanes);
+    for (uint32_t k = 0; k < blocks_; ++k) {
+        const float* q[2] = {block(a, k), block(b, k)};
+        kernels_->sum(q, 2, &pair_lanes_[static_cast<size_t>(k) * kTerms * kLanes]);
+    }
+}
+
+double PoseQuadrics::pairBindCost(const Vec3& bind_position) const noexcept {
+    const Vec3 v = (bind_position - center_) * inv_scale_;
+    return evaluate(pair_bind_, v.x, v.y, v.z);
+}
+
+float PoseQuadrics::pairCostAt(uint32_t vertex, const Vec3& bind_position) const noexcept {
+    const float* vl = &vertex_lanes_[static_cast<size_t>(vertex) * blocks_ * 3 * kLanes];
+    double total = pairBindCost(bind_position);
     for (uint32_t b = 0; b < blocks_; ++b) {
-        const float* q[2] = {block(from, b), block(to, b)};
         double cost[kLanes];
-        kernels_->cost(q, 2, vl + static_cast<size_t>(b) * 3 * kLanes, cost);
+        kernels_->cost(&pair_lanes_[static_cast<size_t>(b) * kTerms * kLanes], vl + static_cast<size_t>(b) * 3 * kLanes,
+                       cost);
+        total = addLanes(total, b, cost);
+    }
+    return static_cast<float>(total > 0.0 ? total : 0.0);
+}
+
+float PoseQuadrics::pairCost(const Vec3& bind_position, const uint16_t* joints, const float* weights) const noexcept {
+    double total = pairBindCost(bind_position);
+    for (uint32_t b = 0; b < blocks_; ++b) {
+        float v[3 * kLanes];
+        skinBlock(bind_position, joints, weights, b, v);
+        double cost[kLanes];
+        kernels_->cost(&pair_lanes_[static_cast<size_t>(b) * kTerms * kLanes], v, cost);
         total = addLanes(total, b, cost);
     }
     return static_cast<float>(total > 0.0 ? total : 0.0);

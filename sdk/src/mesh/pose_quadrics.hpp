@@ -49,11 +49,20 @@ public:
     // with these influences takes in each pose.
     float mergeCost(const uint32_t* nodes, uint32_t n, const Vec3& bind_position, const uint16_t* joints,
                     const float* weights) const noexcept;
-    // mergeCost of {from, to} at vertex `to_vertex` of `to` (bind position `bind_position`),
-    // from the vertex's kept skinned positions.
-    float halfEdgeCost(uint32_t from, uint32_t to, uint32_t to_vertex, const Vec3& bind_position) const noexcept;
     // Bind-space minimizer of the nodes' summed bind-pose quadric; false when it is ill-conditioned.
     bool bindOptimum(const uint32_t* nodes, uint32_t n, Vec3* out) const noexcept;
+
+    // The ways to merge one pair of nodes (a half-edge either way, a full-edge at a spot)
+    // share its summed quadric: sumPair(a, b) adds the two once, the pair* calls read it.
+    // Each gives the same bits as the per-candidate call (IEEE addition commutes).
+    void sumPair(uint32_t a, uint32_t b) noexcept;
+    // mergeCost of the pair at `vertex` (bind position `bind_position`), a vertex of either
+    // node (a half-edge onto it), from the vertex's kept skinned positions.
+    float pairCostAt(uint32_t vertex, const Vec3& bind_position) const noexcept;
+    // mergeCost of the pair at a new vertex with these influences.
+    float pairCost(const Vec3& bind_position, const uint16_t* joints, const float* weights) const noexcept;
+    // bindOptimum of the pair.
+    bool pairOptimum(Vec3* out) const noexcept;
     // Area around `node` in the bind pose (normalized units: the model's diagonal is 1).
     float bindArea(uint32_t node) const noexcept {
         const float* q = bind(node);
@@ -73,6 +82,8 @@ private:
     void skinBlock(const Vec3& bind_position, const uint16_t* joints, const float* weights, uint32_t b,
                    float* out) const noexcept;
     double bindCost(const uint32_t* nodes, uint32_t n, const Vec3& bind_position) const noexcept;
+    double pairBindCost(const Vec3& bind_position) const noexcept;
+    bool solveOptimum(const double* q, Vec3* out) const noexcept;
     double addLanes(double total, uint32_t b, const double* cost) const noexcept;
 
     const PoseLaneKernels* kernels_ = nullptr;
@@ -86,6 +97,8 @@ private:
     std::vector<float> lane_palettes_;
     std::vector<float> quadrics_;
     std::vector<float> vertex_lanes_;  // per vertex: blocks_ x 3 x kLanes (skinBlock)
+    double pair_bind_[kTerms] = {};    // sumPair: the bind pose's terms
+    std::vector<double> pair_lanes_;   // sumPair: blocks_ x kTerms x kLanes
 };
 
 }  // namespace mlod
