@@ -33,8 +33,11 @@ endif()
 if(WIN32)
   target_sources(mlod PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/mlod.def)
 elseif(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang" AND NOT APPLE)
-  target_link_options(mlod PRIVATE
-    "LINKER:--version-script=${CMAKE_CURRENT_SOURCE_DIR}/mlod.sym"
-    "LINKER:--no-undefined")
+  target_link_options(mlod PRIVATE "LINKER:--version-script=${CMAKE_CURRENT_SOURCE_DIR}/mlod.sym")
+  # clang links its sanitizer runtimes into executables only: a sanitized libmlod.so leaves
+  # them to the executable that loads it.
+  if(NOT (CMAKE_CXX_COMPILER_ID STREQUAL "Clang" AND CMAKE_CXX_FLAGS MATCHES "sanitize"))
+    target_link_options(mlod PRIVATE "LINKER:--no-undefined")
+  endif()
   set_property(TARGET mlod APPEND PROPERTY LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/mlod.sym)
 endif()

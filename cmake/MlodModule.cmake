@@ -1,7 +1,7 @@
 # One SDK module per folder: every .cpp in it, one static library, one job.
 # Globbing (CONFIGURE_DEPENDS) keeps a new algorithm file from needing a CMake edit.
 function(mlod_add_module name)
-  cmake_parse_arguments(M "" "" "DIRS;DEPS;PRIVATE_DEPS;PRECOMPILE" ${ARGN})
+  cmake_parse_arguments(M "FUZZ_COVERAGE" "" "DIRS;DEPS;PRIVATE_DEPS;PRECOMPILE" ${ARGN})
   set(sources)
   foreach(dir IN LISTS M_DIRS)
     file(GLOB found CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
@@ -26,6 +26,9 @@ function(mlod_add_module name)
   if(M_PRECOMPILE)
     target_precompile_headers(mlod_${name} PRIVATE ${M_PRECOMPILE})
   endif()
+  if(M_FUZZ_COVERAGE)
+    mlod_fuzz_coverage(mlod_${name})
+  endif()
   set_target_properties(mlod_${name} PROPERTIES
     CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 endfunction()
@@ -47,5 +50,20 @@ function(mlod_add_c99_executable target)
   set_target_properties(${target} PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
   if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang")
     target_compile_options(${target} PRIVATE -std=c99 -pedantic -Wall -Wextra -Werror)
+  endif()
+endfunction()
+
+# libFuzzer's coverage feedback, in a tree that builds the fuzz targets (MLOD_BUILD_FUZZERS),
+# on the code the fuzzers aim at only (the parsers, the C layer): the rest of the asan tree's
+# tests stay free of per-comparison callbacks. The fuzz preset instruments everything.
+function(mlod_fuzz_coverage target)
+  if(MLOD_BUILD_FUZZERS AND NOT CMAKE_CXX_FLAGS MATCHES "fuzzer-no-link")
+    target_compile_options(${target} PRIVATE -fsanitize=fuzzer-no-link)
+  endif()
+endfunction()
+# The same for some files of a module (call it from the directory that made the module).
+function(mlod_fuzz_coverage_sources)
+  if(MLOD_BUILD_FUZZERS AND NOT CMAKE_CXX_FLAGS MATCHES "fuzzer-no-link")
+    set_property(SOURCE ${ARGN} APPEND PROPERTY COMPILE_OPTIONS -fsanitize=fuzzer-no-link)
   endif()
 endfunction()

@@ -11,9 +11,9 @@
 #   runtime   LoD control and the crowd context (per frame: no allocation)
 
 mlod_add_module(base DIRS src/core DEPS glm::glm)
-mlod_add_module(gltf DIRS src/io/gltf DEPS mlod::base PRIVATE_DEPS TinyGLTF::TinyGLTF PRECOMPILE <tiny_gltf.h>)
-mlod_add_module(bvh DIRS src/io/bvh DEPS mlod::base)
-mlod_add_module(io DIRS src/io DEPS mlod::gltf mlod::bvh)
+mlod_add_module(gltf FUZZ_COVERAGE DIRS src/io/gltf DEPS mlod::base PRIVATE_DEPS TinyGLTF::TinyGLTF PRECOMPILE <tiny_gltf.h>)
+mlod_add_module(bvh FUZZ_COVERAGE DIRS src/io/bvh DEPS mlod::base)
+mlod_add_module(io FUZZ_COVERAGE DIRS src/io DEPS mlod::gltf mlod::bvh)
 mlod_add_module(skeleton DIRS src/skeleton DEPS mlod::base)
 mlod_add_module(mesh DIRS src/mesh DEPS mlod::base)
 mlod_add_module(motion DIRS src/motion DEPS mlod::skeleton)
@@ -23,6 +23,8 @@ mlod_add_module(fidelity DIRS src/fidelity DEPS mlod::base)
 mlod_add_module(export DIRS src/io/export DEPS mlod::base PRIVATE_DEPS TinyGLTF::TinyGLTF PRECOMPILE <tiny_gltf.h>)
 mlod_add_module(offline DIRS src/offline DEPS mlod::skeleton mlod::mesh mlod::motion mlod::simd)
 mlod_add_module(runtime DIRS src/runtime DEPS mlod::offline)
+# fuzz_cache's aim: the cache file reader and its validation (not the type build around them).
+mlod_fuzz_coverage_sources(src/offline/type_cache.cpp src/offline/cache_validate.cpp)
 
 set(MLOD_MODULES base gltf bvh io skeleton mesh motion simd fidelity export offline runtime)
 add_library(mlod_core INTERFACE)

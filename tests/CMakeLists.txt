@@ -27,7 +27,7 @@ function(mlod_add_test_suite area)
   catch_discover_tests(mlod_tests_${area} TEST_PREFIX "${area}: ")
 endfunction()
 
-foreach(area IN ITEMS core io skeleton mesh motion simd build offline runtime fidelity)
+foreach(area IN ITEMS core io skeleton mesh motion simd offline runtime fidelity)
   mlod_add_test_suite(${area})
 endforeach()
 

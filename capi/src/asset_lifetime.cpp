@@ -82,7 +82,9 @@ MLOD_API mlod_result MLOD_CALL mlod_asset_load(const mlod_asset_load_desc* desc,
     mlod_logger host_logger{};
     readPrefixField(desc, desc->struct_size, offsetof(mlod_asset_load_desc, logger), host_logger);
     const Logger log = coreLogger(&host_logger);
-    return guarded(log, kLoad, [&]() -> Result {
+    const char* path = nullptr;  // for the out-of-memory message; NULL if the desc is short
+    readPrefixField(desc, desc->struct_size, offsetof(mlod_asset_load_desc, path), path);
+    return guarded(log, kLoad, path, [&]() -> Result {
         const Result size = checkStructSize<mlod_asset_load_desc>(log, kLoad, "desc", desc->struct_size,
                                                                   MLOD_PREFIX_END(mlod_asset_load_desc, path));
         if (!ok(size)) return size;  // before the version: a short desc is the first thing to say

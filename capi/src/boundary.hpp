@@ -23,18 +23,26 @@ inline bool sameMajorVersion(uint32_t header_version) noexcept {
 Result checkHeaderVersion(uint32_t header_version, const Logger& log, const char* function) noexcept;
 
 // Runs `body` (returning mlod::Result); an escaping std::bad_alloc becomes OutOfMemory,
-// anything else Internal, each logged naming `function`.
+// anything else Internal, each logged naming `function` (and `subject`, the file, when known).
+// The only catch in the library: the SDK below lets exceptions through to here.
 template <class Body>
-mlod_result guarded(const Logger& log, const char* function, Body&& body) noexcept {
+mlod_result guarded(const Logger& log, const char* function, const char* subject, Body&& body) noexcept {
+    const char* sep = subject ? ": " : "";
+    if (!subject) subject = "";
     try {
         return static_cast<mlod_result>(body());
     } catch (const std::bad_alloc&) {
-        logf(log, LogLevel::Error, "%s: out of memory (the allocator returned NULL)", function);
+        logf(log, LogLevel::Error, "%s: %s%sout of memory (the allocator returned NULL)", function, subject, sep);
         return MLOD_ERROR_OUT_OF_MEMORY;
     } catch (...) {
-        logf(log, LogLevel::Error, "%s: internal error (unexpected exception)", function);
+        logf(log, LogLevel::Error, "%s: %s%sinternal error (unexpected exception)", function, subject, sep);
         return MLOD_ERROR_INTERNAL;
     }
+}
+
+template <class Body>
+mlod_result guarded(const Logger& log, const char* function, Body&& body) noexcept {
+    return guarded(log, function, nullptr, static_cast<Body&&>(body));
 }
 
 // Copies field `offset` of a caller struct of `size` bytes into `dst` when the field lies

@@ -17,10 +17,6 @@ constexpr const char* kCreateForTypes = "mlod_context_create_for_types";
 
 // Sizes reported in 32-bit fields: never wrapped (a size that does not fit reads as UINT32_MAX).
 uint32_t saturate32(size_t n) noexcept { return n > UINT32_MAX ? UINT32_MAX : static_cast<uint32_t>(n); }
-// Per layer (skeleton, mesh, motion) when the desc leaves near == far == 0 in screen-size mode
-// (the distance defaults are CrowdContextOptions' own).
-constexpr LodRange kScreenDefaults[kLodLayerCount] = {{400.0f, 50.0f}, {400.0f, 40.0f}, {300.0f, 30.0f}};
-
 // The run-time fields of a context desc; zero keeps CrowdContextOptions' default.
 Result readContextOptions(const mlod_context_desc& d, const char* function, const char* context, const Logger& log,
                           CrowdContextOptions& options) {
@@ -30,10 +26,6 @@ Result readContextOptions(const mlod_context_desc& d, const char* function, cons
     if (d.metric > MLOD_LOD_DISTANCE)
         return fail(log, Result::InvalidArgument, "%s: %s: metric %u is not an MLOD_LOD_* value", function, context,
                     d.metric);
-    if (!(d.pixel_tolerance >= 0.0f) || !(d.pixel_tolerance <= kMaxPixelTolerance))
-        return fail(log, Result::InvalidArgument, "%s: %s: pixel_tolerance %g is outside [0, %g] (0: 1 pixel)",
-                    function, context, static_cast<double>(d.pixel_tolerance),
-                    static_cast<double>(kMaxPixelTolerance));
     if ((d.flags & ~(MLOD_SAMPLE_NLERP | MLOD_SKIN_UNIT_NORMALS)) != 0u)
         return fail(log, Result::InvalidArgument,
                     "%s: %s: flags 0x%x has unknown bits (MLOD_SAMPLE_NLERP, MLOD_SKIN_UNIT_NORMALS only)",
@@ -56,11 +48,8 @@ Result readContextOptions(const mlod_context_desc& d, const char* function, cons
         default: options.metric = current ? LodMetric::ScreenError : LodMetric::Distance; break;
     }
     if (d.pixel_tolerance != 0.0f) options.screen_error.pixel_tolerance = d.pixel_tolerance;
-    for (uint32_t l = 0; l < kLodLayerCount; ++l) {
-        const bool unset = d.range_near[l] == 0.0f && d.range_far[l] == 0.0f;
-        if (!unset) options.range[l] = LodRange{d.range_near[l], d.range_far[l]};
-        else if (d.metric == MLOD_LOD_SCREEN_SIZE) options.range[l] = kScreenDefaults[l];
-    }
+    // near == far == 0 stays so: the C++ options take the metric's default (defaultLodRange).
+    for (uint32_t l = 0; l < kLodLayerCount; ++l) options.range[l] = LodRange{d.range_near[l], d.range_far[l]};
     if (d.hysteresis != 0.0f) options.hysteresis = d.hysteresis < 0.0f ? 0.0f : d.hysteresis;
     options.lod_layers = kLodLayerMaskAll & ~d.full_detail_layers;
     options.rotation = (d.flags & MLOD_SAMPLE_NLERP) ? RotationBlend::Nlerp : RotationBlend::Slerp;

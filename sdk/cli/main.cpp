@@ -1,6 +1,7 @@
 // `mlod`: the SDK's command-line tool. Exit codes: 0 ok, 1 usage, 2 bad input.
 #include <cstdio>
 #include <cstring>
+#include <new>
 
 #include "cli.hpp"
 
@@ -60,7 +61,16 @@ int main(int argc, char** argv) {
         mlod::cli::Args args;
         const int parsed = mlod::cli::parseArgs(argc, argv, 2, c, args);
         if (parsed >= 0) return parsed;
-        return c.run(args);
+        // The SDK lets an allocation failure through to its callers (the C layer and this
+        // program): an out-of-memory run ends with a message, not an abort.
+        try {
+            return c.run(args);
+        } catch (const std::bad_alloc&) {
+            std::fprintf(stderr, "mlod %s: out of memory\n", c.name);
+        } catch (...) {
+            std::fprintf(stderr, "mlod %s: internal error (unexpected exception)\n", c.name);
+        }
+        return mlod::cli::kExitInput;
     }
     std::fprintf(stderr, "mlod: unknown command '%s'\n", argv[1]);
     usage(stderr);

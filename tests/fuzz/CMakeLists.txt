@@ -1,8 +1,9 @@
 # Fuzzing (docs/reliability.md). Two kinds of binaries from the same target sources:
 # - fuzz_replay_NAME (any compiler, every test build): runs LLVMFuzzerTestOneInput over the
 #   regression corpus (tests/fuzz/corpus/NAME: inputs that once failed) and the seeds, in ctest;
-# - fuzz_NAME (the `fuzz` preset: clang-14, MLOD_BUILD_FUZZERS=ON): libFuzzer binaries that
-#   scripts/test runs for a bounded time and scripts/fuzz for longer. Target: mlod_fuzzers.
+# - fuzz_NAME (MLOD_BUILD_FUZZERS=ON, clang-14: the asan preset, whose tree scripts/test reuses
+#   for a bounded run, and the fuzz preset, coverage on every module, for scripts/fuzz's long
+#   runs): libFuzzer binaries. Target: mlod_fuzzers.
 set(fuzz_dir ${CMAKE_CURRENT_SOURCE_DIR})
 set(fuzz_corpus ${fuzz_dir}/corpus)
 
@@ -35,7 +36,7 @@ endfunction()
 
 if(MLOD_BUILD_FUZZERS)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
-    message(FATAL_ERROR "MLOD_BUILD_FUZZERS needs clang (libFuzzer): use the fuzz preset (clang-14)")
+    message(FATAL_ERROR "MLOD_BUILD_FUZZERS needs clang (libFuzzer): use the asan or fuzz preset (clang-14)")
   endif()
   add_custom_target(mlod_fuzzers)
   # clang links its sanitizer runtimes into executables only, and libmlod.so is linked with
@@ -44,6 +45,7 @@ if(MLOD_BUILD_FUZZERS)
   add_library(mlod_capi_static STATIC ${capi_sources})
   target_include_directories(mlod_capi_static PUBLIC ${PROJECT_SOURCE_DIR}/capi/include)
   target_link_libraries(mlod_capi_static PUBLIC mlod::core)
+  mlod_fuzz_coverage(mlod_capi_static)
   target_compile_definitions(mlod_capi_static PRIVATE MLOD_BUILDING_LIBRARY
     MLOD_LIBRARY_VERSION_MAJOR=${PROJECT_VERSION_MAJOR} MLOD_LIBRARY_VERSION_MINOR=${PROJECT_VERSION_MINOR}
     MLOD_LIBRARY_VERSION_PATCH=${PROJECT_VERSION_PATCH})

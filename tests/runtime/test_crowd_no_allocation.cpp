@@ -5,7 +5,8 @@
 // there (test_crowd_context.cpp counts the context's own memory resource in every build).
 #include <catch2/catch.hpp>
 
-#if !defined(__SANITIZE_ADDRESS__)
+#include "support/address_sanitizer.hpp"
+#if !MLOD_TEST_UNDER_ASAN
 
 #include "support/counting_operator_new.hpp"
 #include <vector>
@@ -64,4 +65,4 @@ TEST_CASE("crowd frames allocate nothing over 1000 steady-state frames", "[contr
     }
 }
 
-#endif  // !__SANITIZE_ADDRESS__
+#endif  // !MLOD_TEST_UNDER_ASAN

@@ -107,7 +107,7 @@ TEST_CASE("screen-error settings are validated", "[screen_error]") {
     s = ScreenErrorSettings{};
     s.margin = 1.0f;
     CHECK(validateScreenErrorSettings(s, log.logger()) == Result::InvalidArgument);
-    CHECK(log.contains("pixel tolerance"));
+    CHECK(log.contains("pixel_tolerance"));
     CHECK(log.contains("margin"));
 }
 

@@ -3,7 +3,8 @@
 // AddressSanitizer the sanitizer owns operator new, so this file compiles to nothing there.
 #include <catch2/catch.hpp>
 
-#if !defined(__SANITIZE_ADDRESS__)
+#include "support/address_sanitizer.hpp"
+#if !MLOD_TEST_UNDER_ASAN
 
 #include "support/counting_operator_new.hpp"
 #include <vector>
@@ -48,4 +49,4 @@ TEST_CASE("extraction, pose evaluation and influence remap allocate nothing", "[
     CHECK(kept_sum > 0);
 }
 
-#endif  // !__SANITIZE_ADDRESS__
+#endif  // !MLOD_TEST_UNDER_ASAN

@@ -1,10 +1,13 @@
 // Issue 14 item 3: every skeleton stage is O(joints) in memory and bounded in time. A
 // 20,001-joint chain (the depth that took more than 60 s with a stored transitive closure)
 // and a 20,001-joint comb (a MINOR spine with a leaf on every joint: sub-chains sharing
-// joints) build, extract and evaluate in seconds.
+// joints) build, extract and evaluate in seconds. Under AddressSanitizer, which checks memory
+// and not growth, the rigs have 4,001 joints (the release build runs the full size).
 #include <catch2/catch.hpp>
 
 #include <vector>
+
+#include "support/address_sanitizer.hpp"
 
 #include "skeleton/skeleton_test_helpers.hpp"
 #include "mlod/skeleton/skeleton_lod.hpp"
@@ -38,9 +41,11 @@ void makeDeep(Asset& a, uint32_t joints, bool comb) {
     a.clips.push_back(std::move(clip));
 }
 
+constexpr uint32_t kDeepJoints = MLOD_TEST_UNDER_ASAN ? 4001 : 20001;
+
 void checkDeep(bool comb) {
     Asset a;
-    makeDeep(a, 20001, comb);
+    makeDeep(a, kDeepJoints, comb);
     const uint32_t n = a.skeleton.jointCount();
     REQUIRE(validateAsset(a, "deep", Logger{}) == Result::Ok);
     for (const SkeletonLodOptions& options : {SkeletonLodOptions{}, test::paperMode()}) {

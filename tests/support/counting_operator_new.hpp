@@ -1,7 +1,8 @@
 // A counting replacement of the global operator new (test-only global state), for the
 // tests that prove per-frame code allocates nothing. Replacement functions cannot be
 // inline: include this header in exactly ONE file of a test binary. Not for AddressSanitizer
-// builds (the sanitizer owns operator new): include it inside #if !defined(__SANITIZE_ADDRESS__).
+// builds (the sanitizer owns operator new): include it inside #if !MLOD_TEST_UNDER_ASAN
+// (support/address_sanitizer.hpp).
 #pragma once
 #include <atomic>
 #include <cstdlib>

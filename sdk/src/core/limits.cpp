@@ -12,14 +12,9 @@ Result checkLimit(const Logger& log, const char* context, const char* what, doub
                 what, limit, field);
 }
 
-uint32_t chainDepth(const int32_t* parents, uint32_t joint_count) noexcept {
+uint32_t chainDepth(const int32_t* parents, uint32_t joint_count) {
     // Depth of each joint from its parent's (parents come first); one pass, no recursion.
-    std::vector<uint32_t> depth;
-    try {
-        depth.resize(joint_count);
-    } catch (...) {
-        return joint_count;  // the worst case: a single chain
-    }
+    std::vector<uint32_t> depth(joint_count);
     uint32_t deepest = 0;
     for (uint32_t j = 0; j < joint_count; ++j) {
         const int32_t p = parents[j];

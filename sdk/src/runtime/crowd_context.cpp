@@ -51,7 +51,8 @@ Result CrowdContext::create(const CharacterType* const* types, uint32_t type_cou
     LodControlSettings settings;
     settings.metric = options.metric;
     settings.hysteresis = options.hysteresis;
-    for (uint32_t l = 0; l < kLodLayerCount; ++l) settings.range[l] = options.range[l];
+    for (uint32_t l = 0; l < kLodLayerCount; ++l)
+        settings.range[l] = isUnsetLodRange(options.range[l]) ? defaultLodRange(options.metric, l) : options.range[l];
     uint32_t max_joints = 0, max_vertices = 0, max_levels[kLodLayerCount] = {1, 1, 1};
     for (uint32_t t = 0; t < type_count; ++t) {
         if (!types[t] || !types[t]->built())
@@ -68,10 +69,9 @@ Result CrowdContext::create(const CharacterType* const* types, uint32_t type_cou
         max_vertices = std::max(max_vertices, types[t]->mesh().vertexCount());
     }
     for (uint32_t l = 0; l < kLodLayerCount; ++l) settings.level_count[l] = max_levels[l];
-    if (options.metric == LodMetric::ScreenError) {
-        const Result checked = validateScreenErrorSettings(options.screen_error, log);
-        if (!ok(checked)) return checked;
-    }
+    // Checked whatever the metric: a context's metric is fixed, but a bad tolerance is still a bad desc.
+    res = validateScreenErrorSettings(options.screen_error, log);
+    if (!ok(res)) return res;
 
     // Per-character arrays in elements: keep every size_t product exact on 32-bit targets too.
     const uint64_t palette_entries = static_cast<uint64_t>(options.max_characters) * max_joints;

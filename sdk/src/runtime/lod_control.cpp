@@ -20,6 +20,14 @@ float clamp01(float v) noexcept { return v < 0.0f ? 0.0f : (v > 1.0f ? 1.0f : v)
 
 }  // namespace
 
+LodRange defaultLodRange(LodMetric metric, uint32_t layer) noexcept {
+    // Skeleton, mesh, motion: each the one place these numbers live (mlod.h quotes them).
+    constexpr LodRange kDistance[kLodLayerCount] = {{5.0f, 60.0f}, {5.0f, 80.0f}, {10.0f, 100.0f}};
+    constexpr LodRange kScreenSize[kLodLayerCount] = {{400.0f, 50.0f}, {400.0f, 40.0f}, {300.0f, 30.0f}};
+    if (layer >= kLodLayerCount) return LodRange{};
+    return metric == LodMetric::ScreenSize ? kScreenSize[layer] : kDistance[layer];
+}
+
 float distanceAlpha(float distance, const LodRange& range) noexcept {
     return clamp01((distance - range.near_value) / (range.far_value - range.near_value));
 }

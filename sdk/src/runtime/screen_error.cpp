@@ -64,7 +64,8 @@ ScreenErrorChoice chooseScreenErrorLevels(const ScreenErrorSettings& settings, c
 
 Result validateScreenErrorSettings(const ScreenErrorSettings& s, const Logger& log) noexcept {
     if (!(s.pixel_tolerance > 0.0f) || !(s.pixel_tolerance <= kMaxPixelTolerance))
-        return fail(log, Result::InvalidArgument, "screen error: pixel tolerance %g is outside (0, %g]",
+        return fail(log, Result::InvalidArgument,
+                    "screen error: pixel_tolerance %g is outside (0, %g] (0 in the C desc: 1 pixel)",
                     static_cast<double>(s.pixel_tolerance), static_cast<double>(kMaxPixelTolerance));
     float sum = 0.0f;
     for (uint32_t c = 0; c < kErrorConsumerCount; ++c) {

@@ -11,7 +11,7 @@
 namespace mlod {
 
 SkeletalGraph::SkeletalGraph(MemoryResource* r)
-    : resource_(r), stats_(r), labels_(r), parents_(r), inverse_bind_(r), chain_top_(r), chains_(r) {}
+    : stats_(r), labels_(r), parents_(r), inverse_bind_(r), chain_top_(r), chains_(r) {}
 
 Result SkeletalGraph::build(const Skeleton& skeleton, const Logger& log) {
     const uint32_t n = skeleton.jointCount();

@@ -28,6 +28,6 @@ Result checkLimit(const Logger& log, const char* context, const char* what, doub
 
 // Joints on the longest root-to-leaf path of a topologically ordered parent array
 // (parents[j] < j, -1 for roots); 0 for no joint.
-uint32_t chainDepth(const int32_t* parents, uint32_t joint_count) noexcept;
+uint32_t chainDepth(const int32_t* parents, uint32_t joint_count);
 
 }  // namespace mlod

@@ -58,8 +58,9 @@ struct CrowdContextOptions {
     // screen_error.pixel_tolerance (docs/lod_control.md). Distance and ScreenSize use the ranges.
     LodMetric metric = LodMetric::ScreenError;
     ScreenErrorSettings screen_error;
-    // [near, far] per layer (skeleton, mesh, motion), in scene units or pixels (ScreenSize).
-    LodRange range[kLodLayerCount] = {{5.0f, 60.0f}, {5.0f, 80.0f}, {10.0f, 100.0f}};
+    // [near, far] per layer (skeleton, mesh, motion), in scene units or pixels (ScreenSize);
+    // near == far == 0 takes the metric's default (defaultLodRange).
+    LodRange range[kLodLayerCount] = {{0.0f, 0.0f}, {0.0f, 0.0f}, {0.0f, 0.0f}};
     float hysteresis = 0.02f;            // alpha margin; margin * levels < 0.5
     uint32_t lod_layers = kLodLayerMaskAll;  // layers outside the mask stay at full detail
     RotationBlend rotation = RotationBlend::Slerp;

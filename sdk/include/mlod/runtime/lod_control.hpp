@@ -65,6 +65,12 @@ struct LodAlphas {
     float alpha[kLodLayerCount] = {0.0f, 0.0f, 0.0f};
 };
 
+// The ranges a context uses for a layer it is given none for (near == far == 0), per metric:
+// 5-60, 5-80, 10-100 scene units (Distance: metres for glTF) and 400-50, 400-40, 300-30 px
+// (ScreenSize). ScreenError uses no range; the distance ones are returned for it.
+LodRange defaultLodRange(LodMetric metric, uint32_t layer) noexcept;
+inline bool isUnsetLodRange(const LodRange& r) noexcept { return r.near_value == 0.0f && r.far_value == 0.0f; }
+
 // ---- Continuous control (no validation: call the validate functions once per frame) ----
 
 // clamp((d - near) / (far - near), 0, 1).

@@ -61,7 +61,6 @@ public:
 
 private:
     friend struct CacheAccess;  // the type cache file (sdk/src/offline/type_cache_fields.hpp)
-    MemoryResource* resource_;
     SkeletonStats stats_;
     Array<JointLabel> labels_;
     Array<int32_t> parents_;

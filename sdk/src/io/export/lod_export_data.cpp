@@ -24,11 +24,9 @@ uint32_t fillExportVertices(const SkinnedMesh& mesh, LodExportData& out) {
         const float* src_w = &mesh.weights[static_cast<size_t>(v) * kMaxInfluences];
         uint16_t* dst_j = &out.joints[static_cast<size_t>(v) * kExportInfluences];
         float* dst_w = &out.weights[static_cast<size_t>(v) * kExportInfluences];
-        float kept = 0.0f;
         for (uint32_t s = 0; s < kExportInfluences; ++s) {
             dst_j[s] = src_w[s] > 0.0f ? src_j[s] : 0;
             dst_w[s] = src_w[s];
-            kept += src_w[s];
         }
         bool lost = false;
         for (uint32_t s = kExportInfluences; s < kMaxInfluences; ++s) lost |= src_w[s] > 0.0f;

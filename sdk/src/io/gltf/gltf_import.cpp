@@ -51,23 +51,26 @@ Result importModel(const tinygltf::Model& model, const char* path, const ImportO
     return validateAsset(out, path, log, options.limits);
 }
 
-// Options, then the model from `load`, then the asset; any failure leaves the asset empty.
+// Options, then the model from `load`, then the asset; any failure leaves the asset empty,
+// also when an allocation throws (the exception goes on to the caller: the C boundary and the
+// CLI catch, nothing in the SDK does; the tinygltf parse itself is caught in gltf_file.cpp).
 template <typename LoadModel>
 Result importWith(const char* path, const ImportOptions& options, const Logger& log, Asset& out, LoadModel load) {
     clearAsset(out);
     if (!path || !*path) return fail(log, Result::InvalidArgument, "(no path): a file path is required");
     Result r = checkImportOptions(options, path, log);
     if (!ok(r)) return r;
-    try {
-        tinygltf::Model model;
-        r = load(model);
-        if (ok(r)) r = importModel(model, path, options, log, out);
-    } catch (const std::bad_alloc&) {
-        r = fail(log, Result::OutOfMemory, "%s: out of memory while importing", path);
-    } catch (...) {
-        r = fail(log, Result::Internal, "%s: unexpected failure while importing", path);
-    }
-    if (!ok(r)) clearAsset(out);
+    struct ClearUnlessOk {
+        Asset& asset;
+        const Result& result;
+        ~ClearUnlessOk() {
+            if (!ok(result)) clearAsset(asset);
+        }
+    } clear_unless_ok{out, r};
+    r = Result::Internal;  // until the import below returns
+    tinygltf::Model model;
+    r = load(model);
+    if (ok(r)) r = importModel(model, path, options, log, out);
     return r;
 }
 
