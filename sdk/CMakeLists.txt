@@ -21,7 +21,7 @@ mlod_add_module(simd DIRS src/simd DEPS mlod::base)
 include(${CMAKE_CURRENT_SOURCE_DIR}/src/simd/simd.cmake)
 mlod_add_module(fidelity DIRS src/fidelity DEPS mlod::base)
 mlod_add_module(export DIRS src/io/export DEPS mlod::base PRIVATE_DEPS TinyGLTF::TinyGLTF PRECOMPILE <tiny_gltf.h>)
-mlod_add_module(offline DIRS src/offline DEPS mlod::skeleton mlod::mesh mlod::motion mlod::simd)
+mlod_add_module(offline DIRS src/offline DEPS mlod::skeleton mlod::mesh mlod::motion mlod::simd mlod::fidelity)
 mlod_add_module(runtime DIRS src/runtime DEPS mlod::offline)
 # fuzz_cache's aim: the cache file reader and its validation (not the type build around them).
 mlod_fuzz_coverage_sources(src/offline/type_cache.cpp src/offline/cache_validate.cpp)

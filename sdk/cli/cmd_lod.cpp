@@ -6,6 +6,7 @@
 // as a crowd context builds it (CharacterType, default options); a file without a mesh gets
 // its skeleton and motion levels measured on its joints, one without clips its mesh levels.
 // An LoD cache file (mlod cook; told by its magic) reports the type it holds, as built.
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -16,6 +17,8 @@
 #include "cli.hpp"
 #include "json_writer.hpp"
 #include "mlod/offline/character_type.hpp"
+#include "mlod/offline/default_levels.hpp"
+#include "mlod/offline/mesh_surface_error.hpp"
 #include "mlod/offline/type_cache.hpp"
 #include "mlod/io/import.hpp"
 #include "mlod/motion/motion_level_error.hpp"
@@ -107,17 +110,19 @@ Result jointsOnly(const Asset& asset, const Logger& log, std::vector<ClipLevels>
     if (!ok(r)) return r;
     for (uint32_t c = 0; c < asset.clips.size(); ++c) {
         ClipLevels& cl = out[c];
-        const uint32_t n = defaults.skeleton_levels;
+        const uint32_t joints = asset.skeleton.jointCount();
+        std::vector<uint32_t> levels(std::max(defaults.skeleton_levels, skeletonLevelCap(joints)));
+        const uint32_t n = skeletonTypeLevels(skeleton, static_cast<int32_t>(c), defaults.skeleton_levels, joints,
+                                              levels.data());
         ReducedSkeleton reduced;
-        reduced.resize(asset.skeleton.jointCount());
-        for (uint32_t l = 0; l < n; ++l) {  // the thresholds a character type extracts its levels at
-            r = skeleton.extract(static_cast<int32_t>(c), n > 1 ? static_cast<float>(l) / (n - 1) : 0.0f, reduced, log);
-            if (!ok(r)) return r;
+        reduced.resize(joints);
+        for (uint32_t l = 0; l < n; ++l) {  // the levels a character type extracts
+            skeleton.extractLevel(static_cast<int32_t>(c), levels[l], reduced);
             cl.layers[0].push_back(Level{reduced.kept_count, skeleton.levelError(static_cast<int32_t>(c), reduced.level)});
         }
         MotionLodOptions motion_options;
         motion_options.tree = defaults.motion_tree;
-        motion_options.materialized_levels = defaults.motion_levels;
+        motion_options.materialized_levels = motionTypeLevels(asset.clips[c].key_count, defaults.motion_levels);
         ClipMotionLod motion;
         r = buildClipMotionLod(asset.skeleton, asset.clips[c], motion_options, log, motion);
         MotionLevelErrors motion_errors;
@@ -136,10 +141,12 @@ Result meshOnly(const Asset& asset, const char* path, const Logger& log, ClipLev
     MeshLod mesh;
     Result r = buildMeshLod(asset, defaults.mesh, path, log, mesh);
     SharedMeshLevels shared;
-    if (ok(r)) r = buildSharedMeshLevels(mesh, defaults.mesh_levels, log, shared);
+    if (ok(r)) r = buildTypeMeshLevels(mesh, defaults.mesh_levels, log, shared);
+    Array<LevelError> errors;  // the type's measure: surface distance
+    if (ok(r)) r = measureMeshSurfaceErrors(mesh, shared, log, errors);
     if (!ok(r)) return r;
     for (uint32_t l = 0; l < shared.levelCount(); ++l)
-        out.layers[1].push_back(Level{shared.levelTriangleCount(l), shared.levelError(l)});
+        out.layers[1].push_back(Level{shared.levelTriangleCount(l), errors[l]});
     return Result::Ok;
 }
 

@@ -47,7 +47,7 @@ static void crowd_mode(test_state* t, uint32_t mesh_mode) {
     float *positions = NULL, *interleaved = NULL, *palette = NULL, *bind = NULL;
     uint32_t* indices = NULL;
     uint16_t* indices16 = NULL;
-    uint32_t histogram[8];
+    uint32_t histogram[256];
     uint32_t i, f, count = 0, count16 = 0, previous_triangles = 0xFFFFFFFFu;
     long allocs_after_create;
     counting_heap_init(&heap);
@@ -57,7 +57,9 @@ static void crowd_mode(test_state* t, uint32_t mesh_mode) {
     CHECK_RESULT(t, mlod_context_get_info(ctx, &info), MLOD_OK);
     CHECK(t, info.max_characters == kCount && info.live_characters == 0 && info.joint_count == 19);
     CHECK(t, info.vertex_buffer_size >= 3273 && info.max_index_count == 3 * 4672);
-    CHECK(t, info.level_count[0] == 4 && info.level_count[1] == 4 && info.level_count[2] == 4);
+    /* The default levels: several per layer (every skeleton error step, geometric mesh and motion levels). */
+    CHECK(t, info.level_count[0] >= 4 && info.level_count[1] >= 4 && info.level_count[2] >= 4);
+    CHECK(t, info.level_count[0] <= 255 && info.level_count[1] <= 255 && info.level_count[2] <= 255);
     CHECK(t, info.scratch_size > 0 && info.isa >= MLOD_ISA_SCALAR);
     if (mesh_mode == MLOD_CROWD_MESH_SHARED_LEVELS) CHECK(t, info.state_bytes_per_character <= 512);
     for (i = 0; i < kCount; ++i) {
@@ -136,10 +138,12 @@ static void crowd_mode(test_state* t, uint32_t mesh_mode) {
     CHECK(t, stats.joints < stats.full_joints && stats.triangles < stats.full_triangles);
     for (i = 0; i < MLOD_LAYER_COUNT; ++i) {
         uint32_t l, total = 0;
-        CHECK_RESULT(t, mlod_context_get_level_histogram(ctx, i, histogram, 8), MLOD_OK);
+        CHECK_RESULT(t, mlod_context_get_level_histogram(ctx, i, histogram, 256), MLOD_OK);
         for (l = 0; l < info.level_count[i]; ++l) total += histogram[l];
         CHECK(t, total == kCount);
-        CHECK(t, histogram[0] > 0 && histogram[info.level_count[i] - 1] > 0);
+        /* Near characters at full detail, farther ones coarser (the farthest reach their posed
+           coarse levels only after their update interval: not asserted here). */
+        CHECK(t, histogram[0] > 0 && histogram[0] < kCount);
     }
     CHECK(t, heap.total_allocs == allocs_after_create);
 done:
@@ -577,9 +581,12 @@ static void test_context_screen_error(test_state* t) {
     CHECK_RESULT(t, mlod_character_type_create(asset, &tdesc, MLOD_HEADER_VERSION, &type), MLOD_OK);
     if (type) {
         uint32_t layer, l;
+        mlod_character_type_info tinfo;
+        MLOD_INIT(&tinfo);
+        CHECK_RESULT(t, mlod_character_type_get_info(type, &tinfo), MLOD_OK);
         for (layer = 0; layer < MLOD_LAYER_COUNT; ++layer) {
             float previous = 0.0f;
-            for (l = 0; l < 4; ++l) {
+            for (l = 0; l < tinfo.level_count[layer]; ++l) {
                 MLOD_INIT(&error);
                 CHECK_RESULT(t, mlod_character_type_get_level_error(type, layer, 0, l, &error), MLOD_OK);
                 CHECK(t, l > 0 || (error.max_error_m == 0.0f && error.rms_error_m == 0.0f));
@@ -591,7 +598,8 @@ static void test_context_screen_error(test_state* t) {
         MLOD_INIT(&error);
         CHECK_RESULT(t, mlod_character_type_get_level_error(type, 3, 0, 0, &error), MLOD_ERROR_INVALID_ARGUMENT);
         CHECK_RESULT(t, mlod_character_type_get_level_error(type, 0, 1, 0, &error), MLOD_ERROR_INVALID_ARGUMENT);
-        CHECK_RESULT(t, mlod_character_type_get_level_error(type, 0, 0, 4, &error), MLOD_ERROR_INVALID_ARGUMENT);
+        CHECK_RESULT(t, mlod_character_type_get_level_error(type, 0, 0, tinfo.level_count[0], &error),
+                     MLOD_ERROR_INVALID_ARGUMENT);
         CHECK(t, captured_log_contains(&log, "out of range"));
         CHECK_RESULT(t, mlod_character_type_get_level_error(type, 0, 0, 0, NULL), MLOD_ERROR_INVALID_ARGUMENT);
         error.struct_size = 4;

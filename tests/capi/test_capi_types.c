@@ -106,7 +106,7 @@ static void test_type_shared(test_state* t) {
     MLOD_INIT(&info);
     CHECK_RESULT(t, mlod_character_type_get_info(type, &info), MLOD_OK);
     CHECK(t, info.joint_count == 19 && info.clip_count == 1 && info.vertex_buffer_size >= 3273);
-    CHECK(t, info.max_index_count == 3 * 4672 && info.level_count[0] == 4 && info.level_count[1] == 4);
+    CHECK(t, info.max_index_count == 3 * 4672 && info.level_count[0] >= 4 && info.level_count[1] >= 4);
     for (c = 0; c < 8; ++c) {
         counting_heap_init(&heap);
         contexts[c] = make_crowd(t, (const mlod_character_type* const*)&type, 1, 32, &heap);
@@ -147,7 +147,7 @@ static void test_type_mixed(test_state* t) {
     mlod_context* ctx = NULL;
     mlod_context_info info;
     mlod_frame_stats stats;
-    uint32_t histogram[8], total = 0, i;
+    uint32_t histogram[256], total = 0, i;
     uint64_t full = 0;
     for (i = 0; i < 3; ++i) {
         assets[i] = load_plain(t, paths[i]);
@@ -173,7 +173,7 @@ static void test_type_mixed(test_state* t) {
     MLOD_INIT(&stats);
     CHECK_RESULT(t, mlod_context_get_stats(ctx, &stats), MLOD_OK);
     CHECK(t, stats.budget_feasible && stats.triangles <= full / 3);
-    CHECK_RESULT(t, mlod_context_get_level_histogram(ctx, MLOD_LAYER_MESH, histogram, 8), MLOD_OK);
+    CHECK_RESULT(t, mlod_context_get_level_histogram(ctx, MLOD_LAYER_MESH, histogram, 256), MLOD_OK);
     for (i = 0; i < info.level_count[MLOD_LAYER_MESH]; ++i) total += histogram[i];
     CHECK(t, total == 30);
 done:
@@ -206,7 +206,7 @@ static void test_type_clipless(test_state* t) {
     MLOD_INIT(&info);
     CHECK_RESULT(t, mlod_character_type_get_info(type, &info), MLOD_OK);
     CHECK(t, info.clip_count == 1 && info.level_count[MLOD_LAYER_SKELETON] == 1);
-    CHECK(t, info.level_count[MLOD_LAYER_MOTION] == 1 && info.level_count[MLOD_LAYER_MESH] == 4);
+    CHECK(t, info.level_count[MLOD_LAYER_MOTION] == 1 && info.level_count[MLOD_LAYER_MESH] > 1);
     MLOD_INIT(&desc);
     CHECK_RESULT(t, mlod_context_create(asset, &desc, MLOD_HEADER_VERSION, &ctx), MLOD_OK);
     if (!ctx) goto done;
@@ -289,7 +289,7 @@ static void test_type_bad_arguments(test_state* t) {
     CHECK_RESULT(t, mlod_context_create_for_types(list, 1, &desc, MLOD_HEADER_VERSION, &ctx), MLOD_ERROR_INVALID_ARGUMENT);
     CHECK(t, captured_log_contains(&log, "the character types hold their build options"));
     desc.level_count[0] = 0;
-    desc.hysteresis = 0.2f;  /* 0.2 * 4 levels >= 0.5 */
+    desc.hysteresis = 0.2f;  /* 0.2 * (at least 4) levels >= 0.5 */
     CHECK_RESULT(t, mlod_context_create_for_types(list, 1, &desc, MLOD_HEADER_VERSION, &ctx), MLOD_ERROR_INVALID_ARGUMENT);
     CHECK(t, ctx == NULL);
 done:

@@ -145,11 +145,14 @@ TEST_CASE("crowd LoD is monotone in distance on every layer", "[control]") {
 TEST_CASE("crowd hysteresis keeps a character on a level boundary from flickering", "[control]") {
     const auto& fx = cesiumCrowd();
     CrowdContextOptions o = smallOptions(1);
-    o.hysteresis = 0.05f;
+    // Mesh range [5, 80] with n levels: the boundary between levels 0 and 1 at alpha 1 / n; a
+    // margin of 0.02 alpha (1.5 m) covers the metre of jitter below.
+    const uint32_t n = fx.crowd.levelCount(static_cast<uint32_t>(LodLayer::Mesh));
+    REQUIRE(n >= 2);
+    o.hysteresis = 0.02f;
     CrowdContext ctx;
     REQUIRE(ctx.create(fx.crowd, o, Logger{}) == Result::Ok);
-    // Mesh range [5, 80] with 4 levels: the boundary between levels 0 and 1 at alpha 0.25.
-    const float boundary = 5.0f + 0.25f * 75.0f;
+    const float boundary = 5.0f + 75.0f / static_cast<float>(n);
     CharacterDesc d;
     d.position = Vec3(boundary + 0.5f, 0.0f, 0.0f);
     CharacterId id = kNoCharacter;

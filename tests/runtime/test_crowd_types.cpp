@@ -268,7 +268,11 @@ TEST_CASE("a clip-less asset: one bind-pose clip, one skeleton and motion level,
     CHECK(type.clipCount() == 1);
     CHECK(type.levelCount(static_cast<uint32_t>(LodLayer::Skeleton)) == 1);
     CHECK(type.levelCount(static_cast<uint32_t>(LodLayer::Motion)) == 1);
-    CHECK(type.levelCount(static_cast<uint32_t>(LodLayer::Mesh)) == 4);
+    // The mesh layer still reduces: several levels, each with fewer triangles than the last.
+    const uint32_t mesh_levels = type.levelCount(static_cast<uint32_t>(LodLayer::Mesh));
+    CHECK(mesh_levels > 1);
+    for (uint32_t l = 1; l < mesh_levels; ++l)
+        CHECK(type.sharedLevels().levelTriangleCount(l) < type.sharedLevels().levelTriangleCount(l - 1));
     CHECK(type.clip(0).key_count == 1);
     CrowdContextOptions o;
     o.metric = LodMetric::Distance;  // distance ranges (the screen-error budget: test_screen_error.cpp)

@@ -167,7 +167,8 @@ public static class CrowdTest
             }
             var la = crowd.GetLod(a);
             var lb = crowd.GetLod(b);
-            unsafe { Check(crowd.Info.type_count == 2 && la.level[1] == 3 && lb.level[1] == 1, "types: each character at its type's coarsest level"); }
+            var info = crowd.Info;
+            unsafe { Check(info.type_count == 2 && info.level_count[1] >= 4 && la.level[1] == info.level_count[1] - 1 && lb.level[1] == 1, "types: each character at its type's coarsest level"); }
             var ia = new uint[crowd.Info.max_index_count];
             var ic = new uint[single.Info.max_index_count];
             int na = crowd.WriteIndices(a, ia), nc = single.WriteIndices(c, ic);

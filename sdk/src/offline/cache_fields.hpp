@@ -273,6 +273,7 @@ struct CacheAccess {
         a(t.errors_);
         a(t.max_errors_);
         a(t.vertex_speed_);
+        a(t.costs_);
     }
 
     // Checks of the loaded type (cache_validate.cpp); private members need this access.

@@ -418,6 +418,17 @@ Result CacheAccess::validate(const CharacterType& type, const InputLimits& limit
     if (!c.size(t.vertex_speed_.size(), clips, "vertex speeds") ||
         !c.finite(t.vertex_speed_.data(), t.vertex_speed_.size(), "vertex speeds"))
         return c.result();
+    // Level costs (skeleton per clip, mesh once): relative to full detail, in [0, 1].
+    for (uint32_t layer = 0; layer < 2; ++layer) {
+        const size_t rows = layer == static_cast<uint32_t>(LodLayer::Mesh) ? 1u : clips;
+        const Array<float>& costs = t.costs_[layer];
+        if (!c.size(costs.size(), rows * t.level_count_[layer], "level costs") ||
+            !c.finite(costs.data(), costs.size(), "level costs"))
+            return c.result();
+        for (const float x : costs)
+            if (!(x >= 0.0f && x <= 1.0f))
+                return c.bad(Result::InvalidData, "a level cost %g outside [0, 1]", static_cast<double>(x)), c.result();
+    }
     return Result::Ok;
 }
 

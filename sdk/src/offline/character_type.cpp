@@ -4,6 +4,8 @@
 #include <algorithm>
 
 #include "mlod/motion/motion_level_error.hpp"
+#include "mlod/offline/default_levels.hpp"
+#include "mlod/offline/mesh_surface_error.hpp"
 #include "mlod/runtime/lod_control.hpp"
 
 namespace mlod {
@@ -12,9 +14,9 @@ Result checkCharacterTypeOptions(const CharacterTypeOptions& o, const char* cont
     const uint32_t levels[3] = {o.skeleton_levels, o.motion_levels, o.mesh_levels};
     const char* names[3] = {"skeleton", "motion", "mesh"};
     for (uint32_t i = 0; i < 3; ++i)
-        if (levels[i] < 1 || levels[i] > kMaxLodLevels)
-            return fail(log, Result::InvalidArgument, "%s: crowd: %s level count %u outside 1..%u", context, names[i],
-                        levels[i], kMaxLodLevels);
+        if (levels[i] > kMaxLodLevels)
+            return fail(log, Result::InvalidArgument, "%s: crowd: %s level count %u outside 0 (default)..%u", context,
+                        names[i], levels[i], kMaxLodLevels);
     if (o.influence_limit < 1 || o.influence_limit > kMaxInfluences)
         return fail(log, Result::InvalidArgument, "%s: crowd: influence limit %u outside 1..%u", context,
                     o.influence_limit, kMaxInfluences);
@@ -41,7 +43,8 @@ CharacterType::CharacterType(MemoryResource* r)
     : name_(r), source_(r), skeleton_data_(r), clips_(r), skeleton_(r), reduced_(r), motion_(r), motion_map_(r), mesh_(r),
       shared_(r), streams_(r), stream_merge_(r), vertex_streams_(r),
       errors_{Array<LevelError>(r), Array<LevelError>(r), Array<LevelError>(r)},
-      max_errors_{Array<float>(r), Array<float>(r), Array<float>(r)}, vertex_speed_(r) {}
+      max_errors_{Array<float>(r), Array<float>(r), Array<float>(r)}, vertex_speed_(r),
+      costs_{Array<float>(r), Array<float>(r)} {}
 
 Result CharacterType::build(const Asset& asset, const CharacterTypeOptions& options, const char* context,
                          const Logger& log) {
@@ -85,45 +88,77 @@ Result CharacterType::build(const Asset& asset, const CharacterTypeOptions& opti
 
     res = skeleton_.build(asset, log);
     if (!ok(res)) return res;
+    constexpr uint32_t kS = static_cast<uint32_t>(LodLayer::Skeleton);
+    constexpr uint32_t kM = static_cast<uint32_t>(LodLayer::Mesh);
+    constexpr uint32_t kK = static_cast<uint32_t>(LodLayer::Motion);
     const uint32_t joints = asset.skeleton.jointCount();
     const uint32_t clips = clipless ? 1u : static_cast<uint32_t>(asset.clips.size());
-    const uint32_t skeleton_levels = options_.skeleton_levels, motion_levels = options_.motion_levels;
+    // Skeleton: the drop-order levels of each clip (default_levels.hpp); a clip with fewer
+    // levels than the type repeats its coarsest.
+    Array<uint32_t> drop_levels(r);
+    Array<uint32_t> drop_count(r);
+    const uint32_t per_clip = std::max(options_.skeleton_levels, skeletonLevelCap(joints));
+    drop_levels.assign(static_cast<size_t>(clips) * per_clip, 0);
+    drop_count.assign(clips, 1);
+    uint32_t skeleton_levels = 1;
+    for (uint32_t c = 0; c < clips; ++c) {
+        const int32_t clip_id = clipless ? kAllClips : static_cast<int32_t>(c);
+        drop_count[c] = skeletonTypeLevels(skeleton_, clip_id, options_.skeleton_levels, joints,
+                                           &drop_levels[static_cast<size_t>(c) * per_clip]);
+        skeleton_levels = std::max(skeleton_levels, drop_count[c]);
+    }
     reduced_.clear();
     reduced_.reserve(static_cast<size_t>(clips) * skeleton_levels);
     for (uint32_t c = 0; c < clips; ++c)
         for (uint32_t l = 0; l < skeleton_levels; ++l) {
             reduced_.emplace_back(r);
             reduced_.back().resize(joints);
-            const float t =
-                skeleton_levels > 1 ? static_cast<float>(l) / static_cast<float>(skeleton_levels - 1) : 0.0f;
-            res = skeleton_.extract(clipless ? kAllClips : static_cast<int32_t>(c), t, reduced_.back(), log);
-            if (!ok(res)) return res;
+            const uint32_t level = drop_levels[static_cast<size_t>(c) * per_clip + std::min(l, drop_count[c] - 1)];
+            skeleton_.extractLevel(clipless ? kAllClips : static_cast<int32_t>(c), level, reduced_.back());
         }
 
+    // Motion: each clip's materialized levels; an explicit count maps controller level l to
+    // detail alpha l / (n - 1), the default uses every materialized level (short clips repeat).
     motion_.clear();
     motion_.reserve(clips);
-    motion_map_.assign(static_cast<size_t>(clips) * motion_levels, 0);
     MotionLodOptions motion_options;
     motion_options.tree = options.motion_tree;
-    motion_options.materialized_levels = motion_levels;
+    uint32_t motion_levels = std::max(1u, options_.motion_levels);
     for (uint32_t c = 0; c < clips; ++c) {
         motion_.emplace_back(r);
+        motion_options.materialized_levels = motionTypeLevels(sourceClip(c).key_count, options_.motion_levels);
         res = buildClipMotionLod(asset.skeleton, sourceClip(c), motion_options, log, motion_.back());
         if (!ok(res)) return res;
+        if (options_.motion_levels == kAutoLevels)
+            motion_levels = std::max(motion_levels, static_cast<uint32_t>(motion_.back().levels.size()));
+    }
+    motion_map_.assign(static_cast<size_t>(clips) * motion_levels, 0);
+    for (uint32_t c = 0; c < clips; ++c)
         for (uint32_t l = 0; l < motion_levels; ++l) {
             const float alpha =
                 motion_levels > 1 ? static_cast<float>(l) / static_cast<float>(motion_levels - 1) : 0.0f;
-            motion_map_[static_cast<size_t>(c) * motion_levels + l] =
-                static_cast<uint8_t>(materializedLevelForAlpha(motion_.back(), alpha));
+            const uint32_t m = options_.motion_levels == kAutoLevels
+                                   ? std::min<uint32_t>(l, static_cast<uint32_t>(motion_[c].levels.size()) - 1)
+                                   : materializedLevelForAlpha(motion_[c], alpha);
+            motion_map_[static_cast<size_t>(c) * motion_levels + l] = static_cast<uint8_t>(m);
         }
-    }
 
     res = buildMeshLod(asset, options.mesh, context, log, mesh_);
     if (!ok(res)) return res;
-    res = buildSharedMeshLevels(mesh_, options.mesh_levels, log, shared_);
+    res = buildTypeMeshLevels(mesh_, options.mesh_levels, log, shared_);
     if (!ok(res)) return res;
+    const uint32_t mesh_levels = shared_.levelCount();
+    level_count_[kS] = skeleton_levels;
+    level_count_[kM] = mesh_levels;
+    level_count_[kK] = motion_levels;
+    // The counts as built: what the accessors index by and the cache file checks.
+    options_.skeleton_levels = skeleton_levels;
+    options_.mesh_levels = mesh_levels;
+    options_.motion_levels = motion_levels;
     // Distinct joint merges over every (clip, skeleton level): levels that keep the same
-    // joints share their streams. Merge 0 is the identity (full skeleton).
+    // joints share their streams. Merge 0 is the identity (full skeleton), always exact
+    // (the palette holds every joint): past kMaxStreamMerges distinct merges a level uses it,
+    // so the streams cost at most kMaxStreamMerges * 3.42 full-detail streams.
     Array<uint32_t> merges(r);  // distinct remaps, joints entries each
     merges.resize(joints);
     for (uint32_t j = 0; j < joints; ++j) merges[j] = j;
@@ -137,16 +172,19 @@ Result CharacterType::build(const Asset& asset, const CharacterTypeOptions& opti
                 found = m;
                 break;
             }
-        if (found == merges.size() / joints) merges.insert(merges.end(), rs.merge.begin(), rs.merge.end());
+        if (found == merges.size() / joints) {
+            if (found == kMaxStreamMerges) found = 0;
+            else merges.insert(merges.end(), rs.merge.begin(), rs.merge.end());
+        }
         stream_merge_[i] = found;
     }
     const uint32_t merge_count = static_cast<uint32_t>(merges.size() / joints);
     streams_.clear();
-    streams_.reserve(static_cast<size_t>(merge_count) * options.mesh_levels);
+    streams_.reserve(static_cast<size_t>(merge_count) * mesh_levels);
     Array<uint8_t> used(r);
     Array<uint32_t> subset(r);
     for (uint32_t m = 0; m < merge_count; ++m)
-        for (uint32_t l = 0; l < options.mesh_levels; ++l) {
+        for (uint32_t l = 0; l < mesh_levels; ++l) {
             levelVertices(shared_, l, mesh_.vertexCount(), used, subset);
             SkinningStreamOptions stream_options;
             stream_options.influence_limit = options.influence_limit;
@@ -173,9 +211,6 @@ Result CharacterType::build(const Asset& asset, const CharacterTypeOptions& opti
         res = vertex_streams_.back().build(mesh_.vertices, joints, stream_options, context, log);
         if (!ok(res)) return res;
     }
-    level_count_[static_cast<uint32_t>(LodLayer::Skeleton)] = skeleton_levels;
-    level_count_[static_cast<uint32_t>(LodLayer::Mesh)] = options.mesh_levels;
-    level_count_[static_cast<uint32_t>(LodLayer::Motion)] = motion_levels;
     res = measureLevelErrors(asset, log);
     if (!ok(res)) return res;
     built_ = true;
@@ -205,7 +240,16 @@ Result CharacterType::measureLevelErrors(const Asset& asset, const Logger& log) 
             errors_[kK][errorRow(kK, c) + l] = motion.levels[motion_map_[static_cast<size_t>(c) * level_count_[kK] + l]];
         vertex_speed_[c] = motion.vertex_speed;
     }
-    for (uint32_t l = 0; l < level_count_[kM]; ++l) errors_[kM][l] = shared_.levelError(l);
+    const Result mesh_res = measureMeshSurfaceErrors(mesh_, shared_, log, errors_[kM]);
+    if (!ok(mesh_res)) return mesh_res;
+    costs_[kS].resize(errors_[kS].size());
+    for (uint32_t c = 0; c < clips; ++c)
+        for (uint32_t l = 0; l < level_count_[kS]; ++l)
+            costs_[kS][errorRow(kS, c) + l] =
+                static_cast<float>(reducedSkeleton(c, l).kept_count) / static_cast<float>(std::max(1u, jointCount()));
+    costs_[kM].resize(level_count_[kM]);
+    for (uint32_t l = 0; l < level_count_[kM]; ++l)
+        costs_[kM][l] = static_cast<float>(levelVertexCount(l)) / static_cast<float>(std::max(1u, levelVertexCount(0)));
     for (uint32_t layer = 0; layer < 3; ++layer) {
         max_errors_[layer].resize(errors_[layer].size());
         const uint32_t n = level_count_[layer];

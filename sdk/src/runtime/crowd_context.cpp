@@ -6,7 +6,12 @@
 #include <cmath>
 #include <cstdint>
 
+#include "mlod/offline/default_levels.hpp"
+
 namespace mlod {
+
+// A type with default level counts works with the default alpha hysteresis in every metric.
+static_assert(CrowdContextOptions{}.hysteresis * kMaxAutoLevels < 0.5f, "default hysteresis vs default levels");
 
 namespace {
 
@@ -163,7 +168,10 @@ void CrowdContext::storeDesc(Slot& s, const CharacterDesc& d) noexcept {
     if (s.clip != d.clip || s.time != d.time || s.loop != (d.loop ? 1 : 0) ||
         s.view_dependent != (d.view_dependent ? 1 : 0))
         s.needs_update = 1;
-    if (s.clip != d.clip) s.cursor = MotionCursor{};
+    if (s.clip != d.clip) {
+        s.cursor = MotionCursor{};
+        s.choice_allowed = -1.0f;  // another clip's levels and errors
+    }
     s.clip = d.clip;
     s.time = d.time;
     s.speed = d.speed;

@@ -67,6 +67,7 @@ Result CrowdContext::beginFrame(const CrowdFrame& frame) noexcept {
     frame_eye_ = frame.camera.eye;
     ++frame_index_;
     const uint32_t max_interval = std::max(1u, std::min(options_.max_update_interval, 255u));
+    const float units_per_pixel = unitsForPixels(1.0f, 1.0f, frame.camera);  // once a frame: one tan
     for (Slot& s : slots_) {
         if (!s.alive) continue;
         const CharacterType& type = typeOf(s);
@@ -78,7 +79,7 @@ Result CrowdContext::beginFrame(const CrowdFrame& frame) noexcept {
         s.stale_time += std::fabs(frame.dt * s.speed);
         if (s.stale_frames < 255) ++s.stale_frames;
         if (settings_.metric == LodMetric::ScreenError) {
-            chooseScreenErrorLevels(s, frame);
+            chooseScreenErrorLevels(s, frame, units_per_pixel);
             continue;
         }
         const LodAlphas alphas = computeLodAlphas(settings_, frame.camera, LodCharacter{s.position, s.radius, s.bias});
@@ -98,7 +99,7 @@ Result CrowdContext::beginFrame(const CrowdFrame& frame) noexcept {
     }
     mesh_budget_ = frame.budget == CrowdBudget::Triangles || frame.budget == CrowdBudget::SkinnedVertices;
     applyBudget(frame);
-    projectErrors(frame);
+    if (settings_.metric != LodMetric::ScreenError) projectErrors(frame);  // screen error projected above
     frame_phase_.store(kFrameBegun, std::memory_order_relaxed);
     return Result::Ok;
 }

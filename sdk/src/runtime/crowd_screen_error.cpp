@@ -23,29 +23,41 @@ bool cameraProjects(const LodCamera& c) noexcept {
 
 }  // namespace
 
-void CrowdContext::chooseScreenErrorLevels(Slot& s, const CrowdFrame& frame) noexcept {
+void CrowdContext::chooseScreenErrorLevels(Slot& s, const CrowdFrame& frame, float units_per_pixel) noexcept {
     const float d = errorDistance(glm::length(s.position - frame.camera.eye), s.radius, s.bias);
-    const float allowed = unitsForPixels(options_.screen_error.pixel_tolerance, d, frame.camera);
-    ScreenErrorLayers layers;
-    for (uint32_t l = 0; l < kLodLayerCount; ++l) {
-        layers.errors[l] = typeOf(s).levelMaxErrors(l, s.clip);
-        layers.count[l] = typeOf(s).levelCount(l);
+    const float allowed = options_.screen_error.pixel_tolerance * units_per_pixel * d;
+    const CharacterType& type = typeOf(s);
+    const uint32_t max_interval = std::max(1u, std::min(options_.max_update_interval, 255u));
+    const float step = type.vertexSpeed(s.clip) * std::fabs(frame.dt * s.speed);
+    s.pixels_per_unit = 1.0f / (units_per_pixel * std::max(d, kMinErrorDistance));
+    const bool keep = s.choice_allowed >= 0.0f && allowed >= s.choice_allowed &&
+                      allowed * (1.0f - options_.screen_error.margin) <= s.choice_allowed;
+    if (!keep) {
+        ScreenErrorLayers layers;
+        for (uint32_t l = 0; l < kLodLayerCount; ++l) {
+            layers.errors[l] = type.levelMaxErrors(l, s.clip);
+            layers.count[l] = type.levelCount(l);
+            layers.cost[l] = type.levelCosts(l, s.clip);
+        }
+        layers.drift_per_frame = std::isfinite(step) ? step : 0.0f;
+        layers.max_interval = max_interval;
+        layers.previous_interval = s.interval;
+        const ScreenErrorChoice c =
+            mlod::chooseScreenErrorLevels(options_.screen_error, layers, allowed, options_.lod_layers, s.hysteresis);
+        for (uint32_t l = 0; l < kLodLayerCount; ++l) s.hysteresis.level[l] = c.level[l];
+        s.choice_allowed = allowed;
+        s.choice_staleness = c.staleness;
     }
-    const ScreenErrorChoice c =
-        mlod::chooseScreenErrorLevels(options_.screen_error, layers, allowed, options_.lod_layers, s.hysteresis);
     for (uint32_t l = 0; l < kLodLayerCount; ++l) {
-        const uint32_t n = typeOf(s).levelCount(l);
-        s.hysteresis.level[l] = c.level[l];
-        s.level[l] = c.level[l];
-        s.alpha[l] = n > 1 ? static_cast<float>(c.level[l]) / static_cast<float>(n - 1) : 0.0f;
+        const uint32_t n = type.levelCount(l);
+        s.level[l] = s.hysteresis.level[l];
+        s.alpha[l] = n > 1 ? static_cast<float>(s.level[l]) / static_cast<float>(n - 1) : 0.0f;
     }
-    s.stale_allowance = c.staleness;
-    s.pixels_per_unit = pixelsForUnits(1.0f, std::max(d, kMinErrorDistance), frame.camera);
+    s.stale_allowance = s.choice_staleness;
     // The interval this drift allowance gives at this frame's step (reported; the re-posing
     // rule itself is heldPoseExpired).
-    const uint32_t max_interval = std::max(1u, std::min(options_.max_update_interval, 255u));
-    const double step = static_cast<double>(typeOf(s).vertexSpeed(s.clip)) * std::fabs(frame.dt * s.speed);
-    const double frames = step > 0.0 ? 1.0 + std::floor(static_cast<double>(c.staleness) / step) : max_interval;
+    const double frames =
+        step > 0.0f ? 1.0 + std::floor(static_cast<double>(s.choice_staleness) / step) : max_interval;
     s.interval = static_cast<uint8_t>(std::min<double>(frames, max_interval));
 }
 

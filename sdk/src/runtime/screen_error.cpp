@@ -1,5 +1,6 @@
 #include "mlod/runtime/screen_error.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace mlod {
@@ -36,16 +37,19 @@ uint32_t screenErrorLevel(const float* errors, uint32_t count, float allowed, fl
     return coarser > previous ? coarser : previous;
 }
 
-ScreenErrorChoice chooseScreenErrorLevels(const ScreenErrorSettings& settings, const ScreenErrorLayers& layers,
-                                          float allowed, uint32_t layer_mask, const LodState& previous) noexcept {
+namespace {
+
+bool consumerActive(uint32_t c, uint32_t layer_mask) noexcept {
+    // Staleness is update-rate LoD, part of the motion layer: off with it.
+    return ((layer_mask >> (c == kStaleness ? static_cast<uint32_t>(LodLayer::Motion) : c)) & 1u) != 0;
+}
+
+// The layers' levels within `budget`, handed out in order by their shares (`weights_left`:
+// the active consumers' weights still to come, the staleness' included when it follows).
+ScreenErrorChoice splitLayers(const ScreenErrorSettings& settings, const ScreenErrorLayers& layers, float budget,
+                              float weights_left, uint32_t layer_mask, const LodState& previous) noexcept {
     ScreenErrorChoice out;
-    float remaining = allowed > 0.0f ? allowed : 0.0f;
-    float weights_left = 0.0f;
-    for (uint32_t c = 0; c < kErrorConsumerCount; ++c) {
-        // Staleness is update-rate LoD, part of the motion layer: off with it.
-        const bool active = ((layer_mask >> (c == kStaleness ? static_cast<uint32_t>(LodLayer::Motion) : c)) & 1u) != 0;
-        weights_left += active ? settings.share[c] : 0.0f;
-    }
+    float remaining = budget > 0.0f ? budget : 0.0f;
     for (uint32_t l = 0; l < kLodLayerCount; ++l) {
         if (!((layer_mask >> l) & 1u)) continue;
         const float part = weights_left > 0.0f ? remaining * (settings.share[l] / weights_left) : 0.0f;
@@ -57,9 +61,72 @@ ScreenErrorChoice chooseScreenErrorLevels(const ScreenErrorSettings& settings, c
         out.error += e;
         remaining = remaining > e ? remaining - e : 0.0f;
     }
-    // Whatever the layers left, the staleness may use (none when the motion layer is held).
-    out.staleness = ((layer_mask >> static_cast<uint32_t>(LodLayer::Motion)) & 1u) ? remaining : 0.0f;
     return out;
+}
+
+float choiceCost(const ScreenErrorLayers& layers, const ScreenErrorChoice& c) noexcept {
+    float cost = 0.0f;
+    for (uint32_t l = 0; l < kLodLayerCount; ++l)
+        if (layers.cost[l]) cost += layers.cost[l][c.level[l]];
+    return cost / static_cast<float>(c.interval);
+}
+
+}  // namespace
+
+ScreenErrorChoice chooseScreenErrorLevels(const ScreenErrorSettings& settings, const ScreenErrorLayers& layers,
+                                          float allowed, uint32_t layer_mask, const LodState& previous) noexcept {
+    if (!(allowed > 0.0f)) allowed = 0.0f;
+    float weights = 0.0f;
+    for (uint32_t c = 0; c < kErrorConsumerCount; ++c) weights += consumerActive(c, layer_mask) ? settings.share[c] : 0.0f;
+    const bool stale = consumerActive(kStaleness, layer_mask);
+    const bool costed = layers.cost[0] || layers.cost[1] || layers.cost[2];
+    const uint32_t max_interval = layers.max_interval < 1 ? 1u : (layers.max_interval > 255 ? 255u : layers.max_interval);
+    if (!stale || !costed || max_interval == 1 || !(layers.drift_per_frame > 0.0f) || !(settings.share[kStaleness] > 0.0f)) {
+        // The plain split: the staleness takes whatever the layers leave.
+        ScreenErrorChoice out = splitLayers(settings, layers, allowed, weights, layer_mask, previous);
+        out.staleness = stale && allowed > out.error ? allowed - out.error : 0.0f;
+        return out;
+    }
+    // Cost-aware: holding a pose n frames divides every cost of the character by n, so the
+    // drift of the interval is reserved first ((n - 1) frames of drift) and the layers share
+    // the rest; among n = the longest that fits, its halvings, 1 and the previous interval,
+    // the cheapest (sum of the layers' level costs / n) wins, the longer on ties. The previous
+    // interval is kept while it costs at most 1 / (1 - margin) of the best (no flicker).
+    const float layer_weights = weights - settings.share[kStaleness];
+    const double fit = 1.0 + std::floor(static_cast<double>(allowed) / static_cast<double>(layers.drift_per_frame));
+    const uint32_t longest = static_cast<uint32_t>(std::min<double>(fit, max_interval));
+    ScreenErrorChoice best;
+    float best_cost = 0.0f;
+    bool have = false;
+    const auto consider = [&](uint32_t n) {
+        const float reserved = static_cast<float>(n - 1) * layers.drift_per_frame;
+        ScreenErrorChoice c = splitLayers(settings, layers, allowed - reserved, layer_weights, layer_mask, previous);
+        c.interval = n;
+        c.staleness = allowed > c.error ? allowed - c.error : 0.0f;
+        const float cost = choiceCost(layers, c);
+        if (!have || cost < best_cost || (cost == best_cost && n > best.interval)) {
+            best = c;
+            best_cost = cost;
+            have = true;
+        }
+        return cost;
+    };
+    for (uint32_t n = longest;; n = (n + 1) / 2) {
+        consider(n);
+        if (n == 1) break;
+    }
+    const uint32_t prev = layers.previous_interval;
+    if (prev >= 1 && prev <= longest && prev != best.interval) {
+        const ScreenErrorChoice chosen = best;
+        const float chosen_cost = best_cost;
+        have = false;
+        const float prev_cost = consider(prev);
+        if (prev_cost * (1.0f - settings.margin) > chosen_cost) {
+            best = chosen;
+            best_cost = chosen_cost;
+        }
+    }
+    return best;
 }
 
 Result validateScreenErrorSettings(const ScreenErrorSettings& s, const Logger& log) noexcept {

@@ -79,7 +79,10 @@ fn mixed_types_share_one_crowd() {
     let coarse = CharacterType::new(&asset, [2, 2, 2]).unwrap();
     assert_eq!(coarse.info().level_count, [2, 2, 2]);
     assert_eq!(fine.level_error(mlod::sys::MLOD_LAYER_MESH, 0, 0).unwrap().max_error_m, 0.0);
-    assert!(fine.level_error(mlod::sys::MLOD_LAYER_MESH, 0, 3).unwrap().max_error_m > 0.0);
+    let fine_levels = fine.info().level_count;
+    assert!(fine_levels.iter().all(|&n| n >= 4));
+    let last_mesh = fine_levels[mlod::sys::MLOD_LAYER_MESH as usize] - 1;
+    assert!(fine.level_error(mlod::sys::MLOD_LAYER_MESH, 0, last_mesh).unwrap().max_error_m > 0.0);
     let options = ContextOptions { max_characters: 4, metric: mlod::sys::MLOD_LOD_DISTANCE, ..Default::default() };
     let mut crowd = Context::for_types(&[&fine, &coarse], &options).unwrap();
     assert_eq!(crowd.info().type_count, 2);
@@ -88,7 +91,9 @@ fn mixed_types_share_one_crowd() {
     let b = crowd.spawn(&Character { position: far, type_index: 1, ..Default::default() }).unwrap();
     crowd.begin_frame(&Frame { dt: 0.1, ..Default::default() }).unwrap();
     crowd.update_all().unwrap();
-    assert_eq!(crowd.lod(a).unwrap().level, [3, 3, 3]);
+    // Far away: each character at its type's coarsest level.
+    let coarsest = fine_levels.map(|n| n - 1);
+    assert_eq!(crowd.lod(a).unwrap().level, coarsest);
     assert_eq!(crowd.lod(b).unwrap().level, [1, 1, 1]);
     assert_eq!(crowd.get(b).unwrap().type_index, 1);
     let err = crowd.spawn(&Character { type_index: 2, ..Default::default() }).unwrap_err();

@@ -39,4 +39,11 @@ struct SharedMeshLevels {
 // InvalidArgument when level_count is 0.
 Result buildSharedMeshLevels(const MeshLod& lod, uint32_t level_count, const Logger& log, SharedMeshLevels& out);
 
+// Levels at the given triangle ratios (decreasing, in (0, 1]; the first is full detail, a
+// ratio at or below lod.reachableRatio() the coarsest level). A ratio whose level would not
+// remove more than the previous level is skipped, so levelCount() may be below ratio_count.
+// InvalidArgument for no ratios or ratios out of range or not decreasing.
+Result buildSharedMeshLevelsAtRatios(const MeshLod& lod, const float* ratios, uint32_t ratio_count, const Logger& log,
+                                     SharedMeshLevels& out);
+
 }  // namespace mlod

@@ -29,10 +29,17 @@ struct ClipInfo {
     uint32_t key_count = 0;
 };
 
+// Distinct CPU-stream joint merges a type builds at most (merge 0, the identity, included);
+// levels past them skin through the identity merge, which is exact (full-size palettes).
+constexpr uint32_t kMaxStreamMerges = 16;
+
+// Level counts: kAutoLevels (0, the default) lets the type choose (default_levels.hpp: every
+// skeleton error step, geometric mesh and motion levels down to the floor and to 2 keys);
+// an explicit count n in 1..255 gives the even spacing of earlier versions.
 struct CharacterTypeOptions {
-    uint32_t skeleton_levels = 4;  // reduced skeletons per clip at thresholds i / (n - 1); 1..255
-    uint32_t motion_levels = 4;    // materialized motion levels per clip; 1..255
-    uint32_t mesh_levels = 4;      // shared mesh levels (ratios 1 .. the coarsest reachable); 1..255
+    uint32_t skeleton_levels = 0;  // 0: every error step; n: reduced skeletons at thresholds i / (n - 1)
+    uint32_t motion_levels = 0;    // 0: geometric key counts to 2 keys; n: materialized at alpha i / (n - 1)
+    uint32_t mesh_levels = 0;      // 0: geometric ratios to the floor; n: ratios spaced evenly to the floor
     uint32_t influence_limit = kDefaultInfluenceLimit;  // K of the CPU skinning streams
     MotionTreeOptions motion_tree;
     MeshLodOptions mesh;
@@ -59,6 +66,7 @@ public:
     const char* name() const noexcept { return name_.c_str(); }
     // What the type was built from (build's context; kept in a cache file).
     const char* source() const noexcept { return source_.c_str(); }
+    // The build options with the level counts resolved (never kAutoLevels once built).
     const CharacterTypeOptions& options() const noexcept { return options_; }
     // One model-space unit in metres (Asset::unit_metres): what the level errors are in.
     float unitMetres() const noexcept { return unit_metres_; }
@@ -114,6 +122,13 @@ public:
     const float* levelMaxErrors(uint32_t layer, uint32_t clip) const noexcept {
         return max_errors_[layer].data() + errorRow(layer, clip);
     }
+    // What a level costs a frame, relative to full detail (the controller's cost-aware choice of
+    // the update interval, screen_error.hpp): skeleton kept joints / joints (the pose work),
+    // mesh level vertices / vertices (the skinning work); the two count alike. Null for the
+    // motion layer: its levels' keys cost a pose about the same.
+    const float* levelCosts(uint32_t layer, uint32_t clip) const noexcept {
+        return layer == 2 ? nullptr : costs_[layer].data() + errorRow(layer, clip);
+    }
     // Largest skinned vertex speed of `clip` at full detail (scene units per second of clip time).
     float vertexSpeed(uint32_t clip) const noexcept { return vertex_speed_[clip]; }
 
@@ -139,6 +154,7 @@ private:
     Array<LevelError> errors_[3];  // per layer: [clip * levels + level] (mesh: [level])
     Array<float> max_errors_[3];   // the same rows, max_m non-decreasing
     Array<float> vertex_speed_;    // per clip
+    Array<float> costs_[2];        // skeleton, mesh: the rows of errors_ (levelCosts)
     bool built_ = false;
 
     size_t errorRow(uint32_t layer, uint32_t clip) const noexcept {

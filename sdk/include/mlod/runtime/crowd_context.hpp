@@ -224,6 +224,12 @@ public:
         float stale_allowance = 0.0f;            // ScreenError: drift the tolerance leaves, scene units
         uint8_t stale_frames = 0;                // frames since the last posing (saturates)
         uint8_t wrapped = 0;                     // the looping time wrapped since the last posing
+        // ScreenError: the allowance (scene units) the controller's levels were chosen for (< 0:
+        // none yet, or the clip changed) and the staleness it left; kept while the allowance
+        // stays within [choice_allowed, choice_allowed / (1 - margin)] (still within the bound,
+        // and no layer would turn coarser), so a still character costs no search.
+        float choice_allowed = -1.0f;
+        float choice_staleness = 0.0f;
     };
 
 private:
@@ -236,7 +242,8 @@ private:
     Result checkFrameOrder(FrameCall call) const noexcept;
     // crowd_screen_error.cpp: the ScreenError levels of one character, the error budget, the
     // projection every metric reports, and the re-posing rule of held poses.
-    void chooseScreenErrorLevels(Slot& s, const CrowdFrame& frame) noexcept;
+    // units_per_pixel: the frame's pixel footprint per unit of distance, 2 tan(fov / 2) / H.
+    void chooseScreenErrorLevels(Slot& s, const CrowdFrame& frame, float units_per_pixel) noexcept;
     void applyErrorBudget(const CrowdFrame& frame, uint32_t layer, uint32_t live) noexcept;
     void projectErrors(const CrowdFrame& frame) noexcept;
     bool heldPoseExpired(const Slot& s) const noexcept;

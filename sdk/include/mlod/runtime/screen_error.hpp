@@ -46,15 +46,26 @@ uint32_t screenErrorLevel(const float* errors, uint32_t count, float allowed, fl
 struct ScreenErrorLayers {
     const float* errors[kLodLayerCount] = {};  // per layer: non-decreasing max errors per level
     uint32_t count[kLodLayerCount] = {1, 1, 1};
+    // Optional, for the cost-aware choice of the update interval: per layer, the cost of each
+    // level relative to full detail (null: the layer's levels cost nothing a held pose saves),
+    // the drift one more held frame may add (vertex speed * clip time per frame) and the
+    // longest interval allowed. Without costs the staleness takes what the layers leave.
+    const float* cost[kLodLayerCount] = {};
+    float drift_per_frame = 0.0f;
+    uint32_t max_interval = 1;
+    uint32_t previous_interval = 0;  // the interval chosen last frame (hysteresis), 0: none
 };
 struct ScreenErrorChoice {
     uint8_t level[kLodLayerCount] = {};
     float error = 0.0f;      // sum of the chosen levels' errors, scene units
     float staleness = 0.0f;  // what update-rate LoD may still add, scene units (>= 0)
+    uint32_t interval = 1;   // cost-aware choice: the frames the staleness was sized for
 };
 // `allowed` = unitsForPixels(tolerance, errorDistance(...)). Layers outside `layer_mask`
 // stay at level 0 and leave their share to the later consumers; staleness (update-rate LoD)
-// belongs to the motion layer and is 0 without it. error + staleness <= allowed.
+// belongs to the motion layer and is 0 without it. error + staleness <= allowed. With level
+// costs the interval n is chosen first (the cheapest of a few candidates, cost / n, with
+// (n - 1) * drift_per_frame reserved for the drift; previous_interval gives hysteresis).
 ScreenErrorChoice chooseScreenErrorLevels(const ScreenErrorSettings& settings, const ScreenErrorLayers& layers,
                                           float allowed, uint32_t layer_mask, const LodState& previous) noexcept;
 
