@@ -4,6 +4,7 @@
 // and out-of-range indices. No input crashes (the asan preset runs these too).
 #include <cstdint>
 #include <cstring>
+#include <string>
 
 #include "offline/cache_fields.hpp"
 #include "type_cache_test_util.hpp"
@@ -110,7 +111,7 @@ TEST_CASE("cache: another magic, version or layout is refused with its code and 
         REQUIRE(resealTypeCache(b.data(), b.size()));
         test::CapturedLog log;
         CHECK(load(b, &log) == Result::VersionMismatch);
-        CHECK(log.contains("forged.mlod: cache file format version 2"));
+        CHECK(log.contains(("forged.mlod: cache file format version " + std::to_string(kTypeCacheFormatVersion + 1)).c_str()));
     }
     {
         std::vector<unsigned char> b = small().bytes;

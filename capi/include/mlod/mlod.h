@@ -1222,7 +1222,9 @@ typedef struct mlod_character_type mlod_character_type;
 
 typedef struct mlod_character_type_desc {
     uint32_t struct_size;                   /* MLOD_INIT; minimal prefix: struct_size */
-    uint32_t level_count[MLOD_LAYER_COUNT]; /* discrete levels per layer, 1..255; 0 -> 4 */
+    uint32_t level_count[MLOD_LAYER_COUNT]; /* discrete levels per layer, 1..255; 0 -> the defaults (every
+                                               skeleton error step, geometric mesh and motion levels, at most
+                                               24: docs/lod_control.md) */
     const mlod_mesh_lod_desc* mesh;         /* mesh build options; NULL -> defaults. Its allocator, logger and
                                                shared_level_count are unused (level_count[MLOD_LAYER_MESH]) */
     mlod_allocator allocator;               /* all zero -> malloc/free */
@@ -1427,7 +1429,7 @@ typedef struct mlod_context_desc {
     float range_near[MLOD_LAYER_COUNT];       /* per layer, alpha 0 at near and 1 at far; near == far == 0 -> */
     float range_far[MLOD_LAYER_COUNT];        /*   5-60, 5-80, 10-100 m (distance), 400-50, 400-40, 300-30 px */
     uint32_t level_count[MLOD_LAYER_COUNT];   /* mlod_context_create only (else 0: the types hold it):
-                                                 discrete levels per layer, 1..255; 0 -> 4 */
+                                                 discrete levels per layer, 1..255; 0 -> the type defaults */
     float hysteresis;                         /* alpha margin (margin * levels < 0.5); 0 -> 0.02, < 0 -> none */
     uint32_t full_detail_layers;              /* bit (1 << MLOD_LAYER_*): held at full detail; 0 -> none */
     uint32_t flags;                           /* MLOD_SAMPLE_NLERP for cheaper rotations (0 -> slerp),
