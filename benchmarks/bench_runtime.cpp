@@ -56,7 +56,9 @@ struct SkinningFixture {
     Asset asset;
     SkinningStream stream;
     std::unique_ptr<bench::YardstickSkinning> yardstick;
-    std::vector<Mat4> palette;
+    std::vector<Mat4> palette_storage;
+    Mat4* palette = nullptr;  // kPaletteAlignment-aligned inside palette_storage, as the crowd's palettes
+    uint32_t joints = 0;
     std::vector<float> positions, normals;
 
     explicit SkinningFixture(const char* relative) {
@@ -71,9 +73,13 @@ struct SkinningFixture {
         std::vector<Transform> locals(asset.skeleton.bind_local.begin(), asset.skeleton.bind_local.end());
         if (!asset.clips.empty()) sampleClip(asset.clips[0], n, 0.37f * asset.clips[0].duration, true, locals.data());
         std::vector<Mat4> model(n);
-        palette.resize(n);
+        palette_storage.resize(n + 1);
+        static_assert(kPaletteAlignment == sizeof(Mat4), "one spare matrix covers the alignment");
+        const uintptr_t base = reinterpret_cast<uintptr_t>(palette_storage.data());
+        palette = reinterpret_cast<Mat4*>((base + kPaletteAlignment - 1) & ~uintptr_t{kPaletteAlignment - 1});
+        joints = n;
         localToModel(asset.skeleton, locals.data(), model.data());
-        skinningPalette(asset.skeleton, model.data(), palette.data());
+        skinningPalette(asset.skeleton, model.data(), palette);
         positions.resize(3 * static_cast<size_t>(stream.vertexCount()));
         normals.resize(stream.hasNormals() ? positions.size() : 0);
     }
@@ -81,8 +87,8 @@ struct SkinningFixture {
     SkinningJob job(SkinOutputOrder order, bool unit_normals = false) {
         SkinningJob j;
         j.stream = &stream;
-        j.palette = palette.data();
-        j.palette_size = static_cast<uint32_t>(palette.size());
+        j.palette = palette;
+        j.palette_size = joints;
         j.output.positions = positions.data();
         j.output.normals = normals.empty() ? nullptr : normals.data();
         j.output.order = order;
@@ -122,7 +128,7 @@ void skinResident(benchmark::State& state, SkinningFixture* f, SkinningKernels k
 void skinYardstick(benchmark::State& state, SkinningFixture* f) {
     float* normals = f->normals.empty() ? nullptr : f->normals.data();
     for (auto _ : state) {
-        f->yardstick->skin(f->palette.data(), f->positions.data(), normals);
+        f->yardstick->skin(f->palette, f->positions.data(), normals);
         benchmark::ClobberMemory();
     }
     reportSkinning(state, f->stream.vertexCount(), static_cast<double>(f->yardstick->streamBytes()),
@@ -187,7 +193,7 @@ void BM_SkinningCrowdYardstick(benchmark::State& state) {
     const size_t floats = 3 * static_cast<size_t>(crowd.source.stream.vertexCount());
     for (auto _ : state) {
         for (size_t c = 0; c < crowd.characters(); ++c)
-            crowd.yardsticks[c]->skin(crowd.source.palette.data(), crowd.outputs[c].data(), crowd.outputs[c].data() + floats);
+            crowd.yardsticks[c]->skin(crowd.source.palette, crowd.outputs[c].data(), crowd.outputs[c].data() + floats);
         benchmark::ClobberMemory();
     }
     const double vertices = static_cast<double>(crowd.characters()) * crowd.source.stream.vertexCount();

@@ -99,7 +99,7 @@ TEST_CASE("skinning stream: spans cover every vertex once, in mesh order, with c
                 CHECK(bad_attributes == 0);
                 // Without gaps every span is contiguous; the byte count is what the layout says.
                 if (!use_subset) CHECK(indices == 0);
-                CHECK(s.streamBytes() == static_cast<size_t>(n) * kSkinAttributeFloats * sizeof(float) +
+                CHECK(s.streamBytes() == (static_cast<size_t>(n) * kSkinAttributeFloats + kSkinAttributePadFloats) * sizeof(float) +
                                              slots * sizeof(uint16_t) + weights * sizeof(float) +
                                              indices * sizeof(uint32_t) + s.spanCount() * sizeof(SkinningSpan));
             }

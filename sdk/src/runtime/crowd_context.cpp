@@ -26,7 +26,7 @@ size_t alignUp(size_t n, size_t a) noexcept { return (n + a - 1) / a * a; }
 }  // namespace
 
 CrowdContext::CrowdContext(MemoryResource* r)
-    : resource_(r), types_(r), slots_(r), free_slots_(r), palettes_(r), mesh_states_(r), budget_live_(r),
+    : resource_(r), types_(r), slots_(r), free_slots_(r), palette_storage_(r), mesh_states_(r), budget_live_(r),
       budget_significance_(r), budget_costs_(r), budget_requested_(r), budget_levels_(r), budget_order_(r),
       budget_errors_(r), budget_ppu_(r) {}
 
@@ -93,7 +93,10 @@ Result CrowdContext::create(const CharacterType* const* types, uint32_t type_cou
     free_slots_.resize(n);
     for (uint32_t i = 0; i < n; ++i) free_slots_[i] = n - 1 - i;  // slot 0 on top
     live_count_ = 0;
-    palettes_.assign(static_cast<size_t>(n) * joint_count_, Mat4(1.0f));
+    palette_storage_.assign(static_cast<size_t>(n) * joint_count_ * sizeof(Mat4) + kPaletteAlignment - 1, 0);
+    const uintptr_t storage = reinterpret_cast<uintptr_t>(palette_storage_.data());
+    palettes_ = reinterpret_cast<Mat4*>((storage + kPaletteAlignment - 1) & ~uintptr_t{kPaletteAlignment - 1});
+    std::fill_n(palettes_, static_cast<size_t>(n) * joint_count_, Mat4(1.0f));
     mesh_states_.clear();
     if (options.mesh_mode == CrowdMeshMode::Incremental) {
         mesh_states_.reserve(n);

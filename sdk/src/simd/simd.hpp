@@ -40,6 +40,7 @@ namespace mlod::simd {
 
 // Mirrors of the public layout constants (dispatch checks they agree).
 constexpr uint32_t kAttributeFloats = 6;  // kSkinAttributeFloats: px py pz nx ny nz
+constexpr uint32_t kAttributePadFloats = 2;  // kSkinAttributePadFloats: a vertex's 6 floats read as 8
 constexpr uint32_t kMatrixFloats = 16;    // one column-major 4x4 palette matrix
 constexpr uint32_t kMaxInfluenceCount = 8;
 
@@ -47,6 +48,8 @@ enum class NormalMode : uint32_t { None = 0, Blended = 1, Unit = 2 };
 
 // One span, flattened to raw pointers: vertex i reads attributes + 6 i, joints + C i,
 // weights + C i (C > 1), and writes to output (contiguous) or to outputs[i] (indexed).
+// The 8-float kernels read 8 floats at attributes + 6 i: the 2 after the last vertex must
+// be readable (SkinningStream pads its attributes by kAttributePadFloats).
 struct KernelSpan {
     uint32_t influences;
     uint32_t vertex_count;
@@ -99,26 +102,31 @@ MLOD_SIMD_INLINE const float* matrixAt(const float* palette, uint16_t j) noexcep
                                           (static_cast<size_t>(j) << 6));  // kMatrixFloats * 4 bytes
 }
 
-// One vertex: blend, then position (and normal) from the attribute broadcasts.
-template <class Ops, uint32_t C, NormalMode N>
-MLOD_SIMD_INLINE void skinVertex(const float* palette, const uint16_t* j, const float* w, const float* a,
-                       typename Ops::V& p, typename Ops::V& n) noexcept {
-    using V = typename Ops::V;
-    V col[4], x[6];
-    Ops::template blend<C>(palette, j, w, col);
-    Ops::template splats<N != NormalMode::None ? 6 : 3>(a, x);
-    p = Ops::madd(col[0], x[0], Ops::madd(col[1], x[1], Ops::madd(col[2], x[2], col[3])));
-    if (N == NormalMode::None) return;
-    n = Ops::madd(col[0], x[3], Ops::madd(col[1], x[4], Ops::mul(col[2], x[5])));
-    if (N == NormalMode::Unit) n = Ops::unit(n, Ops::bindNormal(a + 3));
-}
+// One vertex: blend, then position (and normal) from the attribute broadcasts. An ISA
+// whose registers hold more than one column can supply its own `vertex` instead
+// (skinSpans' second argument; AVX2 transforms position and normal in one 8-float pass).
+template <class Ops>
+struct ColumnVertex {
+    template <uint32_t C, NormalMode N>
+    MLOD_SIMD_INLINE static void run(const float* palette, const uint16_t* j, const float* w, const float* a,
+                                     typename Ops::V& p, typename Ops::V& n) noexcept {
+        using V = typename Ops::V;
+        V col[4], x[6];
+        Ops::template blend<C>(palette, j, w, col);
+        Ops::template splats<N != NormalMode::None ? 6 : 3>(a, x);
+        p = Ops::madd(col[0], x[0], Ops::madd(col[1], x[1], Ops::madd(col[2], x[2], col[3])));
+        if (N == NormalMode::None) return;
+        n = Ops::madd(col[0], x[3], Ops::madd(col[1], x[4], Ops::mul(col[2], x[5])));
+        if (N == NormalMode::Unit) n = Ops::unit(n, Ops::bindNormal(a + 3));
+    }
+};
 
 // Writes one span. Contiguous outputs `stride` bytes apart; kPacked (stride 12) stores 16
 // bytes per vertex in rising address order, each 4th float then overwritten by the next
 // vertex, and the span's last vertex exactly 12 (what follows may belong to someone
 // else). kIndexed: to the listed outputs, 12 bytes each. Everything is read into locals
 // first: the stores could alias the argument structs otherwise.
-template <class Ops, uint32_t C, NormalMode N, bool kPacked, bool kIndexed>
+template <class Ops, class Vx, uint32_t C, NormalMode N, bool kPacked, bool kIndexed>
 inline void skinRun(const float* palette, const KernelSpan& s, unsigned char* positions, size_t position_stride,
                     unsigned char* normals, size_t normal_stride) noexcept {
     using V = typename Ops::V;
@@ -134,8 +142,8 @@ inline void skinRun(const float* palette, const KernelSpan& s, unsigned char* po
         // Two vertices per iteration (half the loop overhead), all but the last vertex.
         for (; i + 2 < count; i += 2) {
             V p0, n0, p1, n1;
-            skinVertex<Ops, C, N>(palette, j, w, a, p0, n0);
-            skinVertex<Ops, C, N>(palette, j + C, C > 1 ? w + C : w, a + kAttributeFloats, p1, n1);
+            Vx::template run<C, N>(palette, j, w, a, p0, n0);
+            Vx::template run<C, N>(palette, j + C, C > 1 ? w + C : w, a + kAttributeFloats, p1, n1);
             j += 2 * C;
             if (C > 1) w += 2 * C;
             a += 2 * kAttributeFloats;
@@ -151,7 +159,7 @@ inline void skinRun(const float* palette, const KernelSpan& s, unsigned char* po
     }
     for (; i < count; ++i) {
         V p, n;
-        skinVertex<Ops, C, N>(palette, j, w, a, p, n);
+        Vx::template run<C, N>(palette, j, w, a, p, n);
         j += C;
         if (C > 1) w += C;
         a += kAttributeFloats;
@@ -174,7 +182,7 @@ inline void skinRun(const float* palette, const KernelSpan& s, unsigned char* po
 }
 
 // A gather (KernelSpan::inputs): the listed vertices of the span, 12 bytes per output.
-template <class Ops, uint32_t C, NormalMode N>
+template <class Ops, class Vx, uint32_t C, NormalMode N>
 inline void skinGather(const float* palette, const KernelSpan& s, unsigned char* positions, size_t position_stride,
                        unsigned char* normals, size_t normal_stride) noexcept {
     using V = typename Ops::V;
@@ -188,47 +196,47 @@ inline void skinGather(const float* palette, const KernelSpan& s, unsigned char*
     for (uint32_t k = 0; k < count; ++k) {
         const size_t i = inputs[k];
         V p, n;
-        skinVertex<Ops, C, N>(palette, j + i * C, C > 1 ? w + i * C : w, a + i * kAttributeFloats, p, n);
+        Vx::template run<C, N>(palette, j + i * C, C > 1 ? w + i * C : w, a + i * kAttributeFloats, p, n);
         const size_t o = outputs ? outputs[i] : first + i;
         Ops::store3(reinterpret_cast<float*>(positions + o * position_stride), p);
         if (N != NormalMode::None) Ops::store3(reinterpret_cast<float*>(normals + o * normal_stride), n);
     }
 }
 
-template <class Ops, uint32_t C, NormalMode N>
+template <class Ops, class Vx, uint32_t C, NormalMode N>
 inline void skinSpanAs(const KernelArgs& args, const KernelSpan& s) noexcept {
     unsigned char* normals = N == NormalMode::None ? nullptr : args.normals;
     const size_t ps = args.position_stride, ns = args.normal_stride;
-    if (s.inputs) return skinGather<Ops, C, N>(args.palette, s, args.positions, ps, normals, ns);
-    if (s.outputs) skinRun<Ops, C, N, false, true>(args.palette, s, args.positions, ps, normals, ns);
+    if (s.inputs) return skinGather<Ops, Vx, C, N>(args.palette, s, args.positions, ps, normals, ns);
+    if (s.outputs) skinRun<Ops, Vx, C, N, false, true>(args.palette, s, args.positions, ps, normals, ns);
     else if (ps == 12 && (N == NormalMode::None || ns == 12))
-        skinRun<Ops, C, N, true, false>(args.palette, s, args.positions, 12, normals, 12);
-    else skinRun<Ops, C, N, false, false>(args.palette, s, args.positions, ps, normals, ns);
+        skinRun<Ops, Vx, C, N, true, false>(args.palette, s, args.positions, 12, normals, 12);
+    else skinRun<Ops, Vx, C, N, false, false>(args.palette, s, args.positions, ps, normals, ns);
 }
 
-template <class Ops, uint32_t C>
+template <class Ops, class Vx, uint32_t C>
 inline void skinSpanC(const KernelArgs& args, const KernelSpan& s) noexcept {
     switch (args.normal_mode) {
-        case NormalMode::None: skinSpanAs<Ops, C, NormalMode::None>(args, s); break;
-        case NormalMode::Blended: skinSpanAs<Ops, C, NormalMode::Blended>(args, s); break;
-        case NormalMode::Unit: skinSpanAs<Ops, C, NormalMode::Unit>(args, s); break;
+        case NormalMode::None: skinSpanAs<Ops, Vx, C, NormalMode::None>(args, s); break;
+        case NormalMode::Blended: skinSpanAs<Ops, Vx, C, NormalMode::Blended>(args, s); break;
+        case NormalMode::Unit: skinSpanAs<Ops, Vx, C, NormalMode::Unit>(args, s); break;
     }
 }
 
 // Runs every span with its influence count as a template argument, so the blend unrolls.
-template <class Ops>
+template <class Ops, class Vx = ColumnVertex<Ops>>
 inline void skinSpans(const KernelArgs& args) noexcept {
     for (uint32_t si = 0; si < args.span_count; ++si) {
         const KernelSpan& s = args.spans[si];
         switch (s.influences) {
-            case 1: skinSpanC<Ops, 1>(args, s); break;
-            case 2: skinSpanC<Ops, 2>(args, s); break;
-            case 3: skinSpanC<Ops, 3>(args, s); break;
-            case 4: skinSpanC<Ops, 4>(args, s); break;
-            case 5: skinSpanC<Ops, 5>(args, s); break;
-            case 6: skinSpanC<Ops, 6>(args, s); break;
-            case 7: skinSpanC<Ops, 7>(args, s); break;
-            case 8: skinSpanC<Ops, 8>(args, s); break;
+            case 1: skinSpanC<Ops, Vx, 1>(args, s); break;
+            case 2: skinSpanC<Ops, Vx, 2>(args, s); break;
+            case 3: skinSpanC<Ops, Vx, 3>(args, s); break;
+            case 4: skinSpanC<Ops, Vx, 4>(args, s); break;
+            case 5: skinSpanC<Ops, Vx, 5>(args, s); break;
+            case 6: skinSpanC<Ops, Vx, 6>(args, s); break;
+            case 7: skinSpanC<Ops, Vx, 7>(args, s); break;
+            case 8: skinSpanC<Ops, Vx, 8>(args, s); break;
             default: break;
         }
     }

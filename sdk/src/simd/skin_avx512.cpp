@@ -1,7 +1,6 @@
-// AVX-512F+VL kernel: the shared vertex loop on __m128, with each vertex's whole 4x4
-// palette matrix blended in one 16-float register (one FMA per influence), split into its
-// four columns by three 128-bit extracts; VL lets the transform's attribute broadcasts
-// fold into its FMAs (embedded broadcast).
+// AVX-512F+VL kernel: each vertex's whole 4x4 palette matrix blended in one 16-float
+// register (one load and one FMA per influence), then position and normal together in
+// 8-float registers (skin_x86.hpp PairVertex); positions alone take the 4-float transform.
 #include "simd/skin_x86.hpp"
 
 #if MLOD_SIMD_X86
@@ -21,17 +20,33 @@ namespace mlod::simd {
 
 namespace {
 
-struct Avx512Ops : X86Ops4 {
-    MLOD_SIMD_INLINE static V madd(V a, V b, V c) noexcept { return _mm_fmadd_ps(a, b, c); }
+// The whole 4x4 palette matrix in one 16-float register: one load and one FMA per
+// influence (half AVX2's), then split into columns 0|1 and 2|3 for the shared transform.
+struct Avx512Blend {
     template <uint32_t C>
-    MLOD_SIMD_INLINE static void blend(const float* palette, const uint16_t* j, const float* w, V col[4]) noexcept {
+    MLOD_SIMD_INLINE static __m512 blend16(const float* palette, const uint16_t* j, const float* w) noexcept {
         __m512 m = _mm512_loadu_ps(matrixAt(palette, j[0]));
         if (C > 1) {
             m = _mm512_mul_ps(m, _mm512_set1_ps(w[0]));
             for (uint32_t s = 1; s < C; ++s)
-                m = _mm512_fmadd_ps(_mm512_loadu_ps(matrixAt(palette, j[s])),
-                                    _mm512_set1_ps(w[s]), m);
+                m = _mm512_fmadd_ps(_mm512_loadu_ps(matrixAt(palette, j[s])), _mm512_set1_ps(w[s]), m);
         }
+        return m;
+    }
+    template <uint32_t C>
+    MLOD_SIMD_INLINE static void blend8(const float* palette, const uint16_t* j, const float* w, __m256& a,
+                                        __m256& b) noexcept {
+        const __m512 m = blend16<C>(palette, j, w);
+        a = _mm512_castps512_ps256(m);
+        b = _mm256_castpd_ps(_mm512_extractf64x4_pd(_mm512_castps_pd(m), 1));  // F only (no DQ)
+    }
+};
+
+struct Avx512Ops : X86Ops4 {
+    MLOD_SIMD_INLINE static V madd(V a, V b, V c) noexcept { return _mm_fmadd_ps(a, b, c); }
+    template <uint32_t C>
+    MLOD_SIMD_INLINE static void blend(const float* palette, const uint16_t* j, const float* w, V col[4]) noexcept {
+        const __m512 m = Avx512Blend::blend16<C>(palette, j, w);
         col[0] = _mm512_castps512_ps128(m);
         col[1] = _mm512_extractf32x4_ps(m, 1);
         col[2] = _mm512_extractf32x4_ps(m, 2);
@@ -41,7 +56,7 @@ struct Avx512Ops : X86Ops4 {
 
 }  // namespace
 
-void skinAvx512(const KernelArgs& args) noexcept { skinSpans<Avx512Ops>(args); }
+void skinAvx512(const KernelArgs& args) noexcept { skinSpans<Avx512Ops, PairVertex<Avx512Ops, Avx512Blend>>(args); }
 
 }  // namespace mlod::simd
 

@@ -1,6 +1,7 @@
 // The parts of the x86 kernels every width shares: 4-float vector ops on __m128 for the
-// vertex loop (simd.hpp). Included only by skin_sse41.cpp / skin_avx2.cpp / skin_avx512.cpp,
-// each compiled with its own flags, so every function here has internal linkage.
+// vertex loop (simd.hpp), and (AVX2 and up) the 8-float position-and-normal transform.
+// Included only by skin_sse41.cpp / skin_avx2.cpp / skin_avx512.cpp, each compiled with its
+// own flags, so every function here has internal linkage.
 #pragma once
 #include "simd/simd.hpp"
 
@@ -52,6 +53,51 @@ struct X86Ops4 {
         _mm_store_ss(p + 2, _mm_movehl_ps(v, v));
     }
 };
+
+#if defined(__AVX2__) && defined(__FMA__)
+// Position and normal of one vertex in 8-float registers, lanes [p | n]:
+//     [p | n] = [c0|c0] [px|nx] + ([c1|c1] [py|ny] + ([c2|c2] [pz|nz] + [c3|0]))
+// three FMAs where the 4-float form (ColumnVertex) takes six, in ColumnVertex's order
+// (the same bits). The kernels are bound by their FMA, shuffle and vector-load ports:
+// this form costs 3 FMAs, 3 in-lane-pair permutes of one 8-float attribute load, and
+// 4 column duplications (none for a one-influence vertex: its columns are broadcast
+// loads). Blend::blend8<C> gives columns 0|1 and 2|3 (each ISA's own blend).
+template <class Ops, class Blend>
+struct PairVertex {
+    template <uint32_t C, NormalMode N>
+    MLOD_SIMD_INLINE static void run(const float* palette, const uint16_t* j, const float* w, const float* a, __m128& p,
+                                     __m128& n) noexcept {
+        if (N == NormalMode::None) {  // positions only: three 4-float FMAs are as cheap
+            ColumnVertex<Ops>::template run<C, N>(palette, j, w, a, p, n);
+            return;
+        }
+        __m256 c0, c1, c2, c3;
+        if (C == 1) {
+            const float* m = matrixAt(palette, j[0]);
+            c0 = _mm256_broadcast_ps(reinterpret_cast<const __m128*>(m));
+            c1 = _mm256_broadcast_ps(reinterpret_cast<const __m128*>(m + 4));
+            c2 = _mm256_broadcast_ps(reinterpret_cast<const __m128*>(m + 8));
+            c3 = _mm256_zextps128_ps256(_mm_loadu_ps(m + 12));
+        } else {
+            __m256 c01, c23;
+            Blend::template blend8<C>(palette, j, w, c01, c23);
+            c0 = _mm256_permute2f128_ps(c01, c01, 0x00);
+            c1 = _mm256_permute2f128_ps(c01, c01, 0x11);
+            c2 = _mm256_permute2f128_ps(c23, c23, 0x00);
+            c3 = _mm256_permute2f128_ps(c23, c23, 0x81);  // [c3 | 0]
+        }
+        // px py pz nx ny nz (and 2 floats of the next vertex or the stream's padding).
+        const __m256 at = _mm256_loadu_ps(a);
+        const __m256 x = _mm256_permutevar8x32_ps(at, _mm256_setr_epi32(0, 0, 0, 0, 3, 3, 3, 3));
+        const __m256 y = _mm256_permutevar8x32_ps(at, _mm256_setr_epi32(1, 1, 1, 1, 4, 4, 4, 4));
+        const __m256 z = _mm256_permutevar8x32_ps(at, _mm256_setr_epi32(2, 2, 2, 2, 5, 5, 5, 5));
+        const __m256 r = _mm256_fmadd_ps(c0, x, _mm256_fmadd_ps(c1, y, _mm256_fmadd_ps(c2, z, c3)));
+        p = _mm256_castps256_ps128(r);
+        n = _mm256_extractf128_ps(r, 1);
+        if (N == NormalMode::Unit) n = Ops::unit(n, Ops::bindNormal(a + 3));
+    }
+};
+#endif
 
 }  // namespace
 

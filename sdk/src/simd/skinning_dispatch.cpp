@@ -6,7 +6,8 @@
 
 namespace mlod {
 
-static_assert(simd::kAttributeFloats == kSkinAttributeFloats && simd::kMaxInfluenceCount == kMaxInfluences,
+static_assert(simd::kAttributeFloats == kSkinAttributeFloats && simd::kAttributePadFloats == kSkinAttributePadFloats &&
+                  simd::kMaxInfluenceCount == kMaxInfluences,
               "kernel layout constants out of step with the public ones");
 static_assert(sizeof(Mat4) == simd::kMatrixFloats * sizeof(float), "the kernels read Mat4 palettes as 16 floats");
 

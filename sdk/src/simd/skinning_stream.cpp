@@ -203,7 +203,7 @@ Result SkinningStream::build(const SkinnedMesh& mesh, uint32_t joint_count, cons
         index_total += state[i] % 2u;
         if (starts[i]) spans_.push_back(SkinningSpan{});
     }
-    attributes_.assign(static_cast<size_t>(n) * kSkinAttributeFloats, 0.0f);
+    attributes_.assign(static_cast<size_t>(n) * kSkinAttributeFloats + kSkinAttributePadFloats, 0.0f);
     joints_.resize(joint_total);
     weights_.resize(weight_total);
     output_indices_.resize(index_total);

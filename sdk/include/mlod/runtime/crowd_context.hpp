@@ -275,7 +275,10 @@ private:
     Vec3 frame_eye_{0.0f};
     Array<Slot> slots_;
     Array<uint32_t> free_slots_;  // a stack; the lowest slot on top first
-    Array<Mat4> palettes_;        // slot-major, joint_count_ each
+    // Slot-major, joint_count_ each, from a 64-byte boundary inside palette_storage_: the
+    // skinning kernels load palette matrices 32 or 64 bytes at a time (docs/skinning.md).
+    Array<unsigned char> palette_storage_;
+    Mat4* palettes_ = nullptr;
     Array<MeshLodState> mesh_states_;  // Incremental mode only, one per slot
     // beginFrame's budget scratch, sized at create.
     Array<uint32_t> budget_live_;

@@ -41,6 +41,11 @@ struct SkinningOutput {
     bool unit_normals = false;
 };
 
+// Any float-aligned palette works; one starting on this boundary runs fastest (the kernels
+// load each matrix as two 32-byte or one 64-byte register: a matrix straddling cache lines
+// costs split loads, 10-15% of the kernel's time measured in docs/skinning.md).
+constexpr size_t kPaletteAlignment = 64;
+
 struct SkinningJob {
     const SkinningStream* stream = nullptr;
     const Mat4* palette = nullptr;  // model-space skinning matrices (core/pose.hpp skinningPalette), read as they are

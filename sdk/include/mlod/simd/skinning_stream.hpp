@@ -15,6 +15,9 @@ namespace mlod {
 constexpr uint32_t kDefaultInfluenceLimit = 4;
 // Floats per streamed vertex in attributes(): px py pz nx ny nz (normals zero without).
 constexpr uint32_t kSkinAttributeFloats = 6;
+// attributes() holds this many zero floats after the last vertex: the 8-float kernels load
+// a vertex's 6 floats as one 8-float register.
+constexpr uint32_t kSkinAttributePadFloats = 2;
 
 // Vertices [first_vertex, first_vertex + vertex_count) of the stream, all with
 // `influences` slots (a vertex with fewer influences placed here gets slots of weight 0
@@ -74,7 +77,8 @@ public:
     const SkinningSpan* spans() const noexcept { return spans_.data(); }
     uint32_t spanCount() const noexcept { return static_cast<uint32_t>(spans_.size()); }
 
-    const float* attributes() const noexcept { return attributes_.data(); }  // kSkinAttributeFloats per vertex
+    // kSkinAttributeFloats per vertex, then kSkinAttributePadFloats zeros.
+    const float* attributes() const noexcept { return attributes_.data(); }
     const uint16_t* joints() const noexcept { return joints_.data(); }
     const float* weights() const noexcept { return weights_.data(); }
     const uint32_t* outputIndices() const noexcept { return output_indices_.data(); }  // of indexed spans
