@@ -272,3 +272,39 @@ TEST_CASE("counter-rotation: removing more joints can bring the mesh closer", "[
     CHECK(a_and_b.max < only_b.max);
     CHECK(a_and_b.rms < only_b.rms);
 }
+
+TEST_CASE("reduced local-to-model equals parent * fold * local one joint at a time (folds, parents in the same lane group)",
+          "[skeleton]") {
+    // Written independently of the four-lane code: glm products one kept joint at a time.
+    Asset a;
+    test::makeBiped(a);
+    SkeletonLod lod;
+    REQUIRE(lod.build(a, Logger{}) == Result::Ok);
+    const uint32_t n = a.skeleton.jointCount();
+    std::vector<Transform> locals(a.skeleton.bind_local.begin(), a.skeleton.bind_local.end());
+    for (uint32_t j = 0; j < n; ++j)  // a non-trivial pose: every joint turned and scaled a little
+        locals[j].rotation = glm::normalize(locals[j].rotation * glm::angleAxis(0.1f + 0.03f * j, Vec3(0.3f, 1.0f, -0.2f)));
+    uint32_t folded_total = 0, same_group = 0;
+    for (float threshold : {0.0f, 0.3f, 0.6f, 1.0f}) {
+        ReducedSkeleton r;
+        r.resize(n);
+        REQUIRE(lod.extract(0, threshold, r, Logger{}) == Result::Ok);
+        std::vector<Mat4> model(n), expected(n);
+        reducedLocalToModel(lod.graph(), r, locals.data(), model.data());
+        for (uint32_t k = 0; k < r.kept_count; ++k) {
+            Mat4 local = toMatrix(locals[r.kept[k]]);
+            if (r.kept_fold[k] >= 0) {
+                local = r.fold(static_cast<uint32_t>(r.kept_fold[k])) * local;
+                ++folded_total;
+                same_group += r.kept_parent[k] != kNoParent && static_cast<uint32_t>(r.kept_parent[k]) / 4 == k / 4;
+            }
+            const int32_t p = r.kept_parent[k];
+            expected[k] = p == kNoParent ? local : expected[p] * local;
+            for (int c = 0; c < 4; ++c)
+                for (int row = 0; row < 4; ++row)
+                    CHECK(model[k][c][row] == Approx(expected[k][c][row]).margin(1e-5));
+        }
+    }
+    CHECK(folded_total > 0);
+    CHECK(same_group > 0);
+}

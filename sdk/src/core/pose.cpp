@@ -3,8 +3,24 @@
 #include <algorithm>
 #include <cfloat>
 #include <cmath>
+#include <cstddef>
+
+#include "simd/pose_lanes.hpp"
 
 namespace mlod {
+
+namespace {
+
+namespace lanes = simd::pose_lanes;
+static_assert(sizeof(Transform) == lanes::kTransformFloats * sizeof(float) &&
+                  offsetof(Transform, translation) == lanes::kTranslation * sizeof(float) &&
+                  offsetof(Transform, rotation) == lanes::kRotation * sizeof(float) &&
+                  offsetof(Transform, scale) == lanes::kScale * sizeof(float) && sizeof(Mat4) == 16 * sizeof(float),
+              "pose_lanes.hpp reads Transforms and Mat4s as plain floats");
+
+const float* floats(const Transform& t) noexcept { return reinterpret_cast<const float*>(&t); }
+
+}  // namespace
 
 ClipSamplePoint clipSamplePoint(const Clip& clip, float time, bool loop) noexcept {
     ClipSamplePoint p;
@@ -99,15 +115,17 @@ void localToModel(const Skeleton& skeleton, const Transform* locals, Mat4* out_m
     const uint32_t n = skeleton.jointCount();
     for (uint32_t j0 = 0; j0 < n; j0 += 4) {
         const uint32_t count = n - j0 < 4 ? n - j0 : 4;
-        const Transform* t[4];
-        for (uint32_t i = 0; i < 4; ++i) t[i] = &locals[j0 + (i < count ? i : 0)];
-        Mat4 local[4];
-        toMatrices4(t, local);
-        // In order: a parent may be one of the same four, already finished above it.
-        for (uint32_t i = 0; i < count; ++i) {
-            const int32_t p = skeleton.parents[j0 + i];
-            out_model[j0 + i] = p == kNoParent ? local[i] : mul4(out_model[p], local[i]);
+        const float* trs[4];
+        const float* parent[4];
+        float* out[4];
+        for (uint32_t i = 0; i < 4; ++i) {
+            const uint32_t j = j0 + (i < count ? i : 0);
+            const int32_t p = skeleton.parents[j];
+            trs[i] = floats(locals[j]);
+            parent[i] = p == kNoParent ? nullptr : &out_model[p][0][0];
+            out[i] = &out_model[j][0][0];
         }
+        simd::pose_lanes::localToModel4(trs, parent, out, count);
     }
 }
 

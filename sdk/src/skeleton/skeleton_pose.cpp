@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "mlod/core/pose.hpp"
+#include "simd/pose_lanes.hpp"
 
 namespace mlod {
 namespace {
@@ -40,41 +41,39 @@ void sampleKeptJoints(const Clip& clip, const ReducedSkeleton& reduced, float ti
 
 void reducedLocalToModel(const SkeletalGraph& /*graph*/, const ReducedSkeleton& reduced, const Transform* locals,
                          Mat4* out_model) noexcept {
-    // Four kept joints at a time: their (folded) local transforms to matrices in SoA lanes
-    // (core toMatrices4), then fold fix-ups and the parent products in order (core mul4,
-    // glm's bits).
+    // Four kept joints at a time through core's lanes (simd/pose_lanes.hpp). A kept joint
+    // under removed ones takes its kept parent's model matrix times the fold F of the
+    // removed chain: model = (M_parent F) * local, the fold product first (affine).
+    namespace lanes = simd::pose_lanes;
     const uint32_t kc = reduced.kept_count;
+    Mat4 folded[4];
     for (uint32_t k0 = 0; k0 < kc; k0 += 4) {
         const uint32_t count = kc - k0 < 4 ? kc - k0 : 4;
-        Transform composite[4];
-        const Transform* t[4];
+        const float* trs[4];
+        const float* parent[4];
+        float* out[4];
         for (uint32_t i = 0; i < 4; ++i) {
             const uint32_t k = k0 + (i < count ? i : 0);
-            const Transform& l = locals[reduced.kept[k]];
-            const int32_t fold = reduced.kept_fold[k];
-            t[i] = &l;
-            if (fold >= 0 && reduced.foldIsSimilarity(static_cast<uint32_t>(fold))) {
-                // (T_f R_f s_f) * (T R S) = (T_f + s_f R_f T) (R_f R) (s_f S): no extra matrix product.
-                const Transform& f = reduced.foldTransform(static_cast<uint32_t>(fold));
-                composite[i].rotation = f.rotation * l.rotation;
-                composite[i].scale = f.scale.x * l.scale;
-                t[i] = &composite[i];
-            }
-        }
-        Mat4 local[4];
-        toMatrices4(t, local);
-        for (uint32_t i = 0; i < count; ++i) {
-            const uint32_t k = k0 + i;
-            const int32_t fold = reduced.kept_fold[k];
-            if (fold >= 0) {
-                const uint32_t e = static_cast<uint32_t>(fold);
-                // The translation goes through the fold's matrix (cheaper than rotating by a quaternion).
-                if (reduced.foldIsSimilarity(e)) local[i][3] = reduced.fold(e) * Vec4(locals[reduced.kept[k]].translation, 1.0f);
-                else local[i] = mul4(reduced.fold(e), local[i]);
-            }
+            trs[i] = reinterpret_cast<const float*>(&locals[reduced.kept[k]]);
             const int32_t p = reduced.kept_parent[k];
-            out_model[k] = p == kNoParent ? local[i] : mul4(out_model[p], local[i]);
+            parent[i] = p == kNoParent ? nullptr : &out_model[p][0][0];
+            out[i] = &out_model[k][0][0];
         }
+        for (uint32_t i = 0; i < count; ++i) {
+            const int32_t fold = reduced.kept_fold[k0 + i];
+            if (fold < 0) continue;
+            // A parent inside this group is not finished yet: run the group up to it first
+            // (the full run below recomputes those lanes with the same bits).
+            const Mat4& f = reduced.fold(static_cast<uint32_t>(fold));
+            const int32_t p = reduced.kept_parent[k0 + i];
+            if (p != kNoParent && static_cast<uint32_t>(p) >= k0) {
+                lanes::localToModel4(trs, parent, out, static_cast<uint32_t>(p) - k0 + 1);
+            }
+            if (p == kNoParent) folded[i] = f;
+            else lanes::affineMul(parent[i], &f[0][0], &folded[i][0][0]);
+            parent[i] = &folded[i][0][0];
+        }
+        lanes::localToModel4(trs, parent, out, count);
     }
 }
 

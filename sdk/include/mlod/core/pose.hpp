@@ -21,8 +21,10 @@ ClipSamplePoint clipSamplePoint(const Clip& clip, float time, bool loop) noexcep
 void sampleClip(const Clip& clip, uint32_t joint_count, float time, bool loop, Transform* out_locals) noexcept;
 
 // Local joint transforms to model space (parents first). Four joints at a time: their
-// matrices are built in SoA lanes (toMatrices4), then each is multiplied by its parent's
-// model matrix (mul4); bit-identical to toMatrix and glm's product one joint at a time.
+// local matrices are built in SoA lanes and each is multiplied by its parent's model
+// matrix as an affine product (simd/pose_lanes.hpp): equal to toMatrix and glm's product
+// one joint at a time but for the sign of zero entries (glm adds the zero terms of the
+// matrices' w rows, which can turn -0 into +0).
 void localToModel(const Skeleton& skeleton, const Transform* locals, Mat4* out_model) noexcept;
 
 // out[i] = toMatrix(*t[i]) for four transforms, computed in lanes of four (one vector
