@@ -4,7 +4,9 @@
 //   BM_Skinning/yardstick/<asset>      the frozen scalar kernel of b02338a (skinning_yardstick.hpp)
 //   BM_SkinningUnitNormals/<isa>/<a>   the same as BM_Skinning with unit normals
 //   BM_SkinningGrouped/<isa>/<asset>   the same, written in stream order (host remaps)
+//   BM_SkinningCompact/<isa>/<asset>   BM_Skinning on the compact stream (SkinningStreamOptions::compact)
 //   BM_SkinningCrowd/<isa>|yardstick   many copies of CesiumMan's stream, out of cache
+//   BM_SkinningCrowd/compact-<isa>     the same with compact streams
 //   BM_StreamBandwidth                 read+write of buffers larger than the LLC: the
 //                                      ceiling for BM_SkinningCrowd's bytes/s
 // Every available ISA is registered by name, so ratios come from one run, e.g.
@@ -54,7 +56,7 @@ constexpr SkinningAsset kSkinningAssets[] = {
 // output buffers.
 struct SkinningFixture {
     Asset asset;
-    SkinningStream stream;
+    SkinningStream stream, compact_stream;
     std::unique_ptr<bench::YardstickSkinning> yardstick;
     std::vector<Mat4> palette_storage;
     Mat4* palette = nullptr;  // kPaletteAlignment-aligned inside palette_storage, as the crowd's palettes
@@ -68,6 +70,9 @@ struct SkinningFixture {
             std::fprintf(stderr, "bench_runtime: cannot prepare %s\n", path.c_str());
             std::abort();
         }
+        SkinningStreamOptions compact;
+        compact.compact = true;
+        if (!ok(compact_stream.build(asset.mesh, asset.skeleton.jointCount(), compact, path.c_str(), Logger{}))) std::abort();
         yardstick = std::make_unique<bench::YardstickSkinning>(asset.mesh);
         const uint32_t n = asset.skeleton.jointCount();
         std::vector<Transform> locals(asset.skeleton.bind_local.begin(), asset.skeleton.bind_local.end());
@@ -84,9 +89,9 @@ struct SkinningFixture {
         normals.resize(stream.hasNormals() ? positions.size() : 0);
     }
 
-    SkinningJob job(SkinOutputOrder order, bool unit_normals = false) {
+    SkinningJob job(SkinOutputOrder order, bool unit_normals = false, bool use_compact = false) {
         SkinningJob j;
-        j.stream = &stream;
+        j.stream = use_compact ? &compact_stream : &stream;
         j.palette = palette;
         j.palette_size = joints;
         j.output.positions = positions.data();
@@ -96,7 +101,9 @@ struct SkinningFixture {
         return j;
     }
     size_t outputBytes() const { return (positions.size() + normals.size()) * sizeof(float); }
-    size_t bytesPerCall() const { return stream.streamBytes() + outputBytes(); }
+    size_t bytesPerCall(bool use_compact = false) const {
+        return (use_compact ? compact_stream : stream).streamBytes() + outputBytes();
+    }
     size_t yardstickBytesPerCall() const { return yardstick->streamBytes() + outputBytes(); }
 };
 
@@ -109,8 +116,8 @@ void reportSkinning(benchmark::State& state, double vertices, double stream_byte
 }
 
 void skinResident(benchmark::State& state, SkinningFixture* f, SkinningKernels kernels, SkinOutputOrder order,
-                  bool unit_normals) {
-    const SkinningJob job = f->job(order, unit_normals);
+                  bool unit_normals, bool use_compact = false) {
+    const SkinningJob job = f->job(order, unit_normals, use_compact);
     if (!ok(validateSkinningJob(job, Logger{}))) {
         state.SkipWithError("invalid skinning job");
         return;
@@ -121,8 +128,8 @@ void skinResident(benchmark::State& state, SkinningFixture* f, SkinningKernels k
     }
     state.counters["spans"] = f->stream.spanCount();
     state.counters["slots_per_vertex"] = static_cast<double>(f->stream.slotCount()) / f->stream.vertexCount();
-    reportSkinning(state, f->stream.vertexCount(), static_cast<double>(f->stream.streamBytes()),
-                   static_cast<double>(f->bytesPerCall()));
+    reportSkinning(state, f->stream.vertexCount(), static_cast<double>(job.stream->streamBytes()),
+                   static_cast<double>(f->bytesPerCall(use_compact)));
 }
 
 void skinYardstick(benchmark::State& state, SkinningFixture* f) {
@@ -153,14 +160,14 @@ struct SkinningCrowd {
     std::vector<SkinningJob> jobs;
     size_t bytes = 0, stream_bytes = 0;
 
-    explicit SkinningCrowd(bool yardstick) {
+    explicit SkinningCrowd(bool yardstick, bool use_compact = false) {
         const size_t target = outOfCacheBytes();
-        const size_t per = yardstick ? source.yardstickBytesPerCall() : source.bytesPerCall();
+        const size_t per = yardstick ? source.yardstickBytesPerCall() : source.bytesPerCall(use_compact);
         const size_t count = (target + per - 1) / per;
         const size_t floats = 3 * static_cast<size_t>(source.stream.vertexCount());
         for (size_t c = 0; c < count; ++c) {
             if (yardstick) yardsticks.push_back(std::make_unique<bench::YardstickSkinning>(*source.yardstick));
-            else streams.push_back(std::make_unique<SkinningStream>(source.stream));
+            else streams.push_back(std::make_unique<SkinningStream>(use_compact ? source.compact_stream : source.stream));
             outputs.emplace_back(2 * floats, 0.0f);
         }
         for (size_t c = 0; c < count && !yardstick; ++c) {
@@ -171,13 +178,17 @@ struct SkinningCrowd {
             jobs.push_back(j);
         }
         bytes = count * per;
-        stream_bytes = count * (yardstick ? source.yardstick->streamBytes() : source.stream.streamBytes());
+        stream_bytes = count * (yardstick          ? source.yardstick->streamBytes()
+                                : use_compact ? source.compact_stream.streamBytes()
+                                              : source.stream.streamBytes());
     }
     size_t characters() const { return outputs.size(); }
 };
 
-void BM_SkinningCrowd(benchmark::State& state, SkinningKernels kernels) {
-    static SkinningCrowd crowd(false);  // built on first use (about 2x LLC), shared by the ISAs
+void BM_SkinningCrowd(benchmark::State& state, SkinningKernels kernels, bool use_compact) {
+    static SkinningCrowd float_crowd(false);  // built on first use (about 2x LLC), shared by the ISAs
+    static SkinningCrowd compact_crowd(false, true);
+    SkinningCrowd& crowd = use_compact ? compact_crowd : float_crowd;
     for (auto _ : state) {
         for (const SkinningJob& j : crowd.jobs) kernels.skin(j);
         benchmark::ClobberMemory();
@@ -233,22 +244,26 @@ void registerSkinningBenchmarks() {
         for (const SkinningKernels& k : tables) {
             const std::string isa = isaName(k.isa);
             benchmark::RegisterBenchmark(("BM_Skinning/" + isa + "/" + a.name).c_str(), skinResident, f, k,
-                                         SkinOutputOrder::Original, false);
+                                         SkinOutputOrder::Original, false, false);
+            benchmark::RegisterBenchmark(("BM_SkinningCompact/" + isa + "/" + a.name).c_str(), skinResident, f, k,
+                                         SkinOutputOrder::Original, false, true);
         }
     }
     for (size_t i = 0; i < 2; ++i) {  // CesiumMan and RiggedFigure: unit normals, and grouped order
         for (const SkinningKernels& k : tables) {
             const std::string suffix = std::string(isaName(k.isa)) + "/" + kSkinningAssets[i].name;
             benchmark::RegisterBenchmark(("BM_SkinningUnitNormals/" + suffix).c_str(), skinResident,
-                                         fixtures[i].get(), k, SkinOutputOrder::Original, true);
+                                         fixtures[i].get(), k, SkinOutputOrder::Original, true, false);
             benchmark::RegisterBenchmark(("BM_SkinningGrouped/" + suffix).c_str(), skinResident, fixtures[i].get(), k,
-                                         SkinOutputOrder::Grouped, false);
+                                         SkinOutputOrder::Grouped, false, false);
         }
     }
     benchmark::RegisterBenchmark("BM_SkinningCrowd/yardstick", BM_SkinningCrowdYardstick)->Unit(benchmark::kMillisecond);
     for (const SkinningKernels& k : tables)
-        benchmark::RegisterBenchmark(("BM_SkinningCrowd/" + std::string(isaName(k.isa))).c_str(), BM_SkinningCrowd, k)
-            ->Unit(benchmark::kMillisecond);
+        for (bool c : {false, true})
+            benchmark::RegisterBenchmark(("BM_SkinningCrowd/" + std::string(c ? "compact-" : "") + isaName(k.isa)).c_str(),
+                                         BM_SkinningCrowd, k, c)
+                ->Unit(benchmark::kMillisecond);
     benchmark::RegisterBenchmark("BM_StreamBandwidth", BM_StreamBandwidth)->Unit(benchmark::kMillisecond);
 }
 

@@ -62,6 +62,10 @@ struct KernelSpan {
     // indices into the span's vertices, each vertex read at its index and written to its own
     // output (first_output + index, or outputs[index]).
     const uint32_t* inputs = nullptr;
+    // Compact stream (KernelArgs::decode set): 5 uint16 per vertex (position in the bind box,
+    // octahedral normal) and C uint8 weights (C > 1) in place of attributes and weights.
+    const uint16_t* compact_attributes = nullptr;
+    const uint8_t* compact_weights = nullptr;
 };
 
 struct KernelArgs {
@@ -73,7 +77,13 @@ struct KernelArgs {
     unsigned char* normals;  // null: positions only
     size_t normal_stride;
     NormalMode normal_mode;
+    // Compact stream: box minimum xyz, then the step per unit xyz (position = min + q * step).
+    const float* decode = nullptr;
 };
+
+constexpr uint32_t kCompactAttributeShorts = 5;  // qx qy qz, octahedral u v (int16 bits)
+constexpr float kCompactWeightScale = 1.0f / 255.0f;
+constexpr float kCompactNormalScale = 1.0f / 32767.0f;
 
 void skinScalar(const KernelArgs& args) noexcept;
 #if MLOD_SIMD_X86
@@ -91,6 +101,7 @@ namespace {
 //   V mul(V a, V b); V madd(V a, V b, V c)   a * b (+ c)
 //   V unit(V n, V fallback_from);            n / |n.xyz|, or the bind normal when |n| == 0
 //   V bindNormal(const float* a);            (nx, ny, nz, *)
+//   float sqrt1(float x);                    the exact square root (compact normal decode)
 //   void store4(float* p, V v);              4 floats (the 4th is scratch for the next vertex)
 //   void store3(float* p, V v);              exactly 3
 //   template <uint32_t C> void blend(const float* palette, const uint16_t* j, const float* w, V col[4]);
@@ -120,6 +131,36 @@ struct ColumnVertex {
         if (N == NormalMode::Unit) n = Ops::unit(n, Ops::bindNormal(a + 3));
     }
 };
+
+// Compact stream: a span is decoded kCompactChunk vertices at a time into float buffers on
+// the stack (the default stream's layout), then run as a float span. Decoding a whole chunk
+// first keeps its scalar stores apart from the kernels' wide loads (a load right after
+// narrower stores to the same bytes cannot take their values and waits for them).
+constexpr uint32_t kCompactChunk = 32;
+
+template <class Ops>
+MLOD_SIMD_INLINE void decodeCompact(const uint16_t* q, const uint8_t* qw, uint32_t c, uint32_t count, const float* d,
+                                    float* a, float* w) noexcept {
+    for (uint32_t k = 0; k < count; ++k, q += kCompactAttributeShorts, a += kAttributeFloats) {
+        for (int i = 0; i < 3; ++i) a[i] = d[i] + static_cast<float>(q[i]) * d[3 + i];
+        // Octahedral decode (the lower half folded back), then unit length.
+        float x = static_cast<float>(static_cast<int16_t>(q[3])) * kCompactNormalScale;
+        float y = static_cast<float>(static_cast<int16_t>(q[4])) * kCompactNormalScale;
+        x = x < -1.0f ? -1.0f : x;
+        y = y < -1.0f ? -1.0f : y;
+        const float z = 1.0f - (x < 0.0f ? -x : x) - (y < 0.0f ? -y : y);
+        const float t = z < 0.0f ? -z : 0.0f;
+        x += x >= 0.0f ? -t : t;
+        y += y >= 0.0f ? -t : t;
+        const float inv = 1.0f / Ops::sqrt1(x * x + y * y + z * z);  // never zero: |x| + |y| + |z| = 1
+        a[3] = x * inv;
+        a[4] = y * inv;
+        a[5] = z * inv;
+    }
+    a[0] = a[1] = 0.0f;  // the 8-float kernels' padding after the last vertex
+    if (c > 1)
+        for (uint32_t k = 0; k < count * c; ++k) w[k] = static_cast<float>(qw[k]) * kCompactWeightScale;
+}
 
 // Writes one span. Contiguous outputs `stride` bytes apart; kPacked (stride 12) stores 16
 // bytes per vertex in rising address order, each 4th float then overwritten by the next
@@ -204,7 +245,7 @@ inline void skinGather(const float* palette, const KernelSpan& s, unsigned char*
 }
 
 template <class Ops, class Vx, uint32_t C, NormalMode N>
-inline void skinSpanAs(const KernelArgs& args, const KernelSpan& s) noexcept {
+inline void skinFloatSpan(const KernelArgs& args, const KernelSpan& s) noexcept {
     unsigned char* normals = N == NormalMode::None ? nullptr : args.normals;
     const size_t ps = args.position_stride, ns = args.normal_stride;
     if (s.inputs) return skinGather<Ops, Vx, C, N>(args.palette, s, args.positions, ps, normals, ns);
@@ -212,6 +253,52 @@ inline void skinSpanAs(const KernelArgs& args, const KernelSpan& s) noexcept {
     else if (ps == 12 && (N == NormalMode::None || ns == 12))
         skinRun<Ops, Vx, C, N, true, false>(args.palette, s, args.positions, 12, normals, 12);
     else skinRun<Ops, Vx, C, N, false, false>(args.palette, s, args.positions, ps, normals, ns);
+}
+
+template <class Ops, class Vx, uint32_t C, NormalMode N>
+inline void skinSpanAs(const KernelArgs& args, const KernelSpan& s) noexcept {
+    if (!args.decode) {
+        skinFloatSpan<Ops, Vx, C, N>(args, s);
+        return;
+    }
+    float a[kCompactChunk * kAttributeFloats + kAttributePadFloats], w[kCompactChunk * C];
+    if (s.inputs) {
+        // A gather: the listed vertices decoded in list order, written through an output list.
+        uint16_t j[kCompactChunk * C];
+        uint32_t outs[kCompactChunk];
+        for (uint32_t first = 0; first < s.vertex_count; first += kCompactChunk) {
+            KernelSpan chunk = s;
+            chunk.vertex_count = s.vertex_count - first < kCompactChunk ? s.vertex_count - first : kCompactChunk;
+            for (uint32_t k = 0; k < chunk.vertex_count; ++k) {
+                const uint32_t i = s.inputs[first + k];
+                decodeCompact<Ops>(s.compact_attributes + static_cast<size_t>(i) * kCompactAttributeShorts,
+                                   C > 1 ? s.compact_weights + static_cast<size_t>(i) * C : nullptr, C, 1, args.decode,
+                                   a + k * kAttributeFloats, w + k * C);
+                for (uint32_t c = 0; c < C; ++c) j[k * C + c] = s.joints[static_cast<size_t>(i) * C + c];
+                outs[k] = s.outputs ? s.outputs[i] : s.first_output + i;
+            }
+            chunk.attributes = a;
+            chunk.weights = w;
+            chunk.joints = j;
+            chunk.outputs = outs;
+            chunk.inputs = nullptr;
+            skinFloatSpan<Ops, Vx, C, N>(args, chunk);
+        }
+        return;
+    }
+    for (uint32_t first = 0; first < s.vertex_count; first += kCompactChunk) {
+        KernelSpan chunk = s;
+        chunk.vertex_count = s.vertex_count - first < kCompactChunk ? s.vertex_count - first : kCompactChunk;
+        decodeCompact<Ops>(s.compact_attributes + static_cast<size_t>(first) * kCompactAttributeShorts,
+                           C > 1 ? s.compact_weights + static_cast<size_t>(first) * C : nullptr, C, chunk.vertex_count,
+                           args.decode, a, w);
+        chunk.attributes = a;
+        chunk.weights = w;
+        chunk.joints = s.joints + static_cast<size_t>(first) * C;
+        if (s.outputs) chunk.outputs = s.outputs + first;
+        else chunk.first_output = s.first_output + first;
+        skinFloatSpan<Ops, Vx, C, N>(args, chunk);
+    }
 }
 
 template <class Ops, class Vx, uint32_t C>

@@ -9,6 +9,10 @@ namespace mlod {
 static_assert(simd::kAttributeFloats == kSkinAttributeFloats && simd::kAttributePadFloats == kSkinAttributePadFloats &&
                   simd::kMaxInfluenceCount == kMaxInfluences,
               "kernel layout constants out of step with the public ones");
+static_assert(simd::kCompactAttributeShorts == kCompactAttributeShorts &&
+                  simd::kCompactWeightScale == 1.0f / kCompactWeightSteps &&
+                  simd::kCompactNormalScale == 1.0f / kCompactNormalSteps,
+              "compact stream constants out of step with the kernels' decode");
 static_assert(sizeof(Mat4) == simd::kMatrixFloats * sizeof(float), "the kernels read Mat4 palettes as 16 floats");
 
 namespace {
@@ -30,18 +34,27 @@ void runKernel(const SkinningJob& job) noexcept {
     a.normals = reinterpret_cast<unsigned char*>(o.normals);
     a.normal_stride = o.normal_stride;
     a.normal_mode = !o.normals ? simd::NormalMode::None : o.unit_normals ? simd::NormalMode::Unit : simd::NormalMode::Blended;
+    a.decode = s.compact() ? s.decodeBox() : nullptr;
     const bool grouped = o.order == SkinOutputOrder::Grouped;
     for (uint32_t first = 0; first < s.spanCount(); first += kBatch) {
         a.span_count = s.spanCount() - first < kBatch ? s.spanCount() - first : kBatch;
         for (uint32_t i = 0; i < a.span_count; ++i) {
             const SkinningSpan& sp = s.spans()[first + i];
-            batch[i] = simd::KernelSpan{sp.influences,
-                                        sp.vertex_count,
-                                        s.attributes() + static_cast<size_t>(sp.first_vertex) * kSkinAttributeFloats,
-                                        s.joints() + sp.joint_offset,
-                                        s.weights() + sp.weight_offset,
-                                        grouped ? sp.first_vertex : sp.first_output,
-                                        grouped || !sp.indexed ? nullptr : s.outputIndices() + sp.index_offset};
+            simd::KernelSpan& k = batch[i];
+            k = simd::KernelSpan{sp.influences,
+                                 sp.vertex_count,
+                                 nullptr,
+                                 s.joints() + sp.joint_offset,
+                                 nullptr,
+                                 grouped ? sp.first_vertex : sp.first_output,
+                                 grouped || !sp.indexed ? nullptr : s.outputIndices() + sp.index_offset};
+            if (s.compact()) {
+                k.compact_attributes = s.compactAttributes() + static_cast<size_t>(sp.first_vertex) * kCompactAttributeShorts;
+                k.compact_weights = s.compactWeights() + sp.weight_offset;
+            } else {
+                k.attributes = s.attributes() + static_cast<size_t>(sp.first_vertex) * kSkinAttributeFloats;
+                k.weights = s.weights() + sp.weight_offset;
+            }
         }
         Kernel(a);
     }

@@ -49,7 +49,7 @@ public:
         uint32_t* out = indices_ + used_;
         for (; bits; bits &= bits - 1) out[n++] = offset + lowestSetBit(bits);
         simd::KernelSpan* last = args_.span_count ? &pieces_[args_.span_count - 1] : nullptr;
-        if (last && last->inputs && last->attributes == span.attributes && last->inputs + last->vertex_count == out) {
+        if (last && last->inputs && last->joints == span.joints && last->inputs + last->vertex_count == out) {
             last->vertex_count += n;
         } else {
             simd::KernelSpan piece = span;
@@ -90,6 +90,7 @@ Result skinSelectedWith(const SkinningKernels& kernels, const SkinningJob& job, 
     a.normals = reinterpret_cast<unsigned char*>(o.normals);
     a.normal_stride = o.normal_stride;
     a.normal_mode = !o.normals ? simd::NormalMode::None : o.unit_normals ? simd::NormalMode::Unit : simd::NormalMode::Blended;
+    a.decode = s.compact() ? s.decodeBox() : nullptr;
     const bool grouped = o.order == SkinOutputOrder::Grouped;
     Batch batch(spanKernel(kernels.isa), a);
     // One pass over the selection's words with a cursor on the spans (O(words + spans
@@ -107,9 +108,11 @@ Result skinSelectedWith(const SkinningKernels& kernels, const SkinningJob& job, 
         const uint32_t c = whole.influences;
         simd::KernelSpan piece = whole;
         piece.vertex_count = run_end - run_first;
-        piece.attributes += static_cast<size_t>(run_first) * kSkinAttributeFloats;
+        if (piece.attributes) piece.attributes += static_cast<size_t>(run_first) * kSkinAttributeFloats;
+        if (piece.compact_attributes) piece.compact_attributes += static_cast<size_t>(run_first) * kCompactAttributeShorts;
         piece.joints += static_cast<size_t>(run_first) * c;
-        if (c > 1) piece.weights += static_cast<size_t>(run_first) * c;
+        if (c > 1 && piece.weights) piece.weights += static_cast<size_t>(run_first) * c;
+        if (c > 1 && piece.compact_weights) piece.compact_weights += static_cast<size_t>(run_first) * c;
         if (piece.outputs) piece.outputs += run_first;
         else piece.first_output += run_first;
         batch.add(piece);
@@ -128,11 +131,18 @@ Result skinSelectedWith(const SkinningKernels& kernels, const SkinningJob& job, 
                 whole_span = si;
                 whole = simd::KernelSpan{sp.influences,
                                          sp.vertex_count,
-                                         s.attributes() + static_cast<size_t>(sp.first_vertex) * kSkinAttributeFloats,
+                                         nullptr,
                                          s.joints() + sp.joint_offset,
-                                         s.weights() + sp.weight_offset,
+                                         nullptr,
                                          grouped ? sp.first_vertex : sp.first_output,
                                          grouped || !sp.indexed ? nullptr : s.outputIndices() + sp.index_offset};
+                if (s.compact()) {
+                    whole.compact_attributes = s.compactAttributes() + static_cast<size_t>(sp.first_vertex) * kCompactAttributeShorts;
+                    whole.compact_weights = s.compactWeights() + sp.weight_offset;
+                } else {
+                    whole.attributes = s.attributes() + static_cast<size_t>(sp.first_vertex) * kSkinAttributeFloats;
+                    whole.weights = s.weights() + sp.weight_offset;
+                }
             }
             // This span's bits of the word.
             const uint32_t end = sp.first_vertex + sp.vertex_count;

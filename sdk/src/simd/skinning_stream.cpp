@@ -146,14 +146,116 @@ void cutSpans(const uint32_t* ids, const uint8_t* counts, uint32_t n, uint32_t k
     }
 }
 
+// ---- compact stream quantization (decoded by simd.hpp decodeCompact) ----
+
+// The kernels' octahedral decode (before its normalization), for the encoder's search.
+Vec3 octDecode(int16_t qu, int16_t qv) {
+    float x = std::max(-1.0f, static_cast<float>(qu) / kCompactNormalSteps);
+    float y = std::max(-1.0f, static_cast<float>(qv) / kCompactNormalSteps);
+    const float z = 1.0f - std::fabs(x) - std::fabs(y);
+    const float t = z < 0.0f ? -z : 0.0f;
+    x += x >= 0.0f ? -t : t;
+    y += y >= 0.0f ? -t : t;
+    return Vec3(x, y, z);
+}
+
+// Unit normal -> octahedral int16 pair: the rounded projection, then the best of its 2x2
+// grid neighbours by decoded angle (ties: the first tried, so the result is deterministic).
+void octEncode(Vec3 n, int16_t& qu, int16_t& qv) {
+    const float len = glm::length(n);
+    n = len > 0.0f && isFinite(len) ? n / len : Vec3(0.0f, 0.0f, 1.0f);  // no normal: any unit value
+    const float l1 = std::fabs(n.x) + std::fabs(n.y) + std::fabs(n.z);
+    float u = n.x / l1, v = n.y / l1;
+    if (n.z < 0.0f) {
+        const float fu = (1.0f - std::fabs(v)) * (u >= 0.0f ? 1.0f : -1.0f);
+        const float fv = (1.0f - std::fabs(u)) * (v >= 0.0f ? 1.0f : -1.0f);
+        u = fu, v = fv;
+    }
+    const float bu = std::floor(u * kCompactNormalSteps), bv = std::floor(v * kCompactNormalSteps);
+    double best = -2.0;
+    for (int du = 0; du < 2; ++du)
+        for (int dv = 0; dv < 2; ++dv) {
+            const int16_t cu = static_cast<int16_t>(std::clamp(bu + du, -kCompactNormalSteps, kCompactNormalSteps));
+            const int16_t cv = static_cast<int16_t>(std::clamp(bv + dv, -kCompactNormalSteps, kCompactNormalSteps));
+            const double d = glm::dot(glm::normalize(glm::dvec3(octDecode(cu, cv))), glm::dvec3(n));
+            if (d > best) best = d, qu = cu, qv = cv;
+        }
+}
+
+// C weights (summing to 1) -> uint8 summing to 255 exactly: floors, then the largest
+// remainders get the missing steps (ties: the lower slot).
+void quantizeWeights(const float* w, uint32_t c, uint8_t* out) {
+    uint32_t sum = 0;
+    float rest[kMaxInfluences];
+    for (uint32_t s = 0; s < c; ++s) {
+        const float x = std::clamp(w[s], 0.0f, 1.0f) * kCompactWeightSteps;
+        out[s] = static_cast<uint8_t>(std::floor(x));
+        rest[s] = x - std::floor(x);
+        sum += out[s];
+    }
+    while (sum < 255) {
+        uint32_t best = 0;
+        for (uint32_t s = 1; s < c; ++s)
+            if (rest[s] > rest[best]) best = s;
+        ++out[best];
+        rest[best] = -1.0f;
+        ++sum;
+    }
+    for (uint32_t s = 0; sum > 255; s = (s + 1) % c)  // only if float sums overshoot
+        if (out[s] > 0) --out[s], --sum;
+}
+
+// Replaces the float attributes and weights with their compact forms.
+void compactify(const Array<float>& attributes, const Array<float>& weights, const Array<SkinningSpan>& spans,
+                uint32_t n, float box[6], Array<uint16_t>& qa, Array<uint8_t>& qw) {
+    Vec3 lo(std::numeric_limits<float>::max()), hi(-std::numeric_limits<float>::max());
+    for (uint32_t i = 0; i < n; ++i)
+        for (int a = 0; a < 3; ++a) {
+            lo[a] = std::min(lo[a], attributes[static_cast<size_t>(i) * kSkinAttributeFloats + a]);
+            hi[a] = std::max(hi[a], attributes[static_cast<size_t>(i) * kSkinAttributeFloats + a]);
+        }
+    for (int a = 0; a < 3; ++a) {
+        box[a] = lo[a];
+        box[3 + a] = (hi[a] - lo[a]) / 65535.0f;
+    }
+    qa.assign(static_cast<size_t>(n) * kCompactAttributeShorts, 0);
+    for (uint32_t i = 0; i < n; ++i) {
+        const float* at = &attributes[static_cast<size_t>(i) * kSkinAttributeFloats];
+        uint16_t* q = &qa[static_cast<size_t>(i) * kCompactAttributeShorts];
+        for (int a = 0; a < 3; ++a) {
+            // The nearest of the two grid values around the position, as the kernel decodes them.
+            const float step = box[3 + a];
+            const float f = step > 0.0f ? std::floor((at[a] - box[a]) / step) : 0.0f;
+            const float q0 = std::clamp(f, 0.0f, 65535.0f), q1 = std::min(q0 + 1.0f, 65535.0f);
+            const float e0 = std::fabs(box[a] + q0 * step - at[a]), e1 = std::fabs(box[a] + q1 * step - at[a]);
+            q[a] = static_cast<uint16_t>(e1 < e0 ? q1 : q0);
+        }
+        int16_t u = 0, v = 0;
+        octEncode(Vec3(at[3], at[4], at[5]), u, v);
+        q[3] = static_cast<uint16_t>(u);
+        q[4] = static_cast<uint16_t>(v);
+    }
+    qw.assign(weights.size(), 0);
+    for (const SkinningSpan& sp : spans)
+        if (sp.influences > 1)
+            for (uint32_t i = 0; i < sp.vertex_count; ++i) {
+                const size_t o = sp.weight_offset + static_cast<size_t>(i) * sp.influences;
+                quantizeWeights(&weights[o], sp.influences, &qw[o]);
+            }
+}
+
 }  // namespace
 
 SkinningStream::SkinningStream(MemoryResource* r)
-    : spans_(r), attributes_(r), joints_(r), weights_(r), output_indices_(r), grouped_to_original_(r) {}
+    : spans_(r), attributes_(r), joints_(r), weights_(r), output_indices_(r), grouped_to_original_(r),
+      compact_attributes_(r), compact_weights_(r) {}
 
 void SkinningStream::clear() noexcept {
     vertex_count_ = influence_limit_ = joint_count_ = 0;
-    has_normals_ = false;
+    has_normals_ = compact_ = false;
+    for (float& d : decode_box_) d = 0.0f;
+    compact_attributes_.clear();
+    compact_weights_.clear();
     spans_.clear();
     attributes_.clear();
     joints_.clear();
@@ -164,7 +266,8 @@ void SkinningStream::clear() noexcept {
 
 size_t SkinningStream::streamBytes() const noexcept {
     return attributes_.size() * sizeof(float) + joints_.size() * sizeof(uint16_t) + weights_.size() * sizeof(float) +
-           output_indices_.size() * sizeof(uint32_t) + spans_.size() * sizeof(SkinningSpan);
+           output_indices_.size() * sizeof(uint32_t) + spans_.size() * sizeof(SkinningSpan) +
+           compact_attributes_.size() * sizeof(uint16_t) + compact_weights_.size();
 }
 
 Result SkinningStream::build(const SkinnedMesh& mesh, uint32_t joint_count, const SkinningStreamOptions& options,
@@ -239,6 +342,14 @@ Result SkinningStream::build(const SkinnedMesh& mesh, uint32_t joint_count, cons
         jo += c;
         if (c > 1) wo += c;
         if (state[i] % 2u) output_indices_[io++] = v;
+    }
+    if (options.compact) {
+        compactify(attributes_, weights_, spans_, n, decode_box_, compact_attributes_, compact_weights_);
+        attributes_.clear();
+        attributes_.shrink_to_fit();
+        weights_.clear();
+        weights_.shrink_to_fit();
+        compact_ = true;
     }
     vertex_count_ = n;
     influence_limit_ = k;

@@ -47,7 +47,17 @@ struct SkinningStreamOptions {
     // output still goes to output[v] for mesh vertex v; vertexCount() is then the subset's size.
     const uint32_t* vertex_subset = nullptr;
     uint32_t vertex_subset_count = 0;
+    // Optional compact input (fewer bytes for memory-bound crowds; docs/skinning.md "Compact
+    // stream" states its error): per vertex the bind position as 3 x uint16 in the stream's
+    // bind box, the bind normal octahedral in 2 x int16, and C uint8 weights summing to 255;
+    // 10 + 2C + C bytes instead of 24 + 2C + 4C. The kernels decode it; outputs are floats.
+    bool compact = false;
 };
+
+// The compact stream's quantization (SkinningStream::decodeBox and the kernels' decode).
+constexpr uint32_t kCompactAttributeShorts = 5;  // qx qy qz, octahedral u v (int16 bits)
+constexpr float kCompactWeightSteps = 255.0f;   // weight = q / 255
+constexpr float kCompactNormalSteps = 32767.0f; // octahedral coordinate = q / 32767
 
 // Which index the kernels write vertex output to.
 enum class SkinOutputOrder : uint32_t {
@@ -72,6 +82,13 @@ public:
     // Palette entries the kernels read: every joint index in the stream is below this.
     uint32_t jointCount() const noexcept { return joint_count_; }
     bool hasNormals() const noexcept { return has_normals_; }
+    // Built with SkinningStreamOptions::compact: attributes() and weights() are empty and
+    // compactAttributes() / compactWeights() hold the vertices (same spans and offsets).
+    bool compact() const noexcept { return compact_; }
+    const uint16_t* compactAttributes() const noexcept { return compact_attributes_.data(); }
+    const uint8_t* compactWeights() const noexcept { return compact_weights_.data(); }
+    // Position = decodeBox()[0..2] + q * decodeBox()[3..5] (box minimum, then step per unit).
+    const float* decodeBox() const noexcept { return decode_box_; }
 
     // Spans in stream order (ascending first_vertex, covering every vertex once).
     const SkinningSpan* spans() const noexcept { return spans_.data(); }
@@ -96,12 +113,16 @@ private:
     uint32_t influence_limit_ = 0;
     uint32_t joint_count_ = 0;
     bool has_normals_ = false;
+    bool compact_ = false;
+    float decode_box_[6] = {};
     Array<SkinningSpan> spans_;
     Array<float> attributes_;
     Array<uint16_t> joints_;
     Array<float> weights_;
     Array<uint32_t> output_indices_;
     Array<uint32_t> grouped_to_original_;
+    Array<uint16_t> compact_attributes_;
+    Array<uint8_t> compact_weights_;
 };
 
 }  // namespace mlod
