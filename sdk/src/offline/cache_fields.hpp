@@ -234,6 +234,10 @@ struct CacheAccess {
         a(s.weights_);
         a(s.output_indices_);
         a(s.grouped_to_original_);
+        a(s.compact_);
+        a(s.decode_box_);
+        a(s.compact_attributes_);
+        a(s.compact_weights_);
     }
     // ---- the character type
     template <class A>

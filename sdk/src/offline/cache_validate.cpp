@@ -378,7 +378,12 @@ Result CacheAccess::validate(const CharacterType& type, const InputLimits& limit
             return c.bad(Result::InvalidData, "skinning stream %zu: %u joints, limit %u, %zu vertices", i, s.joint_count_,
                          s.influence_limit_, n),
                    c.result();
-        if (!c.size(s.attributes_.size(), n * kSkinAttributeFloats, "stream attributes") ||
+        // Float streams: 6 floats per vertex and the kernels' padding; compact ones: 5 uint16
+        // per vertex, uint8 weights where float ones would be, a finite decode box.
+        const size_t attribute_floats = s.compact_ ? 0 : n * kSkinAttributeFloats + kSkinAttributePadFloats;
+        if (!c.size(s.attributes_.size(), attribute_floats, "stream attributes") ||
+            !c.size(s.compact_attributes_.size(), s.compact_ ? n * kCompactAttributeShorts : 0, "compact stream attributes") ||
+            !c.finite(s.decode_box_, 6, "compact stream decode box") ||
             !c.size(s.grouped_to_original_.size(), n, "stream vertex ids") ||
             !c.below(s.grouped_to_original_, vertices, "stream vertex ids") ||
             !c.below(s.output_indices_, vertices, "stream output indices") || !c.below(s.joints_, joints, "stream joints") ||
@@ -391,7 +396,8 @@ Result CacheAccess::validate(const CharacterType& type, const InputLimits& limit
             const uint64_t slots = static_cast<uint64_t>(sp.vertex_count) * sp.influences;
             if (sp.first_vertex != next || sp.influences < 1 || sp.influences > s.influence_limit_ || sp.indexed > 1 ||
                 !c.range(sp.joint_offset, slots, s.joints_.size(), "span joints", k) ||
-                (sp.influences > 1 && !c.range(sp.weight_offset, slots, s.weights_.size(), "span weights", k)) ||
+                (sp.influences > 1 && !c.range(sp.weight_offset, slots, s.compact_ ? s.compact_weights_.size() : s.weights_.size(),
+                                               "span weights", k)) ||
                 (sp.indexed && !c.range(sp.index_offset, sp.vertex_count, s.output_indices_.size(), "span outputs", k)) ||
                 (!sp.indexed && !c.range(sp.first_output, sp.vertex_count, vertices, "span outputs", k)))
                 return c.bad(Result::InvalidData, "skinning stream %zu: span %zu is inconsistent", i, k), c.result();
