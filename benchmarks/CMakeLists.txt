@@ -12,3 +12,5 @@ foreach(src IN LISTS bench_sources)
   endif()
   mlod_warnings(${name})
 endforeach()
+# The host method's crowd frames go through the C ABI only (the shared library).
+target_link_libraries(bench_crowd_host PRIVATE mlod::mlod)

@@ -5,6 +5,9 @@
 //        CPU skinning (positions and normals) of every character into a host buffer; "full" holds
 //        every layer at level 0, "lod" drives all three. threads:2 splits updateRange and the
 //        skinning over two threads (the host's job system), one frame at a time (real time).
+//        Not a host's method: one cache-hot output buffer per thread, no index buffers, and
+//        each thread skins while the other may still be in updateRange (no phase barrier);
+//        bench_crowd_host.cpp (BM_CrowdHost) measures the host method through mlod.h.
 //   BM_CrowdLayer/<skeleton|mesh|motion>/1000  one layer driven, the others at full detail:
 //        each layer's own gain against BM_Crowd/full/1000.
 //   BM_CrowdPose/<full|lod|skeleton|motion>/1000  the GPU-skinning host's frame: the same

@@ -152,6 +152,20 @@ MLOD_API mlod_result MLOD_CALL mlod_character_write_indices(const mlod_context* 
     });
 }
 
+MLOD_API mlod_result MLOD_CALL mlod_character_get_shared_indices(const mlod_context* context, mlod_character_id id,
+                                                                 const uint32_t** out_indices,
+                                                                 uint32_t* out_index_count) {
+    constexpr const char* fn = "mlod_character_get_shared_indices";
+    return contextCall(context, fn, [&](const mlod_context& c) -> Result {
+        if (!out_indices || !out_index_count)
+            return fail(c.log, Result::InvalidArgument, "%s: out_indices or out_index_count is NULL", fn);
+        size_t count = 0;
+        const Result r = c.context.sharedIndices(id, out_indices, &count);
+        if (ok(r)) *out_index_count = static_cast<uint32_t>(count);  // a level's indices fit 32 bits (mesh limits)
+        return r;
+    });
+}
+
 MLOD_API mlod_result MLOD_CALL mlod_character_skin(const mlod_context* context, mlod_character_id id,
                                                    void* scratch, uint32_t scratch_size, float* out_positions,
                                                    uint32_t position_stride, float* out_normals,

@@ -32,6 +32,14 @@ MLOD_API mlod_result MLOD_CALL mlod_context_update_range(mlod_context* context, 
     });
 }
 
+MLOD_API mlod_result MLOD_CALL mlod_context_get_job_ranges(const mlod_context* context, uint32_t phases,
+                                                           uint32_t job_count, mlod_job_range* out_ranges) {
+    static_assert(MLOD_MAX_JOBS == kMaxCrowdJobs && MLOD_JOB_UPDATE == kCrowdJobUpdate && MLOD_JOB_SKIN == kCrowdJobSkin,
+                  "the C constants are the run-time's");
+    return contextCall(context, "mlod_context_get_job_ranges",
+                       [&](const mlod_context& c) { return c.context.jobRanges(phases, job_count, out_ranges); });
+}
+
 MLOD_API mlod_result MLOD_CALL mlod_context_get_vertex_buffer(const mlod_context* context, float* out_positions,
                                                               float* out_normals, float* out_uv0,
                                                               uint16_t* out_joints, float* out_weights,

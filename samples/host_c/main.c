@@ -60,6 +60,7 @@ typedef struct host_buffers {
     uint32_t scratch_size;
     uint32_t* indices;
     float* vertices; /* interleaved position + normal, 6 floats */
+    mlod_job_range* jobs; /* this frame's update_range calls, from mlod_context_get_job_ranges */
 } host_buffers;
 
 /* The loaded character types: one per asset on the command line. */
@@ -98,9 +99,10 @@ static int run_crowd(const host_options* o, const host_types* types, int full_de
     buffers.scratch = malloc(info.scratch_size);
     buffers.indices = (uint32_t*)malloc(sizeof(uint32_t) * info.max_index_count);
     buffers.vertices = (float*)malloc(sizeof(float) * 6 * info.vertex_buffer_size);
+    buffers.jobs = (mlod_job_range*)malloc(sizeof(mlod_job_range) * o->jobs);
     ids = (mlod_character_id*)malloc(sizeof(mlod_character_id) * o->characters);
     mesh_records = (uint32_t*)calloc(o->characters, sizeof(uint32_t));
-    if (!buffers.scratch || !buffers.indices || !buffers.vertices || !ids || !mesh_records) {
+    if (!buffers.scratch || !buffers.indices || !buffers.vertices || !buffers.jobs || !ids || !mesh_records) {
         fprintf(stderr, "mlod_host_c: out of memory for the host buffers\n");
         goto fail;
     }
@@ -124,7 +126,6 @@ static int run_crowd(const host_options* o, const host_types* types, int full_de
         mlod_frame_desc f;
         mlod_frame_stats stats;
         const float s = o->frames > 1 ? (float)frame / (float)(o->frames - 1) : 0.0f;
-        const uint32_t per_job = (o->characters + o->jobs - 1) / o->jobs;
         clock_t start;
         double seconds;
         MLOD_INIT(&f);
@@ -136,13 +137,13 @@ static int run_crowd(const host_options* o, const host_types* types, int full_de
         f.vertical_fov = 1.0471976f; /* 60 degrees at f.viewport_height = 0: 1080 px */
         start = clock();
         TRY(mlod_context_begin_frame(ctx, &f));
-        for (i = 0; i < o->jobs; ++i) {
-            const uint32_t first = i * per_job;
-            if (first >= info.max_characters) break;
-            TRY(mlod_context_update_range(ctx, first,
-                                          first + per_job > info.max_characters ? info.max_characters - first : per_job,
-                                          buffers.scratch, buffers.scratch_size));
-        }
+        /* Jobs of about equal cost (a job system would hand one to each worker, then, after
+         * they all return, the outputs of the same ranges): slots split by this frame's LoD
+         * cost, not by count, so the jobs holding the near characters are not the slow ones. */
+        TRY(mlod_context_get_job_ranges(ctx, MLOD_JOB_UPDATE | (o->skin ? MLOD_JOB_SKIN : 0u), o->jobs, buffers.jobs));
+        for (i = 0; i < o->jobs; ++i)
+            TRY(mlod_context_update_range(ctx, buffers.jobs[i].first, buffers.jobs[i].count, buffers.scratch,
+                                          buffers.scratch_size));
         for (i = 0; i < o->characters; ++i) {
             /* Outputs, as an engine takes them: a new index buffer only when the mesh changed
              * (shared levels: a level number), skinning only for re-posed characters (the
@@ -152,7 +153,12 @@ static int run_crowd(const host_options* o, const host_types* types, int full_de
             TRY(mlod_character_get_lod(ctx, ids[i], &lod));
             if (lod.mesh_records != mesh_records[i] || frame == 0) {
                 uint32_t index_count = 0;
-                TRY(mlod_character_write_indices(ctx, ids[i], 4, buffers.indices, info.max_index_count, &index_count));
+                if (o->incremental) { /* a buffer per character: copied */
+                    TRY(mlod_character_write_indices(ctx, ids[i], 4, buffers.indices, info.max_index_count, &index_count));
+                } else { /* one of the type's shared level buffers: no copy */
+                    const uint32_t* shared = NULL;
+                    TRY(mlod_character_get_shared_indices(ctx, ids[i], &shared, &index_count));
+                }
                 mesh_records[i] = lod.mesh_records;
             }
             if (o->skin && lod.updated)
@@ -187,6 +193,7 @@ fail:
     free(buffers.scratch);
     free(buffers.indices);
     free(buffers.vertices);
+    free(buffers.jobs);
     mlod_context_destroy(ctx);
     return status;
 }

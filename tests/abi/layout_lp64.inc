@@ -256,3 +256,6 @@ CHECK_OFFSET(mlod_frame_stats, budget_feasible, 64);
 CHECK_OFFSET(mlod_frame_stats, budget_demoted, 68);
 CHECK_OFFSET(mlod_frame_stats, max_error_px, 72);
 CHECK_OFFSET(mlod_frame_stats, mean_error_px, 76);
+CHECK_SIZE(mlod_job_range, 8);
+CHECK_OFFSET(mlod_job_range, first, 0);
+CHECK_OFFSET(mlod_job_range, count, 4);

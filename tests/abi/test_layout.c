@@ -50,6 +50,8 @@ STATIC_CHECK(MLOD_MESH_ELIGIBILITY_BLEND_ZONE_LOCK == 0u && MLOD_MESH_ELIGIBILIT
 STATIC_CHECK(MLOD_MESH_ELIGIBILITY_ALL == 2u);
 STATIC_CHECK(MLOD_MESH_RECORD_APPLIED == 1u && MLOD_MESH_RECORD_CAN_APPLY == 2u && MLOD_MESH_RECORD_CAN_UNDO == 4u);
 STATIC_CHECK(MLOD_MESH_VIEW_FRUSTUM == 1u);
+STATIC_CHECK(MLOD_JOB_UPDATE == 1u && MLOD_JOB_SKIN == 2u && MLOD_MAX_JOBS == 65536u);
+STATIC_CHECK(MLOD_CHARACTER_SLOT(((uint64_t)7u << 32) | 5u) == 5u);
 
 /* A prefix of its own: the included lines' numbers restart at 1 and must not collide with
  * this file's STATIC_CHECK typedefs (C99 forbids repeating a typedef). */

@@ -32,7 +32,7 @@ mlod_add_c99_executable(mlod_test_capi_context test_capi_context.c capi_test_uti
 target_compile_definitions(mlod_test_capi_context PRIVATE MLOD_TEST_ASSET_DIR="${PROJECT_SOURCE_DIR}/samples/assets"
   MLOD_TEST_TMP_DIR="${capi_tmp_dir}")
 foreach(name context_crowd context_budget context_ids context_bad_arguments context_out_of_memory context_isa
-    context_screen_error)
+    context_screen_error context_jobs)
   add_test(NAME "capi: ${name}" COMMAND mlod_test_capi_context ${name})
 endforeach()
 

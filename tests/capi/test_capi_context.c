@@ -626,6 +626,90 @@ done:
     mlod_asset_destroy(asset);
 }
 
+/* Balanced job ranges and shared index pointers: ranges cover every slot once in order, the
+ * pointer is the written copy, and bad arguments are refused. */
+static void test_context_jobs(test_state* t) {
+    enum { kCount = 24, kJobs = 3 };
+    mlod_asset* asset = load_plain(t, CESIUM_MAN);
+    captured_log log;
+    mlod_context* ctx = NULL;
+    mlod_context* inc = NULL;
+    mlod_context_info info;
+    mlod_character_id ids[kCount];
+    mlod_job_range ranges[kJobs];
+    uint32_t* copy = NULL;
+    void* scratch = NULL;
+    uint32_t i, j, frame;
+    memset(&log, 0, sizeof(log));
+    if (!asset) return;
+    ctx = make_context(t, asset, kCount, MLOD_CROWD_MESH_SHARED_LEVELS, NULL, &log);
+    inc = make_context(t, asset, 2, MLOD_CROWD_MESH_INCREMENTAL, NULL, NULL);
+    if (!ctx || !inc) goto done;
+    MLOD_INIT(&info);
+    CHECK_RESULT(t, mlod_context_get_info(ctx, &info), MLOD_OK);
+    scratch = malloc(info.scratch_size);
+    copy = (uint32_t*)malloc(sizeof(uint32_t) * info.max_index_count);
+    if (!scratch || !copy) goto done;
+    for (i = 0; i < kCount; ++i) {
+        mlod_character_desc c;
+        MLOD_INIT(&c);
+        c.position[0] = 1.0f + 8.0f * (float)i; /* near to far */
+        CHECK_RESULT(t, mlod_character_create(ctx, &c, &ids[i]), MLOD_OK);
+        CHECK(t, MLOD_CHARACTER_SLOT(ids[i]) == i); /* a fresh pool hands out slots in order */
+    }
+    for (frame = 0; frame < 4; ++frame) {
+        mlod_frame_desc f;
+        uint32_t next = 0;
+        frame_at(&f, 0.0f, 1.7f, 0.0f, 1.0f / 60.0f);
+        CHECK_RESULT(t, mlod_context_begin_frame(ctx, &f), MLOD_OK);
+        CHECK_RESULT(t, mlod_context_get_job_ranges(ctx, MLOD_JOB_UPDATE | MLOD_JOB_SKIN, kJobs, ranges), MLOD_OK);
+        for (j = 0; j < kJobs; ++j) {
+            CHECK(t, ranges[j].first == next);
+            next = ranges[j].first + ranges[j].count;
+            CHECK_RESULT(t, mlod_context_update_range(ctx, ranges[j].first, ranges[j].count, scratch, info.scratch_size),
+                         MLOD_OK);
+        }
+        CHECK(t, next == info.max_characters);
+        CHECK(t, ranges[0].count < kCount / 2); /* the near slots cost more: the first job takes fewer */
+        for (i = 0; i < kCount; ++i) {
+            const uint32_t* shared = NULL;
+            uint32_t count = 0, written = 0, k, same = 1;
+            CHECK_RESULT(t, mlod_character_get_shared_indices(ctx, ids[i], &shared, &count), MLOD_OK);
+            CHECK_RESULT(t, mlod_character_write_indices(ctx, ids[i], 4, copy, info.max_index_count, &written), MLOD_OK);
+            CHECK(t, shared != NULL && count == written && count > 0);
+            for (k = 0; shared && k < count && k < written; ++k) same &= shared[k] == copy[k];
+            CHECK(t, same);
+        }
+    }
+    /* Bad arguments: each refused, nothing written. */
+    CHECK_RESULT(t, mlod_context_get_job_ranges(NULL, 0, kJobs, ranges), MLOD_ERROR_INVALID_HANDLE);
+    CHECK_RESULT(t, mlod_context_get_job_ranges(ctx, 0, kJobs, NULL), MLOD_ERROR_INVALID_ARGUMENT);
+    CHECK_RESULT(t, mlod_context_get_job_ranges(ctx, 0, 0, ranges), MLOD_ERROR_INVALID_ARGUMENT);
+    CHECK_RESULT(t, mlod_context_get_job_ranges(ctx, 0, MLOD_MAX_JOBS + 1u, ranges), MLOD_ERROR_INVALID_ARGUMENT);
+    CHECK(t, captured_log_contains(&log, "jobs"));
+    CHECK_RESULT(t, mlod_context_get_job_ranges(ctx, 0x8u, kJobs, ranges), MLOD_ERROR_INVALID_ARGUMENT);
+    CHECK(t, captured_log_contains(&log, "phase"));
+    {
+        const uint32_t* shared = NULL;
+        uint32_t count = 0;
+        mlod_character_id id = MLOD_CHARACTER_NONE;
+        mlod_character_desc c;
+        CHECK_RESULT(t, mlod_character_get_shared_indices(ctx, ids[0], NULL, &count), MLOD_ERROR_INVALID_ARGUMENT);
+        CHECK_RESULT(t, mlod_character_get_shared_indices(ctx, ids[0], &shared, NULL), MLOD_ERROR_INVALID_ARGUMENT);
+        CHECK_RESULT(t, mlod_character_get_shared_indices(ctx, MLOD_CHARACTER_NONE, &shared, &count),
+                     MLOD_ERROR_INVALID_HANDLE);
+        MLOD_INIT(&c);
+        CHECK_RESULT(t, mlod_character_create(inc, &c, &id), MLOD_OK);
+        CHECK_RESULT(t, mlod_character_get_shared_indices(inc, id, &shared, &count), MLOD_ERROR_UNSUPPORTED);
+    }
+done:
+    free(scratch);
+    free(copy);
+    mlod_context_destroy(ctx);
+    mlod_context_destroy(inc);
+    mlod_asset_destroy(asset);
+}
+
 int main(int argc, char** argv) {
     static const struct {
         const char* name;
@@ -636,7 +720,8 @@ int main(int argc, char** argv) {
                   {"context_bad_arguments", test_context_bad_arguments},
                   {"context_out_of_memory", test_context_out_of_memory},
                   {"context_isa", test_context_isa},
-                  {"context_screen_error", test_context_screen_error}};
+                  {"context_screen_error", test_context_screen_error},
+                  {"context_jobs", test_context_jobs}};
     test_state t = {0, 0};
     size_t i;
     int ran = 0;

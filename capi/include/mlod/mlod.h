@@ -1379,6 +1379,11 @@ MLOD_API mlod_result MLOD_CALL mlod_character_type_save_to_memory(const mlod_cha
  *   outputs                    mlod_character_get_palette / _write_indices / _skin,
  *                              mlod_context_get_stats / _get_level_histogram
  *
+ * Threads: begin_frame on one thread; then mlod_context_get_job_ranges cuts the slots into N
+ * ranges of about equal cost this frame (near characters cost more than far ones, so equal
+ * slot counts are not equal work); each job calls update_range on its range; after a barrier
+ * (every update_range returned) the outputs of any character may be read from any thread.
+ *
  * Nothing after mlod_context_create allocates. Characters are ids (slot + generation):
  * a destroyed or made-up id is refused with MLOD_ERROR_INVALID_HANDLE (an id of another
  * context is refused too, unless it happens to name a live character of this one).
@@ -1644,6 +1649,36 @@ MLOD_API mlod_result MLOD_CALL mlod_context_begin_frame(mlod_context* context, c
 MLOD_API mlod_result MLOD_CALL mlod_context_update_range(mlod_context* context, uint32_t first, uint32_t count,
                                                          void* scratch, uint32_t scratch_size);
 
+/* mlod_context_get_job_ranges: the work a job's cost counts (a mask; 0 -> both) */
+#define MLOD_JOB_UPDATE 0x1u /* mlod_context_update_range of the range */
+#define MLOD_JOB_SKIN 0x2u   /* mlod_character_skin of its characters re-posed this frame */
+#define MLOD_MAX_JOBS 65536u
+
+/* A character's slot: the low 32 bits of its id (what update_range and job ranges count). */
+#define MLOD_CHARACTER_SLOT(id) ((uint32_t)((id) & 0xffffffffu))
+
+/* One job's slots [first, first + count): the arguments of one mlod_context_update_range. */
+typedef struct mlod_job_range {
+    uint32_t first;
+    uint32_t count;
+} mlod_job_range;
+
+/**
+ * Split this frame's slots [0, max_characters) into job_count contiguous ranges of about equal
+ * estimated cost (in slot order, covering every slot exactly once; a range may be empty), so
+ * N jobs finish together whatever the spawn order: the cost of a slot follows the levels
+ * begin_frame chose and whether the character is re-posed this frame (kept joints, palette,
+ * skinned vertices and influences; docs/crowd.md, "Threading"). Deterministic; O(slots).
+ * Outputs never depend on the split. Use the same ranges for update_range and, after a
+ * barrier, for the outputs of their characters (MLOD_CHARACTER_SLOT maps ids to slots).
+ * Returns:       MLOD_OK; MLOD_ERROR_INVALID_HANDLE; MLOD_ERROR_INVALID_ARGUMENT for a NULL
+ *                output, job_count 0 or above MLOD_MAX_JOBS, or unknown phase bits (logged).
+ * Thread safety: reads; after begin_frame, not during begin_frame or update_range.
+ * Allocation:    none.   Since: 0.2
+ */
+MLOD_API mlod_result MLOD_CALL mlod_context_get_job_ranges(const mlod_context* context, uint32_t phases,
+                                                           uint32_t job_count, mlod_job_range* out_ranges);
+
 /**
  * A character's levels and costs after the last update.
  * Returns:       MLOD_OK; MLOD_ERROR_INVALID_HANDLE (context or id); MLOD_ERROR_INVALID_ARGUMENT
@@ -1674,6 +1709,20 @@ MLOD_API mlod_result MLOD_CALL mlod_character_get_palette(const mlod_context* co
 MLOD_API mlod_result MLOD_CALL mlod_character_write_indices(const mlod_context* context, mlod_character_id id,
                                                             uint32_t index_size, void* out_indices,
                                                             uint32_t index_capacity, uint32_t* out_index_count);
+
+/**
+ * Shared-level mesh mode: the index buffer of the character's current mesh level without a
+ * copy: a pointer to its type's shared level buffer (32-bit indices over its type's vertex
+ * buffer; the same pointer for every character at that level: an engine that uploaded the
+ * levels once binds by pointer or level). Valid, immutable, while the type lives.
+ * Returns:       MLOD_OK; MLOD_ERROR_INVALID_HANDLE; MLOD_ERROR_INVALID_ARGUMENT for a NULL
+ *                output; MLOD_ERROR_UNSUPPORTED in incremental mode (a buffer per character:
+ *                mlod_character_write_indices).
+ * Thread safety: reads.   Allocation: none.   Since: 0.2
+ */
+MLOD_API mlod_result MLOD_CALL mlod_character_get_shared_indices(const mlod_context* context, mlod_character_id id,
+                                                                 const uint32_t** out_indices,
+                                                                 uint32_t* out_index_count);
 
 /**
  * Power-Skinned positions (and normals, if out_normals is not NULL) of the vertices the

@@ -184,16 +184,27 @@ Result CrowdContext::updateRange(uint32_t first, uint32_t count, void* scratch, 
     for (uint32_t slot = first; slot < first + count; ++slot) {
         Slot& s = slots_[slot];
         if (!s.alive) continue;
-        // Update-rate LoD: re-pose on the character's stagger frame, or at once when its
-        // levels or desc changed (so outputs never mix levels).
-        const bool relevelled = std::memcmp(s.level, s.posed_level, sizeof(s.level)) != 0;
-        const bool turn = settings_.metric == LodMetric::ScreenError ? heldPoseExpired(s)
-                                                                      : (frame_index_ + slot) % s.interval == 0;
-        s.updated = s.needs_update || relevelled || turn;
+        s.updated = dueForPosing(slot);
+        s.visited_frame = frame_index_;
         if (s.updated) updateCharacter(slot, locals, model);
     }
     frame_phase_.store(kFrameUpdated, std::memory_order_relaxed);
     return Result::Ok;
+}
+
+bool CrowdContext::dueForPosing(uint32_t slot) const noexcept {
+    const Slot& s = slots_[slot];
+    // Update-rate LoD: re-pose on the character's stagger frame, or at once when its
+    // levels or desc changed (so outputs never mix levels).
+    const bool relevelled = std::memcmp(s.level, s.posed_level, sizeof(s.level)) != 0;
+    const bool turn =
+        settings_.metric == LodMetric::ScreenError ? heldPoseExpired(s) : (frame_index_ + slot) % s.interval == 0;
+    return s.needs_update || relevelled || turn;
+}
+
+bool CrowdContext::posedThisFrame(uint32_t slot) const noexcept {
+    const Slot& s = slots_[slot];
+    return s.visited_frame == frame_index_ ? s.updated != 0 : dueForPosing(slot);
 }
 
 void CrowdContext::updateCharacter(uint32_t slot, Transform* locals, Mat4* model) noexcept {

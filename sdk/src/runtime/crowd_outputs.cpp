@@ -88,6 +88,22 @@ Result CrowdContext::writeIndices(CharacterId id, uint16_t* out, size_t capacity
     return writeIndicesOf(id, out, capacity, out_written);
 }
 
+Result CrowdContext::sharedIndices(CharacterId id, const uint32_t** out_indices, size_t* out_count) const noexcept {
+    uint32_t slot = 0;
+    Result res = slotOf(id, &slot);
+    if (!ok(res)) return res;
+    if (!out_indices || !out_count)
+        return fail(log_, Result::InvalidArgument, "crowd shared indices: an output is null");
+    if (!mesh_states_.empty())
+        return fail(log_, Result::Unsupported,
+                    "crowd shared indices: incremental mesh mode has an index buffer per character (write_indices)");
+    const SharedMeshLevels& shared = typeOf(slots_[slot]).sharedLevels();
+    const uint32_t level = slots_[slot].posed_level[kMesh];
+    *out_indices = shared.levelIndices(level);
+    *out_count = static_cast<size_t>(shared.levelTriangleCount(level)) * 3;
+    return Result::Ok;
+}
+
 Result CrowdContext::skin(CharacterId id, void* scratch, size_t scratch_bytes, const SkinningOutput& output,
                           uint32_t vertex_capacity) const noexcept {
     uint32_t slot = 0;

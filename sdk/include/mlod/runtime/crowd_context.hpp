@@ -23,6 +23,7 @@
 #include "mlod/core/log.hpp"
 #include "mlod/mesh/mesh_lod_state.hpp"
 #include "mlod/motion/motion_sampler.hpp"
+#include "mlod/runtime/job_split.hpp"
 #include "mlod/runtime/lod_control.hpp"
 #include "mlod/runtime/screen_error.hpp"
 #include "mlod/simd/skinning_kernels.hpp"
@@ -49,6 +50,17 @@ enum class CrowdBudget : uint32_t {
 };
 
 constexpr uint32_t kLodLayerMaskAll = 7u;  // bit (1 << LodLayer): the controller drives that layer
+
+// jobRanges(): which work of a frame a job's cost counts (a mask).
+constexpr uint32_t kCrowdJobUpdate = 1u;  // updateRange: motion, reduced skeleton, palette, mesh level
+constexpr uint32_t kCrowdJobSkin = 2u;    // skin() of every character re-posed this frame
+constexpr uint32_t kMaxCrowdJobs = 65536;
+
+// A contiguous run of slots: one updateRange call (and one job's outputs).
+struct CrowdJobRange {
+    uint32_t first = 0;
+    uint32_t count = 0;
+};
 
 struct CrowdContextOptions {
     uint32_t max_characters = 1024;
@@ -158,6 +170,20 @@ public:
     // Slots [first, first + count) of [0, slotCount()); free slots are skipped. Disjoint
     // ranges may run on different threads at once; the result does not depend on the split.
     Result updateRange(uint32_t first, uint32_t count, void* scratch, size_t scratch_bytes) noexcept;
+    // crowd_jobs.cpp: splits [0, slotCount()) into job_count contiguous ranges (in slot
+    // order, covering every slot once; some may be empty) of about equal estimated cost of
+    // this frame's `phases` (kCrowdJob* mask; 0 -> both), from the levels beginFrame chose and
+    // who is re-posed this frame. Deterministic (integer costs), O(slots + jobs), no allocation.
+    // Call after beginFrame, not during updateRange; the split changes no result.
+    // Range: CrowdJobRange or any struct of uint32_t first, count (the C ABI's mlod_job_range).
+    template <class Range>
+    Result jobRanges(uint32_t phases, uint32_t job_count, Range* out_ranges) const noexcept {
+        const Result res = checkJobRanges(phases, job_count, out_ranges != nullptr);
+        if (ok(res)) splitByCost(slotCount(), job_count, [&](uint32_t slot) { return slotCost(slot, phases); }, out_ranges);
+        return res;
+    }
+    // The estimated cost of one slot this frame (0 for a free slot): what jobRanges balances.
+    uint64_t slotCost(uint32_t slot, uint32_t phases) const noexcept;
 
     // Outputs of the last updateRange that covered the character.
     Result characterLod(CharacterId id, CharacterLod* out) const noexcept;
@@ -169,6 +195,9 @@ public:
     // Index buffer of the current mesh level over its type's mesh().vertices.
     Result writeIndices(CharacterId id, uint32_t* out, size_t capacity, size_t* out_written) const noexcept;
     Result writeIndices(CharacterId id, uint16_t* out, size_t capacity, size_t* out_written) const noexcept;
+    // SharedLevels mode: the current level's index buffer without a copy (its type's shared
+    // buffer: immutable, valid while the type lives). Incremental: Unsupported (per character).
+    Result sharedIndices(CharacterId id, const uint32_t** out_indices, size_t* out_count) const noexcept;
     // Power-Skinned positions (and normals) of the current level's vertices, written at
     // their ids in its type's vertex buffer (capacity >= that type's vertex count); others untouched.
     Result skin(CharacterId id, void* scratch, size_t scratch_bytes, const SkinningOutput& output,
@@ -230,10 +259,12 @@ public:
         // and no layer would turn coarser), so a still character costs no search.
         float choice_allowed = -1.0f;
         float choice_staleness = 0.0f;
+        uint32_t visited_frame = 0;              // the frame whose updateRange last covered it (jobRanges)
     };
 
 private:
     Result slotOf(CharacterId id, uint32_t* out_slot) const noexcept;
+    Result checkJobRanges(uint32_t phases, uint32_t job_count, bool has_output) const noexcept;
     Result checkDesc(const CharacterDesc& desc) const noexcept;
     void storeDesc(Slot& slot, const CharacterDesc& desc) noexcept;
     void applyBudget(const CrowdFrame& frame) noexcept;
@@ -249,6 +280,10 @@ private:
     bool heldPoseExpired(const Slot& s) const noexcept;
     float projectedErrorPx(const Slot& s) const noexcept;
     void updateCharacter(uint32_t slot, Transform* locals, Mat4* model) noexcept;
+    // updateRange's rule: the character is re-posed this frame (levels or desc changed, or its turn).
+    bool dueForPosing(uint32_t slot) const noexcept;
+    // Re-posed in this frame: updateRange's decision once it covered the slot, else dueForPosing.
+    bool posedThisFrame(uint32_t slot) const noexcept;
     template <typename Index>
     Result writeIndicesOf(CharacterId id, Index* out, size_t capacity, size_t* out_written) const noexcept;
 

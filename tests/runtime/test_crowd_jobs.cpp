@@ -1,0 +1,201 @@
+// Balanced job ranges (CrowdContext::jobRanges, splitByCost): every slot in exactly one
+// contiguous range, the same ranges for the same frame, cost balanced whatever the spawn
+// order, and outputs bit-identical for 1, 2 and 3 jobs. Also the shared index pointer.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cstring>
+#include <vector>
+
+#include "mlod/runtime/job_split.hpp"
+#include "runtime/crowd_test_util.hpp"
+
+using namespace mlod;
+
+namespace {
+
+// Ranges are in order, contiguous, and cover [0, n): every item exactly once.
+void requireCover(const std::vector<CrowdJobRange>& ranges, uint32_t n) {
+    uint32_t next = 0;
+    for (const CrowdJobRange& r : ranges) {
+        REQUIRE(r.first == next);
+        REQUIRE(r.count <= n - r.first);
+        next = r.first + r.count;
+    }
+    REQUIRE(next == n);
+}
+
+// Characters from `near` to `far` m along +X (near to far in slot order), distance metric.
+CrowdContextOptions distanceOptions(uint32_t count, CrowdMeshMode mode = CrowdMeshMode::SharedLevels) {
+    CrowdContextOptions o;
+    o.max_characters = count;
+    o.metric = LodMetric::Distance;
+    o.mesh_mode = mode;
+    return o;
+}
+
+uint64_t rangeCost(const CrowdContext& ctx, const CrowdJobRange& r, uint32_t phases) {
+    uint64_t c = 0;
+    for (uint32_t s = r.first; s < r.first + r.count; ++s) c += ctx.slotCost(s, phases);
+    return c;
+}
+
+}  // namespace
+
+TEST_CASE("splitByCost covers every item once, in order, within one item of the even share", "[control][jobs]") {
+    uint64_t x = 88172645463325252ull;
+    auto next = [&] { return x ^= x << 13, x ^= x >> 7, x ^= x << 17; };
+    for (int trial = 0; trial < 200; ++trial) {
+        const uint32_t n = static_cast<uint32_t>(next() % 300);
+        std::vector<uint64_t> cost(n);
+        uint64_t total = 0, largest = 0;
+        for (uint64_t& c : cost) {
+            // Zero-cost runs (free slots), cheap far characters and a few expensive near ones.
+            const uint64_t k = next() % 10;
+            c = k < 2 ? 0 : k < 8 ? 10 + next() % 50 : 1000 + next() % 9000;
+            total += c;
+            largest = std::max(largest, c);
+        }
+        for (uint32_t jobs : {1u, 2u, 3u, 7u, 64u}) {
+            std::vector<CrowdJobRange> ranges(jobs), again(jobs);
+            splitByCost(n, jobs, [&](uint32_t i) { return cost[i]; }, ranges.data());
+            splitByCost(n, jobs, [&](uint32_t i) { return cost[i]; }, again.data());
+            requireCover(ranges, n);
+            for (uint32_t j = 0; j < jobs; ++j) {
+                REQUIRE(ranges[j].first == again[j].first);
+                REQUIRE(ranges[j].count == again[j].count);
+                uint64_t c = 0;
+                for (uint32_t i = ranges[j].first; i < ranges[j].first + ranges[j].count; ++i) c += cost[i];
+                // A cut lands within half an item of its target, so a job is off the share by at most one item.
+                CHECK(static_cast<double>(c) <= static_cast<double>(total) / jobs + static_cast<double>(largest));
+            }
+        }
+    }
+}
+
+TEST_CASE("crowd job ranges balance a near-to-far crowd that slot halves do not", "[control][jobs]") {
+    const auto& fx = test::cesiumCrowd();
+    CrowdContext ctx;
+    REQUIRE(ctx.create(fx.crowd, distanceOptions(120), Logger{}) == Result::Ok);
+    test::spawnRow(ctx, 120, 1.5f);  // 1 to 180 m, nearest first
+    std::vector<unsigned char> scratch(ctx.scratchBytes());
+    CrowdFrame f;
+    f.camera.eye = Vec3(0.0f, 1.7f, 0.0f);
+    f.dt = 1.0f / 60.0f;
+    for (int frame = 0; frame < 6; ++frame) {
+        REQUIRE(ctx.beginFrame(f) == Result::Ok);
+        const uint32_t phases = kCrowdJobUpdate | kCrowdJobSkin;
+        uint64_t total = 0, largest = 0;
+        for (uint32_t s = 0; s < ctx.slotCount(); ++s) {
+            total += ctx.slotCost(s, phases);
+            largest = std::max(largest, ctx.slotCost(s, phases));
+        }
+        std::vector<CrowdJobRange> two(2), before(2), after(2);
+        REQUIRE(ctx.jobRanges(phases, 2, two.data()) == Result::Ok);
+        REQUIRE(ctx.jobRanges(0, 2, before.data()) == Result::Ok);  // 0: both phases
+        requireCover(two, ctx.slotCount());
+        CHECK(before[0].count == two[0].count);
+        for (const CrowdJobRange& r : two)
+            CHECK(static_cast<double>(rangeCost(ctx, r, phases)) <= total / 2.0 + static_cast<double>(largest));
+        // The scenario matters: by slot halves the near half costs far more.
+        const uint64_t near_half = rangeCost(ctx, {0, 60}, phases), far_half = rangeCost(ctx, {60, 60}, phases);
+        CHECK(near_half > 2 * far_half);
+        // Asked again after the update (who was re-posed is then known): the same ranges.
+        REQUIRE(ctx.updateRange(0, ctx.slotCount(), scratch.data(), scratch.size()) == Result::Ok);
+        REQUIRE(ctx.jobRanges(phases, 2, after.data()) == Result::Ok);
+        CHECK(after[0].count == two[0].count);
+    }
+}
+
+TEST_CASE("outputs are bit-identical for 1, 2 and 3 balanced jobs in both mesh modes", "[control][jobs]") {
+    const auto& fx = test::cesiumCrowd();
+    constexpr uint32_t kCount = 40;
+    for (CrowdMeshMode mode : {CrowdMeshMode::SharedLevels, CrowdMeshMode::Incremental}) {
+        CrowdContext ctx[3];
+        std::vector<CharacterId> ids[3];
+        for (uint32_t k = 0; k < 3; ++k) {
+            REQUIRE(ctx[k].create(fx.crowd, distanceOptions(kCount, mode), Logger{}) == Result::Ok);
+            ids[k] = test::spawnRow(ctx[k], kCount, 3.0f);
+        }
+        std::vector<unsigned char> scratch(ctx[0].scratchBytes());
+        const size_t nv = ctx[0].vertexBufferSize(), ni = 3 * static_cast<size_t>(fx.crowd.mesh().totalTriangleCount());
+        std::vector<float> pos[3];
+        std::vector<uint32_t> idx[3];
+        for (uint32_t k = 0; k < 3; ++k) pos[k].assign(kCount * nv * 3, 0.0f), idx[k].assign(kCount * ni, 0u);
+        for (int frame = 0; frame < 10; ++frame) {
+            CrowdFrame f;
+            f.camera.eye = Vec3(6.0f * static_cast<float>(frame), 1.7f, 0.0f);  // levels change as it walks
+            f.dt = 1.0f / 30.0f;
+            for (uint32_t k = 0; k < 3; ++k) {
+                REQUIRE(ctx[k].beginFrame(f) == Result::Ok);
+                std::vector<CrowdJobRange> ranges(k + 1);
+                REQUIRE(ctx[k].jobRanges(0, k + 1, ranges.data()) == Result::Ok);
+                requireCover(ranges, ctx[k].slotCount());
+                for (const CrowdJobRange& r : ranges)  // each job: its update, then its outputs
+                    REQUIRE(ctx[k].updateRange(r.first, r.count, scratch.data(), scratch.size()) == Result::Ok);
+                for (const CrowdJobRange& r : ranges)
+                    for (uint32_t c = r.first; c < r.first + r.count; ++c) {
+                        SkinningOutput o;
+                        o.positions = &pos[k][c * nv * 3];
+                        REQUIRE(ctx[k].skin(ids[k][c], scratch.data(), scratch.size(), o, static_cast<uint32_t>(nv)) ==
+                                Result::Ok);
+                        size_t written = 0;
+                        REQUIRE(ctx[k].writeIndices(ids[k][c], &idx[k][c * ni], ni, &written) == Result::Ok);
+                    }
+            }
+            for (uint32_t k = 1; k < 3; ++k) {
+                REQUIRE(std::memcmp(pos[k].data(), pos[0].data(), pos[0].size() * sizeof(float)) == 0);
+                REQUIRE(idx[k] == idx[0]);
+                for (uint32_t c = 0; c < kCount; ++c) {
+                    const Mat4 *a = nullptr, *b = nullptr;
+                    REQUIRE(ctx[0].palette(ids[0][c], &a) == Result::Ok);
+                    REQUIRE(ctx[k].palette(ids[k][c], &b) == Result::Ok);
+                    REQUIRE(std::memcmp(a, b, ctx[0].jointCount() * sizeof(Mat4)) == 0);
+                }
+            }
+        }
+    }
+}
+
+TEST_CASE("crowd job ranges refuse bad arguments", "[control][jobs][errors]") {
+    const auto& fx = test::cesiumCrowd();
+    CrowdContext ctx;
+    CrowdJobRange ranges[2];
+    CHECK(ctx.jobRanges(0, 2, ranges) == Result::InvalidHandle);  // not created
+    REQUIRE(ctx.create(fx.crowd, distanceOptions(4), Logger{}) == Result::Ok);
+    CHECK(ctx.jobRanges(0, 0, ranges) == Result::InvalidArgument);
+    CHECK(ctx.jobRanges(0, kMaxCrowdJobs + 1, ranges) == Result::InvalidArgument);
+    CHECK(ctx.jobRanges(8u, 2, ranges) == Result::InvalidArgument);
+    CHECK(ctx.jobRanges(0, 2, static_cast<CrowdJobRange*>(nullptr)) == Result::InvalidArgument);
+    // More jobs than slots: empty ranges, still a cover.
+    std::vector<CrowdJobRange> many(9);
+    REQUIRE(ctx.jobRanges(0, 9, many.data()) == Result::Ok);
+    requireCover(many, ctx.slotCount());
+}
+
+TEST_CASE("shared indices are the level's buffer, equal to the written copy", "[control][jobs]") {
+    const auto& fx = test::cesiumCrowd();
+    CrowdContext ctx, incremental;
+    REQUIRE(ctx.create(fx.crowd, distanceOptions(8), Logger{}) == Result::Ok);
+    REQUIRE(incremental.create(fx.crowd, distanceOptions(8, CrowdMeshMode::Incremental), Logger{}) == Result::Ok);
+    const std::vector<CharacterId> ids = test::spawnRow(ctx, 8, 25.0f);
+    const std::vector<CharacterId> inc = test::spawnRow(incremental, 8, 25.0f);
+    std::vector<unsigned char> scratch(ctx.scratchBytes());
+    CrowdFrame f;
+    f.dt = 1.0f / 60.0f;
+    test::runFrame(ctx, f, scratch);
+    std::vector<uint32_t> copy(3 * static_cast<size_t>(fx.crowd.mesh().totalTriangleCount()));
+    for (CharacterId id : ids) {
+        const uint32_t* shared = nullptr;
+        size_t count = 0, written = 0;
+        REQUIRE(ctx.sharedIndices(id, &shared, &count) == Result::Ok);
+        REQUIRE(ctx.writeIndices(id, copy.data(), copy.size(), &written) == Result::Ok);
+        REQUIRE(count == written);
+        CHECK(std::equal(shared, shared + count, copy.begin()));
+    }
+    const uint32_t* p = nullptr;
+    size_t n = 0;
+    CHECK(ctx.sharedIndices(ids[0], nullptr, &n) == Result::InvalidArgument);
+    CHECK(ctx.sharedIndices(kNoCharacter, &p, &n) == Result::InvalidHandle);
+    CHECK(incremental.sharedIndices(inc[0], &p, &n) == Result::Unsupported);
+}
