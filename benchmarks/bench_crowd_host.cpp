@@ -2,14 +2,20 @@
 // independent harness (docs/benchmarks.md, "Crowd frames: the host method"):
 //   - every re-posed character is skinned into its own vertex buffer (a host that keeps last
 //     frame's output for update-rate LoD must: buffers are out of cache, as in a game);
-//   - every character's index buffer is taken: `shared` asks for the pointer to its level's
-//     shared buffer (mlod_character_get_shared_indices, no copy), `copy` writes every
-//     character's buffer every frame into its own memory (mlod_character_write_indices);
+//   - every character's index buffer is taken, and its vertices written, one of three ways:
+//     `compact`: mlod_character_skin_compact writes the level's vertices densely and
+//       mlod_character_get_compact_indices gives the pointer to its level's compact buffer;
+//     `shared`: mlod_character_skin writes them at their ids in the full vertex buffer (a
+//       coarse level's few vertices spread over all of it) and mlod_character_get_shared_indices
+//       gives the pointer to its level's shared buffer (no copy);
+//     `copy`: as `shared`, but every character's index buffer is copied every frame into its
+//       own memory (mlod_character_write_indices), re-posed or not;
 //   - a barrier between update_range and the outputs, as mlod.h's threading rules require.
 // 1000 CesiumMan evenly from 1 to 200 m, distance metric with the default ranges:
-//   BM_CrowdHost/<full|lod>/<near_far|random>/<split>/<shared|copy>
+//   BM_CrowdHost/<full|lod>/<near_far|random>/<split>/<compact|shared|copy>
 //     split: threads:1; threads:2/slots (update_range and outputs split by slot halves: the
-//     old way); threads:2/balanced (mlod_context_get_job_ranges, 2 jobs).
+//     old way); threads:2/balanced (mlod_context_get_job_ranges, 2 jobs per phase: the
+//     update_range ranges by MLOD_JOB_UPDATE cost, the outputs' by MLOD_JOB_SKIN cost).
 //   near_far: slots spawned from the nearest character to the farthest; random: a fixed
 //   shuffle of the same positions.
 // Counters (per frame, CPU time from CLOCK_THREAD_CPUTIME_ID, not disturbed by other
@@ -104,12 +110,13 @@ private:
 };
 
 enum class Split { One, Slots, Balanced };
+enum class Output { Compact, Shared, Copy };
 
 struct HostCrowd {
     mlod_context* ctx = nullptr;
     mlod_context_info info{};
     bool normals = false;
-    bool copy_indices = false;
+    Output mode = Output::Compact;
     std::vector<mlod_character_id> by_slot;   // the host's table from slot to character
     std::vector<float> vertices;              // per slot: vertex_buffer_size * 6 floats
     std::vector<uint32_t> indices;            // per slot: max_index_count (copy)
@@ -120,9 +127,9 @@ struct HostCrowd {
 
     ~HostCrowd() { mlod_context_destroy(ctx); }
 
-    bool setUp(const HostType& t, bool lod, bool random_order, bool copy) {
+    bool setUp(const HostType& t, bool lod, bool random_order, Output output) {
         normals = t.normals;
-        copy_indices = copy;
+        mode = output;
         mlod_context_desc desc;
         MLOD_INIT(&desc);
         desc.max_characters = kCharacters;
@@ -157,7 +164,7 @@ struct HostCrowd {
             by_slot[MLOD_CHARACTER_SLOT(id)] = id;
         }
         vertices.assign(static_cast<size_t>(info.max_characters) * info.vertex_buffer_size * 6, 0.0f);
-        if (copy) indices.assign(static_cast<size_t>(info.max_characters) * info.max_index_count, 0u);
+        if (mode == Output::Copy) indices.assign(static_cast<size_t>(info.max_characters) * info.max_index_count, 0u);
         shared.assign(info.max_characters, nullptr);
         index_count.assign(info.max_characters, 0u);
         for (auto& s : scratch) s.assign(info.scratch_size, 0);
@@ -172,47 +179,55 @@ struct HostCrowd {
     // The host's outputs of the characters in r: skin the re-posed ones into their own
     // buffers, and take every index buffer.
     void outputs(const mlod_job_range& r, uint32_t thread) {
+        uint32_t vertex_count = 0;
         for (uint32_t slot = r.first; slot < r.first + r.count; ++slot) {
             const mlod_character_id id = by_slot[slot];
             if (id == MLOD_CHARACTER_NONE) continue;
             mlod_character_lod lod;
             MLOD_INIT(&lod);
             if (mlod_character_get_lod(ctx, id, &lod) != MLOD_OK) failed = true;
-            if (copy_indices) {
-                if (mlod_character_write_indices(ctx, id, 4, &indices[static_cast<size_t>(slot) * info.max_index_count],
-                                                 info.max_index_count, &index_count[slot]) != MLOD_OK)
-                    failed = true;
-            } else if (lod.updated &&
-                       mlod_character_get_shared_indices(ctx, id, &shared[slot], &index_count[slot]) != MLOD_OK) {
-                failed = true;  // a level changes only with a re-posing: the others keep their buffer
-            }
-            if (!lod.updated) continue;
-            float* v = &vertices[static_cast<size_t>(slot) * info.vertex_buffer_size * 6];
-            if (mlod_character_skin(ctx, id, scratch[thread].data(), info.scratch_size, v, 6 * sizeof(float),
-                                    normals ? v + 3 : nullptr, 6 * sizeof(float), info.vertex_buffer_size) != MLOD_OK)
+            if (mode == Output::Copy &&
+                mlod_character_write_indices(ctx, id, 4, &indices[static_cast<size_t>(slot) * info.max_index_count],
+                                             info.max_index_count, &index_count[slot]) != MLOD_OK)
                 failed = true;
+            if (!lod.updated) continue;  // a level changes only with a re-posing: the others keep their outputs
+            if (mode == Output::Shared && mlod_character_get_shared_indices(ctx, id, &shared[slot], &index_count[slot]))
+                failed = true;
+            if (mode == Output::Compact && mlod_character_get_compact_indices(ctx, id, &shared[slot], &index_count[slot]))
+                failed = true;
+            float* v = &vertices[static_cast<size_t>(slot) * info.vertex_buffer_size * 6];
+            float* n = normals ? v + 3 : nullptr;
+            const mlod_result skinned =
+                mode == Output::Compact
+                    ? mlod_character_skin_compact(ctx, id, scratch[thread].data(), info.scratch_size, v, 6 * sizeof(float),
+                                                  n, 6 * sizeof(float), info.vertex_buffer_size, &vertex_count)
+                    : mlod_character_skin(ctx, id, scratch[thread].data(), info.scratch_size, v, 6 * sizeof(float), n,
+                                          6 * sizeof(float), info.vertex_buffer_size);
+            if (skinned != MLOD_OK) failed = true;
         }
     }
 };
 
-void crowdHostFrames(benchmark::State& state, bool lod, bool random_order, Split split, bool copy) {
+void crowdHostFrames(benchmark::State& state, bool lod, bool random_order, Split split, Output output) {
     HostType& t = hostType();
     auto crowd = std::make_unique<HostCrowd>();
-    if (!crowd->setUp(t, lod, random_order, copy)) {
+    if (!crowd->setUp(t, lod, random_order, output)) {
         state.SkipWithError("CesiumMan host crowd set-up failed");
         return;
     }
     HostCrowd& c = *crowd;
     const uint32_t threads = split == Split::One ? 1u : 2u;
     const uint32_t slots = c.info.max_characters;
-    mlod_job_range jobs[kMaxThreads] = {{0, slots}, {slots, 0}};
+    // Per phase (update_range, outputs), one range per thread: a split per phase balances
+    // each phase on its own (their costs are not proportional across characters).
+    mlod_job_range jobs[2][kMaxThreads] = {{{0, slots}, {slots, 0}}, {{0, slots}, {slots, 0}}};
     double job_cpu[kMaxThreads] = {0.0, 0.0};
     double phase_cpu[2][kMaxThreads] = {};  // per phase and thread, summed over the timed frames
     int phase = 0;  // 0: update_range, 1: outputs
     auto runJob = [&](uint32_t thread) {
         const double start = threadSeconds();
-        if (phase == 0) c.update(jobs[thread], thread);
-        else c.outputs(jobs[thread], thread);
+        if (phase == 0) c.update(jobs[0][thread], thread);
+        else c.outputs(jobs[1][thread], thread);
         const double spent = threadSeconds() - start;
         job_cpu[thread] += spent;
         phase_cpu[phase][thread] += spent;
@@ -227,9 +242,10 @@ void crowdHostFrames(benchmark::State& state, bool lod, bool random_order, Split
         const double start = threadSeconds();
         if (mlod_context_begin_frame(c.ctx, &f) != MLOD_OK) c.failed = true;
         if (split == Split::Slots) {
-            jobs[0] = {0, slots / 2};
-            jobs[1] = {slots / 2, slots - slots / 2};
-        } else if (split == Split::Balanced && mlod_context_get_job_ranges(c.ctx, 0, 2, jobs) != MLOD_OK) {
+            for (auto& j : jobs) j[0] = {0, slots / 2}, j[1] = {slots / 2, slots - slots / 2};
+        } else if (split == Split::Balanced &&
+                   (mlod_context_get_job_ranges(c.ctx, MLOD_JOB_UPDATE, 2, jobs[0]) != MLOD_OK ||
+                    mlod_context_get_job_ranges(c.ctx, MLOD_JOB_SKIN, 2, jobs[1]) != MLOD_OK)) {
             c.failed = true;
         }
         *begin_cpu = threadSeconds() - start;
@@ -279,16 +295,18 @@ void crowdHostFrames(benchmark::State& state, bool lod, bool random_order, Split
 void registerCrowdHostBenchmarks() {
     const std::pair<Split, const char*> splits[] = {
         {Split::One, "threads:1"}, {Split::Slots, "threads:2/slots"}, {Split::Balanced, "threads:2/balanced"}};
-    for (const bool copy : {false, true})
+    const std::pair<Output, const char*> outputs[] = {
+        {Output::Compact, "compact"}, {Output::Shared, "shared"}, {Output::Copy, "copy"}};
+    for (const auto& [output, output_name] : outputs)
         for (const bool lod : {false, true})
             for (const bool random_order : {false, true})
                 for (const auto& [split, split_name] : splits) {
-                    if (copy && split != Split::One) continue;  // the copy variant: one thread only
+                    if (output == Output::Copy && split != Split::One) continue;  // the copy variant: one thread only
                     const std::string name = std::string("BM_CrowdHost/") + (lod ? "lod" : "full") + "/" +
                                              (random_order ? "random" : "near_far") + "/" + split_name + "/" +
-                                             (copy ? "copy" : "shared");
-                    benchmark::RegisterBenchmark(name.c_str(), [=, split = split](benchmark::State& s) {
-                        crowdHostFrames(s, lod, random_order, split, copy);
+                                             output_name;
+                    benchmark::RegisterBenchmark(name.c_str(), [=, split = split, output = output](benchmark::State& s) {
+                        crowdHostFrames(s, lod, random_order, split, output);
                     })->Unit(benchmark::kMillisecond)->UseRealTime();
                 }
 }

@@ -185,4 +185,38 @@ MLOD_API mlod_result MLOD_CALL mlod_character_skin(const mlod_context* context, 
     });
 }
 
+MLOD_API mlod_result MLOD_CALL mlod_character_skin_compact(const mlod_context* context, mlod_character_id id,
+                                                           void* scratch, uint32_t scratch_size, float* out_positions,
+                                                           uint32_t position_stride, float* out_normals,
+                                                           uint32_t normal_stride, uint32_t vertex_capacity,
+                                                           uint32_t* out_vertex_count) {
+    constexpr const char* fn = "mlod_character_skin_compact";
+    return contextCall(context, fn, [&](const mlod_context& c) -> Result {
+        SkinningOutput out;
+        out.positions = out_positions;
+        out.position_stride = position_stride;
+        out.normals = out_normals;
+        out.normal_stride = out_normals ? normal_stride : 3 * sizeof(float);
+        if (!out_positions) return fail(c.log, Result::InvalidArgument, "%s: out_positions is NULL", fn);
+        if (position_stride < 12 || position_stride % 4 != 0 || (out_normals && (normal_stride < 12 || normal_stride % 4)))
+            return fail(c.log, Result::InvalidArgument, "%s: strides %u/%u (at least 12, multiples of 4)", fn,
+                        position_stride, normal_stride);
+        return c.context.skinCompact(id, scratch, scratch_size, out, vertex_capacity, out_vertex_count);
+    });
+}
+
+MLOD_API mlod_result MLOD_CALL mlod_character_get_compact_indices(const mlod_context* context, mlod_character_id id,
+                                                                  const uint32_t** out_indices,
+                                                                  uint32_t* out_index_count) {
+    constexpr const char* fn = "mlod_character_get_compact_indices";
+    return contextCall(context, fn, [&](const mlod_context& c) -> Result {
+        if (!out_indices || !out_index_count)
+            return fail(c.log, Result::InvalidArgument, "%s: out_indices or out_index_count is NULL", fn);
+        size_t count = 0;
+        const Result r = c.context.compactIndices(id, out_indices, &count);
+        if (ok(r)) *out_index_count = static_cast<uint32_t>(count);
+        return r;
+    });
+}
+
 }  // extern "C"

@@ -136,4 +136,25 @@ MLOD_API mlod_result MLOD_CALL mlod_character_type_get_level_error(const mlod_ch
     });
 }
 
+MLOD_API mlod_result MLOD_CALL mlod_character_type_get_level_vertices(const mlod_character_type* type,
+                                                                     uint32_t mesh_level, uint32_t* out_vertex_ids,
+                                                                     uint32_t capacity, uint32_t* out_count) {
+    constexpr const char* fn = "mlod_character_type_get_level_vertices";
+    return typeCall(type, fn, [&](const mlod_character_type& t) -> Result {
+        const CharacterType& ct = t.type;
+        const uint32_t levels = ct.levelCount(MLOD_LAYER_MESH);
+        if (mesh_level >= levels)
+            return fail(t.log, Result::InvalidArgument, "%s: %s: mesh level %u out of range (%u levels)", fn, t.context(),
+                        mesh_level, levels);
+        const uint32_t n = ct.levelVertexCount(mesh_level);
+        if (!out_vertex_ids || capacity < n)
+            return fail(t.log, Result::InvalidArgument, "%s: %s: output is NULL or capacity %u is below %u vertices", fn,
+                        t.context(), out_vertex_ids ? capacity : 0u, n);
+        const uint32_t* ids = ct.levelVertexIds(mesh_level);
+        for (uint32_t i = 0; i < n; ++i) out_vertex_ids[i] = ids[i];
+        if (out_count) *out_count = n;
+        return Result::Ok;
+    });
+}
+
 }  // extern "C"

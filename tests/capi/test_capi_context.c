@@ -681,6 +681,73 @@ static void test_context_jobs(test_state* t) {
             CHECK(t, same);
         }
     }
+    /* Compact output: the level's vertices densely, equal to the vertex-id output at the
+     * type's level vertex ids; the compact indices name the same vertices. */
+    {
+        mlod_character_type_desc type_desc;
+        mlod_context_desc desc;
+        mlod_character_type* type = NULL;
+        mlod_context* typed = NULL;
+        mlod_character_id id = MLOD_CHARACTER_NONE;
+        mlod_character_desc c;
+        mlod_character_lod lod;
+        mlod_frame_desc f;
+        float* by_id = (float*)malloc(sizeof(float) * 3 * info.vertex_buffer_size);
+        float* dense = (float*)malloc(sizeof(float) * 3 * info.vertex_buffer_size);
+        uint32_t* level_ids = (uint32_t*)malloc(sizeof(uint32_t) * info.vertex_buffer_size);
+        const uint32_t *compact = NULL, *shared = NULL;
+        uint32_t n = 0, n_ids = 0, compact_count = 0, shared_count = 0, k, same = 1;
+        MLOD_INIT(&type_desc);
+        MLOD_INIT(&desc);
+        desc.max_characters = 1;
+        desc.metric = MLOD_LOD_DISTANCE;
+        MLOD_INIT(&c);
+        c.position[0] = 70.0f; /* a reduced mesh level */
+        frame_at(&f, 0.0f, 1.7f, 0.0f, 1.0f / 60.0f);
+        CHECK_RESULT(t, mlod_character_type_create(asset, &type_desc, MLOD_HEADER_VERSION, &type), MLOD_OK);
+        CHECK_RESULT(t, mlod_context_create_for_types((const mlod_character_type* const*)&type, 1, &desc,
+                                                      MLOD_HEADER_VERSION, &typed), MLOD_OK);
+        if (!type || !typed || !by_id || !dense || !level_ids) goto compact_done;
+        CHECK_RESULT(t, mlod_character_create(typed, &c, &id), MLOD_OK);
+        CHECK_RESULT(t, mlod_context_begin_frame(typed, &f), MLOD_OK);
+        CHECK_RESULT(t, mlod_context_update_range(typed, 0, 1, scratch, info.scratch_size), MLOD_OK);
+        MLOD_INIT(&lod);
+        CHECK_RESULT(t, mlod_character_get_lod(typed, id, &lod), MLOD_OK);
+        CHECK(t, lod.level[MLOD_LAYER_MESH] > 0);
+        CHECK_RESULT(t, mlod_character_skin(typed, id, scratch, info.scratch_size, by_id, 12, NULL, 12,
+                                            info.vertex_buffer_size), MLOD_OK);
+        CHECK_RESULT(t, mlod_character_skin_compact(typed, id, scratch, info.scratch_size, dense, 12, NULL, 12,
+                                                    info.vertex_buffer_size, &n), MLOD_OK);
+        CHECK_RESULT(t, mlod_character_type_get_level_vertices(type, lod.level[MLOD_LAYER_MESH], level_ids,
+                                                               info.vertex_buffer_size, &n_ids), MLOD_OK);
+        CHECK(t, n == lod.vertices && n_ids == n && n < info.vertex_buffer_size);
+        for (k = 0; k < n && k < n_ids; ++k) same &= memcmp(&dense[3 * k], &by_id[3 * level_ids[k]], 12) == 0;
+        CHECK(t, same);
+        CHECK_RESULT(t, mlod_character_get_compact_indices(typed, id, &compact, &compact_count), MLOD_OK);
+        CHECK_RESULT(t, mlod_character_get_shared_indices(typed, id, &shared, &shared_count), MLOD_OK);
+        CHECK(t, compact_count == shared_count && compact_count == 3 * lod.triangles);
+        for (k = 0, same = 1; compact && shared && k < compact_count; ++k) same &= compact[k] < n && level_ids[compact[k]] == shared[k];
+        CHECK(t, same);
+        /* Refused: a capacity below the level, NULL outputs, a level out of range, a short capacity. */
+        CHECK_RESULT(t, mlod_character_skin_compact(typed, id, scratch, info.scratch_size, dense, 12, NULL, 12, n - 1, &n),
+                     MLOD_ERROR_INVALID_ARGUMENT);
+        CHECK_RESULT(t, mlod_character_skin_compact(typed, id, scratch, info.scratch_size, NULL, 12, NULL, 12,
+                                                    info.vertex_buffer_size, &n), MLOD_ERROR_INVALID_ARGUMENT);
+        CHECK_RESULT(t, mlod_character_get_compact_indices(typed, id, NULL, &compact_count), MLOD_ERROR_INVALID_ARGUMENT);
+        CHECK_RESULT(t, mlod_character_type_get_level_vertices(type, 4, level_ids, info.vertex_buffer_size, &n_ids),
+                     MLOD_ERROR_INVALID_ARGUMENT);
+        CHECK_RESULT(t, mlod_character_type_get_level_vertices(type, 0, level_ids, 10, &n_ids), MLOD_ERROR_INVALID_ARGUMENT);
+        CHECK_RESULT(t, mlod_character_type_get_level_vertices(type, 0, NULL, info.vertex_buffer_size, &n_ids),
+                     MLOD_ERROR_INVALID_ARGUMENT);
+        CHECK_RESULT(t, mlod_character_type_get_level_vertices(NULL, 0, level_ids, info.vertex_buffer_size, &n_ids),
+                     MLOD_ERROR_INVALID_HANDLE);
+    compact_done:
+        free(by_id);
+        free(dense);
+        free(level_ids);
+        mlod_context_destroy(typed);
+        mlod_character_type_destroy(type);
+    }
     /* Bad arguments: each refused, nothing written. */
     CHECK_RESULT(t, mlod_context_get_job_ranges(NULL, 0, kJobs, ranges), MLOD_ERROR_INVALID_HANDLE);
     CHECK_RESULT(t, mlod_context_get_job_ranges(ctx, 0, kJobs, NULL), MLOD_ERROR_INVALID_ARGUMENT);
@@ -701,6 +768,9 @@ static void test_context_jobs(test_state* t) {
         MLOD_INIT(&c);
         CHECK_RESULT(t, mlod_character_create(inc, &c, &id), MLOD_OK);
         CHECK_RESULT(t, mlod_character_get_shared_indices(inc, id, &shared, &count), MLOD_ERROR_UNSUPPORTED);
+        CHECK_RESULT(t, mlod_character_get_compact_indices(inc, id, &shared, &count), MLOD_ERROR_UNSUPPORTED);
+        CHECK_RESULT(t, mlod_character_skin_compact(inc, id, scratch, info.scratch_size, (float*)copy, 12, NULL, 12,
+                                                    info.vertex_buffer_size, &count), MLOD_ERROR_UNSUPPORTED);
     }
 done:
     free(scratch);

@@ -199,3 +199,64 @@ TEST_CASE("shared indices are the level's buffer, equal to the written copy", "[
     CHECK(ctx.sharedIndices(kNoCharacter, &p, &n) == Result::InvalidHandle);
     CHECK(incremental.sharedIndices(inc[0], &p, &n) == Result::Unsupported);
 }
+
+TEST_CASE("compact skinning writes the level's vertices densely, bit-identical to vertex-id order", "[control][jobs]") {
+    const auto& fx = test::cesiumCrowd();
+    CrowdContext ctx, incremental;
+    REQUIRE(ctx.create(fx.crowd, distanceOptions(8), Logger{}) == Result::Ok);
+    REQUIRE(incremental.create(fx.crowd, distanceOptions(1, CrowdMeshMode::Incremental), Logger{}) == Result::Ok);
+    const std::vector<CharacterId> ids = test::spawnRow(ctx, 8, 25.0f);  // every mesh level
+    const std::vector<CharacterId> inc = test::spawnRow(incremental, 1, 1.0f);
+    std::vector<unsigned char> scratch(ctx.scratchBytes());
+    CrowdFrame f;
+    f.dt = 1.0f / 60.0f;
+    test::runFrame(ctx, f, scratch);
+    const uint32_t nv = ctx.vertexBufferSize();
+    std::vector<float> by_id(6 * static_cast<size_t>(nv)), compact(6 * static_cast<size_t>(nv));
+    uint32_t levels_seen = 0;
+    for (CharacterId id : ids) {
+        CharacterLod lod;
+        REQUIRE(ctx.characterLod(id, &lod) == Result::Ok);
+        const uint32_t level = lod.level[static_cast<uint32_t>(LodLayer::Mesh)];
+        levels_seen |= 1u << level;
+        SkinningOutput o;
+        o.positions = by_id.data();
+        o.position_stride = 6 * sizeof(float);
+        o.normals = by_id.data() + 3;
+        o.normal_stride = 6 * sizeof(float);
+        REQUIRE(ctx.skin(id, scratch.data(), scratch.size(), o, nv) == Result::Ok);
+        o.positions = compact.data();
+        o.normals = compact.data() + 3;
+        uint32_t n = 0;
+        REQUIRE(ctx.skinCompact(id, scratch.data(), scratch.size(), o, nv, &n) == Result::Ok);
+        REQUIRE(n == fx.crowd.levelVertexCount(level));
+        REQUIRE(n == lod.vertices);
+        const uint32_t* vertex_ids = fx.crowd.levelVertexIds(level);
+        for (uint32_t g = 0; g < n; ++g) {
+            if (g > 0) REQUIRE(vertex_ids[g] > vertex_ids[g - 1]);  // ascending ids
+            REQUIRE(std::memcmp(&compact[6 * g], &by_id[6 * static_cast<size_t>(vertex_ids[g])], 6 * sizeof(float)) == 0);
+        }
+        // The compact index buffer names the same triangles as the shared one.
+        const uint32_t *shared = nullptr, *dense = nullptr;
+        size_t shared_count = 0, dense_count = 0;
+        REQUIRE(ctx.sharedIndices(id, &shared, &shared_count) == Result::Ok);
+        REQUIRE(ctx.compactIndices(id, &dense, &dense_count) == Result::Ok);
+        REQUIRE(dense_count == shared_count);
+        for (size_t i = 0; i < dense_count; ++i) {
+            REQUIRE(dense[i] < n);
+            REQUIRE(vertex_ids[dense[i]] == shared[i]);
+        }
+        // Too small an output for the level is refused, nothing written.
+        if (n > 1) CHECK(ctx.skinCompact(id, scratch.data(), scratch.size(), o, n - 1, &n) == Result::InvalidArgument);
+    }
+    CHECK(levels_seen == 0xFu);  // 1 to 176 m: every shared level was checked
+    SkinningOutput o;
+    o.positions = compact.data();
+    uint32_t n = 0;
+    const uint32_t* p = nullptr;
+    size_t count = 0;
+    CHECK(incremental.skinCompact(inc[0], scratch.data(), scratch.size(), o, nv, &n) == Result::Unsupported);
+    CHECK(incremental.compactIndices(inc[0], &p, &count) == Result::Unsupported);
+    CHECK(ctx.compactIndices(ids[0], nullptr, &count) == Result::InvalidArgument);
+    CHECK(ctx.skinCompact(ids[0], nullptr, 0, o, nv, &n) == Result::InvalidArgument);  // no scratch
+}

@@ -1365,6 +1365,18 @@ MLOD_API mlod_result MLOD_CALL mlod_character_type_save(const mlod_character_typ
  */
 MLOD_API mlod_result MLOD_CALL mlod_character_type_save_to_memory(const mlod_character_type* type, void* out_data,
                                                                   size_t capacity, size_t* out_size);
+/**
+ * The vertex ids (into the type's vertex buffer, ascending) of shared mesh level `mesh_level`:
+ * compact vertex i of that level (mlod_character_skin_compact, _get_compact_indices) is
+ * vertex out_vertex_ids[i], so a host gathers its static attributes (uv0...) once per level.
+ * out_count may be NULL.
+ * Returns:       MLOD_OK; MLOD_ERROR_INVALID_HANDLE; MLOD_ERROR_INVALID_ARGUMENT for a level out
+ *                of range, a NULL output or a capacity below the level's vertex count (logged).
+ * Thread safety: safe from any thread, concurrently.   Allocation: none.   Since: 0.2
+ */
+MLOD_API mlod_result MLOD_CALL mlod_character_type_get_level_vertices(const mlod_character_type* type,
+                                                                     uint32_t mesh_level, uint32_t* out_vertex_ids,
+                                                                     uint32_t capacity, uint32_t* out_count);
 
 /* ===== Crowd context (mlod_context): characters, camera, one frame across all layers ===== */
 
@@ -1723,6 +1735,37 @@ MLOD_API mlod_result MLOD_CALL mlod_character_write_indices(const mlod_context* 
 MLOD_API mlod_result MLOD_CALL mlod_character_get_shared_indices(const mlod_context* context, mlod_character_id id,
                                                                  const uint32_t** out_indices,
                                                                  uint32_t* out_index_count);
+
+/**
+ * Shared-level mesh mode, compact output: the index buffer of the character's current mesh
+ * level over that level's own vertices numbered 0..n-1 (ascending vertex id: see
+ * mlod_character_type_get_level_vertices), what mlod_character_skin_compact writes. A pointer
+ * to its type's buffer (no copy; the same for every character at that level), valid while
+ * the type lives.
+ * Returns:       MLOD_OK; MLOD_ERROR_INVALID_HANDLE; MLOD_ERROR_INVALID_ARGUMENT for a NULL
+ *                output; MLOD_ERROR_UNSUPPORTED in incremental mode.
+ * Thread safety: reads.   Allocation: none.   Since: 0.2
+ */
+MLOD_API mlod_result MLOD_CALL mlod_character_get_compact_indices(const mlod_context* context, mlod_character_id id,
+                                                                  const uint32_t** out_indices,
+                                                                  uint32_t* out_index_count);
+
+/**
+ * Shared-level mesh mode, compact output: as mlod_character_skin, but the n vertices of the
+ * character's current mesh level are written densely at 0..n-1 (ascending vertex id), for
+ * mlod_character_get_compact_indices: a coarse level then writes a few contiguous cache lines
+ * instead of a few vertices spread over the whole vertex buffer (faster for a host that keeps
+ * a buffer per character, and a smaller upload). vertex_capacity >= n (at most the type's
+ * vertex buffer size); out_vertex_count (may be NULL) receives n.
+ * Returns:       as mlod_character_skin (vertex_capacity below the level's vertex count);
+ *                MLOD_ERROR_UNSUPPORTED in incremental mode.
+ * Thread safety: as mlod_character_skin.   Allocation: none.   Since: 0.2
+ */
+MLOD_API mlod_result MLOD_CALL mlod_character_skin_compact(const mlod_context* context, mlod_character_id id,
+                                                           void* scratch, uint32_t scratch_size, float* out_positions,
+                                                           uint32_t position_stride, float* out_normals,
+                                                           uint32_t normal_stride, uint32_t vertex_capacity,
+                                                           uint32_t* out_vertex_count);
 
 /**
  * Power-Skinned positions (and normals, if out_normals is not NULL) of the vertices the

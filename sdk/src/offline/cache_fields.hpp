@@ -285,6 +285,7 @@ struct CacheAccess {
     // After validate(): the derived arrays are recomputed, the type named and marked built.
     static void markLoaded(CharacterType& type, const char* name) {
         indexMeshLodTopology(type.mesh_);
+        type.buildCompactIndices();
         type.name_ = name;
         type.built_ = true;
     }

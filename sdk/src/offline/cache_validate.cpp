@@ -412,6 +412,10 @@ Result CacheAccess::validate(const CharacterType& type, const InputLimits& limit
                            c.result();
     }
 
+    // The compact index buffers (derived at load) need every shared level index in its stream.
+    if (!t.sharedLevelsMatchStreams())
+        return c.bad(Result::InvalidData, "a shared mesh level uses a vertex its skinning stream lacks"), c.result();
+
     // Level errors and vertex speeds.
     for (uint32_t layer = 0; layer < 3; ++layer) {
         const size_t rows = layer == static_cast<uint32_t>(LodLayer::Mesh) ? 1u : clips;

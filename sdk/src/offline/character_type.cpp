@@ -44,7 +44,7 @@ CharacterType::CharacterType(MemoryResource* r)
       shared_(r), streams_(r), stream_merge_(r), vertex_streams_(r),
       errors_{Array<LevelError>(r), Array<LevelError>(r), Array<LevelError>(r)},
       max_errors_{Array<float>(r), Array<float>(r), Array<float>(r)}, vertex_speed_(r),
-      costs_{Array<float>(r), Array<float>(r)} {}
+      costs_{Array<float>(r), Array<float>(r)}, compact_indices_(r), compact_offset_(r) {}
 
 Result CharacterType::build(const Asset& asset, const CharacterTypeOptions& options, const char* context,
                          const Logger& log) {
@@ -211,6 +211,7 @@ Result CharacterType::build(const Asset& asset, const CharacterTypeOptions& opti
         res = vertex_streams_.back().build(mesh_.vertices, joints, stream_options, context, log);
         if (!ok(res)) return res;
     }
+    buildCompactIndices();
     res = measureLevelErrors(asset, log);
     if (!ok(res)) return res;
     built_ = true;

@@ -14,7 +14,8 @@ constexpr uint32_t kMesh = static_cast<uint32_t>(LodLayer::Mesh);
 
 // The cost model, in about a nanosecond each on an AVX2 core (measured on CesiumMan:
 // BM_CrowdPose, BM_Skinning). Only the ratios matter: they weigh a slot's work.
-constexpr uint64_t kLiveSlot = 10;         // a live slot not re-posed: its checks
+constexpr uint64_t kUpdateCheck = 25;      // update_range on a live slot: is it due?
+constexpr uint64_t kOutputCheck = 50;      // the host's outputs of a live slot: its LoD, is it re-posed?
 constexpr uint64_t kPosing = 100;          // a re-posing's fixed part
 constexpr uint64_t kPerKeptJoint = 20;     // sampling and local-to-model, per kept joint
 constexpr uint64_t kPerPaletteJoint = 5;   // the palette is written for every joint
@@ -27,15 +28,20 @@ constexpr uint64_t kPerListVertex = 6;     // Incremental mode: the scalar loop 
 
 uint64_t CrowdContext::slotCost(uint32_t slot, uint32_t phases) const noexcept {
     if (slot >= slots_.size() || !slots_[slot].alive) return 0;
-    const Slot& s = slots_[slot];
-    if (!posedThisFrame(slot)) return kLiveSlot;
     if (phases == 0) phases = kCrowdJobUpdate | kCrowdJobSkin;
+    const Slot& s = slots_[slot];
+    const bool posed = posedThisFrame(slot);
     const CharacterType& type = typeOf(s);
-    uint64_t cost = kLiveSlot;
-    if (phases & kCrowdJobUpdate)
-        cost += kPosing + kPerKeptJoint * type.reducedSkeleton(s.clip, s.level[kSkeleton]).kept_count +
-                kPerPaletteJoint * type.jointCount();
+    uint64_t cost = 0;
+    if (phases & kCrowdJobUpdate) {
+        cost += kUpdateCheck;
+        if (posed)
+            cost += kPosing + kPerKeptJoint * type.reducedSkeleton(s.clip, s.level[kSkeleton]).kept_count +
+                    kPerPaletteJoint * type.jointCount();
+    }
     if (phases & kCrowdJobSkin) {
+        cost += kOutputCheck;
+        if (!posed) return cost;
         cost += kSkinCall;
         if (mesh_states_.empty()) {
             const SkinningStream& stream = type.levelStream(s.clip, s.level[kSkeleton], s.level[kMesh]);

@@ -88,20 +88,72 @@ Result CrowdContext::writeIndices(CharacterId id, uint16_t* out, size_t capacity
     return writeIndicesOf(id, out, capacity, out_written);
 }
 
-Result CrowdContext::sharedIndices(CharacterId id, const uint32_t** out_indices, size_t* out_count) const noexcept {
-    uint32_t slot = 0;
-    Result res = slotOf(id, &slot);
+Result CrowdContext::sharedLevelSlot(CharacterId id, const char* what, uint32_t* out_slot) const noexcept {
+    const Result res = slotOf(id, out_slot);
     if (!ok(res)) return res;
-    if (!out_indices || !out_count)
-        return fail(log_, Result::InvalidArgument, "crowd shared indices: an output is null");
     if (!mesh_states_.empty())
         return fail(log_, Result::Unsupported,
-                    "crowd shared indices: incremental mesh mode has an index buffer per character (write_indices)");
+                    "crowd %s: incremental mesh mode has a mesh per character (write_indices, skin)", what);
+    return Result::Ok;
+}
+
+Result CrowdContext::sharedIndices(CharacterId id, const uint32_t** out_indices, size_t* out_count) const noexcept {
+    uint32_t slot = 0;
+    const Result res = sharedLevelSlot(id, "shared indices", &slot);
+    if (!ok(res)) return res;
+    if (!out_indices || !out_count) return fail(log_, Result::InvalidArgument, "crowd shared indices: an output is null");
     const SharedMeshLevels& shared = typeOf(slots_[slot]).sharedLevels();
     const uint32_t level = slots_[slot].posed_level[kMesh];
     *out_indices = shared.levelIndices(level);
     *out_count = static_cast<size_t>(shared.levelTriangleCount(level)) * 3;
     return Result::Ok;
+}
+
+Result CrowdContext::compactIndices(CharacterId id, const uint32_t** out_indices, size_t* out_count) const noexcept {
+    uint32_t slot = 0;
+    const Result res = sharedLevelSlot(id, "compact indices", &slot);
+    if (!ok(res)) return res;
+    if (!out_indices || !out_count) return fail(log_, Result::InvalidArgument, "crowd compact indices: an output is null");
+    const CharacterType& type = typeOf(slots_[slot]);
+    const uint32_t level = slots_[slot].posed_level[kMesh];
+    *out_indices = type.levelCompactIndices(level);
+    *out_count = static_cast<size_t>(type.sharedLevels().levelTriangleCount(level)) * 3;
+    return Result::Ok;
+}
+
+Result CrowdContext::skinLevelStream(uint32_t slot, void* scratch, size_t scratch_bytes,
+                                     const SkinningOutput& output) const noexcept {
+    if (!scratch || scratch_bytes < scratch_bytes_)
+        return fail(log_, Result::InvalidArgument, "crowd skin: scratch of %zu bytes, %zu needed",
+                    scratch ? scratch_bytes : size_t{0}, scratch_bytes_);
+    const Slot& s = slots_[slot];
+    const CharacterType& type = typeOf(s);
+    SkinningJob job;
+    job.stream = &type.levelStream(s.posed_clip, s.posed_level[static_cast<uint32_t>(LodLayer::Skeleton)],
+                                   s.posed_level[kMesh]);
+    job.palette = &palettes_[static_cast<size_t>(slot) * joint_count_];
+    job.palette_size = type.jointCount();
+    job.output = output;
+    job.output.unit_normals = options_.unit_normals;
+    return skinWith(kernels_, job, log_);
+}
+
+Result CrowdContext::skinCompact(CharacterId id, void* scratch, size_t scratch_bytes, const SkinningOutput& output,
+                                 uint32_t vertex_capacity, uint32_t* out_vertex_count) const noexcept {
+    uint32_t slot = 0;
+    const Result res = sharedLevelSlot(id, "compact skin", &slot);
+    if (!ok(res)) return res;
+    const uint32_t n = typeOf(slots_[slot]).levelVertexCount(slots_[slot].posed_level[kMesh]);
+    if (vertex_capacity < n)
+        return fail(log_, Result::InvalidArgument, "crowd compact skin: output holds %u vertices, the level has %u",
+                    vertex_capacity, n);
+    if (output.order != SkinOutputOrder::Original)
+        return fail(log_, Result::InvalidArgument, "crowd compact skin: the output order is the level's own");
+    SkinningOutput grouped = output;
+    grouped.order = SkinOutputOrder::Grouped;  // stream order: the level's vertices, ascending ids, densely
+    const Result skinned = skinLevelStream(slot, scratch, scratch_bytes, grouped);
+    if (ok(skinned) && out_vertex_count) *out_vertex_count = n;
+    return skinned;
 }
 
 Result CrowdContext::skin(CharacterId id, void* scratch, size_t scratch_bytes, const SkinningOutput& output,
@@ -129,16 +181,7 @@ Result CrowdContext::skin(CharacterId id, void* scratch, size_t scratch_bytes, c
         job.output.unit_normals = options_.unit_normals;
         return skinSelectedWith(kernels_, job, mesh_states_[slot].activeVertexBits(), log_);
     }
-    if (!scratch || scratch_bytes < scratch_bytes_)
-        return fail(log_, Result::InvalidArgument, "crowd skin: scratch of %zu bytes, %zu needed",
-                    scratch ? scratch_bytes : size_t{0}, scratch_bytes_);
-    SkinningJob job;
-    job.stream = &type.levelStream(s.posed_clip, skeleton_level, s.posed_level[kMesh]);
-    job.palette = pal;
-    job.palette_size = type.jointCount();
-    job.output = output;
-    job.output.unit_normals = options_.unit_normals;
-    return skinWith(kernels_, job, log_);
+    return skinLevelStream(slot, scratch, scratch_bytes, output);
 }
 
 CrowdStats CrowdContext::stats() const noexcept {

@@ -110,6 +110,15 @@ public:
     // Vertices of each shared mesh level (ids into mesh().vertices).
     uint32_t levelVertexCount(uint32_t mesh_level) const noexcept { return streams_[mesh_level].vertexCount(); }
 
+    // Compact form of shared level `mesh_level` (character_type_compact.cpp): its vertices
+    // numbered 0..levelVertexCount - 1 in ascending id order (= its streams' grouped output
+    // order), and its index buffer over those numbers, so a host may skin a level into a
+    // buffer of just its vertices (CrowdContext::skinCompact).
+    const uint32_t* levelVertexIds(uint32_t mesh_level) const noexcept { return streams_[mesh_level].groupedToOriginal(); }
+    const uint32_t* levelCompactIndices(uint32_t mesh_level) const noexcept {
+        return compact_indices_.data() + compact_offset_[mesh_level];
+    }
+
     // Levels per layer, indexed by LodLayer (skeleton, mesh, motion).
     uint32_t levelCount(uint32_t layer) const noexcept { return level_count_[layer]; }
 
@@ -155,12 +164,19 @@ private:
     Array<float> max_errors_[3];   // the same rows, max_m non-decreasing
     Array<float> vertex_speed_;    // per clip
     Array<float> costs_[2];        // skeleton, mesh: the rows of errors_ (levelCosts)
+    Array<uint32_t> compact_indices_;  // every shared level's compact index buffer, level after level
+    Array<size_t> compact_offset_;     // per mesh level: its first entry in compact_indices_
     bool built_ = false;
 
     size_t errorRow(uint32_t layer, uint32_t clip) const noexcept {
         return layer == 1 ? 0 : static_cast<size_t>(clip) * level_count_[layer];
     }
     Result measureLevelErrors(const Asset& asset, const Logger& log);
+    // character_type_compact.cpp: derived from shared_ and streams_ (not in the cache file:
+    // recomputed by CacheAccess::markLoaded), after the check that every index of a shared
+    // level is a vertex of its stream (cache_validate.cpp asks it of a loaded file).
+    void buildCompactIndices();
+    bool sharedLevelsMatchStreams() const;
 };
 
 }  // namespace mlod

@@ -202,6 +202,15 @@ public:
     // their ids in its type's vertex buffer (capacity >= that type's vertex count); others untouched.
     Result skin(CharacterId id, void* scratch, size_t scratch_bytes, const SkinningOutput& output,
                 uint32_t vertex_capacity) const noexcept;
+    // SharedLevels mode, compact output: the current level's vertices written densely at
+    // 0..n-1 (n = its type's levelVertexCount, ascending vertex id: levelVertexIds), for
+    // compactIndices. A coarse level then writes a few contiguous lines instead of vertices
+    // scattered over the whole vertex buffer. vertex_capacity >= n; Incremental: Unsupported.
+    Result skinCompact(CharacterId id, void* scratch, size_t scratch_bytes, const SkinningOutput& output,
+                       uint32_t vertex_capacity, uint32_t* out_vertex_count) const noexcept;
+    // SharedLevels mode: the current level's index buffer over those compact vertices (its
+    // type's: immutable, valid while the type lives). Incremental: Unsupported.
+    Result compactIndices(CharacterId id, const uint32_t** out_indices, size_t* out_count) const noexcept;
 
     CrowdStats stats() const noexcept;
     // Characters per level of `layer` over every type: out has levelCount(layer) entries.
@@ -280,6 +289,9 @@ private:
     bool heldPoseExpired(const Slot& s) const noexcept;
     float projectedErrorPx(const Slot& s) const noexcept;
     void updateCharacter(uint32_t slot, Transform* locals, Mat4* model) noexcept;
+    // The SIMD skinning of a shared-level character's level stream (skin, skinCompact).
+    Result skinLevelStream(uint32_t slot, void* scratch, size_t scratch_bytes, const SkinningOutput& output) const noexcept;
+    Result sharedLevelSlot(CharacterId id, const char* what, uint32_t* out_slot) const noexcept;
     // updateRange's rule: the character is re-posed this frame (levels or desc changed, or its turn).
     bool dueForPosing(uint32_t slot) const noexcept;
     // Re-posed in this frame: updateRange's decision once it covered the slot, else dueForPosing.
