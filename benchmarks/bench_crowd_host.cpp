@@ -258,13 +258,14 @@ void crowdHostFrames(benchmark::State& state, bool lod, bool random_order, Split
     };
     double begin_cpu = 0.0;
     for (int warm = 0; warm < 8; ++warm) frame(&begin_cpu);  // levels and hysteresis settle
-    double cpu = 0.0, crit = 0.0, balance = 0.0;
+    double cpu = 0.0, crit = 0.0, balance = 0.0, begin = 0.0;
     for (auto& p : phase_cpu) p[0] = p[1] = 0.0;
     for (auto _ : state) {
         frame(&begin_cpu);
         const double slowest = std::max(job_cpu[0], job_cpu[1]);
         const double sum = job_cpu[0] + (threads > 1 ? job_cpu[1] : 0.0);
         cpu += begin_cpu + sum;
+        begin += begin_cpu;
         crit += begin_cpu + slowest;
         balance += threads > 1 && sum > 0.0 ? slowest / (sum / threads) : 1.0;
         benchmark::ClobberMemory();
@@ -281,6 +282,7 @@ void crowdHostFrames(benchmark::State& state, bool lod, bool random_order, Split
     state.counters["crit_ms"] = 1e3 * crit / n;
     state.counters["balance"] = balance / n;
     state.counters["cpu_speedup"] = crit > 0.0 ? cpu / crit : 0.0;
+    state.counters["begin_ms"] = 1e3 * begin / n;  // begin_frame and the job split
     state.counters["update_ms"] = 1e3 * (phase_cpu[0][0] + phase_cpu[0][1]) / n;
     state.counters["outputs_ms"] = 1e3 * (phase_cpu[1][0] + phase_cpu[1][1]) / n;
     if (threads > 1)  // each phase's split over the run: thread 1 / thread 0
