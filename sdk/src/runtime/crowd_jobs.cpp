@@ -22,7 +22,7 @@ constexpr uint64_t kPerPaletteJoint = 5;   // the palette is written for every j
 constexpr uint64_t kSkinCall = 100;        // one skin() call
 constexpr uint64_t kSkinnedVertexX2 = 2;   // SIMD stream, in half units: a vertex written ...
 constexpr uint64_t kInfluenceSlotX2 = 1;   // ... and an influence slot read
-constexpr uint64_t kPerListVertex = 6;     // Incremental mode: the scalar loop over 4 slots a vertex
+constexpr uint64_t kPerListVertex = 2;     // Incremental mode: SIMD over the active vertices (skinSelectedWith)
 
 }  // namespace
 
