@@ -135,6 +135,8 @@ inline std::vector<unsigned char> typeQueries(const CharacterType& t) {
         const uint32_t v = t.levelVertexCount(l), tri = t.sharedLevels().levelTriangleCount(l);
         appendBytes(out, &v, sizeof v);
         appendBytes(out, &tri, sizeof tri);
+        appendBytes(out, t.levelVertexIds(l), v * sizeof(uint32_t));  // compact outputs: derived at load
+        appendBytes(out, t.levelCompactIndices(l), 3 * static_cast<size_t>(tri) * sizeof(uint32_t));
     }
     appendBytes(out, t.skeleton().inverse_bind.data(), t.skeleton().inverse_bind.size() * sizeof(Mat4));
     return out;
