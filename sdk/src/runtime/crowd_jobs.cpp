@@ -13,13 +13,16 @@ constexpr uint32_t kSkeleton = static_cast<uint32_t>(LodLayer::Skeleton);
 constexpr uint32_t kMesh = static_cast<uint32_t>(LodLayer::Mesh);
 
 // The cost model, in about a nanosecond each on an AVX2 core (measured on CesiumMan:
-// BM_CrowdPose, BM_Skinning). Only the ratios matter: they weigh a slot's work.
+// BM_CrowdPose, BM_Skinning, and BM_CrowdHost's per-call times out of cache: 1.1 us for an
+// 87-vertex level, 8.9 us for 3273 vertices). Only the ratios matter: they weigh a slot's work.
 constexpr uint64_t kUpdateCheck = 25;      // update_range on a live slot: is it due?
 constexpr uint64_t kOutputCheck = 50;      // the host's outputs of a live slot: its LoD, is it re-posed?
 constexpr uint64_t kPosing = 100;          // a re-posing's fixed part
 constexpr uint64_t kPerKeptJoint = 20;     // sampling and local-to-model, per kept joint
 constexpr uint64_t kPerPaletteJoint = 5;   // the palette is written for every joint
-constexpr uint64_t kSkinCall = 100;        // one skin() call
+constexpr uint64_t kSkinCall = 200;        // one skin() call ...
+constexpr uint64_t kPerPaletteJointRead = 20;  // ... and its palette, read back from memory after the
+                                               // barrier (a coarse level's call is mostly this)
 constexpr uint64_t kSkinnedVertexX2 = 2;   // SIMD stream, in half units: a vertex written ...
 constexpr uint64_t kInfluenceSlotX2 = 1;   // ... and an influence slot read
 constexpr uint64_t kPerListVertex = 2;     // Incremental mode: SIMD over the active vertices (skinSelectedWith)
@@ -42,7 +45,7 @@ uint64_t CrowdContext::slotCost(uint32_t slot, uint32_t phases) const noexcept {
     if (phases & kCrowdJobSkin) {
         cost += kOutputCheck;
         if (!posed) return cost;
-        cost += kSkinCall;
+        cost += kSkinCall + kPerPaletteJointRead * type.jointCount();
         if (mesh_states_.empty()) {
             const SkinningStream& stream = type.levelStream(s.clip, s.level[kSkeleton], s.level[kMesh]);
             cost += (kSkinnedVertexX2 * stream.vertexCount() + kInfluenceSlotX2 * stream.slotCount()) / 2;
