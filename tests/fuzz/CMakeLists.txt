@@ -65,5 +65,14 @@ add_test(NAME "fuzz: BVH regression corpus and seeds replay cleanly"
   COMMAND fuzz_replay_bvh ${fuzz_corpus}/bvh ${PROJECT_SOURCE_DIR}/tests/data/bad ${PROJECT_SOURCE_DIR}/tests/data/bvh)
 add_test(NAME "fuzz: C API call-sequence regression corpus replays cleanly"
   COMMAND fuzz_replay_capi ${fuzz_corpus}/capi)
+# The cache fuzzer's seeds are cooked by this build (tests/fuzz/cook_seeds.cmake), then replayed
+# with the regression corpus.
+set(cache_seeds ${CMAKE_CURRENT_BINARY_DIR}/cache_seeds)
+add_test(NAME "fuzz: cache file seeds cooked"
+  COMMAND ${CMAKE_COMMAND} -DMLOD=$<TARGET_FILE:mlod_cli> -DASSETS=${PROJECT_SOURCE_DIR}/samples/assets
+    -DOUT=${cache_seeds} -P ${fuzz_dir}/cook_seeds.cmake)
+set_tests_properties("fuzz: cache file seeds cooked" PROPERTIES FIXTURES_SETUP mlod_cache_seeds)
 add_test(NAME "fuzz: cache file regression corpus and seeds replay cleanly"
-  COMMAND fuzz_replay_cache ${fuzz_corpus}/cache)
+  COMMAND fuzz_replay_cache ${fuzz_corpus}/cache ${cache_seeds})
+set_tests_properties("fuzz: cache file regression corpus and seeds replay cleanly" PROPERTIES
+  FIXTURES_REQUIRED mlod_cache_seeds)

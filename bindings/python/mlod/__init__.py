@@ -18,7 +18,7 @@ with .code (a Result) and the library's message. docs/bindings.md has the rules.
 from ._abi import (ALL_CLIPS, HEADER_VERSION, AssetFlags, Budget, CharacterFlags, Eligibility, Isa, Label,
                    Layer, MeshCost, MeshMode, Metric, MotionCost, RecordStatus, SampleFlags)
 from .asset import Asset, create_asset, load_asset
-from .character_type import CharacterType
+from .character_type import CharacterType, load_character_type
 from .context import Context, Skinned
 from .errors import Error, LibraryNotFoundError, Result
 from .library import Library, candidates, default_library
@@ -27,7 +27,7 @@ from .motion import MotionLod
 from .skeleton import ReducedSkeleton, SkeletonLod
 
 __version__ = "0.1.0"
-__all__ = ["ALL_CLIPS", "HEADER_VERSION", "Asset", "AssetFlags", "Budget", "CharacterFlags", "CharacterType", "Context", "Eligibility",
+__all__ = ["ALL_CLIPS", "HEADER_VERSION", "Asset", "AssetFlags", "Budget", "CharacterFlags", "CharacterType", "load_character_type", "Context", "Eligibility",
            "Error", "Isa", "Label", "Layer", "Library", "LibraryNotFoundError", "MeshCost", "MeshLod", "MeshMode",
            "MeshOptions", "MeshState", "Metric", "MotionCost", "MotionLod", "RecordStatus", "ReducedSkeleton", "Result",
            "SampleFlags", "SkeletonLod", "Skinned", "candidates", "create_asset", "default_library", "load_asset"]

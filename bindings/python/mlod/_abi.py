@@ -161,6 +161,9 @@ CharacterTypeDesc = _struct("mlod_character_type_desc", [
 CharacterTypeInfo = _struct("mlod_character_type_info", [
     ("struct_size", u32), ("joint_count", u32), ("clip_count", u32), ("vertex_buffer_size", u32),
     ("max_index_count", u32), ("level_count", u32 * L3)])
+CharacterTypeLoadDesc = _struct("mlod_character_type_load_desc", [
+    ("struct_size", u32), ("path", cp), ("data", vp), ("size", ctypes.c_size_t), ("allocator", Allocator),
+    ("logger", Logger), ("limits", ctypes.POINTER(Limits))])
 ContextDesc = _struct("mlod_context_desc", [
     ("struct_size", u32), ("max_characters", u32), ("mesh_mode", u32), ("metric", u32), ("range_near", f32 * L3),
     ("range_far", f32 * L3), ("level_count", u32 * L3), ("hysteresis", f32), ("full_detail_layers", u32),
@@ -186,7 +189,7 @@ FrameStats = _struct("mlod_frame_stats", [
 
 STRUCTS = [Allocator, Logger, Limits, AssetLoadDesc, MaterialRange, ClipData, AssetCreateDesc, AssetInfo, ClipInfo,
            SkeletonLodDesc, MotionLodDesc, MotionLevelInfo, LevelError, MeshLodDesc, MeshLodInfo, MeshRecordInfo, MeshStateLevel,
-           MeshView, MeshSharedLevel, CharacterTypeDesc, CharacterTypeInfo, ContextDesc, ContextInfo, CharacterDesc, FrameDesc, CharacterLod, FrameStats]
+           MeshView, MeshSharedLevel, CharacterTypeDesc, CharacterTypeInfo, CharacterTypeLoadDesc, ContextDesc, ContextInfo, CharacterDesc, FrameDesc, CharacterLod, FrameStats]
 
 
 def new(struct_type, **fields):
@@ -281,6 +284,9 @@ SIGNATURES = {
     "mlod_character_type_get_info": (R, [vp, P(CharacterTypeInfo)]),
     "mlod_character_type_get_vertex_buffer": (R, [vp, vp, vp, vp, vp, vp, u32]),
     "mlod_character_type_get_level_error": (R, [vp, u32, u32, u32, P(LevelError)]),
+    "mlod_character_type_load": (R, [P(CharacterTypeLoadDesc), u32, P(vp)]),
+    "mlod_character_type_save": (R, [vp, cp]),
+    "mlod_character_type_save_to_memory": (R, [vp, vp, ctypes.c_size_t, P(ctypes.c_size_t)]),
     "mlod_context_create_for_types": (R, [P(vp), u32, P(ContextDesc), u32, P(vp)]),
     "mlod_context_create": (R, [vp, P(ContextDesc), u32, P(vp)]),
     "mlod_context_destroy": (R, [vp]),

@@ -1,7 +1,9 @@
 """A character type (mlod_character_type): every layer of an asset, built once, shared by
-any number of contexts (Context.for_types)."""
+any number of contexts (Context.for_types); saved to and loaded from an LoD cache file
+(docs/cache_format.md)."""
 import ctypes
-from typing import Dict, Optional, Sequence
+import os
+from typing import Any, Dict, Optional, Sequence
 
 import numpy as np
 
@@ -17,8 +19,49 @@ def vertex_buffer_arrays(n: int) -> Dict[str, np.ndarray]:
 
 
 class CharacterType(Handle):
-    """Immutable and shareable by threads; keeps its asset alive."""
+    """Immutable and shareable by threads; keeps its asset alive (a loaded type has none)."""
     _destroy = "mlod_character_type_destroy"
+
+    @classmethod
+    def _load(cls, lib, path=None, data: Optional[bytes] = None,
+              limits: Optional[Dict[str, Any]] = None) -> "CharacterType":
+        if (path is None) == (data is None):
+            raise ValueError("load_character_type: give exactly one of path and data")
+        desc = _abi.new(_abi.CharacterTypeLoadDesc, logger=lib.logger())
+        keep = None
+        if path is not None:
+            desc.path = os.fsencode(path)
+        else:
+            keep = ctypes.create_string_buffer(bytes(data), len(data))
+            desc.data = ctypes.cast(keep, ctypes.c_void_p)
+            desc.size = len(data)
+        if limits is not None:
+            caps = _abi.new(_abi.Limits)
+            for name, value in limits.items():
+                if name not in dict(_abi.Limits._fields_) or name == "struct_size":
+                    raise TypeError("limits: unknown field %r" % name)
+                setattr(caps, name, value)
+            desc.limits = ctypes.pointer(caps)
+        handle = ctypes.c_void_p()
+        lib.call("mlod_character_type_load", ctypes.byref(desc), _abi.HEADER_VERSION, ctypes.byref(handle))
+        del keep  # only read during the call
+        t = cls(lib, handle)
+        info = _abi.new(_abi.CharacterTypeInfo)
+        lib.call("mlod_character_type_get_info", handle, ctypes.byref(info))
+        t.info = _abi.as_dict(info)
+        return t
+
+    def save(self, path) -> None:
+        """Write this type's LoD cache file (mlod_character_type_save)."""
+        self._lib.call("mlod_character_type_save", self._handle, os.fsencode(path))
+
+    def to_bytes(self) -> bytes:
+        """This type's LoD cache file as bytes (mlod_character_type_save_to_memory)."""
+        size = ctypes.c_size_t()
+        self._lib.call("mlod_character_type_save_to_memory", self._handle, None, 0, ctypes.byref(size))
+        out = ctypes.create_string_buffer(size.value)
+        self._lib.call("mlod_character_type_save_to_memory", self._handle, out, size.value, ctypes.byref(size))
+        return out.raw[:size.value]
 
     @classmethod
     def _create(cls, asset, level_counts: Sequence[int] = (0, 0, 0),
@@ -61,3 +104,11 @@ class CharacterType(Handle):
                        out["normals"].ctypes.data, out["uv0"].ctypes.data, out["joints"].ctypes.data,
                        out["weights"].ctypes.data, self.vertex_buffer_size)
         return out
+
+
+def load_character_type(path=None, data: Optional[bytes] = None, limits: Optional[Dict[str, Any]] = None,
+                        library=None) -> CharacterType:
+    """A character type from an LoD cache file (`mlod cook`, CharacterType.save) or its bytes
+    (exactly one of path and data); limits: mlod_limits fields by name, 0 = default."""
+    from .library import default_library
+    return CharacterType._load(library or default_library(), path, data, limits)

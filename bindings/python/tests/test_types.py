@@ -1,4 +1,6 @@
-"""Character types: built once, shared by contexts; mixed crowds; lifetimes."""
+"""Character types: built once, shared by contexts; mixed crowds; lifetimes; cache files."""
+import os
+import tempfile
 import unittest
 
 import numpy as np
@@ -30,6 +32,40 @@ class Types(unittest.TestCase):
         vb = self.fine.vertex_buffer()
         self.assertEqual(vb["positions"].shape, (self.fine.vertex_buffer_size, 3))
         self.assertTrue(np.allclose(vb["weights"].sum(axis=1), 1.0, atol=1e-5))
+
+    def test_cache_file_round_trip(self):
+        data = self.coarse.to_bytes()
+        self.assertEqual(data[:8], b"MLODTYPE")
+        with mlod.load_character_type(data=data, library=library()) as loaded:
+            self.assertEqual(loaded.info, self.coarse.info)
+            self.assertEqual(loaded.to_bytes(), data)
+            for name, array in loaded.vertex_buffer().items():
+                self.assertTrue((array == self.coarse.vertex_buffer()[name]).all(), name)
+            with tempfile.TemporaryDirectory() as tmp:
+                path = os.path.join(tmp, "cesium.mlod")
+                loaded.save(path)
+                with mlod.load_character_type(path, library=library()) as from_file:
+                    self.assertEqual(from_file.to_bytes(), data)
+            far = {"metric": mlod.Metric.DISTANCE}
+            with mlod.Context.for_types([self.coarse, loaded], max_characters=2, **far) as crowd:
+                a = crowd.spawn(position=(20.0, 0.0, 0.0), type=0)
+                b = crowd.spawn(position=(20.0, 0.0, 0.0), type=1)
+                crowd.begin_frame(eye=(0.0, 0.0, 0.0), dt=0.1)
+                crowd.update()
+                self.assertTrue((crowd.palette(a) == crowd.palette(b)).all())
+                self.assertTrue((crowd.indices(a) == crowd.indices(b)).all())
+
+    def test_corrupt_cache_files_are_refused(self):
+        data = bytearray(self.coarse.to_bytes())
+        for forged, code in ((data[: len(data) // 3], mlod.Result.INVALID_FORMAT),
+                             (data[:8] + b"\x09" + data[9:], mlod.Result.VERSION_MISMATCH),
+                             (b"glTF" + data[4:], mlod.Result.INVALID_FORMAT)):
+            with self.assertRaises(mlod.Error) as caught:
+                mlod.load_character_type(data=bytes(forged), library=library())
+            self.assertEqual(caught.exception.code, code)
+            self.assertIn("memory", str(caught.exception))
+        with self.assertRaises(ValueError):
+            mlod.load_character_type(library=library())
 
     def test_contexts_share_a_type_and_mix_types(self):
         far = {"metric": mlod.Metric.DISTANCE}
