@@ -85,10 +85,14 @@ public:
     }
 };
 
-// On-disk width of a scalar: 8 for 8-byte values, 4 otherwise.
+// 8-byte values and sizes (size_t is 8 bytes on disk on every host, 4 bytes or 8 in memory).
+template <class T>
+constexpr bool kWideScalar = sizeof(T) == 8 || std::is_same_v<T, size_t>;
+
+// On-disk width of a scalar: 8 for wide values, 4 otherwise.
 template <class T>
 constexpr size_t scalarBytes() {
-    return sizeof(T) == 8 ? 8 : 4;
+    return kWideScalar<T> ? 8 : 4;
 }
 
 // Writes the encoding into `out` (capacity checked by the caller: size() first with out null).
@@ -106,9 +110,10 @@ public:
             scalar(static_cast<std::underlying_type_t<T>>(x));
         } else if constexpr (std::is_same_v<T, bool>) {
             scalar(static_cast<uint32_t>(x ? 1u : 0u));
-        } else if constexpr (sizeof(T) == 8) {
+        } else if constexpr (kWideScalar<T>) {
             align8();
-            put(&x, 8, 8);
+            const uint64_t w = static_cast<uint64_t>(x);
+            put(&w, 8, 8);
         } else if constexpr (sizeof(T) == 4) {
             put(&x, 4, 4);
         } else if constexpr (std::is_signed_v<T>) {
@@ -194,7 +199,7 @@ public:
     uint64_t hash = 0x6D6C6F64ull;
     template <class T>
     void scalar(const T&) {
-        mix(std::is_floating_point_v<T> ? 'f' : std::is_signed_v<T> ? 'i' : 'u', sizeof(T));
+        mix(std::is_floating_point_v<T> ? 'f' : std::is_signed_v<T> ? 'i' : 'u', scalarBytes<T>());
     }
     void string(const String&) { mix('s', 1); }
     template <class E>
@@ -239,13 +244,17 @@ public:
             scalar(w);
             if (!failed() && w > 1) return refuse(Result::InvalidData, "a bool of value %u", w);
             x = w != 0;
-        } else if constexpr (sizeof(T) == 8) {
+        } else if constexpr (kWideScalar<T>) {
             if (!align8()) return;
             uint64_t w = 0;
             if (!get(&w, 8, 8)) return;
-            if constexpr (std::is_integral_v<T> && sizeof(size_t) < 8)
-                if (w > std::numeric_limits<T>::max()) return refuse(Result::LimitExceeded, "a size past this host's");
-            std::memcpy(&x, &w, 8);
+            if constexpr (std::is_floating_point_v<T>) {
+                std::memcpy(&x, &w, 8);
+            } else {
+                if (w > static_cast<uint64_t>(std::numeric_limits<T>::max()))
+                    return refuse(Result::InvalidData, "a size past this host's");
+                x = static_cast<T>(w);
+            }
         } else if constexpr (sizeof(T) == 4) {
             get(&x, 4, 4);
         } else {
