@@ -101,6 +101,7 @@ void skinLevel(benchmark::State& state, uint32_t level, bool incremental) {
     }
     state.counters["verts"] = mesh_state.vertexCount();
     state.counters["pieces"] = pieces(*job.stream, incremental ? mesh_state.activeVertexBits() : nullptr);
+    state.counters["stream_bytes"] = static_cast<double>(job.stream->streamBytes());
     state.counters["verts/s"] = benchmark::Counter(
         static_cast<double>(mesh_state.vertexCount()) * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
