@@ -2,6 +2,7 @@
 // baseline-compiled wrapper that flattens a job's spans for the kernels.
 #include "mlod/simd/skinning_kernels.hpp"
 
+#include "simd/kernel_job_args.hpp"
 #include "simd/simd.hpp"
 
 namespace mlod {
@@ -24,38 +25,13 @@ constexpr uint32_t kBatch = 64;
 template <void (*Kernel)(const simd::KernelArgs&) noexcept>
 void runKernel(const SkinningJob& job) noexcept {
     const SkinningStream& s = *job.stream;
-    const SkinningOutput& o = job.output;
     simd::KernelSpan batch[kBatch];
-    simd::KernelArgs a{};
-    a.palette = &job.palette[0][0][0];
+    simd::KernelArgs a = simd::jobKernelArgs(job);
     a.spans = batch;
-    a.positions = reinterpret_cast<unsigned char*>(o.positions);
-    a.position_stride = o.position_stride;
-    a.normals = reinterpret_cast<unsigned char*>(o.normals);
-    a.normal_stride = o.normal_stride;
-    a.normal_mode = !o.normals ? simd::NormalMode::None : o.unit_normals ? simd::NormalMode::Unit : simd::NormalMode::Blended;
-    a.decode = s.compact() ? s.decodeBox() : nullptr;
-    const bool grouped = o.order == SkinOutputOrder::Grouped;
+    const bool grouped = job.output.order == SkinOutputOrder::Grouped;
     for (uint32_t first = 0; first < s.spanCount(); first += kBatch) {
         a.span_count = s.spanCount() - first < kBatch ? s.spanCount() - first : kBatch;
-        for (uint32_t i = 0; i < a.span_count; ++i) {
-            const SkinningSpan& sp = s.spans()[first + i];
-            simd::KernelSpan& k = batch[i];
-            k = simd::KernelSpan{sp.influences,
-                                 sp.vertex_count,
-                                 nullptr,
-                                 s.joints() + sp.joint_offset,
-                                 nullptr,
-                                 grouped ? sp.first_vertex : sp.first_output,
-                                 grouped || !sp.indexed ? nullptr : s.outputIndices() + sp.index_offset};
-            if (s.compact()) {
-                k.compact_attributes = s.compactAttributes() + static_cast<size_t>(sp.first_vertex) * kCompactAttributeShorts;
-                k.compact_weights = s.compactWeights() + sp.weight_offset;
-            } else {
-                k.attributes = s.attributes() + static_cast<size_t>(sp.first_vertex) * kSkinAttributeFloats;
-                k.weights = s.weights() + sp.weight_offset;
-            }
-        }
+        for (uint32_t i = 0; i < a.span_count; ++i) batch[i] = simd::streamKernelSpan(s, s.spans()[first + i], grouped);
         Kernel(a);
     }
 }

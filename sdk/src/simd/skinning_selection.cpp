@@ -4,6 +4,7 @@
 #include "mlod/simd/skinning_selection.hpp"
 
 #include "mlod/core/bits.hpp"
+#include "simd/kernel_job_args.hpp"
 #include "simd/simd.hpp"
 
 namespace mlod {
@@ -82,16 +83,8 @@ Result skinSelectedWith(const SkinningKernels& kernels, const SkinningJob& job, 
     if (!ok(checked)) return checked;
     if (!selected) return fail(log, Result::InvalidArgument, "skinning job: the vertex selection is null");
     const SkinningStream& s = *job.stream;
-    const SkinningOutput& o = job.output;
-    simd::KernelArgs a{};
-    a.palette = &job.palette[0][0][0];
-    a.positions = reinterpret_cast<unsigned char*>(o.positions);
-    a.position_stride = o.position_stride;
-    a.normals = reinterpret_cast<unsigned char*>(o.normals);
-    a.normal_stride = o.normal_stride;
-    a.normal_mode = !o.normals ? simd::NormalMode::None : o.unit_normals ? simd::NormalMode::Unit : simd::NormalMode::Blended;
-    a.decode = s.compact() ? s.decodeBox() : nullptr;
-    const bool grouped = o.order == SkinOutputOrder::Grouped;
+    simd::KernelArgs a = simd::jobKernelArgs(job);
+    const bool grouped = job.output.order == SkinOutputOrder::Grouped;
     Batch batch(spanKernel(kernels.isa), a);
     // One pass over the selection's words with a cursor on the spans (O(words + spans
     // touched)): in each word, the bits of one span at a time. A block of consecutive bits that
@@ -129,20 +122,7 @@ Result skinSelectedWith(const SkinningKernels& kernels, const SkinningJob& job, 
             if (whole_span != si) {
                 flushRun();
                 whole_span = si;
-                whole = simd::KernelSpan{sp.influences,
-                                         sp.vertex_count,
-                                         nullptr,
-                                         s.joints() + sp.joint_offset,
-                                         nullptr,
-                                         grouped ? sp.first_vertex : sp.first_output,
-                                         grouped || !sp.indexed ? nullptr : s.outputIndices() + sp.index_offset};
-                if (s.compact()) {
-                    whole.compact_attributes = s.compactAttributes() + static_cast<size_t>(sp.first_vertex) * kCompactAttributeShorts;
-                    whole.compact_weights = s.compactWeights() + sp.weight_offset;
-                } else {
-                    whole.attributes = s.attributes() + static_cast<size_t>(sp.first_vertex) * kSkinAttributeFloats;
-                    whole.weights = s.weights() + sp.weight_offset;
-                }
+                whole = simd::streamKernelSpan(s, sp, grouped);
             }
             // This span's bits of the word.
             const uint32_t end = sp.first_vertex + sp.vertex_count;
