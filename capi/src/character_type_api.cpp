@@ -60,13 +60,6 @@ Result createType(const mlod_asset& asset, const mlod_character_type_desc* in, m
     return Result::Ok;
 }
 
-template <class Body>
-mlod_result typeCall(const mlod_character_type* type, const char* function, Body&& body) noexcept {
-    const mlod_character_type* t = liveType(type);
-    if (!t) return MLOD_ERROR_INVALID_HANDLE;
-    return guarded(t->log, function, [&]() -> Result { return body(*t); });
-}
-
 }  // namespace
 }  // namespace mlod::capi
 

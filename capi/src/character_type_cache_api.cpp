@@ -34,13 +34,6 @@ Result loadInto(const mlod_character_type_load_desc& desc, mlod_character_type**
     return Result::Ok;
 }
 
-template <class Body>
-mlod_result typeCall(const mlod_character_type* type, const char* function, Body&& body) noexcept {
-    const mlod_character_type* t = liveType(type);
-    if (!t) return MLOD_ERROR_INVALID_HANDLE;
-    return guarded(t->log, function, [&]() -> Result { return body(*t); });
-}
-
 }  // namespace
 }  // namespace mlod::capi
 

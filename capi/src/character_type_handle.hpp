@@ -34,6 +34,14 @@ inline const mlod_character_type* liveType(const mlod_character_type* t) noexcep
     return t && t->magic == kTypeMagic ? t : nullptr;
 }
 
+// A call on a type handle: INVALID_HANDLE for a dead one, else `body(type)` behind the boundary.
+template <class Body>
+mlod_result typeCall(const mlod_character_type* type, const char* function, Body&& body) noexcept {
+    const mlod_character_type* t = liveType(type);
+    if (!t) return MLOD_ERROR_INVALID_HANDLE;
+    return guarded(t->log, function, [&]() -> Result { return body(*t); });
+}
+
 // mlod_character_type_desc / mlod_context_desc build fields -> CharacterTypeOptions: zero
 // keeps the option's own default; ranges are checked by the build.
 Result readCharacterTypeOptions(const uint32_t level_count[MLOD_LAYER_COUNT], const mlod_mesh_lod_desc* mesh,
