@@ -249,7 +249,11 @@ TEST_CASE("compact skinning writes the level's vertices densely, bit-identical t
         // Too small an output for the level is refused, nothing written.
         if (n > 1) CHECK(ctx.skinCompact(id, scratch.data(), scratch.size(), o, n - 1, &n) == Result::InvalidArgument);
     }
-    CHECK(levels_seen == 0xFu);  // 1 to 176 m: every shared level was checked
+    // 1 to 176 m: full detail and at least three reduced shared levels were checked.
+    uint32_t distinct = 0;
+    for (uint32_t bits = levels_seen; bits; bits &= bits - 1) ++distinct;
+    CHECK((levels_seen & 1u) != 0u);
+    CHECK(distinct >= 4);
     SkinningOutput o;
     o.positions = compact.data();
     uint32_t n = 0;

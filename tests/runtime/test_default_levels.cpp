@@ -36,8 +36,10 @@ void checkDefaultLevels(const test::CrowdFixture& fx) {
             const ReducedSkeleton& coarse = type.reducedSkeleton(c, l);
             CHECK(coarse.kept_count <= fine.kept_count);
             CHECK(type.levelError(kS, c, l).max_m >= type.levelError(kS, c, l - 1).max_m);
-            // A new level is a new error step (a clip with fewer steps repeats its coarsest).
-            if (coarse.level != fine.level) CHECK(type.levelError(kS, c, l).max_m > type.levelError(kS, c, l - 1).max_m);
+            // A new level is a new error step (a clip with fewer steps repeats its coarsest), but
+            // for the free one after level 0: joints that move nothing go at zero error.
+            if (coarse.level != fine.level && type.levelError(kS, c, l - 1).max_m > 0.0f)
+                CHECK(type.levelError(kS, c, l).max_m > type.levelError(kS, c, l - 1).max_m);
         }
         // Down to the skeleton layer's coarsest level (a clip-less asset stands in its bind pose).
         if (!fx.asset.clips.empty())
