@@ -734,8 +734,14 @@ static void test_context_jobs(test_state* t) {
         CHECK_RESULT(t, mlod_character_skin_compact(typed, id, scratch, info.scratch_size, NULL, 12, NULL, 12,
                                                     info.vertex_buffer_size, &n), MLOD_ERROR_INVALID_ARGUMENT);
         CHECK_RESULT(t, mlod_character_get_compact_indices(typed, id, NULL, &compact_count), MLOD_ERROR_INVALID_ARGUMENT);
-        CHECK_RESULT(t, mlod_character_type_get_level_vertices(type, 4, level_ids, info.vertex_buffer_size, &n_ids),
-                     MLOD_ERROR_INVALID_ARGUMENT);
+        {
+            mlod_character_type_info type_info; /* the first level past the type's mesh levels */
+            MLOD_INIT(&type_info);
+            CHECK_RESULT(t, mlod_character_type_get_info(type, &type_info), MLOD_OK);
+            CHECK_RESULT(t, mlod_character_type_get_level_vertices(type, type_info.level_count[MLOD_LAYER_MESH], level_ids,
+                                                                   info.vertex_buffer_size, &n_ids),
+                         MLOD_ERROR_INVALID_ARGUMENT);
+        }
         CHECK_RESULT(t, mlod_character_type_get_level_vertices(type, 0, level_ids, 10, &n_ids), MLOD_ERROR_INVALID_ARGUMENT);
         CHECK_RESULT(t, mlod_character_type_get_level_vertices(type, 0, NULL, info.vertex_buffer_size, &n_ids),
                      MLOD_ERROR_INVALID_ARGUMENT);
