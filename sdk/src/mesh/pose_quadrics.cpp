@@ -231,8 +231,9 @@ double PoseQuadrics::pairBindCost(const Vec3& bind_position) const noexcept {
 }
 
 float PoseQuadrics::pairCostAt(uint32_t vertex, const Vec3& bind_position) const noexcept {
-    const float* vl = &vertex_lanes_[static_cast<size_t>(vertex) * blocks_ * 3 * kLanes];
     double total = pairBindCost(bind_position);
+    // No sampled pose (a clip-less asset) leaves the lanes empty: the bind pose alone.
+    const float* vl = blocks_ == 0 ? nullptr : vertex_lanes_.data() + static_cast<size_t>(vertex) * blocks_ * 3 * kLanes;
     for (uint32_t b = 0; b < blocks_; ++b) {
         double cost[kLanes];
         kernels_->cost(&pair_lanes_[static_cast<size_t>(b) * kTerms * kLanes], vl + static_cast<size_t>(b) * 3 * kLanes,
