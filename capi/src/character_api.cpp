@@ -33,6 +33,21 @@ Result readCharacterDesc(const mlod_context& c, const mlod_character_desc* in, c
     return Result::Ok;
 }
 
+// The C skinning outputs -> SkinningOutput, checked (positions required; strides at least
+// 12 bytes, multiples of 4): one reading for mlod_character_skin and _skin_compact.
+Result readSkinOutput(const Logger& log, const char* fn, float* out_positions, uint32_t position_stride,
+                      float* out_normals, uint32_t normal_stride, SkinningOutput& out) {
+    out.positions = out_positions;
+    out.position_stride = position_stride;
+    out.normals = out_normals;
+    out.normal_stride = out_normals ? normal_stride : 3 * sizeof(float);
+    if (!out_positions) return fail(log, Result::InvalidArgument, "%s: out_positions is NULL", fn);
+    if (position_stride < 12 || position_stride % 4 != 0 || (out_normals && (normal_stride < 12 || normal_stride % 4)))
+        return fail(log, Result::InvalidArgument, "%s: strides %u/%u (at least 12, multiples of 4)", fn,
+                    position_stride, normal_stride);
+    return Result::Ok;
+}
+
 }  // namespace
 }  // namespace mlod::capi
 
@@ -173,14 +188,8 @@ MLOD_API mlod_result MLOD_CALL mlod_character_skin(const mlod_context* context, 
     constexpr const char* fn = "mlod_character_skin";
     return contextCall(context, fn, [&](const mlod_context& c) -> Result {
         SkinningOutput out;
-        out.positions = out_positions;
-        out.position_stride = position_stride;
-        out.normals = out_normals;
-        out.normal_stride = out_normals ? normal_stride : 3 * sizeof(float);
-        if (!out_positions) return fail(c.log, Result::InvalidArgument, "%s: out_positions is NULL", fn);
-        if (position_stride < 12 || position_stride % 4 != 0 || (out_normals && (normal_stride < 12 || normal_stride % 4)))
-            return fail(c.log, Result::InvalidArgument, "%s: strides %u/%u (at least 12, multiples of 4)", fn,
-                        position_stride, normal_stride);
+        const Result r = readSkinOutput(c.log, fn, out_positions, position_stride, out_normals, normal_stride, out);
+        if (!ok(r)) return r;
         return c.context.skin(id, scratch, scratch_size, out, vertex_capacity);
     });
 }
@@ -193,14 +202,8 @@ MLOD_API mlod_result MLOD_CALL mlod_character_skin_compact(const mlod_context* c
     constexpr const char* fn = "mlod_character_skin_compact";
     return contextCall(context, fn, [&](const mlod_context& c) -> Result {
         SkinningOutput out;
-        out.positions = out_positions;
-        out.position_stride = position_stride;
-        out.normals = out_normals;
-        out.normal_stride = out_normals ? normal_stride : 3 * sizeof(float);
-        if (!out_positions) return fail(c.log, Result::InvalidArgument, "%s: out_positions is NULL", fn);
-        if (position_stride < 12 || position_stride % 4 != 0 || (out_normals && (normal_stride < 12 || normal_stride % 4)))
-            return fail(c.log, Result::InvalidArgument, "%s: strides %u/%u (at least 12, multiples of 4)", fn,
-                        position_stride, normal_stride);
+        const Result r = readSkinOutput(c.log, fn, out_positions, position_stride, out_normals, normal_stride, out);
+        if (!ok(r)) return r;
         return c.context.skinCompact(id, scratch, scratch_size, out, vertex_capacity, out_vertex_count);
     });
 }
