@@ -142,7 +142,7 @@ public:
     float vertexSpeed(uint32_t clip) const noexcept { return vertex_speed_[clip]; }
 
 private:
-    friend struct CacheAccess;  // the cache file (sdk/src/offline/type_cache_fields.hpp): every member
+    friend struct CacheAccess;  // the cache file (sdk/src/offline/cache_fields.hpp): every member
 
     String name_;    // not in the cache file: where this copy came from
     String source_;

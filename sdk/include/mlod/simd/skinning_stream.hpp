@@ -108,7 +108,7 @@ public:
     size_t streamBytes() const noexcept;
 
 private:
-    friend struct CacheAccess;  // the type cache file (sdk/src/offline/type_cache_fields.hpp)
+    friend struct CacheAccess;  // the type cache file (sdk/src/offline/cache_fields.hpp)
     uint32_t vertex_count_ = 0;
     uint32_t influence_limit_ = 0;
     uint32_t joint_count_ = 0;

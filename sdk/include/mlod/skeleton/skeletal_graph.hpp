@@ -60,7 +60,7 @@ public:
     uint32_t upEdgeCount(uint32_t joint) const noexcept;
 
 private:
-    friend struct CacheAccess;  // the type cache file (sdk/src/offline/type_cache_fields.hpp)
+    friend struct CacheAccess;  // the type cache file (sdk/src/offline/cache_fields.hpp)
     SkeletonStats stats_;
     Array<JointLabel> labels_;
     Array<int32_t> parents_;
@@ -115,7 +115,7 @@ public:
     uint32_t levelFor(float threshold) const noexcept;
 
 private:
-    friend struct CacheAccess;  // the type cache file (sdk/src/offline/type_cache_fields.hpp)
+    friend struct CacheAccess;  // the type cache file (sdk/src/offline/cache_fields.hpp)
     float max_minor_energy_ = 0.0f;
     Array<float> normalized_;
     Array<uint16_t> order_;

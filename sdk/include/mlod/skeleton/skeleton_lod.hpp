@@ -75,7 +75,7 @@ public:
     void extractLevel(int32_t clip, uint32_t level, ReducedSkeleton& out) const noexcept;
 
 private:
-    friend struct CacheAccess;  // the type cache file (sdk/src/offline/type_cache_fields.hpp)
+    friend struct CacheAccess;  // the type cache file (sdk/src/offline/cache_fields.hpp)
     void measureErrors(const Asset& asset);
     size_t slot(int32_t clip) const noexcept { return static_cast<size_t>(clip + 1); }
 
