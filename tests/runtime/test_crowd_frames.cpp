@@ -67,7 +67,7 @@ Snapshot snapshot(const CrowdContext& ctx, const std::vector<CharacterId>& ids, 
 
 }  // namespace
 
-TEST_CASE("crowd updates split over two threads are bit-identical to one thread", "[control]") {
+TEST_CASE("crowd updates split over two threads are bit-identical to one thread", "[control][threads]") {
     const auto& fx = cesiumCrowd();
     for (CrowdMeshMode mode : {CrowdMeshMode::SharedLevels, CrowdMeshMode::Incremental}) {
         CrowdContextOptions o;

@@ -1,10 +1,12 @@
 // Balanced job ranges (CrowdContext::jobRanges, splitByCost): every slot in exactly one
 // contiguous range, the same ranges for the same frame, cost balanced whatever the spawn
-// order, and outputs bit-identical for 1, 2 and 3 jobs. Also the shared index pointer.
+// order, and outputs bit-identical for 1, 2 and 3 jobs run on as many threads (tagged
+// [threads]: the tsan step of scripts/test runs it). Also the shared index pointer.
 #include <catch2/catch.hpp>
 
 #include <algorithm>
 #include <cstring>
+#include <thread>
 #include <vector>
 
 #include "mlod/runtime/job_split.hpp"
@@ -107,7 +109,8 @@ TEST_CASE("crowd job ranges balance a near-to-far crowd that slot halves do not"
     }
 }
 
-TEST_CASE("outputs are bit-identical for 1, 2 and 3 balanced jobs in both mesh modes", "[control][jobs]") {
+TEST_CASE("outputs are bit-identical for 1, 2 and 3 balanced jobs on as many threads in both mesh modes",
+          "[control][jobs][threads]") {
     const auto& fx = test::cesiumCrowd();
     constexpr uint32_t kCount = 40;
     for (CrowdMeshMode mode : {CrowdMeshMode::SharedLevels, CrowdMeshMode::Incremental}) {
@@ -117,8 +120,8 @@ TEST_CASE("outputs are bit-identical for 1, 2 and 3 balanced jobs in both mesh m
             REQUIRE(ctx[k].create(fx.crowd, distanceOptions(kCount, mode), Logger{}) == Result::Ok);
             ids[k] = test::spawnRow(ctx[k], kCount, 3.0f);
         }
-        std::vector<unsigned char> scratch(ctx[0].scratchBytes());
         const size_t nv = ctx[0].vertexBufferSize(), ni = 3 * static_cast<size_t>(fx.crowd.mesh().totalTriangleCount());
+        std::vector<std::vector<unsigned char>> scratch(3, std::vector<unsigned char>(ctx[0].scratchBytes()));
         std::vector<float> pos[3];
         std::vector<uint32_t> idx[3];
         for (uint32_t k = 0; k < 3; ++k) pos[k].assign(kCount * nv * 3, 0.0f), idx[k].assign(kCount * ni, 0u);
@@ -131,17 +134,29 @@ TEST_CASE("outputs are bit-identical for 1, 2 and 3 balanced jobs in both mesh m
                 std::vector<CrowdJobRange> ranges(k + 1);
                 REQUIRE(ctx[k].jobRanges(0, k + 1, ranges.data()) == Result::Ok);
                 requireCover(ranges, ctx[k].slotCount());
-                for (const CrowdJobRange& r : ranges)  // each job: its update, then its outputs
-                    REQUIRE(ctx[k].updateRange(r.first, r.count, scratch.data(), scratch.size()) == Result::Ok);
-                for (const CrowdJobRange& r : ranges)
-                    for (uint32_t c = r.first; c < r.first + r.count; ++c) {
+                // Each job on its own thread with its own scratch: its update, then (once every
+                // update is done, as the frame order asks) its characters' outputs. No Catch
+                // assertion inside the threads (Catch is not thread-safe): each job records its
+                // first failure.
+                std::vector<Result> failed(ranges.size(), Result::Ok);
+                auto onThreads = [&](auto job) {
+                    std::vector<std::thread> pool;
+                    for (size_t j = 0; j < ranges.size(); ++j) pool.emplace_back([&, j] { job(j); });
+                    for (std::thread& t : pool) t.join();
+                };
+                onThreads([&](size_t j) {
+                    failed[j] = ctx[k].updateRange(ranges[j].first, ranges[j].count, scratch[j].data(), scratch[j].size());
+                });
+                onThreads([&](size_t j) {
+                    for (uint32_t c = ranges[j].first; c < ranges[j].first + ranges[j].count && failed[j] == Result::Ok; ++c) {
                         SkinningOutput o;
                         o.positions = &pos[k][c * nv * 3];
-                        REQUIRE(ctx[k].skin(ids[k][c], scratch.data(), scratch.size(), o, static_cast<uint32_t>(nv)) ==
-                                Result::Ok);
+                        failed[j] = ctx[k].skin(ids[k][c], scratch[j].data(), scratch[j].size(), o, static_cast<uint32_t>(nv));
                         size_t written = 0;
-                        REQUIRE(ctx[k].writeIndices(ids[k][c], &idx[k][c * ni], ni, &written) == Result::Ok);
+                        if (failed[j] == Result::Ok) failed[j] = ctx[k].writeIndices(ids[k][c], &idx[k][c * ni], ni, &written);
                     }
+                });
+                for (Result r : failed) REQUIRE(r == Result::Ok);
             }
             for (uint32_t k = 1; k < 3; ++k) {
                 REQUIRE(std::memcmp(pos[k].data(), pos[0].data(), pos[0].size() * sizeof(float)) == 0);

@@ -109,7 +109,7 @@ std::vector<Outputs> runFrames(CrowdContext& ctx, const std::vector<CharacterId>
 
 }  // namespace
 
-TEST_CASE("eight contexts over one type on two threads give identical outputs", "[control][types]") {
+TEST_CASE("eight contexts over one type on two threads give identical outputs", "[control][types][threads]") {
     const CharacterType& type = bundledType(kThreeTypes[0]).crowd;
     CrowdContextOptions o;
     o.metric = LodMetric::Distance;  // distance ranges (the screen-error budget: test_screen_error.cpp)
@@ -138,7 +138,7 @@ TEST_CASE("eight contexts over one type on two threads give identical outputs", 
 }
 
 TEST_CASE("a mixed crowd of three types under one triangle budget, identical on one and two threads",
-          "[control][types]") {
+          "[control][types][threads]") {
     const CharacterType* types[3] = {&bundledType(kThreeTypes[0]).crowd, &bundledType(kThreeTypes[1]).crowd,
                                      &bundledType(kThreeTypes[2]).crowd};
     CrowdContextOptions o;
@@ -221,7 +221,7 @@ TEST_CASE("mixed crowds: a character names a type of its context, fixed at creat
 }
 
 TEST_CASE("mixed crowds in incremental mesh mode re-init a slot's state for its type without allocating",
-          "[control][types]") {
+          "[control][types][threads]") {
     const CharacterType* types[3] = {&bundledType(kThreeTypes[0]).crowd, &bundledType(kThreeTypes[1]).crowd,
                                      &bundledType(kThreeTypes[2]).crowd};
     CrowdContextOptions o;
