@@ -112,6 +112,9 @@ namespace Mlod
         [StructLayout(LayoutKind.Sequential)] public struct mlod_character_type_info {
             public uint struct_size; public uint joint_count; public uint clip_count; public uint vertex_buffer_size;
             public uint max_index_count; public fixed uint level_count[LayerCount]; }
+        [StructLayout(LayoutKind.Sequential)] public struct mlod_character_type_load_desc {
+            public uint struct_size; public IntPtr path; public IntPtr data; public UIntPtr size;
+            public mlod_allocator allocator; public mlod_logger logger; public IntPtr limits; }
         [StructLayout(LayoutKind.Sequential)] public struct mlod_context_desc {
             public uint struct_size; public uint max_characters; public uint mesh_mode; public uint metric;
             public fixed float range_near[LayerCount]; public fixed float range_far[LayerCount];
@@ -146,7 +149,7 @@ namespace Mlod
             typeof(mlod_skeleton_lod_desc), typeof(mlod_motion_lod_desc), typeof(mlod_motion_level_info), typeof(mlod_level_error),
             typeof(mlod_mesh_lod_desc), typeof(mlod_mesh_lod_info), typeof(mlod_mesh_record_info),
             typeof(mlod_mesh_state_level), typeof(mlod_mesh_view), typeof(mlod_mesh_shared_level),
-            typeof(mlod_character_type_desc), typeof(mlod_character_type_info),
+            typeof(mlod_character_type_desc), typeof(mlod_character_type_info), typeof(mlod_character_type_load_desc),
             typeof(mlod_context_desc), typeof(mlod_context_info), typeof(mlod_character_desc),
             typeof(mlod_frame_desc), typeof(mlod_character_lod), typeof(mlod_frame_stats),
         };
@@ -171,6 +174,9 @@ namespace Mlod
         [DllImport(Library, CallingConvention = Cdecl)] public static extern int mlod_character_type_destroy(IntPtr type);
         [DllImport(Library, CallingConvention = Cdecl)] public static extern int mlod_character_type_get_info(CharacterTypeHandle type, ref mlod_character_type_info info);
         [DllImport(Library, CallingConvention = Cdecl)] public static extern int mlod_character_type_get_level_error(CharacterTypeHandle type, uint layer, uint clip, uint level, ref mlod_level_error error);
+        [DllImport(Library, CallingConvention = Cdecl)] public static extern int mlod_character_type_load(ref mlod_character_type_load_desc desc, uint headerVersion, out IntPtr type);
+        [DllImport(Library, CallingConvention = Cdecl)] public static extern int mlod_character_type_save(CharacterTypeHandle type, IntPtr utf8Path);
+        [DllImport(Library, CallingConvention = Cdecl)] public static extern int mlod_character_type_save_to_memory(CharacterTypeHandle type, void* data, UIntPtr capacity, out UIntPtr size);
         [DllImport(Library, CallingConvention = Cdecl)] public static extern int mlod_context_create_for_types(IntPtr[] types, uint typeCount, ref mlod_context_desc desc, uint headerVersion, out IntPtr context);
         /// <summary>Deprecated in mlod.h: mlod_character_type_create, then mlod_context_create_for_types.</summary>
         [DllImport(Library, CallingConvention = Cdecl)] public static extern int mlod_context_create(AssetHandle asset, ref mlod_context_desc desc, uint headerVersion, out IntPtr context);
@@ -222,6 +228,18 @@ namespace Mlod
             throw new MlodException((Result)code, call, message);
         }
 
+        /// <summary>A NUL-terminated UTF-8 copy of `s` (Marshal.FreeHGlobal it); a NUL inside is refused.</summary>
+        internal static IntPtr Utf8(string s)
+        {
+            if (s == null) throw new ArgumentNullException("path");
+            if (s.IndexOf('\0') >= 0) throw new ArgumentException("the path contains a NUL character", "path");
+            byte[] bytes = System.Text.Encoding.UTF8.GetBytes(s);
+            IntPtr p = Marshal.AllocHGlobal(bytes.Length + 1);
+            Marshal.Copy(bytes, 0, p, bytes.Length);
+            Marshal.WriteByte(p, bytes.Length, 0);
+            return p;
+        }
+
         internal static void Need(int have, long want, string what)
         {
             if (have < want)
@@ -262,8 +280,8 @@ namespace Mlod
         }
     }
 
-    /// <summary>Every layer of an asset built once (the expensive step); immutable, shared by
-    /// any number of contexts on any threads.</summary>
+    /// <summary>Every layer of an asset built once (the expensive step), or loaded from an LoD
+    /// cache file (docs/cache_format.md); immutable, shared by any number of contexts on any threads.</summary>
     public sealed class CharacterType : IDisposable
     {
         internal readonly CharacterTypeHandle Handle;
@@ -284,9 +302,107 @@ namespace Mlod
             Calls.Check(code, "mlod_character_type_create");
             Handle = new CharacterTypeHandle();
             Handle.Set(raw, asset.Handle);
-            Info = Native.Init<Native.mlod_character_type_info>();
+            Info = ReadInfo(Handle);
+        }
+
+        CharacterType(CharacterTypeHandle loaded) { Handle = loaded; Info = ReadInfo(loaded); }
+
+        static Native.mlod_character_type_info ReadInfo(CharacterTypeHandle handle)
+        {
+            var info = Native.Init<Native.mlod_character_type_info>();
             Calls.Begin();
-            Calls.Check(Native.mlod_character_type_get_info(Handle, ref Info), "mlod_character_type_get_info");
+            Calls.Check(Native.mlod_character_type_get_info(handle, ref info), "mlod_character_type_get_info");
+            return info;
+        }
+
+        /// <summary>A type from an LoD cache file (`mlod cook`, Save); no asset behind it. A
+        /// truncated, corrupt or other-version file throws MlodException naming it.</summary>
+        public static CharacterType Load(string path)
+        {
+            IntPtr utf8 = Calls.Utf8(path);
+            try
+            {
+                var desc = Native.Init<Native.mlod_character_type_load_desc>();
+                desc.path = utf8;
+                return Load(ref desc);
+            }
+            finally
+            {
+                Marshal.FreeHGlobal(utf8);
+            }
+        }
+
+        /// <summary>A type from the bytes of a cache file (ToBytes); only read during the call.</summary>
+        public static unsafe CharacterType FromBytes(ReadOnlySpan<byte> data)
+        {
+            byte none = 0; // an empty span has no address: point at a byte, size 0
+            fixed (byte* p = &MemoryMarshal.GetReference(data))
+            {
+                var desc = Native.Init<Native.mlod_character_type_load_desc>();
+                desc.data = (IntPtr)(data.IsEmpty ? &none : p);
+                desc.size = (UIntPtr)data.Length;
+                return Load(ref desc);
+            }
+        }
+
+        static CharacterType Load(ref Native.mlod_character_type_load_desc desc)
+        {
+            desc.logger = Calls.Logger();
+            IntPtr raw;
+            Calls.Begin();
+            Calls.Check(Native.mlod_character_type_load(ref desc, Native.HeaderVersion, out raw), "mlod_character_type_load");
+            var handle = new CharacterTypeHandle();
+            handle.Set(raw, null);
+            try { return new CharacterType(handle); }
+            catch { handle.Dispose(); throw; }
+        }
+
+        /// <summary>Write this type's cache file at `path` (replaced whole).</summary>
+        public void Save(string path)
+        {
+            IntPtr utf8 = Calls.Utf8(path);
+            try
+            {
+                Calls.Begin();
+                Calls.Check(Native.mlod_character_type_save(Handle, utf8), "mlod_character_type_save");
+            }
+            finally
+            {
+                Marshal.FreeHGlobal(utf8);
+            }
+        }
+
+        /// <summary>The bytes of this type's cache file (CacheSize of them).</summary>
+        public unsafe long CacheSize
+        {
+            get
+            {
+                UIntPtr size;
+                Calls.Begin();
+                Calls.Check(Native.mlod_character_type_save_to_memory(Handle, null, UIntPtr.Zero, out size), "mlod_character_type_save_to_memory");
+                return (long)size.ToUInt64();
+            }
+        }
+
+        /// <summary>Write this type's cache file into `output` (at least CacheSize bytes;
+        /// ArgumentException before anything is written otherwise); returns the bytes written.</summary>
+        public unsafe int SaveTo(Span<byte> output)
+        {
+            Calls.Need(output.Length, CacheSize, "output");
+            UIntPtr written;
+            Calls.Begin();
+            fixed (byte* p = &MemoryMarshal.GetReference(output))
+                Calls.Check(Native.mlod_character_type_save_to_memory(Handle, p, (UIntPtr)output.Length, out written), "mlod_character_type_save_to_memory");
+            return (int)written.ToUInt64();
+        }
+
+        /// <summary>This type's cache file as bytes; the same type gives the same bytes.</summary>
+        public byte[] ToBytes()
+        {
+            var bytes = new byte[CacheSize];
+            int written = SaveTo(bytes);
+            if (written != bytes.Length) Array.Resize(ref bytes, written);
+            return bytes;
         }
 
         /// <summary>The measured error of a level of a layer (MLOD_LAYER_*) for a clip.</summary>
@@ -316,7 +432,7 @@ namespace Mlod
 
         public Asset(string path)
         {
-            IntPtr utf8 = StringToUtf8(path);
+            IntPtr utf8 = Calls.Utf8(path);
             try
             {
                 var desc = Native.Init<Native.mlod_asset_load_desc>();
@@ -335,15 +451,6 @@ namespace Mlod
             Info = Native.Init<Native.mlod_asset_info>();
             Calls.Begin();
             Calls.Check(Native.mlod_asset_get_info(Handle, ref Info), "mlod_asset_get_info");
-        }
-
-        static IntPtr StringToUtf8(string s)
-        {
-            byte[] bytes = System.Text.Encoding.UTF8.GetBytes(s);
-            IntPtr p = Marshal.AllocHGlobal(bytes.Length + 1);
-            Marshal.Copy(bytes, 0, p, bytes.Length);
-            Marshal.WriteByte(p, bytes.Length, 0);
-            return p;
         }
 
         /// <summary>Destroys the asset once every context made from it is disposed too.</summary>

@@ -1,9 +1,11 @@
 // The C# binding's test, written as a Unity host would drive a crowd: a MonoBehaviour-like
 // component (Start / Update every frame / OnDestroy) that owns the context and its buffers,
 // allocates nothing per frame, re-reads a character's index buffer only when its mesh level
-// changed and skins only re-posed characters. Main() plays the engine: the shared scenario
-// (docs/bindings.md) whose hash must equal samples/host_c --checksum, then the error paths
-// and the struct layout against the library's. Exit code 0 when every check passed.
+// changed and skins only re-posed characters. Main() plays the engine: it builds CesiumMan's
+// type once and shares it with the shared scenario (docs/bindings.md; its hash must equal
+// samples/host_c --checksum), mixed types and LoD cache files (saved, loaded back from a file
+// and memory, characters bit-identical; corrupt files refused naming them); then the error
+// paths and the struct layout against the library's. Exit code 0 when every check passed.
 using System;
 using System.Collections.Generic;
 using System.IO;
@@ -15,13 +17,11 @@ public class MonoBehaviour { }
 
 public sealed class CrowdBehaviour : MonoBehaviour, IDisposable
 {
-    public string AssetPath;
+    public CharacterType Kind; // the engine's loaded character type (a Unity asset would hold it); shared, not owned
     public int Characters = 100;
     public float DeltaTime = 1.0f / 64.0f;
     public Float3 CameraPosition = new Float3(0.0f, 1.5f, 0.0f);
 
-    Asset asset;
-    CharacterType kind;  // built once at load; any number of crowds share it
     Context crowd;
     ulong[] ids;
     uint[] meshRecords;  // per character: the mesh its index buffer was written for
@@ -34,9 +34,7 @@ public sealed class CrowdBehaviour : MonoBehaviour, IDisposable
 
     public void Start()
     {
-        asset = new Asset(AssetPath);
-        kind = new CharacterType(asset);
-        crowd = new Context(new[] { kind }, new ContextOptions { MaxCharacters = (uint)Characters, Metric = Native.LodDistance });
+        crowd = new Context(new[] { Kind }, new ContextOptions { MaxCharacters = (uint)Characters, Metric = Native.LodDistance });
         ids = new ulong[Characters];
         meshRecords = new uint[Characters];
         for (int i = 0; i < Characters; ++i)
@@ -75,11 +73,7 @@ public sealed class CrowdBehaviour : MonoBehaviour, IDisposable
     public void Dispose()
     {
         if (crowd != null) crowd.Dispose();
-        if (kind != null) kind.Dispose();
-        if (asset != null) asset.Dispose();
         crowd = null;
-        kind = null;
-        asset = null;
     }
 }
 
@@ -110,10 +104,10 @@ public static class CrowdTest
         return null;
     }
 
-    static void Scenario(string cesium, string checksumFile)
+    static void Scenario(CharacterType kind, string checksumFile)
     {
         string[] want = File.ReadAllText(checksumFile).Split(new[] { ' ', '\n' }, StringSplitOptions.RemoveEmptyEntries);
-        var behaviour = new CrowdBehaviour { AssetPath = cesium };
+        var behaviour = new CrowdBehaviour { Kind = kind };
         behaviour.Start();
         behaviour.Update(); // first frame: the JIT compiles the frame path
         long before = GC.GetAllocatedBytesForCurrentThread();
@@ -148,10 +142,8 @@ public static class CrowdTest
     }
 
     // Two types in one crowd; the deprecated one-call context gives the same outputs.
-    static void Types(string cesium)
+    static void Types(Asset asset, CharacterType fine, string cesium)
     {
-        using (var asset = new Asset(cesium))
-        using (var fine = new CharacterType(asset))
         using (var coarse = new CharacterType(asset, new uint[] { 2, 2, 2 }))
         using (var crowd = new Context(new[] { fine, coarse }, new ContextOptions { MaxCharacters = 4, Metric = Native.LodDistance }))
         using (var single = new Context(asset, new ContextOptions { MaxCharacters = 4, Metric = Native.LodDistance }))
@@ -187,6 +179,132 @@ public static class CrowdTest
                   "types: measured level errors, 0 at full detail");
             var bad = Expect(() => crowd.Spawn(new Character { Type = 2 }));
             Check(bad != null && bad.Code == Result.InvalidArgument, "types: an unknown type index throws InvalidArgument");
+            Cache(fine, cesium); // the type built here: one build fewer
+        }
+    }
+
+    // Skinned positions, index buffer and palette of a near (full detail) and a far (reduced)
+    // character of `kind` in a crowd of its own, after a few frames (one context per type:
+    // the same slots, so the same update schedule).
+    static List<float[]> CacheOutputs(CharacterType kind)
+    {
+        var outputs = new List<float[]>();
+        using (var crowd = new Context(new[] { kind }, new ContextOptions { MaxCharacters = 2, Metric = Native.LodDistance }))
+        {
+            var ids = new[] { crowd.Spawn(new Character { Position = new Float3(3.0f, 0, 0), Time = 0.25f }),
+                              crowd.Spawn(new Character { Position = new Float3(60.0f, 0, 0), Time = 0.25f }) };
+            for (int frame = 0; frame < 4; ++frame)
+            {
+                crowd.BeginFrame(new Frame { Eye = new Float3(0.0f, 1.5f, 0.0f), Dt = 1.0f / 30.0f });
+                crowd.UpdateAll();
+            }
+            var info = crowd.Info;
+            foreach (ulong id in ids)
+            {
+                var positions = new float[3 * info.vertex_buffer_size];
+                crowd.Skin(id, positions, Span<float>.Empty);
+                var indices = new uint[info.max_index_count];
+                int n = crowd.WriteIndices(id, indices);
+                var palette = new float[16 * info.joint_count];
+                crowd.GetPalette(id, palette);
+                var all = new float[positions.Length + n + palette.Length]; // indices as their bit patterns
+                Array.Copy(positions, all, positions.Length);
+                for (int i = 0; i < n; ++i) all[positions.Length + i] = BitConverter.ToSingle(BitConverter.GetBytes(indices[i]), 0);
+                Array.Copy(palette, 0, all, positions.Length + n, palette.Length);
+                outputs.Add(all);
+            }
+        }
+        return outputs;
+    }
+
+    static bool SameBits(float[] a, float[] b)
+    {
+        if (a.Length != b.Length) return false;
+        for (int i = 0; i < a.Length; ++i)
+            if (BitConverter.ToInt32(BitConverter.GetBytes(a[i]), 0) != BitConverter.ToInt32(BitConverter.GetBytes(b[i]), 0)) return false;
+        return true;
+    }
+
+    static bool SameBytes(byte[] a, byte[] b)
+    {
+        if (a.Length != b.Length) return false;
+        for (int i = 0; i < a.Length; ++i) if (a[i] != b[i]) return false;
+        return true;
+    }
+
+    // LoD cache files: a saved type loads back bit for bit (file and memory) and drives
+    // characters exactly as the built one; bad files throw the library's message naming them.
+    static void Cache(CharacterType built, string cesium)
+    {
+        byte[] bytes = built.ToBytes();
+        Check(bytes.Length == built.CacheSize && System.Text.Encoding.ASCII.GetString(bytes, 0, 8) == "MLODTYPE",
+              "cache: ToBytes writes CacheSize bytes of an MLODTYPE file");
+        string dir = Path.Combine(Path.GetTempPath(), "mlod-csharp-cache-" + System.Diagnostics.Process.GetCurrentProcess().Id);
+        Directory.CreateDirectory(dir);
+        try
+        {
+            string path = Path.Combine(dir, "cesium.mlod");
+            using (var fromMemory = CharacterType.FromBytes(bytes))
+            {
+                fromMemory.Save(path);
+                Check(SameBytes(File.ReadAllBytes(path), bytes), "cache: a type loaded from memory saves the same file");
+                using (var fromFile = CharacterType.Load(path))
+                {
+                    Check(SameBytes(fromFile.ToBytes(), bytes) && fromFile.Info.vertex_buffer_size == built.Info.vertex_buffer_size,
+                          "cache: a type loaded from the file gives the same bytes and info");
+                    var want = CacheOutputs(built);
+                    var m = CacheOutputs(fromMemory);
+                    var f = CacheOutputs(fromFile);
+                    Check(SameBits(m[0], want[0]) && SameBits(m[1], want[1]) && SameBits(f[0], want[0]) && SameBits(f[1], want[1]),
+                          "cache: characters of the loaded types skin, index and pose bit for bit as the built type's");
+                    Check(!SameBits(want[0], want[1]), "cache: the near and far characters differ (the comparison can fail)");
+                }
+            }
+            var exact = new byte[bytes.Length];
+            Check(built.SaveTo(exact) == bytes.Length && SameBytes(exact, bytes), "cache: SaveTo writes the bytes into a caller span");
+            var shortSpan = new byte[bytes.Length - 1];
+            bool refused = false;
+            try { built.SaveTo(shortSpan); }
+            catch (ArgumentException e) { refused = e.Message.Contains("need at least " + bytes.Length); }
+            Check(refused && Array.TrueForAll(shortSpan, b => b == 0), "cache: a short span is refused with ArgumentException, nothing written");
+
+            var flipped = (byte[])bytes.Clone();
+            flipped[flipped.Length / 2] ^= 0x40;
+            var version = (byte[])bytes.Clone();
+            version[8] ^= 0x09; // the format version follows the 8-byte magic
+            var truncated = new byte[bytes.Length / 3];
+            Array.Copy(bytes, truncated, truncated.Length);
+            var cases = new[] {
+                Tuple.Create("truncated.mlod", truncated, Result.InvalidFormat),
+                Tuple.Create("flipped.mlod", flipped, Result.InvalidFormat),
+                Tuple.Create("version.mlod", version, Result.VersionMismatch),
+            };
+            foreach (var c in cases)
+            {
+                string file = Path.Combine(dir, c.Item1);
+                File.WriteAllBytes(file, c.Item2);
+                var e = Expect(() => CharacterType.Load(file).Dispose());
+                Check(e != null && e.Code == c.Item3 && e.Call == "mlod_character_type_load" && e.LibraryMessage.Contains(c.Item1),
+                      "cache: " + c.Item1 + " throws " + c.Item3 + " naming the file" + (e != null ? ": " + e.LibraryMessage : ""));
+                var m = Expect(() => CharacterType.FromBytes(c.Item2).Dispose());
+                Check(m != null && m.Code == c.Item3 && m.LibraryMessage.Contains("memory"),
+                      "cache: the same bytes from memory throw " + c.Item3 + (m != null ? ": " + m.LibraryMessage : ""));
+            }
+            var glb = Expect(() => CharacterType.Load(cesium).Dispose());
+            Check(glb != null && glb.Code == Result.InvalidFormat && glb.LibraryMessage.Contains("CesiumMan.glb"),
+                  "cache: a glTF is not a cache file" + (glb != null ? ": " + glb.LibraryMessage : ""));
+            var missing = Expect(() => CharacterType.Load(Path.Combine(dir, "no-such-file.mlod")).Dispose());
+            Check(missing != null && missing.Code == Result.FileNotFound && missing.LibraryMessage.Contains("no-such-file.mlod"),
+                  "cache: a missing file throws FileNotFound naming it");
+            var empty = Expect(() => CharacterType.FromBytes(new byte[0]).Dispose());
+            Check(empty != null && empty.Code == Result.InvalidFormat, "cache: no bytes throw InvalidFormat");
+            var unwritable = Expect(() => built.Save(Path.Combine(Path.Combine(dir, "no-such-dir"), "x.mlod")));
+            Check(unwritable != null && unwritable.Code == Result.Io && unwritable.LibraryMessage.Contains("no-such-dir"),
+                  "cache: an unwritable path throws Io naming it" + (unwritable != null ? ": " + unwritable.LibraryMessage : ""));
+        }
+        finally
+        {
+            Directory.Delete(dir, true);
         }
     }
 
@@ -251,8 +369,14 @@ public static class CrowdTest
         string assets = Environment.GetEnvironmentVariable("MLOD_ASSETS");
         string cesium = Path.Combine(Path.Combine(assets, "cesium-man"), "CesiumMan.glb");
         Layout(Environment.GetEnvironmentVariable("MLOD_ABI_LAYOUT"));
-        Scenario(cesium, Environment.GetEnvironmentVariable("MLOD_SCENARIO_CHECKSUM"));
-        Types(cesium);
+        // The asset and its default type, loaded and built once (the expensive step) as an
+        // engine would at level load; every part of the test shares them.
+        using (var asset = new Asset(cesium))
+        using (var kind = new CharacterType(asset))
+        {
+            Scenario(kind, Environment.GetEnvironmentVariable("MLOD_SCENARIO_CHECKSUM"));
+            Types(asset, kind, cesium);
+        }
         ErrorPaths(cesium);
         Console.WriteLine(failures == 0 ? "all checks passed" : failures + " checks failed");
         return failures == 0 ? 0 : 1;

@@ -201,6 +201,19 @@ def new(struct_type, **fields):
     return s
 
 
+def limits_pointer(limits):
+    """A pointer to an mlod_limits with `limits` (field name -> value, 0 = default) set, or
+    None for None; an unknown field name is a TypeError."""
+    if limits is None:
+        return None
+    caps = new(Limits)
+    for name, value in limits.items():
+        if name not in dict(Limits._fields_) or name == "struct_size":
+            raise TypeError("limits: unknown field %r" % name)
+        setattr(caps, name, value)
+    return ctypes.pointer(caps)
+
+
 def as_dict(s):
     """The struct's fields as a dict (arrays as tuples), without struct_size and reserved."""
     out = {}

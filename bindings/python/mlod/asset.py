@@ -32,12 +32,7 @@ class Asset(Handle):
         desc = _abi.new(_abi.AssetLoadDesc, path=os.fsencode(path), resample_rate=resample_rate,
                         bvh_unit_metres=bvh_unit_metres, logger=lib.logger())
         if limits is not None:
-            caps = _abi.new(_abi.Limits)
-            for name, value in limits.items():
-                if name not in dict(_abi.Limits._fields_) or name == "struct_size":
-                    raise TypeError("limits: unknown field %r" % name)
-                setattr(caps, name, value)
-            desc.limits = ctypes.pointer(caps)
+            desc.limits = _abi.limits_pointer(limits)
         handle = ctypes.c_void_p()
         lib.call("mlod_asset_load", ctypes.byref(desc), _abi.HEADER_VERSION, ctypes.byref(handle))
         asset = cls(lib, handle)

@@ -36,12 +36,7 @@ class CharacterType(Handle):
             desc.data = ctypes.cast(keep, ctypes.c_void_p)
             desc.size = len(data)
         if limits is not None:
-            caps = _abi.new(_abi.Limits)
-            for name, value in limits.items():
-                if name not in dict(_abi.Limits._fields_) or name == "struct_size":
-                    raise TypeError("limits: unknown field %r" % name)
-                setattr(caps, name, value)
-            desc.limits = ctypes.pointer(caps)
+            desc.limits = _abi.limits_pointer(limits)
         handle = ctypes.c_void_p()
         lib.call("mlod_character_type_load", ctypes.byref(desc), _abi.HEADER_VERSION, ctypes.byref(handle))
         del keep  # only read during the call

@@ -163,6 +163,9 @@ c_struct!(desc mlod_character_type_desc = "mlod_character_type_desc" {
     level_count: L3u, mesh: *const mlod_mesh_lod_desc, allocator: mlod_allocator, logger: mlod_logger });
 c_struct!(desc mlod_character_type_info = "mlod_character_type_info" {
     joint_count: u32, clip_count: u32, vertex_buffer_size: u32, max_index_count: u32, level_count: L3u });
+c_struct!(desc mlod_character_type_load_desc = "mlod_character_type_load_desc" {
+    path: *const c_char, data: *const c_void, size: usize, allocator: mlod_allocator, logger: mlod_logger,
+    limits: *const mlod_limits });
 c_struct!(desc mlod_context_desc = "mlod_context_desc" {
     max_characters: u32, mesh_mode: u32, metric: u32, range_near: L3f, range_far: L3f, level_count: L3u,
     hysteresis: f32, full_detail_layers: u32, flags: u32, isa: u32, max_update_interval: u32,
@@ -196,7 +199,7 @@ pub fn layouts() -> Vec<(&'static str, usize, Vec<(&'static str, usize)>)> {
         one::<mlod_skeleton_lod_desc>(), one::<mlod_motion_lod_desc>(), one::<mlod_motion_level_info>(), one::<mlod_level_error>(),
         one::<mlod_mesh_lod_desc>(), one::<mlod_mesh_lod_info>(), one::<mlod_mesh_record_info>(),
         one::<mlod_mesh_state_level>(), one::<mlod_mesh_view>(), one::<mlod_mesh_shared_level>(),
-        one::<mlod_character_type_desc>(), one::<mlod_character_type_info>(),
+        one::<mlod_character_type_desc>(), one::<mlod_character_type_info>(), one::<mlod_character_type_load_desc>(),
         one::<mlod_context_desc>(), one::<mlod_context_info>(), one::<mlod_character_desc>(),
         one::<mlod_frame_desc>(), one::<mlod_character_lod>(), one::<mlod_frame_stats>(),
     ]
@@ -351,6 +354,11 @@ extern "C" {
                                                  out_weights: *mut f32, vertex_capacity: u32) -> mlod_result;
     pub fn mlod_character_type_get_level_error(kind: *const mlod_character_type, layer: u32, clip: u32, level: u32,
                                                out: *mut mlod_level_error) -> mlod_result;
+    pub fn mlod_character_type_load(desc: *const mlod_character_type_load_desc, header_version: u32,
+                                    out: *mut *mut mlod_character_type) -> mlod_result;
+    pub fn mlod_character_type_save(kind: *const mlod_character_type, path: *const c_char) -> mlod_result;
+    pub fn mlod_character_type_save_to_memory(kind: *const mlod_character_type, out_data: *mut c_void,
+                                              capacity: usize, out_size: *mut usize) -> mlod_result;
     pub fn mlod_context_create_for_types(types: *const *const mlod_character_type, type_count: u32,
                                          desc: *const mlod_context_desc, header_version: u32,
                                          out: *mut *mut mlod_context) -> mlod_result;

@@ -18,7 +18,9 @@ pub struct Asset {
 unsafe impl Send for Asset {}
 unsafe impl Sync for Asset {}
 
-fn path_to_cstring(path: &Path) -> Result<CString> {
+/// A path as the C API takes it (UTF-8 bytes on Unix, as given); a NUL inside is refused
+/// naming `call`.
+pub(crate) fn path_to_cstring(path: &Path, call: &'static str) -> Result<CString> {
     #[cfg(unix)]
     let bytes = {
         use std::os::unix::ffi::OsStrExt;
@@ -28,7 +30,7 @@ fn path_to_cstring(path: &Path) -> Result<CString> {
     let bytes = path.to_string_lossy().into_owned().into_bytes();
     CString::new(bytes).map_err(|_| Error {
         kind: ErrorKind::InvalidArgument,
-        call: "mlod_asset_load",
+        call,
         message: format!("{}: the path contains a NUL byte", path.display()),
     })
 }
@@ -36,7 +38,7 @@ fn path_to_cstring(path: &Path) -> Result<CString> {
 impl Asset {
     /// Load a .gltf, .glb or .bvh file.
     pub fn load<P: AsRef<Path>>(path: P) -> Result<Asset> {
-        let path = path_to_cstring(path.as_ref())?;
+        let path = path_to_cstring(path.as_ref(), "mlod_asset_load")?;
         let mut desc = <sys::mlod_asset_load_desc as sys::Sized32>::init();
         desc.path = path.as_ptr();
         desc.logger = logger();

@@ -1,7 +1,7 @@
 //! The per-layer wrappers and the parallel update, against the real library.
 mod common;
 
-use common::cesium;
+use common::{cesium, cesium_type};
 use mlod::{Asset, Character, CharacterType, Context, ContextOptions, ErrorKind, Frame, MeshLod, MotionLod, SkeletonLod};
 
 #[test]
@@ -43,8 +43,8 @@ fn skeleton_mesh_and_motion_layers() {
 }
 
 fn palettes(threads: u32) -> Vec<f32> {
-    let asset = Asset::load(cesium()).unwrap();
-    let mut crowd = Context::new(&asset, &ContextOptions { max_characters: 64, ..Default::default() }).unwrap();
+    let mut crowd = Context::for_types(&[cesium_type()], &ContextOptions { max_characters: 64, ..Default::default() })
+        .unwrap();
     let ids: Vec<_> = (0..64)
         .map(|i| crowd.spawn(&Character { position: [1.0 + 3.0 * i as f32, 0.0, 0.0], ..Default::default() }))
         .collect::<Result<_, _>>()
@@ -75,7 +75,7 @@ fn parallel_ranges_equal_one_range() {
 #[test]
 fn mixed_types_share_one_crowd() {
     let asset = Asset::load(cesium()).unwrap();
-    let fine = CharacterType::new(&asset, [0, 0, 0]).unwrap();
+    let fine = cesium_type();
     let coarse = CharacterType::new(&asset, [2, 2, 2]).unwrap();
     assert_eq!(coarse.info().level_count, [2, 2, 2]);
     assert_eq!(fine.level_error(mlod::sys::MLOD_LAYER_MESH, 0, 0).unwrap().max_error_m, 0.0);
@@ -84,7 +84,7 @@ fn mixed_types_share_one_crowd() {
     let last_mesh = fine_levels[mlod::sys::MLOD_LAYER_MESH as usize] - 1;
     assert!(fine.level_error(mlod::sys::MLOD_LAYER_MESH, 0, last_mesh).unwrap().max_error_m > 0.0);
     let options = ContextOptions { max_characters: 4, metric: mlod::sys::MLOD_LOD_DISTANCE, ..Default::default() };
-    let mut crowd = Context::for_types(&[&fine, &coarse], &options).unwrap();
+    let mut crowd = Context::for_types(&[fine, &coarse], &options).unwrap();
     assert_eq!(crowd.info().type_count, 2);
     let far = [200.0, 0.0, 0.0];
     let a = crowd.spawn(&Character { position: far, ..Default::default() }).unwrap();

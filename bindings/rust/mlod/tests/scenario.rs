@@ -2,15 +2,14 @@
 //! --checksum; then the error paths give Err with the library's message.
 mod common;
 
-use common::{cesium, env, fnv1a64, FNV_OFFSET};
-use mlod::{Asset, Character, CharacterType, Context, ContextOptions, ErrorKind, Frame};
+use common::{cesium, cesium_type, env, fnv1a64, FNV_OFFSET};
+use mlod::{Asset, Character, Context, ContextOptions, ErrorKind, Frame};
 
 #[test]
 fn shared_scenario_hash_equals_host_c() {
     let asset = Asset::load(cesium()).unwrap();
-    let kind = CharacterType::new(&asset, [0, 0, 0]).unwrap();
     let options = ContextOptions { max_characters: 100, metric: mlod::sys::MLOD_LOD_DISTANCE, ..Default::default() };
-    run_scenario(Context::for_types(&[&kind], &options).unwrap()); // type, then context
+    run_scenario(Context::for_types(&[cesium_type()], &options).unwrap()); // type, then context
     run_scenario(Context::new(&asset, &options).unwrap()); // the deprecated one-call context
 }
 
@@ -64,8 +63,7 @@ fn truncated_file_is_err_with_the_path() {
 
 #[test]
 fn call_order_and_a_full_pool_are_errs() {
-    let asset = Asset::load(cesium()).unwrap();
-    let mut crowd = Context::new(&asset, &ContextOptions { max_characters: 1, ..Default::default() }).unwrap();
+    let mut crowd = Context::for_types(&[cesium_type()], &ContextOptions { max_characters: 1, ..Default::default() }).unwrap();
     crowd.spawn(&Character::default()).unwrap();
     assert_eq!(crowd.update_all().unwrap_err().kind, ErrorKind::CallOrder); // before the first begin_frame
     assert_eq!(crowd.spawn(&Character::default()).unwrap_err().kind, ErrorKind::LimitExceeded);
@@ -73,8 +71,7 @@ fn call_order_and_a_full_pool_are_errs() {
 
 #[test]
 fn stale_id_is_err_invalid_handle() {
-    let asset = Asset::load(cesium()).unwrap();
-    let mut crowd = Context::new(&asset, &ContextOptions { max_characters: 2, ..Default::default() }).unwrap();
+    let mut crowd = Context::for_types(&[cesium_type()], &ContextOptions { max_characters: 2, ..Default::default() }).unwrap();
     let a = crowd.spawn(&Character::default()).unwrap();
     crowd.despawn(a).unwrap();
     let b = crowd.spawn(&Character::default()).unwrap();
@@ -86,8 +83,7 @@ fn stale_id_is_err_invalid_handle() {
 
 #[test]
 fn short_slices_are_refused_before_the_call() {
-    let asset = Asset::load(cesium()).unwrap();
-    let mut crowd = Context::new(&asset, &ContextOptions { max_characters: 1, ..Default::default() }).unwrap();
+    let mut crowd = Context::for_types(&[cesium_type()], &ContextOptions { max_characters: 1, ..Default::default() }).unwrap();
     let id = crowd.spawn(&Character::default()).unwrap();
     let mut scratch = crowd.new_scratch();
     let mut small = vec![7f32; 30];
