@@ -24,8 +24,16 @@ function(mlod_add_test_suite area)
   # Catch2's single header is the bulk of every test file's compile time.
   target_precompile_headers(mlod_tests_${area} PRIVATE <catch2/catch.hpp>)
   mlod_warnings(mlod_tests_${area})
-  catch_discover_tests(mlod_tests_${area} TEST_PREFIX "${area}: ")
+  catch_discover_tests(mlod_tests_${area} TEST_PREFIX "${area}: " PROPERTIES ${mlod_suite_properties_${area}})
 endfunction()
+
+# Default types of the bundled assets are cooked once per ctest run and loaded by later test
+# processes (tests/runtime/cooked_test_types.hpp). The fixture empties the directory at the
+# start of every run, so no cooked copy outlives the code that built it.
+set(mlod_cooked_types_dir ${CMAKE_CURRENT_BINARY_DIR}/cooked_types)
+add_test(NAME "cooked test types: emptied for this run" COMMAND ${CMAKE_COMMAND} -E rm -rf ${mlod_cooked_types_dir})
+set_tests_properties("cooked test types: emptied for this run" PROPERTIES FIXTURES_SETUP mlod_cooked_types)
+set(mlod_suite_properties_runtime FIXTURES_REQUIRED mlod_cooked_types ENVIRONMENT MLOD_TEST_COOKED_TYPES=${mlod_cooked_types_dir})
 
 foreach(area IN ITEMS core io skeleton mesh motion simd offline runtime fidelity)
   mlod_add_test_suite(${area})

@@ -1,5 +1,6 @@
-// The bundled CesiumMan built once for the crowd tests (loading and building every layer
-// takes a fraction of a second; each test then makes its own contexts).
+// The bundled assets' default types for the crowd tests, built once per process (or loaded from
+// the copy cooked earlier in the same ctest run: cooked_test_types.hpp); each test then makes its
+// own contexts.
 #pragma once
 #include <catch2/catch.hpp>
 
@@ -10,6 +11,7 @@
 
 #include "mlod/io/import.hpp"
 #include "mlod/runtime/crowd_context.hpp"
+#include "cooked_test_types.hpp"
 #include "support/test_support.hpp"
 
 namespace mlod::test {
@@ -28,21 +30,12 @@ inline const CrowdFixture& bundledType(const char* path) {
         if (entry.first == path) return *entry.second;
     auto* f = new CrowdFixture;
     REQUIRE(loadAsset(assetPath(path).c_str(), ImportOptions{}, Logger{}, f->asset) == Result::Ok);
-    REQUIRE(f->crowd.build(f->asset, CharacterTypeOptions{}, path, Logger{}) == Result::Ok);
+    buildOrLoadDefaultType(f->asset, path, f->crowd);
     built->emplace_back(path, f);
     return *f;
 }
 
-inline const CrowdFixture& cesiumCrowd() {
-    static CrowdFixture* fixture = [] {
-        auto* f = new CrowdFixture;
-        REQUIRE(loadAsset(assetPath("cesium-man/CesiumMan.glb").c_str(), ImportOptions{}, Logger{}, f->asset) ==
-                Result::Ok);
-        REQUIRE(f->crowd.build(f->asset, CharacterTypeOptions{}, "CesiumMan.glb", Logger{}) == Result::Ok);
-        return f;
-    }();
-    return *fixture;
-}
+inline const CrowdFixture& cesiumCrowd() { return bundledType("cesium-man/CesiumMan.glb"); }
 
 // A row of characters along +X from the origin, `spacing` apart, camera at the origin.
 inline std::vector<CharacterId> spawnRow(CrowdContext& ctx, uint32_t count, float spacing, float first = 1.0f) {

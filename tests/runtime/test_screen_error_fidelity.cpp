@@ -15,6 +15,7 @@
 #include "mlod/fidelity/surface_distance.hpp"
 #include "mlod/io/import.hpp"
 #include "mlod/runtime/crowd_context.hpp"
+#include "crowd_test_util.hpp"
 #include "support/test_support.hpp"
 
 using namespace mlod;
@@ -119,25 +120,29 @@ float worstRatio(const CharacterType& type, float tolerance_px, float* out_max_p
     return worst;
 }
 
-}  // namespace
-
-TEST_CASE("screen-error mode keeps every character within the tolerance on every bundled asset", "[screen_error]") {
-    const char* files[] = {"cesium-man/CesiumMan.glb",       "fox/Fox.glb",
-                           "quaternius-wizard/Wizard.glb",   "rigged-figure/RiggedFigure.glb",
-                           "rigged-simple/RiggedSimple.glb", "robot-expressive/RobotExpressive.glb",
-                           "simple-skin/SimpleSkin.gltf"};
+// One case per asset, so ctest runs them side by side.
+void checkWithinTolerance(const char* file) {
     const bool verbose = std::getenv("MLOD_TEST_VERBOSE") != nullptr;
-    for (const char* file : files) {
-        Asset asset;
-        REQUIRE(loadAsset(test::assetPath(file).c_str(), ImportOptions{}, Logger{}, asset) == Result::Ok);
-        CharacterType type;
-        REQUIRE(type.build(asset, CharacterTypeOptions{}, file, Logger{}) == Result::Ok);
-        for (float tolerance : {0.5f, 1.0f, 4.0f}) {
-            float max_px = 0.0f;
-            const float worst = worstRatio(type, tolerance, &max_px);
-            if (verbose) std::printf("%-40s %4.1f px: worst %.3f of the tolerance (%.3f px)\n", file, tolerance, worst, max_px);
-            INFO(file << " at " << tolerance << " px: worst character at " << worst << " of its tolerance");
-            CHECK(worst <= 1.0f);
-        }
+    const CharacterType& type = test::bundledType(file).crowd;
+    for (float tolerance : {0.5f, 1.0f, 4.0f}) {
+        float max_px = 0.0f;
+        const float worst = worstRatio(type, tolerance, &max_px);
+        if (verbose) std::printf("%-40s %4.1f px: worst %.3f of the tolerance (%.3f px)\n", file, tolerance, worst, max_px);
+        INFO(file << " at " << tolerance << " px: worst character at " << worst << " of its tolerance");
+        CHECK(worst <= 1.0f);
     }
 }
+
+}  // namespace
+
+#define MLOD_WITHIN_TOLERANCE_CASE(file)                                                                      \
+    TEST_CASE("screen-error mode keeps every character within the tolerance: " file, "[screen_error]") { \
+        checkWithinTolerance(file);                                                                        \
+    }
+MLOD_WITHIN_TOLERANCE_CASE("cesium-man/CesiumMan.glb")
+MLOD_WITHIN_TOLERANCE_CASE("fox/Fox.glb")
+MLOD_WITHIN_TOLERANCE_CASE("quaternius-wizard/Wizard.glb")
+MLOD_WITHIN_TOLERANCE_CASE("rigged-figure/RiggedFigure.glb")
+MLOD_WITHIN_TOLERANCE_CASE("rigged-simple/RiggedSimple.glb")
+MLOD_WITHIN_TOLERANCE_CASE("robot-expressive/RobotExpressive.glb")
+MLOD_WITHIN_TOLERANCE_CASE("simple-skin/SimpleSkin.gltf")
