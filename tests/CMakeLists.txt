@@ -31,7 +31,9 @@ endfunction()
 # processes (tests/runtime/cooked_test_types.hpp). The fixture empties the directory at the
 # start of every run, so no cooked copy outlives the code that built it.
 set(mlod_cooked_types_dir ${CMAKE_CURRENT_BINARY_DIR}/cooked_types)
-add_test(NAME "cooked test types: emptied for this run" COMMAND ${CMAKE_COMMAND} -E rm -rf ${mlod_cooked_types_dir})
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/empty_cooked_types.cmake
+  "file(REMOVE_RECURSE \"${mlod_cooked_types_dir}\")\nfile(MAKE_DIRECTORY \"${mlod_cooked_types_dir}\")\n")
+add_test(NAME "cooked test types: emptied for this run" COMMAND ${CMAKE_COMMAND} -P ${CMAKE_CURRENT_BINARY_DIR}/empty_cooked_types.cmake)
 set_tests_properties("cooked test types: emptied for this run" PROPERTIES FIXTURES_SETUP mlod_cooked_types)
 set(mlod_suite_properties_runtime FIXTURES_REQUIRED mlod_cooked_types ENVIRONMENT MLOD_TEST_COOKED_TYPES=${mlod_cooked_types_dir})
 

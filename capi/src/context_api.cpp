@@ -69,6 +69,8 @@ Result createContext(const mlod_asset& asset, const mlod_context_desc* in, mlod_
     if (!ok(r)) return r;
     r = readCharacterTypeOptions(desc.level_count, desc.mesh, kCreate, asset.context(), log, build);
     if (!ok(r)) return r;
+    r = CrowdContext::checkOptions(options, log);  // a bad desc is refused before the build
+    if (!ok(r)) return r;
     Result failure = Result::Ok;
     HandleGuard<mlod_context> handle(
         newLayerHandle<mlod_context>(asset, desc.allocator, desc.logger, log, kCreate, "crowd context", failure));

@@ -66,3 +66,9 @@ target_compile_definitions(mlod_test_capi_alloc_sweep PRIVATE MLOD_TEST_ASSET_DI
 foreach(name sweep_loads sweep_layers sweep_children sweep_crowd)
   add_test(NAME "capi: ${name}" COMMAND mlod_test_capi_alloc_sweep ${name})
 endforeach()
+
+# Every C test may load the default types cooked earlier in the same ctest run (default_type in
+# capi_test_util.c; the fixture is in tests/CMakeLists.txt).
+get_property(capi_all_tests DIRECTORY PROPERTY TESTS)
+set_tests_properties(${capi_all_tests} PROPERTIES FIXTURES_REQUIRED mlod_cooked_types
+  ENVIRONMENT MLOD_TEST_COOKED_TYPES=${mlod_cooked_types_dir})

@@ -4,6 +4,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 
 /* Header stored just before each block: where malloc's block starts, and the size. */
 typedef struct block_header {
@@ -95,4 +96,37 @@ int write_file(const char* path, const void* bytes, size_t size) {
     if (!f) return -1;
     written = size ? fwrite(bytes, 1, size, f) : 0;
     return fclose(f) == 0 && written == size ? 0 : -1;
+}
+
+/* ctest runs every test in its own process; building the default type is most of a context
+ * test's time (seconds under ASan). With MLOD_TEST_COOKED_TYPES set (tests/CMakeLists.txt
+ * empties that directory at the start of every ctest run) the first process cooks the type
+ * there and later ones load it; the cache round-trip tests check a loaded type equals a built one. */
+mlod_character_type* default_type(test_state* t, const mlod_asset* asset, const char* key) {
+    const char* dir = getenv("MLOD_TEST_COOKED_TYPES");
+    char path[1024], aside[1100];
+    mlod_character_type_desc desc;
+    mlod_character_type_load_desc load;
+    mlod_character_type* type = NULL;
+    FILE* existing;
+    MLOD_INIT(&desc);
+    if (!dir || !*dir || snprintf(path, sizeof path, "%s/capi-%s.mlod", dir, key) >= (int)sizeof path) {
+        CHECK_RESULT(t, mlod_character_type_create(asset, &desc, MLOD_HEADER_VERSION, &type), MLOD_OK);
+        return type;
+    }
+    existing = fopen(path, "rb");
+    if (existing) {
+        fclose(existing);
+        MLOD_INIT(&load);
+        load.path = path;
+        CHECK_RESULT(t, mlod_character_type_load(&load, MLOD_HEADER_VERSION, &type), MLOD_OK);
+        return type;
+    }
+    CHECK_RESULT(t, mlod_character_type_create(asset, &desc, MLOD_HEADER_VERSION, &type), MLOD_OK);
+    if (!type) return NULL;
+    /* Written aside, then renamed: a process running at the same time never reads half a file. */
+    snprintf(aside, sizeof aside, "%s.%lx.tmp", path, (unsigned long)(uintptr_t)&desc ^ (unsigned long)clock());
+    /* Not cooked (no such directory: a binary run by hand) -> this process keeps its own build. */
+    if (mlod_character_type_save(type, aside) == MLOD_OK) CHECK(t, rename(aside, path) == 0);
+    return type;
 }

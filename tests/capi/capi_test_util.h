@@ -58,9 +58,14 @@ int captured_log_contains(const captured_log* log, const char* needle);
 /* Bundled assets the tests use (tests/capi/CMakeLists.txt defines MLOD_TEST_ASSET_DIR). */
 #define CESIUM_MAN MLOD_TEST_ASSET_DIR "/cesium-man/CesiumMan.glb"
 #define CMU_BVH MLOD_TEST_ASSET_DIR "/mocap-cmu-bvh/131_01.bvh"
+#define RIGGED_FIGURE MLOD_TEST_ASSET_DIR "/rigged-figure/RiggedFigure.glb"
 
 /* Loads `path` with default hooks, counting a check that it loads; NULL on failure. */
 mlod_asset* load_plain(test_state* t, const char* path);
+
+/* The default character type of `asset` (mlod_character_type_create, default desc), or the
+ * copy of it cooked earlier in this ctest run under `key` (capi_test_util.c); NULL on failure. */
+mlod_character_type* default_type(test_state* t, const mlod_asset* asset, const char* key);
 
 /* Writes `size` bytes of `bytes` to `path`; returns 0 on success. */
 int write_file(const char* path, const void* bytes, size_t size);

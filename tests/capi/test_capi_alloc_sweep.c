@@ -58,10 +58,16 @@ typedef struct sweep_path {
     mlod_result (*make)(void* env, sweep_heap* heap, void** out);
     void (*destroy)(void* obj);
     void* env;
+    /* Allocations before this one are failed only every kSparseStride-th: a prefix another path
+     * already sweeps one by one (the type build inside mlod_context_create), which would
+     * otherwise make the sweep quadratic in the build twice over. 0: every k. */
+    long sparse_before;
 } sweep_path;
 
-/* Sweeps every k for a path whose allocations all come from a fresh heap. */
-static void sweep(test_state* t, const sweep_path* p) {
+enum { kSparseStride = 7 };
+
+/* Sweeps every k for a path whose allocations all come from a fresh heap; returns their count. */
+static long sweep(test_state* t, const sweep_path* p) {
     sweep_heap heap = {0, 0, -1};
     void* obj = NULL;
     long total, k, wrong = 0;
@@ -70,7 +76,7 @@ static void sweep(test_state* t, const sweep_path* p) {
     if (obj) p->destroy(obj);
     CHECK(t, heap.live == 0);
     CHECK(t, total > 0);
-    for (k = 0; k < total; ++k) {
+    for (k = 0; k < total; k += k < p->sparse_before ? kSparseStride : 1) {
         sweep_heap failing = {0, 0, k};
         mlod_result r;
         obj = NULL;
@@ -83,7 +89,12 @@ static void sweep(test_state* t, const sweep_path* p) {
         }
     }
     CHECK(t, wrong == 0);
-    printf("%s: %ld allocations, each failed once: OUT_OF_MEMORY, nothing held\n", p->name, total);
+    if (p->sparse_before > 0)
+        printf("%s: %ld allocations, every %dth of the first %ld and each later one failed once: OUT_OF_MEMORY, "
+               "nothing held\n", p->name, total, (int)kSparseStride, p->sparse_before);
+    else
+        printf("%s: %ld allocations, each failed once: OUT_OF_MEMORY, nothing held\n", p->name, total);
+    return total;
 }
 
 /* ---- paths ---- */
@@ -188,17 +199,17 @@ static void check_asset_still_works(test_state* t, const mlod_asset_info* before
 }
 
 static void test_sweep_loads(test_state* t) {
-    const sweep_path gltf = {"mlod_asset_load (RiggedSimple.glb)", make_load, destroy_asset, (void*)SMALL};
-    const sweep_path bvh = {"mlod_asset_load (tiny.bvh)", make_load, destroy_asset, (void*)SMALL_BVH};
+    const sweep_path gltf = {"mlod_asset_load (RiggedSimple.glb)", make_load, destroy_asset, (void*)SMALL, 0};
+    const sweep_path bvh = {"mlod_asset_load (tiny.bvh)", make_load, destroy_asset, (void*)SMALL_BVH, 0};
     sweep(t, &gltf);
     sweep(t, &bvh);
 }
 
 static void test_sweep_layers(test_state* t) {
     const sweep_path paths[] = {
-        {"mlod_skeleton_lod_create", make_skeleton_lod, destroy_skeleton_lod, NULL},
-        {"mlod_motion_lod_create", make_motion_lod, destroy_motion_lod, NULL},
-        {"mlod_mesh_lod_create", make_mesh_lod, destroy_mesh_lod, NULL},
+        {"mlod_skeleton_lod_create", make_skeleton_lod, destroy_skeleton_lod, NULL, 0},
+        {"mlod_motion_lod_create", make_motion_lod, destroy_motion_lod, NULL, 0},
+        {"mlod_mesh_lod_create", make_mesh_lod, destroy_mesh_lod, NULL, 0},
     };
     size_t i;
     for (i = 0; i < sizeof(paths) / sizeof(paths[0]); ++i) sweep(t, &paths[i]);
@@ -278,16 +289,23 @@ static void test_sweep_crowd(test_state* t) {
     mlod_character_type* type = NULL;
     mlod_character_type_desc td;
     const sweep_path paths[] = {
-        {"mlod_character_type_create", make_type, destroy_type, NULL},
-        {"mlod_context_create (shared levels)", make_context, destroy_context, (void*)(uintptr_t)0},
-        {"mlod_context_create (incremental)", make_context, destroy_context, (void*)(uintptr_t)1},
+        {"mlod_character_type_create", make_type, destroy_type, NULL, 0},
+        {"mlod_context_create (shared levels)", make_context, destroy_context, (void*)(uintptr_t)0, 0},
+        {"mlod_context_create (incremental)", make_context, destroy_context, (void*)(uintptr_t)1, 0},
     };
     size_t i;
-    for (i = 0; i < sizeof(paths) / sizeof(paths[0]); ++i) sweep(t, &paths[i]);
+    /* The type build is swept one allocation at a time once; inside mlod_context_create the
+     * same build is sampled and the context's own allocations after it are swept in full. */
+    const long type_allocations = sweep(t, &paths[0]);
+    for (i = 1; i < sizeof(paths) / sizeof(paths[0]); ++i) {
+        sweep_path p = paths[i];
+        p.sparse_before = type_allocations;
+        sweep(t, &p);
+    }
     MLOD_INIT(&td);
     CHECK_RESULT(t, mlod_character_type_create(g_asset, &td, MLOD_HEADER_VERSION, &type), MLOD_OK);
     if (type) {
-        const sweep_path for_type = {"mlod_context_create_for_types", make_context_for_type, destroy_context, type};
+        const sweep_path for_type = {"mlod_context_create_for_types", make_context_for_type, destroy_context, type, 0};
         mlod_character_type_info info;
         sweep(t, &for_type);
         MLOD_INIT(&info);

@@ -11,6 +11,17 @@
 #include "capi_test_util.h"
 
 
+/* CesiumMan's default type, built (or loaded: default_type) once per process and shared by the
+ * contexts of a test; main destroys it after the test. */
+static mlod_character_type* g_cesium_type = NULL;
+
+static const mlod_character_type* const* cesium_type(test_state* t, const mlod_asset* asset) {
+    if (!g_cesium_type) g_cesium_type = default_type(t, asset, "CesiumMan");
+    return (const mlod_character_type* const*)&g_cesium_type;
+}
+
+/* A context over CesiumMan's shared type; with a counting heap, one built from the asset by
+ * mlod_context_create (the heap then sees the type's allocations too, as those tests count). */
 static mlod_context* make_context(test_state* t, const mlod_asset* asset, uint32_t max_characters, uint32_t mesh_mode,
                                   counting_heap* heap, captured_log* log) {
     mlod_context_desc desc;
@@ -21,7 +32,9 @@ static mlod_context* make_context(test_state* t, const mlod_asset* asset, uint32
     desc.metric = MLOD_LOD_DISTANCE; /* these tests follow the distance ranges (screen error: context_screen_error) */
     if (heap) desc.allocator = counting_allocator(heap);
     if (log) desc.logger = capturing_logger(log);
-    CHECK_RESULT(t, mlod_context_create(asset, &desc, MLOD_HEADER_VERSION, &ctx), MLOD_OK);
+    if (heap) CHECK_RESULT(t, mlod_context_create(asset, &desc, MLOD_HEADER_VERSION, &ctx), MLOD_OK);
+    else if (cesium_type(t, asset)[0])
+        CHECK_RESULT(t, mlod_context_create_for_types(cesium_type(t, asset), 1, &desc, MLOD_HEADER_VERSION, &ctx), MLOD_OK);
     return ctx;
 }
 
@@ -445,7 +458,7 @@ static void test_context_isa(test_state* t) {
     enum { kMaxIsa = MLOD_ISA_AVX512 };
     mlod_asset* asset = load_plain(t, CESIUM_MAN);
     uint32_t isa, unit, v, runs = 0;
-    if (!asset) return;
+    if (!asset || !cesium_type(t, asset)[0]) return;
     for (isa = MLOD_ISA_BEST; isa <= kMaxIsa; ++isa) {
         for (unit = 0; unit < 2; ++unit) {
             mlod_context_desc desc;
@@ -464,7 +477,7 @@ static void test_context_isa(test_state* t) {
             desc.isa = isa;
             desc.flags = unit ? MLOD_SKIN_UNIT_NORMALS : 0u;
             desc.full_detail_layers = 0x7u; /* every vertex skinned */
-            r = mlod_context_create(asset, &desc, MLOD_HEADER_VERSION, &ctx);
+            r = mlod_context_create_for_types(cesium_type(t, asset), 1, &desc, MLOD_HEADER_VERSION, &ctx);
             CHECK(t, r == MLOD_OK || (isa > MLOD_ISA_SCALAR && r == MLOD_ERROR_UNSUPPORTED));
             if (r != MLOD_OK) {
                 CHECK(t, ctx == NULL);
@@ -529,13 +542,15 @@ static void test_context_screen_error(test_state* t) {
     MLOD_INIT(&desc);
     desc.max_characters = kCount;
     desc.pixel_tolerance = 2.0f;
-    CHECK_RESULT(t, mlod_context_create(asset, &desc, MLOD_HEADER_VERSION, &ctx), MLOD_OK);
+    if (!cesium_type(t, asset)[0]) goto done;
+    CHECK_RESULT(t, mlod_context_create_for_types(cesium_type(t, asset), 1, &desc, MLOD_HEADER_VERSION, &ctx), MLOD_OK);
     desc.struct_size = (uint32_t)offsetof(mlod_context_desc, pixel_tolerance); /* a 0.1.0 caller */
-    CHECK_RESULT(t, mlod_context_create(asset, &desc, MLOD_HEADER_VERSION, &old), MLOD_OK);
+    CHECK_RESULT(t, mlod_context_create_for_types(cesium_type(t, asset), 1, &desc, MLOD_HEADER_VERSION, &old), MLOD_OK);
     MLOD_INIT(&desc);
     desc.max_characters = kCount;
     desc.metric = MLOD_LOD_DISTANCE;
-    CHECK_RESULT(t, mlod_context_create(asset, &desc, MLOD_HEADER_VERSION, &distance), MLOD_OK);
+    CHECK_RESULT(t, mlod_context_create_for_types(cesium_type(t, asset), 1, &desc, MLOD_HEADER_VERSION, &distance),
+                 MLOD_OK);
     if (!ctx || !old || !distance) goto done;
     MLOD_INIT(&info);
     CHECK_RESULT(t, mlod_context_get_info(ctx, &info), MLOD_OK);
@@ -684,7 +699,6 @@ static void test_context_jobs(test_state* t) {
     /* Compact output: the level's vertices densely, equal to the vertex-id output at the
      * type's level vertex ids; the compact indices name the same vertices. */
     {
-        mlod_character_type_desc type_desc;
         mlod_context_desc desc;
         mlod_character_type* type = NULL;
         mlod_context* typed = NULL;
@@ -697,14 +711,13 @@ static void test_context_jobs(test_state* t) {
         uint32_t* level_ids = (uint32_t*)malloc(sizeof(uint32_t) * info.vertex_buffer_size);
         const uint32_t *compact = NULL, *shared = NULL;
         uint32_t n = 0, n_ids = 0, compact_count = 0, shared_count = 0, k, same = 1;
-        MLOD_INIT(&type_desc);
         MLOD_INIT(&desc);
         desc.max_characters = 1;
         desc.metric = MLOD_LOD_DISTANCE;
         MLOD_INIT(&c);
         c.position[0] = 70.0f; /* a reduced mesh level */
         frame_at(&f, 0.0f, 1.7f, 0.0f, 1.0f / 60.0f);
-        CHECK_RESULT(t, mlod_character_type_create(asset, &type_desc, MLOD_HEADER_VERSION, &type), MLOD_OK);
+        type = g_cesium_type;
         CHECK_RESULT(t, mlod_context_create_for_types((const mlod_character_type* const*)&type, 1, &desc,
                                                       MLOD_HEADER_VERSION, &typed), MLOD_OK);
         if (!type || !typed || !by_id || !dense || !level_ids) goto compact_done;
@@ -752,7 +765,6 @@ static void test_context_jobs(test_state* t) {
         free(dense);
         free(level_ids);
         mlod_context_destroy(typed);
-        mlod_character_type_destroy(type);
     }
     /* Bad arguments: each refused, nothing written. */
     CHECK_RESULT(t, mlod_context_get_job_ranges(NULL, 0, kJobs, ranges), MLOD_ERROR_INVALID_HANDLE);
@@ -804,6 +816,8 @@ int main(int argc, char** argv) {
     for (i = 0; i < sizeof(kTests) / sizeof(kTests[0]); ++i) {
         if (argc > 1 && strcmp(argv[1], kTests[i].name) != 0) continue;
         kTests[i].run(&t);
+        mlod_character_type_destroy(g_cesium_type); /* after the test's contexts */
+        g_cesium_type = NULL;
         ++ran;
     }
     if (!ran) {

@@ -421,8 +421,10 @@ void test_skeleton_bad_arguments(test_state* t) {
 }
 
 /* Every allocation of create (lod, then a reduced skeleton) failing in turn: OUT_OF_MEMORY, nothing leaked. */
+/* RiggedFigure: CesiumMan's 19-joint rig and every skeleton level kind, on a mesh small enough
+ * that one build per allocation stays cheap (the sweep rebuilds the layer once per allocation). */
 void test_skeleton_out_of_memory(test_state* t) {
-    mlod_asset* asset = load_plain(t, CESIUM_MAN);
+    mlod_asset* asset = load_plain(t, RIGGED_FIGURE);
     counting_heap heap;
     long total, i;
     mlod_skeleton_lod* lod;

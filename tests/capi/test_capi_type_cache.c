@@ -8,7 +8,6 @@
 
 #include "capi_test_util.h"
 
-#define RIGGED_FIGURE MLOD_TEST_ASSET_DIR "/rigged-figure/RiggedFigure.glb"
 #define CACHE_PATH MLOD_TEST_TMP_DIR "/type_cache_test.mlod"
 
 static mlod_character_type* build(test_state* t, const char* path) {

@@ -10,7 +10,6 @@
 #include "capi_test_util.h"
 
 #define FOX MLOD_TEST_ASSET_DIR "/fox/Fox.glb"
-#define RIGGED_FIGURE MLOD_TEST_ASSET_DIR "/rigged-figure/RiggedFigure.glb"
 #define MALE_BASE_MESH MLOD_TEST_ASSET_DIR "/male-base-mesh/male_base_mesh.glb"
 
 static mlod_character_type* make_type(test_state* t, const mlod_asset* asset, counting_heap* heap) {
@@ -142,6 +141,7 @@ done:
 /* Three bundled types in one context under one triangle budget. */
 static void test_type_mixed(test_state* t) {
     const char* paths[3] = {CESIUM_MAN, FOX, RIGGED_FIGURE};
+    const char* keys[3] = {"CesiumMan", "Fox", "RiggedFigure"};
     mlod_asset* assets[3] = {NULL, NULL, NULL};
     mlod_character_type* types[3] = {NULL, NULL, NULL};
     mlod_context* ctx = NULL;
@@ -152,7 +152,7 @@ static void test_type_mixed(test_state* t) {
     for (i = 0; i < 3; ++i) {
         assets[i] = load_plain(t, paths[i]);
         if (!assets[i]) goto done;
-        types[i] = make_type(t, assets[i], NULL);
+        types[i] = default_type(t, assets[i], keys[i]);
         if (!types[i]) goto done;
     }
     ctx = make_crowd(t, (const mlod_character_type* const*)types, 3, 30, NULL);

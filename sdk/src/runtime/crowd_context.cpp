@@ -23,6 +23,18 @@ CharacterId makeId(uint32_t slot, uint32_t generation) noexcept {
 
 size_t alignUp(size_t n, size_t a) noexcept { return (n + a - 1) / a * a; }
 
+// The controller's settings from the options, one level per layer until the types are known.
+LodControlSettings lodSettings(const CrowdContextOptions& options) noexcept {
+    LodControlSettings settings;
+    settings.metric = options.metric;
+    settings.hysteresis = options.hysteresis;
+    for (uint32_t l = 0; l < kLodLayerCount; ++l) {
+        settings.range[l] = isUnsetLodRange(options.range[l]) ? defaultLodRange(options.metric, l) : options.range[l];
+        settings.level_count[l] = 1;
+    }
+    return settings;
+}
+
 }  // namespace
 
 CrowdContext::CrowdContext(MemoryResource* r)
@@ -30,13 +42,7 @@ CrowdContext::CrowdContext(MemoryResource* r)
       budget_significance_(r), budget_costs_(r), budget_requested_(r), budget_levels_(r), budget_order_(r),
       budget_errors_(r), budget_ppu_(r) {}
 
-Result CrowdContext::create(const CharacterType* const* types, uint32_t type_count, const CrowdContextOptions& options,
-                            const Logger& log) {
-    log_ = log;
-    created_ = false;
-    if (!types || type_count < 1 || type_count > kMaxCrowdTypes)
-        return fail(log, Result::InvalidArgument, "crowd context: %u character types (1..%u)", types ? type_count : 0u,
-                    kMaxCrowdTypes);
+Result CrowdContext::checkOptions(const CrowdContextOptions& options, const Logger& log) noexcept {
     if (options.max_characters < 1 || options.max_characters > kMaxCrowdCharacters)
         return fail(log, Result::InvalidArgument, "crowd context: max_characters %u outside 1..%u",
                     options.max_characters, kMaxCrowdCharacters);
@@ -51,13 +57,27 @@ Result CrowdContext::create(const CharacterType* const* types, uint32_t type_cou
     if (options.rotation != RotationBlend::Slerp && options.rotation != RotationBlend::Nlerp)
         return fail(log, Result::InvalidArgument, "crowd context: unknown rotation blend %u",
                     static_cast<uint32_t>(options.rotation));
-    Result res = resolveKernels(options.isa, availableIsaMask(), &kernels_, log);
+    SkinningKernels kernels;
+    Result res = resolveKernels(options.isa, availableIsaMask(), &kernels, log);
     if (!ok(res)) return res;
-    LodControlSettings settings;
-    settings.metric = options.metric;
-    settings.hysteresis = options.hysteresis;
-    for (uint32_t l = 0; l < kLodLayerCount; ++l)
-        settings.range[l] = isUnsetLodRange(options.range[l]) ? defaultLodRange(options.metric, l) : options.range[l];
+    res = validateLodSettings(lodSettings(options), log);  // one level per layer: what holds for any type
+    if (!ok(res)) return res;
+    // Checked whatever the metric: a context's metric is fixed, but a bad tolerance is still a bad desc.
+    return validateScreenErrorSettings(options.screen_error, log);
+}
+
+Result CrowdContext::create(const CharacterType* const* types, uint32_t type_count, const CrowdContextOptions& options,
+                            const Logger& log) {
+    log_ = log;
+    created_ = false;
+    if (!types || type_count < 1 || type_count > kMaxCrowdTypes)
+        return fail(log, Result::InvalidArgument, "crowd context: %u character types (1..%u)", types ? type_count : 0u,
+                    kMaxCrowdTypes);
+    Result res = checkOptions(options, log);
+    if (!ok(res)) return res;
+    res = resolveKernels(options.isa, availableIsaMask(), &kernels_, log);
+    if (!ok(res)) return res;
+    LodControlSettings settings = lodSettings(options);
     uint32_t max_joints = 0, max_vertices = 0, max_levels[kLodLayerCount] = {1, 1, 1};
     for (uint32_t t = 0; t < type_count; ++t) {
         if (!types[t] || !types[t]->built())
@@ -74,9 +94,6 @@ Result CrowdContext::create(const CharacterType* const* types, uint32_t type_cou
         max_vertices = std::max(max_vertices, types[t]->mesh().vertexCount());
     }
     for (uint32_t l = 0; l < kLodLayerCount; ++l) settings.level_count[l] = max_levels[l];
-    // Checked whatever the metric: a context's metric is fixed, but a bad tolerance is still a bad desc.
-    res = validateScreenErrorSettings(options.screen_error, log);
-    if (!ok(res)) return res;
 
     // Per-character arrays in elements: keep every size_t product exact on 32-bit targets too.
     const uint64_t palette_entries = static_cast<uint64_t>(options.max_characters) * max_joints;

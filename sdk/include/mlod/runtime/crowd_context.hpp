@@ -152,6 +152,10 @@ public:
     // contexts on any threads may share them). Allocates; the only call that does.
     Result create(const CharacterType* const* types, uint32_t type_count, const CrowdContextOptions& options,
                   const Logger& log);
+    // The checks of create that need no type (counts, modes, masks, ISA, metric, ranges,
+    // tolerance): a caller that builds a type only to create a context runs them first, so a
+    // bad desc is refused before the build.
+    static Result checkOptions(const CrowdContextOptions& options, const Logger& log) noexcept;
     // A one-type context.
     Result create(const CharacterType& type, const CrowdContextOptions& options, const Logger& log) {
         const CharacterType* types[1] = {&type};
