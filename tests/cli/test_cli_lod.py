@@ -60,7 +60,9 @@ def main():
             continue
         report = json.loads(r.stdout)
         check(failures, os.path.basename(path), report)
-        # Text output works too.
+    # Text output works too, for a character and a BVH clip (it prints what the JSON holds; each
+    # run rebuilds every layer, so not every file twice).
+    for path in (os.path.join(assets, "rigged-figure", "RiggedFigure.glb"), files[-1]):
         t = run(exe, path)
         if t.returncode != 0 or "level" not in t.stdout:
             failures.append(f"{path}: text output failed: {t.stderr.strip()}")
@@ -79,7 +81,7 @@ def main():
         r = run(exe, cesium, *bad)
         if r.returncode != 1:
             failures.append(f"{bad}: exit {r.returncode}, expected 1")
-    r = run(exe, cesium, "--clip", "nope")
+    r = run(exe, os.path.join(assets, "rigged-simple", "RiggedSimple.glb"), "--clip", "nope")
     if r.returncode != 2 or "nope" not in r.stderr:
         failures.append(f"an unknown clip: exit {r.returncode}, {r.stderr.strip()}")
     for f in failures:

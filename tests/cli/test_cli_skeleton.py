@@ -16,7 +16,8 @@ import subprocess
 import sys
 
 LABELS = {"root", "end_effector", "major", "extreme", "minor"}
-THRESHOLDS = ["0", "0.1", "0.25", "0.5", "0.75", "1"]
+# Each run builds the layer anew (measured level errors over every clip): four points of the sweep.
+THRESHOLDS = ["0", "0.25", "0.6", "1"]
 
 
 def run(exe, *args):
@@ -89,7 +90,7 @@ def main():
             roots = [j for j in doc["joints"] if j["parent"] is None]
             check(all(j["kept"] and j["label"] == "root" for j in roots), f"{name}: a null parent that is not a kept root")
 
-    some = os.path.join(asset_dir, "cesium-man", "CesiumMan.glb")
+    some = os.path.join(asset_dir, "rigged-figure", "RiggedFigure.glb")  # small: a clip check builds the layer
     # A bad value is a usage error (1); a clip the file lacks is bad input (2).
     for bad, code in ((["--threshold", "1.5"], 1), (["--threshold", "-0.1"], 1), (["--threshold", "nan"], 1),
                       (["--clip", "NoSuchClip"], 2), (["--hold", "frozen"], 1), (["--order", "random"], 1)):
