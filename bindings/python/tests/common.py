@@ -20,6 +20,18 @@ def library() -> "mlod.Library":
     return _library
 
 
+_cesium_type = None
+
+
+def cesium_type() -> "mlod.CharacterType":
+    """CesiumMan's default type, built once for the whole run and shared by the tests (building
+    is the expensive step); never closed by a test. Its asset stays open with it."""
+    global _cesium_type
+    if _cesium_type is None:
+        _cesium_type = library().load_asset(CESIUM).create_character_type()
+    return _cesium_type
+
+
 def fnv1a64(*arrays) -> int:
     """FNV-1a 64 over the little-endian bytes of each array in turn (docs/bindings.md)."""
     h = 0xCBF29CE484222325

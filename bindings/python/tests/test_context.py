@@ -4,7 +4,7 @@ import unittest
 
 import numpy as np
 
-from common import CESIUM, library, mlod
+from common import CESIUM, cesium_type, library, mlod
 
 
 class Crowd(unittest.TestCase):
@@ -17,7 +17,7 @@ class Crowd(unittest.TestCase):
         cls.asset.close()
 
     def test_levels_follow_distance(self):
-        with self.asset.create_context(max_characters=40, metric=mlod.Metric.DISTANCE) as crowd:
+        with mlod.Context.for_types([cesium_type()], max_characters=40, metric=mlod.Metric.DISTANCE) as crowd:
             ids = [crowd.spawn(position=(1.0 + 4.0 * i, 0.0, 0.0), time=0.05 * i) for i in range(40)]
             for _ in range(10):
                 crowd.begin_frame(eye=(0.0, 1.7, 0.0), dt=1 / 30)
@@ -45,12 +45,13 @@ class Crowd(unittest.TestCase):
             crowd.begin_frame(eye=(0.0, 0.0, 0.0), dt=0.1)
             crowd.update()
             self.assertEqual(crowd.lod(c)["level"], (1, 2, 1))  # far beyond every range: the coarsest
-        with self.asset.create_context(max_characters=2, metric=mlod.Metric.DISTANCE, full_detail_layers=0x7) as crowd:
+        with mlod.Context.for_types([cesium_type()], max_characters=2, metric=mlod.Metric.DISTANCE,
+                                    full_detail_layers=0x7) as crowd:
             c = crowd.spawn(position=(500.0, 0.0, 0.0))
             crowd.begin_frame(eye=(0.0, 0.0, 0.0), dt=0.1)
             crowd.update()
             self.assertEqual(crowd.lod(c)["level"], (0, 0, 0))
-        with self.asset.create_context(max_characters=2, metric=mlod.Metric.SCREEN_SIZE) as crowd:
+        with mlod.Context.for_types([cesium_type()], max_characters=2, metric=mlod.Metric.SCREEN_SIZE) as crowd:
             c = crowd.spawn(position=(500.0, 0.0, 0.0))
             crowd.begin_frame(eye=(0.0, 0.0, 0.0), dt=0.1, vertical_fov=1.0, viewport_height=1080)
             crowd.update()
@@ -60,8 +61,8 @@ class Crowd(unittest.TestCase):
         self.assertEqual(caught.exception.code, mlod.Result.INVALID_ARGUMENT)
 
     def test_screen_error_metric_bounds_the_projected_error(self):
-        with self.asset.create_context(max_characters=40, metric=mlod.Metric.SCREEN_ERROR,
-                                       pixel_tolerance=2.0) as crowd:
+        with mlod.Context.for_types([cesium_type()], max_characters=40, metric=mlod.Metric.SCREEN_ERROR,
+                                    pixel_tolerance=2.0) as crowd:
             ids = [crowd.spawn(position=(1.0 + 5.0 * i, 0.0, 0.0)) for i in range(40)]
             crowd.begin_frame(eye=(0.0, 1.5, 0.0), dt=1 / 30, vertical_fov=1.0, viewport_height=1080)
             crowd.update()
@@ -71,7 +72,7 @@ class Crowd(unittest.TestCase):
             self.assertLessEqual(crowd.stats()["max_error_px"], 2.0 + 1e-3)
 
     def test_budget_set_and_move(self):
-        with self.asset.create_context(max_characters=10, metric=mlod.Metric.DISTANCE) as crowd:
+        with mlod.Context.for_types([cesium_type()], max_characters=10, metric=mlod.Metric.DISTANCE) as crowd:
             ids = [crowd.spawn(position=(2.0 + i, 0.0, 0.0)) for i in range(10)]
             crowd.begin_frame(eye=(0.0, 0.0, 0.0), dt=0.1, budget=mlod.Budget.TRIANGLES, budget_limit=10000)
             crowd.update()
@@ -86,7 +87,7 @@ class Crowd(unittest.TestCase):
 
     def test_threads_on_disjoint_ranges_equal_one_call(self):
         def run(threads):
-            with self.asset.create_context(max_characters=64) as crowd:
+            with mlod.Context.for_types([cesium_type()], max_characters=64) as crowd:
                 ids = [crowd.spawn(position=(1.0 + 3.0 * i, 0.0, 0.0), time=0.1 * i) for i in range(64)]
                 scratches = [crowd.new_scratch() for _ in range(threads)]
                 for _ in range(5):

@@ -3,21 +3,20 @@ import unittest
 
 import numpy as np
 
-from common import CESIUM, library, mlod
+from common import CESIUM, cesium_type, library, mlod
 
 
 class Outputs(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
-        cls.asset = library().load_asset(CESIUM)
-        cls.crowd = cls.asset.create_context(max_characters=4, flags=mlod.SampleFlags.SKIN_UNIT_NORMALS)
+        cls.crowd = mlod.Context.for_types([cesium_type()], max_characters=4, flags=mlod.SampleFlags.SKIN_UNIT_NORMALS)
         cls.id = cls.crowd.spawn(position=(3.0, 0.0, 0.0))
         cls.crowd.begin_frame(eye=(0.0, 1.5, 0.0), dt=0.1)
         cls.crowd.update()
 
     @classmethod
     def tearDownClass(cls):
-        cls.asset.close()  # closes the context first
+        cls.crowd.close()
 
     def test_too_small_array_raises_and_is_untouched(self):
         small = np.full((10, 3), 7.0, dtype=np.float32)

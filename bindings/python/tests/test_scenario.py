@@ -6,7 +6,7 @@ import unittest
 
 import numpy as np
 
-from common import CESIUM, fnv1a64, library, mlod
+from common import CESIUM, cesium_type, fnv1a64, library, mlod
 
 
 def run_scenario(make_context):
@@ -25,7 +25,8 @@ class Scenario(unittest.TestCase):
         """Type then context (the current flow), and the deprecated one-call context."""
         with open(os.environ["MLOD_SCENARIO_CHECKSUM"]) as f:
             want_hash, want_indices, want_vertices = f.read().split()
-        with library().load_asset(CESIUM) as asset, asset.create_character_type() as kind:
+        kind = cesium_type()
+        with library().load_asset(CESIUM) as asset:
             for name, make in (("for_types", lambda **o: mlod.Context.for_types([kind], **o)),
                                ("context_create", asset.create_context)):
                 with self.subTest(flow=name):
@@ -60,7 +61,7 @@ class Scenario(unittest.TestCase):
         self.assertIn("CesiumMan.glb", caught.exception.message)
         with self.assertRaises(TypeError):
             library().load_asset(CESIUM, limits={"max_bones": 5})
-        with library().load_asset(CESIUM) as asset, asset.create_context(max_characters=1) as crowd:
+        with mlod.Context.for_types([cesium_type()], max_characters=1) as crowd:
             crowd.spawn()
             with self.assertRaises(mlod.Error) as caught:
                 crowd.update()  # before the first begin_frame
@@ -70,7 +71,7 @@ class Scenario(unittest.TestCase):
             self.assertEqual(caught.exception.code, mlod.Result.LIMIT_EXCEEDED)
 
     def test_stale_id(self):
-        with library().load_asset(CESIUM) as asset, asset.create_context(max_characters=2) as crowd:
+        with mlod.Context.for_types([cesium_type()], max_characters=2) as crowd:
             a = crowd.spawn()
             crowd.despawn(a)
             b = crowd.spawn()  # reuses the slot with a new generation

@@ -5,14 +5,14 @@ import unittest
 
 import numpy as np
 
-from common import CESIUM, library, mlod
+from common import CESIUM, cesium_type, library, mlod
 
 
 class Types(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
         cls.asset = library().load_asset(CESIUM)
-        cls.fine = cls.asset.create_character_type()
+        cls.fine = cesium_type()  # shared by the run: never closed here
         cls.coarse = cls.asset.create_character_type(level_counts=(2, 2, 2))
 
     @classmethod
@@ -93,8 +93,9 @@ class Types(unittest.TestCase):
             mlod.Context.for_types([self.fine], metric=mlod.Metric.DISTANCE, ranges=[(10, 5), (5, 80), (10, 100)])
 
     def test_closing_a_type_closes_its_contexts_first(self):
-        kind = self.asset.create_character_type()
-        other = self.asset.create_character_type()
+        data = self.fine.to_bytes()  # loaded types: no build, the same lifetime rules
+        kind = mlod.load_character_type(data=data, library=library())
+        other = mlod.load_character_type(data=data, library=library())
         crowd = mlod.Context.for_types([kind, other], max_characters=1)
         other.close()
         self.assertTrue(crowd.closed)
