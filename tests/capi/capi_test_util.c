@@ -90,6 +90,23 @@ mlod_asset* load_plain(test_state* t, const char* path) {
     return asset;
 }
 
+int run_tests(int argc, char** argv, const test_case* tests, size_t count) {
+    test_state t = {0, 0};
+    size_t i;
+    int ran = 0;
+    for (i = 0; i < count; ++i) {
+        if (argc > 1 && strcmp(argv[1], tests[i].name) != 0) continue;
+        tests[i].run(&t);
+        ++ran;
+    }
+    if (!ran) {
+        fprintf(stderr, "unknown test %s\n", argc > 1 ? argv[1] : "");
+        return 2;
+    }
+    printf("%d passed, %d failed\n", t.checks - t.failures, t.failures);
+    return t.failures ? 1 : 0;
+}
+
 int write_file(const char* path, const void* bytes, size_t size) {
     FILE* f = fopen(path, "wb");
     size_t written;

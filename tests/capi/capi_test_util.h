@@ -55,6 +55,17 @@ void captured_log_init(captured_log* log);
 mlod_logger capturing_logger(captured_log* log);
 int captured_log_contains(const captured_log* log, const char* needle);
 
+/* One named test of a test binary. */
+typedef struct test_case {
+    const char* name;
+    void (*run)(test_state*);
+} test_case;
+
+/* A test binary's main: runs the test named argv[1] (each of them without an argument) and
+ * prints the checks passed and failed; returns 0 when every check passed, 1 on a failure,
+ * 2 for an unknown name. */
+int run_tests(int argc, char** argv, const test_case* tests, size_t count);
+
 /* Bundled assets the tests use (tests/capi/CMakeLists.txt defines MLOD_TEST_ASSET_DIR). */
 #define CESIUM_MAN MLOD_TEST_ASSET_DIR "/cesium-man/CesiumMan.glb"
 #define CMU_BVH MLOD_TEST_ASSET_DIR "/mocap-cmu-bvh/131_01.bvh"

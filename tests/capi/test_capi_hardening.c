@@ -163,25 +163,9 @@ done:
 }
 
 int main(int argc, char** argv) {
-    static const struct {
-        const char* name;
-        void (*run)(test_state*);
-    } kTests[] = {{"load_by_content", test_load_by_content},
-                  {"load_bvh_unit", test_load_bvh_unit},
-                  {"load_limits", test_load_limits},
-                  {"pool_and_frame_order", test_pool_and_frame_order}};
-    size_t i;
-    test_state t = {0, 0};
-    if (argc != 2) {
-        fprintf(stderr, "usage: mlod_test_capi_hardening NAME\n");
-        return 2;
-    }
-    for (i = 0; i < sizeof(kTests) / sizeof(kTests[0]); ++i) {
-        if (strcmp(argv[1], kTests[i].name) != 0) continue;
-        kTests[i].run(&t);
-        printf("%s: %d checks, %d failures\n", kTests[i].name, t.checks, t.failures);
-        return t.failures ? 1 : 0;
-    }
-    fprintf(stderr, "unknown test %s\n", argv[1]);
-    return 2;
+    static const test_case kTests[] = {{"load_by_content", test_load_by_content},
+                                       {"load_bvh_unit", test_load_bvh_unit},
+                                       {"load_limits", test_load_limits},
+                                       {"pool_and_frame_order", test_pool_and_frame_order}};
+    return run_tests(argc, argv, kTests, sizeof(kTests) / sizeof(kTests[0]));
 }

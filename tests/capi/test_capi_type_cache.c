@@ -242,24 +242,8 @@ static void test_type_cache_out_of_memory(test_state* t) {
 }
 
 int main(int argc, char** argv) {
-    static const struct {
-        const char* name;
-        void (*run)(test_state*);
-    } kTests[] = {{"type_cache_round_trip", test_type_cache_round_trip},
-                  {"type_cache_bad", test_type_cache_bad},
-                  {"type_cache_out_of_memory", test_type_cache_out_of_memory}};
-    test_state t = {0, 0};
-    size_t i;
-    int ran = 0;
-    for (i = 0; i < sizeof(kTests) / sizeof(kTests[0]); ++i) {
-        if (argc > 1 && strcmp(argv[1], kTests[i].name) != 0) continue;
-        kTests[i].run(&t);
-        ++ran;
-    }
-    if (!ran) {
-        fprintf(stderr, "unknown test %s\n", argc > 1 ? argv[1] : "");
-        return 2;
-    }
-    printf("%d passed, %d failed\n", t.checks - t.failures, t.failures);
-    return t.failures ? 1 : 0;
+    static const test_case kTests[] = {{"type_cache_round_trip", test_type_cache_round_trip},
+                                       {"type_cache_bad", test_type_cache_bad},
+                                       {"type_cache_out_of_memory", test_type_cache_out_of_memory}};
+    return run_tests(argc, argv, kTests, sizeof(kTests) / sizeof(kTests[0]));
 }

@@ -409,27 +409,11 @@ done:
 }
 
 int main(int argc, char** argv) {
-    static const struct {
-        const char* name;
-        void (*run)(test_state*);
-    } kTests[] = {{"type_shared", test_type_shared},
-                  {"type_mixed", test_type_mixed},
-                  {"type_clipless", test_type_clipless},
-                  {"type_bad_arguments", test_type_bad_arguments},
-                  {"type_out_of_memory", test_type_out_of_memory},
-                  {"versioned_struct_sizes", test_versioned_struct_sizes}};
-    test_state t = {0, 0};
-    size_t i;
-    int ran = 0;
-    for (i = 0; i < sizeof(kTests) / sizeof(kTests[0]); ++i) {
-        if (argc > 1 && strcmp(argv[1], kTests[i].name) != 0) continue;
-        kTests[i].run(&t);
-        ++ran;
-    }
-    if (!ran) {
-        fprintf(stderr, "unknown test %s\n", argc > 1 ? argv[1] : "");
-        return 2;
-    }
-    printf("%d passed, %d failed\n", t.checks - t.failures, t.failures);
-    return t.failures ? 1 : 0;
+    static const test_case kTests[] = {{"type_shared", test_type_shared},
+                                       {"type_mixed", test_type_mixed},
+                                       {"type_clipless", test_type_clipless},
+                                       {"type_bad_arguments", test_type_bad_arguments},
+                                       {"type_out_of_memory", test_type_out_of_memory},
+                                       {"versioned_struct_sizes", test_versioned_struct_sizes}};
+    return run_tests(argc, argv, kTests, sizeof(kTests) / sizeof(kTests[0]));
 }
