@@ -48,6 +48,22 @@ Result readSkinOutput(const Logger& log, const char* fn, float* out_positions, u
     return Result::Ok;
 }
 
+// A character's index buffer by pointer (its shared level's or its compact one, `get`):
+// the outputs checked, the count narrowed (a level's indices fit 32 bits: mesh limits). One
+// body for mlod_character_get_shared_indices and _get_compact_indices.
+template <typename Get>
+mlod_result indicesByPointer(const mlod_context* context, mlod_character_id id, const uint32_t** out_indices,
+                             uint32_t* out_index_count, const char* fn, Get get) {
+    return contextCall(context, fn, [&](const mlod_context& c) -> Result {
+        if (!out_indices || !out_index_count)
+            return fail(c.log, Result::InvalidArgument, "%s: out_indices or out_index_count is NULL", fn);
+        size_t count = 0;
+        const Result r = get(c.context, id, out_indices, &count);
+        if (ok(r)) *out_index_count = static_cast<uint32_t>(count);
+        return r;
+    });
+}
+
 }  // namespace
 }  // namespace mlod::capi
 
@@ -170,15 +186,10 @@ MLOD_API mlod_result MLOD_CALL mlod_character_write_indices(const mlod_context* 
 MLOD_API mlod_result MLOD_CALL mlod_character_get_shared_indices(const mlod_context* context, mlod_character_id id,
                                                                  const uint32_t** out_indices,
                                                                  uint32_t* out_index_count) {
-    constexpr const char* fn = "mlod_character_get_shared_indices";
-    return contextCall(context, fn, [&](const mlod_context& c) -> Result {
-        if (!out_indices || !out_index_count)
-            return fail(c.log, Result::InvalidArgument, "%s: out_indices or out_index_count is NULL", fn);
-        size_t count = 0;
-        const Result r = c.context.sharedIndices(id, out_indices, &count);
-        if (ok(r)) *out_index_count = static_cast<uint32_t>(count);  // a level's indices fit 32 bits (mesh limits)
-        return r;
-    });
+    return indicesByPointer(context, id, out_indices, out_index_count, "mlod_character_get_shared_indices",
+                            [](const CrowdContext& ctx, CharacterId c, const uint32_t** out, size_t* n) {
+                                return ctx.sharedIndices(c, out, n);
+                            });
 }
 
 MLOD_API mlod_result MLOD_CALL mlod_character_skin(const mlod_context* context, mlod_character_id id,
@@ -211,15 +222,10 @@ MLOD_API mlod_result MLOD_CALL mlod_character_skin_compact(const mlod_context* c
 MLOD_API mlod_result MLOD_CALL mlod_character_get_compact_indices(const mlod_context* context, mlod_character_id id,
                                                                   const uint32_t** out_indices,
                                                                   uint32_t* out_index_count) {
-    constexpr const char* fn = "mlod_character_get_compact_indices";
-    return contextCall(context, fn, [&](const mlod_context& c) -> Result {
-        if (!out_indices || !out_index_count)
-            return fail(c.log, Result::InvalidArgument, "%s: out_indices or out_index_count is NULL", fn);
-        size_t count = 0;
-        const Result r = c.context.compactIndices(id, out_indices, &count);
-        if (ok(r)) *out_index_count = static_cast<uint32_t>(count);
-        return r;
-    });
+    return indicesByPointer(context, id, out_indices, out_index_count, "mlod_character_get_compact_indices",
+                            [](const CrowdContext& ctx, CharacterId c, const uint32_t** out, size_t* n) {
+                                return ctx.compactIndices(c, out, n);
+                            });
 }
 
 }  // extern "C"
