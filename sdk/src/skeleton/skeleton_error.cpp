@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 #include <glm/gtc/matrix_inverse.hpp>
 
@@ -22,6 +23,16 @@ Vec3 skinPoint(const ErrorPoints& pts, uint32_t i, const Mat4* palette) noexcept
         if (w != 0.0f) sum += w * (palette[pts.joints[base + s]] * p);
     }
     return Vec3(sum);
+}
+
+// True when a weighted influence of point i is a joint flagged in `changed`. A point whose
+// joints all have the same palette entry at the level as at full detail skins to the same
+// position by the same operations: its displacement is exactly 0, so it is not skinned again.
+bool movesAtLevel(const ErrorPoints& pts, uint32_t i, const uint8_t* changed) noexcept {
+    const size_t base = static_cast<size_t>(i) * kMaxInfluences;
+    for (uint32_t s = 0; s < pts.slots; ++s)
+        if (pts.weights[base + s] != 0.0f && changed[pts.joints[base + s]]) return true;
+    return false;
 }
 
 }  // namespace
@@ -73,6 +84,7 @@ void measureLevelErrors(const Asset& asset, const SkeletalGraph& graph, const Er
                                                                    scratch);
     Array<Mat4> model(nj, scratch), palette(nj, scratch), reduced_palette(nj, scratch);
     Array<Vec3> full(np, scratch);
+    Array<uint8_t> changed(nj, scratch);
     Array<double> sum_sq(level_count, 0.0, scratch);
     Array<float> worst(level_count, 0.0f, scratch);
     ReducedSkeleton reduced(scratch);
@@ -94,9 +106,12 @@ void measureLevelErrors(const Asset& asset, const SkeletalGraph& graph, const Er
                 sampleKeptJoints(clip, reduced, time, false, reduced_locals.data());
                 reducedLocalToModel(graph, reduced, reduced_locals.data(), model.data());
                 reducedSkinningPalette(sk, reduced, model.data(), reduced_palette.data());
+                for (uint32_t j = 0; j < nj; ++j)
+                    changed[j] = std::memcmp(&reduced_palette[j], &palette[j], sizeof(Mat4)) != 0;
                 double sq = 0.0;
                 float w = worst[level];
                 for (uint32_t p = 0; p < np; ++p) {
+                    if (!movesAtLevel(points, p, changed.data())) continue;
                     const float d = glm::length(skinPoint(points, p, reduced_palette.data()) - full[p]);
                     sq += static_cast<double>(d) * d;
                     w = std::max(w, d);
