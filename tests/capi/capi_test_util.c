@@ -119,7 +119,8 @@ int write_file(const char* path, const void* bytes, size_t size) {
  * test's time (seconds under ASan). With MLOD_TEST_COOKED_TYPES set (tests/CMakeLists.txt
  * empties that directory at the start of every ctest run) the first process cooks the type
  * there and later ones load it; the cache round-trip tests check a loaded type equals a built one. */
-mlod_character_type* default_type(test_state* t, const mlod_asset* asset, const char* key) {
+mlod_character_type* default_type(test_state* t, const mlod_asset* asset, const char* key,
+                                  const mlod_allocator* allocator) {
     const char* dir = getenv("MLOD_TEST_COOKED_TYPES");
     char path[1024], aside[1100];
     mlod_character_type_desc desc;
@@ -127,6 +128,7 @@ mlod_character_type* default_type(test_state* t, const mlod_asset* asset, const 
     mlod_character_type* type = NULL;
     FILE* existing;
     MLOD_INIT(&desc);
+    if (allocator) desc.allocator = *allocator;
     if (!dir || !*dir || snprintf(path, sizeof path, "%s/capi-%s.mlod", dir, key) >= (int)sizeof path) {
         CHECK_RESULT(t, mlod_character_type_create(asset, &desc, MLOD_HEADER_VERSION, &type), MLOD_OK);
         return type;
@@ -136,6 +138,7 @@ mlod_character_type* default_type(test_state* t, const mlod_asset* asset, const 
         fclose(existing);
         MLOD_INIT(&load);
         load.path = path;
+        if (allocator) load.allocator = *allocator;
         CHECK_RESULT(t, mlod_character_type_load(&load, MLOD_HEADER_VERSION, &type), MLOD_OK);
         return type;
     }

@@ -75,8 +75,10 @@ int run_tests(int argc, char** argv, const test_case* tests, size_t count);
 mlod_asset* load_plain(test_state* t, const char* path);
 
 /* The default character type of `asset` (mlod_character_type_create, default desc), or the
- * copy of it cooked earlier in this ctest run under `key` (capi_test_util.c); NULL on failure. */
-mlod_character_type* default_type(test_state* t, const mlod_asset* asset, const char* key);
+ * copy of it cooked earlier in this ctest run under `key` (capi_test_util.c), drawing from
+ * `allocator` (NULL: malloc); NULL on failure. */
+mlod_character_type* default_type(test_state* t, const mlod_asset* asset, const char* key,
+                                  const mlod_allocator* allocator);
 
 /* Writes `size` bytes of `bytes` to `path`; returns 0 on success. */
 int write_file(const char* path, const void* bytes, size_t size);

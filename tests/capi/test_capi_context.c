@@ -16,12 +16,12 @@
 static mlod_character_type* g_cesium_type = NULL;
 
 static const mlod_character_type* const* cesium_type(test_state* t, const mlod_asset* asset) {
-    if (!g_cesium_type) g_cesium_type = default_type(t, asset, "CesiumMan");
+    if (!g_cesium_type) g_cesium_type = default_type(t, asset, "CesiumMan", NULL);
     return (const mlod_character_type* const*)&g_cesium_type;
 }
 
 /* A context over CesiumMan's shared type; with a counting heap, one built from the asset by
- * mlod_context_create (the heap then sees the type's allocations too, as those tests count). */
+ * mlod_context_create (the heap then sees the type build's allocations, as the sweep counts). */
 static mlod_context* make_context(test_state* t, const mlod_asset* asset, uint32_t max_characters, uint32_t mesh_mode,
                                   counting_heap* heap, captured_log* log) {
     mlod_context_desc desc;
@@ -63,8 +63,23 @@ static void crowd_mode(test_state* t, uint32_t mesh_mode) {
     uint32_t histogram[256];
     uint32_t i, f, count = 0, count16 = 0, previous_triangles = 0xFFFFFFFFu;
     long allocs_after_create;
+    mlod_allocator allocator;
+    mlod_character_type* type;
     counting_heap_init(&heap);
-    ctx = asset ? make_context(t, asset, kCount, mesh_mode, &heap, NULL) : NULL;
+    /* Type and context both draw from the heap, so any allocation a frame makes shows. */
+    allocator = counting_allocator(&heap);
+    type = asset ? default_type(t, asset, "CesiumMan", &allocator) : NULL;
+    ctx = NULL;
+    if (type) {
+        mlod_context_desc desc;
+        MLOD_INIT(&desc);
+        desc.max_characters = kCount;
+        desc.mesh_mode = mesh_mode;
+        desc.metric = MLOD_LOD_DISTANCE;
+        desc.allocator = allocator;
+        CHECK_RESULT(t, mlod_context_create_for_types((const mlod_character_type* const*)&type, 1, &desc,
+                                                      MLOD_HEADER_VERSION, &ctx), MLOD_OK);
+    }
     if (!ctx) goto done;
     MLOD_INIT(&info);
     CHECK_RESULT(t, mlod_context_get_info(ctx, &info), MLOD_OK);
@@ -168,6 +183,7 @@ done:
     free(indices);
     free(indices16);
     CHECK_RESULT(t, mlod_context_destroy(ctx), MLOD_OK);
+    mlod_character_type_destroy(type);
     CHECK(t, heap.live_blocks == 0 && heap.size_mismatches == 0);
     mlod_asset_destroy(asset);
 }

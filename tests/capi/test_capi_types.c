@@ -152,7 +152,7 @@ static void test_type_mixed(test_state* t) {
     for (i = 0; i < 3; ++i) {
         assets[i] = load_plain(t, paths[i]);
         if (!assets[i]) goto done;
-        types[i] = default_type(t, assets[i], keys[i]);
+        types[i] = default_type(t, assets[i], keys[i], NULL);
         if (!types[i]) goto done;
     }
     ctx = make_crowd(t, (const mlod_character_type* const*)types, 3, 30, NULL);

@@ -16,6 +16,7 @@
 #include "mlod/io/import.hpp"
 #include "mlod/runtime/crowd_context.hpp"
 #include "crowd_test_util.hpp"
+#include "support/address_sanitizer.hpp"
 #include "support/test_support.hpp"
 
 using namespace mlod;
@@ -124,7 +125,12 @@ float worstRatio(const CharacterType& type, float tolerance_px, float* out_max_p
 void checkWithinTolerance(const char* file) {
     const bool verbose = std::getenv("MLOD_TEST_VERBOSE") != nullptr;
     const CharacterType& type = test::bundledType(file).crowd;
-    for (float tolerance : {0.5f, 1.0f, 4.0f}) {
+    // Under ASan the surface-distance queries run ~30x slower: the default tolerance alone there
+    // (the same code paths); the release run checks all three.
+    static constexpr float kTolerances[] = {0.5f, 1.0f, 4.0f};
+    const size_t first = MLOD_TEST_UNDER_ASAN ? 1 : 0, last = MLOD_TEST_UNDER_ASAN ? 2 : 3;
+    for (size_t t = first; t < last; ++t) {
+        const float tolerance = kTolerances[t];
         float max_px = 0.0f;
         const float worst = worstRatio(type, tolerance, &max_px);
         if (verbose) std::printf("%-40s %4.1f px: worst %.3f of the tolerance (%.3f px)\n", file, tolerance, worst, max_px);
