@@ -73,7 +73,7 @@ def bake(tools, asset_path, out_path, ratios, extra):
 
 def level_for_ratio(counts, ratio):
     """The mesh index bake used for `ratio` (same rule as cmd_bake: first level at or below the target)."""
-    target = round(ratio * counts[0])
+    target = int(math.floor(ratio * counts[0] + 0.5))  # as levelForTriangleRatio rounds (Python's round() is half-even)
     for i, n in enumerate(counts):
         if n <= target:
             return i
@@ -200,9 +200,9 @@ def cost_section(tools, work):
                          "triangles": e["candidate_triangles"], "reference": reference,
                          "rms_rel": e["rms_rel"], "max_rel": e["max_rel"]})
             groups.append(rows)
-            # gltfpack stopped above our count but did reduce: compare at ITS count too.
-            if gp_count > (1 + MATCH_TOLERANCE) * reference and gp_count < (1 - MATCH_TOLERANCE) * source \
-                    and gp_count not in compared_at:
+            # gltfpack stopped above our count (its floor; it may have removed a few triangles
+            # only): compare at ITS count too.
+            if gp_count > (1 + MATCH_TOLERANCE) * reference and gp_count < source and gp_count not in compared_at:
                 compared_at.add(gp_count)
                 out = os.path.join(work, "%s_default_at_gltfpack_%d.glb" % (name, round(ratio * 100)))
                 counts = bake(tools, asset, out, [gp_count / source], DEFAULT_MODE[1])

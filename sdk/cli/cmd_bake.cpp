@@ -125,6 +125,11 @@ int runBake(const Args& args) {
         std::fprintf(stderr, "mlod bake: %s: has no skinned mesh to simplify\n", in_path);
         return kExitInput;
     }
+    // The build stops at the smallest level asked for: records past it would never be written,
+    // and a small mesh may go below the library's default floor when the user asks for it.
+    const uint32_t source_triangles = asset.mesh.triangleCount();
+    mesh_options.min_triangles =
+        std::max(1u, static_cast<uint32_t>(std::lround(static_cast<double>(ratios.back()) * source_triangles)));
     MeshLod lod(asset.resource);
     if (!ok(buildMeshLod(asset, mesh_options, in_path, log, lod))) return kExitInput;
 

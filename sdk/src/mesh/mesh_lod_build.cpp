@@ -8,7 +8,9 @@
 #include <memory_resource>
 #include <vector>
 
+#include "mesh/aggressive_stage.hpp"
 #include "mesh/bind_graph_mesh_parts.hpp"
+#include "mesh/boundary_quadrics.hpp"
 #include "mesh/candidate_heap.hpp"
 #include "mesh/pose_quadrics.hpp"
 #include "mlod/mesh/bind_graph_mesh.hpp"
@@ -31,7 +33,7 @@ size_t scratchBytes(uint32_t source_vertices, uint32_t source_triangles) {
     const size_t nodes = nv + records + 1, triangles = triangleRoom(source_triangles);
     const size_t bind_graph = nv * (4 + 4 + 4 + 12 + 1 + 4) + nt * (12 + 4 + 12);
     const size_t per_node = nodes * (sizeof(Vec3) + 1 + 4 + 8 + 12);
-    const size_t per_triangle = triangles * (12 + 1 + 1 + 4 + 8 + 4 + 3 * 10) + nt * 12;  // 3 * 10: per edge
+    const size_t per_triangle = triangles * (12 + 1 + 1 + 4 + 8 + 4 + 3 * 9) + nt * 12;  // 3 * 9: per edge
     const size_t per_vertex = (nv + records * 2) * 8 + nv;
     constexpr size_t kSmallScratch = 16 * 1024;  // patch lists, wedge groups, alignment
     return bind_graph + per_node + per_triangle + per_vertex + records * 16 + kSmallScratch;
@@ -102,16 +104,12 @@ private:
     struct EdgeChoice {
         uint32_t from = kNone, to = kNone;  // half-edge from -> to; to == kNone: full-edge into p
         uint32_t option = 0;                // its bit in the refused mask (evaluateEdge)
-        uint32_t spot = 0;                  // full-edge: 0 the midpoint, 1 the quadric's optimum
         Vec3 p{0.0f};
         float cost = INFINITY;
     };
     static constexpr uint32_t kNoKey = 0xFFFFFFFFu;  // a negative NaN: no key is ever that
     EdgeChoice evaluateEdge(uint32_t t, uint32_t i, uint32_t refused);
-    // The choice an edge's current heap entry was keyed with (edge_choice_), rebuilt without costing.
-    EdgeChoice storedChoice(uint32_t t, uint32_t i) const;
     void pushEdge(uint32_t t, uint32_t i, uint32_t refused);
-    void pushRingEdge(uint32_t old_t, uint32_t t, uint32_t i);
     void pushEdgesAround(uint32_t node);
     bool tryEdge(uint32_t t, uint32_t i);
     bool tryHalfEdge(uint32_t from, uint32_t to);
@@ -145,6 +143,7 @@ private:
     Scratch<Vec3> node_position_{scratch_};
     Scratch<uint8_t> node_free_{scratch_};
     Scratch<uint8_t> node_target_{scratch_};  // may receive a half-edge collapse (any manifold node)
+    Scratch<uint8_t> node_boundary_{scratch_};  // on a boundary of the source (never of a new node)
     Scratch<uint32_t> node_vertex_count_{scratch_};  // vertices welded to the node (1: no seam can meet there)
     // A node's live triangles: fan_pool_[first, first + count) (count never exceeds the room
     // it started with; a new node gets exactly its own).
@@ -173,9 +172,6 @@ private:
     // quadric grows under a half-edge collapse, so an edge's key can change while it lives).
     Scratch<uint32_t> edge_entries_{scratch_}, edge_key_{scratch_};
     Scratch<uint8_t> edge_refused_{scratch_};  // options already refused (evaluateEdge's bits)
-    // The current entry's choice: its option bit, and (bit 3) the full-edge's spot. An entry
-    // is current only while nothing it was costed from changed (any change re-pushes it).
-    Scratch<uint8_t> edge_choice_{scratch_};
     bool edge_step_ = false;
     uint32_t triangles_left_ = 0;  // of the progressive level the records built so far
     size_t stale_keys_ = 0;
@@ -195,17 +191,43 @@ private:
     Scratch<uint32_t> wedge_root_{scratch_}, wedge_new_vertex_{scratch_};
     Scratch<uint32_t> vertex_wedge_{scratch_}, vertex_wedge_stamp_{scratch_};
     float area_epsilon_ = 0.0f;
+    float inv_diag_ = 1.0f;  // the current-surface term's normalization (the diagonal is 1)
+    float currentFanCost(uint32_t from, uint32_t to) const;
+    // Live triangles holding both nodes (2 inside the mesh, 1 on a boundary edge).
+    uint32_t trianglesOnEdge(uint32_t a, uint32_t b) const {
+        const Fan f = fan_[a];
+        uint32_t n = 0;
+        for (uint32_t j = f.first; j < f.first + f.count; ++j) {
+            const uint32_t* k = triNodes(fan_pool_[j]);
+            n += (k[0] == b) | (k[1] == b) | (k[2] == b);
+        }
+        return n;
+    }
     float cos_limit_ = 0.0f;
+    uint32_t max_valence_ = 0;  // the edge step's cap: options_.max_valence, wider in the aggressive stage
+    // The aggressive stage (aggressive_stage.hpp): started once the safe one has no collapse left.
+    bool aggressive_ = false;
+    Scratch<uint8_t> node_material_border_{scratch_};  // on a material border (moves along it, aggressive)
+    Scratch<uint8_t> node_weight_seam_{scratch_};      // its wedges differ in weights
+    Scratch<uint8_t> eligible_source_{scratch_};       // per source vertex (the eligibility rule)
+    Scratch<uint32_t> new_wedges_{scratch_};  // half-edge, aggressive: moved wedges that get a copy at the kept end
+    uint32_t half_to_vertex_ = 0;              // half-edge: a wedge of the kept end (its weights)
+    void startAggressiveStage();
+    bool onMaterialBorder(uint32_t from, uint32_t to) const;
 };
 
 void CollapseBuilder::setupNodes() {
     const SkinnedMesh& mesh = asset_.mesh;
     const uint32_t nw = bgm_.weldedCount();
-    Scratch<uint8_t> eligible_source(mesh.vertexCount(), scratch_);
+    eligible_source_.assign(mesh.vertexCount(), 0);
+    Scratch<uint8_t>& eligible_source = eligible_source_;
     sourceEligibility(mesh, asset_.skeleton.jointCount(), options_.eligibility, options_.tau, eligible_source.data());
     node_position_.assign(bgm_.positions.begin(), bgm_.positions.end());
     node_free_.assign(nw, 0);
     node_target_.assign(nw, 0);
+    node_boundary_.assign(nw, 0);
+    node_material_border_.assign(nw, 0);
+    node_weight_seam_.assign(nw, 0);
     node_vertex_count_.resize(nw);
     MeshLodStats& st = out_.stats;
     for (uint32_t w = 0; w < nw; ++w) {
@@ -216,13 +238,19 @@ void CollapseBuilder::setupNodes() {
         // which would tear the seam open under animation.
         uint8_t blocking = bgm_.vertex_flags[w] & static_cast<uint8_t>(~kVertexSeam);
         if (options_.lock_seams) blocking |= bgm_.vertex_flags[w] & kVertexSeam;
+        // Edge steps move a boundary vertex along its boundary (boundary_quadrics.hpp).
+        node_boundary_[w] = (bgm_.vertex_flags[w] & kVertexBoundary) != 0;
+        if (edge_step_) blocking &= static_cast<uint8_t>(~kVertexBoundary);
         const size_t w0 = static_cast<size_t>(bgm_.wedges[bgm_.wedge_first[w]]) * kMaxInfluences;
         for (uint32_t k = bgm_.wedge_first[w] + 1; k < bgm_.wedge_first[w + 1]; ++k) {
             const size_t wk = static_cast<size_t>(bgm_.wedges[k]) * kMaxInfluences;
             if (std::memcmp(&mesh.joints[w0], &mesh.joints[wk], sizeof(uint16_t) * kMaxInfluences) != 0 ||
-                std::memcmp(&mesh.weights[w0], &mesh.weights[wk], sizeof(float) * kMaxInfluences) != 0)
+                std::memcmp(&mesh.weights[w0], &mesh.weights[wk], sizeof(float) * kMaxInfluences) != 0) {
                 blocking |= kVertexSeam;
+                node_weight_seam_[w] = 1;
+            }
         }
+        node_material_border_[w] = (bgm_.vertex_flags[w] & kVertexMaterialBorder) != 0;
         node_target_[w] = (bgm_.vertex_flags[w] & kVertexNonManifold) == 0;
         if (!eligible) ++st.locked_by_rule;
         else if (blocking) ++st.locked_by_topology;
@@ -240,7 +268,9 @@ void CollapseBuilder::setupNodes() {
     }
     const float diag = glm::length(hi - lo);
     area_epsilon_ = 1e-10f * diag * diag;
+    inv_diag_ = diag > 0.0f ? 1.0f / diag : 1.0f;
     cos_limit_ = std::cos(options_.max_normal_change_degrees * kPi / 180.0f);
+    max_valence_ = options_.max_valence;
 }
 
 void CollapseBuilder::mergedInfluences(const uint32_t* corners, const uint32_t* nodes, uint32_t n, const Vec3& p,
@@ -624,7 +654,6 @@ void CollapseBuilder::addRemapped(CollapseRecord& rec, uint32_t node, bool half_
         edge_entries_.resize((first_added + na) * 3, 0);
         edge_key_.resize((first_added + na) * 3, kNoKey);
         edge_refused_.resize((first_added + na) * 3, 0);
-        edge_choice_.resize((first_added + na) * 3, 0);
     }
     uint32_t* added = &out_.triangles[first_added * 3];
     uint32_t* added_nodes = &tri_nodes_[first_added * 3];
@@ -678,6 +707,9 @@ void CollapseBuilder::commit(const uint32_t* corners, const uint32_t* nodes, uin
     node_position_.push_back(p);
     node_free_.push_back(1);
     node_target_.push_back(1);
+    node_boundary_.push_back(0);
+    node_material_border_.push_back(0);
+    node_weight_seam_.push_back(0);  // every wedge of a new vertex has its weights
     node_vertex_count_.push_back(rec.vertex_count);
     fan_.push_back({static_cast<uint32_t>(fan_pool_.size()), rec.added_count});
     for (uint32_t i = 0; i < rec.added_count; ++i) {
@@ -702,6 +734,27 @@ void CollapseBuilder::commit(const uint32_t* corners, const uint32_t* nodes, uin
 void CollapseBuilder::commitHalfEdge(uint32_t from, uint32_t to) {
     const uint32_t record = out_.recordCount();
     CollapseRecord rec = beginRecord();
+    // Aggressive stage: the moved wedges that met no wedge of `to` get one there (tryHalfEdge
+    // gave them the ids from vertex_first on): to's position and weights, their own attributes.
+    SkinnedMesh& v = out_.vertices;
+    for (const uint32_t vf : new_wedges_) {
+        const size_t s = static_cast<size_t>(half_to_vertex_) * kMaxInfluences;
+        v.positions.push_back(v.positions[half_to_vertex_]);
+        if (v.hasNormals()) v.normals.push_back(v.normals[vf]);
+        if (v.hasUv0()) v.uv0.push_back(v.uv0[vf]);
+        for (uint32_t k = 0; k < kMaxInfluences; ++k) {
+            v.joints.push_back(v.joints[s + k]);
+            v.weights.push_back(v.weights[s + k]);
+        }
+        out_.welded_of_vertex.push_back(to);
+        vertex_wedge_.push_back(0);
+        vertex_wedge_stamp_.push_back(0);
+        // Its skinned positions for later half-edge costs (the pose quadrics' vertex ids follow the mesh's).
+        if (options_.cost == CollapseCost::PoseQuadric)
+            quadrics_.addVertex(v.positions[half_to_vertex_], &v.joints[s], &v.weights[s]);
+    }
+    rec.vertex_count = static_cast<uint32_t>(new_wedges_.size());
+    node_vertex_count_[to] += rec.vertex_count;
     addRemapped(rec, to, true);
     dropDeadFromRing();
     // to's fan: its live triangles, then the added ones, moved to the end of the pool (it grows).
@@ -726,6 +779,50 @@ void CollapseBuilder::commitHalfEdge(uint32_t from, uint32_t to) {
 
 // ---- Edge steps ----------------------------------------------------------------------------
 
+// A material-border vertex moves only along its border: the edge's two triangles have
+// different materials, and `from` touches exactly two (a corner of three stays).
+bool CollapseBuilder::onMaterialBorder(uint32_t from, uint32_t to) const {
+    const Fan f = fan_[from];
+    uint32_t first = kNone, second = kNone, on_edge[2] = {kNone, kNone}, n = 0;
+    for (uint32_t j = f.first; j < f.first + f.count; ++j) {
+        const uint32_t u = fan_pool_[j];
+        const uint32_t m = out_.triangle_material[u];
+        if (first == kNone || m == first) first = m;
+        else if (second == kNone || m == second) second = m;
+        else return false;
+        const uint32_t* k = triNodes(u);
+        if (((k[0] == to) | (k[1] == to) | (k[2] == to)) && n < 2) on_edge[n++] = m;
+    }
+    return n == 2 && on_edge[0] != on_edge[1];
+}
+
+// The safe stage is done: relax its rules (aggressive_stage.hpp) and offer every live edge again.
+void CollapseBuilder::startAggressiveStage() {
+    aggressive_ = true;
+    out_.safe_record_count = out_.recordCount();
+    cos_limit_ = std::cos(aggressiveNormalDegrees(options_.max_normal_change_degrees) * kPi / 180.0f);
+    max_valence_ = aggressiveValence(options_.max_valence);
+    const uint32_t nw = bgm_.weldedCount();
+    for (uint32_t w = 0; w < nw; ++w) {
+        if (node_free_[w] || !node_target_[w] || out_.node_merge_record[w] != kNoRecord) continue;
+        // Free now: eligible vertices held only by a material border or a seam of differing weights.
+        const uint8_t held = bgm_.vertex_flags[w] & static_cast<uint8_t>(~(kVertexBoundary | kVertexSeam | kVertexMaterialBorder));
+        if (held || options_.lock_seams) continue;
+        bool eligible = true;
+        for (uint32_t k = bgm_.wedge_first[w]; k < bgm_.wedge_first[w + 1]; ++k) eligible &= eligible_source_[bgm_.wedges[k]] != 0;
+        node_free_[w] = eligible;
+    }
+    // The heap is empty (the safe stage ran dry): every live edge enters afresh, no way refused.
+    std::fill(edge_key_.begin(), edge_key_.end(), kNoKey);
+    std::fill(edge_entries_.begin(), edge_entries_.end(), 0u);
+    stale_keys_ = 0;
+    const uint32_t nt = out_.totalTriangleCount();
+    for (uint32_t t = 0; t < nt; ++t)
+        if (alive_[t])
+            for (uint32_t i = 0; i < 3; ++i) pushEdge(t, i, 0);
+}
+
+
 // Attribute terms of a half-edge collapse (in the spirit of Garland & Heckbert's extended
 // quadrics and meshoptimizer's attribute-aware simplifier): the moved vertex's normal and uv
 // are replaced by the kept end's, weighted by the area around it and the number of poses so
@@ -748,6 +845,31 @@ float CollapseBuilder::attributeCost(uint32_t from_vertex, uint32_t to_vertex, u
     return d * quadrics_.bindArea(from_node) * static_cast<float>(quadrics_.poseCount());
 }
 
+// The current surface's term of a half-edge (Lindstrom & Turk's memoryless error, beside the
+// accumulated quadrics): the planes of from's live triangles, bind pose, at to's position. The
+// accumulated quadrics hold the source's planes only, so a vertex next to one already moved
+// looks as cheap to move as a fresh one: on a curved strip the greedy order then removes
+// neighbours in a row (a chord over three edges) instead of every other vertex. Times the pose
+// count, as the pose-summed quadric it is added to.
+constexpr float kCurrentSurfaceWeight = 1.0f;
+
+float CollapseBuilder::currentFanCost(uint32_t from, uint32_t to) const {
+    const Fan f = fan_[from];
+    double sum = 0.0;
+    const Vec3 x = node_position_[to] * inv_diag_;
+    for (uint32_t j = f.first; j < f.first + f.count; ++j) {
+        const uint32_t* k = triNodes(fan_pool_[j]);
+        if (k[0] == to || k[1] == to || k[2] == to) continue;
+        const Vec3 a = node_position_[k[0]] * inv_diag_, b = node_position_[k[1]] * inv_diag_, c = node_position_[k[2]] * inv_diag_;
+        const Vec3 cr = glm::cross(b - a, c - a);
+        const float len = glm::length(cr);
+        if (!(len > 0.0f)) continue;
+        const float d = glm::dot(cr / len, x - a);
+        sum += 0.5 * len * d * d;
+    }
+    return kCurrentSurfaceWeight * static_cast<float>(sum) * static_cast<float>(quadrics_.poseCount());
+}
+
 // A full-edge collapse adds a vertex per chart and a node: it must beat the best half-edge
 // by this factor (its key is its cost over the factor, so it keeps its place among the others).
 constexpr float kFullEdgeGain = 0.5f;
@@ -762,12 +884,16 @@ CollapseBuilder::EdgeChoice CollapseBuilder::evaluateEdge(uint32_t t, uint32_t i
     EdgeChoice best;
     const bool ab = !(refused & 1) && node_free_[a] && node_target_[b];
     const bool ba = !(refused & 2) && node_free_[b] && node_target_[a];
-    const bool full = !(refused & 4) && node_free_[a] && node_free_[b];
+    const bool full = !(refused & 4) && node_free_[a] && node_free_[b] && !(node_boundary_[a] | node_boundary_[b]) &&
+                      !(node_material_border_[a] | node_material_border_[b]);
     if (!(ab | ba | full)) return best;
     quadrics_.sumPair(a, b);  // every way below costs the same pair
     const auto half = [&](uint32_t from, uint32_t to, uint32_t vf, uint32_t vt, uint32_t bit) {
-        const float c = quadrics_.pairCostAt(vt, node_position_[to]) + attributeCost(vf, vt, from);
-        if (c < best.cost) best = {from, to, bit, 0, node_position_[to], c};
+        if (node_boundary_[from] && !(node_boundary_[to] && trianglesOnEdge(from, to) == 1)) return;
+        if (node_material_border_[from] && !onMaterialBorder(from, to)) return;
+        const float c = quadrics_.pairCostAt(vt, node_position_[to]) + attributeCost(vf, vt, from) +
+                        currentFanCost(from, to);
+        if (c < best.cost) best = {from, to, bit, node_position_[to], c};
     };
     if (ab) half(a, b, va, vb, 1);
     if (ba) half(b, a, vb, va, 2);
@@ -785,21 +911,23 @@ CollapseBuilder::EdgeChoice CollapseBuilder::evaluateEdge(uint32_t t, uint32_t i
             uint16_t joints[kMaxInfluences];
             mergedInfluences(corners, nodes, 2, spots[s], w, joints, weights);
             const float c = quadrics_.pairCost(spots[s], joints, weights);
-            if (c < kFullEdgeGain * best.cost) best = {a, kNone, 4, s, spots[s], c / kFullEdgeGain};
+            if (c < kFullEdgeGain * best.cost) best = {a, kNone, 4, spots[s], c / kFullEdgeGain};
         }
     }
     return best;
 }
 
 // Edge (t, i) enters the heap once per undirected edge: from the triangle where it runs from
-// the lower node to the higher (its twin runs the other way).
+// the lower node to the higher (its twin runs the other way), or from its one triangle.
 void CollapseBuilder::pushEdge(uint32_t t, uint32_t i, uint32_t refused) {
     const uint32_t* kn = triNodes(t);
     const uint32_t a = kn[i], b = kn[kNextCorner[i]];
-    if (a > b || !(node_free_[a] | node_free_[b])) return;
+    if (!(node_free_[a] | node_free_[b])) return;
+    // A boundary edge has no twin: it enters from its one triangle, whichever way it runs there.
+    if (a > b && !(node_boundary_[a] & node_boundary_[b] && trianglesOnEdge(a, b) == 1)) return;
     const EdgeChoice c = evaluateEdge(t, i, refused);
     const size_t id = static_cast<size_t>(t) * 3 + i;
-    if (!(c.cost < INFINITY)) {  // no way left: a current entry would pop a stale choice
+    if (!(c.cost < INFINITY)) {  // no way left: its current entry goes stale
         if (edge_key_[id] != kNoKey) {
             edge_key_[id] = kNoKey;
             ++stale_keys_;
@@ -809,7 +937,6 @@ void CollapseBuilder::pushEdge(uint32_t t, uint32_t i, uint32_t refused) {
     float key = c.cost > 0.0f ? c.cost : 0.0f;  // also maps NaN to 0
     uint32_t bits;
     std::memcpy(&bits, &key, sizeof bits);
-    edge_choice_[id] = static_cast<uint8_t>(c.option | c.spot << 3);
     if (edge_key_[id] != kNoKey) {
         if (edge_key_[id] == bits && edge_refused_[id] == refused) return;  // its current entry stands
         ++stale_keys_;  // the current entry is superseded
@@ -820,24 +947,6 @@ void CollapseBuilder::pushEdge(uint32_t t, uint32_t i, uint32_t refused) {
     const Candidate e = static_cast<uint64_t>(bits) << 32 | static_cast<uint32_t>(id);
     if (heap_ready_) heap_.push(e);
     else heap_.pushUnordered(e);
-}
-
-// The ring edge (t, i) of an added triangle that replaced old_t: the same two nodes, corner
-// vertices and quadrics as (old_t, i), so its current key (when it has one, with nothing
-// refused) stands for the new edge as is: pushEdge(t, i, 0) would evaluate the same way.
-void CollapseBuilder::pushRingEdge(uint32_t old_t, uint32_t t, uint32_t i) {
-    const size_t old_id = static_cast<size_t>(old_t) * 3 + i;
-    const uint32_t bits = edge_key_[old_id];
-    if (bits == kNoKey || edge_refused_[old_id] != 0) {
-        pushEdge(t, i, 0);
-        return;
-    }
-    const size_t id = static_cast<size_t>(t) * 3 + i;
-    edge_key_[id] = bits;
-    edge_refused_[id] = 0;
-    edge_choice_[id] = edge_choice_[old_id];
-    ++edge_entries_[id];
-    heap_.push(static_cast<uint64_t>(bits) << 32 | static_cast<uint32_t>(id));
 }
 
 // Every edge at `node` (its quadric or fan changed): each live triangle's two edges through it.
@@ -851,29 +960,12 @@ void CollapseBuilder::pushEdgesAround(uint32_t node) {
     }
 }
 
-CollapseBuilder::EdgeChoice CollapseBuilder::storedChoice(uint32_t t, uint32_t i) const {
-    const uint32_t code = edge_choice_[static_cast<size_t>(t) * 3 + i];
-    const uint32_t a = triNodes(t)[i], b = triNodes(t)[kNextCorner[i]];
-    EdgeChoice c;
-    c.option = code & 7u;
-    c.cost = 0.0f;  // not needed: the entry's key was its cost
-    if (c.option == 1 || c.option == 2) {
-        c.from = c.option == 1 ? a : b;
-        c.to = c.option == 1 ? b : a;
-        c.p = node_position_[c.to];
-        return c;
-    }
-    c.from = a;
-    c.spot = code >> 3;
-    c.p = (node_position_[a] + node_position_[b]) * 0.5f;
-    const uint32_t nodes[2] = {a, b};
-    if (c.spot == 1) quadrics_.bindOptimum(nodes, 2, &c.p);  // as evaluateEdge found it (same bind quadrics)
-    return c;
-}
-
 bool CollapseBuilder::tryEdge(uint32_t t, uint32_t i) {
     const uint32_t refused = edge_refused_[static_cast<size_t>(t) * 3 + i];
-    const EdgeChoice c = storedChoice(t, i);
+    // Costed again, not taken from the entry: the current-surface term and the material-border
+    // rule read the live fans, which can change while the entry stands.
+    const EdgeChoice c = evaluateEdge(t, i, refused);
+    if (!(c.cost < INFINITY)) return false;
     const bool done = c.to != kNone ? tryHalfEdge(c.from, c.to) : tryFullEdge(t, i, c.p);
     if (!done) pushEdge(t, i, refused | c.option);  // the next-best way, at its own cost
     return done;
@@ -884,19 +976,19 @@ bool CollapseBuilder::tryHalfEdge(uint32_t from, uint32_t to) {
     merged_[0] = from;
     merged_[1] = to;
     merged_[2] = kNone;
-    gatherPatch(1);  // from's fan: the two triangles on the edge die, the others turn to `to`
+    gatherPatch(1);  // from's fan: the triangles on the edge die (two, one on a boundary), the others turn to `to`
     const size_t nd = degenerate_.size(), nr = remapped_.size();
-    if (nd != 2 || nr == 0) {
+    if (nd != (node_boundary_[from] ? 1u : 2u) || nr == 0) {
         ++out_.stats.refused_topology;
         return false;
     }
-    if (options_.max_valence && fan_[to].count - 2 + nr > options_.max_valence) {
+    if (max_valence_ && fan_[to].count - nd + nr > max_valence_) {
         ++out_.stats.refused_valence;
         return false;
     }
-    // Link condition: from and to share exactly the two neighbours opposite the edge.
-    uint32_t opposite[2];
-    for (size_t d = 0; d < 2; ++d) {
+    // Link condition: from and to share exactly the neighbours opposite the edge.
+    uint32_t opposite[2] = {kNone, kNone};
+    for (size_t d = 0; d < nd; ++d) {
         const uint32_t* ku = triNodes(degenerate_[d]);
         opposite[d] = isMerged(ku[0]) ? (isMerged(ku[1]) ? ku[2] : ku[1]) : ku[0];
     }
@@ -919,7 +1011,7 @@ bool CollapseBuilder::tryHalfEdge(uint32_t from, uint32_t to) {
             }
         }
     }
-    if (nr == 1) {  // from has three neighbours: (to, y, z) must not exist already (a tetrahedron)
+    if (nr == 1 && nd == 2) {  // from has three neighbours: (to, y, z) must not exist already (a tetrahedron)
         for (uint32_t f = ft.first; f < ft.first + ft.count; ++f) {
             const uint32_t* ku = triNodes(fan_pool_[f]);
             const uint32_t hits = (ku[0] == opposite[0] || ku[0] == opposite[1]) +
@@ -948,18 +1040,27 @@ bool CollapseBuilder::tryHalfEdge(uint32_t from, uint32_t to) {
         }
         vertex_wedge_stamp_[vf] = stamp_;
         vertex_wedge_[vf] = vt;
+        half_to_vertex_ = vt;
     }
-    for (size_t r = 0; r < nr; ++r)
-        if (vertex_wedge_stamp_[tri(remapped_[r])[remapped_corner_[r]]] != stamp_) {
+    // A wedge of from that is not on the edge: refused, or (aggressive) copied to `to`.
+    new_wedges_.clear();
+    for (size_t r = 0; r < nr; ++r) {
+        const uint32_t vf = tri(remapped_[r])[remapped_corner_[r]];
+        if (vertex_wedge_stamp_[vf] == stamp_) continue;
+        if (!aggressive_ || node_weight_seam_[to]) {
             ++out_.stats.refused_seam;
             return false;
         }
+        vertex_wedge_stamp_[vf] = stamp_;
+        vertex_wedge_[vf] = out_.vertices.vertexCount() + static_cast<uint32_t>(new_wedges_.size());
+        new_wedges_.push_back(vf);
+    }
     if (!normalsHold(node_position_[to])) return false;
     commitHalfEdge(from, to);
     const CollapseRecord& rec = out_.records.back();
     pushEdgesAround(to);
     for (uint32_t i = 0; i < rec.added_count; ++i)  // the ring edge of each added triangle
-        pushRingEdge(remapped_[i], rec.added_first + i, kNextCorner[remapped_corner_[i]]);
+        pushEdge(rec.added_first + i, kNextCorner[remapped_corner_[i]], 0);
     return true;
 }
 
@@ -971,7 +1072,7 @@ bool CollapseBuilder::tryFullEdge(uint32_t t, uint32_t i, const Vec3& p) {
     merged_[2] = kNone;
     gatherPatch(2);
     const size_t nd = degenerate_.size(), nr = remapped_.size();
-    if (options_.max_valence && nr > options_.max_valence) {
+    if (max_valence_ && nr > max_valence_) {
         ++out_.stats.refused_valence;
         return false;
     }
@@ -989,12 +1090,9 @@ bool CollapseBuilder::tryFullEdge(uint32_t t, uint32_t i, const Vec3& p) {
     const uint32_t nodes[2] = {a, b};
     commit(corners, nodes, 2, p);
     const CollapseRecord& rec = out_.records.back();
-    for (uint32_t r = 0; r < rec.added_count; ++r)
-        for (uint32_t c = 0; c < 3; ++c) {
-            const uint32_t u = rec.added_first + r;
-            if (c == kNextCorner[remapped_corner_[r]]) pushRingEdge(remapped_[r], u, c);
-            else pushEdge(u, c, 0);
-        }
+    // Every edge of the added triangles costed afresh (a ring edge's ends changed fans).
+    for (uint32_t u = rec.added_first; u < rec.added_first + rec.added_count; ++u)
+        for (uint32_t c = 0; c < 3; ++c) pushEdge(u, c, 0);
     return true;
 }
 
@@ -1004,26 +1102,32 @@ void CollapseBuilder::run() {
     const uint32_t nw = bgm_.weldedCount();
     edge_step_ = options_.step == CollapseStep::Edge;
     triangles_left_ = nt;
-    const uint32_t most = edge_step_ ? nt / 2 : nt / 4;  // each step removes 2 (edge) or 4 (triangle) triangles
+    // Each step removes 2 (edge; 1 along a boundary) or 4 (triangle) triangles; new nodes come
+    // from full-edge (2) and triangle (4) steps only.
+    const uint32_t most = edge_step_ ? nt : nt / 4;
     const uint32_t max_records = options_.max_records ? std::min(options_.max_records, most) : most;
+    const uint32_t max_new_nodes = std::min(max_records, edge_step_ ? nt / 2 : nt / 4);
     // Reserved before setupNodes() fills them: in the scratch block, a regrown array would
     // leave its first copy behind.
-    const uint32_t node_capacity = nw + max_records + 1;
+    const uint32_t node_capacity = nw + max_new_nodes + 1;
     node_position_.reserve(node_capacity);
     node_free_.reserve(node_capacity);
     node_target_.reserve(node_capacity);
+    node_boundary_.reserve(node_capacity);
+    node_material_border_.reserve(node_capacity);
+    node_weight_seam_.reserve(node_capacity);
     node_vertex_count_.reserve(node_capacity);
     fan_.reserve(node_capacity);
     const size_t triangle_guess = triangleRoom(nt);
     // A half-edge collapse moves the kept end's fan to the pool's end (about 8 entries each).
-    fan_pool_.reserve(bgm_.fan.size() + triangle_guess - nt + (edge_step_ ? static_cast<size_t>(max_records) * 8 : 0));
+    fan_pool_.reserve(bgm_.fan.size() + triangle_guess - nt + (edge_step_ ? static_cast<size_t>(max_new_nodes) * 8 : 0));
     setupNodes();
     out_.node_successor.reserve(node_capacity);
     out_.node_successor.assign(nw, kNoRecord);
     out_.node_merge_record.reserve(node_capacity);
     out_.node_merge_record.assign(nw, kNoRecord);
     ring_link_.assign(node_capacity, RingLink{0, 0, 0});
-    vertex_wedge_.reserve(mesh.vertexCount() + static_cast<size_t>(max_records) * 2);
+    vertex_wedge_.reserve(mesh.vertexCount() + static_cast<size_t>(max_new_nodes) * 2);
     vertex_wedge_.assign(mesh.vertexCount(), 0);
     vertex_wedge_stamp_.reserve(vertex_wedge_.capacity());
     vertex_wedge_stamp_.assign(mesh.vertexCount(), 0);
@@ -1042,13 +1146,12 @@ void CollapseBuilder::run() {
         edge_key_.assign(static_cast<size_t>(nt) * 3, kNoKey);
         edge_refused_.reserve(triangle_guess * 3);
         edge_refused_.assign(static_cast<size_t>(nt) * 3, 0);
-        edge_choice_.reserve(triangle_guess * 3);
-        edge_choice_.assign(static_cast<size_t>(nt) * 3, 0);
     }
     heap_.reserve(triangle_guess);
     parents_.reserve(static_cast<size_t>(max_records) * 4);
     if (options_.cost == CollapseCost::PoseQuadric)
         quadrics_.init(asset_, bgm_, out_.pose_palettes, node_capacity, vertex_wedge_.capacity());
+    if (options_.cost == CollapseCost::PoseQuadric && edge_step_) addBoundaryQuadrics(mesh, bgm_, quadrics_);
     for (uint32_t t = 0; t < nt; ++t) {
         const uint32_t* w = &bgm_.welded_indices[static_cast<size_t>(t) * 3];
         if (w[0] == w[1] || w[1] == w[2] || w[2] == w[0]) continue;
@@ -1061,26 +1164,33 @@ void CollapseBuilder::run() {
     // The floor (MeshLodOptions::min_triangles) and the triangles left (each record's net removal).
     const uint32_t floor = options_.min_triangles ? options_.min_triangles : std::max(64u, (nt + 63) / 64);
     const auto above = [&]() { return triangles_left_ > floor; };
-    while (edge_step_ && !heap_.empty() && out_.recordCount() < max_records && above()) {
-        const Candidate e = heap_.pop();
-        const uint32_t id = static_cast<uint32_t>(e), bits = static_cast<uint32_t>(e >> 32);
-        --edge_entries_[id];
-        if (!alive_[id / 3] || bits != edge_key_[id]) {
-            stale_keys_ -= stale_keys_ > 0;
-            continue;
+    // The safe stage, then (where it runs dry above the floor) the aggressive one.
+    while (edge_step_) {
+        while (!heap_.empty() && out_.recordCount() < max_records && above()) {
+            const Candidate e = heap_.pop();
+            const uint32_t id = static_cast<uint32_t>(e), bits = static_cast<uint32_t>(e >> 32);
+            --edge_entries_[id];
+            if (!alive_[id / 3] || bits != edge_key_[id]) {
+                stale_keys_ -= stale_keys_ > 0;
+                continue;
+            }
+            edge_key_[id] = kNoKey;  // popped: the edge has no entry until pushed again
+            tryEdge(id / 3, id % 3);
+            if (stale_keys_ * 2 > heap_.size() && heap_.size() > 256) {
+                heap_.removeIf([&](uint64_t key) {
+                    const uint32_t k = static_cast<uint32_t>(key);
+                    const bool stale = !alive_[k / 3] || static_cast<uint32_t>(key >> 32) != edge_key_[k];
+                    edge_entries_[k] -= stale;
+                    return stale;
+                });
+                stale_keys_ = 0;
+            }
         }
-        edge_key_[id] = kNoKey;  // popped: the edge has no entry until pushed again
-        tryEdge(id / 3, id % 3);
-        if (stale_keys_ * 2 > heap_.size() && heap_.size() > 256) {
-            heap_.removeIf([&](uint64_t key) {
-                const uint32_t k = static_cast<uint32_t>(key);
-                const bool stale = !alive_[k / 3] || static_cast<uint32_t>(key >> 32) != edge_key_[k];
-                edge_entries_[k] -= stale;
-                return stale;
-            });
-            stale_keys_ = 0;
-        }
+        if (aggressive_ || !options_.aggressive || !heap_.empty() || out_.recordCount() >= max_records || !above())
+            break;
+        startAggressiveStage();
     }
+    if (!aggressive_) out_.safe_record_count = out_.recordCount();
     while (!edge_step_ && !heap_.empty() && out_.recordCount() < max_records && above()) {
         const uint32_t t = static_cast<uint32_t>(heap_.pop());
         in_heap_[t] = 0;

@@ -255,4 +255,24 @@ float PoseQuadrics::pairCost(const Vec3& bind_position, const uint16_t* joints, 
     return static_cast<float>(total > 0.0 ? total : 0.0);
 }
 
+Vec3 PoseQuadrics::sourcePosition(uint32_t vertex, const Vec3& bind_position, uint32_t pose) const noexcept {
+    if (pose == 0) return normalized(bind_position);
+    const uint32_t b = (pose - 1) / kLanes, l = (pose - 1) % kLanes;
+    const float* v = &vertex_lanes_[(static_cast<size_t>(vertex) * blocks_ + b) * 3 * kLanes];
+    return Vec3(v[l], v[kLanes + l], v[2 * kLanes + l]);
+}
+
+void PoseQuadrics::addPlane(uint32_t node, uint32_t pose, const Vec3& n, float d, float weight) noexcept {
+    const float terms[kTerms] = {n.x * n.x, n.x * n.y, n.x * n.z, n.y * n.y, n.y * n.z,
+                                 n.z * n.z, n.x * d,   n.y * d,   n.z * d,   d * d};
+    if (pose == 0) {
+        float* dst = bind(node);
+        for (uint32_t k = 0; k < kTerms; ++k) dst[k] += weight * terms[k];
+        return;
+    }
+    const uint32_t l = (pose - 1) % kLanes;  // the lane init's accumulation gave this pose
+    float* dst = block(node, (pose - 1) / kLanes);
+    for (uint32_t k = 0; k < kTerms; ++k) dst[k * kLanes + l] += weight * terms[k];
+}
+
 }  // namespace mlod

@@ -63,6 +63,14 @@ public:
     float pairCost(const Vec3& bind_position, const uint16_t* joints, const float* weights) const noexcept;
     // bindOptimum of the pair.
     bool pairOptimum(Vec3* out) const noexcept;
+    // Model-space point in the quadrics' normalized coordinates (the model's diagonal is 1).
+    Vec3 normalized(const Vec3& model) const noexcept { return (model - center_) * inv_scale_; }
+    // Normalized position of source vertex `vertex` (model-space bind position `bind_position`)
+    // in `pose`: the bind pose as stored, a sampled pose from the kept lane skinning (init).
+    Vec3 sourcePosition(uint32_t vertex, const Vec3& bind_position, uint32_t pose) const noexcept;
+    // Adds weight x the plane n.x + d = 0 (normalized coordinates, n unit) to `node` in `pose`
+    // (the bind pose's terms, or its lane of a block: pose - 1 = block x kLanes + lane).
+    void addPlane(uint32_t node, uint32_t pose, const Vec3& n, float d, float weight) noexcept;
     // Area around `node` in the bind pose (normalized units: the model's diagonal is 1).
     float bindArea(uint32_t node) const noexcept {
         const float* q = bind(node);

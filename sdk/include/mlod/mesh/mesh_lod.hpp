@@ -61,6 +61,10 @@ struct MeshLodOptions {
     // needs; below it the pose error of a level grows faster than its triangles fall (and a
     // closed mesh ends as a tetrahedron). 1: as far as a manifold, crack-free mesh allows.
     uint32_t min_triangles = 0;
+    // Edge step: where the safe stage stops above the floor, go on with the aggressive stage
+    // (docs/mesh_lod.md: flat-shaded and uv-chart corners, material borders, wider normal and
+    // valence limits; still manifold and crack-free). false: the safe stage only.
+    bool aggressive = true;
 };
 
 constexpr uint32_t kNoRecord = 0xFFFFFFFFu;
@@ -150,6 +154,9 @@ struct MeshLod {
     Array<uint32_t> record_vertices;
     uint32_t source_vertex_count = 0;
     uint32_t source_triangle_count = 0;
+    // Records of the safe stage; the rest (edge step with options.aggressive) are the
+    // aggressive stage's. The safe stage's records are the same with or without it.
+    uint32_t safe_record_count = 0;
     MeshLodOptions options;            // as built
     MeshLodStats stats;
 
