@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "mesh/mesh_test_util.hpp"
+#include "mlod/mesh/mesh_level_error.hpp"
 #include "mlod/mesh/mesh_lod.hpp"
 #include "mlod/mesh/mesh_lod_state.hpp"
 #include "support/test_support.hpp"
@@ -176,4 +177,74 @@ TEST_CASE("Mesh LoD: the aggressive stage moves material borders only along them
             }
         }
     }
+}
+
+TEST_CASE("Mesh LoD: pieces the collapses cannot reduce are removed whole, cheapest first", "[mesh]") {
+    Asset grid, a;
+    test::makeGrid(grid, 4);  // 32 triangles
+    test::makeGrid(a, 4);
+    // Two loose pieces of two triangles (near the grid, and far from it), not welded to it.
+    SkinnedMesh& m = a.mesh;
+    const uint32_t grid_vertices = m.vertexCount();
+    const Vec3 offsets[2] = {Vec3(0.0f, 0.0f, 0.3f), Vec3(0.0f, 0.0f, 3.0f)};
+    const uint32_t first = m.vertexCount();
+    m.resizeVertices(first + 8, true, true);
+    for (uint32_t v = 0; v < first; ++v) {  // resizing leaves the arrays to be filled again
+        m.positions[v] = grid.mesh.positions[v];
+        m.normals[v] = grid.mesh.normals[v];
+        m.uv0[v] = grid.mesh.uv0[v];
+        for (uint32_t s = 0; s < kMaxInfluences; ++s) {
+            m.joints[static_cast<size_t>(v) * kMaxInfluences + s] = grid.mesh.joints[static_cast<size_t>(v) * kMaxInfluences + s];
+            m.weights[static_cast<size_t>(v) * kMaxInfluences + s] = grid.mesh.weights[static_cast<size_t>(v) * kMaxInfluences + s];
+        }
+    }
+    for (uint32_t piece = 0; piece < 2; ++piece)
+        for (uint32_t c = 0; c < 4; ++c) {
+            const uint32_t v = first + piece * 4 + c, src = c == 0 ? 0 : c == 1 ? 1 : c == 2 ? 6 : 5;  // a grid quad
+            m.positions[v] = m.positions[src] * 0.2f + offsets[piece];
+            m.normals[v] = m.normals[src];
+            m.uv0[v] = m.uv0[src];
+            for (uint32_t s = 0; s < kMaxInfluences; ++s) {
+                m.joints[static_cast<size_t>(v) * kMaxInfluences + s] = m.joints[static_cast<size_t>(src) * kMaxInfluences + s];
+                m.weights[static_cast<size_t>(v) * kMaxInfluences + s] = m.weights[static_cast<size_t>(src) * kMaxInfluences + s];
+            }
+        }
+    for (uint32_t piece = 0; piece < 2; ++piece) {
+        const uint32_t b = first + piece * 4;
+        m.indices.insert(m.indices.end(), {b, b + 1, b + 2, b, b + 2, b + 3});
+    }
+    REQUIRE(grid_vertices == 25);
+    MeshLodOptions o;
+    o.eligibility = EligibilityRule::All;
+    o.min_triangles = 1;
+    MeshLod lod;
+    buildOrFail(a, o, lod);
+    // Collapses take the grid and each piece to one triangle; then the near piece goes first
+    // (it is cheaper), then the far one; the grid (the largest) stays.
+    CHECK(lod.stats.removed_components == 2);
+    CHECK(lod.triangleCountAtLevel(lod.recordCount()) == 1);
+    std::vector<uint32_t> removals;
+    for (uint32_t r = 0; r < lod.recordCount(); ++r)
+        if (lod.records[r].added_count == 0) removals.push_back(r);
+    REQUIRE(removals.size() == 2);
+    for (const uint32_t r : removals) {
+        CHECK(r >= lod.safe_record_count);
+        CHECK(lod.records[r].vertex_count == 0);
+        CHECK(lod.records[r].removed_count == 1);
+    }
+    // The near piece (z about 0.3) goes before the far one (z about 3).
+    const uint32_t near_t = lod.removed_triangles[lod.records[removals[0]].removed_first];
+    const uint32_t far_t = lod.removed_triangles[lod.records[removals[1]].removed_first];
+    CHECK(lod.vertices.positions[lod.triangles[static_cast<size_t>(near_t) * 3]].z < 1.0f);
+    CHECK(lod.vertices.positions[lod.triangles[static_cast<size_t>(far_t) * 3]].z > 2.0f);
+    checkEveryLevel(a, lod);
+    // The removed piece's vertices stand for a grid vertex in the measured error: about 3 away.
+    const LevelError e = measureMeshLevelError(lod, lod.recordCount());
+    CHECK(e.max_m > 2.5f);
+    // A removal never passes the floor: at 2, the far piece (3 -> 1) stays.
+    o.min_triangles = 2;
+    MeshLod floored;
+    buildOrFail(a, o, floored);
+    CHECK(floored.stats.removed_components == 1);
+    CHECK(floored.triangleCountAtLevel(floored.recordCount()) == 2);
 }

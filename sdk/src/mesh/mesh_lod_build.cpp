@@ -12,6 +12,7 @@
 #include "mesh/bind_graph_mesh_parts.hpp"
 #include "mesh/boundary_quadrics.hpp"
 #include "mesh/candidate_heap.hpp"
+#include "mesh/component_removal.hpp"
 #include "mesh/pose_quadrics.hpp"
 #include "mlod/mesh/bind_graph_mesh.hpp"
 #include "mlod/mesh/mesh_lod.hpp"
@@ -213,6 +214,7 @@ private:
     Scratch<uint32_t> new_wedges_{scratch_};  // half-edge, aggressive: moved wedges that get a copy at the kept end
     uint32_t half_to_vertex_ = 0;              // half-edge: a wedge of the kept end (its weights)
     void startAggressiveStage();
+    void removeComponents(uint32_t floor, uint32_t max_records);
     bool onMaterialBorder(uint32_t from, uint32_t to) const;
 };
 
@@ -823,6 +825,47 @@ void CollapseBuilder::startAggressiveStage() {
 }
 
 
+// The aggressive stage ran dry above the floor: whole pieces go, one record each (removed
+// triangles, none added), cheapest first, as long as the floor holds; their nodes stand for
+// the nearest node of the largest piece (the measured level error follows node_successor).
+void CollapseBuilder::removeComponents(uint32_t floor, uint32_t max_records) {
+    Scratch<uint32_t> live(scratch_);
+    const uint32_t nt = out_.totalTriangleCount();
+    for (uint32_t t = 0; t < nt; ++t)
+        if (alive_[t]) live.push_back(t);
+    ComponentPlan plan(scratch_);
+    planComponentRemovals(live, tri_nodes_.data(), node_position_.data(), static_cast<uint32_t>(node_position_.size()),
+                          plan);
+    for (const ComponentRemoval& c : plan.removals) {
+        if (triangles_left_ <= floor || out_.recordCount() >= max_records) break;
+        if (triangles_left_ - c.count < floor) continue;  // would pass the floor: a smaller piece may fit
+        const uint32_t record = out_.recordCount();
+        patch_.assign(plan.triangles.begin() + c.first, plan.triangles.begin() + c.first + c.count);
+        degenerate_.assign(patch_.begin(), patch_.end());
+        degenerate_slot_.resize(patch_.size());
+        for (uint32_t i = 0; i < c.count; ++i) degenerate_slot_[i] = i;
+        remapped_.clear();
+        remapped_corner_.clear();
+        remapped_slot_.clear();
+        ring_.clear();
+        patch_cross_.resize(patch_.size());
+        patch_cross_len_.resize(patch_.size());
+        CollapseRecord rec = beginRecord();
+        addRemapped(rec, c.representative, true);
+        for (const uint32_t u : patch_)
+            for (uint32_t j = 0; j < 3; ++j) {
+                const uint32_t n = triNodes(u)[j];
+                if (out_.node_merge_record[n] != kNoRecord) continue;  // met already (or merged before)
+                out_.node_successor[n] = c.representative;
+                out_.node_merge_record[n] = record;
+                fan_[n].count = 0;
+                node_free_[n] = 0;
+                node_target_[n] = 0;
+            }
+        ++out_.stats.removed_components;
+    }
+}
+
 // Attribute terms of a half-edge collapse (in the spirit of Garland & Heckbert's extended
 // quadrics and meshoptimizer's attribute-aware simplifier): the moved vertex's normal and uv
 // are replaced by the kept end's, weighted by the area around it and the number of poses so
@@ -1191,6 +1234,8 @@ void CollapseBuilder::run() {
         startAggressiveStage();
     }
     if (!aggressive_) out_.safe_record_count = out_.recordCount();
+    // Pieces the collapses cannot reduce further go last, cheapest first (component_removal.hpp).
+    if (aggressive_ && above() && out_.recordCount() < max_records) removeComponents(floor, max_records);
     while (!edge_step_ && !heap_.empty() && out_.recordCount() < max_records && above()) {
         const uint32_t t = static_cast<uint32_t>(heap_.pop());
         in_heap_[t] = 0;

@@ -106,6 +106,7 @@ struct MeshLodStats {
     uint32_t refused_area = 0;       // refused: a zero-area triangle would appear
     uint32_t boundary_edges = 0;     // of the welded source mesh (never grows at any level)
     uint32_t non_manifold_edges = 0;
+    uint32_t removed_components = 0; // aggressive stage: pieces removed whole (records that add no triangle)
 };
 
 struct MeshLod {
