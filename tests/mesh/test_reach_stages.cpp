@@ -167,8 +167,8 @@ TEST_CASE("Mesh LoD: the aggressive stage moves material borders only along them
     s.init(lod);
     for (uint32_t level = 0; level <= lod.recordCount(); ++level) {
         REQUIRE(ok(s.setLevel(level)));
-        for (uint32_t i = 0; i < s.triangleCount(); ++i) {
-            const uint32_t t = s.activeTriangles()[i];
+        for (uint32_t t = 0; t < lod.totalTriangleCount(); ++t) {
+            if (!s.triangleActive(t)) continue;
             const uint32_t* k = &lod.triangles[static_cast<size_t>(t) * 3];
             for (uint32_t c = 0; c < 3; ++c) {
                 const float x = lod.vertices.positions[k[c]].x;
