@@ -241,7 +241,7 @@ TEST_CASE("Mesh LoD: pieces the collapses cannot reduce are removed whole, cheap
     // The removed piece's vertices stand for a grid vertex in the measured error: about 3 away.
     const LevelError e = measureMeshLevelError(lod, lod.recordCount());
     CHECK(e.max_m > 2.5f);
-    // A removal never passes the floor: at 2, the far piece (3 -> 1) stays.
+    // Removals stop at the floor: at 2, the far piece stays.
     o.min_triangles = 2;
     MeshLod floored;
     buildOrFail(a, o, floored);

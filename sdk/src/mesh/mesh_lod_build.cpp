@@ -215,6 +215,7 @@ private:
     uint32_t half_to_vertex_ = 0;              // half-edge: a wedge of the kept end (its weights)
     void startAggressiveStage();
     void removeComponents(uint32_t floor, uint32_t max_records);
+    void removeComponent(const ComponentPlan& plan, const ComponentRemoval& c);
     bool onMaterialBorder(uint32_t from, uint32_t to) const;
 };
 
@@ -826,8 +827,8 @@ void CollapseBuilder::startAggressiveStage() {
 
 
 // The aggressive stage ran dry above the floor: whole pieces go, one record each (removed
-// triangles, none added), cheapest first, as long as the floor holds; their nodes stand for
-// the nearest node of the largest piece (the measured level error follows node_successor).
+// triangles, none added), until the floor is reached; their nodes stand for the nearest node
+// of the largest piece (the measured level error follows node_successor there).
 void CollapseBuilder::removeComponents(uint32_t floor, uint32_t max_records) {
     Scratch<uint32_t> live(scratch_);
     const uint32_t nt = out_.totalTriangleCount();
@@ -836,34 +837,48 @@ void CollapseBuilder::removeComponents(uint32_t floor, uint32_t max_records) {
     ComponentPlan plan(scratch_);
     planComponentRemovals(live, tri_nodes_.data(), node_position_.data(), static_cast<uint32_t>(node_position_.size()),
                           plan);
-    for (const ComponentRemoval& c : plan.removals) {
-        if (triangles_left_ <= floor || out_.recordCount() >= max_records) break;
-        if (triangles_left_ - c.count < floor) continue;  // would pass the floor: a smaller piece may fit
-        const uint32_t record = out_.recordCount();
-        patch_.assign(plan.triangles.begin() + c.first, plan.triangles.begin() + c.first + c.count);
-        degenerate_.assign(patch_.begin(), patch_.end());
-        degenerate_slot_.resize(patch_.size());
-        for (uint32_t i = 0; i < c.count; ++i) degenerate_slot_[i] = i;
-        remapped_.clear();
-        remapped_corner_.clear();
-        remapped_slot_.clear();
-        ring_.clear();
-        patch_cross_.resize(patch_.size());
-        patch_cross_len_.resize(patch_.size());
-        CollapseRecord rec = beginRecord();
-        addRemapped(rec, c.representative, true);
-        for (const uint32_t u : patch_)
-            for (uint32_t j = 0; j < 3; ++j) {
-                const uint32_t n = triNodes(u)[j];
-                if (out_.node_merge_record[n] != kNoRecord) continue;  // met already (or merged before)
-                out_.node_successor[n] = c.representative;
-                out_.node_merge_record[n] = record;
-                fan_[n].count = 0;
-                node_free_[n] = 0;
-                node_target_[n] = 0;
-            }
-        ++out_.stats.removed_components;
+    // Cheapest first, skipping a piece that would pass the floor; if none fits, the smallest
+    // remaining piece goes (the floor is passed by less than its size).
+    Scratch<uint8_t> done(plan.removals.size(), 0, scratch_);
+    for (size_t i = 0; i < plan.removals.size(); ++i) {
+        if (triangles_left_ <= floor || out_.recordCount() >= max_records) return;
+        if (triangles_left_ - plan.removals[i].count < floor) continue;
+        removeComponent(plan, plan.removals[i]);
+        done[i] = 1;
     }
+    size_t smallest = plan.removals.size();
+    for (size_t i = 0; i < plan.removals.size(); ++i)
+        if (!done[i] && (smallest == plan.removals.size() || plan.removals[i].count < plan.removals[smallest].count))
+            smallest = i;
+    if (smallest < plan.removals.size() && triangles_left_ > floor && out_.recordCount() < max_records)
+        removeComponent(plan, plan.removals[smallest]);
+}
+
+void CollapseBuilder::removeComponent(const ComponentPlan& plan, const ComponentRemoval& c) {
+    const uint32_t record = out_.recordCount();
+    patch_.assign(plan.triangles.begin() + c.first, plan.triangles.begin() + c.first + c.count);
+    degenerate_.assign(patch_.begin(), patch_.end());
+    degenerate_slot_.resize(patch_.size());
+    for (uint32_t i = 0; i < c.count; ++i) degenerate_slot_[i] = i;
+    remapped_.clear();
+    remapped_corner_.clear();
+    remapped_slot_.clear();
+    ring_.clear();
+    patch_cross_.resize(patch_.size());
+    patch_cross_len_.resize(patch_.size());
+    CollapseRecord rec = beginRecord();
+    addRemapped(rec, c.representative, true);
+    for (const uint32_t u : patch_)
+        for (uint32_t j = 0; j < 3; ++j) {
+            const uint32_t n = triNodes(u)[j];
+            if (out_.node_merge_record[n] != kNoRecord) continue;  // met already (or merged before)
+            out_.node_successor[n] = c.representative;
+            out_.node_merge_record[n] = record;
+            fan_[n].count = 0;
+            node_free_[n] = 0;
+            node_target_[n] = 0;
+        }
+    ++out_.stats.removed_components;
 }
 
 // Attribute terms of a half-edge collapse (in the spirit of Garland & Heckbert's extended
@@ -948,7 +963,7 @@ CollapseBuilder::EdgeChoice CollapseBuilder::evaluateEdge(uint32_t t, uint32_t i
         // The quadric's own optimum, when it lies near the edge (far off, it is a fold's artefact).
         Vec3 x;
         const float half_length = 0.5f * glm::length(node_position_[b] - node_position_[a]);
-        if (quadrics_.pairOptimum(&x) && glm::length(x - mid) <= half_length) spots[n++] = x;
+        if (quadrics_.pairOptimum(mid, &x) && glm::length(x - mid) <= half_length) spots[n++] = x;
         for (uint32_t s = 0; s < n; ++s) {
             float w[3], weights[kMaxInfluences];
             uint16_t joints[kMaxInfluences];
@@ -1233,7 +1248,6 @@ void CollapseBuilder::run() {
             break;
         startAggressiveStage();
     }
-    if (!aggressive_) out_.safe_record_count = out_.recordCount();
     // Pieces the collapses cannot reduce further go last, cheapest first (component_removal.hpp).
     if (aggressive_ && above() && out_.recordCount() < max_records) removeComponents(floor, max_records);
     while (!edge_step_ && !heap_.empty() && out_.recordCount() < max_records && above()) {
@@ -1249,6 +1263,8 @@ void CollapseBuilder::run() {
             stale_keys_ = 0;
         }
     }
+
+    if (!aggressive_) out_.safe_record_count = out_.recordCount();  // every record is the safe stage's
 
     // Triangles of every progressive level.
     const uint32_t nr = out_.recordCount();
@@ -1354,6 +1370,10 @@ Result buildMeshLod(const Asset& asset, const MeshLodOptions& options, const cha
          "%s: mesh LoD: %u collapses, %u -> %u triangles (%.1f%%); %u of %u welded vertices free", context,
          out.recordCount(), out.source_triangle_count, out.triangleCountAtLevel(out.recordCount()),
          100.0 * out.reachableRatio(), out.stats.eligible_vertices, out.stats.welded_vertices);
+    if (out.safe_record_count < out.recordCount())
+        logf(log, LogLevel::Info, "%s: mesh LoD: the safe stage stops at %u triangles, the aggressive one at %u (%u pieces removed)",
+             context, out.triangleCountAtLevel(out.safe_record_count), out.triangleCountAtLevel(out.recordCount()),
+             out.stats.removed_components);
     return Result::Ok;
 }
 

@@ -153,26 +153,23 @@ void PoseQuadrics::addVertex(const Vec3& bind_position, const uint16_t* joints, 
         skinBlock(bind_position, joints, weights, b, &vertex_lanes_[at + static_cast<size_t>(b) * 3 * kLanes]);
 }
 
-bool PoseQuadrics::bindOptimum(const uint32_t* nodes, uint32_t n, Vec3* out) const noexcept {
-    double q[kTerms] = {};
-    for (uint32_t m = 0; m < n; ++m) {
-        const float* qm = bind(nodes[m]);
-        for (uint32_t k = 0; k < kTerms; ++k) q[k] += qm[k];
-    }
-    return solveOptimum(q, out);
-}
+// Tikhonov weight of the pull towards `around`, relative to the quadric's trace: negligible
+// where the planes pin the point down, it decides along the directions they leave free (a
+// straight crease, a flat patch) instead of refusing the optimum there.
+constexpr double kOptimumPull = 1e-3;
 
-bool PoseQuadrics::pairOptimum(Vec3* out) const noexcept { return solveOptimum(pair_bind_, out); }
-
-bool PoseQuadrics::solveOptimum(const double* q, Vec3* out) const noexcept {
-    // A x = -b with A symmetric (a11 a12 a13 a22 a23 a33), by Cramer's rule.
-    const double a11 = q[0], a12 = q[1], a13 = q[2], a22 = q[3], a23 = q[4], a33 = q[5];
+bool PoseQuadrics::pairOptimum(const Vec3& around, Vec3* out) const noexcept {
+    const double* q = pair_bind_;
+    // (A + lambda I) x = -b + lambda c with A symmetric (a11 a12 a13 a22 a23 a33), c = around
+    // in normalized coordinates, by Cramer's rule.
+    const double lambda = kOptimumPull * (q[0] + q[3] + q[5]);
+    const Vec3 c = (around - center_) * inv_scale_;
+    const double a11 = q[0] + lambda, a12 = q[1], a13 = q[2], a22 = q[3] + lambda, a23 = q[4], a33 = q[5] + lambda;
     const double c11 = a22 * a33 - a23 * a23, c12 = a13 * a23 - a12 * a33, c13 = a12 * a23 - a13 * a22;
     const double det = a11 * c11 + a12 * c12 + a13 * c13;
-    const double trace = a11 + a22 + a33;
-    if (!(std::fabs(det) > 1e-3 * trace * trace * trace)) return false;  // flat or creased: no unique point
+    if (!(std::fabs(det) > 0.0)) return false;  // no plane at all
     const double c22 = a11 * a33 - a13 * a13, c23 = a12 * a13 - a11 * a23, c33 = a11 * a22 - a12 * a12;
-    const double bx = -q[6], by = -q[7], bz = -q[8];
+    const double bx = -q[6] + lambda * c.x, by = -q[7] + lambda * c.y, bz = -q[8] + lambda * c.z;
     const Vec3 x(static_cast<float>((c11 * bx + c12 * by + c13 * bz) / det),
                  static_cast<float>((c12 * bx + c22 * by + c23 * bz) / det),
                  static_cast<float>((c13 * bx + c23 * by + c33 * bz) / det));

@@ -49,8 +49,6 @@ public:
     // with these influences takes in each pose.
     float mergeCost(const uint32_t* nodes, uint32_t n, const Vec3& bind_position, const uint16_t* joints,
                     const float* weights) const noexcept;
-    // Bind-space minimizer of the nodes' summed bind-pose quadric; false when it is ill-conditioned.
-    bool bindOptimum(const uint32_t* nodes, uint32_t n, Vec3* out) const noexcept;
 
     // The ways to merge one pair of nodes (a half-edge either way, a full-edge at a spot)
     // share its summed quadric: sumPair(a, b) adds the two once, the pair* calls read it.
@@ -61,8 +59,9 @@ public:
     float pairCostAt(uint32_t vertex, const Vec3& bind_position) const noexcept;
     // mergeCost of the pair at a new vertex with these influences.
     float pairCost(const Vec3& bind_position, const uint16_t* joints, const float* weights) const noexcept;
-    // bindOptimum of the pair.
-    bool pairOptimum(Vec3* out) const noexcept;
+    // Bind-space minimizer of the pair's summed bind-pose quadric, pulled slightly towards
+    // `around` (decisive only along directions the planes leave free); false without planes.
+    bool pairOptimum(const Vec3& around, Vec3* out) const noexcept;
     // Model-space point in the quadrics' normalized coordinates (the model's diagonal is 1).
     Vec3 normalized(const Vec3& model) const noexcept { return (model - center_) * inv_scale_; }
     // Normalized position of source vertex `vertex` (model-space bind position `bind_position`)
@@ -91,7 +90,6 @@ private:
                    float* out) const noexcept;
     double bindCost(const uint32_t* nodes, uint32_t n, const Vec3& bind_position) const noexcept;
     double pairBindCost(const Vec3& bind_position) const noexcept;
-    bool solveOptimum(const double* q, Vec3* out) const noexcept;
     double addLanes(double total, uint32_t b, const double* cost) const noexcept;
 
     const PoseLaneKernels* kernels_ = nullptr;

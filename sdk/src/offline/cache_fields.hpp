@@ -162,6 +162,7 @@ struct CacheAccess {
         a(o.pose_samples);
         a(o.max_records);
         a(o.min_triangles);
+        a(o.aggressive);
     }
     template <class A>
     static void fields(A& a, MeshLodStats& s) {
@@ -176,6 +177,7 @@ struct CacheAccess {
         a(s.refused_area);
         a(s.boundary_edges);
         a(s.non_manifold_edges);
+        a(s.removed_components);
     }
     template <class A>
     static void fields(A& a, MeshLod& m) {
@@ -198,6 +200,7 @@ struct CacheAccess {
         // (indexMeshLodTopology), recomputed by the loader from the checked fields, not stored.
         a(m.source_vertex_count);
         a(m.source_triangle_count);
+        a(m.safe_record_count);
         a(m.options);
         a(m.stats);
     }

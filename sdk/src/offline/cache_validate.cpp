@@ -161,6 +161,8 @@ bool checkMesh(Check& c, const MeshLod& m, uint32_t joints, const InputLimits& l
     }
     for (size_t i = m.source_triangle_count; i < t; ++i)
         if (creator[i] == kNoRecord) return c.bad(Result::InvalidData, "triangle %zu is made by no record", i);
+    if (m.safe_record_count > r)
+        return c.bad(Result::InvalidData, "safe stage of %u records in %zu", m.safe_record_count, r);
     const size_t welded = m.node_successor.size();
     if (!c.size(m.node_merge_record.size(), welded, "node_merge_record") ||
         !c.below(m.welded_of_vertex, welded, "welded_of_vertex"))

@@ -70,15 +70,17 @@ struct MeshLodOptions {
 constexpr uint32_t kNoRecord = 0xFFFFFFFFu;
 
 // One step: a triangle collapse (t = (a, b, c) merged into the new vertex, one wedge per
-// chart), a full-edge collapse (both ends into the new vertex) or a half-edge collapse (one
-// end onto the other: vertex_count 0, the added triangles use the kept end's vertices).
+// chart), a full-edge collapse (both ends into the new vertex), a half-edge collapse (one
+// end onto the other: the added triangles use the kept end's vertices; vertex_count 0, or in
+// the aggressive stage copies of the kept end for the moved end's other charts), or (the
+// aggressive stage's last kind) a whole piece removed (added_count 0).
 struct CollapseRecord {
     uint32_t vertex_first = 0;    // the new vertex's wedges: vertex ids [vertex_first, vertex_first + vertex_count)
     uint32_t vertex_count = 0;
     uint32_t removed_first = 0;   // into MeshLod::removed_triangles
     uint32_t removed_count = 0;   // t, its edge neighbours, and every patch triangle rebuilt around v
     uint32_t added_first = 0;     // triangle id of the first added triangle
-    uint32_t added_count = 0;     // removed_count - added_count: 4 (triangle step), 2 (edge step)
+    uint32_t added_count = 0;     // removed_count - added_count: 4 (triangle), 2 (edge; 1 on a boundary), the piece
     uint32_t parents_first = 0;   // into MeshLod::dependencies: records that created a removed triangle
     uint32_t parents_count = 0;
     uint32_t children_first = 0;  // into MeshLod::dependencies: records that remove an added triangle
