@@ -3,11 +3,15 @@
 // skins exactly as mat4 * vec4 does, and a lane's plane quadric is the scalar one's.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cstring>
 #include <random>
 #include <vector>
 
+#include "mesh/mesh_test_util.hpp"
 #include "mesh/pose_quadric_lanes.hpp"
+#include "mesh/pose_quadrics.hpp"
+#include "mlod/mesh/bind_graph_mesh.hpp"
 
 using namespace mlod;
 
@@ -158,4 +162,37 @@ TEST_CASE("pose quadric lanes: the AVX2 kernels give the baseline's bits", "[mes
                 }
             }
     }
+}
+
+// PoseQuadrics::addPlane (the boundary planes) writes pose p into the lane init accumulated
+// for it (pose 0 the bind terms, pose p >= 1 block (p - 1) / 8, lane (p - 1) % 8): the cost at
+// a vertex grows by weight x its squared distance to the plane in that pose and no other.
+TEST_CASE("pose quadrics: a plane added in one pose costs the vertex's distance in that pose only", "[mesh][quadric]") {
+    Asset a;
+    test::makeGrid(a, 2);  // the top row (y = +1) follows the bending child joint
+    BindGraphMesh bgm;
+    REQUIRE(ok(buildBindGraphMesh(a.mesh, "grid", Logger{}, bgm)));
+    Array<Mat4> palettes;
+    samplePosePalettes(a, 11, palettes);  // 12 poses: two blocks, the second partly padded
+    PoseQuadrics base;
+    base.init(a, bgm, palettes, bgm.weldedCount(), a.mesh.vertexCount());
+    REQUIRE(base.poseCount() == 12);
+    const uint32_t v = 8, node = bgm.welded_of_source[v];  // corner (1, 1)
+    const Vec3& bind = a.mesh.positions[v];
+    const uint16_t* joints = &a.mesh.joints[static_cast<size_t>(v) * kMaxInfluences];
+    const float* weights = &a.mesh.weights[static_cast<size_t>(v) * kMaxInfluences];
+    const double before = base.mergeCost(&node, 1, bind, joints, weights);
+    std::vector<float> xs;
+    for (uint32_t p = 0; p < base.poseCount(); ++p) {
+        const Vec3 x = base.sourcePosition(v, bind, p);
+        xs.push_back(x.x);
+        PoseQuadrics q = base;
+        q.addPlane(node, p, Vec3(1.0f, 0.0f, 0.0f), 0.0f, 2.0f);  // the plane x = 0, weight 2
+        const double grown = q.mergeCost(&node, 1, bind, joints, weights) - before;
+        INFO("pose " << p);
+        CHECK(grown == Approx(2.0 * x.x * x.x).epsilon(1e-4).margin(1e-7));
+    }
+    // The poses put the corner at different x (else the check could not tell the lanes apart).
+    std::sort(xs.begin(), xs.end());
+    CHECK(std::unique(xs.begin(), xs.end()) - xs.begin() >= 6);
 }
