@@ -1,5 +1,7 @@
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <cstring>
 
 #include "fidelity/shapes.hpp"
@@ -63,6 +65,62 @@ TEST_CASE("degenerate triangles give the distance to their segment", "[fidelity]
     CHECK(pointTriangleDistanceSquared(Vec3(0.5f, 1, 0), a, b, c) == Approx(1.0f));
     CHECK(pointTriangleDistanceSquared(Vec3(3, 0, 0), a, b, c) == Approx(1.0f));
     CHECK(pointTriangleDistanceSquared(Vec3(1, 1, 1), a, a, a) == Approx(3.0f));  // a point
+}
+
+namespace {
+
+// The nearest point of a segment by dense sampling: independent of the code under test.
+float sampledSegmentDistanceSquared(const Vec3& p, const Vec3& a, const Vec3& b) {
+    float best = INFINITY;
+    for (uint32_t k = 0; k <= 2000; ++k) {
+        const Vec3 d = p - (a + (b - a) * (k / 2000.0f));
+        best = std::min(best, glm::dot(d, d));
+    }
+    return best;
+}
+
+}  // namespace
+
+TEST_CASE("zero-area triangles (coincident or collinear corners, in every order) give a finite distance to their edges",
+          "[fidelity]") {
+    // Two coincident corners made the edge-region divisions 0/0 (NaN) before; every corner order.
+    const Vec3 o(0.3f, -0.2f, 0.1f), q(1.7f, 0.4f, -0.5f), m = o + (q - o) * 0.4f, far = o + (q - o) * 2.5f;
+    const Vec3 shapes[][3] = {{o, o, q}, {o, q, o}, {q, o, o}, {o, o, o},   // coincident
+                              {o, m, q}, {m, o, q}, {o, q, m}, {q, far, o}, {far, o, m}};  // collinear
+    for (const auto& t : shapes)
+        for (uint32_t i = 0; i < 300; ++i) {
+            const Vec3 p = hashPoint(20000 + i, 5.0f) - Vec3(2.0f);
+            const float got = pointTriangleDistanceSquared(p, t[0], t[1], t[2]);
+            REQUIRE(std::isfinite(got));
+            const float want = std::min({sampledSegmentDistanceSquared(p, t[0], t[1]),
+                                         sampledSegmentDistanceSquared(p, t[1], t[2]),
+                                         sampledSegmentDistanceSquared(p, t[2], t[0])});
+            CHECK(got <= want + 1e-5f);  // the sampled segment can only be farther
+            CHECK(got >= want - 1e-3f * (1.0f + want));
+        }
+    // A point on the line, past the ends and between them.
+    CHECK(pointTriangleDistanceSquared(q + (q - o), o, o, q) == Approx(glm::dot(q - o, q - o)));
+    CHECK(pointTriangleDistanceSquared(m, q, o, o) == Approx(0.0f).margin(1e-6));
+}
+
+TEST_CASE("a mesh with a zero-area triangle has a finite surface distance, as if the triangle were not there",
+          "[fidelity]") {
+    const Soup square = test::makeSquare();
+    // First (the nearest-triangle search starts from triangle 0): a sliver whose first two
+    // corners coincide, on the square's edge, and a collinear one; then the square.
+    Soup with;
+    with.positions = {Vec3(1, 0, 0), Vec3(1, 0, 0), Vec3(1, 1, 0), Vec3(0, 0, 0), Vec3(0.5f, 0.5f, 0), Vec3(1, 1, 0)};
+    for (uint32_t v = 0; v < 6; ++v) with.indices.push_back(v);
+    for (const uint32_t i : square.indices) with.indices.push_back(i + 6);
+    with.positions.insert(with.positions.end(), square.positions.begin(), square.positions.end());
+    const Soup lifted = test::makeSquare(0.25f);
+    for (const SurfaceDistance& d : {distance(with, lifted), distance(lifted, with), distance(with, with)}) {
+        CHECK(std::isfinite(d.rms));
+        CHECK(std::isfinite(d.max));
+    }
+    CHECK(distance(with, lifted).rms == Approx(0.25).epsilon(1e-5));
+    CHECK(distance(with, lifted).max == Approx(0.25).epsilon(1e-5));
+    CHECK(distance(with, square).max < 1e-6);
 }
 
 TEST_CASE("the BVH finds the same nearest distance as brute force", "[fidelity]") {

@@ -1,5 +1,5 @@
 // Closest point of a triangle to a point (Ericson, Real-Time Collision Detection 5.1.5),
-// robust to degenerate (zero-area) triangles.
+// robust to degenerate (zero-area: coincident or collinear corners) and thin triangles: never NaN.
 #pragma once
 #include "mlod/core/math.hpp"
 
