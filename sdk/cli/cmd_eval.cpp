@@ -1,7 +1,8 @@
 // `mlod eval ORIGINAL CANDIDATE [--clip NAME] [--mesh N] [--frames N] [--samples N] [--json]`:
 // pose-space error (ALGORITHMS.md 6) of a candidate file against the original. The
-// candidate's joints are matched to the original's by name and follow the original's
-// clip, so files from other tools (gltfpack: reordered or pruned nodes) compare directly.
+// candidate's joints are matched to the original's by name (by skin joint order where the
+// names do not identify every joint: mapJoints) and follow the original's clip, so files from
+// other tools (gltfpack: reordered or pruned nodes) compare directly.
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -54,8 +55,12 @@ void printText(const PoseSpaceError& e, const char* clip_name, const JointNameMa
     std::printf("clip:       %s (%u frames, %u samples per surface per frame)\n", clip_name, e.frames, samples);
     std::printf("triangles:  original %u, candidate %u (%.1f%%)\n", e.original_triangles, e.candidate_triangles,
                 e.original_triangles ? 100.0 * e.candidate_triangles / e.original_triangles : 0.0);
-    std::printf("joints:     %u matched by name, %u following an ancestor\n", map.matched_by_name,
-                map.matched_to_ancestor);
+    if (map.matched_by_order)
+        std::printf("joints:     %u matched by skin joint order (the names do not identify every joint)\n",
+                    map.matched_by_order);
+    else
+        std::printf("joints:     %u matched by name, %u following an ancestor\n", map.matched_by_name,
+                    map.matched_to_ancestor);
     std::printf("diag:       %.6g (bind-shape bounding box of the original)\n", e.diag);
     if (std::fabs(e.rest_diag - e.diag) > 0.01 * e.diag)
         std::printf("            note: skinned at rest the original spans %.6g (its inverse binds scale it);\n"
@@ -114,7 +119,11 @@ int runEval(const Args& args) {
     }
 
     JointNameMap map;
-    if (!ok(mapJointsByName(original.skeleton, candidate.skeleton, log, map))) {
+    // Per joint: does the file name it (glTF; empty for BVH, whose joints always have names).
+    const auto named = [](const Asset& a) {
+        return a.source_joint_named.size() == a.skeleton.jointCount() ? a.source_joint_named.data() : nullptr;
+    };
+    if (!ok(mapJoints(original.skeleton, named(original), candidate.skeleton, named(candidate), log, map))) {
         std::fprintf(stderr, "mlod: %s: its skeleton does not match %s's\n", candidate_path.c_str(),
                      original_path.c_str());
         return kExitInput;

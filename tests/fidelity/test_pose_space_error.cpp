@@ -187,6 +187,68 @@ TEST_CASE("a candidate joint with no namesake and no matched ancestor is refused
     CHECK(log.contains("'stranger'"));
 }
 
+TEST_CASE("joints whose names do not identify them are matched by skin joint order over the same hierarchy",
+          "[fidelity]") {
+    // A glTF file with unnamed joints: the importer labels them by node index ("node1",
+    // "node2"); another tool's copy renumbers the nodes, so its labels name other joints
+    // ("node2" is its first joint, the original's second). By label, both of the copy's joints
+    // would follow the original's second joint (SimpleSkin against gltfpack's output).
+    const Transform up{Vec3(0, 1, 0), Quat(1, 0, 0, 0), Vec3(1)};
+    Skeleton original, copy;
+    original.addJoint("node1", kNoParent, up, Mat4(1.0f));
+    original.addJoint("node2", 0, up, Mat4(1.0f));
+    copy.addJoint("node2", kNoParent, up, Mat4(1.0f));
+    copy.addJoint("node3", 0, up, Mat4(1.0f));
+    const uint8_t unnamed[2] = {0, 0}, named[2] = {1, 1};
+    test::CapturedLog log;
+    JointNameMap map;
+    REQUIRE(mapJoints(original, unnamed, copy, unnamed, log.logger(), map) == Result::Ok);
+    CHECK(map.matched_by_order == 2);
+    CHECK(map.matched_by_name == 0);
+    CHECK(map.original_joint[0] == 0);
+    CHECK(map.original_joint[1] == 1);
+    // One side unnamed is enough; taken as the file's names, the labels mismatch the joints.
+    REQUIRE(mapJoints(original, named, copy, unnamed, log.logger(), map) == Result::Ok);
+    CHECK(map.original_joint[0] == 0);
+    REQUIRE(mapJointsByName(original, copy, log.logger(), map) == Result::Ok);
+    CHECK(map.matched_by_order == 0);
+    CHECK(map.original_joint[0] == 1);  // what the labels alone give: the wrong joint
+    CHECK(map.original_joint[1] == 1);
+
+    // Duplicated names identify nothing either.
+    Skeleton twins, twins_copy;
+    twins.addJoint("bone", kNoParent, up, Mat4(1.0f));
+    twins.addJoint("bone", 0, up, Mat4(1.0f));
+    twins_copy.addJoint("bone", kNoParent, up, Mat4(1.0f));
+    twins_copy.addJoint("bone", 0, up, Mat4(1.0f));
+    REQUIRE(mapJointsByName(twins, twins_copy, log.logger(), map) == Result::Ok);
+    CHECK(map.matched_by_order == 2);
+    CHECK(map.original_joint[1] == 1);
+
+    // A different hierarchy cannot be matched by order: unidentified joints follow a matched
+    // ancestor, and a root with none is refused with the reason.
+    Skeleton flat;
+    flat.addJoint("node2", kNoParent, up, Mat4(1.0f));
+    flat.addJoint("node3", kNoParent, up, Mat4(1.0f));
+    test::CapturedLog refused;
+    CHECK(mapJoints(original, unnamed, flat, unnamed, refused.logger(), map) == Result::NotFound);
+    CHECK(refused.contains("its name is not its own"));
+}
+
+TEST_CASE("the glTF importer records which joints the file names", "[fidelity]") {
+    test::CapturedLog log;
+    Asset simple, cesium;
+    REQUIRE(loadAsset(test::assetPath("simple-skin/SimpleSkin.gltf").c_str(), ImportOptions{}, log.logger(), simple) ==
+            Result::Ok);
+    REQUIRE(simple.source_joint_named.size() == 2);
+    CHECK(simple.source_joint_named[0] == 0);  // SimpleSkin's joints are unnamed nodes
+    CHECK(simple.source_joint_named[1] == 0);
+    REQUIRE(loadAsset(test::assetPath("cesium-man/CesiumMan.glb").c_str(), ImportOptions{}, log.logger(), cesium) ==
+            Result::Ok);
+    REQUIRE(cesium.source_joint_named.size() == cesium.skeleton.jointCount());
+    CHECK(std::all_of(cesium.source_joint_named.begin(), cesium.source_joint_named.end(), [](uint8_t f) { return f == 1; }));
+}
+
 TEST_CASE("bad characters are refused with a message naming them", "[fidelity]") {
     Asset tube;
     test::makeTube(tube, 2, 200, 4);

@@ -45,6 +45,7 @@ void clearAsset(Asset& a) {
     a.source = SourceStats{};
     a.material_names.clear();
     a.source_joint_nodes.clear();
+    a.source_joint_named.clear();
     a.source_mesh_nodes.clear();
     a.unit_metres = 1.0f;
 }

@@ -99,7 +99,7 @@ struct SourceStats {
 struct Asset {
     explicit Asset(MemoryResource* r = std::pmr::get_default_resource())
         : resource(r), source_path(r), skeleton(r), mesh(r), clips(r), material_names(r), source_joint_nodes(r),
-          source_mesh_nodes(r) {}
+          source_joint_named(r), source_mesh_nodes(r) {}
     Asset(const Asset&) = delete;
     Asset& operator=(const Asset&) = delete;
 
@@ -113,9 +113,12 @@ struct Asset {
     // glTF imports only (empty otherwise): the file's material names (MaterialRange::material
     // indexes them), the file's node of each joint, and the mesh nodes `mesh` stands for (the
     // ones merged into it and coarser MSFT_lod levels), so a writer can keep the rest of the
-    // file (exportLodGltf with ExportOptions::keep_source, mlod bake).
+    // file (exportLodGltf with ExportOptions::keep_source, mlod bake). source_joint_named: 1 where
+    // the file names the joint's node (an unnamed one is labelled "node<N>" by its index, which
+    // another file of the same character need not share: mapJoints).
     Array<String> material_names;
     Array<int32_t> source_joint_nodes;
+    Array<uint8_t> source_joint_named;
     Array<int32_t> source_mesh_nodes;
 
     bool hasMesh() const noexcept { return !mesh.positions.empty(); }

@@ -17,11 +17,23 @@ struct JointNameMap {
     // (gltfpack's dequantization) is kept.
     Array<Mat4> offset;
     uint32_t matched_by_name = 0;
+    uint32_t matched_by_order = 0;     // all joints, by skin joint order (mapJoints: names that do not identify them)
     uint32_t matched_to_ancestor = 0;  // candidate joints without a namesake: frozen to their nearest matched ancestor
 };
 
-// NotFound when a candidate joint has neither a namesake nor a matched ancestor;
+// Matches by name, a name counting only where it identifies its joint: given by the file
+// (`*_named`, per joint, 1 where the file names it: Asset::source_joint_named; null: every name
+// is the file's) and unique in its skeleton. Where some joint of either skeleton has no such
+// name and both skeletons have the same hierarchy (joint count and parents), every joint is
+// matched by skin joint order instead (tools keep it; an unnamed glTF node's "node<N>" label
+// follows its index, which another tool renumbers). Otherwise a joint without an identifying
+// name follows its nearest matched ancestor.
+// NotFound when a candidate joint has neither a match nor a matched ancestor;
 // InvalidArgument when either skeleton is inconsistent (array sizes, parent order).
+Result mapJoints(const Skeleton& original, const uint8_t* original_named, const Skeleton& candidate,
+                 const uint8_t* candidate_named, const Logger& log, JointNameMap& out);
+
+// mapJoints with every name taken as the file's.
 Result mapJointsByName(const Skeleton& original, const Skeleton& candidate, const Logger& log, JointNameMap& out);
 
 // A palette source for Character::palette that reads `map` (which must outlive it).

@@ -15,7 +15,10 @@ void recordSource(const tinygltf::Model& model, const gltf::NodeGraph& graph, co
     out.source.images = static_cast<uint32_t>(model.images.size());
     out.source.samplers = static_cast<uint32_t>(model.samplers.size());
     for (const tinygltf::Material& m : model.materials) out.material_names.emplace_back(m.name.c_str());
-    for (int node : graph.node_of_joint) out.source_joint_nodes.push_back(node);
+    for (int node : graph.node_of_joint) {
+        out.source_joint_nodes.push_back(node);
+        out.source_joint_named.push_back(!model.nodes[static_cast<size_t>(node)].name.empty());
+    }
     // The mesh stands for the merged nodes and for every coarser MSFT_lod level of them.
     size_t next = 0;
     for (size_t n = 0; n < model.nodes.size(); ++n) {
