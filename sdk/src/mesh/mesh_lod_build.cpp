@@ -33,8 +33,9 @@ size_t scratchBytes(uint32_t source_vertices, uint32_t source_triangles) {
     const size_t nv = source_vertices, nt = source_triangles, records = nt / 2;
     const size_t nodes = nv + records + 1, triangles = triangleRoom(source_triangles);
     const size_t bind_graph = nv * (4 + 4 + 4 + 12 + 1 + 4) + nt * (12 + 4 + 12);
-    const size_t per_node = nodes * (sizeof(Vec3) + 1 + 4 + 8 + 12);
-    const size_t per_triangle = triangles * (12 + 1 + 1 + 4 + 8 + 4 + 3 * 9) + nt * 12;  // 3 * 9: per edge
+    const size_t per_node = nodes * (sizeof(Vec3) + 1 + 4 + 8 + 12 + 4);  // + 4: quadric version
+    // 3 * 9: per edge key; 3 * 32: per edge cached cost parts (EdgeCostCache); 16: plane
+    const size_t per_triangle = triangles * (12 + 1 + 1 + 4 + 8 + 4 + 3 * 9 + 3 * 32 + 16) + nt * 12;
     const size_t per_vertex = (nv + records * 2) * 8 + nv;
     constexpr size_t kSmallScratch = 16 * 1024;  // patch lists, wedge groups, alignment
     return bind_graph + per_node + per_triangle + per_vertex + records * 16 + kSmallScratch;
@@ -173,6 +174,24 @@ private:
     // quadric grows under a half-edge collapse, so an edge's key can change while it lives).
     Scratch<uint32_t> edge_entries_{scratch_}, edge_key_{scratch_};
     Scratch<uint8_t> edge_refused_{scratch_};  // options already refused (evaluateEdge's bits)
+    // Per edge id: the parts of its cost that read only its two nodes' quadrics, their positions
+    // and the edge's corner vertices, not the live fans (the current-surface term and the
+    // border rules are read afresh each time). Valid while the sum of the two nodes' quadric
+    // versions is the one stored (versions only grow, so an equal sum means both are unchanged).
+    struct EdgeCostCache {
+        float half[2];   // pairCostAt + attributeCost: a -> b, b -> a
+        float full;      // the cheapest full-edge spot's pairCost (the first of equal ones)
+        Vec3 full_p;     // that spot
+        uint32_t version;
+        uint8_t valid;   // bits: 1 half a -> b, 2 half b -> a, 4 full (evaluateEdge's option bits)
+    };
+    Scratch<EdgeCostCache> edge_cache_{scratch_};
+    Scratch<uint32_t> quadric_version_{scratch_};  // per node: bumped when its quadric grows (absorb)
+    // A ring edge of an added triangle is the same edge (nodes, corner vertices) as in the
+    // triangle it replaced: its cached parts go with it.
+    void moveEdgeCache(uint32_t old_t, uint32_t t, uint32_t i) {
+        edge_cache_[static_cast<size_t>(t) * 3 + i] = edge_cache_[static_cast<size_t>(old_t) * 3 + i];
+    }
     bool edge_step_ = false;
     uint32_t triangles_left_ = 0;  // of the progressive level the records built so far
     size_t stale_keys_ = 0;
@@ -193,7 +212,15 @@ private:
     Scratch<uint32_t> vertex_wedge_{scratch_}, vertex_wedge_stamp_{scratch_};
     float area_epsilon_ = 0.0f;
     float inv_diag_ = 1.0f;  // the current-surface term's normalization (the diagonal is 1)
-    float currentFanCost(uint32_t from, uint32_t to) const;
+    float currentFanCost(uint32_t from, uint32_t to);
+    // Per triangle (immutable once made): its bind-space unit normal and cross-product length in
+    // the current-surface term's units, computed on first use (len < 0: not yet).
+    struct TrianglePlane {
+        Vec3 n;
+        float len;
+    };
+    Scratch<TrianglePlane> plane_{scratch_};
+    const TrianglePlane& planeOf(uint32_t t);
     // Live triangles holding both nodes (2 inside the mesh, 1 on a boundary edge).
     uint32_t trianglesOnEdge(uint32_t a, uint32_t b) const {
         const Fan f = fan_[a];
@@ -232,6 +259,7 @@ void CollapseBuilder::setupNodes() {
     node_material_border_.assign(nw, 0);
     node_weight_seam_.assign(nw, 0);
     node_vertex_count_.resize(nw);
+    quadric_version_.assign(nw, 0);
     MeshLodStats& st = out_.stats;
     for (uint32_t w = 0; w < nw; ++w) {
         node_vertex_count_[w] = bgm_.wedge_first[w + 1] - bgm_.wedge_first[w];
@@ -657,6 +685,8 @@ void CollapseBuilder::addRemapped(CollapseRecord& rec, uint32_t node, bool half_
         edge_entries_.resize((first_added + na) * 3, 0);
         edge_key_.resize((first_added + na) * 3, kNoKey);
         edge_refused_.resize((first_added + na) * 3, 0);
+        edge_cache_.resize((first_added + na) * 3, EdgeCostCache{{0.0f, 0.0f}, 0.0f, Vec3(0.0f), 0, 0});
+        plane_.resize(first_added + na, TrianglePlane{Vec3(0.0f), -1.0f});
     }
     uint32_t* added = &out_.triangles[first_added * 3];
     uint32_t* added_nodes = &tri_nodes_[first_added * 3];
@@ -714,6 +744,7 @@ void CollapseBuilder::commit(const uint32_t* corners, const uint32_t* nodes, uin
     node_material_border_.push_back(0);
     node_weight_seam_.push_back(0);  // every wedge of a new vertex has its weights
     node_vertex_count_.push_back(rec.vertex_count);
+    quadric_version_.push_back(0);
     fan_.push_back({static_cast<uint32_t>(fan_pool_.size()), rec.added_count});
     for (uint32_t i = 0; i < rec.added_count; ++i) {
         const uint32_t nt = rec.added_first + i;
@@ -778,6 +809,7 @@ void CollapseBuilder::commitHalfEdge(uint32_t from, uint32_t to) {
     out_.node_successor[from] = to;
     out_.node_merge_record[from] = record;
     quadrics_.absorb(to, from);
+    ++quadric_version_[to];
 }
 
 // ---- Edge steps ----------------------------------------------------------------------------
@@ -911,19 +943,30 @@ float CollapseBuilder::attributeCost(uint32_t from_vertex, uint32_t to_vertex, u
 // count, as the pose-summed quadric it is added to.
 constexpr float kCurrentSurfaceWeight = 1.0f;
 
-float CollapseBuilder::currentFanCost(uint32_t from, uint32_t to) const {
+const CollapseBuilder::TrianglePlane& CollapseBuilder::planeOf(uint32_t t) {
+    TrianglePlane& pl = plane_[t];
+    if (pl.len < 0.0f) {
+        const uint32_t* k = triNodes(t);
+        const Vec3 a = node_position_[k[0]] * inv_diag_, b = node_position_[k[1]] * inv_diag_, c = node_position_[k[2]] * inv_diag_;
+        const Vec3 cr = glm::cross(b - a, c - a);
+        const float len = glm::length(cr);
+        pl = len > 0.0f ? TrianglePlane{cr / len, len} : TrianglePlane{Vec3(0.0f), 0.0f};
+    }
+    return pl;
+}
+
+float CollapseBuilder::currentFanCost(uint32_t from, uint32_t to) {
     const Fan f = fan_[from];
     double sum = 0.0;
     const Vec3 x = node_position_[to] * inv_diag_;
     for (uint32_t j = f.first; j < f.first + f.count; ++j) {
-        const uint32_t* k = triNodes(fan_pool_[j]);
+        const uint32_t u = fan_pool_[j];
+        const uint32_t* k = triNodes(u);
         if (k[0] == to || k[1] == to || k[2] == to) continue;
-        const Vec3 a = node_position_[k[0]] * inv_diag_, b = node_position_[k[1]] * inv_diag_, c = node_position_[k[2]] * inv_diag_;
-        const Vec3 cr = glm::cross(b - a, c - a);
-        const float len = glm::length(cr);
-        if (!(len > 0.0f)) continue;
-        const float d = glm::dot(cr / len, x - a);
-        sum += 0.5 * len * d * d;
+        const TrianglePlane& pl = planeOf(u);
+        if (!(pl.len > 0.0f)) continue;
+        const float d = glm::dot(pl.n, x - node_position_[k[0]] * inv_diag_);
+        sum += 0.5 * pl.len * d * d;
     }
     return kCurrentSurfaceWeight * static_cast<float>(sum) * static_cast<float>(quadrics_.poseCount());
 }
@@ -945,32 +988,55 @@ CollapseBuilder::EdgeChoice CollapseBuilder::evaluateEdge(uint32_t t, uint32_t i
     const bool full = !(refused & 4) && node_free_[a] && node_free_[b] && !(node_boundary_[a] | node_boundary_[b]) &&
                       !(node_material_border_[a] | node_material_border_[b]);
     if (!(ab | ba | full)) return best;
-    quadrics_.sumPair(a, b);  // every way below costs the same pair
+    EdgeCostCache& cache = edge_cache_[static_cast<size_t>(t) * 3 + i];
+    const uint32_t version = quadric_version_[a] + quadric_version_[b];
+    if (cache.version != version) {
+        cache.version = version;
+        cache.valid = 0;
+    }
+    bool summed = false;  // every way below costs the same pair: summed once, when a part is missing
+    const auto sumPair = [&]() {
+        if (!summed) quadrics_.sumPair(a, b);
+        summed = true;
+    };
     const auto half = [&](uint32_t from, uint32_t to, uint32_t vf, uint32_t vt, uint32_t bit) {
         if (node_boundary_[from] && !(node_boundary_[to] && trianglesOnEdge(from, to) == 1)) return;
         if (node_material_border_[from] && !onMaterialBorder(from, to)) return;
-        const float c = quadrics_.pairCostAt(vt, node_position_[to]) + attributeCost(vf, vt, from) +
-                        currentFanCost(from, to);
+        float& part = cache.half[bit - 1];
+        if (!(cache.valid & bit)) {
+            sumPair();
+            part = quadrics_.pairCostAt(vt, node_position_[to]) + attributeCost(vf, vt, from);
+            cache.valid |= bit;
+        }
+        const float c = part + currentFanCost(from, to);
         if (c < best.cost) best = {from, to, bit, node_position_[to], c};
     };
     if (ab) half(a, b, va, vb, 1);
     if (ba) half(b, a, vb, va, 2);
     if (full) {
-        const uint32_t nodes[2] = {a, b}, corners[2] = {va, vb};
-        const Vec3 mid = (node_position_[a] + node_position_[b]) * 0.5f;
-        Vec3 spots[2] = {mid, mid};
-        uint32_t n = 1;
-        // The quadric's own optimum, when it lies near the edge (far off, it is a fold's artefact).
-        Vec3 x;
-        const float half_length = 0.5f * glm::length(node_position_[b] - node_position_[a]);
-        if (quadrics_.pairOptimum(mid, &x) && glm::length(x - mid) <= half_length) spots[n++] = x;
-        for (uint32_t s = 0; s < n; ++s) {
-            float w[3], weights[kMaxInfluences];
-            uint16_t joints[kMaxInfluences];
-            mergedInfluences(corners, nodes, 2, spots[s], w, joints, weights);
-            const float c = quadrics_.pairCost(spots[s], joints, weights);
-            if (c < kFullEdgeGain * best.cost) best = {a, kNone, 4, spots[s], c / kFullEdgeGain};
+        if (!(cache.valid & 4)) {
+            sumPair();
+            const uint32_t nodes[2] = {a, b}, corners[2] = {va, vb};
+            const Vec3 mid = (node_position_[a] + node_position_[b]) * 0.5f;
+            Vec3 spots[2] = {mid, mid};
+            uint32_t n = 1;
+            // The quadric's own optimum, when it lies near the edge (far off, it is a fold's artefact).
+            Vec3 x;
+            const float half_length = 0.5f * glm::length(node_position_[b] - node_position_[a]);
+            if (quadrics_.pairOptimum(mid, &x) && glm::length(x - mid) <= half_length) spots[n++] = x;
+            cache.full = INFINITY;
+            for (uint32_t s = 0; s < n; ++s) {
+                float w[3], weights[kMaxInfluences];
+                uint16_t joints[kMaxInfluences];
+                mergedInfluences(corners, nodes, 2, spots[s], w, joints, weights);
+                const float c = quadrics_.pairCost(spots[s], joints, weights);
+                if (c < cache.full) cache.full = c, cache.full_p = spots[s];
+            }
+            cache.valid |= 4;
         }
+        // The first spot under kFullEdgeGain x the best half-edge that no later spot undercuts:
+        // the cheapest spot, the first of equals (gain x (c / gain) is c: a power of two).
+        if (cache.full < kFullEdgeGain * best.cost) best = {a, kNone, 4, cache.full_p, cache.full / kFullEdgeGain};
     }
     return best;
 }
@@ -1117,8 +1183,10 @@ bool CollapseBuilder::tryHalfEdge(uint32_t from, uint32_t to) {
     commitHalfEdge(from, to);
     const CollapseRecord& rec = out_.records.back();
     pushEdgesAround(to);
-    for (uint32_t i = 0; i < rec.added_count; ++i)  // the ring edge of each added triangle
+    for (uint32_t i = 0; i < rec.added_count; ++i) {  // the ring edge of each added triangle
+        moveEdgeCache(remapped_[i], rec.added_first + i, kNextCorner[remapped_corner_[i]]);
         pushEdge(rec.added_first + i, kNextCorner[remapped_corner_[i]], 0);
+    }
     return true;
 }
 
@@ -1148,9 +1216,12 @@ bool CollapseBuilder::tryFullEdge(uint32_t t, uint32_t i, const Vec3& p) {
     const uint32_t nodes[2] = {a, b};
     commit(corners, nodes, 2, p);
     const CollapseRecord& rec = out_.records.back();
-    // Every edge of the added triangles costed afresh (a ring edge's ends changed fans).
-    for (uint32_t u = rec.added_first; u < rec.added_first + rec.added_count; ++u)
-        for (uint32_t c = 0; c < 3; ++c) pushEdge(u, c, 0);
+    // Every edge of the added triangles costed afresh (a ring edge's ends changed fans; its
+    // quadric parts stand).
+    for (uint32_t r = 0; r < rec.added_count; ++r) {
+        moveEdgeCache(remapped_[r], rec.added_first + r, kNextCorner[remapped_corner_[r]]);
+        for (uint32_t c = 0; c < 3; ++c) pushEdge(rec.added_first + r, c, 0);
+    }
     return true;
 }
 
@@ -1175,6 +1246,7 @@ void CollapseBuilder::run() {
     node_material_border_.reserve(node_capacity);
     node_weight_seam_.reserve(node_capacity);
     node_vertex_count_.reserve(node_capacity);
+    quadric_version_.reserve(node_capacity);
     fan_.reserve(node_capacity);
     const size_t triangle_guess = triangleRoom(nt);
     // A half-edge collapse moves the kept end's fan to the pool's end (about 8 entries each).
@@ -1204,6 +1276,10 @@ void CollapseBuilder::run() {
         edge_key_.assign(static_cast<size_t>(nt) * 3, kNoKey);
         edge_refused_.reserve(triangle_guess * 3);
         edge_refused_.assign(static_cast<size_t>(nt) * 3, 0);
+        edge_cache_.reserve(triangle_guess * 3);
+        edge_cache_.assign(static_cast<size_t>(nt) * 3, EdgeCostCache{{0.0f, 0.0f}, 0.0f, Vec3(0.0f), 0, 0});
+        plane_.reserve(triangle_guess);
+        plane_.assign(nt, TrianglePlane{Vec3(0.0f), -1.0f});
     }
     heap_.reserve(triangle_guess);
     parents_.reserve(static_cast<size_t>(max_records) * 4);
