@@ -96,10 +96,11 @@ Result checkInputs(const SkinnedMesh& mesh, uint32_t joint_count, const Skinning
 
 // The span cut's cost model, in rough cycles of the vertex-at-a-time kernels: a vertex's
 // transform and stores, each blended influence (a one-influence vertex copies its matrix),
-// an indexed output, and starting a span. Only the cut depends on it, never a result.
+// an indexed output, and starting a span (its dispatch and loop exit mispredict: 96 was
+// measured, docs/skinning.md). Only the cut depends on it, never a result.
 constexpr uint64_t kVertexCost = 6;
 constexpr uint64_t kIndexedCost = 2;
-constexpr uint64_t kSpanCost = 16;
+constexpr uint64_t kSpanCost = 96;
 constexpr uint64_t influenceCost(uint32_t c) { return c == 1 ? 1 : 2 * static_cast<uint64_t>(c); }
 
 // The cheapest cut of the vertex sequence into spans (a shortest path over states
