@@ -23,23 +23,23 @@ inline KernelArgs jobKernelArgs(const SkinningJob& job) noexcept {
     return a;
 }
 
-// Span `sp` of stream `s` whole; `grouped`: outputs in the stream's vertex order.
-inline KernelSpan streamKernelSpan(const SkinningStream& s, const SkinningSpan& sp, bool grouped) noexcept {
-    KernelSpan k{sp.influences,
-                 sp.vertex_count,
-                 nullptr,
-                 s.joints() + sp.joint_offset,
-                 nullptr,
-                 grouped ? sp.first_vertex : sp.first_output,
-                 grouped || !sp.indexed ? nullptr : s.outputIndices() + sp.index_offset};
-    if (s.compact()) {
-        k.compact_attributes = s.compactAttributes() + static_cast<size_t>(sp.first_vertex) * kCompactAttributeShorts;
-        k.compact_weights = s.compactWeights() + sp.weight_offset;
-    } else {
-        k.attributes = s.attributes() + static_cast<size_t>(sp.first_vertex) * kSkinAttributeFloats;
-        k.weights = s.weights() + sp.weight_offset;
-    }
-    return k;
+// Span `sp` of stream `s` whole, written into `k` field by field; `grouped`: outputs in the
+// stream's vertex order. In place, not returned: a returned temporary was built with 8-byte
+// stores and copied with 16-byte loads, which cannot forward from them (a stall per load,
+// most of a small mesh's call).
+inline void setStreamKernelSpan(KernelSpan& k, const SkinningStream& s, const SkinningSpan& sp, bool grouped) noexcept {
+    const bool compact = s.compact();
+    k.influences = sp.influences;
+    k.vertex_count = sp.vertex_count;
+    k.attributes = compact ? nullptr : s.attributes() + static_cast<size_t>(sp.first_vertex) * kSkinAttributeFloats;
+    k.joints = s.joints() + sp.joint_offset;
+    k.weights = compact ? nullptr : s.weights() + sp.weight_offset;
+    k.first_output = grouped ? sp.first_vertex : sp.first_output;
+    k.outputs = grouped || !sp.indexed ? nullptr : s.outputIndices() + sp.index_offset;
+    k.inputs = nullptr;
+    k.compact_attributes =
+        compact ? s.compactAttributes() + static_cast<size_t>(sp.first_vertex) * kCompactAttributeShorts : nullptr;
+    k.compact_weights = compact ? s.compactWeights() + sp.weight_offset : nullptr;
 }
 
 }  // namespace mlod::simd

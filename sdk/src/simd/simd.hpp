@@ -50,6 +50,9 @@ enum class NormalMode : uint32_t { None = 0, Blended = 1, Unit = 2 };
 // weights + C i (C > 1), and writes to output (contiguous) or to outputs[i] (indexed).
 // The 8-float kernels read 8 floats at attributes + 6 i: the 2 after the last vertex must
 // be readable (SkinningStream pads its attributes by kAttributePadFloats).
+// No default member initializers: create one with `{}` (every field zero). A batch array on
+// the stack then constructs nothing (with initializers, every call wrote all 64 entries of
+// the dispatcher's batch: most of a small mesh's skin call).
 struct KernelSpan {
     uint32_t influences;
     uint32_t vertex_count;
@@ -61,11 +64,11 @@ struct KernelSpan {
     // null: the span's vertices in order. Otherwise a gather (skinSelectedWith): vertex_count
     // indices into the span's vertices, each vertex read at its index and written to its own
     // output (first_output + index, or outputs[index]).
-    const uint32_t* inputs = nullptr;
+    const uint32_t* inputs;
     // Compact stream (KernelArgs::decode set): 5 uint16 per vertex (position in the bind box,
     // octahedral normal) and C uint8 weights (C > 1) in place of attributes and weights.
-    const uint16_t* compact_attributes = nullptr;
-    const uint8_t* compact_weights = nullptr;
+    const uint16_t* compact_attributes;
+    const uint8_t* compact_weights;
 };
 
 struct KernelArgs {

@@ -31,7 +31,7 @@ void runKernel(const SkinningJob& job) noexcept {
     const bool grouped = job.output.order == SkinOutputOrder::Grouped;
     for (uint32_t first = 0; first < s.spanCount(); first += kBatch) {
         a.span_count = s.spanCount() - first < kBatch ? s.spanCount() - first : kBatch;
-        for (uint32_t i = 0; i < a.span_count; ++i) batch[i] = simd::streamKernelSpan(s, s.spans()[first + i], grouped);
+        for (uint32_t i = 0; i < a.span_count; ++i) simd::setStreamKernelSpan(batch[i], s, s.spans()[first + i], grouped);
         Kernel(a);
     }
 }

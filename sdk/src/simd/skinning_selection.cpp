@@ -122,7 +122,7 @@ Result skinSelectedWith(const SkinningKernels& kernels, const SkinningJob& job, 
             if (whole_span != si) {
                 flushRun();
                 whole_span = si;
-                whole = simd::streamKernelSpan(s, sp, grouped);
+                simd::setStreamKernelSpan(whole, s, sp, grouped);
             }
             // This span's bits of the word.
             const uint32_t end = sp.first_vertex + sp.vertex_count;
