@@ -23,6 +23,14 @@ struct X86Ops4 {
     // bound by load ports (palette rows, weights, joints), shuffles have ports to spare.
     template <int K>
     MLOD_SIMD_INLINE static void splats(const float* a, V x[]) noexcept {
+#if defined(__AVX__)
+        if (K == 3) {  // positions only: three broadcast loads (no shuffles; the loads have room here)
+            x[0] = _mm_broadcast_ss(a);
+            x[1] = _mm_broadcast_ss(a + 1);
+            x[2] = _mm_broadcast_ss(a + 2);
+            return;
+        }
+#endif
         const V p = _mm_loadu_ps(a);  // px py pz nx
         x[0] = _mm_shuffle_ps(p, p, 0x00);
         x[1] = _mm_shuffle_ps(p, p, 0x55);
