@@ -98,11 +98,13 @@ Result createLod(const mlod_asset& asset, const mlod_skeleton_lod_desc* in, mlod
     mlod_skeleton_lod_desc desc;
     const Result read = readDesc(log, kCreate, "desc", in, sizeof(uint32_t), desc);
     if (!ok(read)) return read;
-    if (desc.hold > MLOD_SKELETON_HOLD_BIND || desc.order > MLOD_SKELETON_ORDER_ENERGY)
+    if (desc.hold > MLOD_SKELETON_HOLD_FIT || desc.order > MLOD_SKELETON_ORDER_ENERGY)
         return fail(log, Result::InvalidArgument, "%s: %s: unknown skeleton hold %u or order %u", kCreate,
                     asset.context(), desc.hold, desc.order);
     SkeletonLodOptions options;
-    options.hold = desc.hold == MLOD_SKELETON_HOLD_BIND ? SkeletonHold::BindPose : SkeletonHold::ClipMean;
+    options.hold = desc.hold == MLOD_SKELETON_HOLD_BIND ? SkeletonHold::BindPose
+                   : desc.hold == MLOD_SKELETON_HOLD_FIT ? SkeletonHold::Fitted
+                                                         : SkeletonHold::ClipMean;
     options.order = desc.order == MLOD_SKELETON_ORDER_ENERGY ? SkeletonOrder::Energy : SkeletonOrder::MeasuredCost;
     Result failure = Result::Ok;
     HandleGuard<mlod_skeleton_lod> handle(

@@ -1,4 +1,4 @@
-// `mlod skeleton FILE [--clip NAME] [--threshold T] [--hold mean|bind] [--order measured|energy]
+// `mlod skeleton FILE [--clip NAME] [--threshold T] [--hold fit|mean|bind] [--order measured|energy]
 // [--json]`: the skeleton LoD at one threshold: every joint's label, energy, kept flag and new
 // parent (a dropped joint: the kept joint that carries it), and every level's measured error.
 #include <cerrno>
@@ -32,7 +32,8 @@ void printJson(const Asset& a, const SkeletonLod& lod, int32_t clip, const Reduc
     w.key("level"); w.value(r.level);
     w.key("max_error_m"); w.value(unit * e.max_m);
     w.key("rms_error_m"); w.value(unit * e.rms_m);
-    w.key("hold"); w.value(lod.options().hold == SkeletonHold::BindPose ? "bind" : "mean");
+    w.key("hold"); w.value(lod.options().hold == SkeletonHold::BindPose ? "bind"
+                                : lod.options().hold == SkeletonHold::ClipMean ? "mean" : "fit");
     w.key("order"); w.value(lod.options().order == SkeletonOrder::Energy ? "energy" : "measured");
     w.key("levels");
     w.beginArray();
@@ -86,12 +87,13 @@ int runSkeleton(const Args& args) {
     const Logger log = stderrLogger();
     float threshold = 0.5f;
     ImportOptions import_options;
-    int hold = 0, order = 0;  // the defaults: held clip mean, measured order
+    int hold = 0, order = 0;  // the defaults: fitted hold, measured order
     if (!optionFloat(args, "--threshold", 0.0f, 1.0f, threshold) || !importOptions(args, import_options) ||
-        !optionChoice(args, "--hold", {"mean", "bind"}, hold) || !optionChoice(args, "--order", {"measured", "energy"}, order))
+        !optionChoice(args, "--hold", {"fit", "mean", "bind"}, hold) || !optionChoice(args, "--order", {"measured", "energy"}, order))
         return kExitUsage;
     SkeletonLodOptions options;
-    options.hold = hold == 1 ? SkeletonHold::BindPose : SkeletonHold::ClipMean;
+    const SkeletonHold holds[] = {SkeletonHold::Fitted, SkeletonHold::ClipMean, SkeletonHold::BindPose};
+    options.hold = holds[hold];
     options.order = order == 1 ? SkeletonOrder::Energy : SkeletonOrder::MeasuredCost;
     Asset asset;
     if (!ok(loadAsset(args.positional[0].c_str(), import_options, log, asset))) return kExitInput;

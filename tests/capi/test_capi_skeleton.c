@@ -202,6 +202,17 @@ void test_skeleton_level_info(test_state* t) {
     desc.hold = 7;
     CHECK_RESULT(t, mlod_skeleton_lod_create(asset, &desc, MLOD_HEADER_VERSION, &none), MLOD_ERROR_INVALID_ARGUMENT);
     CHECK(t, none == NULL && captured_log_contains(&log, "hold"));
+    desc.hold = MLOD_SKELETON_HOLD_FIT + 1;
+    CHECK_RESULT(t, mlod_skeleton_lod_create(asset, &desc, MLOD_HEADER_VERSION, &none), MLOD_ERROR_INVALID_ARGUMENT);
+    CHECK(t, none == NULL);
+    /* The fitted hold builds and reports its levels' errors. */
+    desc.hold = MLOD_SKELETON_HOLD_FIT;
+    CHECK_RESULT(t, mlod_skeleton_lod_create(asset, &desc, MLOD_HEADER_VERSION, &none), MLOD_OK);
+    MLOD_INIT(&info);
+    CHECK_RESULT(t, mlod_skeleton_lod_get_level_info(none, 0, 1, &info), MLOD_OK);
+    CHECK(t, info.kept_count > 0 && info.rms_error_m >= 0.0f && info.max_error_m >= info.rms_error_m);
+    CHECK_RESULT(t, mlod_skeleton_lod_destroy(none), MLOD_OK);
+    none = NULL;
     desc.hold = 0;
     desc.order = 2;
     CHECK_RESULT(t, mlod_skeleton_lod_create(asset, &desc, MLOD_HEADER_VERSION, &none), MLOD_ERROR_INVALID_ARGUMENT);

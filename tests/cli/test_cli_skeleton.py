@@ -81,7 +81,7 @@ def main():
         if r.returncode == 0:
             doc = json.loads(r.stdout)
             levels = doc["levels"]
-            check(doc["hold"] == "mean" and doc["order"] == "measured", f"{name}: default mode {doc['hold']}/{doc['order']}")
+            check(doc["hold"] == "fit" and doc["order"] == "measured", f"{name}: default mode {doc['hold']}/{doc['order']}")
             check(levels[0]["max_error_m"] == 0 and levels[0]["rms_error_m"] == 0 and levels[0]["kept"] == doc["total"],
                   f"{name}: level 0 {levels[0]}")
             for a, b in zip(levels, levels[1:]):

@@ -206,10 +206,11 @@ TEST_CASE("held pose and measured order against the paper at half the joints, ev
                             a.clips[c].name.c_str(), n, kept, eh.rms, 100.0 * eh.rms / diag, eh.max, same_count ? "" : "n/a: ",
                             keptAt(paper, clip, p, n), ep.rms, 100.0 * ep.rms / diag, ep.max,
                             same_count && ep.rms > 0 ? std::to_string(eh.rms / ep.rms).substr(0, 5).c_str() : "-");
-            // Issue 10 asks for at most 1/4 of the paper's RMS: met on every clip but Fox Walk (0.28), see
+            // Issue 10 asks for at most 1/4 of the paper's RMS: met on every clip but Fox Walk (0.277), see
             // docs/skeleton_lod.md. What is asserted here holds on every bundled clip.
             if (same_count) CHECK(eh.rms <= 0.3 * ep.rms + 1e-9);
             if (!same_count) CHECK(keptAt(paper, clip, p, n) > kept);  // the paper cannot go as far
         }
     }
 }
+

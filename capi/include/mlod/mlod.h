@@ -511,6 +511,8 @@ typedef uint32_t mlod_joint_label;
 /* What a removed joint holds (mlod_skeleton_lod_desc.hold). */
 #define MLOD_SKELETON_HOLD_CLIP_MEAN 0u /* the mean of its local over the clip's keys (default) */
 #define MLOD_SKELETON_HOLD_BIND 1u      /* its bind pose (the paper's freeze) */
+#define MLOD_SKELETON_HOLD_FIT 2u       /* from the clip mean, rotation and translation fitted by weighted
+                                           least squares to the skinned vertices it moves (character types' hold) */
 /* The order joints drop in (mlod_skeleton_lod_desc.order). */
 #define MLOD_SKELETON_ORDER_MEASURED 0u /* least skinned displacement first, greedy (default) */
 #define MLOD_SKELETON_ORDER_ENERGY 1u   /* MINOR joints by normalized energy (the paper) */

@@ -282,7 +282,7 @@ Result CacheAccess::validate(const CharacterType& type, const InputLimits& limit
         !c.below(g.labels_, static_cast<uint32_t>(JointLabel::Minor) + 1, "graph labels") ||
         !c.below(sk.held_similar_, 2, "held similar"))
         return c.result();
-    if (static_cast<uint32_t>(sk.options_.hold) > 1 || static_cast<uint32_t>(sk.options_.order) > 1)
+    if (static_cast<uint32_t>(sk.options_.hold) > 2 || static_cast<uint32_t>(sk.options_.order) > 1)
         return c.bad(Result::InvalidData, "unknown skeleton hold or order"), c.result();
     for (uint32_t j = 0; j < joints; ++j) {
         if (g.parents_[j] != t.skeleton_data_.parents[j])

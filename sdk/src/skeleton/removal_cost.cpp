@@ -5,6 +5,7 @@
 #include <glm/gtc/matrix_inverse.hpp>
 
 #include "mlod/core/pose.hpp"
+#include "mlod/skeleton/rigid_fit.hpp"
 
 namespace mlod {
 void computeMovingJoints(const Asset& asset, const ErrorPoints& points, MemoryResource* scratch, uint8_t* out_moves) {
@@ -20,9 +21,9 @@ void computeMovingJoints(const Asset& asset, const ErrorPoints& points, MemoryRe
     for (uint32_t j = 0; j < nj; ++j) out_moves[j] = weight[j] > 0.0 ? 1 : 0;
 }
 
-void computeRemovalScores(const Asset& asset, const ErrorPoints& points, const Mat4* held_local,
-                          const uint8_t* removable, uint32_t clip_first, uint32_t clip_count, MemoryResource* scratch,
-                          float* out_score) {
+void computeRemovalScores(const Asset& asset, const ErrorPoints& points, Transform* held_trs, Mat4* held_local,
+                          const uint8_t* removable, uint32_t clip_first, uint32_t clip_count,
+                          const RemovalOptions& options, MemoryResource* scratch, float* out_score) {
     const Skeleton& sk = asset.skeleton;
     const int32_t* parents = sk.parents.data();
     const uint32_t nj = sk.jointCount();
@@ -30,6 +31,7 @@ void computeRemovalScores(const Asset& asset, const ErrorPoints& points, const M
     std::fill(out_score, out_score + nj, 0.0f);
     uint32_t candidates = 0;
     for (uint32_t j = 0; j < nj; ++j) candidates += removable[j] != 0;
+    if (options.sequence) candidates = options.sequence_length;
     if (candidates == 0 || clip_count == 0 || points.count() == 0) return;
 
     // The points measured: an even stride of at most kGreedyPoints.
@@ -44,9 +46,12 @@ void computeRemovalScores(const Asset& asset, const ErrorPoints& points, const M
             if (points.weights[static_cast<size_t>(p) * kMaxInfluences + s] != 0.0f)
                 walk += depth[points.joints[static_cast<size_t>(p) * kMaxInfluences + s]] + 1;
 
-    // Sampled keys: the error sampling's, cut to the budget; one step when even 2 keys per clip overflow it.
-    const bool greedy = static_cast<uint64_t>(candidates) * walk * 2 * clip_count <= kGreedyBudget;
-    const uint64_t per_clip = std::max<uint64_t>(2, kGreedyBudget / ((greedy ? candidates : 1) * walk * clip_count));
+    // Sampled keys: the error sampling's, cut to the budget; one step when even 2 keys per clip
+    // overflow it. A fitted hold walks the points twice per step (fit, then measure).
+    const uint64_t passes = options.fit_hold ? 2 : 1;
+    const bool greedy = options.sequence || static_cast<uint64_t>(candidates) * walk * 2 * clip_count * passes <= kGreedyBudget;
+    const uint64_t per_clip =
+        std::max<uint64_t>(2, kGreedyBudget / ((greedy ? candidates : 1) * walk * clip_count * passes));
     Array<uint32_t> sample_clip(res), sample_key(res);
     uint32_t keys[kMaxErrorKeysPerClip];
     const uint64_t influences = static_cast<uint64_t>(points.count()) * points.slots;
@@ -65,8 +70,9 @@ void computeRemovalScores(const Asset& asset, const ErrorPoints& points, const M
     const uint32_t np = static_cast<uint32_t>(subset.size());
     Array<glm::dmat4> local(static_cast<size_t>(samples) * nj, res);
     Array<glm::dvec3> target(static_cast<size_t>(samples) * np, res);
-    Array<glm::dmat4> model(nj, res), palette(nj, res), held(nj, res);
+    Array<glm::dmat4> model(nj, res), palette(nj, res), held(nj, res), fitted(nj, res);
     for (uint32_t j = 0; j < nj; ++j) held[j] = glm::dmat4(held_local[j]);
+    Array<Transform> fitted_trs(nj, res);
     auto skin = [&](uint32_t p) {
         glm::dvec3 sum(0.0);
         const glm::dvec4 v(glm::dvec3(points.positions[p]), 1.0);
@@ -90,70 +96,151 @@ void computeRemovalScores(const Asset& asset, const ErrorPoints& points, const M
             for (uint32_t i = 0; i < np; ++i) target[static_cast<size_t>(s) * np + i] = skin(subset[i]);
         }
     }
-    Array<glm::dmat3> delta_a(nj, res);  // per candidate at this sample: E - I and E's translation
-    Array<glm::dvec3> delta_b(nj, res), acc(nj, res);
-    Array<double> acc_w(nj, 0.0, res), added(nj, res);
+    Array<glm::dmat3> delta_a(nj, res), fit_a(nj, res);  // per candidate at this sample: E - I and E's translation
+    Array<glm::dvec3> delta_b(nj, res), fit_b(nj, res), acc(nj, res);
+    Array<glm::dmat4> to_joint(nj, res), to_parent(nj, res);  // fit pass: inverse model of j and of its parent
+    Array<double> acc_w(nj, 0.0, res), added(nj, res), added_fit(nj, res), parent_scale2(nj, res);
+    Array<RigidFitSums> sums(nj, res);
+    Array<uint8_t> has_fit(nj, 0, res);
     Array<uint32_t> stamp(nj, 0u, res), touched(res);
     touched.reserve(nj);
     Array<uint8_t> removed(nj, 0, res);
     uint32_t visit = 0;
+    uint32_t step = 0;
+    auto active = [&](uint32_t j) {
+        return options.sequence ? j == static_cast<uint32_t>(options.sequence[step]) : removable[j] && !removed[j];
+    };
+    auto reducedPose = [&](uint32_t s) {  // the S-reduced pose, removed joints at their held local
+        const glm::dmat4* l = local.data() + static_cast<size_t>(s) * nj;
+        for (uint32_t j = 0; j < nj; ++j) {
+            model[j] = parents[j] == kNoParent ? (removed[j] ? held[j] : l[j])
+                                               : model[parents[j]] * (removed[j] ? held[j] : l[j]);
+            palette[j] = model[j] * glm::dmat4(sk.inverse_bind[j]);
+        }
+    };
+    // Calls visit(j, now, goal, before) for every active joint above point i's influences,
+    // with acc[j] / acc_w[j] the share of the point skinned through j's subtree.
+    auto walkPoint = [&](uint32_t s, uint32_t i, auto&& visitJoint) {
+        const uint32_t p = subset[i];
+        const glm::dvec3 now = skin(p), goal = target[static_cast<size_t>(s) * np + i];
+        const double before = glm::dot(now - goal, now - goal);
+        // Each candidate above an influence moves that influence's share rigidly by its delta.
+        ++visit;
+        touched.clear();
+        const glm::dvec4 v(glm::dvec3(points.positions[p]), 1.0);
+        for (uint32_t sl = 0; sl < points.slots; ++sl) {
+            const size_t slot = static_cast<size_t>(p) * kMaxInfluences + sl;
+            const double w = points.weights[slot];
+            if (w == 0.0) continue;
+            const glm::dvec3 share = w * glm::dvec3(palette[points.joints[slot]] * v);
+            for (int32_t j = points.joints[slot]; j != kNoParent; j = parents[j]) {
+                if (stamp[j] != visit) {
+                    stamp[j] = visit;
+                    acc[j] = glm::dvec3(0.0);
+                    acc_w[j] = 0.0;
+                    touched.push_back(static_cast<uint32_t>(j));
+                }
+                acc[j] += share;
+                acc_w[j] += w;
+            }
+        }
+        for (uint32_t j : touched)
+            if (active(j)) visitJoint(j, now, goal, before);
+    };
     double total = 0.0, score = 0.0;
     const uint32_t steps = greedy ? candidates : 1;
-    for (uint32_t step = 0; step < steps; ++step) {
-        std::fill(added.begin(), added.end(), 0.0);
-        for (uint32_t s = 0; s < samples; ++s) {
-            const glm::dmat4* l = local.data() + static_cast<size_t>(s) * nj;
-            for (uint32_t j = 0; j < nj; ++j) {  // the S-reduced pose, removed joints at their held local
-                model[j] = parents[j] == kNoParent ? (removed[j] ? held[j] : l[j])
-                                                   : model[parents[j]] * (removed[j] ? held[j] : l[j]);
-                palette[j] = model[j] * glm::dmat4(sk.inverse_bind[j]);
+    // One step's measurement for every active joint: added[j] (and the fitted hold where it
+    // measures better: has_fit, fitted, fitted_trs), given `removed` and `held`.
+    auto evaluate = [&]() {
+        std::fill(has_fit.begin(), has_fit.end(), uint8_t{0});
+        if (options.fit_hold) {
+            // Fit pass: the held local that best carries j's share of every point (in j's frame)
+            // onto where full detail puts it (in the parent's frame), weighted by the share's
+            // squared weight times the parent's squared scale (exact for similarity parents; the
+            // measuring pass below keeps the fit only where it measures better).
+            std::fill(sums.begin(), sums.end(), RigidFitSums{});
+            for (uint32_t s = 0; s < samples; ++s) {
+                reducedPose(s);
+                for (uint32_t j = 0; j < nj; ++j) {
+                    if (!active(j)) continue;
+                    to_joint[j] = glm::affineInverse(model[j]);
+                    to_parent[j] = glm::affineInverse(model[parents[j]]);
+                    parent_scale2[j] = std::cbrt(glm::determinant(glm::dmat3(model[parents[j]])));
+                    parent_scale2[j] *= parent_scale2[j];
+                }
+                for (uint32_t i = 0; i < np; ++i)
+                    walkPoint(s, i, [&](uint32_t j, const glm::dvec3& now, const glm::dvec3& goal, double) {
+                        const double w = acc_w[j];
+                        const glm::dvec3 from = glm::dvec3(to_joint[j] * glm::dvec4(acc[j] / w, 1.0)) *
+                                                glm::dvec3(held_trs[j].scale);
+                        const glm::dvec3 to = glm::dvec3(to_parent[j] * glm::dvec4((goal - now + acc[j]) / w, 1.0));
+                        sums[j].add(w * w * parent_scale2[j], from, to);
+                    });
             }
             for (uint32_t j = 0; j < nj; ++j) {
-                if (!removable[j] || removed[j]) continue;
+                glm::dquat r;
+                glm::dvec3 t;
+                if (!active(j) || !fitRigid(sums[j], r, t)) continue;
+                Transform h = held_trs[j];
+                h.rotation = glm::normalize(Quat(static_cast<float>(r.w), static_cast<float>(r.x),
+                                                 static_cast<float>(r.y), static_cast<float>(r.z)));
+                h.translation = Vec3(t);
+                if (!isFinite(h)) continue;
+                fitted_trs[j] = h;
+                fitted[j] = glm::dmat4(toMatrix(h));
+                has_fit[j] = 1;
+            }
+        }
+        std::fill(added.begin(), added.end(), 0.0);
+        std::fill(added_fit.begin(), added_fit.end(), 0.0);
+        for (uint32_t s = 0; s < samples; ++s) {
+            reducedPose(s);
+            for (uint32_t j = 0; j < nj; ++j) {
+                if (!active(j)) continue;
                 const glm::dmat4 e = model[parents[j]] * held[j] * glm::affineInverse(model[j]);
                 delta_a[j] = glm::dmat3(e) - glm::dmat3(1.0);
                 delta_b[j] = glm::dvec3(e[3]);
+                if (!has_fit[j]) continue;
+                const glm::dmat4 f = model[parents[j]] * fitted[j] * glm::affineInverse(model[j]);
+                fit_a[j] = glm::dmat3(f) - glm::dmat3(1.0);
+                fit_b[j] = glm::dvec3(f[3]);
             }
-            for (uint32_t i = 0; i < np; ++i) {
-                const uint32_t p = subset[i];
-                const glm::dvec3 now = skin(p), goal = target[static_cast<size_t>(s) * np + i];
-                const double before = glm::dot(now - goal, now - goal);
-                // Each candidate above an influence moves that influence's share rigidly by its delta.
-                ++visit;
-                touched.clear();
-                const glm::dvec4 v(glm::dvec3(points.positions[p]), 1.0);
-                for (uint32_t sl = 0; sl < points.slots; ++sl) {
-                    const size_t slot = static_cast<size_t>(p) * kMaxInfluences + sl;
-                    const double w = points.weights[slot];
-                    if (w == 0.0) continue;
-                    const glm::dvec3 share = w * glm::dvec3(palette[points.joints[slot]] * v);
-                    for (int32_t j = points.joints[slot]; j != kNoParent; j = parents[j]) {
-                        if (stamp[j] != visit) {
-                            stamp[j] = visit;
-                            acc[j] = glm::dvec3(0.0);
-                            acc_w[j] = 0.0;
-                            touched.push_back(static_cast<uint32_t>(j));
-                        }
-                        acc[j] += share;
-                        acc_w[j] += w;
-                    }
-                }
-                for (uint32_t j : touched) {
-                    if (!removable[j] || removed[j]) continue;
+            for (uint32_t i = 0; i < np; ++i)
+                walkPoint(s, i, [&](uint32_t j, const glm::dvec3& now, const glm::dvec3& goal, double before) {
                     const glm::dvec3 moved = now + delta_a[j] * acc[j] + acc_w[j] * delta_b[j];
                     added[j] += glm::dot(moved - goal, moved - goal) - before;
-                }
-            }
+                    if (!has_fit[j]) return;
+                    const glm::dvec3 fit = now + fit_a[j] * acc[j] + acc_w[j] * fit_b[j];
+                    added_fit[j] += glm::dot(fit - goal, fit - goal) - before;
+                });
         }
+        for (uint32_t j = 0; j < nj; ++j)  // the fitted hold where it measures better
+            if (has_fit[j] && added_fit[j] < added[j]) added[j] = added_fit[j];
+            else has_fit[j] = 0;
+    };
+    for (; step < steps; ++step) {
+        evaluate();
+        auto hold = [&](uint32_t j) {
+            if (!has_fit[j]) return;
+            held[j] = fitted[j];
+            held_trs[j] = fitted_trs[j];
+            held_local[j] = toMatrix(fitted_trs[j]);
+        };
         if (!greedy) {  // every joint against full detail, alone
             for (uint32_t j = 0; j < nj; ++j)
-                if (removable[j]) out_score[j] = static_cast<float>(std::max(added[j], 0.0) / samples);
+                if (removable[j]) {
+                    out_score[j] = static_cast<float>(std::max(added[j], 0.0) / samples);
+                    hold(j);
+                }
             return;
         }
         uint32_t best = nj;
-        for (uint32_t j = 0; j < nj; ++j)
-            if (removable[j] && !removed[j] && (best == nj || added[j] < added[best])) best = j;
+        if (options.sequence) best = static_cast<uint32_t>(options.sequence[step]);
+        else
+            for (uint32_t j = 0; j < nj; ++j)
+                if (removable[j] && !removed[j] && (best == nj || added[j] < added[best])) best = j;
         removed[best] = 1;
+        hold(best);
         total += added[best] / samples;
         score = std::max(score, total);  // a removal that helps (counter-rotation) joins the previous level
         out_score[best] = static_cast<float>(score);

@@ -35,17 +35,21 @@ Result SkeletonLod::build(const Asset& asset, const SkeletonLodOptions& options,
         costs_.resize(entries);
         ErrorPoints points(resource);
         Array<uint8_t> moves(n, resource), removable(n, resource);
-        if (options.order == SkeletonOrder::MeasuredCost) {
-            buildErrorPoints(asset, points);
-            computeMovingJoints(asset, points, resource, moves.data());
-        }
+        Array<float> unused_scores(resource);
+        const bool fit = options.hold == SkeletonHold::Fitted;
+        if (options.order == SkeletonOrder::MeasuredCost || fit) buildErrorPoints(asset, points);
+        if (options.order == SkeletonOrder::MeasuredCost) computeMovingJoints(asset, points, resource, moves.data());
         orders_.reserve(clips + 1);
         for (uint32_t o = 0; ok(r) && o <= clips; ++o) {
             const uint32_t first = o == 0 ? 0 : o - 1, count = o == 0 ? clips : 1;
             const size_t base = static_cast<size_t>(o) * n;
-            computeHeldPose(asset.skeleton, asset.clips.data() + first, count, options.hold, held_trs_.data() + base,
-                            held_matrix_.data() + base, held_similar_.data() + base);
+            Transform* held_trs = held_trs_.data() + base;
+            Mat4* held_matrix = held_matrix_.data() + base;
+            computeHeldPose(asset.skeleton, asset.clips.data() + first, count, options.hold, held_trs, held_matrix,
+                            held_similar_.data() + base);
             float* cost = costs_.data() + base;
+            RemovalOptions removal;
+            removal.fit_hold = fit;
             const uint8_t* mask = nullptr;
             if (options.order == SkeletonOrder::MeasuredCost) {
                 // Roots and hubs (the branch points the topology needs) stay unless they move no vertex.
@@ -54,8 +58,8 @@ Result SkeletonLod::build(const Asset& asset, const SkeletonLodOptions& options,
                     const bool hub = label == JointLabel::Major || label == JointLabel::Extreme;
                     removable[j] = asset.skeleton.parents[j] != kNoParent && (!hub || !moves[j]);
                 }
-                computeRemovalScores(asset, points, held_matrix_.data() + base, removable.data(), first, count, resource,
-                                     cost);
+                computeRemovalScores(asset, points, held_trs, held_matrix, removable.data(), first, count, removal,
+                                     resource, cost);
                 mask = removable.data();
             } else {
                 const float* e = o == 0 ? energies_.max_over_clips.data() : energies_.clip(o - 1);
@@ -63,6 +67,17 @@ Result SkeletonLod::build(const Asset& asset, const SkeletonLodOptions& options,
             }
             orders_.emplace_back(resource);  // each order in the asset's resource
             r = orders_.back().build(graph_, cost, log, mask);
+            if (ok(r) && fit && options.order == SkeletonOrder::Energy) {
+                // The paper's order with fitted holds: each joint fitted given the ones before it.
+                const Array<uint16_t>& seq = orders_.back().order();
+                for (uint32_t j = 0; j < n; ++j) removable[j] = 0;
+                for (uint16_t j : seq) removable[j] = 1;
+                removal.sequence = seq.data();
+                removal.sequence_length = static_cast<uint32_t>(seq.size());
+                unused_scores.resize(n);
+                computeRemovalScores(asset, points, held_trs, held_matrix, removable.data(), first, count, removal,
+                                     resource, unused_scores.data());
+            }
         }
     }
     if (ok(r)) measureErrors(asset);

@@ -1,6 +1,10 @@
 // The local transform a removed joint holds (issue 10, docs/skeleton_lod.md).
 //
-// ClipMean (default): per clip, the mean of the joint's keys: translation and scale
+// Fitted (default): per clip, starting from the clip mean below, the rotation and translation
+// (scale: the mean's) fitted by weighted least squares against the skinned points the joint
+// moves, given the joints removed before it (removal_cost.hpp); kept only where it measures
+// better than the mean. computeHeldPose gives the mean; the fit is made with the drop order.
+// ClipMean: per clip, the mean of the joint's keys: translation and scale
 // averaged, rotation the normalised quaternion mean with every key's sign aligned to the
 // first key's (q and -q are one rotation). A joint the clip holds bent stays bent.
 // BindPose (the paper's freeze): the bind local implied by the inverse binds,
@@ -14,7 +18,7 @@
 
 namespace mlod {
 
-enum class SkeletonHold : uint8_t { ClipMean = 0, BindPose = 1 };
+enum class SkeletonHold : uint8_t { ClipMean = 0, BindPose = 1, Fitted = 2 };
 
 // A held local per joint, read-only view of storage owned by SkeletonLod.
 struct HeldPose {

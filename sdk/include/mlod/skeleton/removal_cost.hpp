@@ -29,12 +29,25 @@ constexpr uint32_t kGreedyKeysPerClip = 32;  // keys per clip the greedy ranks o
 // out_moves[j]: 1 when some point has weight on j or a descendant (the joint moves a vertex).
 void computeMovingJoints(const Asset& asset, const ErrorPoints& points, MemoryResource* scratch, uint8_t* out_moves);
 
+struct RemovalOptions {
+    // SkeletonHold::Fitted: each step also fits every candidate's held local (rotation and
+    // translation, the held scale kept) by weighted least squares against the skinned points it
+    // moves, given the joints already removed (rigid_fit.hpp), and measures both; the removed
+    // joint keeps whichever adds less error. Otherwise held locals are used as given.
+    bool fit_hold = false;
+    // Non-null: remove exactly these joints in this order (the paper's energy order with a
+    // fitted hold) instead of the greedy choice; scores are still written.
+    const uint16_t* sequence = nullptr;
+    uint32_t sequence_length = 0;
+};
+
 // out_score[j] for every joint with removable[j] != 0: non-decreasing in the greedy removal
 // order (mean over sampled keys of the summed squared displacement, square metres); 0 for the
 // others. Clips [clip_first, clip_first + clip_count); no clip: all 0. Allocates scratch.
-// held_local: the held local of every joint (as a matrix).
-void computeRemovalScores(const Asset& asset, const ErrorPoints& points, const Mat4* held_local,
-                          const uint8_t* removable, uint32_t clip_first, uint32_t clip_count, MemoryResource* scratch,
-                          float* out_score);
+// held_trs / held_local: the held local of every joint (as a Transform and a matrix); with
+// options.fit_hold the removed joints' are replaced by their fitted holds.
+void computeRemovalScores(const Asset& asset, const ErrorPoints& points, Transform* held_trs, Mat4* held_local,
+                          const uint8_t* removable, uint32_t clip_first, uint32_t clip_count,
+                          const RemovalOptions& options, MemoryResource* scratch, float* out_score);
 
 }  // namespace mlod

@@ -30,7 +30,7 @@ constexpr int32_t kAllClips = -1;  // clip index meaning "every clip together"
 enum class SkeletonOrder : uint8_t { MeasuredCost = 0, Energy = 1 };
 
 struct SkeletonLodOptions {
-    SkeletonHold hold = SkeletonHold::ClipMean;       // the paper's mode: BindPose
+    SkeletonHold hold = SkeletonHold::Fitted;         // the paper's mode: BindPose
     SkeletonOrder order = SkeletonOrder::MeasuredCost;  // the paper's mode: Energy
 };
 
