@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 #include "pictures.hpp"
@@ -31,19 +32,21 @@ void renderBoth(Renderer& r, Crowd& crowd, const Camera& camera, Image& shaded, 
 }
 // Supersampling of the silhouette renders: a silhouette shift is measured in 1/4 pixels, so
 // rasterizing a sub-pixel part (a staff, a finger) at one pixel's resolution does not count
-// as a shift of a whole pixel.
-constexpr int kSilhouetteSupersampling = 4;
+// as a shift of a whole pixel. A character larger than kSilhouetteTarget / 4 pixels is
+// rendered at less (down to below one sample per pixel for one larger than the target).
+constexpr float kSilhouetteSupersampling = 4.0f;
+constexpr int kSilhouetteTarget = 2048;  // square target each silhouette is drawn into
 
 // The largest silhouette shift over the characters, in pixels: each character alone in both
-// crowds (nothing in front of it), inside a box around its bounding sphere, at
-// kSilhouetteSupersampling times the camera's resolution.
-double largestSilhouetteShift(Renderer& r, const Crowd& full, const Crowd& lod, Camera camera) {
-    const int ss = kSilhouetteSupersampling;
-    camera.width *= ss, camera.height *= ss;
+// crowds (nothing in front of it), inside a box around its bounding sphere. The box is drawn
+// whole, also where it leaves the screen: the projection is re-aimed at the box, so a part the
+// screen's edge would cut off still counts where it really is (a shape cut by the edge moves
+// its cut along the edge far more than the shape moves, which is not a shift of the character).
+double largestSilhouetteShift(Renderer& r, const Crowd& full, const Crowd& lod, const Camera& camera) {
     const M4 view_projection = camera.viewProjection();
-    const float focal = view_projection.m[5] * 0.5f * float(camera.height);  // pixels per unit at depth 1
-    r.begin(camera.width, camera.height, 0, Rgba{0, 0, 0, 255});
-    r.setViewProjection(view_projection);
+    const float w = float(camera.width), h = float(camera.height);
+    const float focal = view_projection.m[5] * 0.5f * h;  // screen pixels per unit at depth 1
+    r.begin(kSilhouetteTarget, kSilhouetteTarget, 0, Rgba{0, 0, 0, 255});
     double worst = 0;
     for (size_t i = 0; i < full.members().size(); ++i) {
         const CrowdMember& m = full.members()[i];
@@ -56,27 +59,37 @@ double largestSilhouetteShift(Renderer& r, const Crowd& full, const Crowd& lod, 
         const V3 center = v3(m.model.m[12], m.model.m[13] + r0, m.model.m[14]);
         float clip[4];
         transformClip(view_projection, center, clip);
-        int x0 = 0, y0 = 0, x1 = camera.width, y1 = camera.height;
+        if (clip[3] < -1.5f * r0) continue;  // behind the camera
+        // The box in screen pixels (rows from the top), unclipped; a character the near plane
+        // may cut (within its sphere of the eye) gets the screen.
+        float x0 = 0, y0 = 0, x1 = w, y1 = h;
         if (clip[3] > 1.5f * r0) {
-            const float px = (clip[0] / clip[3] * 0.5f + 0.5f) * float(camera.width);
-            const float py = (0.5f - clip[1] / clip[3] * 0.5f) * float(camera.height);
+            const float px = (clip[0] / clip[3] * 0.5f + 0.5f) * w, py = (0.5f - clip[1] / clip[3] * 0.5f) * h;
             const float pr = 1.5f * r0 * focal / clip[3] + 2.0f;
-            x0 = std::max(0, int(px - pr)), y0 = std::max(0, int(py - pr));
-            x1 = std::min(camera.width, int(px + pr) + 1), y1 = std::min(camera.height, int(py + pr) + 1);
-        } else if (clip[3] < -1.5f * r0) {
-            continue;  // behind the camera
+            x0 = px - pr, y0 = py - pr, x1 = px + pr, y1 = py + pr;
+            if (x1 < 0 || y1 < 0 || x0 > w || y0 > h) continue;  // wholly off screen
         }
-        if (x1 <= x0 || y1 <= y0) continue;
+        const float scale = std::min(kSilhouetteSupersampling, float(kSilhouetteTarget) / std::max(x1 - x0, y1 - y0));
+        const int tw = std::max(1, std::min(kSilhouetteTarget, int(std::ceil((x1 - x0) * scale))));
+        const int th = std::max(1, std::min(kSilhouetteTarget, int(std::ceil((y1 - y0) * scale))));
+        // Clip space re-aimed: screen pixel (sx, sy) lands on target pixel ((sx - x0) scale, (sy - y0) scale).
+        const float t = float(kSilhouetteTarget);
+        M4 aim;
+        aim.m[0] = w * scale / t;
+        aim.m[12] = (0.5f * w - x0) * scale * 2.0f / t - 1.0f;
+        aim.m[5] = h * scale / t;
+        aim.m[13] = 1.0f - (0.5f * h - y0) * scale * 2.0f / t;
+        r.setViewProjection(aim * view_projection);
         Image a, b;
-        r.beginRegion(x0, y0, x1 - x0, y1 - y0, Rgba{0, 0, 0, 255});
+        r.beginRegion(0, 0, tw, th, Rgba{0, 0, 0, 255});
         full.uploadPalettes(r);
         full.drawOne(r, i);
-        a = r.readRegion(x0, y0, x1 - x0, y1 - y0);
-        r.beginRegion(x0, y0, x1 - x0, y1 - y0, Rgba{0, 0, 0, 255});
+        a = r.readRegion(0, 0, tw, th);
+        r.beginRegion(0, 0, tw, th, Rgba{0, 0, 0, 255});
         lod.uploadPalettes(r);
         lod.drawOne(r, i);
-        b = r.readRegion(x0, y0, x1 - x0, y1 - y0);
-        worst = std::max(worst, silhouetteShift(a, b) / ss);
+        b = r.readRegion(0, 0, tw, th);
+        worst = std::max(worst, silhouetteShift(a, b) / double(scale));
     }
     return worst;
 }
