@@ -162,6 +162,7 @@ TEST_CASE("cache: out-of-range indices and broken trees are refused as invalid d
         {&t.sharedLevels().level_first, 3, "shared level_first"},
         {&t.mesh().vertices.joints, 0xFFFFu, "mesh joints[0]"},
         {&t.skeletonLod().graph().subChains(), 0xFFFFu, "sub-chain"},
+        {&t.driftProfiles(), 0x3F800000u, "drift profile of clip 0 is not a prefix sum"},  // 1.0f first
     };
     for (const Case& c : cases) {
         test::CapturedLog log;

@@ -38,10 +38,10 @@ LevelError LevelErrorSum::result() const noexcept {
     return e;
 }
 
-void VertexSpeed::add(const Vec3* previous, float previous_time, const Vec3* current, float time,
+double VertexSpeed::add(const Vec3* previous, float previous_time, const Vec3* current, float time,
                       uint32_t vertex_count) noexcept {
     const double dt = static_cast<double>(time) - previous_time;
-    if (!(dt > 0.0)) return;
+    if (!(dt > 0.0)) return 0.0;
     double step = 0.0;
     for (uint32_t v = 0; v < vertex_count; ++v) {
         const Vec3 d = current[v] - previous[v];
@@ -50,6 +50,7 @@ void VertexSpeed::add(const Vec3* previous, float previous_time, const Vec3* cur
         if (sq > step * step) step = std::sqrt(sq);
     }
     if (step / dt > max_per_second) max_per_second = step / dt;
+    return step;
 }
 
 }  // namespace mlod

@@ -9,7 +9,7 @@ namespace mlod {
 
 Result measureMotionKeyErrors(const Asset& asset, uint32_t clip, const MotionKeys* levels, uint32_t count,
                               RotationBlend rotation, const Logger& log, LevelError* out_errors,
-                              float* out_vertex_speed) {
+                              float* out_vertex_speed, float* out_drift_prefix) {
     const uint32_t joints = asset.skeleton.jointCount();
     const bool mesh = asset.hasMesh();
     const uint32_t points = mesh ? asset.mesh.vertexCount() : joints;
@@ -30,6 +30,8 @@ Result measureMotionKeyErrors(const Asset& asset, uint32_t clip, const MotionKey
     Array<Vec3> reference(points, r), previous(points, r), candidate(points, r);
     Array<LevelErrorSum> sums(count, r);
     VertexSpeed speed;
+    DriftProfileBuilder drift(source.key_count ? source.keyTime(0) : 0.0f,
+                              source.key_count ? source.keyTime(source.key_count - 1) : 0.0f);
     MotionSampleOptions sample;
     sample.loop = false;
     sample.rotation = rotation;
@@ -51,7 +53,7 @@ Result measureMotionKeyErrors(const Asset& asset, uint32_t clip, const MotionKey
         const float t = levelErrorSampleTime(source, s);
         Result res = poseAt(levels[0], t, reference.data());
         if (!ok(res)) return res;
-        if (s > 0) speed.add(previous.data(), previous_time, reference.data(), t, points);
+        if (s > 0) drift.addStep(previous_time, t, speed.add(previous.data(), previous_time, reference.data(), t, points));
         for (uint32_t l = 1; l < count; ++l) {
             res = poseAt(levels[l], t, candidate.data());
             if (!ok(res)) return res;
@@ -62,6 +64,7 @@ Result measureMotionKeyErrors(const Asset& asset, uint32_t clip, const MotionKey
     }
     for (uint32_t l = 0; l < count; ++l) out_errors[l] = sums[l].result();
     if (out_vertex_speed) *out_vertex_speed = static_cast<float>(speed.max_per_second);
+    if (out_drift_prefix) drift.finish(out_drift_prefix);
     return Result::Ok;
 }
 
@@ -71,7 +74,7 @@ Result measureMotionLevelErrors(const Asset& asset, uint32_t clip, const ClipMot
         return fail(log, Result::InvalidArgument, "motion level error: the motion LoD is not clip %u's", clip);
     out.levels.assign(lod.levels.size(), LevelError{});
     return measureMotionKeyErrors(asset, clip, lod.levels.data(), static_cast<uint32_t>(lod.levels.size()), rotation,
-                                  log, out.levels.data(), &out.vertex_speed);
+                                  log, out.levels.data(), &out.vertex_speed, out.drift_prefix);
 }
 
 }  // namespace mlod

@@ -280,6 +280,7 @@ struct CacheAccess {
         a(t.errors_);
         a(t.max_errors_);
         a(t.vertex_speed_);
+        a(t.drift_prefix_);
         a(t.costs_);
     }
 

@@ -428,8 +428,17 @@ Result CacheAccess::validate(const CharacterType& type, const InputLimits& limit
             return c.result();
     }
     if (!c.size(t.vertex_speed_.size(), clips, "vertex speeds") ||
-        !c.finite(t.vertex_speed_.data(), t.vertex_speed_.size(), "vertex speeds"))
+        !c.finite(t.vertex_speed_.data(), t.vertex_speed_.size(), "vertex speeds") ||
+        !c.size(t.drift_prefix_.size(), static_cast<size_t>(clips) * kDriftProfileSize, "drift profiles") ||
+        !c.finite(t.drift_prefix_.data(), t.drift_prefix_.size(), "drift profiles"))
         return c.result();
+    // A drift profile is a prefix sum: 0 first, never decreasing (the runtime's bound relies on it).
+    for (size_t clip = 0; clip < clips; ++clip) {
+        const float* p = t.drift_prefix_.data() + clip * kDriftProfileSize;
+        bool monotone = p[0] == 0.0f;
+        for (uint32_t k = 0; k < kDriftBins; ++k) monotone = monotone && p[k + 1] >= p[k];
+        if (!monotone) return c.bad(Result::InvalidData, "drift profile of clip %zu is not a prefix sum (0 first, non-decreasing)", clip), c.result();
+    }
     // Level costs (skeleton per clip, mesh once): relative to full detail, in [0, 1].
     for (uint32_t layer = 0; layer < 2; ++layer) {
         const size_t rows = layer == static_cast<uint32_t>(LodLayer::Mesh) ? 1u : clips;

@@ -213,6 +213,7 @@ void CrowdContext::updateCharacter(uint32_t slot, Transform* locals, Mat4* model
     s.posed_clip = s.clip;
     s.needs_update = 0;
     s.stale_time = 0.0f;
+    s.posed_time = s.time;
     s.stale_frames = 0;
     s.wrapped = 0;
     const CharacterType& type = typeOf(s);

@@ -21,6 +21,22 @@ bool cameraProjects(const LodCamera& c) noexcept {
            std::isfinite(c.viewport_height);
 }
 
+// The drift a held pose adds per frame over the next max_interval frames from the
+// character's clip time (the clip's drift profile, averaged over the frames the window
+// covers before the clip's end): what the cost-aware interval choice plans with. The
+// re-posing rule (heldPoseExpired) checks the exact bound every frame, so a plan that is
+// off only changes when a pose is re-made, never the error bound.
+float driftPerFrame(const CharacterType& type, const CrowdContext::Slot& s, float clip_step, uint32_t max_interval) noexcept {
+    const float step = std::fabs(clip_step);
+    if (!(step > 0.0f)) return 0.0f;
+    const float duration = type.clip(s.clip).duration;
+    const float window = step * static_cast<float>(max_interval);
+    const float end = clip_step > 0.0f ? std::min(s.time + window, duration) : std::max(s.time - window, 0.0f);
+    const float covered = std::fabs(end - s.time) / step;
+    if (!(covered >= 1.0f)) return type.vertexSpeed(s.clip) * step;  // at the clip's end: the plain bound
+    return type.driftBetween(s.clip, s.time, end) / covered;
+}
+
 }  // namespace
 
 void CrowdContext::chooseScreenErrorLevels(Slot& s, const CrowdFrame& frame, float units_per_pixel) noexcept {
@@ -28,7 +44,7 @@ void CrowdContext::chooseScreenErrorLevels(Slot& s, const CrowdFrame& frame, flo
     const float allowed = options_.screen_error.pixel_tolerance * units_per_pixel * d;
     const CharacterType& type = typeOf(s);
     const uint32_t max_interval = std::max(1u, std::min(options_.max_update_interval, 255u));
-    const float step = type.vertexSpeed(s.clip) * std::fabs(frame.dt * s.speed);
+    const float step = driftPerFrame(type, s, frame.dt * s.speed, max_interval);
     s.pixels_per_unit = 1.0f / (units_per_pixel * std::max(d, kMinErrorDistance));
     const bool keep = s.choice_allowed >= 0.0f && allowed >= s.choice_allowed &&
                       allowed * (1.0f - options_.screen_error.margin) <= s.choice_allowed;
@@ -109,14 +125,21 @@ void CrowdContext::projectErrors(const CrowdFrame& frame) noexcept {
     }
 }
 
+float CrowdContext::heldDrift(const Slot& s) const noexcept {
+    // The held pose is the clip at posed_time; the pose it stands for is the clip at time (no
+    // wrap in between: a wrap re-poses). The profile bounds that, tighter than speed * time.
+    if (s.stale_time == 0.0f) return 0.0f;
+    return typeOf(s).driftBetween(s.posed_clip, s.posed_time, s.time);
+}
+
 bool CrowdContext::heldPoseExpired(const Slot& s) const noexcept {
     if (s.stale_frames >= std::max(1u, std::min(options_.max_update_interval, 255u))) return true;
     if (s.wrapped || !((options_.lod_layers >> static_cast<uint32_t>(LodLayer::Motion)) & 1u)) return true;
-    return typeOf(s).vertexSpeed(s.posed_clip) * s.stale_time > s.stale_allowance;
+    return heldDrift(s) > s.stale_allowance;
 }
 
 float CrowdContext::projectedErrorPx(const Slot& s) const noexcept {
-    float units = typeOf(s).vertexSpeed(s.posed_clip) * s.stale_time;
+    float units = heldDrift(s);
     for (uint32_t l = 0; l < kLodLayerCount; ++l) units += typeOf(s).levelMaxErrors(l, s.posed_clip)[s.posed_level[l]];
     return units > 0.0f ? units * s.pixels_per_unit : 0.0f;
 }

@@ -33,8 +33,9 @@ struct LevelErrorSum {
 // what update-rate LoD's staleness costs per second a pose is held.
 struct VertexSpeed {
     double max_per_second = 0.0;
-    // Adds the step from `previous` (skinned at previous_time) to `current` (at time).
-    void add(const Vec3* previous, float previous_time, const Vec3* current, float time,
+    // Adds the step from `previous` (skinned at previous_time) to `current` (at time) and
+    // returns its largest vertex displacement (0 when time does not advance).
+    double add(const Vec3* previous, float previous_time, const Vec3* current, float time,
              uint32_t vertex_count) noexcept;
 };
 

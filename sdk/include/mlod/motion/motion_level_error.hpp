@@ -6,6 +6,7 @@
 #pragma once
 #include <cstdint>
 
+#include "mlod/core/drift_profile.hpp"
 #include "mlod/core/level_error.hpp"
 #include "mlod/core/model.hpp"
 #include "mlod/motion/motion_level.hpp"
@@ -17,6 +18,7 @@ struct MotionLevelErrors {
     explicit MotionLevelErrors(MemoryResource* r = std::pmr::get_default_resource()) : levels(r) {}
     Array<LevelError> levels;  // one per lod.levels entry; levels[0] is zero
     float vertex_speed = 0.0f; // units per second of clip time, full detail
+    float drift_prefix[kDriftProfileSize] = {};  // full detail's drift profile (core/drift_profile.hpp)
 };
 
 // `lod` must have been built from asset.clips[clip]. Sampled clamped (no wrap), rotations as
@@ -27,6 +29,6 @@ Result measureMotionLevelErrors(const Asset& asset, uint32_t clip, const ClipMot
 // The same over any `count` levels of the clip; levels[0] is the reference (the full clip).
 Result measureMotionKeyErrors(const Asset& asset, uint32_t clip, const MotionKeys* levels, uint32_t count,
                               RotationBlend rotation, const Logger& log, LevelError* out_errors,
-                              float* out_vertex_speed);
+                              float* out_vertex_speed, float* out_drift_prefix = nullptr);
 
 }  // namespace mlod

@@ -8,6 +8,7 @@
 #include <cstdint>
 
 #include "mlod/core/assert.hpp"
+#include "mlod/core/drift_profile.hpp"
 #include "mlod/core/level_error.hpp"
 #include "mlod/core/log.hpp"
 #include "mlod/core/model.hpp"
@@ -140,6 +141,12 @@ public:
     }
     // Largest skinned vertex speed of `clip` at full detail (scene units per second of clip time).
     float vertexSpeed(uint32_t clip) const noexcept { return vertex_speed_[clip]; }
+    // Bound on any skinned vertex's displacement at full detail between clip times a and b of
+    // `clip` (scene units; the clip's drift profile, core/drift_profile.hpp): never more than
+    // vertexSpeed(clip) * |b - a|, much less where the clip moves slowly. O(1), no allocation.
+    float driftBetween(uint32_t clip, float a, float b) const noexcept;
+    const float* driftProfile(uint32_t clip) const noexcept { return drift_prefix_.data() + size_t{clip} * kDriftProfileSize; }
+    const Array<float>& driftProfiles() const noexcept { return drift_prefix_; }  // every clip's, clip-major
 
 private:
     friend struct CacheAccess;  // the cache file (sdk/src/offline/cache_fields.hpp): every member
@@ -163,6 +170,7 @@ private:
     Array<LevelError> errors_[3];  // per layer: [clip * levels + level] (mesh: [level])
     Array<float> max_errors_[3];   // the same rows, max_m non-decreasing
     Array<float> vertex_speed_;    // per clip
+    Array<float> drift_prefix_;    // per clip: kDriftProfileSize prefix values (driftBetween)
     Array<float> costs_[2];        // skeleton, mesh: the rows of errors_ (levelCosts)
     Array<uint32_t> compact_indices_;  // every shared level's compact index buffer, level after level
     Array<size_t> compact_offset_;     // per mesh level: its first entry in compact_indices_

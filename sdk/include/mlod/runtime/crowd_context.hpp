@@ -263,6 +263,7 @@ public:
         uint32_t vertices = 0;
         float pixels_per_unit = 0.0f;            // this frame's projection at the character (screen_error.hpp)
         float stale_time = 0.0f;                 // clip time played since the last posing, seconds
+        float posed_time = 0.0f;                 // the clip time the palette and outputs were made at
         float stale_allowance = 0.0f;            // ScreenError: drift the tolerance leaves, scene units
         uint8_t stale_frames = 0;                // frames since the last posing (saturates)
         uint8_t wrapped = 0;                     // the looping time wrapped since the last posing
@@ -291,6 +292,7 @@ private:
     void applyErrorBudget(const CrowdFrame& frame, uint32_t layer, uint32_t live) noexcept;
     void projectErrors(const CrowdFrame& frame) noexcept;
     bool heldPoseExpired(const Slot& s) const noexcept;
+    float heldDrift(const Slot& s) const noexcept;  // bound on the held pose's drift (scene units)
     float projectedErrorPx(const Slot& s) const noexcept;
     void updateCharacter(uint32_t slot, Transform* locals, Mat4* model) noexcept;
     // The SIMD skinning of a shared-level character's level stream (skin, skinCompact).
