@@ -90,13 +90,14 @@ mlod_asset* load_plain(test_state* t, const char* path) {
     return asset;
 }
 
-int run_tests(int argc, char** argv, const test_case* tests, size_t count) {
+int run_tests(int argc, char** argv, const test_case* tests, size_t count, void (*after_each)(void)) {
     test_state t = {0, 0};
     size_t i;
     int ran = 0;
     for (i = 0; i < count; ++i) {
         if (argc > 1 && strcmp(argv[1], tests[i].name) != 0) continue;
         tests[i].run(&t);
+        if (after_each) after_each();
         ++ran;
     }
     if (!ran) {

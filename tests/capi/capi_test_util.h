@@ -61,10 +61,11 @@ typedef struct test_case {
     void (*run)(test_state*);
 } test_case;
 
-/* A test binary's main: runs the test named argv[1] (each of them without an argument) and
- * prints the checks passed and failed; returns 0 when every check passed, 1 on a failure,
- * 2 for an unknown name. */
-int run_tests(int argc, char** argv, const test_case* tests, size_t count);
+/* A test binary's main: runs the test named argv[1] (each of them without an argument), then
+ * `after_each` (NULL: nothing; e.g. freeing what the binary's tests share), and prints the
+ * checks passed and failed; returns 0 when every check passed, 1 on a failure, 2 for an
+ * unknown name. */
+int run_tests(int argc, char** argv, const test_case* tests, size_t count, void (*after_each)(void));
 
 /* Bundled assets the tests use (tests/capi/CMakeLists.txt defines MLOD_TEST_ASSET_DIR). */
 #define CESIUM_MAN MLOD_TEST_ASSET_DIR "/cesium-man/CesiumMan.glb"

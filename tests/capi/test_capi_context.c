@@ -814,32 +814,20 @@ done:
     mlod_asset_destroy(asset);
 }
 
+/* After each test, its contexts destroyed: the type they shared. */
+static void release_cesium_type(void) {
+    mlod_character_type_destroy(g_cesium_type);
+    g_cesium_type = NULL;
+}
+
 int main(int argc, char** argv) {
-    static const struct {
-        const char* name;
-        void (*run)(test_state*);
-    } kTests[] = {{"context_crowd", test_context_crowd},
-                  {"context_budget", test_context_budget},
-                  {"context_ids", test_context_ids},
-                  {"context_bad_arguments", test_context_bad_arguments},
-                  {"context_out_of_memory", test_context_out_of_memory},
-                  {"context_isa", test_context_isa},
-                  {"context_screen_error", test_context_screen_error},
-                  {"context_jobs", test_context_jobs}};
-    test_state t = {0, 0};
-    size_t i;
-    int ran = 0;
-    for (i = 0; i < sizeof(kTests) / sizeof(kTests[0]); ++i) {
-        if (argc > 1 && strcmp(argv[1], kTests[i].name) != 0) continue;
-        kTests[i].run(&t);
-        mlod_character_type_destroy(g_cesium_type); /* after the test's contexts */
-        g_cesium_type = NULL;
-        ++ran;
-    }
-    if (!ran) {
-        fprintf(stderr, "unknown test %s\n", argc > 1 ? argv[1] : "");
-        return 2;
-    }
-    printf("%d passed, %d failed\n", t.checks - t.failures, t.failures);
-    return t.failures ? 1 : 0;
+    static const test_case kTests[] = {{"context_crowd", test_context_crowd},
+                                       {"context_budget", test_context_budget},
+                                       {"context_ids", test_context_ids},
+                                       {"context_bad_arguments", test_context_bad_arguments},
+                                       {"context_out_of_memory", test_context_out_of_memory},
+                                       {"context_isa", test_context_isa},
+                                       {"context_screen_error", test_context_screen_error},
+                                       {"context_jobs", test_context_jobs}};
+    return run_tests(argc, argv, kTests, sizeof(kTests) / sizeof(kTests[0]), release_cesium_type);
 }

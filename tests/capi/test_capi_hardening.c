@@ -167,5 +167,5 @@ int main(int argc, char** argv) {
                                        {"load_bvh_unit", test_load_bvh_unit},
                                        {"load_limits", test_load_limits},
                                        {"pool_and_frame_order", test_pool_and_frame_order}};
-    return run_tests(argc, argv, kTests, sizeof(kTests) / sizeof(kTests[0]));
+    return run_tests(argc, argv, kTests, sizeof(kTests) / sizeof(kTests[0]), NULL);
 }

@@ -245,5 +245,5 @@ int main(int argc, char** argv) {
     static const test_case kTests[] = {{"type_cache_round_trip", test_type_cache_round_trip},
                                        {"type_cache_bad", test_type_cache_bad},
                                        {"type_cache_out_of_memory", test_type_cache_out_of_memory}};
-    return run_tests(argc, argv, kTests, sizeof(kTests) / sizeof(kTests[0]));
+    return run_tests(argc, argv, kTests, sizeof(kTests) / sizeof(kTests[0]), NULL);
 }

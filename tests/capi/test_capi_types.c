@@ -415,5 +415,5 @@ int main(int argc, char** argv) {
                                        {"type_bad_arguments", test_type_bad_arguments},
                                        {"type_out_of_memory", test_type_out_of_memory},
                                        {"versioned_struct_sizes", test_versioned_struct_sizes}};
-    return run_tests(argc, argv, kTests, sizeof(kTests) / sizeof(kTests[0]));
+    return run_tests(argc, argv, kTests, sizeof(kTests) / sizeof(kTests[0]), NULL);
 }
