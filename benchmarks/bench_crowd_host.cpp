@@ -37,6 +37,7 @@
 #include <vector>
 
 #include "mlod/mlod.h"
+#include "step_worker.hpp"
 #include "support/test_support.hpp"
 
 namespace {
@@ -76,38 +77,6 @@ HostType& hostType() {
     static HostType t;  // benchmark-only: lives for the process
     return t;
 }
-
-// A worker thread that runs one phase per start() in step with the benchmark's thread (spin
-// handshake: no allocation, no kernel call inside the timed loop).
-class PhaseWorker {
-public:
-    template <class Job>
-    explicit PhaseWorker(Job job) : thread_([this, job] {
-          uint64_t seen = 0;
-          for (;;) {
-              uint64_t g;
-              while ((g = go_.load(std::memory_order_acquire)) == seen) std::this_thread::yield();
-              if (g == kStop) return;
-              seen = g;
-              job();
-              done_.store(g, std::memory_order_release);
-          }
-      }) {}
-    ~PhaseWorker() {
-        go_.store(kStop, std::memory_order_release);
-        thread_.join();
-    }
-    void start() { go_.store(++generation_, std::memory_order_release); }
-    void wait() {
-        while (done_.load(std::memory_order_acquire) != generation_) std::this_thread::yield();
-    }
-
-private:
-    static constexpr uint64_t kStop = ~0ull;
-    std::atomic<uint64_t> go_{0}, done_{0};
-    uint64_t generation_ = 0;
-    std::thread thread_;
-};
 
 enum class Split { One, Slots, Balanced };
 enum class Output { Compact, Shared, Copy };
@@ -232,8 +201,8 @@ void crowdHostFrames(benchmark::State& state, bool lod, bool random_order, Split
         job_cpu[thread] += spent;
         phase_cpu[phase][thread] += spent;
     };
-    std::unique_ptr<PhaseWorker> worker;
-    if (threads > 1) worker = std::make_unique<PhaseWorker>([&] { runJob(1); });
+    std::unique_ptr<mlod::bench::StepWorker> worker;
+    if (threads > 1) worker = std::make_unique<mlod::bench::StepWorker>([&] { runJob(1); });
     mlod_frame_desc f;
     MLOD_INIT(&f);
     f.eye[1] = 1.7f;

@@ -29,6 +29,7 @@
 #include "mlod/io/import.hpp"
 #include "crowd_error_measure.hpp"
 #include "mlod/runtime/crowd_context.hpp"
+#include "step_worker.hpp"
 #include "support/test_support.hpp"
 
 namespace mlod::bench {
@@ -63,38 +64,6 @@ inline std::vector<const CharacterType*> mixedTypes() {
         if (f->ok) types.push_back(&f->crowd);
     return types.size() == fixtures.size() ? types : std::vector<const CharacterType*>{};
 }
-
-// A worker that runs one job per frame in step with the benchmark's thread (spin handshake:
-// no allocation, no kernel call inside the timed loop).
-class FrameWorker {
-public:
-    template <class Job>
-    explicit FrameWorker(Job job) : thread_([this, job] {
-          uint64_t seen = 0;
-          for (;;) {
-              uint64_t g;
-              while ((g = go_.load(std::memory_order_acquire)) == seen) std::this_thread::yield();
-              if (g == kStop) return;
-              seen = g;
-              job();
-              done_.store(g, std::memory_order_release);
-          }
-      }) {}
-    ~FrameWorker() {
-        go_.store(kStop, std::memory_order_release);
-        thread_.join();
-    }
-    void start() { go_.store(++generation_, std::memory_order_release); }
-    void wait() {
-        while (done_.load(std::memory_order_acquire) != generation_) std::this_thread::yield();
-    }
-
-private:
-    static constexpr uint64_t kStop = ~0ull;
-    std::atomic<uint64_t> go_{0}, done_{0};
-    uint64_t generation_ = 0;
-    std::thread thread_;
-};
 
 struct CrowdRun {
     CrowdContext ctx;
@@ -164,8 +133,8 @@ inline void crowdFrames(benchmark::State& state, uint32_t count, uint32_t layers
     std::vector<unsigned char> scratch0(run->ctx.scratchBytes()), scratch1(run->ctx.scratchBytes());
     std::vector<float> out0(out_floats), out1(out_floats);
     const uint32_t half = threads > 1 ? count / 2 : count;
-    std::unique_ptr<FrameWorker> worker;
-    if (threads > 1) worker = std::make_unique<FrameWorker>([&] { run->work(half, count - half, scratch1, out1, skin); });
+    std::unique_ptr<StepWorker> worker;
+    if (threads > 1) worker = std::make_unique<StepWorker>([&] { run->work(half, count - half, scratch1, out1, skin); });
     for (auto _ : state) {
         run->ctx.beginFrame(run->frame);
         if (worker) worker->start();
