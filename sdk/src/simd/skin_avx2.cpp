@@ -40,11 +40,7 @@ struct Avx2Ops : X86Ops4 {
     MLOD_SIMD_INLINE static V madd(V a, V b, V c) noexcept { return _mm_fmadd_ps(a, b, c); }
     template <uint32_t C>
     MLOD_SIMD_INLINE static void blend(const float* palette, const uint16_t* j, const float* w, V col[4]) noexcept {
-        if (C == 1) {  // the columns as they are: four loads, no extracts
-            const float* m = matrixAt(palette, j[0]);
-            for (int c = 0; c < 4; ++c) col[c] = _mm_loadu_ps(m + 4 * c);
-            return;
-        }
+        if (C == 1) return columns(matrixAt(palette, j[0]), col);
         __m256 a, b;
         Avx2Blend::blend8<C>(palette, j, w, a, b);
         col[0] = _mm256_castps256_ps128(a);

@@ -46,11 +46,7 @@ struct Avx512Ops : X86Ops4 {
     MLOD_SIMD_INLINE static V madd(V a, V b, V c) noexcept { return _mm_fmadd_ps(a, b, c); }
     template <uint32_t C>
     MLOD_SIMD_INLINE static void blend(const float* palette, const uint16_t* j, const float* w, V col[4]) noexcept {
-        if (C == 1) {  // the columns as they are: four loads, no extracts
-            const float* m = matrixAt(palette, j[0]);
-            for (int c = 0; c < 4; ++c) col[c] = _mm_loadu_ps(m + 4 * c);
-            return;
-        }
+        if (C == 1) return columns(matrixAt(palette, j[0]), col);
         const __m512 m = Avx512Blend::blend16<C>(palette, j, w);
         col[0] = _mm512_castps512_ps128(m);
         col[1] = _mm512_extractf32x4_ps(m, 1);

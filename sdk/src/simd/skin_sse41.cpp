@@ -16,10 +16,7 @@ struct Sse41Ops : X86Ops4 {
     template <uint32_t C>
     MLOD_SIMD_INLINE static void blend(const float* palette, const uint16_t* j, const float* w, V col[4]) noexcept {
         const float* m = matrixAt(palette, j[0]);
-        if (C == 1) {
-            for (int c = 0; c < 4; ++c) col[c] = _mm_loadu_ps(m + 4 * c);
-            return;
-        }
+        if (C == 1) return columns(m, col);
         const V w0 = _mm_load1_ps(w);
         for (int c = 0; c < 4; ++c) col[c] = _mm_mul_ps(_mm_loadu_ps(m + 4 * c), w0);
         for (uint32_t s = 1; s < C; ++s) {

@@ -14,6 +14,10 @@ namespace {
 
 struct X86Ops4 {
     using V = __m128;
+    // A one-influence vertex's matrix as it is: four column loads, no blend, no extracts.
+    MLOD_SIMD_INLINE static void columns(const float* m, V col[4]) noexcept {
+        for (int c = 0; c < 4; ++c) col[c] = _mm_loadu_ps(m + 4 * c);
+    }
 #if defined(__AVX__)
     MLOD_SIMD_INLINE static V splat(const float* p) noexcept { return _mm_broadcast_ss(p); }  // one load uop
 #else
