@@ -42,7 +42,8 @@ CrowdContext::CrowdContext(MemoryResource* r)
       budget_significance_(r), budget_costs_(r), budget_requested_(r), budget_levels_(r), budget_order_(r),
       budget_errors_(r), budget_ppu_(r) {}
 
-Result CrowdContext::checkOptions(const CrowdContextOptions& options, const Logger& log) noexcept {
+Result CrowdContext::checkOptions(const CrowdContextOptions& options, const Logger& log,
+                                  SkinningKernels* out_kernels) noexcept {
     if (options.max_characters < 1 || options.max_characters > kMaxCrowdCharacters)
         return fail(log, Result::InvalidArgument, "crowd context: max_characters %u outside 1..%u",
                     options.max_characters, kMaxCrowdCharacters);
@@ -58,7 +59,7 @@ Result CrowdContext::checkOptions(const CrowdContextOptions& options, const Logg
         return fail(log, Result::InvalidArgument, "crowd context: unknown rotation blend %u",
                     static_cast<uint32_t>(options.rotation));
     SkinningKernels kernels;
-    Result res = resolveKernels(options.isa, availableIsaMask(), &kernels, log);
+    Result res = resolveKernels(options.isa, availableIsaMask(), out_kernels ? out_kernels : &kernels, log);
     if (!ok(res)) return res;
     res = validateLodSettings(lodSettings(options), log);  // one level per layer: what holds for any type
     if (!ok(res)) return res;
@@ -73,9 +74,7 @@ Result CrowdContext::create(const CharacterType* const* types, uint32_t type_cou
     if (!types || type_count < 1 || type_count > kMaxCrowdTypes)
         return fail(log, Result::InvalidArgument, "crowd context: %u character types (1..%u)", types ? type_count : 0u,
                     kMaxCrowdTypes);
-    Result res = checkOptions(options, log);
-    if (!ok(res)) return res;
-    res = resolveKernels(options.isa, availableIsaMask(), &kernels_, log);
+    Result res = checkOptions(options, log, &kernels_);
     if (!ok(res)) return res;
     LodControlSettings settings = lodSettings(options);
     uint32_t max_joints = 0, max_vertices = 0, max_levels[kLodLayerCount] = {1, 1, 1};

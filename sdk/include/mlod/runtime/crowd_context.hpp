@@ -155,7 +155,9 @@ public:
     // The checks of create that need no type (counts, modes, masks, ISA, metric, ranges,
     // tolerance): a caller that builds a type only to create a context runs them first, so a
     // bad desc is refused before the build.
-    static Result checkOptions(const CrowdContextOptions& options, const Logger& log) noexcept;
+    // `out_kernels` (may be null) receives the kernels the ISA preference resolves to.
+    static Result checkOptions(const CrowdContextOptions& options, const Logger& log,
+                               SkinningKernels* out_kernels = nullptr) noexcept;
     // A one-type context.
     Result create(const CharacterType& type, const CrowdContextOptions& options, const Logger& log) {
         const CharacterType* types[1] = {&type};
