@@ -3,6 +3,7 @@
 // `mlod info`, `mlod lod`, mlod_character_type_load and the sample hosts read in place of IN.
 #include <chrono>
 #include <cstdio>
+#include <string>
 #include <sys/stat.h>
 
 #include "cli.hpp"
@@ -45,10 +46,14 @@ int runCook(const Args& args) {
     if (!ok(type.build(asset, options, in, log))) return kExitInput;
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (!ok(saveTypeCache(type, out->c_str(), log))) return kExitInput;
-    std::printf("%s: %u joints, %u clips, %u vertices, levels %u/%u/%u (skeleton/mesh/motion), built in %.2f s -> %s "
-                "(%zu bytes)\n",
-                in, type.jointCount(), type.clipCount(), type.mesh().vertexCount(), type.levelCount(0),
-                type.levelCount(1), type.levelCount(2), seconds, out->c_str(), typeCacheSize(type));
+    // A clip-less asset's type holds one bind-pose clip; say so rather than count it as the file's.
+    const std::string clips = asset.clips.empty() ? std::string("0 clips (the bind pose stands in)")
+                                                  : std::to_string(type.clipCount()) + " clips";
+    std::printf("%s: %u joints, %s, %u vertices (%u with the collapses' new ones), levels %u/%u/%u "
+                "(skeleton/mesh/motion), built in %.2f s -> %s (%zu bytes)\n",
+                in, type.jointCount(), clips.c_str(), type.mesh().source_vertex_count, type.mesh().vertexCount(),
+                type.levelCount(0), type.levelCount(1), type.levelCount(2), seconds, out->c_str(),
+                typeCacheSize(type));
     return kExitOk;
 }
 

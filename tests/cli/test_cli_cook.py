@@ -104,6 +104,9 @@ def main():
         for key in ("joints", "vertices", "triangles", "unit_m"):
             report.check(cached.get(key) == gltf.get(key), f"{rel}: info {key} {cached.get(key)} vs {gltf.get(key)}")
         report.check(cached.get("source") == src, f"{rel}: info source {cached.get('source')!r}")
+        # cook's summary counts the file's clips; a clip-less file's stand-in is named as such.
+        said = "0 clips (the bind pose stands in)" if not gltf.get("clips") else f"{len(gltf['clips'])} clips,"
+        report.check(said in r.stdout, f"{rel}: cook says {r.stdout.strip()!r}, not {said!r}")
         # The default levels (1..24 a layer); a clip-less type stands in its bind pose.
         levels = cached.get("levels") or []
         good = len(levels) == 3 and all(1 <= n <= 24 for n in levels)
