@@ -5,12 +5,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <string>
-#include <vector>
-
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
+#include <set>
 #include <string>
+#include <vector>
 
 #include "skeleton/skeleton_pose_error.hpp"
 #include "skeleton/skeleton_test_helpers.hpp"
@@ -32,11 +32,31 @@ const char* const kAssets[] = {
     "simple-skin/SimpleSkin.gltf",    "mocap-cmu-bvh/01_03.bvh",
 };
 
+// Whether each vertex is the first with its position, joints and weights (bit for bit): the
+// build measures such copies (a seam's, an unwelded file's) once. A std::set, not the build's sort.
+std::vector<bool> firstOfItsKind(const SkinnedMesh& m) {
+    std::set<std::vector<uint32_t>> seen;
+    std::vector<bool> first(m.vertexCount());
+    for (uint32_t v = 0; v < m.vertexCount(); ++v) {
+        std::vector<uint32_t> key(3 + 2 * kMaxInfluences);
+        std::memcpy(key.data(), &m.positions[v], 12);
+        for (uint32_t s = 0; s < kMaxInfluences; ++s) {
+            key[3 + s] = m.joints[v * kMaxInfluences + s];
+            std::memcpy(&key[3 + kMaxInfluences + s], &m.weights[v * kMaxInfluences + s], 4);
+        }
+        first[v] = seen.insert(key).second;
+    }
+    return first;
+}
+
 // Reference error of one level on one clip at the keys the build samples: skinMesh (or the
-// joints' model positions without a mesh), full against reduced. Metres.
+// joints' model positions without a mesh), full against reduced, each distinct vertex once.
+// Metres.
 LevelError referenceError(const Asset& a, const SkeletonLod& lod, uint32_t clip, uint32_t level) {
     const uint32_t nj = a.skeleton.jointCount();
     const uint32_t np = a.hasMesh() ? a.mesh.vertexCount() : nj;
+    const std::vector<bool> counted = a.hasMesh() ? firstOfItsKind(a.mesh) : std::vector<bool>(np, true);
+    const auto distinct = static_cast<uint32_t>(std::count(counted.begin(), counted.end(), true));
     ReducedSkeleton r;
     r.resize(nj);
     lod.extractLevel(static_cast<int32_t>(clip), level, r);
@@ -45,7 +65,8 @@ LevelError referenceError(const Asset& a, const SkeletonLod& lod, uint32_t clip,
     std::vector<Vec3> full(np), lodded(np);
     uint32_t keys[kMaxErrorKeysPerClip];
     const Clip& c = a.clips[clip];
-    const uint64_t influences = static_cast<uint64_t>(np) * (a.hasMesh() ? std::max(1u, a.mesh.max_influences) : 1u);
+    // The key budget counts the points measured: the distinct ones.
+    const uint64_t influences = static_cast<uint64_t>(distinct) * (a.hasMesh() ? std::max(1u, a.mesh.max_influences) : 1u);
     const uint32_t m = errorSampleKeys(c, lod.levelCount(static_cast<int32_t>(clip)), nj, influences, 1, keys);
     double sum = 0.0, worst = 0.0;
     for (uint32_t i = 0; i < m; ++i) {
@@ -66,6 +87,7 @@ LevelError referenceError(const Asset& a, const SkeletonLod& lod, uint32_t clip,
             }
         }
         for (uint32_t v = 0; v < np; ++v) {
+            if (!counted[v]) continue;
             const double d = glm::length(glm::dvec3(full[v]) - glm::dvec3(lodded[v]));
             sum += d * d;
             worst = std::max(worst, d);
@@ -73,7 +95,7 @@ LevelError referenceError(const Asset& a, const SkeletonLod& lod, uint32_t clip,
     }
     LevelError e;
     e.max_m = static_cast<float>(worst);
-    e.rms_m = m ? static_cast<float>(std::sqrt(sum / (static_cast<double>(m) * np))) : 0.0f;
+    e.rms_m = m ? static_cast<float>(std::sqrt(sum / (static_cast<double>(m) * distinct))) : 0.0f;
     return e;
 }
 
@@ -214,3 +236,52 @@ TEST_CASE("held pose and measured order against the paper at half the joints, ev
     }
 }
 
+
+TEST_CASE("skeleton levels do not depend on how the file splits its vertices", "[skeleton][level_error]") {
+    // Every vertex copied, as a UV or normal seam (or an unwelded export) copies it, and every
+    // other triangle pointed at the copies: the same surface, skinned the same way. The levels,
+    // their joints and their errors must not change (each copy was counted again before).
+    const std::string path = test::assetPath("cesium-man/CesiumMan.glb");
+    Asset a, split;
+    REQUIRE(loadAsset(path.c_str(), ImportOptions{}, Logger{}, a) == Result::Ok);
+    REQUIRE(loadAsset(path.c_str(), ImportOptions{}, Logger{}, split) == Result::Ok);
+    SkinnedMesh& m = split.mesh;
+    const uint32_t n = m.vertexCount();
+    const std::vector<uint16_t> joints(m.joints.begin(), m.joints.end());  // resizeVertices zeroes them
+    const std::vector<float> weights(m.weights.begin(), m.weights.end());
+    m.resizeVertices(2 * n, m.hasNormals(), m.hasUv0());
+    for (uint32_t v = 0; v < 2 * n; ++v) {
+        const uint32_t from = v % n;
+        m.positions[v] = m.positions[from];
+        if (v >= n && m.hasNormals()) m.normals[v] = -m.normals[from];  // other attributes, the same skinning
+        if (v >= n && m.hasUv0()) m.uv0[v] = m.uv0[from] + Vec2(0.5f);
+        for (uint32_t s = 0; s < kMaxInfluences; ++s) {
+            m.joints[v * kMaxInfluences + s] = joints[from * kMaxInfluences + s];
+            m.weights[v * kMaxInfluences + s] = weights[from * kMaxInfluences + s];
+        }
+    }
+    for (uint32_t t = 1; t < m.triangleCount(); t += 2)
+        for (uint32_t c = 0; c < 3; ++c) m.indices[3 * t + c] += n;
+    SkeletonLod whole, seamed;
+    REQUIRE(whole.build(a, Logger{}) == Result::Ok);
+    REQUIRE(seamed.build(split, Logger{}) == Result::Ok);
+    for (int32_t clip = kAllClips; clip < static_cast<int32_t>(a.clips.size()); ++clip) {
+        INFO("clip " << clip);
+        REQUIRE(seamed.levelCount(clip) == whole.levelCount(clip));
+        for (uint32_t level = 0; level < whole.levelCount(clip); ++level) {
+            INFO("level " << level);
+            CHECK(seamed.levelError(clip, level).max_m == whole.levelError(clip, level).max_m);
+            CHECK(seamed.levelError(clip, level).rms_m == whole.levelError(clip, level).rms_m);
+            ReducedSkeleton r1, r2;
+            r1.resize(a.skeleton.jointCount());
+            r2.resize(a.skeleton.jointCount());
+            whole.extractLevel(clip, level, r1);
+            seamed.extractLevel(clip, level, r2);
+            CHECK(r1.kept_count == r2.kept_count);
+            for (uint32_t j = 0; j < a.skeleton.jointCount(); ++j) {
+                CHECK(r1.isKept(j) == r2.isKept(j));
+                if (!r1.isKept(j) && !r2.isKept(j)) CHECK(r1.fold(j) == r2.fold(j));  // the same held pose
+            }
+        }
+    }
+}

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <vector>
 
 #include <glm/gtc/matrix_inverse.hpp>
 
@@ -35,6 +36,44 @@ bool movesAtLevel(const ErrorPoints& pts, uint32_t i, const uint8_t* changed) no
     return false;
 }
 
+// The vertices that skin differently, in file order: a vertex whose position, joints and
+// weights repeat an earlier one's bit for bit (a copy split off at a UV or normal seam, or an
+// unwelded file's corner) skins to the same point in every pose, so it is measured once. Errors
+// and the removal order then do not depend on how the file splits its vertices.
+std::vector<uint32_t> distinctSkinnedVertices(const SkinnedMesh& m) {
+    const uint32_t n = m.vertexCount();
+    const auto key = [&m](uint32_t v, uint32_t* out) {  // 3 position + 8 joint + 8 weight words
+        std::memcpy(out, &m.positions[v], sizeof(Vec3));
+        for (uint32_t s = 0; s < kMaxInfluences; ++s) {
+            out[3 + s] = m.joints[static_cast<size_t>(v) * kMaxInfluences + s];
+            std::memcpy(&out[3 + kMaxInfluences + s], &m.weights[static_cast<size_t>(v) * kMaxInfluences + s], 4);
+        }
+    };
+    constexpr uint32_t kWords = 3 + 2 * kMaxInfluences;
+    std::vector<uint32_t> order(n);
+    for (uint32_t v = 0; v < n; ++v) order[v] = v;
+    const auto less = [&key](uint32_t a, uint32_t b) {
+        uint32_t ka[kWords], kb[kWords];
+        key(a, ka);
+        key(b, kb);
+        const int c = std::memcmp(ka, kb, sizeof(ka));
+        return c != 0 ? c < 0 : a < b;  // ties by index: the first copy leads its run
+    };
+    std::sort(order.begin(), order.end(), less);
+    std::vector<uint8_t> repeat(n, 0);
+    for (uint32_t i = 1; i < n; ++i) {
+        uint32_t ka[kWords], kb[kWords];
+        key(order[i - 1], ka);
+        key(order[i], kb);
+        if (std::memcmp(ka, kb, sizeof(ka)) == 0) repeat[order[i]] = 1;
+    }
+    std::vector<uint32_t> kept;
+    kept.reserve(n);
+    for (uint32_t v = 0; v < n; ++v)
+        if (!repeat[v]) kept.push_back(v);
+    return kept;
+}
+
 }  // namespace
 
 void buildErrorPoints(const Asset& asset, ErrorPoints& out) {
@@ -42,9 +81,16 @@ void buildErrorPoints(const Asset& asset, ErrorPoints& out) {
     if (asset.hasMesh()) {
         const SkinnedMesh& m = asset.mesh;
         out.slots = std::max(1u, std::min(m.max_influences, kMaxInfluences));
-        out.positions.assign(m.positions.begin(), m.positions.end());
-        out.joints.assign(m.joints.begin(), m.joints.end());
-        out.weights.assign(m.weights.begin(), m.weights.end());
+        const std::vector<uint32_t> kept = distinctSkinnedVertices(m);
+        out.positions.resize(kept.size());
+        out.joints.resize(kept.size() * kMaxInfluences);
+        out.weights.resize(kept.size() * kMaxInfluences);
+        for (size_t i = 0; i < kept.size(); ++i) {
+            const size_t from = static_cast<size_t>(kept[i]) * kMaxInfluences, to = i * kMaxInfluences;
+            out.positions[i] = m.positions[kept[i]];
+            std::copy_n(m.joints.begin() + from, kMaxInfluences, out.joints.begin() + to);
+            std::copy_n(m.weights.begin() + from, kMaxInfluences, out.weights.begin() + to);
+        }
         return;
     }
     out.slots = 1;

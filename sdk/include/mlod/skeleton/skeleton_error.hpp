@@ -2,8 +2,9 @@
 // displacement, model-space metres, of the level's reduced skeleton against full detail,
 // over sampled keys of the clip(s), as max and RMS (mlod::LevelError).
 //
-// Points: the mesh's vertices through their weights; an asset without a mesh measures its
-// joint positions instead (each a point on its own joint), so BVH skeletons get errors too.
+// Points: the mesh's distinct skinned vertices through their weights (a seam's copies, equal in
+// position, joints and weights, count once); an asset without a mesh measures its joint
+// positions instead (each a point on its own joint), so BVH skeletons get errors too.
 // Cost, bounded: O(levels * keys * (joints + points * influences)) with at most
 // kMaxErrorKeysPerClip keys per clip, fewer (evenly spaced, at least 2) when that product
 // would exceed kErrorWorkBudget. Memory: O(joints + points). Build time only (allocates).
@@ -21,7 +22,8 @@ constexpr uint32_t kMaxErrorKeysPerClip = 64;
 constexpr uint64_t kErrorWorkBudget = uint64_t{1} << 25;  // levels * keys * (joints + point influences)
 
 // The points errors are measured on, in bind (model) space, with up to kMaxInfluences
-// influences each (zero-padded): the mesh's vertices, or the joints' bind positions.
+// influences each (zero-padded): the mesh's vertices, each distinct (position, joints, weights)
+// once, or the joints' bind positions.
 struct ErrorPoints {
     explicit ErrorPoints(MemoryResource* r = std::pmr::get_default_resource())
         : positions(r), joints(r), weights(r) {}
