@@ -34,6 +34,7 @@ public:
         h[i] = key;
     }
     size_t size() const noexcept { return items_.size(); }
+    uint64_t top() const noexcept { return items_[0]; }  // the smallest key (not empty)
     // Drops every key for which `dead(key)` holds and restores the heap (linear time).
     template <class Dead>
     void removeIf(Dead dead) {

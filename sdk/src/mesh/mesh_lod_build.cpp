@@ -34,8 +34,8 @@ size_t scratchBytes(uint32_t source_vertices, uint32_t source_triangles) {
     const size_t nodes = nv + records + 1, triangles = triangleRoom(source_triangles);
     const size_t bind_graph = nv * (4 + 4 + 4 + 12 + 1 + 4) + nt * (12 + 4 + 12);
     const size_t per_node = nodes * (sizeof(Vec3) + 1 + 4 + 8 + 12 + 4);  // + 4: quadric version
-    // 3 * 9: per edge key; 3 * 32: per edge cached cost parts (EdgeCostCache); 16: plane
-    const size_t per_triangle = triangles * (12 + 1 + 1 + 4 + 8 + 4 + 3 * 9 + 3 * 32 + 16) + nt * 12;
+    // 3 * 9: per edge key; 3 * 36: per edge cached cost parts (EdgeCostCache); 16: plane
+    const size_t per_triangle = triangles * (12 + 1 + 1 + 4 + 8 + 4 + 3 * 9 + 3 * 36 + 16) + nt * 12;
     const size_t per_vertex = (nv + records * 2) * 8 + nv;
     constexpr size_t kSmallScratch = 16 * 1024;  // patch lists, wedge groups, alignment
     return bind_graph + per_node + per_triangle + per_vertex + records * 16 + kSmallScratch;
@@ -77,6 +77,14 @@ Result checkOptions(const MeshLodOptions& o, const char* context, const Logger& 
     return Result::Ok;
 }
 
+// A non-negative float's bits order like the float (NaN and negatives map to 0).
+uint32_t keyBits(float cost) {
+    const float key = cost > 0.0f ? cost : 0.0f;
+    uint32_t bits;
+    std::memcpy(&bits, &key, sizeof bits);
+    return bits;
+}
+
 constexpr uint32_t kNextCorner[3] = {1, 2, 0};
 constexpr uint32_t kPrevCorner[3] = {2, 0, 1};
 
@@ -109,11 +117,14 @@ private:
         Vec3 p{0.0f};
         float cost = INFINITY;
     };
+    // Full-edge ways: Estimate (a key while the edge waits in the heap) or Exact (when it is popped).
+    enum class FullEdge { Estimate, Exact };
     static constexpr uint32_t kNoKey = 0xFFFFFFFFu;  // a negative NaN: no key is ever that
-    EdgeChoice evaluateEdge(uint32_t t, uint32_t i, uint32_t refused);
+    EdgeChoice evaluateEdge(uint32_t t, uint32_t i, uint32_t refused, FullEdge full_edge);
     void pushEdge(uint32_t t, uint32_t i, uint32_t refused);
+    void enterEdge(uint32_t id, uint32_t bits, uint32_t refused);
     void pushEdgesAround(uint32_t node);
-    bool tryEdge(uint32_t t, uint32_t i);
+    bool tryEdge(uint32_t t, uint32_t i, uint32_t popped_bits);
     bool tryHalfEdge(uint32_t from, uint32_t to);
     bool tryFullEdge(uint32_t t, uint32_t i, const Vec3& p);
     void commitHalfEdge(uint32_t from, uint32_t to);
@@ -182,8 +193,9 @@ private:
         float half[2];   // pairCostAt + attributeCost: a -> b, b -> a
         float full;      // the cheapest full-edge spot's pairCost (the first of equal ones)
         Vec3 full_p;     // that spot
+        float full_estimate;  // pairCostBetween the two corners (FullEdge::Estimate)
         uint32_t version;
-        uint8_t valid;   // bits: 1 half a -> b, 2 half b -> a, 4 full (evaluateEdge's option bits)
+        uint8_t valid;   // bits: 1 half a -> b, 2 half b -> a, 4 full (evaluateEdge's option bits), 8 full_estimate
     };
     Scratch<EdgeCostCache> edge_cache_{scratch_};
     Scratch<uint32_t> quadric_version_{scratch_};  // per node: bumped when its quadric grows (absorb)
@@ -685,7 +697,7 @@ void CollapseBuilder::addRemapped(CollapseRecord& rec, uint32_t node, bool half_
         edge_entries_.resize((first_added + na) * 3, 0);
         edge_key_.resize((first_added + na) * 3, kNoKey);
         edge_refused_.resize((first_added + na) * 3, 0);
-        edge_cache_.resize((first_added + na) * 3, EdgeCostCache{{0.0f, 0.0f}, 0.0f, Vec3(0.0f), 0, 0});
+        edge_cache_.resize((first_added + na) * 3, EdgeCostCache{{0.0f, 0.0f}, 0.0f, Vec3(0.0f), 0.0f, 0, 0});
         plane_.resize(first_added + na, TrianglePlane{Vec3(0.0f), -1.0f});
     }
     uint32_t* added = &out_.triangles[first_added * 3];
@@ -977,8 +989,13 @@ constexpr float kFullEdgeGain = 0.5f;
 
 // The cheapest allowed way to collapse edge (t, i) whose options are not in `refused`
 // (bit 1: half-edge a -> b, 2: b -> a, 4: full-edge). Half-edges first: a full-edge must be
-// cheaper by kFullEdgeGain to win.
-CollapseBuilder::EdgeChoice CollapseBuilder::evaluateEdge(uint32_t t, uint32_t i, uint32_t refused) {
+// cheaper by kFullEdgeGain to win. A full-edge's spots need their blended influences and
+// their own skinning in every pose, most of an edge's cost: while the edge waits in the heap
+// (FullEdge::Estimate) its key takes the pair's quadric at the midpoint of the two corners'
+// kept skinned positions instead, and the spots are solved when it is popped (Exact; the
+// main loop puts it back if its key rose past the heap's top).
+CollapseBuilder::EdgeChoice CollapseBuilder::evaluateEdge(uint32_t t, uint32_t i, uint32_t refused,
+                                                          FullEdge full_edge) {
     const uint32_t* kn = triNodes(t);
     const uint32_t* k = tri(t);
     const uint32_t a = kn[i], b = kn[kNextCorner[i]], va = k[i], vb = k[kNextCorner[i]];
@@ -999,21 +1016,40 @@ CollapseBuilder::EdgeChoice CollapseBuilder::evaluateEdge(uint32_t t, uint32_t i
         if (!summed) quadrics_.sumPair(a, b);
         summed = true;
     };
-    const auto half = [&](uint32_t from, uint32_t to, uint32_t vf, uint32_t vt, uint32_t bit) {
-        if (node_boundary_[from] && !(node_boundary_[to] && trianglesOnEdge(from, to) == 1)) return;
-        if (node_material_border_[from] && !onMaterialBorder(from, to)) return;
+    // A half-edge's cached part (INFINITY where the way is not allowed); its live-fan term is
+    // added only where it can still win (the term is never negative).
+    const auto halfPart = [&](uint32_t from, uint32_t to, uint32_t vf, uint32_t vt, uint32_t bit) {
+        if (node_boundary_[from] && !(node_boundary_[to] && trianglesOnEdge(from, to) == 1)) return INFINITY;
+        if (node_material_border_[from] && !onMaterialBorder(from, to)) return INFINITY;
         float& part = cache.half[bit - 1];
         if (!(cache.valid & bit)) {
             sumPair();
             part = quadrics_.pairCostAt(vt, node_position_[to]) + attributeCost(vf, vt, from);
             cache.valid |= bit;
         }
-        const float c = part + currentFanCost(from, to);
-        if (c < best.cost) best = {from, to, bit, node_position_[to], c};
+        return part;
     };
-    if (ab) half(a, b, va, vb, 1);
-    if (ba) half(b, a, vb, va, 2);
-    if (full) {
+    const float part_ab = ab ? halfPart(a, b, va, vb, 1) : INFINITY;
+    const float part_ba = ba ? halfPart(b, a, vb, va, 2) : INFINITY;
+    // The full-edge way's cost (INFINITY where not allowed) and its spot.
+    float full_cost = INFINITY;
+    if (full && full_edge == FullEdge::Estimate && !(cache.valid & 4)) {
+        if (!(cache.valid & 8)) {
+            sumPair();
+            const Vec3 mid = (node_position_[a] + node_position_[b]) * 0.5f;
+            float estimate = quadrics_.pairCostBetween(va, vb, mid);
+            // The optimum's cost guessed from the midpoint's, scaled as the bind pose's quadric
+            // falls from the midpoint to the optimum (the poses' planes follow the bind pose's).
+            Vec3 x;
+            const float half_length = 0.5f * glm::length(node_position_[b] - node_position_[a]);
+            const float at_mid = quadrics_.pairBindCostAt(mid);
+            if (at_mid > 0.0f && quadrics_.pairOptimum(mid, &x) && glm::length(x - mid) <= half_length)
+                estimate = std::min(estimate, estimate * (quadrics_.pairBindCostAt(x) / at_mid));
+            cache.full_estimate = estimate;
+            cache.valid |= 8;
+        }
+        full_cost = cache.full_estimate;
+    } else if (full) {
         if (!(cache.valid & 4)) {
             sumPair();
             const uint32_t nodes[2] = {a, b}, corners[2] = {va, vb};
@@ -1034,10 +1070,30 @@ CollapseBuilder::EdgeChoice CollapseBuilder::evaluateEdge(uint32_t t, uint32_t i
             }
             cache.valid |= 4;
         }
-        // The first spot under kFullEdgeGain x the best half-edge that no later spot undercuts:
-        // the cheapest spot, the first of equals (gain x (c / gain) is c: a power of two).
-        if (cache.full < kFullEdgeGain * best.cost) best = {a, kNone, 4, cache.full_p, cache.full / kFullEdgeGain};
+        full_cost = cache.full;
     }
+    // The full-edge way wins when it is under kFullEdgeGain x the best half-edge: certainly so
+    // when under that factor of both half-edges' parts, with no live-fan term needed. Otherwise
+    // the half-edges in order (a -> b wins ties); one whose part alone cannot win is skipped.
+    const auto fullWay = [&]() { return EdgeChoice{a, kNone, 4, cache.full_p, full_cost / kFullEdgeGain}; };
+    if (full_cost < kFullEdgeGain * std::min(part_ab, part_ba)) return fullWay();
+    const auto half = [&](uint32_t from, uint32_t to, float part, uint32_t bit) {
+        const float c = part + currentFanCost(from, to);
+        if (c < best.cost) best = {from, to, bit, node_position_[to], c};
+    };
+    if (part_ba < part_ab) {  // b -> a first: a -> b still wins where its cost equals b -> a's
+        half(b, a, part_ba, 2);
+        if (part_ab < INFINITY && !(part_ab > best.cost)) {
+            const float c = part_ab + currentFanCost(a, b);
+            if (c <= best.cost) best = {a, b, 1, node_position_[b], c};
+        }
+    } else {
+        if (part_ab < INFINITY) half(a, b, part_ab, 1);
+        if (part_ba < INFINITY && part_ba < best.cost) half(b, a, part_ba, 2);
+    }
+    // The first spot under kFullEdgeGain x the best half-edge that no later spot undercuts:
+    // the cheapest spot, the first of equals (gain x (c / gain) is c: a power of two).
+    if (full_cost < kFullEdgeGain * best.cost) return fullWay();
     return best;
 }
 
@@ -1049,8 +1105,8 @@ void CollapseBuilder::pushEdge(uint32_t t, uint32_t i, uint32_t refused) {
     if (!(node_free_[a] | node_free_[b])) return;
     // A boundary edge has no twin: it enters from its one triangle, whichever way it runs there.
     if (a > b && !(node_boundary_[a] & node_boundary_[b] && trianglesOnEdge(a, b) == 1)) return;
-    const EdgeChoice c = evaluateEdge(t, i, refused);
-    const size_t id = static_cast<size_t>(t) * 3 + i;
+    const EdgeChoice c = evaluateEdge(t, i, refused, FullEdge::Estimate);
+    const uint32_t id = t * 3 + i;
     if (!(c.cost < INFINITY)) {  // no way left: its current entry goes stale
         if (edge_key_[id] != kNoKey) {
             edge_key_[id] = kNoKey;
@@ -1058,9 +1114,11 @@ void CollapseBuilder::pushEdge(uint32_t t, uint32_t i, uint32_t refused) {
         }
         return;
     }
-    float key = c.cost > 0.0f ? c.cost : 0.0f;  // also maps NaN to 0
-    uint32_t bits;
-    std::memcpy(&bits, &key, sizeof bits);
+    enterEdge(id, keyBits(c.cost), refused);
+}
+
+// Edge `id`'s entry with key `bits` (the current one stays if it is the same).
+void CollapseBuilder::enterEdge(uint32_t id, uint32_t bits, uint32_t refused) {
     if (edge_key_[id] != kNoKey) {
         if (edge_key_[id] == bits && edge_refused_[id] == refused) return;  // its current entry stands
         ++stale_keys_;  // the current entry is superseded
@@ -1068,7 +1126,7 @@ void CollapseBuilder::pushEdge(uint32_t t, uint32_t i, uint32_t refused) {
     edge_key_[id] = bits;
     edge_refused_[id] = static_cast<uint8_t>(refused);
     ++edge_entries_[id];
-    const Candidate e = static_cast<uint64_t>(bits) << 32 | static_cast<uint32_t>(id);
+    const Candidate e = static_cast<uint64_t>(bits) << 32 | id;
     if (heap_ready_) heap_.push(e);
     else heap_.pushUnordered(e);
 }
@@ -1084,12 +1142,19 @@ void CollapseBuilder::pushEdgesAround(uint32_t node) {
     }
 }
 
-bool CollapseBuilder::tryEdge(uint32_t t, uint32_t i) {
-    const uint32_t refused = edge_refused_[static_cast<size_t>(t) * 3 + i];
+bool CollapseBuilder::tryEdge(uint32_t t, uint32_t i, uint32_t popped_bits) {
+    const uint32_t id = t * 3 + i;
+    const uint32_t refused = edge_refused_[id];
     // Costed again, not taken from the entry: the current-surface term and the material-border
-    // rule read the live fans, which can change while the entry stands.
-    const EdgeChoice c = evaluateEdge(t, i, refused);
+    // rule read the live fans, which can change while the entry stands, and the full-edge
+    // spots are solved now. A key that rose past the next entry goes back (lazy update).
+    const EdgeChoice c = evaluateEdge(t, i, refused, FullEdge::Exact);
     if (!(c.cost < INFINITY)) return false;
+    const uint32_t bits = keyBits(c.cost);
+    if (bits > popped_bits && !heap_.empty() && (static_cast<uint64_t>(bits) << 32 | id) > heap_.top()) {
+        enterEdge(id, bits, refused);
+        return false;
+    }
     const bool done = c.to != kNone ? tryHalfEdge(c.from, c.to) : tryFullEdge(t, i, c.p);
     if (!done) pushEdge(t, i, refused | c.option);  // the next-best way, at its own cost
     return done;
@@ -1277,7 +1342,7 @@ void CollapseBuilder::run() {
         edge_refused_.reserve(triangle_guess * 3);
         edge_refused_.assign(static_cast<size_t>(nt) * 3, 0);
         edge_cache_.reserve(triangle_guess * 3);
-        edge_cache_.assign(static_cast<size_t>(nt) * 3, EdgeCostCache{{0.0f, 0.0f}, 0.0f, Vec3(0.0f), 0, 0});
+        edge_cache_.assign(static_cast<size_t>(nt) * 3, EdgeCostCache{{0.0f, 0.0f}, 0.0f, Vec3(0.0f), 0.0f, 0, 0});
         plane_.reserve(triangle_guess);
         plane_.assign(nt, TrianglePlane{Vec3(0.0f), -1.0f});
     }
@@ -1309,7 +1374,7 @@ void CollapseBuilder::run() {
                 continue;
             }
             edge_key_[id] = kNoKey;  // popped: the edge has no entry until pushed again
-            tryEdge(id / 3, id % 3);
+            tryEdge(id / 3, id % 3, bits);
             if (stale_keys_ * 2 > heap_.size() && heap_.size() > 256) {
                 heap_.removeIf([&](uint64_t key) {
                     const uint32_t k = static_cast<uint32_t>(key);

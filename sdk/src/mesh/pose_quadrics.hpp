@@ -57,6 +57,12 @@ public:
     // mergeCost of the pair at `vertex` (bind position `bind_position`), a vertex of either
     // node (a half-edge onto it), from the vertex's kept skinned positions.
     float pairCostAt(uint32_t vertex, const Vec3& bind_position) const noexcept;
+    // The pair's quadric at the midpoint of vertices va and vb in every pose (bind position
+    // `bind_position`, each sampled pose's position the mean of the two kept skinned ones):
+    // a full-edge collapse's cost estimated without its blended influences or skinning.
+    float pairCostBetween(uint32_t va, uint32_t vb, const Vec3& bind_position) const noexcept;
+    // The pair's bind-pose quadric alone at `bind_position`.
+    float pairBindCostAt(const Vec3& bind_position) const noexcept { return static_cast<float>(pairBindCost(bind_position)); }
     // mergeCost of the pair at a new vertex with these influences.
     float pairCost(const Vec3& bind_position, const uint16_t* joints, const float* weights) const noexcept;
     // Bind-space minimizer of the pair's summed bind-pose quadric, pulled slightly towards
