@@ -1,6 +1,6 @@
-// A character type's default levels (default_levels.hpp): every skeleton error step, mesh and
-// motion levels geometric down to the floor and to 2 keys, bounded counts; and the screen-error
-// controller's cost-aware choice of the update interval.
+// A character type's default levels (default_levels.hpp): every skeleton error step (past the
+// noise floor), mesh and motion levels geometric down to the floor and to 2 keys, bounded counts;
+// and the screen-error controller's cost-aware choice of the update interval.
 #include <catch2/catch.hpp>
 
 #include "crowd_test_util.hpp"
@@ -41,6 +41,20 @@ void checkDefaultLevels(const test::CrowdFixture& fx) {
             if (coarse.level != fine.level && type.levelError(kS, c, l - 1).max_m > 0.0f)
                 CHECK(type.levelError(kS, c, l).max_m > type.levelError(kS, c, l - 1).max_m);
         }
+        // Each kept level ends a run of errors within kLevelErrorNoise of the coarsest error: the
+        // run's levels stay within the noise of its first, the next level is past it (when the
+        // cap did not thin the steps).
+        const SkeletonLod& lod = type.skeletonLod();
+        const uint32_t n = lod.levelCount(clip);
+        const float noise = kLevelErrorNoise * lod.levelError(clip, n - 1).max_m;
+        if (type.levelCount(kS) < skeletonLevelCap(fx.asset.skeleton.jointCount()))
+            for (uint32_t l = 1; l < type.levelCount(kS); ++l) {
+                const uint32_t a = type.reducedSkeleton(c, l - 1).level, b = type.reducedSkeleton(c, l).level;
+                if (a == b) continue;  // the repeated coarsest
+                INFO("clip " << c << " drop levels " << a << ".." << b);
+                CHECK(lod.levelError(clip, b).max_m <= lod.levelError(clip, a + 1).max_m + noise);
+                if (b + 1 < n) CHECK(lod.levelError(clip, b + 1).max_m > lod.levelError(clip, a + 1).max_m + noise);
+            }
         // Down to the skeleton layer's coarsest level (a clip-less asset stands in its bind pose).
         if (!fx.asset.clips.empty())
             CHECK(type.reducedSkeleton(c, type.levelCount(kS) - 1).level ==

@@ -34,20 +34,30 @@ uint32_t skeletonTypeLevels(const SkeletonLod& skeleton, int32_t clip, uint32_t 
         return requested;
     }
     // Level 0, then the last level of each run of equal max error (same error, fewer joints).
+    // Equal within kLevelErrorNoise of the coarsest level's error: steps below that are float
+    // noise of the measurement (and the fitted holds), not a visible difference, and they move
+    // with the order of the file's vertices.
     const uint32_t n = order.levelCount();
+    const float noise = kLevelErrorNoise * skeleton.levelError(clip, n - 1).max_m;
+    const auto runs = [&](auto&& keep) {  // calls keep(l) for the last level of each run after level 0
+        float start = n > 1 ? skeleton.levelError(clip, 1).max_m : 0.0f;  // the current run's first error
+        for (uint32_t l = 1; l < n; ++l) {
+            if (l + 1 < n && !(skeleton.levelError(clip, l + 1).max_m > start + noise)) continue;
+            keep(l);
+            if (l + 1 < n) start = skeleton.levelError(clip, l + 1).max_m;
+        }
+    };
     const uint32_t cap = skeletonLevelCap(joints);
     uint32_t steps = 0;  // distinct steps after level 0, counted first so the thinning is even
-    for (uint32_t l = 1; l < n; ++l)
-        if (l + 1 == n || skeleton.levelError(clip, l + 1).max_m > skeleton.levelError(clip, l).max_m) ++steps;
+    runs([&](uint32_t) { ++steps; });
     out[0] = 0;
     uint32_t count = 1, step = 0;
     const uint32_t room = cap - 1;
-    for (uint32_t l = 1; l < n; ++l) {
-        if (!(l + 1 == n || skeleton.levelError(clip, l + 1).max_m > skeleton.levelError(clip, l).max_m)) continue;
+    runs([&](uint32_t l) {
         ++step;  // step-th distinct step of `steps`; keep it when it reaches the next even slot
         if (steps <= room || static_cast<uint64_t>(step) * room >= static_cast<uint64_t>(count) * steps)
             out[count++] = l;
-    }
+    });
     return count;
 }
 

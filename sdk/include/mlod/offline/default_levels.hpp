@@ -25,6 +25,11 @@ constexpr uint32_t kSkeletonLevelJointBudget = 1u << 16;  // per clip: levels * 
 // context's default alpha hysteresis (0.02, distance and screen-size metrics) needs
 // hysteresis * levels < 0.5.
 constexpr uint32_t kMaxAutoLevels = 24;
+// Skeleton levels whose max errors differ by at most this fraction of the clip's coarsest
+// level's error count as one run (default levels keep its coarsest): float noise of the
+// measurement and of the fitted holds (about 1e-6 m on 1-2 m characters), far below a pixel
+// (1e-5 of a 2 m error is 0.02 mm: a hundredth of a pixel at 1 m, 1080p, 60 degrees).
+constexpr float kLevelErrorNoise = 1e-5f;
 
 // Levels of a geometric series from 1 down to `floor_ratio` (in (0, 1]) with step at most
 // kLevelStep: 1 + ceil(log(1 / floor) / log(1 / kLevelStep)), at most `cap`.
@@ -37,7 +42,7 @@ uint32_t skeletonLevelCap(uint32_t joints) noexcept;
 
 // The drop-order levels of `clip` a type uses: `requested` levels at thresholds i / (n - 1)
 // (the explicit count), or for kAutoLevels level 0 and then the coarsest level of every run
-// of equal measured max error, thinned evenly (the coarsest kept) to skeletonLevelCap.
+// of equal measured max error (within kLevelErrorNoise), thinned evenly (the coarsest kept) to skeletonLevelCap.
 // Writes at most max(requested, cap) levels (ascending) to `out`, returns how many.
 uint32_t skeletonTypeLevels(const SkeletonLod& skeleton, int32_t clip, uint32_t requested, uint32_t joints,
                             uint32_t* out) noexcept;
