@@ -7,14 +7,20 @@
 //   BM_SkinningCompact/<isa>/<asset>   BM_Skinning on the compact stream (SkinningStreamOptions::compact)
 //   BM_SkinningCrowd/<isa>|yardstick   many copies of CesiumMan's stream, out of cache
 //   BM_SkinningCrowd/compact-<isa>     the same with compact streams
-//   BM_StreamBandwidth                 read+write of buffers larger than the LLC: the
-//                                      ceiling for BM_SkinningCrowd's bytes/s
+//   BM_StreamBandwidth                 read+write of buffers larger than the LLC, plain stores
+//                                      like the kernels': the ceiling for BM_SkinningCrowd's bytes/s
+//   BM_StreamBandwidth/nt              the same with non-temporal stores (no read for ownership
+//                                      of the written lines): what streaming stores could reach
 // Every available ISA is registered by name, so ratios come from one run, e.g.
 //   build/simd-rel/benchmarks/bench_runtime --benchmark_filter='BM_Skinning/'
 // Crowd frames: crowd_benchmarks.hpp (BM_Crowd, BM_CrowdLayer), registered from main().
 #include <benchmark/benchmark.h>
 
 #include <unistd.h>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include <algorithm>
 #include <cstdio>
@@ -213,15 +219,29 @@ void BM_SkinningCrowdYardstick(benchmark::State& state) {
     reportSkinning(state, vertices, static_cast<double>(crowd.stream_bytes), static_cast<double>(crowd.bytes));
 }
 
-// Read + write bandwidth (no non-temporal stores, like the kernels): dst = src * s.
-void BM_StreamBandwidth(benchmark::State& state) {
+// Read + write bandwidth: dst = src * s, counting the bytes read and written. Plain stores,
+// like the kernels: each written line is also read for ownership, which the count leaves
+// out on both sides, so BM_SkinningCrowd / BM_StreamBandwidth compares like with like. `nt`:
+// non-temporal stores (x86; plain elsewhere), the ceiling a streaming-store kernel would
+// be held to (docs/skinning.md, "Out of cache").
+void BM_StreamBandwidth(benchmark::State& state, bool nt) {
     const size_t floats = outOfCacheBytes() / sizeof(float) / 2;
     static std::vector<float> src(floats, 1.0f), dst(floats, 0.0f);
     float scale = 1.0f;
     for (auto _ : state) {
         const float* in = src.data();
         float* out = dst.data();
-        for (size_t i = 0; i < floats; ++i) out[i] = in[i] * scale;
+        size_t i = 0;
+#if defined(__SSE2__)
+        if (nt) {
+            for (; i < floats && reinterpret_cast<uintptr_t>(out + i) % 64 != 0; ++i) out[i] = in[i] * scale;
+            const __m128 s = _mm_set1_ps(scale);
+            for (; i + 16 <= floats; i += 16)
+                for (size_t k = 0; k < 16; k += 4) _mm_stream_ps(out + i + k, _mm_mul_ps(_mm_loadu_ps(in + i + k), s));
+            _mm_sfence();
+        }
+#endif
+        for (; i < floats; ++i) out[i] = in[i] * scale;
         benchmark::ClobberMemory();
         scale = out[floats / 2] == 0.0f ? 1.0f : scale;  // keeps the loop from being hoisted
     }
@@ -264,7 +284,8 @@ void registerSkinningBenchmarks() {
             benchmark::RegisterBenchmark(("BM_SkinningCrowd/" + std::string(c ? "compact-" : "") + isaName(k.isa)).c_str(),
                                          BM_SkinningCrowd, k, c)
                 ->Unit(benchmark::kMillisecond);
-    benchmark::RegisterBenchmark("BM_StreamBandwidth", BM_StreamBandwidth)->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark("BM_StreamBandwidth", BM_StreamBandwidth, false)->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark("BM_StreamBandwidth/nt", BM_StreamBandwidth, true)->Unit(benchmark::kMillisecond);
 }
 
 }  // namespace

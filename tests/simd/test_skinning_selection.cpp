@@ -116,3 +116,51 @@ TEST_CASE("selected skinning: an empty or full selection, and bad input refused"
     CHECK(log.contains("palette has 0 matrices"));
     CHECK(skinSelectedWith(SkinningKernels{}, job, every.data(), log.logger()) == Result::InvalidArgument);
 }
+
+// A stream without normals may skin two vertices at once (skin_x86.hpp PairVertex,
+// transform then blend): a vertex must come out with the same bits whether it is paired in a
+// packed run, paired or alone in a strided or gathered one, or selected with any neighbours.
+TEST_CASE("positions-only streams: paired and single vertices agree bit for bit, every ISA and path",
+          "[simd][skinning]") {
+    Asset a;
+    REQUIRE(test::loadSkinningAsset("fox/Fox.glb", a));
+    const std::vector<Mat4> palette = test::posedPalette(a);
+    const uint32_t nv = a.mesh.vertexCount();
+    SkinningStream stream;
+    REQUIRE(ok(stream.build(a.mesh, a.skeleton.jointCount(), SkinningStreamOptions{}, "Fox", Logger{})));
+    REQUIRE(!stream.hasNormals());
+    REQUIRE(stream.spanCount() > 1);
+    for (Isa isa : test::availableIsas()) {
+        INFO("isa " << isaName(isa));
+        const SkinningKernels kernels = test::forcedKernels(isa);
+        test::SkinnedResult all;
+        REQUIRE(ok(test::runSkinning(kernels, stream, palette, all)));
+        SkinningJob job;
+        job.stream = &stream;
+        job.palette = palette.data();
+        job.palette_size = static_cast<uint32_t>(palette.size());
+        job.output.position_stride = 4 * sizeof(float);
+        for (uint32_t max_run : {0u, 2u, 9u, 150u}) {  // 0: the whole stream, strided
+            INFO("runs up to " << max_run);
+            std::vector<float> out(4 * static_cast<size_t>(nv), NAN);
+            job.output.positions = out.data();
+            if (max_run == 0) REQUIRE(ok(skinWith(kernels, job, Logger{})));
+            const std::vector<uint64_t> bits = max_run ? patternBits(nv, max_run) : std::vector<uint64_t>();
+            if (max_run) REQUIRE(ok(skinSelectedWith(kernels, job, bits.data(), Logger{})));
+            uint32_t wrong = 0, touched = 0, written = 0;
+            for (uint32_t i = 0; i < nv; ++i) {
+                const float* p = &out[4 * static_cast<size_t>(i)];
+                touched += !std::isnan(p[3]);
+                if (max_run && !selected(bits, i)) {
+                    touched += !std::isnan(p[0]);
+                    continue;
+                }
+                ++written;
+                wrong += Vec3(p[0], p[1], p[2]) != all.positions[i];
+            }
+            CHECK(written > nv / 3);
+            CHECK(wrong == 0);
+            CHECK(touched == 0);
+        }
+    }
+}

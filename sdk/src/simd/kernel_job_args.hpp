@@ -18,7 +18,10 @@ inline KernelArgs jobKernelArgs(const SkinningJob& job) noexcept {
     a.position_stride = o.position_stride;
     a.normals = reinterpret_cast<unsigned char*>(o.normals);
     a.normal_stride = o.normal_stride;
-    a.normal_mode = !o.normals ? NormalMode::None : o.unit_normals ? NormalMode::Unit : NormalMode::Blended;
+    a.normal_mode = !s.hasNormals() ? NormalMode::Absent
+                    : !o.normals    ? NormalMode::None
+                    : o.unit_normals ? NormalMode::Unit
+                                     : NormalMode::Blended;
     a.decode = s.compact() ? s.decodeBox() : nullptr;
     return a;
 }

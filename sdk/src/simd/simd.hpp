@@ -44,7 +44,11 @@ constexpr uint32_t kAttributePadFloats = 2;  // kSkinAttributePadFloats: a verte
 constexpr uint32_t kMatrixFloats = 16;    // one column-major 4x4 palette matrix
 constexpr uint32_t kMaxInfluenceCount = 8;
 
-enum class NormalMode : uint32_t { None = 0, Blended = 1, Unit = 2 };
+// None: normals not written (the stream has them, and positions come out with the same bits
+// as when they are written); Absent: the stream has no normals (positions only, in whatever
+// form is fastest: skin_x86.hpp PairVertex).
+enum class NormalMode : uint32_t { None = 0, Blended = 1, Unit = 2, Absent = 3 };
+constexpr bool writesNormals(NormalMode n) { return n == NormalMode::Blended || n == NormalMode::Unit; }
 
 // One span, flattened to raw pointers: vertex i reads attributes + 6 i, joints + C i,
 // weights + C i (C > 1), and writes to output (contiguous) or to outputs[i] (indexed).
@@ -127,11 +131,19 @@ struct ColumnVertex {
         using V = typename Ops::V;
         V col[4], x[6];
         Ops::template blend<C>(palette, j, w, col);
-        Ops::template splats<N != NormalMode::None ? 6 : 3>(a, x);
+        Ops::template splats<writesNormals(N) ? 6 : 3>(a, x);
         p = Ops::madd(col[0], x[0], Ops::madd(col[1], x[1], Ops::madd(col[2], x[2], col[3])));
-        if (N == NormalMode::None) return;
+        if (!writesNormals(N)) return;
         n = Ops::madd(col[0], x[3], Ops::madd(col[1], x[4], Ops::mul(col[2], x[5])));
         if (N == NormalMode::Unit) n = Ops::unit(n, Ops::bindNormal(a + 3));
+    }
+    // Two vertices (A, then B; each with its own joints, weights and attributes).
+    template <uint32_t C, NormalMode N>
+    MLOD_SIMD_INLINE static void run2(const float* palette, const uint16_t* ja, const float* wa, const float* aa,
+                                      const uint16_t* jb, const float* wb, const float* ab, typename Ops::V& pa,
+                                      typename Ops::V& na, typename Ops::V& pb, typename Ops::V& nb) noexcept {
+        run<C, N>(palette, ja, wa, aa, pa, na);
+        run<C, N>(palette, jb, wb, ab, pb, nb);
     }
 };
 
@@ -182,22 +194,39 @@ inline void skinRun(const float* palette, const KernelSpan& s, unsigned char* po
     unsigned char* po = positions + static_cast<size_t>(s.first_output) * position_stride;
     unsigned char* no = normals ? normals + static_cast<size_t>(s.first_output) * normal_stride : nullptr;
     uint32_t i = 0;
-    if (kPacked) {
-        // Two vertices per iteration (half the loop overhead), all but the last vertex.
-        for (; i + 2 < count; i += 2) {
-            V p0, n0, p1, n1;
-            Vx::template run<C, N>(palette, j, w, a, p0, n0);
-            Vx::template run<C, N>(palette, j + C, C > 1 ? w + C : w, a + kAttributeFloats, p1, n1);
-            j += 2 * C;
-            if (C > 1) w += 2 * C;
-            a += 2 * kAttributeFloats;
+    // Two vertices per iteration (half the loop overhead; Vx may skin them together). Packed:
+    // all but the last vertex (its store is exactly 12 bytes).
+    for (; i + (kPacked ? 2 : 1) < count; i += 2) {
+        V p0, n0, p1, n1;
+        Vx::template run2<C, N>(palette, j, w, a, j + C, C > 1 ? w + C : w, a + kAttributeFloats, p0, n0, p1, n1);
+        j += 2 * C;
+        if (C > 1) w += 2 * C;
+        a += 2 * kAttributeFloats;
+        if (kIndexed) {
+            const size_t o0 = outputs[i], o1 = outputs[i + 1];
+            Ops::store3(reinterpret_cast<float*>(positions + o0 * position_stride), p0);
+            Ops::store3(reinterpret_cast<float*>(positions + o1 * position_stride), p1);
+            if (writesNormals(N)) {
+                Ops::store3(reinterpret_cast<float*>(normals + o0 * normal_stride), n0);
+                Ops::store3(reinterpret_cast<float*>(normals + o1 * normal_stride), n1);
+            }
+        } else if (kPacked) {
             Ops::store4(reinterpret_cast<float*>(po), p0);
             Ops::store4(reinterpret_cast<float*>(po + 12), p1);
             po += 24;
-            if (N != NormalMode::None) {
+            if (writesNormals(N)) {
                 Ops::store4(reinterpret_cast<float*>(no), n0);
                 Ops::store4(reinterpret_cast<float*>(no + 12), n1);
                 no += 24;
+            }
+        } else {
+            Ops::store3(reinterpret_cast<float*>(po), p0);
+            Ops::store3(reinterpret_cast<float*>(po + position_stride), p1);
+            po += 2 * position_stride;
+            if (writesNormals(N)) {
+                Ops::store3(reinterpret_cast<float*>(no), n0);
+                Ops::store3(reinterpret_cast<float*>(no + normal_stride), n1);
+                no += 2 * normal_stride;
             }
         }
     }
@@ -210,14 +239,14 @@ inline void skinRun(const float* palette, const KernelSpan& s, unsigned char* po
         if (kIndexed) {
             const size_t o = outputs[i];
             Ops::store3(reinterpret_cast<float*>(positions + o * position_stride), p);
-            if (N != NormalMode::None) Ops::store3(reinterpret_cast<float*>(normals + o * normal_stride), n);
+            if (writesNormals(N)) Ops::store3(reinterpret_cast<float*>(normals + o * normal_stride), n);
             continue;
         }
         const bool wide = kPacked && i + 1 < count;
         if (wide) Ops::store4(reinterpret_cast<float*>(po), p);
         else Ops::store3(reinterpret_cast<float*>(po), p);
         po += position_stride;
-        if (N != NormalMode::None) {
+        if (writesNormals(N)) {
             if (wide) Ops::store4(reinterpret_cast<float*>(no), n);
             else Ops::store3(reinterpret_cast<float*>(no), n);
             no += normal_stride;
@@ -237,23 +266,37 @@ inline void skinGather(const float* palette, const KernelSpan& s, unsigned char*
     const uint32_t* outputs = s.outputs;
     const uint32_t count = s.vertex_count;
     const size_t first = s.first_output;
-    for (uint32_t k = 0; k < count; ++k) {
+    uint32_t k = 0;
+    for (; k + 1 < count; k += 2) {
+        const size_t i0 = inputs[k], i1 = inputs[k + 1];
+        V p0, n0, p1, n1;
+        Vx::template run2<C, N>(palette, j + i0 * C, C > 1 ? w + i0 * C : w, a + i0 * kAttributeFloats, j + i1 * C,
+                                C > 1 ? w + i1 * C : w, a + i1 * kAttributeFloats, p0, n0, p1, n1);
+        const size_t o0 = outputs ? outputs[i0] : first + i0, o1 = outputs ? outputs[i1] : first + i1;
+        Ops::store3(reinterpret_cast<float*>(positions + o0 * position_stride), p0);
+        Ops::store3(reinterpret_cast<float*>(positions + o1 * position_stride), p1);
+        if (writesNormals(N)) {
+            Ops::store3(reinterpret_cast<float*>(normals + o0 * normal_stride), n0);
+            Ops::store3(reinterpret_cast<float*>(normals + o1 * normal_stride), n1);
+        }
+    }
+    for (; k < count; ++k) {
         const size_t i = inputs[k];
         V p, n;
         Vx::template run<C, N>(palette, j + i * C, C > 1 ? w + i * C : w, a + i * kAttributeFloats, p, n);
         const size_t o = outputs ? outputs[i] : first + i;
         Ops::store3(reinterpret_cast<float*>(positions + o * position_stride), p);
-        if (N != NormalMode::None) Ops::store3(reinterpret_cast<float*>(normals + o * normal_stride), n);
+        if (writesNormals(N)) Ops::store3(reinterpret_cast<float*>(normals + o * normal_stride), n);
     }
 }
 
 template <class Ops, class Vx, uint32_t C, NormalMode N>
 inline void skinFloatSpan(const KernelArgs& args, const KernelSpan& s) noexcept {
-    unsigned char* normals = N == NormalMode::None ? nullptr : args.normals;
+    unsigned char* normals = writesNormals(N) ? args.normals : nullptr;
     const size_t ps = args.position_stride, ns = args.normal_stride;
     if (s.inputs) return skinGather<Ops, Vx, C, N>(args.palette, s, args.positions, ps, normals, ns);
     if (s.outputs) skinRun<Ops, Vx, C, N, false, true>(args.palette, s, args.positions, ps, normals, ns);
-    else if (ps == 12 && (N == NormalMode::None || ns == 12))
+    else if (ps == 12 && (!writesNormals(N) || ns == 12))
         skinRun<Ops, Vx, C, N, true, false>(args.palette, s, args.positions, 12, normals, 12);
     else skinRun<Ops, Vx, C, N, false, false>(args.palette, s, args.positions, ps, normals, ns);
 }
@@ -310,6 +353,7 @@ inline void skinSpanC(const KernelArgs& args, const KernelSpan& s) noexcept {
         case NormalMode::None: skinSpanAs<Ops, Vx, C, NormalMode::None>(args, s); break;
         case NormalMode::Blended: skinSpanAs<Ops, Vx, C, NormalMode::Blended>(args, s); break;
         case NormalMode::Unit: skinSpanAs<Ops, Vx, C, NormalMode::Unit>(args, s); break;
+        case NormalMode::Absent: skinSpanAs<Ops, Vx, C, NormalMode::Absent>(args, s); break;
     }
 }
 

@@ -52,7 +52,7 @@ struct Avx2Ops : X86Ops4 {
 
 }  // namespace
 
-void skinAvx2(const KernelArgs& args) noexcept { skinSpans<Avx2Ops, PairVertex<Avx2Ops, Avx2Blend>>(args); }
+void skinAvx2(const KernelArgs& args) noexcept { skinSpans<Avx2Ops, PairVertex<Avx2Ops, Avx2Blend, true>>(args); }
 
 }  // namespace mlod::simd
 

@@ -75,13 +75,71 @@ struct X86Ops4 {
 // this form costs 3 FMAs, 3 in-lane-pair permutes of one 8-float attribute load, and
 // 4 column duplications (none for a one-influence vertex: its columns are broadcast
 // loads). Blend::blend8<C> gives columns 0|1 and 2|3 (each ISA's own blend).
-template <class Ops, class Blend>
+//
+// kTransformPositions (a stream without normals, NormalMode::Absent): each influence's matrix transforms the
+// position and the results are blended, p' = sum_s w_s (c0 px + c1 py + c2 pz + c3)_s,
+// two vertices per 8-float register ([A | B] lanes): 2 FMAs per influence and vertex, no
+// blended matrix and no final transform (blend-then-transform takes 2 per influence plus 3).
+// One vertex alone runs the same operations on 4 floats, so pairs and singles agree bit for
+// bit. Otherwise positions alone blend the matrix and take the 4-float transform.
+template <class Ops, class Blend, bool kTransformPositions = false>
 struct PairVertex {
+    // Position of one vertex, transform then blend (kTransformPositions).
+    template <uint32_t C>
+    MLOD_SIMD_INLINE static __m128 transformBlend(const float* palette, const uint16_t* j, const float* w,
+                                                  const float* a) noexcept {
+        const __m128 x = _mm_broadcast_ss(a), y = _mm_broadcast_ss(a + 1), z = _mm_broadcast_ss(a + 2);
+        __m128 acc = _mm_setzero_ps();
+        for (uint32_t s = 0; s < C; ++s) {
+            const float* m = matrixAt(palette, j[s]);
+            const __m128 ps = _mm_fmadd_ps(_mm_loadu_ps(m), x,
+                                           _mm_fmadd_ps(_mm_loadu_ps(m + 4), y,
+                                                        _mm_fmadd_ps(_mm_loadu_ps(m + 8), z, _mm_loadu_ps(m + 12))));
+            if (C == 1) return ps;
+            acc = s == 0 ? _mm_mul_ps(ps, _mm_broadcast_ss(w)) : _mm_fmadd_ps(ps, _mm_broadcast_ss(w + s), acc);
+        }
+        return acc;
+    }
+    // The same for two vertices, A in the low 4 lanes and B in the high 4.
+    template <uint32_t C>
+    MLOD_SIMD_INLINE static void transformBlend2(const float* palette, const uint16_t* ja, const float* wa,
+                                                 const float* aa, const uint16_t* jb, const float* wb, const float* ab,
+                                                 __m128& pa, __m128& pb) noexcept {
+        const __m256 at = _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_loadu_ps(aa)), _mm_loadu_ps(ab), 1);
+        const __m256 x = _mm256_permute_ps(at, 0x00), y = _mm256_permute_ps(at, 0x55), z = _mm256_permute_ps(at, 0xAA);
+        __m256 acc = _mm256_setzero_ps();
+        for (uint32_t s = 0; s < C; ++s) {
+            const float* ma = matrixAt(palette, ja[s]);
+            const float* mb = matrixAt(palette, jb[s]);
+            const __m256 a01 = _mm256_loadu_ps(ma), a23 = _mm256_loadu_ps(ma + 8);
+            const __m256 b01 = _mm256_loadu_ps(mb), b23 = _mm256_loadu_ps(mb + 8);
+            const __m256 c0 = _mm256_permute2f128_ps(a01, b01, 0x20), c1 = _mm256_permute2f128_ps(a01, b01, 0x31);
+            const __m256 c2 = _mm256_permute2f128_ps(a23, b23, 0x20), c3 = _mm256_permute2f128_ps(a23, b23, 0x31);
+            const __m256 ps = _mm256_fmadd_ps(c0, x, _mm256_fmadd_ps(c1, y, _mm256_fmadd_ps(c2, z, c3)));
+            if (C == 1) {
+                acc = ps;
+                break;
+            }
+            const __m256 ws = _mm256_blend_ps(_mm256_broadcast_ss(wa + s), _mm256_broadcast_ss(wb + s), 0xF0);
+            acc = s == 0 ? _mm256_mul_ps(ps, ws) : _mm256_fmadd_ps(ps, ws, acc);
+        }
+        pa = _mm256_castps256_ps128(acc);
+        pb = _mm256_extractf128_ps(acc, 1);
+    }
+    template <uint32_t C, NormalMode N>
+    MLOD_SIMD_INLINE static void run2(const float* palette, const uint16_t* ja, const float* wa, const float* aa,
+                                      const uint16_t* jb, const float* wb, const float* ab, __m128& pa, __m128& na,
+                                      __m128& pb, __m128& nb) noexcept {
+        if (kTransformPositions && N == NormalMode::Absent) return transformBlend2<C>(palette, ja, wa, aa, jb, wb, ab, pa, pb);
+        run<C, N>(palette, ja, wa, aa, pa, na);
+        run<C, N>(palette, jb, wb, ab, pb, nb);
+    }
     template <uint32_t C, NormalMode N>
     MLOD_SIMD_INLINE static void run(const float* palette, const uint16_t* j, const float* w, const float* a, __m128& p,
                                      __m128& n) noexcept {
-        if (N == NormalMode::None) {  // positions only: three 4-float FMAs are as cheap
-            ColumnVertex<Ops>::template run<C, N>(palette, j, w, a, p, n);
+        if (!writesNormals(N)) {
+            if (kTransformPositions && N == NormalMode::Absent) p = transformBlend<C>(palette, j, w, a);
+            else ColumnVertex<Ops>::template run<C, N>(palette, j, w, a, p, n);  // three 4-float FMAs are as cheap
             return;
         }
         __m256 c0, c1, c2, c3;
