@@ -159,6 +159,15 @@ TEST_CASE("pose quadric lanes: the AVX2 kernels give the baseline's bits", "[mes
                     base.cost(ta, va, ca);
                     avx2->cost(ta, va, cb);
                     REQUIRE(std::memcmp(ca, cb, sizeof ca) == 0);
+                    // The midpoint cost: cost() at the float midpoint, the same bits either way.
+                    float mid[3 * L];
+                    for (uint32_t k = 0; k < 3 * L; ++k) mid[k] = 0.5f * (va[k] + ra[k]);
+                    double cm[L];
+                    base.cost(ta, mid, cm);
+                    base.costMidpoint(ta, va, ra, ca);
+                    avx2->costMidpoint(ta, va, ra, cb);
+                    REQUIRE(std::memcmp(ca, cm, sizeof ca) == 0);
+                    REQUIRE(std::memcmp(cb, cm, sizeof cb) == 0);
                 }
             }
     }

@@ -200,9 +200,13 @@ private:
     Scratch<EdgeCostCache> edge_cache_{scratch_};
     Scratch<uint32_t> quadric_version_{scratch_};  // per node: bumped when its quadric grows (absorb)
     // A ring edge of an added triangle is the same edge (nodes, corner vertices) as in the
-    // triangle it replaced: its cached parts go with it.
+    // triangle it replaced: its cached parts go with it, where this triangle is the one the
+    // edge enters the heap from (pushEdge: the lower node first, or a boundary edge; else the
+    // twin outside the patch holds them). The old entry is cold: a move is a cache miss.
     void moveEdgeCache(uint32_t old_t, uint32_t t, uint32_t i) {
-        edge_cache_[static_cast<size_t>(t) * 3 + i] = edge_cache_[static_cast<size_t>(old_t) * 3 + i];
+        const uint32_t a = triNodes(t)[i], b = triNodes(t)[kNextCorner[i]];
+        if (a < b || (node_boundary_[a] & node_boundary_[b]))
+            edge_cache_[static_cast<size_t>(t) * 3 + i] = edge_cache_[static_cast<size_t>(old_t) * 3 + i];
     }
     bool edge_step_ = false;
     uint32_t triangles_left_ = 0;  // of the progressive level the records built so far
@@ -1037,12 +1041,12 @@ CollapseBuilder::EdgeChoice CollapseBuilder::evaluateEdge(uint32_t t, uint32_t i
         if (!(cache.valid & 8)) {
             sumPair();
             const Vec3 mid = (node_position_[a] + node_position_[b]) * 0.5f;
-            float estimate = quadrics_.pairCostBetween(va, vb, mid);
+            float at_mid;
+            float estimate = quadrics_.pairCostBetween(va, vb, mid, &at_mid);
             // The optimum's cost guessed from the midpoint's, scaled as the bind pose's quadric
             // falls from the midpoint to the optimum (the poses' planes follow the bind pose's).
             Vec3 x;
             const float half_length = 0.5f * glm::length(node_position_[b] - node_position_[a]);
-            const float at_mid = quadrics_.pairBindCostAt(mid);
             if (at_mid > 0.0f && quadrics_.pairOptimum(mid, &x) && glm::length(x - mid) <= half_length)
                 estimate = std::min(estimate, estimate * (quadrics_.pairBindCostAt(x) / at_mid));
             cache.full_estimate = estimate;

@@ -91,12 +91,21 @@ MLOD_LANES_INLINE void costBlock(const double* t, const float* v, double* out) n
     }
 }
 
+MLOD_LANES_INLINE void costMidpointBlock(const double* t, const float* va, const float* vb, double* out) noexcept {
+    float v[3 * L];
+    for (uint32_t k = 0; k < 3 * L; ++k) v[k] = 0.5f * (va[k] + vb[k]);
+    costBlock(t, v, out);
+}
+
 void skinBaseline(const float* palettes, uint32_t blocks, uint32_t b, const Vec3& x, const uint16_t* joints,
                   const float* weights, const Vec3& center, float inv_scale, float* out) noexcept {
     skinBlock(palettes, blocks, b, x, joints, weights, center, inv_scale, out);
 }
 void sumBaseline(const float* const* q, uint32_t n, double* t) noexcept { sumBlock(q, n, t); }
 void costBaseline(const double* t, const float* v, double* out) noexcept { costBlock(t, v, out); }
+void costMidpointBaseline(const double* t, const float* va, const float* vb, double* out) noexcept {
+    costMidpointBlock(t, va, vb, out);
+}
 void skinReferenceBaseline(const float* palettes, uint32_t blocks, uint32_t b, const Vec3& x, const uint16_t* joints,
                            const float* weights, const Vec3& center, float inv_scale, float* out) noexcept {
     skinReferenceBlock(palettes, blocks, b, x, joints, weights, center, inv_scale, out);
@@ -120,6 +129,10 @@ __attribute__((target("avx2"))) void sumAvx2(const float* const* q, uint32_t n, 
 __attribute__((target("avx2"))) void costAvx2(const double* t, const float* v, double* out) noexcept {
     costBlock(t, v, out);
 }
+__attribute__((target("avx2"))) void costMidpointAvx2(const double* t, const float* va, const float* vb,
+                                                      double* out) noexcept {
+    costMidpointBlock(t, va, vb, out);
+}
 __attribute__((target("avx2"))) void skinReferenceAvx2(const float* palettes, uint32_t blocks, uint32_t b,
                                                        const Vec3& x, const uint16_t* joints, const float* weights,
                                                        const Vec3& center, float inv_scale, float* out) noexcept {
@@ -134,13 +147,14 @@ __attribute__((target("avx2"))) void addPlanesAvx2(const float* v0, const float*
 }  // namespace
 
 const PoseLaneKernels& poseLaneKernelsBaseline() noexcept {
-    static const PoseLaneKernels kernels{skinBaseline, sumBaseline, costBaseline, skinReferenceBaseline, addPlanesBaseline};
+    static const PoseLaneKernels kernels{skinBaseline, sumBaseline, costBaseline, costMidpointBaseline, skinReferenceBaseline,
+                                         addPlanesBaseline};
     return kernels;
 }
 
 const PoseLaneKernels* poseLaneKernelsAvx2() noexcept {
 #ifdef MLOD_POSE_LANES_AVX2
-    static const PoseLaneKernels kernels{skinAvx2, sumAvx2, costAvx2, skinReferenceAvx2, addPlanesAvx2};
+    static const PoseLaneKernels kernels{skinAvx2, sumAvx2, costAvx2, costMidpointAvx2, skinReferenceAvx2, addPlanesAvx2};
     if (__builtin_cpu_supports("avx2")) return &kernels;
 #endif
     return nullptr;

@@ -23,6 +23,8 @@ struct PoseLaneKernels {
     void (*sum)(const float* const* q, uint32_t n, double* t) noexcept;
     // out[l] = summed quadric t (10 terms x kPoseLanes) at v[l], in double.
     void (*cost)(const double* t, const float* v, double* out) noexcept;
+    // cost() at the midpoint of va[l] and vb[l] (0.5f * (va + vb) in float, lane by lane).
+    void (*costMidpoint)(const double* t, const float* va, const float* vb, double* out) noexcept;
     // The reference skinning (skinVertex: the influences' matrices blended, then applied) of
     // `x` in each pose of block b, normalized as skin() does.
     void (*skinReference)(const float* palettes, uint32_t blocks, uint32_t b, const Vec3& x, const uint16_t* joints,

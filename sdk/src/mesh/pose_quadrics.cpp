@@ -240,15 +240,16 @@ float PoseQuadrics::pairCostAt(uint32_t vertex, const Vec3& bind_position) const
     return static_cast<float>(total > 0.0 ? total : 0.0);
 }
 
-float PoseQuadrics::pairCostBetween(uint32_t va, uint32_t vb, const Vec3& bind_position) const noexcept {
+float PoseQuadrics::pairCostBetween(uint32_t va, uint32_t vb, const Vec3& bind_position,
+                                    float* bind_cost) const noexcept {
     double total = pairBindCost(bind_position);
+    if (bind_cost) *bind_cost = static_cast<float>(total);
     const float* la = blocks_ == 0 ? nullptr : vertex_lanes_.data() + static_cast<size_t>(va) * blocks_ * 3 * kLanes;
     const float* lb = blocks_ == 0 ? nullptr : vertex_lanes_.data() + static_cast<size_t>(vb) * blocks_ * 3 * kLanes;
     for (uint32_t b = 0; b < blocks_; ++b) {
-        float v[3 * kLanes];
-        for (uint32_t k = 0; k < 3 * kLanes; ++k) v[k] = 0.5f * (la[b * 3 * kLanes + k] + lb[b * 3 * kLanes + k]);
         double cost[kLanes];
-        kernels_->cost(&pair_lanes_[static_cast<size_t>(b) * kTerms * kLanes], v, cost);
+        kernels_->costMidpoint(&pair_lanes_[static_cast<size_t>(b) * kTerms * kLanes], la + static_cast<size_t>(b) * 3 * kLanes,
+                               lb + static_cast<size_t>(b) * 3 * kLanes, cost);
         total = addLanes(total, b, cost);
     }
     return static_cast<float>(total > 0.0 ? total : 0.0);

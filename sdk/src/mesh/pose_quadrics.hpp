@@ -60,7 +60,8 @@ public:
     // The pair's quadric at the midpoint of vertices va and vb in every pose (bind position
     // `bind_position`, each sampled pose's position the mean of the two kept skinned ones):
     // a full-edge collapse's cost estimated without its blended influences or skinning.
-    float pairCostBetween(uint32_t va, uint32_t vb, const Vec3& bind_position) const noexcept;
+    // `bind_cost` (optional): the bind pose's part alone (pairBindCostAt's value).
+    float pairCostBetween(uint32_t va, uint32_t vb, const Vec3& bind_position, float* bind_cost) const noexcept;
     // The pair's bind-pose quadric alone at `bind_position`.
     float pairBindCostAt(const Vec3& bind_position) const noexcept { return static_cast<float>(pairBindCost(bind_position)); }
     // mergeCost of the pair at a new vertex with these influences.
