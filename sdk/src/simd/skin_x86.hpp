@@ -82,7 +82,9 @@ struct X86Ops4 {
 // blended matrix and no final transform (blend-then-transform takes 2 per influence plus 3).
 // One vertex alone runs the same operations on 4 floats, so pairs and singles agree bit for
 // bit. Otherwise positions alone blend the matrix and take the 4-float transform.
-template <class Ops, class Blend, bool kTransformPositions = false>
+// kPairNormals (AVX-512: measured 4-6% faster there, 1-3% slower with AVX2's 16 registers):
+// two blended vertices with normals share their column shuffles (run2).
+template <class Ops, class Blend, bool kTransformPositions = false, bool kPairNormals = false>
 struct PairVertex {
     // Position of one vertex, transform then blend (kTransformPositions).
     template <uint32_t C>
@@ -131,6 +133,36 @@ struct PairVertex {
                                       const uint16_t* jb, const float* wb, const float* ab, __m128& pa, __m128& na,
                                       __m128& pb, __m128& nb) noexcept {
         if (kTransformPositions && N == NormalMode::Absent) return transformBlend2<C>(palette, ja, wa, aa, jb, wb, ab, pa, pb);
+        if (kPairNormals && writesNormals(N) && C > 1) {
+            // Two blended vertices in [A | B] lanes: the column pairs come from one
+            // vperm2f128 each for both vertices (the single form duplicates 4 columns per
+            // vertex), the coordinates from in-lane permutes. ColumnVertex's operations and
+            // order per lane (the normal's innermost term an FMA with 0, as the single
+            // form's [c3 | 0] lane), so the same bits.
+            __m256 a01, a23, b01, b23;
+            Blend::template blend8<C>(palette, ja, wa, a01, a23);
+            Blend::template blend8<C>(palette, jb, wb, b01, b23);
+            const __m256 c0 = _mm256_permute2f128_ps(a01, b01, 0x20), c1 = _mm256_permute2f128_ps(a01, b01, 0x31);
+            const __m256 c2 = _mm256_permute2f128_ps(a23, b23, 0x20), c3 = _mm256_permute2f128_ps(a23, b23, 0x31);
+            const __m256 ap = _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_loadu_ps(aa)), _mm_loadu_ps(ab), 1);
+            const __m256 an = _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_loadu_ps(aa + 3)), _mm_loadu_ps(ab + 3), 1);
+            const __m256 p = _mm256_fmadd_ps(
+                c0, _mm256_permute_ps(ap, 0x00),
+                _mm256_fmadd_ps(c1, _mm256_permute_ps(ap, 0x55), _mm256_fmadd_ps(c2, _mm256_permute_ps(ap, 0xAA), c3)));
+            const __m256 n = _mm256_fmadd_ps(
+                c0, _mm256_permute_ps(an, 0x00),
+                _mm256_fmadd_ps(c1, _mm256_permute_ps(an, 0x55),
+                                _mm256_fmadd_ps(c2, _mm256_permute_ps(an, 0xAA), _mm256_setzero_ps())));
+            pa = _mm256_castps256_ps128(p);
+            pb = _mm256_extractf128_ps(p, 1);
+            na = _mm256_castps256_ps128(n);
+            nb = _mm256_extractf128_ps(n, 1);
+            if (N == NormalMode::Unit) {
+                na = Ops::unit(na, Ops::bindNormal(aa + 3));
+                nb = Ops::unit(nb, Ops::bindNormal(ab + 3));
+            }
+            return;
+        }
         run<C, N>(palette, ja, wa, aa, pa, na);
         run<C, N>(palette, jb, wb, ab, pb, nb);
     }
