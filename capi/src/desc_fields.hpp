@@ -317,7 +317,9 @@ struct DescFields<mlod_frame_desc> {
         MLOD_FIELD(mlod_frame_desc, viewport_height),
         MLOD_FIELD(mlod_frame_desc, budget),
         MLOD_FIELD(mlod_frame_desc, reserved),
-        MLOD_FIELD(mlod_frame_desc, budget_limit)};
+        MLOD_FIELD(mlod_frame_desc, budget_limit),
+        MLOD_FIELD(mlod_frame_desc, forward),
+        MLOD_FIELD(mlod_frame_desc, viewport_width)};
 };
 
 template <>

@@ -18,6 +18,8 @@ MLOD_API mlod_result MLOD_CALL mlod_context_begin_frame(mlod_context* context, c
         frame.camera.eye = Vec3(d.eye[0], d.eye[1], d.eye[2]);
         if (d.vertical_fov != 0.0f) frame.camera.vertical_fov = d.vertical_fov;
         if (d.viewport_height != 0.0f) frame.camera.viewport_height = d.viewport_height;
+        frame.camera.forward = Vec3(d.forward[0], d.forward[1], d.forward[2]);
+        frame.camera.viewport_width = d.viewport_width;
         frame.dt = d.dt;
         frame.budget = static_cast<CrowdBudget>(d.budget);
         frame.budget_limit = d.budget_limit;

@@ -135,6 +135,11 @@ static int run_crowd(const host_options* o, const host_types* types, int full_de
         f.eye[2] = 70.0f * s;
         f.dt = 1.0f / 60.0f;
         f.vertical_fov = 1.0471976f; /* 60 degrees at f.viewport_height = 0: 1080 px */
+        /* Looking into the crowd (+X +Z), swaying: with the view direction and the width the
+         * controller bounds the pixel scale toward the screen's edges too. */
+        f.forward[0] = sinf(0.7853982f + 0.4f * sinf(3.0f * s));
+        f.forward[2] = cosf(0.7853982f + 0.4f * sinf(3.0f * s));
+        f.viewport_width = 1920.0f;
         start = clock();
         TRY(mlod_context_begin_frame(ctx, &f));
         /* Jobs of about equal cost (a job system would hand one to each worker, then, after

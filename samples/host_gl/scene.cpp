@@ -41,6 +41,12 @@ bool runFrames(Crowd& crowd, const Camera& camera, uint32_t frames, float dt, st
         desc.dt = dt;
         desc.vertical_fov = camera.vertical_fov;
         desc.viewport_height = float(camera.height);
+        // The view direction and width: the controller bounds the pixel scale off the axis too
+        // (up to 2.4x larger at a 16:9, 60-degree corner than on the axis).
+        const V3 look = camera.target - camera.eye;
+        const float length = std::sqrt(look.x * look.x + look.y * look.y + look.z * look.z);
+        desc.forward[0] = look.x / length, desc.forward[1] = look.y / length, desc.forward[2] = look.z / length;
+        desc.viewport_width = float(camera.width);
         if (!crowd.frame(desc, error)) return false;
     }
     return true;

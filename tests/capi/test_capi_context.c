@@ -396,12 +396,25 @@ static void test_context_bad_arguments(test_state* t) {
     frame.budget = 8;
     CHECK_RESULT(t, mlod_context_begin_frame(ctx, &frame), MLOD_ERROR_INVALID_ARGUMENT);
     frame.budget = 0;
+    /* The off-axis fields: a unit forward and a width > 0, together (all 0: none). */
+    frame.forward[2] = 0.5f;
+    frame.viewport_width = 1920.0f;
+    CHECK_RESULT(t, mlod_context_begin_frame(ctx, &frame), MLOD_ERROR_INVALID_ARGUMENT);
+    CHECK(t, captured_log_contains(&log, "not a finite unit vector"));
+    frame.forward[2] = 1.0f;
+    frame.viewport_width = 0.0f;
+    CHECK_RESULT(t, mlod_context_begin_frame(ctx, &frame), MLOD_ERROR_INVALID_ARGUMENT);
+    frame.forward[2] = 0.0f;
+    frame.viewport_width = 1920.0f;
+    CHECK_RESULT(t, mlod_context_begin_frame(ctx, &frame), MLOD_ERROR_INVALID_ARGUMENT);
+    CHECK(t, captured_log_contains(&log, "without a forward direction"));
+    frame.forward[2] = 1.0f;
     frame.struct_size = 8;
     CHECK_RESULT(t, mlod_context_begin_frame(ctx, &frame), MLOD_ERROR_INVALID_ARGUMENT);
     CHECK_RESULT(t, mlod_context_begin_frame(ctx, NULL), MLOD_ERROR_INVALID_ARGUMENT);
     frame.struct_size = sizeof(frame);
     CHECK_RESULT(t, mlod_context_begin_frame(NULL, &frame), MLOD_ERROR_INVALID_HANDLE);
-    CHECK_RESULT(t, mlod_context_begin_frame(ctx, &frame), MLOD_OK);
+    CHECK_RESULT(t, mlod_context_begin_frame(ctx, &frame), MLOD_OK); /* with a valid forward and width */
     CHECK_RESULT(t, mlod_context_update_range(ctx, 0, 2, scratch, sizeof(scratch)), MLOD_ERROR_INVALID_ARGUMENT);
     CHECK_RESULT(t, mlod_context_update_range(ctx, 0, 1, scratch, sizeof(scratch)), MLOD_ERROR_INVALID_ARGUMENT);
     CHECK_RESULT(t, mlod_context_update_range(ctx, 0, 1, NULL, info.scratch_size), MLOD_ERROR_INVALID_ARGUMENT);

@@ -1507,6 +1507,13 @@ typedef struct mlod_frame_desc {
     mlod_budget_kind budget; /* MLOD_BUDGET_*; 0 -> none */
     uint32_t reserved[2];    /* 0 (keeps budget_limit 8-aligned on every ABI) */
     uint64_t budget_limit;   /* the budget's total across the crowd */
+    /* Appended (off-axis error projection, docs/lod_control.md; since 0.2): the camera's view
+       direction, unit length (|length - 1| <= 1e-3), and the viewport's width in pixels, given
+       together. With them the screen-error metric bounds a character's pixel scale over its
+       bounding sphere off the view axis too (up to 1 / cos^2 of the angle to the axis larger,
+       as toward the screen's corners). All 0 -> the on-axis scale at the Euclidean distance. */
+    float forward[3];
+    float viewport_width;
 } mlod_frame_desc;
 
 typedef struct mlod_character_lod {

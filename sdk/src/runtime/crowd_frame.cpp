@@ -68,6 +68,7 @@ Result CrowdContext::beginFrame(const CrowdFrame& frame) noexcept {
     ++frame_index_;
     const uint32_t max_interval = std::max(1u, std::min(options_.max_update_interval, 255u));
     const float units_per_pixel = unitsForPixels(1.0f, 1.0f, frame.camera);  // once a frame: one tan
+    const ErrorProjection projection(frame.camera);
     for (Slot& s : slots_) {
         if (!s.alive) continue;
         const CharacterType& type = typeOf(s);
@@ -79,7 +80,7 @@ Result CrowdContext::beginFrame(const CrowdFrame& frame) noexcept {
         s.stale_time += std::fabs(frame.dt * s.speed);
         if (s.stale_frames < 255) ++s.stale_frames;
         if (settings_.metric == LodMetric::ScreenError) {
-            chooseScreenErrorLevels(s, frame, units_per_pixel);
+            chooseScreenErrorLevels(s, frame, projection, units_per_pixel);
             continue;
         }
         const LodAlphas alphas = computeLodAlphas(settings_, frame.camera, LodCharacter{s.position, s.radius, s.bias});

@@ -39,8 +39,9 @@ float driftPerFrame(const CharacterType& type, const CrowdContext::Slot& s, floa
 
 }  // namespace
 
-void CrowdContext::chooseScreenErrorLevels(Slot& s, const CrowdFrame& frame, float units_per_pixel) noexcept {
-    const float d = errorDistance(glm::length(s.position - frame.camera.eye), s.radius, s.bias);
+void CrowdContext::chooseScreenErrorLevels(Slot& s, const CrowdFrame& frame, const ErrorProjection& projection,
+                                           float units_per_pixel) noexcept {
+    const float d = projection.distance(s.position, s.radius, s.bias);
     const float allowed = options_.screen_error.pixel_tolerance * units_per_pixel * d;
     const CharacterType& type = typeOf(s);
     const uint32_t max_interval = std::max(1u, std::min(options_.max_update_interval, 255u));
@@ -118,9 +119,10 @@ void CrowdContext::applyErrorBudget(const CrowdFrame& frame, uint32_t layer, uin
 
 void CrowdContext::projectErrors(const CrowdFrame& frame) noexcept {
     const bool projects = cameraProjects(frame.camera);
+    const ErrorProjection projection(frame.camera);
     for (Slot& s : slots_) {
         if (!s.alive) continue;
-        const float d = errorDistance(glm::length(s.position - frame.camera.eye), s.radius, s.bias);
+        const float d = projection.distance(s.position, s.radius, s.bias);
         s.pixels_per_unit = projects ? pixelsForUnits(1.0f, std::max(d, kMinErrorDistance), frame.camera) : 0.0f;
     }
 }

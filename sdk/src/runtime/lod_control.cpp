@@ -122,6 +122,26 @@ Result validateLodCamera(const LodCamera& camera, LodMetric metric, const Logger
         return fail(log, Result::InvalidArgument, "lod camera: viewport_height %g is not a finite value > 0",
                     static_cast<double>(camera.viewport_height));
     }
+    // The view direction and width (off-axis error projection) come together; zero both: on-axis.
+    const bool forward = camera.forward.x != 0.0f || camera.forward.y != 0.0f || camera.forward.z != 0.0f;
+    if (!forward && camera.viewport_width == 0.0f) return Result::Ok;
+    if (!forward) {
+        return fail(log, Result::InvalidArgument,
+                    "lod camera: viewport_width %g given without a forward direction (give both, or neither)",
+                    static_cast<double>(camera.viewport_width));
+    }
+    const float length = isFinite(camera.forward) ? glm::length(camera.forward) : 0.0f;
+    if (!(std::fabs(length - 1.0f) <= kUnitForwardTolerance)) {
+        return fail(log, Result::InvalidArgument,
+                    "lod camera: forward (%g, %g, %g) is not a finite unit vector (length %g; all 0 for none)",
+                    static_cast<double>(camera.forward.x), static_cast<double>(camera.forward.y),
+                    static_cast<double>(camera.forward.z), static_cast<double>(length));
+    }
+    if (!(camera.viewport_width > 0.0f) || !isFinite(camera.viewport_width)) {
+        return fail(log, Result::InvalidArgument,
+                    "lod camera: viewport_width %g is not a finite value > 0 (needed with forward)",
+                    static_cast<double>(camera.viewport_width));
+    }
     return Result::Ok;
 }
 

@@ -19,6 +19,32 @@ float errorDistance(float distance, float radius, float bias) noexcept {
     return d > 0.0f ? d : 0.0f;
 }
 
+ErrorProjection::ErrorProjection(const LodCamera& camera) noexcept : eye(camera.eye), forward(camera.forward) {
+    off_axis = camera.forward.x != 0.0f || camera.forward.y != 0.0f || camera.forward.z != 0.0f;
+    if (!off_axis) return;
+    const double t = std::tan(0.5 * static_cast<double>(camera.vertical_fov));
+    const double aspect = static_cast<double>(camera.viewport_width) / static_cast<double>(camera.viewport_height);
+    cos_corner = static_cast<float>(1.0 / std::sqrt(1.0 + t * t * (1.0 + aspect * aspect)));
+}
+
+float ErrorProjection::distance(const Vec3& position, float radius, float bias) const noexcept {
+    const Vec3 c = position - eye;
+    const float length = glm::length(c);
+    if (!off_axis) return errorDistance(length, radius, bias);
+    const float scale = std::exp2(bias);
+    const float l = length * scale, z = glm::dot(c, forward) * scale;
+    if (!(l > radius)) return 0.0f;                                      // the eye inside the sphere
+    if (z + radius <= 0.0f) return errorDistance(length, radius, bias);  // wholly behind the eye
+    // theta_c: the centre's angle to the axis; theta_s: the sphere's angular radius.
+    const float cos_c = std::max(-1.0f, std::min(1.0f, z / l)), sin_c = std::sqrt(std::max(0.0f, 1.0f - cos_c * cos_c));
+    const float sin_s = radius / l, cos_s = std::sqrt(std::max(0.0f, 1.0f - sin_s * sin_s));
+    // Outside the corner's cone (theta_c - theta_s > theta_corner): nothing of it is on screen.
+    if (cos_c < cos_s && cos_c * cos_s + sin_c * sin_s < cos_corner) return errorDistance(length, radius, bias);
+    if (z - radius <= 0.0f) return 0.0f;  // reaches the eye's plane beside the view
+    const float cos_max = std::max(cos_c * cos_s - sin_c * sin_s, cos_corner);  // cos(min(theta_c + theta_s, corner))
+    return (z - radius) * cos_max;
+}
+
 uint32_t coarsestLevelWithin(const float* errors, uint32_t count, float allowed) noexcept {
     // Invariant: errors[lo] <= allowed (level 0 always qualifies), errors[hi] > allowed or hi == count.
     uint32_t lo = 0, hi = count;

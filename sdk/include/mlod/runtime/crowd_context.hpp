@@ -290,7 +290,9 @@ private:
     // crowd_screen_error.cpp: the ScreenError levels of one character, the error budget, the
     // projection every metric reports, and the re-posing rule of held poses.
     // units_per_pixel: the frame's pixel footprint per unit of distance, 2 tan(fov / 2) / H.
-    void chooseScreenErrorLevels(Slot& s, const CrowdFrame& frame, float units_per_pixel) noexcept;
+    // projection: the frame's ErrorProjection (screen_error.hpp), the distance errors are projected at.
+    void chooseScreenErrorLevels(Slot& s, const CrowdFrame& frame, const ErrorProjection& projection,
+                                 float units_per_pixel) noexcept;
     void applyErrorBudget(const CrowdFrame& frame, uint32_t layer, uint32_t live) noexcept;
     void projectErrors(const CrowdFrame& frame) noexcept;
     bool heldPoseExpired(const Slot& s) const noexcept;

@@ -44,10 +44,19 @@ struct LodControlSettings {
     float hysteresis = 0.0f;
 };
 
+constexpr float kUnitForwardTolerance = 1e-3f;  // |length(LodCamera::forward) - 1| allowed
+
 struct LodCamera {
     Vec3 eye{0.0f};
     float vertical_fov = 1.0f;        // radians, in (0, pi); read in ScreenSize and ScreenError modes
     float viewport_height = 1080.0f;  // pixels, > 0; read in ScreenSize and ScreenError modes
+    // Optional, for the projected error (screen_error.hpp, ErrorProjection): the view direction
+    // (unit length) and the viewport's width in pixels, given together. With them the pixel
+    // scale is bounded over the character's bounding sphere off the view axis too (up to
+    // 1 / cos^2 of the angle to the axis larger than on it, as toward the screen's corners);
+    // zero forward and width: the on-axis scale at the Euclidean distance (no direction known).
+    Vec3 forward{0.0f};
+    float viewport_width = 0.0f;
 };
 
 struct LodCharacter {

@@ -36,6 +36,25 @@ float pixelsForUnits(float units, float distance, const LodCamera& camera) noexc
 // bounding sphere, max(0, d * 2^bias - radius) (a vertex there shows the error largest).
 float errorDistance(float distance, float radius, float bias) noexcept;
 
+// The distance a character's error is projected at, for one frame's camera: a pixel covers at
+// least unitsForPixels(1, distance(...)) scene units everywhere on the character's bounding
+// sphere (pinhole camera). Without camera.forward: errorDistance at the Euclidean distance (the
+// on-axis scale). With it: at a visible point p of the sphere (eye-space depth z, angle theta to
+// the view axis) one unit shows f / (z cos theta) pixels (f = H / (2 tan(fov / 2))), so the
+// distance is z_near * cos(theta_max): z_near the sphere's nearest depth, theta_max the sphere's
+// largest angle to the axis, at most the corner's (tan^2 = tan^2(fov / 2) (1 + (W / H)^2)). A
+// sphere reaching the eye's plane gets 0 (full detail, as inside the sphere); one wholly behind
+// the eye or outside the corner's cone shows nothing and keeps the on-axis distance. Bias scales
+// the eye-space position by 2^bias first. O(1): two square roots, no trigonometry per character.
+struct ErrorProjection {
+    explicit ErrorProjection(const LodCamera& camera) noexcept;  // once a frame (camera validated)
+    float distance(const Vec3& position, float radius, float bias) const noexcept;
+
+    Vec3 eye{0.0f}, forward{0.0f};
+    bool off_axis = false;     // forward given
+    float cos_corner = 1.0f;   // cos of the frustum corner's angle to the axis
+};
+
 // Coarsest level in [0, count) with errors[level] <= allowed, errors non-decreasing (0 when
 // none is; errors[0] is 0). Binary search: at most 8 steps for 255 levels.
 uint32_t coarsestLevelWithin(const float* errors, uint32_t count, float allowed) noexcept;
