@@ -1502,8 +1502,9 @@ typedef struct mlod_frame_desc {
     uint32_t struct_size;    /* MLOD_INIT; minimal prefix: through dt */
     float eye[3];            /* camera position */
     float dt;                /* seconds since the last frame, finite, >= 0 */
-    float vertical_fov;      /* radians in (0, pi), screen-size metric only; 0 -> 1.0 */
-    float viewport_height;   /* pixels, screen-size metric only; 0 -> 1080 */
+    float vertical_fov;      /* radians in (0, pi), screen-size and screen-error metrics (and
+                                every metric's error_px); 0 -> 1.0 */
+    float viewport_height;   /* pixels, as vertical_fov; 0 -> 1080 */
     mlod_budget_kind budget; /* MLOD_BUDGET_*; 0 -> none */
     uint32_t reserved[2];    /* 0 (keeps budget_limit 8-aligned on every ABI) */
     uint64_t budget_limit;   /* the budget's total across the crowd */
