@@ -185,6 +185,37 @@ TEST_CASE("bind freeze: removed joints get their kept ancestor's palette matrix 
     }
 }
 
+TEST_CASE("held removed joints: palette entry is M_A * (F_R invBind(R)), affine or not", "[skeleton]") {
+    Asset a;
+    test::makeBiped(a);
+    SkeletonLod lod;
+    REQUIRE(lod.build(a, Logger{}) == Result::Ok);  // default held pose: removed joints keep entries of their own
+    ReducedSkeleton r;
+    r.resize(a.skeleton.jointCount());
+    REQUIRE(lod.extract(kAllClips, 0.6f, r, Logger{}) == Result::Ok);
+    const uint32_t nj = a.skeleton.jointCount();
+    std::vector<Transform> locals(nj);
+    std::vector<Mat4> model(nj), palette(nj);
+    sampleClip(a.clips[0], nj, 0.4f, true, locals.data());
+    reducedLocalToModel(lod.graph(), r, locals.data(), model.data());
+    uint32_t own = 0;
+    for (uint32_t i = 0; i < nj - r.kept_count; ++i) {
+        const uint32_t j = r.removed[i];
+        if (r.merge[j] != j) continue;
+        // A last row that is not exactly (0 0 0 1) every other joint: the general product.
+        if (own++ % 2) r.removed_bind[j][2][3] = 0.25f;
+    }
+    REQUIRE(own >= 2);
+    reducedSkinningPalette(a.skeleton, r, model.data(), palette.data());
+    for (uint32_t i = 0; i < nj - r.kept_count; ++i) {
+        const uint32_t j = r.removed[i];
+        if (r.merge[j] != j) continue;
+        const Mat4 expect = model[r.compact[j]] * r.removed_bind[j];  // glm's product, value for value
+        for (int c = 0; c < 4; ++c)
+            for (int row = 0; row < 4; ++row) CHECK(palette[j][c][row] == expect[c][row]);
+    }
+}
+
 TEST_CASE("influence remap merges joints that now share a matrix", "[skeleton]") {
     // root - m1 - m2 - leaf; m1 and m2 removed at t = 1.
     Skeleton s;

@@ -39,12 +39,37 @@ void sampleKeptJoints(const Clip& clip, const ReducedSkeleton& reduced, float ti
     }
 }
 
+namespace {
+
+namespace lanes = simd::pose_lanes;
+
+// The folded lanes of one group of four kept joints: parent[i] becomes M_parent F for each
+// lane with a fold (kept out of line so the common, fold-free group keeps one inlined call).
+[[gnu::noinline]] void foldGroup(const ReducedSkeleton& reduced, uint32_t k0, uint32_t count, const float* const trs[4],
+                                 const float* parent[4], float* const out[4], Mat4 folded[4]) noexcept {
+    for (uint32_t i = 0; i < count; ++i) {
+        const int32_t fold = reduced.kept_fold[k0 + i];
+        if (fold < 0) continue;
+        // A parent inside this group is not finished yet: run the group up to it first
+        // (the full run afterwards recomputes those lanes with the same bits).
+        const Mat4& f = reduced.fold(static_cast<uint32_t>(fold));
+        const int32_t p = reduced.kept_parent[k0 + i];
+        if (p != kNoParent && static_cast<uint32_t>(p) >= k0) {
+            lanes::localToModel4(trs, parent, out, static_cast<uint32_t>(p) - k0 + 1);
+        }
+        if (p == kNoParent) folded[i] = f;
+        else lanes::affineMul(parent[i], &f[0][0], &folded[i][0][0]);
+        parent[i] = &folded[i][0][0];
+    }
+}
+
+}  // namespace
+
 void reducedLocalToModel(const SkeletalGraph& /*graph*/, const ReducedSkeleton& reduced, const Transform* locals,
                          Mat4* out_model) noexcept {
     // Four kept joints at a time through core's lanes (simd/pose_lanes.hpp). A kept joint
     // under removed ones takes its kept parent's model matrix times the fold F of the
     // removed chain: model = (M_parent F) * local, the fold product first (affine).
-    namespace lanes = simd::pose_lanes;
     const uint32_t kc = reduced.kept_count;
     Mat4 folded[4];
     for (uint32_t k0 = 0; k0 < kc; k0 += 4) {
@@ -52,27 +77,16 @@ void reducedLocalToModel(const SkeletalGraph& /*graph*/, const ReducedSkeleton& 
         const float* trs[4];
         const float* parent[4];
         float* out[4];
+        int32_t any_fold = -1;
         for (uint32_t i = 0; i < 4; ++i) {
             const uint32_t k = k0 + (i < count ? i : 0);
             trs[i] = reinterpret_cast<const float*>(&locals[reduced.kept[k]]);
             const int32_t p = reduced.kept_parent[k];
             parent[i] = p == kNoParent ? nullptr : &out_model[p][0][0];
             out[i] = &out_model[k][0][0];
+            any_fold &= reduced.kept_fold[k];  // stays negative only when every lane is -1
         }
-        for (uint32_t i = 0; i < count; ++i) {
-            const int32_t fold = reduced.kept_fold[k0 + i];
-            if (fold < 0) continue;
-            // A parent inside this group is not finished yet: run the group up to it first
-            // (the full run below recomputes those lanes with the same bits).
-            const Mat4& f = reduced.fold(static_cast<uint32_t>(fold));
-            const int32_t p = reduced.kept_parent[k0 + i];
-            if (p != kNoParent && static_cast<uint32_t>(p) >= k0) {
-                lanes::localToModel4(trs, parent, out, static_cast<uint32_t>(p) - k0 + 1);
-            }
-            if (p == kNoParent) folded[i] = f;
-            else lanes::affineMul(parent[i], &f[0][0], &folded[i][0][0]);
-            parent[i] = &folded[i][0][0];
-        }
+        if (any_fold != -1) foldGroup(reduced, k0, count, trs, parent, out, folded);
         lanes::localToModel4(trs, parent, out, count);
     }
 }
@@ -87,8 +101,17 @@ void reducedSkinningPalette(const Skeleton& skeleton, const ReducedSkeleton& red
     for (uint32_t i = 0; i < gone; ++i) {
         const uint32_t r = reduced.removed[i];
         // Held pose: M_A * (F_R * invBind(R)); where that is A's own entry, A's (bitwise).
-        out_palette[r] = reduced.merge[r] != r ? out_palette[reduced.merge[r]]
-                                               : mul4(model[reduced.compact[r]], reduced.removed_bind[r]);
+        if (reduced.merge[r] != r) {
+            out_palette[r] = out_palette[reduced.merge[r]];
+            continue;
+        }
+        // Both factors affine (M_A always; F_R invBind(R) when its last row is exact): the
+        // affine product, 12 multiplies instead of 16; equal to mul4 but for the sign of zeros.
+        const float* b = &reduced.removed_bind[r][0][0];
+        if (b[3] == 0.0f && b[7] == 0.0f && b[11] == 0.0f && b[15] == 1.0f)
+            simd::pose_lanes::affineMul(&model[reduced.compact[r]][0][0], b, &out_palette[r][0][0]);
+        else
+            out_palette[r] = mul4(model[reduced.compact[r]], reduced.removed_bind[r]);
     }
 }
 
