@@ -131,7 +131,8 @@ namespace Mlod
             public float yaw; public float radius; public float lod_bias; public uint flags; public uint type; }
         [StructLayout(LayoutKind.Sequential)] public struct mlod_frame_desc {
             public uint struct_size; public fixed float eye[3]; public float dt; public float vertical_fov;
-            public float viewport_height; public uint budget; public fixed uint reserved[2]; public ulong budget_limit; }
+            public float viewport_height; public uint budget; public fixed uint reserved[2]; public ulong budget_limit;
+            public fixed float forward[3]; public float viewport_width; }
         [StructLayout(LayoutKind.Sequential)] public struct mlod_character_lod {
             public uint struct_size; public fixed uint level[LayerCount]; public fixed float alpha[LayerCount];
             public uint kept_joints; public uint triangles; public uint vertices; public uint motion_keys;
@@ -480,6 +481,10 @@ namespace Mlod
         public float Dt, VerticalFov, ViewportHeight;
         public uint Budget;
         public ulong BudgetLimit;
+        /// <summary>The unit view direction and the viewport width in pixels, given together: the
+        /// screen-error metric then bounds the pixel scale off the view axis too. Both 0: on-axis.</summary>
+        public Float3 Forward;
+        public float ViewportWidth;
     }
 
     /// <summary>A crowd of one asset's characters. Threading as mlod.h: BeginFrame on one
@@ -611,6 +616,8 @@ namespace Mlod
             d.eye[0] = f.Eye.X; d.eye[1] = f.Eye.Y; d.eye[2] = f.Eye.Z;
             d.dt = f.Dt; d.vertical_fov = f.VerticalFov; d.viewport_height = f.ViewportHeight;
             d.budget = f.Budget; d.budget_limit = f.BudgetLimit;
+            d.forward[0] = f.Forward.X; d.forward[1] = f.Forward.Y; d.forward[2] = f.Forward.Z;
+            d.viewport_width = f.ViewportWidth;
             Calls.Begin();
             Calls.Check(Native.mlod_context_begin_frame(handle, ref d), "mlod_context_begin_frame");
         }

@@ -177,6 +177,16 @@ public static class CrowdTest
             }
             Check(fine.GetLevelError(1, 0, 0).max_error_m == 0 && fine.GetLevelError(1, 0, 3).max_error_m > 0,
                   "types: measured level errors, 0 at full detail");
+            // The view reaches the library (screen-error metric, the default): a non-unit forward
+            // is refused, a unit one taken.
+            using (var viewed = new Context(new[] { fine }, new ContextOptions { MaxCharacters = 1 }))
+            {
+                viewed.Spawn(new Character { Position = new Float3(0, 0, -20) });
+                var badView = Expect(() => viewed.BeginFrame(new Frame { Dt = 0.1f, Forward = new Float3(0, 0, -2), ViewportWidth = 1920 }));
+                Check(badView != null && badView.Code == Result.InvalidArgument, "a non-unit forward throws InvalidArgument");
+                viewed.BeginFrame(new Frame { Dt = 0.1f, Forward = new Float3(0, 0, -1), ViewportWidth = 1920 });
+                viewed.UpdateAll();
+            }
             var bad = Expect(() => crowd.Spawn(new Character { Type = 2 }));
             Check(bad != null && bad.Code == Result.InvalidArgument, "types: an unknown type index throws InvalidArgument");
             Cache(fine, cesium); // the type built here: one build fewer

@@ -178,7 +178,7 @@ CharacterDesc = _struct("mlod_character_desc", [
     ("radius", f32), ("lod_bias", f32), ("flags", u32), ("type", u32)])
 FrameDesc = _struct("mlod_frame_desc", [
     ("struct_size", u32), ("eye", f32 * 3), ("dt", f32), ("vertical_fov", f32), ("viewport_height", f32),
-    ("budget", u32), ("reserved", u32 * 2), ("budget_limit", u64)])
+    ("budget", u32), ("reserved", u32 * 2), ("budget_limit", u64), ("forward", f32 * 3), ("viewport_width", f32)])
 CharacterLod = _struct("mlod_character_lod", [
     ("struct_size", u32), ("level", u32 * L3), ("alpha", f32 * L3), ("kept_joints", u32), ("triangles", u32),
     ("vertices", u32), ("motion_keys", u32), ("mesh_records", u32), ("update_interval", u32), ("updated", u32), ("error_px", f32)])

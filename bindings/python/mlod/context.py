@@ -160,10 +160,15 @@ class Context(Handle):
         self.set(character, position=position)
 
     def begin_frame(self, eye: Sequence[float], dt: float, vertical_fov: float = 0.0, viewport_height: float = 0.0,
-                    budget: int = _abi.Budget.NONE, budget_limit: int = 0) -> None:
+                    budget: int = _abi.Budget.NONE, budget_limit: int = 0,
+                    forward: Optional[Sequence[float]] = None, viewport_width: float = 0.0) -> None:
+        """`forward` (unit view direction) and `viewport_width` (pixels), given together, let the
+        screen-error metric bound the pixel scale off the view axis too (docs/lod_control.md)."""
         frame = _abi.new(_abi.FrameDesc, dt=dt, vertical_fov=vertical_fov, viewport_height=viewport_height,
-                         budget=budget, budget_limit=budget_limit)
+                         budget=budget, budget_limit=budget_limit, viewport_width=viewport_width)
         frame.eye[:] = vec3(eye, "eye")
+        if forward is not None:
+            frame.forward[:] = vec3(forward, "forward")
         self._lib.call("mlod_context_begin_frame", self._handle, ctypes.byref(frame))
 
     def update(self, first: int = 0, count: Optional[int] = None, scratch: Optional[ctypes.Array] = None) -> None:

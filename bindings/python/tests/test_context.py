@@ -1,4 +1,5 @@
 """The crowd context: levels follow distance, every desc field reaches the library."""
+import math
 import threading
 import unittest
 
@@ -70,6 +71,27 @@ class Crowd(unittest.TestCase):
             self.assertTrue(all(lod["error_px"] <= 2.0 + 1e-3 for lod in lods))
             self.assertGreater(sum(lods[-1]["level"]), 0)  # 196 m away: coarser than full detail
             self.assertLessEqual(crowd.stats()["max_error_px"], 2.0 + 1e-3)
+
+    def test_view_direction_bounds_off_axis_characters(self):
+        # 40 degrees off the view axis a displacement shows up to 1/cos^2 = 1.7x larger: with the
+        # view given the controller chooses otherwise (finer levels, or a shorter update interval)
+        # and still stays within the tolerance.
+        def choices(view):
+            with mlod.Context.for_types([cesium_type()], max_characters=30, metric=mlod.Metric.SCREEN_ERROR) as crowd:
+                a = math.radians(40.0)
+                ids = [crowd.spawn(position=(d * math.sin(a), 0.0, -d * math.cos(a))) for d in range(5, 155, 5)]
+                crowd.begin_frame(eye=(0.0, 0.0, 0.0), dt=1 / 30, vertical_fov=1.0, viewport_height=1080, **view)
+                crowd.update()
+                lods = [crowd.lod(c) for c in ids]
+                self.assertTrue(all(lod["error_px"] <= 1.0 + 1e-3 for lod in lods))
+                return [(lod["level"], lod["update_interval"]) for lod in lods]
+        self.assertNotEqual(choices({"forward": (0.0, 0.0, -1.0), "viewport_width": 1920}), choices({}))
+        with mlod.Context.for_types([cesium_type()], max_characters=2) as crowd:
+            for bad in ({"forward": (0.0, 0.0, -2.0), "viewport_width": 1920}, {"viewport_width": 1920},
+                        {"forward": (0.0, 0.0, -1.0)}):
+                with self.assertRaises(mlod.Error) as caught:
+                    crowd.begin_frame(eye=(0.0, 0.0, 0.0), dt=0.1, vertical_fov=1.0, viewport_height=1080, **bad)
+                self.assertEqual(caught.exception.code, mlod.Result.INVALID_ARGUMENT)
 
     def test_budget_set_and_move(self):
         with mlod.Context.for_types([cesium_type()], max_characters=10, metric=mlod.Metric.DISTANCE) as crowd:

@@ -179,7 +179,7 @@ c_struct!(desc mlod_character_desc = "mlod_character_desc" {
     r#type: u32 });
 c_struct!(desc mlod_frame_desc = "mlod_frame_desc" {
     eye: [f32; 3], dt: f32, vertical_fov: f32, viewport_height: f32, budget: u32, reserved: [u32; 2],
-    budget_limit: u64 });
+    budget_limit: u64, forward: [f32; 3], viewport_width: f32 });
 c_struct!(desc mlod_character_lod = "mlod_character_lod" {
     level: L3u, alpha: L3f, kept_joints: u32, triangles: u32, vertices: u32, motion_keys: u32, mesh_records: u32,
     update_interval: u32, updated: u32, error_px: f32 });

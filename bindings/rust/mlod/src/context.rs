@@ -112,6 +112,10 @@ pub struct Frame {
     pub viewport_height: f32,
     pub budget: u32,
     pub budget_limit: u64,
+    /// The unit view direction and the viewport width in pixels, given together: the
+    /// screen-error metric then bounds the pixel scale off the view axis too. Both 0: on-axis.
+    pub forward: [f32; 3],
+    pub viewport_width: f32,
 }
 
 /// Scratch memory of one calling thread (update ranges, CPU skinning).
@@ -210,6 +214,8 @@ impl<'a> Context<'a> {
         d.viewport_height = frame.viewport_height;
         d.budget = frame.budget;
         d.budget_limit = frame.budget_limit;
+        d.forward = frame.forward;
+        d.viewport_width = frame.viewport_width;
         check("mlod_context_begin_frame", || unsafe { sys::mlod_context_begin_frame(self.raw(), &d) })
     }
 

@@ -119,3 +119,15 @@ fn thread_safety_traits_follow_mlod_h() {
     movable::<mlod::ReducedSkeleton<'static>>();
     movable::<mlod::RangeUpdate<'static>>();
 }
+
+#[test]
+fn the_view_reaches_the_library() {
+    // Screen-error metric (the default): a non-unit forward is refused, a unit one with the
+    // viewport width taken.
+    let mut crowd = Context::for_types(&[cesium_type()], &ContextOptions { max_characters: 1, ..Default::default() }).unwrap();
+    crowd.spawn(&Character { position: [0.0, 0.0, -20.0], ..Default::default() }).unwrap();
+    let bad = Frame { dt: 0.1, forward: [0.0, 0.0, -2.0], viewport_width: 1920.0, ..Default::default() };
+    assert_eq!(crowd.begin_frame(&bad).unwrap_err().kind, ErrorKind::InvalidArgument);
+    crowd.begin_frame(&Frame { dt: 0.1, forward: [0.0, 0.0, -1.0], viewport_width: 1920.0, ..Default::default() }).unwrap();
+    crowd.update_all().unwrap();
+}
