@@ -44,8 +44,10 @@ if(MLOD_BUILD_TESTS)
   # The independent check of the screen-error controller: full detail and LoD of the same
   # crowd and frame, each character's own silhouette compared (4x supersampled); the largest
   # shift must stay within the tolerance the controller was given (mlod's default, 1 px).
+  # 100 characters reach 200 m, where the Wizard's staff is thinner than a sample: with the
+  # silhouettes filled only (no edges), its dotted trace measured 1.3 px here; 0.5 px with them.
   add_test(NAME "host_gl: LoD silhouettes within the screen-error tolerance"
-           COMMAND mlod_host_gl --check --tolerance 1 --characters 40 --size 320x240)
+           COMMAND mlod_host_gl --check --tolerance 1 --characters 100 --size 320x240)
   set_tests_properties("host_gl: LoD silhouettes within the screen-error tolerance" PROPERTIES
     PASS_REGULAR_EXPRESSION "check passed" LABELS gl)
   add_test(NAME "host_gl: missing asset" COMMAND mlod_host_gl --check --tolerance 1 ${PROJECT_SOURCE_DIR}/no/such.glb)

@@ -183,6 +183,13 @@ void Crowd::drawOne(Renderer& renderer, size_t member) const {
     style.mode = MeshStyle::kFlat;
     style.color[0] = style.color[1] = style.color[2] = 1.0f;
     renderer.drawMesh(*types_[m.type].gpu, indexBufferOf(m), m.index_count, m.model, m.palette_base, style);
+    // Every triangle's edges too, as one-sample lines: a part thinner than a sample (a staff
+    // far away) covers only the samples its centre line happens to hit, so its filled render
+    // is a dotted line whose gaps move when the part moves a fraction of a sample; the lines
+    // (GL's diamond-exit rule: one sample per step along the major axis, each within half a
+    // sample of the edge) leave a connected trace of every part, however thin.
+    style.wireframe = true;
+    renderer.drawMesh(*types_[m.type].gpu, indexBufferOf(m), m.index_count, m.model, m.palette_base, style);
 }
 
 mlod_frame_stats Crowd::stats() const {

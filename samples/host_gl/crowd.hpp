@@ -64,7 +64,8 @@ public:
     void draw(Renderer& renderer, bool tint_by_level);
     // Every character in one flat color (silhouette renders): color i + 1 encodes member i.
     void drawIds(Renderer& renderer);
-    // Member i alone in white (its own silhouette, nothing in front); palettes uploaded first
+    // Member i alone in white (its own silhouette, nothing in front), filled and with every
+    // triangle's edges as lines (so no part vanishes between samples); palettes uploaded first
     // with uploadPalettes.
     void drawOne(Renderer& renderer, size_t member) const;
     void uploadPalettes(Renderer& renderer) const { renderer.uploadPalettes(palettes_.data(), palettes_.size() / 16); }

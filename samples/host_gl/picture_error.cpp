@@ -32,8 +32,10 @@ void renderBoth(Renderer& r, Crowd& crowd, const Camera& camera, Image& shaded, 
 }
 // Supersampling of the silhouette renders: a silhouette shift is measured in 1/4 pixels, so
 // rasterizing a sub-pixel part (a staff, a finger) at one pixel's resolution does not count
-// as a shift of a whole pixel. A character larger than kSilhouetteTarget / 4 pixels is
-// rendered at less (down to below one sample per pixel for one larger than the target).
+// as a shift of a whole pixel. Parts thinner than a sample are also drawn as lines
+// (Crowd::drawOne), so they are measured by where they are, not by which samples they hit.
+// A character larger than kSilhouetteTarget / 4 pixels is rendered at less (down to below
+// one sample per pixel for one larger than the target).
 constexpr float kSilhouetteSupersampling = 4.0f;
 constexpr int kSilhouetteTarget = 2048;  // square target each silhouette is drawn into
 
