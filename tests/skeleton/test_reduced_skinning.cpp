@@ -17,6 +17,26 @@ using namespace mlod;
 
 namespace {
 
+// The generated biped reduced at t = 0.6 and posed at 0.4 s: the reduced model matrices.
+struct PosedBiped {
+    Asset a;
+    SkeletonLod lod;
+    ReducedSkeleton r;
+    std::vector<Mat4> model;
+
+    explicit PosedBiped(const SkeletonLodOptions& options) {
+        test::makeBiped(a);
+        REQUIRE(lod.build(a, options, Logger{}) == Result::Ok);
+        const uint32_t nj = a.skeleton.jointCount();
+        r.resize(nj);
+        REQUIRE(lod.extract(kAllClips, 0.6f, r, Logger{}) == Result::Ok);
+        std::vector<Transform> locals(nj);
+        model.resize(nj);
+        sampleClip(a.clips[0], nj, 0.4f, true, locals.data());
+        reducedLocalToModel(lod.graph(), r, locals.data(), model.data());
+    }
+};
+
 // The bind pose skinned through a reduced skeleton, both GPU style (full palette, weights
 // unchanged) and CPU style (merged weights); returns the worst distance to the bind shape.
 double bindPoseError(const Asset& a, const SkeletalGraph& g, const ReducedSkeleton& r) {
@@ -157,18 +177,12 @@ TEST_CASE("kept-joint sampling matches core sampleClip bit for bit", "[skeleton]
 }
 
 TEST_CASE("bind freeze: removed joints get their kept ancestor's palette matrix exactly", "[skeleton]") {
-    Asset a;
-    test::makeBiped(a);
-    SkeletonLod lod;
-    REQUIRE(lod.build(a, test::paperMode(), Logger{}) == Result::Ok);
-    ReducedSkeleton r;
-    r.resize(a.skeleton.jointCount());
-    REQUIRE(lod.extract(kAllClips, 0.6f, r, Logger{}) == Result::Ok);
+    PosedBiped b(test::paperMode());
+    const Asset& a = b.a;
+    const ReducedSkeleton& r = b.r;
+    const std::vector<Mat4>& model = b.model;
     const uint32_t nj = a.skeleton.jointCount();
-    std::vector<Transform> locals(nj);
-    std::vector<Mat4> model(nj), palette(nj);
-    sampleClip(a.clips[0], nj, 0.4f, true, locals.data());
-    reducedLocalToModel(lod.graph(), r, locals.data(), model.data());
+    std::vector<Mat4> palette(nj);
     reducedSkinningPalette(a.skeleton, r, model.data(), palette.data());
     for (uint32_t i = 0; i < nj - r.kept_count; ++i) {
         const uint32_t j = r.removed[i];
@@ -186,18 +200,12 @@ TEST_CASE("bind freeze: removed joints get their kept ancestor's palette matrix 
 }
 
 TEST_CASE("held removed joints: palette entry is M_A * (F_R invBind(R)), affine or not", "[skeleton]") {
-    Asset a;
-    test::makeBiped(a);
-    SkeletonLod lod;
-    REQUIRE(lod.build(a, Logger{}) == Result::Ok);  // default held pose: removed joints keep entries of their own
-    ReducedSkeleton r;
-    r.resize(a.skeleton.jointCount());
-    REQUIRE(lod.extract(kAllClips, 0.6f, r, Logger{}) == Result::Ok);
+    PosedBiped b(SkeletonLodOptions{});  // default held pose: removed joints keep entries of their own
+    const Asset& a = b.a;
+    ReducedSkeleton& r = b.r;
+    const std::vector<Mat4>& model = b.model;
     const uint32_t nj = a.skeleton.jointCount();
-    std::vector<Transform> locals(nj);
-    std::vector<Mat4> model(nj), palette(nj);
-    sampleClip(a.clips[0], nj, 0.4f, true, locals.data());
-    reducedLocalToModel(lod.graph(), r, locals.data(), model.data());
+    std::vector<Mat4> palette(nj);
     uint32_t own = 0;
     for (uint32_t i = 0; i < nj - r.kept_count; ++i) {
         const uint32_t j = r.removed[i];
