@@ -45,8 +45,10 @@ bool runFrames(Crowd& crowd, const Camera& camera, uint32_t frames, float dt, st
         // (up to 2.4x larger at a 16:9, 60-degree corner than on the axis).
         const V3 look = camera.target - camera.eye;
         const float length = std::sqrt(look.x * look.x + look.y * look.y + look.z * look.z);
-        desc.forward[0] = look.x / length, desc.forward[1] = look.y / length, desc.forward[2] = look.z / length;
-        desc.viewport_width = float(camera.width);
+        if (length > 0.0f) {  // eye on the target: no direction, the on-axis rule (fields stay 0)
+            desc.forward[0] = look.x / length, desc.forward[1] = look.y / length, desc.forward[2] = look.z / length;
+            desc.viewport_width = float(camera.width);
+        }
         if (!crowd.frame(desc, error)) return false;
     }
     return true;

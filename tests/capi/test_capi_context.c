@@ -408,7 +408,14 @@ static void test_context_bad_arguments(test_state* t) {
     frame.viewport_width = 1920.0f;
     CHECK_RESULT(t, mlod_context_begin_frame(ctx, &frame), MLOD_ERROR_INVALID_ARGUMENT);
     CHECK(t, captured_log_contains(&log, "without a forward direction"));
+    /* A size that ends inside the view is refused; one with forward but not the width reads width 0. */
     frame.forward[2] = 1.0f;
+    frame.struct_size = (uint32_t)offsetof(mlod_frame_desc, forward) + 4;
+    CHECK_RESULT(t, mlod_context_begin_frame(ctx, &frame), MLOD_ERROR_INVALID_ARGUMENT);
+    frame.struct_size = (uint32_t)offsetof(mlod_frame_desc, viewport_width);
+    CHECK_RESULT(t, mlod_context_begin_frame(ctx, &frame), MLOD_ERROR_INVALID_ARGUMENT);
+    CHECK(t, captured_log_contains(&log, "viewport_width 0"));
+    frame.viewport_width = 1920.0f;
     frame.struct_size = 8;
     CHECK_RESULT(t, mlod_context_begin_frame(ctx, &frame), MLOD_ERROR_INVALID_ARGUMENT);
     CHECK_RESULT(t, mlod_context_begin_frame(ctx, NULL), MLOD_ERROR_INVALID_ARGUMENT);
@@ -597,7 +604,13 @@ static void test_context_screen_error(test_state* t) {
         frame_at(&frame, 0.0f, 1.7f, 0.0f, 1.0f / 60.0f);
         CHECK_RESULT(t, mlod_context_begin_frame(ctx, &frame), MLOD_OK);
         CHECK_RESULT(t, mlod_context_update_range(ctx, 0, kCount, scratch, info.scratch_size), MLOD_OK);
-        CHECK_RESULT(t, mlod_context_begin_frame(old, &frame), MLOD_OK);
+        {   /* a caller built before the view fields (struct_size 48): they read as 0, whatever follows */
+            mlod_frame_desc short_frame = frame;
+            short_frame.struct_size = (uint32_t)offsetof(mlod_frame_desc, forward);
+            short_frame.forward[0] = short_frame.forward[1] = short_frame.forward[2] = nanf("");
+            short_frame.viewport_width = nanf("");
+            CHECK_RESULT(t, mlod_context_begin_frame(old, &short_frame), MLOD_OK);
+        }
         CHECK_RESULT(t, mlod_context_update_range(old, 0, kCount, scratch, info.scratch_size), MLOD_OK);
         CHECK_RESULT(t, mlod_context_begin_frame(distance, &frame), MLOD_OK);
         CHECK_RESULT(t, mlod_context_update_range(distance, 0, kCount, scratch, info.scratch_size), MLOD_OK);

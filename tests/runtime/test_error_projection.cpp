@@ -138,14 +138,15 @@ TEST_CASE("the camera's forward and viewport width are validated together", "[sc
                        {Vec3(0.0f, 0.0f, 1.0f), 0.0f, "viewport_width 0"},
                        {Vec3(0.0f, 0.0f, 1.0f), -5.0f, "viewport_width -5"},
                        {Vec3(0.0f, 0.0f, 1.0f), inf, "viewport_width inf"}};
-    for (const Bad& b : bad) {
-        INFO(b.message);
-        log.entries.clear();
-        CHECK(validateLodCamera(camera(b.forward, b.width), LodMetric::ScreenError, log.logger()) ==
-              Result::InvalidArgument);
-        INFO(log.joined());
-        CHECK(log.contains(b.message));
-    }
+    // Under every metric: each one's projected error (error_px) reads the view.
+    for (LodMetric metric : {LodMetric::ScreenError, LodMetric::ScreenSize, LodMetric::Distance})
+        for (const Bad& b : bad) {
+            INFO(b.message << ", metric " << static_cast<int>(metric));
+            log.entries.clear();
+            CHECK(validateLodCamera(camera(b.forward, b.width), metric, log.logger()) == Result::InvalidArgument);
+            INFO(log.joined());
+            CHECK(log.contains(b.message));
+        }
     // A crowd refuses such a frame and keeps its state.
     const auto& fx = cesiumCrowd();
     CrowdContextOptions o;
@@ -156,6 +157,13 @@ TEST_CASE("the camera's forward and viewport width are validated together", "[sc
     frame.camera = camera(Vec3(0.0f, 0.0f, 0.0f), 1920.0f);
     frame.dt = 1.0f / 60.0f;
     CHECK(ctx.beginFrame(frame) == Result::InvalidArgument);
+    // ... and so does a distance-metric crowd (its error_px would read a NaN forward).
+    CrowdContextOptions d = o;
+    d.metric = LodMetric::Distance;
+    CrowdContext by_distance;
+    REQUIRE(by_distance.create(fx.crowd, d, log.logger()) == Result::Ok);
+    frame.camera = camera(Vec3(std::nanf(""), 0.0f, 1.0f), 1920.0f);
+    CHECK(by_distance.beginFrame(frame) == Result::InvalidArgument);
 }
 
 TEST_CASE("a screen-error crowd that knows the view keeps the corners within the tolerance", "[screen_error]") {

@@ -1512,7 +1512,8 @@ typedef struct mlod_frame_desc {
        direction, unit length (|length - 1| <= 1e-3), and the viewport's width in pixels, given
        together. With them the screen-error metric bounds a character's pixel scale over its
        bounding sphere off the view axis too (up to 1 / cos^2 of the angle to the axis larger,
-       as toward the screen's corners). All 0 -> the on-axis scale at the Euclidean distance. */
+       as toward the screen's corners), and every metric's error_px uses that scale, so they are
+       checked whatever the metric. All 0 -> the on-axis scale at the Euclidean distance. */
     float forward[3];
     float viewport_width;
 } mlod_frame_desc;

@@ -111,19 +111,13 @@ Result validateLodSettings(const LodControlSettings& settings, const Logger& log
     return Result::Ok;
 }
 
-Result validateLodCamera(const LodCamera& camera, LodMetric metric, const Logger& log) noexcept {
-    if (!isFinite(camera.eye)) return fail(log, Result::InvalidArgument, "lod camera: eye position is not finite");
-    if (metric == LodMetric::Distance) return Result::Ok;
-    if (!(camera.vertical_fov > 0.0f && camera.vertical_fov < kPi)) {
-        return fail(log, Result::InvalidArgument, "lod camera: vertical_fov %g is outside (0, pi) radians",
-                    static_cast<double>(camera.vertical_fov));
-    }
-    if (!(camera.viewport_height > 0.0f) || !isFinite(camera.viewport_height)) {
-        return fail(log, Result::InvalidArgument, "lod camera: viewport_height %g is not a finite value > 0",
-                    static_cast<double>(camera.viewport_height));
-    }
+namespace {
+
+// The optional view (forward + width): checked for every metric, since every metric's
+// projected error (error_px) goes through ErrorProjection.
+Result validateLodView(const LodCamera& camera, const Logger& log) noexcept {
     // The view direction and width (off-axis error projection) come together; zero both: on-axis.
-    const bool forward = camera.forward.x != 0.0f || camera.forward.y != 0.0f || camera.forward.z != 0.0f;
+    const bool forward = hasViewDirection(camera);
     if (!forward && camera.viewport_width == 0.0f) return Result::Ok;
     if (!forward) {
         return fail(log, Result::InvalidArgument,
@@ -141,6 +135,24 @@ Result validateLodCamera(const LodCamera& camera, LodMetric metric, const Logger
         return fail(log, Result::InvalidArgument,
                     "lod camera: viewport_width %g is not a finite value > 0 (needed with forward)",
                     static_cast<double>(camera.viewport_width));
+    }
+    return Result::Ok;
+}
+
+}  // namespace
+
+Result validateLodCamera(const LodCamera& camera, LodMetric metric, const Logger& log) noexcept {
+    if (!isFinite(camera.eye)) return fail(log, Result::InvalidArgument, "lod camera: eye position is not finite");
+    const Result view = validateLodView(camera, log);
+    if (!ok(view)) return view;
+    if (metric == LodMetric::Distance) return Result::Ok;
+    if (!(camera.vertical_fov > 0.0f && camera.vertical_fov < kPi)) {
+        return fail(log, Result::InvalidArgument, "lod camera: vertical_fov %g is outside (0, pi) radians",
+                    static_cast<double>(camera.vertical_fov));
+    }
+    if (!(camera.viewport_height > 0.0f) || !isFinite(camera.viewport_height)) {
+        return fail(log, Result::InvalidArgument, "lod camera: viewport_height %g is not a finite value > 0",
+                    static_cast<double>(camera.viewport_height));
     }
     return Result::Ok;
 }

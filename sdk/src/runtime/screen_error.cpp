@@ -20,7 +20,7 @@ float errorDistance(float distance, float radius, float bias) noexcept {
 }
 
 ErrorProjection::ErrorProjection(const LodCamera& camera) noexcept : eye(camera.eye), forward(camera.forward) {
-    off_axis = camera.forward.x != 0.0f || camera.forward.y != 0.0f || camera.forward.z != 0.0f;
+    off_axis = hasViewDirection(camera);
     if (!off_axis) return;
     const double t = std::tan(0.5 * static_cast<double>(camera.vertical_fov));
     const double aspect = static_cast<double>(camera.viewport_width) / static_cast<double>(camera.viewport_height);

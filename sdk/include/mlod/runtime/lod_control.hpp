@@ -59,6 +59,12 @@ struct LodCamera {
     float viewport_width = 0.0f;
 };
 
+// Whether the camera gives a view direction (the off-axis projection applies): the one rule
+// validateLodCamera and ErrorProjection share.
+inline bool hasViewDirection(const LodCamera& c) noexcept {
+    return c.forward.x != 0.0f || c.forward.y != 0.0f || c.forward.z != 0.0f;
+}
+
 struct LodCharacter {
     Vec3 position{0.0f};
     float radius = 1.0f;  // bounding sphere; > 0 in ScreenSize mode
@@ -106,7 +112,8 @@ uint32_t lodLevelWithHysteresis(float alpha, uint32_t level_count, float margin,
 // ---- Validation (Result::InvalidArgument with a logger message naming the argument) ----
 
 Result validateLodSettings(const LodControlSettings& settings, const Logger& log) noexcept;
-// The eye always; fov and viewport height unless `metric` is Distance.
+// The eye and the optional view (forward + width) always; fov and viewport height unless
+// `metric` is Distance.
 Result validateLodCamera(const LodCamera& camera, LodMetric metric, const Logger& log) noexcept;
 Result validateLodCharacters(const LodCharacter* characters, size_t count, LodMetric metric,
                              const Logger& log) noexcept;
