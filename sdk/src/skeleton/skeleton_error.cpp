@@ -2,6 +2,7 @@
 #include "mlod/skeleton/skeleton_error.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <vector>
@@ -41,32 +42,27 @@ bool movesAtLevel(const ErrorPoints& pts, uint32_t i, const uint8_t* changed) no
 // unwelded file's corner) skins to the same point in every pose, so it is measured once. Errors
 // and the removal order then do not depend on how the file splits its vertices.
 std::vector<uint32_t> distinctSkinnedVertices(const SkinnedMesh& m) {
+    // Each vertex's key, bit for bit: 3 position words, then its joints and weights per slot.
+    using Key = std::array<uint32_t, 3 + 2 * kMaxInfluences>;
     const uint32_t n = m.vertexCount();
-    const auto key = [&m](uint32_t v, uint32_t* out) {  // 3 position + 8 joint + 8 weight words
-        std::memcpy(out, &m.positions[v], sizeof(Vec3));
+    std::vector<Key> keys(n);
+    for (uint32_t v = 0; v < n; ++v) {
+        const size_t base = static_cast<size_t>(v) * kMaxInfluences;
+        std::memcpy(&keys[v][0], &m.positions[v], sizeof(Vec3));
         for (uint32_t s = 0; s < kMaxInfluences; ++s) {
-            out[3 + s] = m.joints[static_cast<size_t>(v) * kMaxInfluences + s];
-            std::memcpy(&out[3 + kMaxInfluences + s], &m.weights[static_cast<size_t>(v) * kMaxInfluences + s], 4);
+            keys[v][3 + s] = m.joints[base + s];
+            std::memcpy(&keys[v][3 + kMaxInfluences + s], &m.weights[base + s], sizeof(float));
         }
-    };
-    constexpr uint32_t kWords = 3 + 2 * kMaxInfluences;
+    }
     std::vector<uint32_t> order(n);
     for (uint32_t v = 0; v < n; ++v) order[v] = v;
-    const auto less = [&key](uint32_t a, uint32_t b) {
-        uint32_t ka[kWords], kb[kWords];
-        key(a, ka);
-        key(b, kb);
-        const int c = std::memcmp(ka, kb, sizeof(ka));
-        return c != 0 ? c < 0 : a < b;  // ties by index: the first copy leads its run
-    };
-    std::sort(order.begin(), order.end(), less);
+    // Ties by index: the first copy leads its run.
+    std::sort(order.begin(), order.end(), [&keys](uint32_t a, uint32_t b) {
+        return keys[a] != keys[b] ? keys[a] < keys[b] : a < b;
+    });
     std::vector<uint8_t> repeat(n, 0);
-    for (uint32_t i = 1; i < n; ++i) {
-        uint32_t ka[kWords], kb[kWords];
-        key(order[i - 1], ka);
-        key(order[i], kb);
-        if (std::memcmp(ka, kb, sizeof(ka)) == 0) repeat[order[i]] = 1;
-    }
+    for (uint32_t i = 1; i < n; ++i)
+        if (keys[order[i]] == keys[order[i - 1]]) repeat[order[i]] = 1;
     std::vector<uint32_t> kept;
     kept.reserve(n);
     for (uint32_t v = 0; v < n; ++v)
