@@ -46,24 +46,33 @@ void makeRig56(Asset& a) {
     a.clips.push_back(std::move(clip));
 }
 
+// The level of `lod`'s clip 0 whose removed count is nearest `fraction` of the joints.
+void extractNearest(const SkeletonLod& lod, uint32_t joints, double fraction, ReducedSkeleton& out) {
+    const DropOrder& order = lod.dropOrder(0);
+    const double target = fraction * joints;
+    uint32_t best = 0;
+    for (uint32_t l = 0; l < order.levelCount(); ++l)
+        if (std::fabs(order.removedCount(l) - target) < std::fabs(order.removedCount(best) - target)) best = l;
+    out.resize(joints);
+    lod.extractLevel(0, best, out);
+}
+
 struct Fixture {
     Asset asset;
     SkeletonLod lod;
     ReducedSkeleton reduced[3];  // about 20%, 40% and 60% of the joints removed
+    SkeletonLod paper_lod;       // the paper's mode (bind freeze, energy order): every removed joint merges
+    ReducedSkeleton paper40;
     Fixture() {
         makeRig56(asset);
         if (!ok(lod.build(asset, Logger{}))) std::abort();
-        const DropOrder& order = lod.dropOrder(0);
         const double fractions[3] = {0.2, 0.4, 0.6};
-        for (int i = 0; i < 3; ++i) {
-            // The level whose removed count is nearest the target fraction of the joints.
-            const double target = fractions[i] * asset.skeleton.jointCount();
-            uint32_t best = 0;
-            for (uint32_t l = 0; l < order.levelCount(); ++l)
-                if (std::fabs(order.removedCount(l) - target) < std::fabs(order.removedCount(best) - target)) best = l;
-            reduced[i].resize(asset.skeleton.jointCount());
-            lod.extractLevel(0, best, reduced[i]);
-        }
+        for (int i = 0; i < 3; ++i) extractNearest(lod, asset.skeleton.jointCount(), fractions[i], reduced[i]);
+        SkeletonLodOptions paper;
+        paper.hold = SkeletonHold::BindPose;
+        paper.order = SkeletonOrder::Energy;
+        if (!ok(paper_lod.build(asset, paper, Logger{}))) std::abort();
+        extractNearest(paper_lod, asset.skeleton.jointCount(), 0.4, paper40);
     }
 };
 
@@ -159,9 +168,23 @@ void BM_LocalToModel(benchmark::State& state, bool yardstick) {
 BENCHMARK_CAPTURE(BM_LocalToModel, yardstick, true)->Unit(benchmark::kNanosecond);
 BENCHMARK_CAPTURE(BM_LocalToModel, soa, false)->Unit(benchmark::kNanosecond);
 
-void BM_PoseReduced(benchmark::State& state) {
+// Which palette a reduced pose writes.
+enum class PaletteKind {
+    FullSize,  // reducedSkinningPalette: every joint's entry (GPU hosts, the C API, the crowd context)
+    Merged,    // reducedMergedPalette: the entries merged influences read (CPU skinning)
+    KeptOnly,  // the kept joints' entries only: a timing bound, not an SDK call (see below)
+};
+
+// The kept joints' entries alone. Which consumer can use this depends on the level: at the
+// default level here every removed joint keeps an influence of its own (`held_read`), so no
+// skinning path could; it times what skipping every removed joint's entry would give.
+void keptOnlyPalette(const Skeleton& s, const ReducedSkeleton& reduced, const Mat4* model, Mat4* palette) {
+    for (uint32_t k = 0; k < reduced.kept_count; ++k)
+        palette[reduced.kept[k]] = mul4(model[k], s.inverse_bind[reduced.kept[k]]);
+}
+
+void poseReduced(benchmark::State& state, const SkeletonLod& lod, const ReducedSkeleton& reduced, PaletteKind kind) {
     const Fixture& f = fixture();
-    const ReducedSkeleton& reduced = f.reduced[state.range(0) / 20 - 1];
     const Skeleton& s = f.asset.skeleton;
     const Clip& clip = f.asset.clips[0];
     std::vector<Transform> locals(s.bind_local.begin(), s.bind_local.end());
@@ -169,8 +192,10 @@ void BM_PoseReduced(benchmark::State& state) {
     float time = 0.0f;
     for (auto _ : state) {
         sampleKeptJoints(clip, reduced, time, true, locals.data());
-        reducedLocalToModel(f.lod.graph(), reduced, locals.data(), model.data());
-        reducedSkinningPalette(s, reduced, model.data(), palette.data());
+        reducedLocalToModel(lod.graph(), reduced, locals.data(), model.data());
+        if (kind == PaletteKind::FullSize) reducedSkinningPalette(s, reduced, model.data(), palette.data());
+        else if (kind == PaletteKind::Merged) reducedMergedPalette(s, reduced, model.data(), palette.data());
+        else keptOnlyPalette(s, reduced, model.data(), palette.data());
         benchmark::DoNotOptimize(palette.data());
         benchmark::ClobberMemory();
         time += 1.0f / 60.0f;
@@ -181,8 +206,45 @@ void BM_PoseReduced(benchmark::State& state) {
     for (uint32_t k = 0; k < reduced.kept_count; ++k) folded += reduced.kept_fold[k] >= 0;
     state.counters["folded"] = folded;
     state.counters["removed_pct"] = 100.0 * (s.jointCount() - reduced.kept_count) / s.jointCount();
+    // Removed joints whose own (held) entry merged influences read, and merged ones (a copy
+    // of the ancestor's entry in the full-size palette, not written by the merged one).
+    std::vector<uint8_t> weighted(s.jointCount(), 0);
+    for (size_t i = 0; i < f.asset.mesh.weights.size(); ++i)
+        if (f.asset.mesh.weights[i] != 0.0f) weighted[f.asset.mesh.joints[i]] = 1;
+    uint32_t held_read = 0, merged = 0;
+    for (uint32_t i = 0; i < s.jointCount() - reduced.kept_count; ++i) {
+        const uint32_t r = reduced.removed[i];
+        merged += reduced.merge[r] != r;
+        held_read += reduced.merge[r] == r && weighted[r];
+    }
+    state.counters["merged"] = merged;
+    state.counters["held_read"] = held_read;
+}
+
+void BM_PoseReduced(benchmark::State& state) {
+    const Fixture& f = fixture();
+    poseReduced(state, f.lod, f.reduced[state.range(0) / 20 - 1], PaletteKind::FullSize);
 }
 BENCHMARK(BM_PoseReduced)->Arg(40)->Arg(20)->Arg(60)->Unit(benchmark::kNanosecond);  // Arg: % removed (target)
+
+// The same level with the merged palette (no merged joint there: the same entries) and the
+// kept-only bound; then the paper's mode, where the merged palette is the kept joints'.
+void BM_PoseReducedMerged(benchmark::State& state) {
+    poseReduced(state, fixture().lod, fixture().reduced[1], PaletteKind::Merged);
+}
+BENCHMARK(BM_PoseReducedMerged)->Arg(40)->Unit(benchmark::kNanosecond);
+void BM_PoseReducedKeptOnly(benchmark::State& state) {
+    poseReduced(state, fixture().lod, fixture().reduced[1], PaletteKind::KeptOnly);
+}
+BENCHMARK(BM_PoseReducedKeptOnly)->Arg(40)->Unit(benchmark::kNanosecond);
+void BM_PoseReducedPaper(benchmark::State& state) {
+    poseReduced(state, fixture().paper_lod, fixture().paper40, PaletteKind::FullSize);
+}
+BENCHMARK(BM_PoseReducedPaper)->Arg(40)->Unit(benchmark::kNanosecond);
+void BM_PoseReducedPaperMerged(benchmark::State& state) {
+    poseReduced(state, fixture().paper_lod, fixture().paper40, PaletteKind::Merged);
+}
+BENCHMARK(BM_PoseReducedPaperMerged)->Arg(40)->Unit(benchmark::kNanosecond);
 
 }  // namespace
 

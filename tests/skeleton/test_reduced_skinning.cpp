@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <limits>
 #include <vector>
 
 #include "skeleton/skeleton_pose_error.hpp"
@@ -10,6 +11,8 @@
 #include "mlod/core/pose.hpp"
 #include "mlod/skeleton/skeleton_lod.hpp"
 #include "mlod/skeleton/skeleton_pose.hpp"
+#include "mlod/simd/skinning_kernels.hpp"
+#include "mlod/simd/skinning_stream.hpp"
 #include "support/generated_rigs.hpp"
 #include "support/test_support.hpp"
 
@@ -221,6 +224,78 @@ TEST_CASE("held removed joints: palette entry is M_A * (F_R invBind(R)), affine 
         const Mat4 expect = model[r.compact[j]] * r.removed_bind[j];  // glm's product, value for value
         for (int c = 0; c < 4; ++c)
             for (int row = 0; row < 4; ++row) CHECK(palette[j][c][row] == expect[c][row]);
+    }
+}
+
+TEST_CASE("merged palette: its entries equal the full-size palette's bit for bit, and merged influences never read a skipped one",
+          "[skeleton]") {
+    for (const bool paper : {false, true}) {
+        INFO((paper ? "paper (bind freeze)" : "default (held pose)"));
+        PosedBiped b(paper ? test::paperMode() : SkeletonLodOptions{});
+        const Asset& a = b.a;
+        const ReducedSkeleton& r = b.r;
+        const uint32_t nj = a.skeleton.jointCount(), nv = a.mesh.vertexCount();
+        std::vector<Mat4> full(nj), merged(nj, Mat4(std::numeric_limits<float>::quiet_NaN()));
+        const Mat4 untouched = merged[0];
+        reducedSkinningPalette(a.skeleton, r, b.model.data(), full.data());
+        reducedMergedPalette(a.skeleton, r, b.model.data(), merged.data());
+        uint32_t skipped = 0, held = 0;
+        for (uint32_t j = 0; j < nj; ++j) {
+            INFO("joint " << j);
+            if (r.merge[j] == j) {  // kept, or removed with its own held entry: written, the same bits
+                CHECK(std::memcmp(&merged[j], &full[j], sizeof(Mat4)) == 0);
+                held += !r.isKept(j);
+            } else {  // merged: not written
+                CHECK(std::memcmp(&merged[j], &untouched, sizeof(Mat4)) == 0);
+                ++skipped;
+            }
+        }
+        // Both kinds of removed joint occur where each mode has them.
+        if (paper) CHECK(skipped == nj - r.kept_count);
+        CHECK(skipped > 0);
+        if (!paper) CHECK(held >= 2);
+
+        // Skinning the merged influences with the merged palette (skipped entries NaN): every
+        // vertex equals skinning them with the full-size palette, through core and through the
+        // SIMD kernels over a stream merged the crowd's way. A vertex reading a skipped entry
+        // would come out NaN.
+        SkinnedMesh remapped = a.mesh;
+        remapMeshInfluences(a.mesh, r, remapped.joints.data(), remapped.weights.data());
+        std::vector<Vec3> want(nv), got(nv);
+        skinMesh(remapped, full.data(), want.data(), nullptr);
+        skinMesh(remapped, merged.data(), got.data(), nullptr);
+        CHECK(std::memcmp(want.data(), got.data(), sizeof(Vec3) * nv) == 0);
+        for (uint32_t v = 0; v < nv; ++v)
+            for (uint32_t s = 0; s < kMaxInfluences; ++s)
+                if (remapped.weights[static_cast<size_t>(v) * kMaxInfluences + s] != 0.0f)
+                    CHECK(r.merge[remapped.joints[static_cast<size_t>(v) * kMaxInfluences + s]] ==
+                          remapped.joints[static_cast<size_t>(v) * kMaxInfluences + s]);
+
+        std::vector<uint32_t> remap(r.merge.begin(), r.merge.end());
+        SkinningStreamOptions so;
+        so.joint_remap = remap.data();
+        so.joint_remap_size = nj;
+        SkinningStream stream;
+        REQUIRE(stream.build(a.mesh, nj, so, "biped", Logger{}) == Result::Ok);
+        const SkinningKernels kernels = selectKernels();
+        std::vector<float> want_simd(3 * nv), got_simd(3 * nv);
+        for (auto [palette, out] : {std::pair{&full, &want_simd}, std::pair{&merged, &got_simd}}) {
+            SkinningJob job;
+            job.stream = &stream;
+            job.palette = palette->data();
+            job.palette_size = nj;
+            job.output.positions = out->data();
+            REQUIRE(skinWith(kernels, job, Logger{}) == Result::Ok);
+        }
+        CHECK(std::memcmp(want_simd.data(), got_simd.data(), sizeof(float) * 3 * nv) == 0);
+        for (float x : got_simd) REQUIRE(std::isfinite(x));
+
+        // The original weights (a GPU host) do read the skipped entries: the full-size palette
+        // is theirs, and the check above is one that fails when a skipped entry is read.
+        skinMesh(a.mesh, merged.data(), got.data(), nullptr);
+        bool any_nan = false;
+        for (const Vec3& p : got) any_nan = any_nan || std::isnan(p.x);
+        CHECK(any_nan);
     }
 }
 

@@ -91,27 +91,49 @@ void reducedLocalToModel(const SkeletalGraph& /*graph*/, const ReducedSkeleton& 
     }
 }
 
-void reducedSkinningPalette(const Skeleton& skeleton, const ReducedSkeleton& reduced, const Mat4* model,
-                            Mat4* out_palette) noexcept {
+namespace {
+
+// The kept joints' entries: model[k] * invBind.
+inline void keptEntries(const Skeleton& skeleton, const ReducedSkeleton& reduced, const Mat4* model,
+                        Mat4* out_palette) noexcept {
     for (uint32_t k = 0; k < reduced.kept_count; ++k) {
         const uint32_t j = reduced.kept[k];
         out_palette[j] = mul4(model[k], skeleton.inverse_bind[j]);
     }
+}
+
+// A removed joint's own entry at its held pose: M_A * (F_R * invBind(R)). Both factors
+// affine (M_A always; F_R invBind(R) when its last row is exact): the affine product, 12
+// multiplies instead of 16; equal to mul4 but for the sign of zeros.
+inline void heldEntry(const ReducedSkeleton& reduced, const Mat4* model, uint32_t r, Mat4* out_palette) noexcept {
+    const float* b = &reduced.removed_bind[r][0][0];
+    if (b[3] == 0.0f && b[7] == 0.0f && b[11] == 0.0f && b[15] == 1.0f)
+        simd::pose_lanes::affineMul(&model[reduced.compact[r]][0][0], b, &out_palette[r][0][0]);
+    else
+        out_palette[r] = mul4(model[reduced.compact[r]], reduced.removed_bind[r]);
+}
+
+}  // namespace
+
+void reducedSkinningPalette(const Skeleton& skeleton, const ReducedSkeleton& reduced, const Mat4* model,
+                            Mat4* out_palette) noexcept {
+    keptEntries(skeleton, reduced, model, out_palette);
     const uint32_t gone = reduced.joint_count - reduced.kept_count;
     for (uint32_t i = 0; i < gone; ++i) {
         const uint32_t r = reduced.removed[i];
-        // Held pose: M_A * (F_R * invBind(R)); where that is A's own entry, A's (bitwise).
-        if (reduced.merge[r] != r) {
-            out_palette[r] = out_palette[reduced.merge[r]];
-            continue;
-        }
-        // Both factors affine (M_A always; F_R invBind(R) when its last row is exact): the
-        // affine product, 12 multiplies instead of 16; equal to mul4 but for the sign of zeros.
-        const float* b = &reduced.removed_bind[r][0][0];
-        if (b[3] == 0.0f && b[7] == 0.0f && b[11] == 0.0f && b[15] == 1.0f)
-            simd::pose_lanes::affineMul(&model[reduced.compact[r]][0][0], b, &out_palette[r][0][0]);
-        else
-            out_palette[r] = mul4(model[reduced.compact[r]], reduced.removed_bind[r]);
+        // Where the held entry is A's own (merge), A's, bitwise.
+        if (reduced.merge[r] != r) out_palette[r] = out_palette[reduced.merge[r]];
+        else heldEntry(reduced, model, r, out_palette);
+    }
+}
+
+void reducedMergedPalette(const Skeleton& skeleton, const ReducedSkeleton& reduced, const Mat4* model,
+                          Mat4* out_palette) noexcept {
+    keptEntries(skeleton, reduced, model, out_palette);
+    const uint32_t gone = reduced.joint_count - reduced.kept_count;
+    for (uint32_t i = 0; i < gone; ++i) {
+        const uint32_t r = reduced.removed[i];
+        if (reduced.merge[r] == r) heldEntry(reduced, model, r, out_palette);  // merged: never read
     }
 }
 

@@ -28,6 +28,16 @@ void reducedLocalToModel(const SkeletalGraph& graph, const ReducedSkeleton& redu
 void reducedSkinningPalette(const Skeleton& skeleton, const ReducedSkeleton& reduced, const Mat4* model,
                             Mat4* out_palette) noexcept;
 
+// The entries of that palette which skinning through remapInfluences' merged influences can
+// read (mlod's CPU path): every kept joint's and every removed joint's that keeps its own
+// influence (merge[r] == r, its held-pose matrix). A merged joint's entry (merge[r] != r: a
+// copy of its ancestor's) is left untouched, so this is the kept joints' palette under the
+// paper's bind freeze, where every removed joint merges. Each entry written equals
+// reducedSkinningPalette's bit for bit (it is that function's first part). Not for the
+// original weights (GPU skinning): those read every entry.
+void reducedMergedPalette(const Skeleton& skeleton, const ReducedSkeleton& reduced, const Mat4* model,
+                          Mat4* out_palette) noexcept;
+
 // Remaps one vertex's kMaxInfluences slots (sorted, zero-padded) through reduced.merge,
 // merges slots that land on one joint (so skinning with the palette above is unchanged), and writes them back sorted by weight (ties:
 // lower joint first), zero-padded. Weights still sum to what they summed to. Returns the
