@@ -135,6 +135,34 @@ inline void localToModel4(const float* const trs[4], const float* const parent[4
 }
 
 // out = a * b for affine a and b (the fold of a removed parent into its kept parent).
+inline void affineMul(const float* a, const float* b, float* out) noexcept;
+
+// One lane of localToModel4 with a fold: out = (parent * fold) * local(lane I), the fold
+// product first into `folded` (fold null: no fold; parent null: the fold itself).
+template <int I>
+inline void foldedLane(const LocalLanes& l, const float* parent, const float* fold, float* folded,
+                       float* out) noexcept {
+    if (fold) {
+        if (parent) affineMul(parent, fold, folded);
+        else for (int e = 0; e < 16; ++e) folded[e] = fold[e];
+        parent = folded;
+    }
+    modelLane<I>(l, parent, out);
+}
+
+// localToModel4 where lane i's local is premultiplied by fold[i] (null: none). The local
+// lanes are built once; lanes run in order, so a parent in an earlier lane is finished
+// before a later lane folds onto it. `folded` is scratch for the folded parents.
+inline void localToModel4Folded(const float* const trs[4], const float* const parent[4], const float* const fold[4],
+                                float* const out[4], uint32_t count, float folded[4][16]) noexcept {
+    LocalLanes l;
+    localLanes(trs, l);
+    foldedLane<0>(l, parent[0], fold[0], folded[0], out[0]);
+    if (count > 1) foldedLane<1>(l, parent[1], fold[1], folded[1], out[1]);
+    if (count > 2) foldedLane<2>(l, parent[2], fold[2], folded[2], out[2]);
+    if (count > 3) foldedLane<3>(l, parent[3], fold[3], folded[3], out[3]);
+}
+
 inline void affineMul(const float* a, const float* b, float* out) noexcept {
     using L = Lanes;
     const V a0 = L::load(a), a1 = L::load(a + 4), a2 = L::load(a + 8), a3 = L::load(a + 12);

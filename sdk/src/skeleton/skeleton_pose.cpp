@@ -43,24 +43,19 @@ namespace {
 
 namespace lanes = simd::pose_lanes;
 
-// The folded lanes of one group of four kept joints: parent[i] becomes M_parent F for each
-// lane with a fold (kept out of line so the common, fold-free group keeps one inlined call).
-[[gnu::noinline]] void foldGroup(const ReducedSkeleton& reduced, uint32_t k0, uint32_t count, const float* const trs[4],
-                                 const float* parent[4], float* const out[4], Mat4 folded[4]) noexcept {
+// A group of four kept joints with a fold in some lane: the local lanes built once, each
+// folded lane's parent M_parent F made just before it (kept out of line so the common,
+// fold-free group keeps one inlined call).
+[[gnu::noinline]] void foldedGroup(const ReducedSkeleton& reduced, uint32_t k0, uint32_t count,
+                                   const float* const trs[4], const float* const parent[4],
+                                   float* const out[4]) noexcept {
+    const float* fold[4] = {nullptr, nullptr, nullptr, nullptr};
     for (uint32_t i = 0; i < count; ++i) {
-        const int32_t fold = reduced.kept_fold[k0 + i];
-        if (fold < 0) continue;
-        // A parent inside this group is not finished yet: run the group up to it first
-        // (the full run afterwards recomputes those lanes with the same bits).
-        const Mat4& f = reduced.fold(static_cast<uint32_t>(fold));
-        const int32_t p = reduced.kept_parent[k0 + i];
-        if (p != kNoParent && static_cast<uint32_t>(p) >= k0) {
-            lanes::localToModel4(trs, parent, out, static_cast<uint32_t>(p) - k0 + 1);
-        }
-        if (p == kNoParent) folded[i] = f;
-        else lanes::affineMul(parent[i], &f[0][0], &folded[i][0][0]);
-        parent[i] = &folded[i][0][0];
+        const int32_t f = reduced.kept_fold[k0 + i];
+        if (f >= 0) fold[i] = &reduced.fold(static_cast<uint32_t>(f))[0][0];
     }
+    float folded[4][16];
+    lanes::localToModel4Folded(trs, parent, fold, out, count, folded);
 }
 
 }  // namespace
@@ -71,7 +66,6 @@ void reducedLocalToModel(const SkeletalGraph& /*graph*/, const ReducedSkeleton& 
     // under removed ones takes its kept parent's model matrix times the fold F of the
     // removed chain: model = (M_parent F) * local, the fold product first (affine).
     const uint32_t kc = reduced.kept_count;
-    Mat4 folded[4];
     for (uint32_t k0 = 0; k0 < kc; k0 += 4) {
         const uint32_t count = kc - k0 < 4 ? kc - k0 : 4;
         const float* trs[4];
@@ -86,8 +80,8 @@ void reducedLocalToModel(const SkeletalGraph& /*graph*/, const ReducedSkeleton& 
             out[i] = &out_model[k][0][0];
             any_fold &= reduced.kept_fold[k];  // stays negative only when every lane is -1
         }
-        if (any_fold != -1) foldGroup(reduced, k0, count, trs, parent, out, folded);
-        lanes::localToModel4(trs, parent, out, count);
+        if (any_fold != -1) foldedGroup(reduced, k0, count, trs, parent, out);
+        else lanes::localToModel4(trs, parent, out, count);
     }
 }
 
