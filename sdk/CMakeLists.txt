@@ -15,11 +15,11 @@ mlod_add_module(gltf FUZZ_COVERAGE DIRS src/io/gltf DEPS mlod::base PRIVATE_DEPS
 mlod_add_module(bvh FUZZ_COVERAGE DIRS src/io/bvh DEPS mlod::base)
 mlod_add_module(io FUZZ_COVERAGE DIRS src/io DEPS mlod::gltf mlod::bvh)
 mlod_add_module(skeleton DIRS src/skeleton DEPS mlod::base)
-mlod_add_module(mesh DIRS src/mesh DEPS mlod::base)
 mlod_add_module(motion DIRS src/motion DEPS mlod::skeleton)
 mlod_add_module(simd DIRS src/simd DEPS mlod::base)
 include(${CMAKE_CURRENT_SOURCE_DIR}/src/simd/simd.cmake)
 mlod_add_module(fidelity DIRS src/fidelity DEPS mlod::base)
+mlod_add_module(mesh DIRS src/mesh DEPS mlod::base mlod::fidelity)  # fidelity: the near-tie rule's point-triangle distance
 mlod_add_module(export DIRS src/io/export DEPS mlod::base PRIVATE_DEPS TinyGLTF::TinyGLTF PRECOMPILE <tiny_gltf.h>)
 mlod_add_module(offline DIRS src/offline DEPS mlod::skeleton mlod::mesh mlod::motion mlod::simd mlod::fidelity)
 mlod_add_module(runtime DIRS src/runtime DEPS mlod::offline)

@@ -13,6 +13,8 @@
 #include "mesh/boundary_quadrics.hpp"
 #include "mesh/candidate_heap.hpp"
 #include "mesh/component_removal.hpp"
+#include "mesh/near_tie_rule.hpp"
+#include "mesh/patch_surface_error.hpp"
 #include "mesh/pose_quadrics.hpp"
 #include "mlod/mesh/bind_graph_mesh.hpp"
 #include "mlod/mesh/mesh_lod.hpp"
@@ -125,6 +127,7 @@ private:
     void enterEdge(uint32_t id, uint32_t bits, uint32_t refused);
     void pushEdgesAround(uint32_t node);
     bool tryEdge(uint32_t t, uint32_t i, uint32_t popped_bits);
+    void tryTiedEdges(uint32_t id, uint32_t popped_bits);
     bool tryHalfEdge(uint32_t from, uint32_t to);
     bool tryFullEdge(uint32_t t, uint32_t i, const Vec3& p);
     void commitHalfEdge(uint32_t from, uint32_t to);
@@ -257,6 +260,11 @@ private:
     Scratch<uint32_t> new_wedges_{scratch_};  // half-edge, aggressive: moved wedges that get a copy at the kept end
     uint32_t half_to_vertex_ = 0;              // half-edge: a wedge of the kept end (its weights)
     void startAggressiveStage();
+    // The near-tie rule (near_tie_rule.hpp): the tied edges popped together, and the scratch of
+    // one way's patch positions in every pose.
+    double stepSurfaceError(uint32_t t, uint32_t i, const EdgeChoice& c);
+    Scratch<uint32_t> ties_{scratch_};
+    Scratch<Vec3> tie_removed_{scratch_}, tie_added_{scratch_}, tie_poses_{scratch_};
     void removeComponents(uint32_t floor, uint32_t max_records);
     void removeComponent(const ComponentPlan& plan, const ComponentRemoval& c);
     bool onMaterialBorder(uint32_t from, uint32_t to) const;
@@ -1164,6 +1172,104 @@ bool CollapseBuilder::tryEdge(uint32_t t, uint32_t i, uint32_t popped_bits) {
     return done;
 }
 
+// The patch of way `c` of edge (t, i) before and after, in every sampled pose (normalized
+// coordinates), and its surface error (patch_surface_error.hpp).
+double CollapseBuilder::stepSurfaceError(uint32_t t, uint32_t i, const EdgeChoice& c) {
+    const uint32_t poses = quadrics_.poseCount();
+    const uint32_t a = triNodes(t)[i], b = triNodes(t)[kNextCorner[i]];
+    const bool half_edge = c.to != kNone;
+    merged_[0] = half_edge ? c.from : a;
+    merged_[1] = half_edge ? c.to : b;
+    merged_[2] = kNone;
+    gatherPatch(half_edge ? 1 : 2);
+    const SkinnedMesh& v = out_.vertices;
+    // Where the merged corner goes, in every pose: the kept end's vertex on the edge, or the new
+    // vertex with its Power-Skinned influences.
+    tie_poses_.resize(poses);
+    if (half_edge) {
+        const uint32_t kept = a == c.to ? tri(t)[i] : tri(t)[kNextCorner[i]];
+        for (uint32_t p = 0; p < poses; ++p) tie_poses_[p] = quadrics_.sourcePosition(kept, v.positions[kept], p);
+    } else {
+        const uint32_t corners[2] = {tri(t)[i], tri(t)[kNextCorner[i]]}, nodes[2] = {a, b};
+        float w[3], weights[kMaxInfluences];
+        uint16_t joints[kMaxInfluences];
+        mergedInfluences(corners, nodes, 2, c.p, w, joints, weights);
+        quadrics_.skinPoses(c.p, joints, weights, tie_poses_.data());
+    }
+    const size_t nr = patch_.size(), na = remapped_.size();
+    tie_removed_.resize(poses * nr * 3);
+    tie_added_.resize(poses * na * 3);
+    for (uint32_t p = 0; p < poses; ++p) {
+        Vec3* removed = &tie_removed_[p * nr * 3];
+        for (size_t k = 0; k < nr; ++k)
+            for (uint32_t j = 0; j < 3; ++j) {
+                const uint32_t x = tri(patch_[k])[j];
+                removed[k * 3 + j] = quadrics_.sourcePosition(x, v.positions[x], p);
+            }
+        Vec3* added = &tie_added_[p * na * 3];
+        for (size_t r = 0; r < na; ++r) {
+            const uint32_t slot = remapped_slot_[r];
+            for (uint32_t j = 0; j < 3; ++j)
+                added[r * 3 + j] = j == remapped_corner_[r] ? tie_poses_[p] : removed[slot * 3 + j];
+        }
+    }
+    return patchReplacementError(tie_removed_.data(), static_cast<uint32_t>(nr), tie_added_.data(),
+                                 static_cast<uint32_t>(na), poses);
+}
+
+// The popped edge `id` and the edges whose keys lie within kTieMargin of its own (at most
+// kTieCandidates, in heap order) are costed exactly; of those whose exact keys are still
+// within the margin, the way with the lowest patch surface error is tried (the first of
+// equals), and every other goes back with its exact key.
+void CollapseBuilder::tryTiedEdges(uint32_t id, uint32_t popped_bits) {
+    float popped;
+    std::memcpy(&popped, &popped_bits, sizeof popped);
+    const uint32_t limit = keyBits(popped * (1.0f + kTieMargin));
+    ties_.clear();
+    ties_.push_back(id);
+    while (ties_.size() < kTieCandidates && !heap_.empty() && static_cast<uint32_t>(heap_.top() >> 32) <= limit) {
+        const Candidate e = heap_.pop();
+        const uint32_t eid = static_cast<uint32_t>(e), bits = static_cast<uint32_t>(e >> 32);
+        --edge_entries_[eid];
+        if (!alive_[eid / 3] || bits != edge_key_[eid]) {
+            stale_keys_ -= stale_keys_ > 0;
+            continue;
+        }
+        edge_key_[eid] = kNoKey;
+        ties_.push_back(eid);
+    }
+    if (ties_.size() == 1) {
+        tryEdge(id / 3, id % 3, popped_bits);
+        return;
+    }
+    uint32_t best = kNone;
+    double best_error = 0.0;
+    EdgeChoice chosen;
+    for (uint32_t k = 0; k < ties_.size(); ++k) {
+        const uint32_t e = ties_[k];
+        const EdgeChoice c = evaluateEdge(e / 3, e % 3, edge_refused_[e], FullEdge::Exact);
+        if (!(c.cost < INFINITY)) continue;  // no way left: no entry (as tryEdge)
+        const uint32_t bits = keyBits(c.cost);
+        if (bits > limit) {  // its exact key left the margin
+            enterEdge(e, bits, edge_refused_[e]);
+            continue;
+        }
+        const double error = stepSurfaceError(e / 3, e % 3, c);
+        if (best != kNone && !(error < best_error)) {
+            enterEdge(e, bits, edge_refused_[e]);
+            continue;
+        }
+        if (best != kNone) enterEdge(ties_[best], keyBits(chosen.cost), edge_refused_[ties_[best]]);
+        best = k;
+        best_error = error;
+        chosen = c;
+    }
+    if (best == kNone) return;
+    const uint32_t e = ties_[best], t = e / 3, i = e % 3;
+    const bool done = chosen.to != kNone ? tryHalfEdge(chosen.from, chosen.to) : tryFullEdge(t, i, chosen.p);
+    if (!done) pushEdge(t, i, edge_refused_[e] | chosen.option);
+}
+
 bool CollapseBuilder::tryHalfEdge(uint32_t from, uint32_t to) {
     ++stamp_;
     merged_[0] = from;
@@ -1378,7 +1484,8 @@ void CollapseBuilder::run() {
                 continue;
             }
             edge_key_[id] = kNoKey;  // popped: the edge has no entry until pushed again
-            tryEdge(id / 3, id % 3, bits);
+            if (triangles_left_ <= kTieRuleTriangles) tryTiedEdges(id, bits);
+            else tryEdge(id / 3, id % 3, bits);
             if (stale_keys_ * 2 > heap_.size() && heap_.size() > 256) {
                 heap_.removeIf([&](uint64_t key) {
                     const uint32_t k = static_cast<uint32_t>(key);

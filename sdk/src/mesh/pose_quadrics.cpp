@@ -274,6 +274,17 @@ Vec3 PoseQuadrics::sourcePosition(uint32_t vertex, const Vec3& bind_position, ui
     return Vec3(v[l], v[kLanes + l], v[2 * kLanes + l]);
 }
 
+void PoseQuadrics::skinPoses(const Vec3& bind_position, const uint16_t* joints, const float* weights,
+                             Vec3* out) const noexcept {
+    out[0] = normalized(bind_position);
+    for (uint32_t b = 0; b < blocks_; ++b) {
+        float v[3 * kLanes];
+        skinBlock(bind_position, joints, weights, b, v);
+        for (uint32_t l = 0; l < kLanes && 1 + b * kLanes + l < pose_count_; ++l)
+            out[1 + b * kLanes + l] = Vec3(v[l], v[kLanes + l], v[2 * kLanes + l]);
+    }
+}
+
 void PoseQuadrics::addPlane(uint32_t node, uint32_t pose, const Vec3& n, float d, float weight) noexcept {
     const float terms[kTerms] = {n.x * n.x, n.x * n.y, n.x * n.z, n.y * n.y, n.y * n.z,
                                  n.z * n.z, n.x * d,   n.y * d,   n.z * d,   d * d};

@@ -74,6 +74,9 @@ public:
     // Normalized position of source vertex `vertex` (model-space bind position `bind_position`)
     // in `pose`: the bind pose as stored, a sampled pose from the kept lane skinning (init).
     Vec3 sourcePosition(uint32_t vertex, const Vec3& bind_position, uint32_t pose) const noexcept;
+    // Normalized positions of a point with these influences in every pose (poseCount() of them):
+    // the bind pose as given, the sampled ones skinned as addVertex() skins them.
+    void skinPoses(const Vec3& bind_position, const uint16_t* joints, const float* weights, Vec3* out) const noexcept;
     // Adds weight x the plane n.x + d = 0 (normalized coordinates, n unit) to `node` in `pose`
     // (the bind pose's terms, or its lane of a block: pose - 1 = block x kLanes + lane).
     void addPlane(uint32_t node, uint32_t pose, const Vec3& n, float d, float weight) noexcept;
