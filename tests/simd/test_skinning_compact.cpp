@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "mlod/simd/skinning_selection.hpp"
 #include "simd/test_skinning_support.hpp"
 
 using namespace mlod;
@@ -224,6 +225,76 @@ TEST_CASE("compact stream: every ISA skins its decoded inputs within the kernels
             uint32_t not_unit = 0;
             for (const Vec3& u : unit.normals) not_unit += std::fabs(glm::length(u) - 1.0f) > 1e-5f;
             CHECK(not_unit == 0);
+        }
+    }
+}
+
+// docs/skinning.md "Compact stream": the decode is one sequence of correctly rounded
+// operations in every ISA's lanes (no FMA), so every ISA decodes the same bits. Rigid
+// vertices (influence limit 1) under identity matrices write their decoded inputs exactly
+// (1 * x + 0 * y + 0 * z + 0 is exact in any order), so the outputs are the decode itself.
+// Also through the gather form (every third vertex selected), which decodes one at a time.
+TEST_CASE("compact stream: every ISA decodes the same bits, spans and gathers", "[simd][skinning]") {
+    for (const std::string& rel : test::skinningAssets()) {
+        Asset a;
+        REQUIRE(test::loadSkinningAsset(rel, a));
+        INFO(rel);
+        SkinningStream s;
+        SkinningStreamOptions opt;
+        opt.compact = true;
+        opt.influence_limit = 1;
+        REQUIRE(ok(s.build(a.mesh, a.skeleton.jointCount(), opt, rel.c_str(), Logger{})));
+        const std::vector<Mat4> identity(a.skeleton.jointCount(), Mat4(1.0f));
+        const uint32_t n = s.vertexCount();
+        // The decode as documented, in float, one operation at a time.
+        const float* box = s.decodeBox();
+        uint32_t position_mismatch = 0;
+        test::SkinnedResult scalar;
+        REQUIRE(ok(test::runSkinning(selectKernels(IsaPreference::Scalar), s, identity, scalar)));
+        for (uint32_t g = 0; g < n; ++g) {
+            const uint32_t v = s.groupedToOriginal()[g];
+            const uint16_t* q = s.compactAttributes() + static_cast<size_t>(g) * kCompactAttributeShorts;
+            for (int c = 0; c < 3; ++c) {
+                volatile float step = static_cast<float>(q[c]) * box[3 + c];  // no contraction into an FMA
+                position_mismatch += scalar.positions[v][c] != box[c] + step;
+            }
+        }
+        CHECK(position_mismatch == 0);
+        std::vector<uint64_t> every_third((n + 63) / 64, 0);
+        for (uint32_t g = 0; g < n; g += 3) every_third[g / 64] |= uint64_t{1} << (g % 64);
+        for (Isa isa : test::availableIsas()) {
+            INFO(isaName(isa));
+            SkinningKernels k;
+            REQUIRE(ok(resolveKernels(static_cast<IsaPreference>(static_cast<uint32_t>(isa) + 1), availableIsaMask(), &k, Logger{})));
+            test::SkinnedResult out;
+            REQUIRE(ok(test::runSkinning(k, s, identity, out)));
+            uint32_t differ = 0;
+            for (uint32_t v = 0; v < n; ++v) {
+                differ += out.positions[v] != scalar.positions[v];
+                if (a.mesh.hasNormals()) differ += out.normals[v] != scalar.normals[v];
+            }
+            CHECK(differ == 0);
+            // The gather: the selected vertices exactly as above, nothing else written.
+            std::vector<Vec3> pos(n, Vec3(NAN)), nrm(a.mesh.hasNormals() ? n : 0, Vec3(NAN));
+            SkinningJob job;
+            job.stream = &s;
+            job.palette = identity.data();
+            job.palette_size = static_cast<uint32_t>(identity.size());
+            job.output.positions = &pos[0][0];
+            job.output.normals = nrm.empty() ? nullptr : &nrm[0][0];
+            REQUIRE(ok(skinSelectedWith(k, job, every_third.data(), Logger{})));
+            uint32_t gather_differ = 0, written_outside = 0;
+            for (uint32_t g = 0; g < n; ++g) {
+                const uint32_t v = s.groupedToOriginal()[g];
+                if (g % 3 != 0) {
+                    written_outside += !std::isnan(pos[v].x);
+                    continue;
+                }
+                gather_differ += pos[v] != scalar.positions[v];
+                if (!nrm.empty()) gather_differ += nrm[v] != scalar.normals[v];
+            }
+            CHECK(gather_differ == 0);
+            CHECK(written_outside == 0);
         }
     }
 }

@@ -14,6 +14,9 @@
 #pragma once
 #include <cstddef>
 #include <cstdint>
+#if !defined(__GNUC__) && !defined(__clang__)
+#include <cmath>
+#endif
 
 // MLOD_SIMD_X86_KERNELS comes from simd.cmake: set only when the SSE4.1/AVX2/AVX-512 kernel
 // files get their per-file ISA flags (x86, GCC or Clang, not MLOD_FORCE_SCALAR).
@@ -108,7 +111,7 @@ namespace {
 //   V mul(V a, V b); V madd(V a, V b, V c)   a * b (+ c)
 //   V unit(V n, V fallback_from);            n / |n.xyz|, or the bind normal when |n| == 0
 //   V bindNormal(const float* a);            (nx, ny, nz, *)
-//   float sqrt1(float x);                    the exact square root (compact normal decode)
+//   using Decode = ...;                       the compact stream's decode lanes (decodeGroup below)
 //   void store4(float* p, V v);              4 floats (the 4th is scratch for the next vertex)
 //   void store3(float* p, V v);              exactly 3
 //   template <uint32_t C> void blend(const float* palette, const uint16_t* j, const float* w, V col[4]);
@@ -148,33 +151,106 @@ struct ColumnVertex {
 };
 
 // Compact stream: a span is decoded kCompactChunk vertices at a time into float buffers on
-// the stack (the default stream's layout), then run as a float span. Decoding a whole chunk
-// first keeps its scalar stores apart from the kernels' wide loads (a load right after
-// narrower stores to the same bytes cannot take their values and waits for them).
+// the stack, then run as a float span. The stage gives each vertex 8 floats (px py pz nx ny
+// nz 0 0), stored as one 32-byte store (two 16-byte ones with SSE4.1) where the kernels load
+// it: a load that spans two stores, or part of one wider store it does not line up with,
+// cannot take its bytes from the store buffer and waits for the stores to reach the cache
+// (the default stream's 6-float stride made every vertex wait here).
 constexpr uint32_t kCompactChunk = 32;
+constexpr uint32_t kCompactStageFloats = 8;
 
-template <class Ops>
+// The compact decode, W vertices at a time in the lanes of `L` (each ISA's `Ops::Decode`;
+// docs/skinning.md "Compact stream"). L supplies the width and the I/O:
+//   W;
+//   using F (W floats), I (W int32);
+//   template <bool kSafe> void load(const uint16_t* q, uint32_t n, I& qx, I& qy, I& qz, I& u, I& v)
+//       W records (5 shorts each) of which the first n are real (the others repeat the n-th);
+//       kSafe: read no byte past the n-th record (the stream may end there)
+//   void store(float* a, F px, F py, F pz, F nx, F ny, F nz)        W vertices, kCompactStageFloats
+//                                                                   each (the last two zero)
+//   F weights(const uint8_t* q); void storeWeights(float* w, F x)   W weights (uint8 -> float)
+//   and lane-wise set1, cvt (int32 -> float), add, sub, mul, div, sqrt, max, abs, neg,
+//   foldAdd(x, t) = x + (x >= 0 ? -t : t).
+// Every ISA runs this one sequence of correctly rounded operations (no FMA: the kernel files
+// are compiled with -ffp-contract=off), so every ISA decodes the same bits as the scalar W = 1.
+template <class L, bool kSafe, bool kNormals>
+MLOD_SIMD_INLINE void decodeGroup(const uint16_t* q, uint32_t n, const float* d, float* a) noexcept {
+    using F = typename L::F;
+    typename L::I qx, qy, qz, qu, qv;
+    L::template load<kSafe>(q, n, qx, qy, qz, qu, qv);
+    // position = box_min + q * step (per axis)
+    const F px = L::add(L::set1(d[0]), L::mul(L::cvt(qx), L::set1(d[3])));
+    const F py = L::add(L::set1(d[1]), L::mul(L::cvt(qy), L::set1(d[4])));
+    const F pz = L::add(L::set1(d[2]), L::mul(L::cvt(qz), L::set1(d[5])));
+    const F zero = L::set1(0.0f);
+    if (!kNormals) return L::store(a, px, py, pz, zero, zero, zero);  // the kernels do not read them
+    // Octahedral decode (the lower half folded back), then unit length.
+    const F one = L::set1(1.0f), scale = L::set1(kCompactNormalScale);
+    F x = L::max(L::mul(L::cvt(qu), scale), L::neg(one));
+    F y = L::max(L::mul(L::cvt(qv), scale), L::neg(one));
+    const F z = L::sub(L::sub(one, L::abs(x)), L::abs(y));
+    const F t = L::max(L::neg(z), zero);  // z < 0 ? -z : +0
+    x = L::foldAdd(x, t);
+    y = L::foldAdd(y, t);
+    // Never zero: |x| + |y| + |z| = 1.
+    const F inv = L::div(one, L::sqrt(L::add(L::add(L::mul(x, x), L::mul(y, y)), L::mul(z, z))));
+    L::store(a, px, py, pz, L::mul(x, inv), L::mul(y, inv), L::mul(z, inv));
+}
+
+// The scalar lanes (W = 1): the reference every ISA's Decode matches bit for bit.
+struct ScalarDecode {
+    static constexpr uint32_t W = 1;
+    using F = float;
+    using I = int32_t;
+    template <bool kSafe>
+    MLOD_SIMD_INLINE static void load(const uint16_t* q, uint32_t, I& qx, I& qy, I& qz, I& u, I& v) noexcept {
+        qx = q[0], qy = q[1], qz = q[2];
+        u = static_cast<int16_t>(q[3]), v = static_cast<int16_t>(q[4]);
+    }
+    MLOD_SIMD_INLINE static void store(float* a, F px, F py, F pz, F nx, F ny, F nz) noexcept {
+        a[0] = px, a[1] = py, a[2] = pz, a[3] = nx, a[4] = ny, a[5] = nz, a[6] = a[7] = 0.0f;
+    }
+    MLOD_SIMD_INLINE static F weights(const uint8_t* q) noexcept { return static_cast<float>(*q) * kCompactWeightScale; }
+    MLOD_SIMD_INLINE static void storeWeights(float* w, F x) noexcept { *w = x; }
+    MLOD_SIMD_INLINE static F set1(float x) noexcept { return x; }
+    MLOD_SIMD_INLINE static F cvt(I x) noexcept { return static_cast<float>(x); }
+    MLOD_SIMD_INLINE static F add(F a, F b) noexcept { return a + b; }
+    MLOD_SIMD_INLINE static F sub(F a, F b) noexcept { return a - b; }
+    MLOD_SIMD_INLINE static F mul(F a, F b) noexcept { return a * b; }
+    MLOD_SIMD_INLINE static F div(F a, F b) noexcept { return a / b; }
+#if defined(__GNUC__) || defined(__clang__)
+    MLOD_SIMD_INLINE static F sqrt(F x) noexcept { return __builtin_sqrtf(x); }
+    MLOD_SIMD_INLINE static F abs(F x) noexcept { return __builtin_fabsf(x); }
+#else  // no ISA-flagged kernel files here (simd.cmake), so <cmath> is safe to inline
+    MLOD_SIMD_INLINE static F sqrt(F x) noexcept { return std::sqrt(x); }
+    MLOD_SIMD_INLINE static F abs(F x) noexcept { return std::fabs(x); }
+#endif
+    MLOD_SIMD_INLINE static F max(F a, F b) noexcept { return a > b ? a : b; }  // as maxps: b unless a > b
+    MLOD_SIMD_INLINE static F neg(F x) noexcept { return -x; }
+    MLOD_SIMD_INLINE static F foldAdd(F x, F t) noexcept { return x + (x >= 0.0f ? -t : t); }
+};
+
+// `count` vertices' records from q (and count * c weights from qw, c > 1) into the stage at
+// a (kCompactStageFloats a vertex) and w.
+// kNormals: the kernels write normals (else the decoded normals are zeros, never read).
+template <class L, bool kNormals>
 MLOD_SIMD_INLINE void decodeCompact(const uint16_t* q, const uint8_t* qw, uint32_t c, uint32_t count, const float* d,
                                     float* a, float* w) noexcept {
-    for (uint32_t k = 0; k < count; ++k, q += kCompactAttributeShorts, a += kAttributeFloats) {
-        for (int i = 0; i < 3; ++i) a[i] = d[i] + static_cast<float>(q[i]) * d[3 + i];
-        // Octahedral decode (the lower half folded back), then unit length.
-        float x = static_cast<float>(static_cast<int16_t>(q[3])) * kCompactNormalScale;
-        float y = static_cast<float>(static_cast<int16_t>(q[4])) * kCompactNormalScale;
-        x = x < -1.0f ? -1.0f : x;
-        y = y < -1.0f ? -1.0f : y;
-        const float z = 1.0f - (x < 0.0f ? -x : x) - (y < 0.0f ? -y : y);
-        const float t = z < 0.0f ? -z : 0.0f;
-        x += x >= 0.0f ? -t : t;
-        y += y >= 0.0f ? -t : t;
-        const float inv = 1.0f / Ops::sqrt1(x * x + y * y + z * z);  // never zero: |x| + |y| + |z| = 1
-        a[3] = x * inv;
-        a[4] = y * inv;
-        a[5] = z * inv;
-    }
-    a[0] = a[1] = 0.0f;  // the 8-float kernels' padding after the last vertex
-    if (c > 1)
-        for (uint32_t k = 0; k < count * c; ++k) w[k] = static_cast<float>(qw[k]) * kCompactWeightScale;
+    constexpr uint32_t W = L::W;
+    static_assert(kCompactChunk % W == 0, "a chunk's stage holds whole groups");
+    uint32_t k = 0;
+    // Whole groups with wide loads while more records follow in this call; the last group
+    // (whole or not) reads only its own records, and writes whole groups into the stage.
+    for (; k + W < count; k += W)
+        decodeGroup<L, false, kNormals>(q + static_cast<size_t>(k) * kCompactAttributeShorts, W, d,
+                                        a + static_cast<size_t>(k) * kCompactStageFloats);
+    decodeGroup<L, true, kNormals>(q + static_cast<size_t>(k) * kCompactAttributeShorts, count - k, d,
+                                   a + static_cast<size_t>(k) * kCompactStageFloats);
+    if (c < 2) return;
+    const uint32_t n = count * c;
+    uint32_t i = 0;
+    for (; i + W <= n; i += W) L::storeWeights(w + i, L::weights(qw + i));
+    for (; i < n; ++i) w[i] = ScalarDecode::weights(qw + i);
 }
 
 // Writes one span. Contiguous outputs `stride` bytes apart; kPacked (stride 12) stores 16
@@ -182,7 +258,7 @@ MLOD_SIMD_INLINE void decodeCompact(const uint16_t* q, const uint8_t* qw, uint32
 // vertex, and the span's last vertex exactly 12 (what follows may belong to someone
 // else). kIndexed: to the listed outputs, 12 bytes each. Everything is read into locals
 // first: the stores could alias the argument structs otherwise.
-template <class Ops, class Vx, uint32_t C, NormalMode N, bool kPacked, bool kIndexed>
+template <class Ops, class Vx, uint32_t C, NormalMode N, bool kPacked, bool kIndexed, uint32_t kStride>
 inline void skinRun(const float* palette, const KernelSpan& s, unsigned char* positions, size_t position_stride,
                     unsigned char* normals, size_t normal_stride) noexcept {
     using V = typename Ops::V;
@@ -198,10 +274,10 @@ inline void skinRun(const float* palette, const KernelSpan& s, unsigned char* po
     // all but the last vertex (its store is exactly 12 bytes).
     for (; i + (kPacked ? 2 : 1) < count; i += 2) {
         V p0, n0, p1, n1;
-        Vx::template run2<C, N>(palette, j, w, a, j + C, C > 1 ? w + C : w, a + kAttributeFloats, p0, n0, p1, n1);
+        Vx::template run2<C, N>(palette, j, w, a, j + C, C > 1 ? w + C : w, a + kStride, p0, n0, p1, n1);
         j += 2 * C;
         if (C > 1) w += 2 * C;
-        a += 2 * kAttributeFloats;
+        a += 2 * kStride;
         if (kIndexed) {
             const size_t o0 = outputs[i], o1 = outputs[i + 1];
             Ops::store3(reinterpret_cast<float*>(positions + o0 * position_stride), p0);
@@ -235,7 +311,7 @@ inline void skinRun(const float* palette, const KernelSpan& s, unsigned char* po
         Vx::template run<C, N>(palette, j, w, a, p, n);
         j += C;
         if (C > 1) w += C;
-        a += kAttributeFloats;
+        a += kStride;
         if (kIndexed) {
             const size_t o = outputs[i];
             Ops::store3(reinterpret_cast<float*>(positions + o * position_stride), p);
@@ -255,7 +331,7 @@ inline void skinRun(const float* palette, const KernelSpan& s, unsigned char* po
 }
 
 // A gather (KernelSpan::inputs): the listed vertices of the span, 12 bytes per output.
-template <class Ops, class Vx, uint32_t C, NormalMode N>
+template <class Ops, class Vx, uint32_t C, NormalMode N, uint32_t kStride>
 inline void skinGather(const float* palette, const KernelSpan& s, unsigned char* positions, size_t position_stride,
                        unsigned char* normals, size_t normal_stride) noexcept {
     using V = typename Ops::V;
@@ -270,8 +346,8 @@ inline void skinGather(const float* palette, const KernelSpan& s, unsigned char*
     for (; k + 1 < count; k += 2) {
         const size_t i0 = inputs[k], i1 = inputs[k + 1];
         V p0, n0, p1, n1;
-        Vx::template run2<C, N>(palette, j + i0 * C, C > 1 ? w + i0 * C : w, a + i0 * kAttributeFloats, j + i1 * C,
-                                C > 1 ? w + i1 * C : w, a + i1 * kAttributeFloats, p0, n0, p1, n1);
+        Vx::template run2<C, N>(palette, j + i0 * C, C > 1 ? w + i0 * C : w, a + i0 * kStride, j + i1 * C,
+                                C > 1 ? w + i1 * C : w, a + i1 * kStride, p0, n0, p1, n1);
         const size_t o0 = outputs ? outputs[i0] : first + i0, o1 = outputs ? outputs[i1] : first + i1;
         Ops::store3(reinterpret_cast<float*>(positions + o0 * position_stride), p0);
         Ops::store3(reinterpret_cast<float*>(positions + o1 * position_stride), p1);
@@ -283,22 +359,24 @@ inline void skinGather(const float* palette, const KernelSpan& s, unsigned char*
     for (; k < count; ++k) {
         const size_t i = inputs[k];
         V p, n;
-        Vx::template run<C, N>(palette, j + i * C, C > 1 ? w + i * C : w, a + i * kAttributeFloats, p, n);
+        Vx::template run<C, N>(palette, j + i * C, C > 1 ? w + i * C : w, a + i * kStride, p, n);
         const size_t o = outputs ? outputs[i] : first + i;
         Ops::store3(reinterpret_cast<float*>(positions + o * position_stride), p);
         if (writesNormals(N)) Ops::store3(reinterpret_cast<float*>(normals + o * normal_stride), n);
     }
 }
 
-template <class Ops, class Vx, uint32_t C, NormalMode N>
+// kStride: floats from one vertex's attributes to the next (kAttributeFloats in a float
+// stream, kCompactStageFloats in a compact span's decoded stage).
+template <class Ops, class Vx, uint32_t C, NormalMode N, uint32_t kStride = kAttributeFloats>
 inline void skinFloatSpan(const KernelArgs& args, const KernelSpan& s) noexcept {
     unsigned char* normals = writesNormals(N) ? args.normals : nullptr;
     const size_t ps = args.position_stride, ns = args.normal_stride;
-    if (s.inputs) return skinGather<Ops, Vx, C, N>(args.palette, s, args.positions, ps, normals, ns);
-    if (s.outputs) skinRun<Ops, Vx, C, N, false, true>(args.palette, s, args.positions, ps, normals, ns);
+    if (s.inputs) return skinGather<Ops, Vx, C, N, kStride>(args.palette, s, args.positions, ps, normals, ns);
+    if (s.outputs) skinRun<Ops, Vx, C, N, false, true, kStride>(args.palette, s, args.positions, ps, normals, ns);
     else if (ps == 12 && (!writesNormals(N) || ns == 12))
-        skinRun<Ops, Vx, C, N, true, false>(args.palette, s, args.positions, 12, normals, 12);
-    else skinRun<Ops, Vx, C, N, false, false>(args.palette, s, args.positions, ps, normals, ns);
+        skinRun<Ops, Vx, C, N, true, false, kStride>(args.palette, s, args.positions, 12, normals, 12);
+    else skinRun<Ops, Vx, C, N, false, false, kStride>(args.palette, s, args.positions, ps, normals, ns);
 }
 
 template <class Ops, class Vx, uint32_t C, NormalMode N>
@@ -307,7 +385,9 @@ inline void skinSpanAs(const KernelArgs& args, const KernelSpan& s) noexcept {
         skinFloatSpan<Ops, Vx, C, N>(args, s);
         return;
     }
-    float a[kCompactChunk * kAttributeFloats + kAttributePadFloats], w[kCompactChunk * C];
+    // The stage holds whole decode groups (kCompactChunk is a multiple of every width).
+    alignas(64) float a[kCompactChunk * kCompactStageFloats];
+    alignas(64) float w[kCompactChunk * C];
     if (s.inputs) {
         // A gather: the listed vertices decoded in list order, written through an output list.
         uint16_t j[kCompactChunk * C];
@@ -317,9 +397,9 @@ inline void skinSpanAs(const KernelArgs& args, const KernelSpan& s) noexcept {
             chunk.vertex_count = s.vertex_count - first < kCompactChunk ? s.vertex_count - first : kCompactChunk;
             for (uint32_t k = 0; k < chunk.vertex_count; ++k) {
                 const uint32_t i = s.inputs[first + k];
-                decodeCompact<Ops>(s.compact_attributes + static_cast<size_t>(i) * kCompactAttributeShorts,
+                decodeCompact<ScalarDecode, writesNormals(N)>(s.compact_attributes + static_cast<size_t>(i) * kCompactAttributeShorts,
                                    C > 1 ? s.compact_weights + static_cast<size_t>(i) * C : nullptr, C, 1, args.decode,
-                                   a + k * kAttributeFloats, w + k * C);
+                                   a + k * kCompactStageFloats, w + k * C);
                 for (uint32_t c = 0; c < C; ++c) j[k * C + c] = s.joints[static_cast<size_t>(i) * C + c];
                 outs[k] = s.outputs ? s.outputs[i] : s.first_output + i;
             }
@@ -328,14 +408,14 @@ inline void skinSpanAs(const KernelArgs& args, const KernelSpan& s) noexcept {
             chunk.joints = j;
             chunk.outputs = outs;
             chunk.inputs = nullptr;
-            skinFloatSpan<Ops, Vx, C, N>(args, chunk);
+            skinFloatSpan<Ops, Vx, C, N, kCompactStageFloats>(args, chunk);
         }
         return;
     }
     for (uint32_t first = 0; first < s.vertex_count; first += kCompactChunk) {
         KernelSpan chunk = s;
         chunk.vertex_count = s.vertex_count - first < kCompactChunk ? s.vertex_count - first : kCompactChunk;
-        decodeCompact<Ops>(s.compact_attributes + static_cast<size_t>(first) * kCompactAttributeShorts,
+        decodeCompact<typename Ops::Decode, writesNormals(N)>(s.compact_attributes + static_cast<size_t>(first) * kCompactAttributeShorts,
                            C > 1 ? s.compact_weights + static_cast<size_t>(first) * C : nullptr, C, chunk.vertex_count,
                            args.decode, a, w);
         chunk.attributes = a;
@@ -343,7 +423,7 @@ inline void skinSpanAs(const KernelArgs& args, const KernelSpan& s) noexcept {
         chunk.joints = s.joints + static_cast<size_t>(first) * C;
         if (s.outputs) chunk.outputs = s.outputs + first;
         else chunk.first_output = s.first_output + first;
-        skinFloatSpan<Ops, Vx, C, N>(args, chunk);
+        skinFloatSpan<Ops, Vx, C, N, kCompactStageFloats>(args, chunk);
     }
 }
 

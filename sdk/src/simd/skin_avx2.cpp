@@ -2,6 +2,7 @@
 // and 2|3: two FMAs per influence, no transpose), then position and normal together in
 // 8-float registers (skin_x86.hpp PairVertex); positions alone take the 4-float
 // transform (ColumnVertex).
+#include "simd/compact_x86.hpp"
 #include "simd/skin_x86.hpp"
 
 #if MLOD_SIMD_X86
@@ -37,6 +38,7 @@ struct Avx2Blend {
 };
 
 struct Avx2Ops : X86Ops4 {
+    using Decode = Avx2Decode;  // compact_x86.hpp
     MLOD_SIMD_INLINE static V madd(V a, V b, V c) noexcept { return _mm_fmadd_ps(a, b, c); }
     template <uint32_t C>
     MLOD_SIMD_INLINE static void blend(const float* palette, const uint16_t* j, const float* w, V col[4]) noexcept {

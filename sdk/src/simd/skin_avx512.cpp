@@ -17,6 +17,8 @@
 #pragma GCC diagnostic ignored "-Wuninitialized"
 #endif
 
+#include "simd/compact_x86.hpp"
+
 namespace mlod::simd {
 
 namespace {
@@ -44,6 +46,7 @@ struct Avx512Blend {
 };
 
 struct Avx512Ops : X86Ops4 {
+    using Decode = Avx512Decode;  // compact_x86.hpp
     MLOD_SIMD_INLINE static V madd(V a, V b, V c) noexcept { return _mm_fmadd_ps(a, b, c); }
     template <uint32_t C>
     MLOD_SIMD_INLINE static void blend(const float* palette, const uint16_t* j, const float* w, V col[4]) noexcept {

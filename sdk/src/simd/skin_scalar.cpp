@@ -19,7 +19,7 @@ struct ScalarOps {
         for (int k = 0; k < K; ++k) x[k] = splat(a + k);
     }
     MLOD_SIMD_INLINE static V load(const float* p) noexcept { return V{p[0], p[1], p[2], p[3]}; }
-    MLOD_SIMD_INLINE static float sqrt1(float x) noexcept { return std::sqrt(x); }
+    using Decode = ScalarDecode;
     MLOD_SIMD_INLINE static V add(V a, V b) noexcept { return V{a.x + b.x, a.y + b.y, a.z + b.z, a.w + b.w}; }
     MLOD_SIMD_INLINE static V mul(V a, V b) noexcept { return V{a.x * b.x, a.y * b.y, a.z * b.z, a.w * b.w}; }
     MLOD_SIMD_INLINE static V madd(V a, V b, V c) noexcept { return V{a.x * b.x + c.x, a.y * b.y + c.y, a.z * b.z + c.z, a.w * b.w + c.w}; }

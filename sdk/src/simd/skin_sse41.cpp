@@ -1,5 +1,6 @@
 // SSE4.1 kernel: the shared vertex loop on __m128; the four matrix columns blend one
 // register each (multiply, then add: no FMA in SSE4.1).
+#include "simd/compact_x86.hpp"
 #include "simd/skin_x86.hpp"
 
 #if MLOD_SIMD_X86
@@ -12,6 +13,7 @@ namespace mlod::simd {
 namespace {
 
 struct Sse41Ops : X86Ops4 {
+    using Decode = Sse41Decode;  // compact_x86.hpp
     MLOD_SIMD_INLINE static V madd(V a, V b, V c) noexcept { return _mm_add_ps(_mm_mul_ps(a, b), c); }
     template <uint32_t C>
     MLOD_SIMD_INLINE static void blend(const float* palette, const uint16_t* j, const float* w, V col[4]) noexcept {

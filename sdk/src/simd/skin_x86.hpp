@@ -45,7 +45,6 @@ struct X86Ops4 {
         x[4] = _mm_shuffle_ps(q, q, 0xAA);
         x[5] = _mm_shuffle_ps(q, q, 0xFF);
     }
-    MLOD_SIMD_INLINE static float sqrt1(float x) noexcept { return _mm_cvtss_f32(_mm_sqrt_ss(_mm_set_ss(x))); }
     MLOD_SIMD_INLINE static V mul(V a, V b) noexcept { return _mm_mul_ps(a, b); }
     MLOD_SIMD_INLINE static V add(V a, V b) noexcept { return _mm_add_ps(a, b); }
     MLOD_SIMD_INLINE static V bindNormal(const float* a) noexcept {
