@@ -34,11 +34,20 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
 endif()
 
 if(MLOD_BUILD_TESTS)
+  # A sanitizer build (the asan preset) checks CesiumMan and RiggedFigure: building the default
+  # Wizard type there took 100 of the deterministic check's 120 s; the release run checks the
+  # default assets (CesiumMan, Wizard, RiggedFigure).
+  set(host_gl_check_assets "")
+  if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=")
+    set(host_gl_check_assets ${PROJECT_SOURCE_DIR}/samples/assets/cesium-man/CesiumMan.glb
+                             ${PROJECT_SOURCE_DIR}/samples/assets/rigged-figure/RiggedFigure.glb)
+  endif()
   # Headless on llvmpipe, a few seconds: a small crowd rendered twice at full detail must
-  # cover pixels, have the asked size and match pixel for pixel (mlod's frames and the GPU
-  # path are deterministic; any shift is a bug).
+  # cover pixels (over 1%: 80 characters of the sanitizer build's two assets cover 2.7%), have
+  # the asked size and match pixel for pixel (mlod's frames and the GPU path are
+  # deterministic; any shift is a bug).
   add_test(NAME "host_gl: headless crowd renders deterministically"
-           COMMAND mlod_host_gl --check --identical --tolerance 0.5 --characters 40 --size 320x240)
+           COMMAND mlod_host_gl --check --identical --tolerance 0.5 --characters 80 --size 320x240 ${host_gl_check_assets})
   set_tests_properties("host_gl: headless crowd renders deterministically" PROPERTIES
     PASS_REGULAR_EXPRESSION "check passed" LABELS gl)
   # The independent check of the screen-error controller: full detail and LoD of the same
@@ -47,7 +56,7 @@ if(MLOD_BUILD_TESTS)
   # 100 characters reach 200 m, where the Wizard's staff is thinner than a sample: with the
   # silhouettes filled only (no edges), its dotted trace measured 1.3 px here; 0.5 px with them.
   add_test(NAME "host_gl: LoD silhouettes within the screen-error tolerance"
-           COMMAND mlod_host_gl --check --tolerance 1 --characters 100 --size 320x240)
+           COMMAND mlod_host_gl --check --tolerance 1 --characters 100 --size 320x240 ${host_gl_check_assets})
   set_tests_properties("host_gl: LoD silhouettes within the screen-error tolerance" PROPERTIES
     PASS_REGULAR_EXPRESSION "check passed" LABELS gl)
   add_test(NAME "host_gl: missing asset" COMMAND mlod_host_gl --check --tolerance 1 ${PROJECT_SOURCE_DIR}/no/such.glb)

@@ -15,6 +15,8 @@ import os
 import subprocess
 import sys
 
+from sweep import swept
+
 
 def run(exe, *args):
     return subprocess.run([exe, "lod", *args], capture_output=True, text=True, timeout=600)
@@ -52,6 +54,7 @@ def main():
         manifest = json.load(f)
     files = [os.path.join(assets, e["path"]) for e in manifest["files"] if e.get("kind") == "gltf"]
     files += sorted(glob.glob(os.path.join(assets, "**", "*.bvh"), recursive=True))
+    files = swept(files, assets)
     failures = []
     for path in files:
         r = run(exe, path, "--json")

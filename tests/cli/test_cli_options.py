@@ -15,6 +15,8 @@ import shutil
 import subprocess
 import sys
 
+from sweep import is_swept
+
 OK, USAGE, INPUT = 0, 1, 2
 failures = []
 
@@ -104,7 +106,11 @@ def check_host(exe, assets):
     expect("host --frames (no value)", run(exe, fox, "--frames"), USAGE, stderr_has="--frames")
     expect("host --characters 0", run(exe, fox, "--characters", "0"), USAGE, stderr_has="--characters")
     expect("host missing file", run(exe, "/no/such/file.glb"), INPUT, stderr_has="file.glb")
-    # --compare builds the asset twice: its warnings are printed once.
+    # --compare builds the asset twice: its warnings are printed once. The Wizard is the bundled
+    # asset that warns; a sanitizer run leaves it out (it took 200 s there) and runs --compare in
+    # "host_c: short crowd run".
+    if not is_swept(wizard, assets):
+        return
     p = run(exe, wizard, "--characters", "8", "--frames", "2", "--compare", "--quiet")
     expect("host --compare", p, OK)
     lines = [l for l in p.stderr.splitlines() if "non-manifold" in l]

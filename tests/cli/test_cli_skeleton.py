@@ -15,6 +15,8 @@ import os
 import subprocess
 import sys
 
+from sweep import swept
+
 LABELS = {"root", "end_effector", "major", "extreme", "minor"}
 # Each run builds the layer anew (measured level errors over every clip): four points of the sweep.
 THRESHOLDS = ["0", "0.25", "0.6", "1"]
@@ -28,6 +30,7 @@ def main():
     exe, asset_dir = sys.argv[1], sys.argv[2]
     files = sorted(os.path.join(d, f) for d, _, fs in os.walk(asset_dir) for f in fs
                    if f.endswith((".glb", ".gltf", ".bvh")))
+    files = swept(files, asset_dir)
     passed, failures = 0, []
 
     def check(ok, what):

@@ -9,6 +9,7 @@ using namespace mlod;
 namespace {
 
 void checkRoundTrip(const char* relative) {
+    if (!test::swept(relative)) return;  // the release run covers the files a sanitizer run skips
     const auto built = test::buildAndCook(relative);
     CharacterType loaded;
     test::CapturedLog log;

@@ -123,6 +123,7 @@ float worstRatio(const CharacterType& type, float tolerance_px, float* out_max_p
 
 // One case per asset, so ctest runs them side by side.
 void checkWithinTolerance(const char* file) {
+    if (!test::swept(file)) return;  // the release run covers the files a sanitizer run skips
     const bool verbose = std::getenv("MLOD_TEST_VERBOSE") != nullptr;
     const CharacterType& type = test::bundledType(file).crowd;
     // Under ASan the surface-distance queries run ~30x slower: the default tolerance alone there

@@ -51,6 +51,7 @@ double bindError(const Asset& a, const ReducedSkeleton& r) {
 
 TEST_CASE("skeleton layer on every bundled asset with clips", "[skeleton]") {
     for (const char* file : kAssetsWithClips) {
+        if (!test::swept(file)) continue;
         const std::string path = test::assetPath(file);
         INFO(file);
         Asset a;

@@ -104,6 +104,7 @@ LevelError referenceError(const Asset& a, const SkeletonLod& lod, uint32_t clip,
 TEST_CASE("skeleton level errors: measured at build, non-decreasing, equal to an independent reference",
           "[skeleton][level_error]") {
     for (const char* file : kAssets) {
+        if (!test::swept(file)) continue;
         INFO(file);
         Asset a;
         test::CapturedLog log;
@@ -194,6 +195,7 @@ TEST_CASE("held pose and measured order against the paper at half the joints, ev
                                    "simple-skin/SimpleSkin.gltf"};
     const bool report = std::getenv("MLOD_SKELETON_REPORT") != nullptr;
     for (const char* file : skinned) {
+        if (!test::swept(file)) continue;
         INFO(file);
         Asset a;
         REQUIRE(loadAsset(test::assetPath(file).c_str(), ImportOptions{}, Logger{}, a) == Result::Ok);

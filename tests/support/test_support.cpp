@@ -1,9 +1,30 @@
 #include "support/test_support.hpp"
 
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+
 namespace mlod::test {
 
 std::string assetPath(const std::string& relative) { return std::string(MLOD_ASSET_DIR) + "/" + relative; }
 std::string dataPath(const std::string& relative) { return std::string(MLOD_TEST_DATA_DIR) + "/" + relative; }
+
+bool swept(const std::string& relative) {
+    const char* sanitized = std::getenv("MLOD_TEST_SANITIZED");
+    if (!sanitized || std::strcmp(sanitized, "1") != 0) return true;
+    static const std::vector<std::string> subset = [] {
+        std::vector<std::string> files;
+        std::ifstream in(dataPath("sanitizer_sweep.txt"));
+        for (std::string line; std::getline(in, line);)
+            if (!line.empty() && line[0] != '#') files.push_back(line);
+        if (files.empty()) std::fprintf(stderr, "tests/data/sanitizer_sweep.txt: missing or empty; every file is swept\n");
+        return files;
+    }();
+    if (subset.empty()) return true;
+    return std::find(subset.begin(), subset.end(), relative) != subset.end();
+}
 
 Logger CapturedLog::logger() {
     Logger l;

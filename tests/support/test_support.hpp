@@ -12,6 +12,10 @@ namespace mlod::test {
 std::string assetPath(const std::string& relative);
 // Path under tests/data, e.g. dataPath("bad/empty.glb").
 std::string dataPath(const std::string& relative);
+// Whether an every-asset sweep visits `relative` (a path under samples/assets) in this run: every
+// file, except in a sanitizer run (MLOD_TEST_SANITIZED=1, set by the asan and tsan test presets),
+// which visits the files listed in tests/data/sanitizer_sweep.txt.
+bool swept(const std::string& relative);
 
 // Collects every message; `logger()` hands out a Logger bound to this object.
 struct CapturedLog {
