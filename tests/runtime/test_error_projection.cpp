@@ -113,9 +113,24 @@ TEST_CASE("the off-axis projection: no forward, behind the eye, off screen, at t
     const Vec3 behind = c.eye + Vec3(3.0f, 0.0f, -40.0f), beside = c.eye + Vec3(50.0f, 0.0f, 0.5f);
     CHECK(projection.distance(behind, 1.0f, 0.0f) == errorDistance(glm::length(behind - c.eye), 1.0f, 0.0f));
     CHECK(projection.distance(beside, 1.0f, 0.0f) == errorDistance(glm::length(beside - c.eye), 1.0f, 0.0f));
-    // Reaching the eye's plane inside the view's cone, or around the eye: full detail.
-    CHECK(projection.distance(c.eye + Vec3(1.2f, 0.0f, 0.8f), 1.0f, 0.0f) == 0.0f);
+    // Around the eye: full detail. Reaching the eye's plane inside the view's cone: (l - r) cos^2
+    // of the corner's angle, which bounds the pinhole's magnification over what is on screen.
     CHECK(projection.distance(c.eye + Vec3(0.2f, 0.0f, 0.3f), 1.0f, 0.0f) == 0.0f);
+    const double focal = c.viewport_height / (2.0 * std::tan(0.5 * c.vertical_fov));
+    const double cos2_corner = 1.0 / (1.0 + std::pow(std::tan(0.5 * c.vertical_fov), 2) *
+                                                (1.0 + std::pow(c.viewport_width / c.viewport_height, 2)));
+    uint32_t bounded = 0;
+    for (const Vec3 offset : {Vec3(1.2f, 0.0f, 0.8f), Vec3(0.0f, 0.9f, 0.7f), Vec3(-1.5f, 0.4f, 0.2f), Vec3(0.3f, 0.2f, 0.95f)}) {
+        const Vec3 centre = c.eye + offset;
+        INFO("sphere at eye + (" << offset.x << ", " << offset.y << ", " << offset.z << ")");
+        REQUIRE(offset.z - 1.0f <= 0.0f);  // reaches the eye's plane
+        const float d = projection.distance(centre, 1.0f, 0.0f);
+        CHECK(d == Approx((glm::length(offset) - 1.0) * cos2_corner).epsilon(1e-4));
+        const double ref = referenceMagnification(c, centre, 1.0f);
+        if (ref > 0.0) ++bounded;
+        CHECK(focal / d >= ref * (1.0 - 1e-4));
+    }
+    CHECK(bounded >= 3);  // most of these spheres show on screen
 }
 
 TEST_CASE("the camera's forward and viewport width are validated together", "[screen_error]") {

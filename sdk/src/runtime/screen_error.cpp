@@ -40,9 +40,13 @@ float ErrorProjection::distance(const Vec3& position, float radius, float bias) 
     const float sin_s = radius / l, cos_s = std::sqrt(std::max(0.0f, 1.0f - sin_s * sin_s));
     // Outside the corner's cone (theta_c - theta_s > theta_corner): nothing of it is on screen.
     if (cos_c < cos_s && cos_c * cos_s + sin_c * sin_s < cos_corner) return errorDistance(length, radius, bias);
-    if (z - radius <= 0.0f) return 0.0f;  // reaches the eye's plane beside the view
+    // A visible point q is at least l - r from the eye and within the corner's angle, so
+    // z_q cos(theta_q) = |q| cos^2(theta_q) >= (l - r) cos^2(corner): a bound that also holds
+    // where the sphere reaches the eye's plane, and tighter than the depth bound close up.
+    const float near_bound = (l - radius) * cos_corner * cos_corner;
+    if (z - radius <= 0.0f) return near_bound;
     const float cos_max = std::max(cos_c * cos_s - sin_c * sin_s, cos_corner);  // cos(min(theta_c + theta_s, corner))
-    return (z - radius) * cos_max;
+    return std::max((z - radius) * cos_max, near_bound);
 }
 
 uint32_t coarsestLevelWithin(const float* errors, uint32_t count, float allowed) noexcept {

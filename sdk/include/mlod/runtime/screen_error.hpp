@@ -41,10 +41,12 @@ float errorDistance(float distance, float radius, float bias) noexcept;
 // sphere (pinhole camera). Without camera.forward: errorDistance at the Euclidean distance (the
 // on-axis scale). With it: at a visible point p of the sphere (eye-space depth z, angle theta to
 // the view axis) one unit shows f / (z cos theta) pixels (f = H / (2 tan(fov / 2))), so the
-// distance is z_near * cos(theta_max): z_near the sphere's nearest depth, theta_max the sphere's
-// largest angle to the axis, at most the corner's (tan^2 = tan^2(fov / 2) (1 + (W / H)^2)). A
-// sphere reaching the eye's plane gets 0 (full detail, as inside the sphere); one wholly behind
-// the eye or outside the corner's cone shows nothing and keeps the on-axis distance. Bias scales
+// distance is the larger of z_near * cos(theta_max) (z_near the sphere's nearest depth,
+// theta_max the sphere's largest angle to the axis, at most the corner's: tan^2 = tan^2(fov / 2)
+// (1 + (W / H)^2)) and (l - r) cos^2(corner) (l the centre's distance), both lower bounds of
+// z cos theta over the visible points; a sphere reaching the eye's plane gets the second, one
+// around the eye 0 (full detail). One wholly behind the eye or outside the corner's cone shows
+// nothing and keeps the on-axis distance. Bias scales
 // the eye-space position by 2^bias first. O(1): two square roots, no trigonometry per character.
 struct ErrorProjection {
     explicit ErrorProjection(const LodCamera& camera) noexcept;  // once a frame (camera validated)
