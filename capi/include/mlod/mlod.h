@@ -1438,7 +1438,7 @@ typedef uint32_t mlod_budget_kind;
 
 /* mlod_context_desc.flags (besides MLOD_SAMPLE_NLERP) */
 #define MLOD_SKIN_UNIT_NORMALS 0x8u /* mlod_character_skin writes unit normals; default: the blended
-                                       normal, for hosts that normalize in the shader (since 0.2) */
+                                       normal, for hosts that normalize in the shader */
 
 typedef struct mlod_context_desc {
     uint32_t struct_size;                     /* MLOD_INIT; minimal prefix: struct_size */
@@ -1508,7 +1508,7 @@ typedef struct mlod_frame_desc {
     mlod_budget_kind budget; /* MLOD_BUDGET_*; 0 -> none */
     uint32_t reserved[2];    /* 0 (keeps budget_limit 8-aligned on every ABI) */
     uint64_t budget_limit;   /* the budget's total across the crowd */
-    /* Appended (off-axis error projection, docs/lod_control.md; since 0.2): the camera's view
+    /* Appended (off-axis error projection, docs/lod_control.md): the camera's view
        direction, unit length (|length - 1| <= 1e-3), and the viewport's width in pixels, given
        together. With them the screen-error metric bounds a character's pixel scale over its
        bounding sphere off the view axis too (up to 1 / cos^2 of the angle to the axis larger,
