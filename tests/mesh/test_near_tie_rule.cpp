@@ -54,8 +54,9 @@ double rmsError(const Asset& a, const std::vector<uint32_t>& indices) {
     return e.rms;
 }
 
-// Every single boundary half-edge collapse of the source (v moves onto a boundary neighbour,
-// one triangle dies, no triangle turns over): their index buffers.
+// Every single boundary half-edge collapse of the strip (an inner vertex, not one of the
+// four corners, moves onto a boundary neighbour, one triangle dies, no triangle turns over):
+// their index buffers. A corner's move costs 20x the others and is never among the tied.
 std::vector<std::vector<uint32_t>> boundaryCollapses(const SkinnedMesh& m) {
     std::vector<std::vector<uint32_t>> out;
     const uint32_t nt = m.triangleCount();
@@ -69,6 +70,7 @@ std::vector<std::vector<uint32_t>> boundaryCollapses(const SkinnedMesh& m) {
             }
             if (on_edge != 1) continue;
             for (const auto& [from, to] : {std::pair{a, b}, std::pair{b, a}}) {
+                if (std::abs(m.positions[from].y) == 1.0f) continue;  // a corner
                 std::vector<uint32_t> idx;
                 bool flipped = false;
                 for (uint32_t u = 0; u < nt; ++u) {
@@ -117,7 +119,7 @@ TEST_CASE("Mesh LoD near-tie rule: tied boundary collapses go by their pose-spac
     extractLevelIndices(lod, 2, level, ranges);
     const double ours = rmsError(a, std::vector<uint32_t>(level.begin(), level.end()));
     // Every two boundary collapses in a row (the inner boundary vertices' keys tie to rounding);
-    // their errors spread over 60x. Without the rule the build's two collapses measure 4.3x the best
+    // their errors spread over 7x. Without the rule the build's two collapses measure 4.3x the best
     // pair's error here (1.23e-2 against 2.8e-3); with it 1.35x (3.8e-3: a greedy pair).
     double best = INFINITY, worst = 0.0;
     size_t pairs = 0;
@@ -142,7 +144,7 @@ TEST_CASE("Mesh LoD near-tie rule: tied boundary collapses go by their pose-spac
         }
     }
     INFO("ours " << ours << ", best " << best << ", worst " << worst << " over " << pairs << " pairs");
-    REQUIRE(pairs >= 50);
+    REQUIRE(pairs >= 20);
     CHECK(worst > 3.0 * best);  // the choice matters
     CHECK(ours <= 1.5 * best);
 }
