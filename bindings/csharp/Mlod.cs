@@ -51,6 +51,7 @@ namespace Mlod
         public const int LayerCount = 3;
         public const uint LodDefault = 0, LodScreenSize = 1, LodScreenError = 2, LodDistance = 3; // MLOD_LOD_*
         public const uint SampleNlerp = 0x4, SkinUnitNormals = 0x8; // mlod_context_desc.flags
+        public const uint TypeCompactSkinning = 0x1; // mlod_character_type_desc.flags
 
         [UnmanagedFunctionPointer(CallingConvention.Cdecl)]
         public delegate void LogFn(int level, IntPtr message, IntPtr userData);
@@ -108,7 +109,7 @@ namespace Mlod
         [StructLayout(LayoutKind.Sequential)] public struct mlod_mesh_shared_level { public uint struct_size; public uint triangle_count; public uint record_level; public float max_error_m; public float rms_error_m; }
         [StructLayout(LayoutKind.Sequential)] public struct mlod_character_type_desc {
             public uint struct_size; public fixed uint level_count[LayerCount]; public IntPtr mesh;
-            public mlod_allocator allocator; public mlod_logger logger; }
+            public mlod_allocator allocator; public mlod_logger logger; public uint flags; }
         [StructLayout(LayoutKind.Sequential)] public struct mlod_character_type_info {
             public uint struct_size; public uint joint_count; public uint clip_count; public uint vertex_buffer_size;
             public uint max_index_count; public fixed uint level_count[LayerCount]; }
@@ -289,10 +290,12 @@ namespace Mlod
         public readonly Native.mlod_character_type_info Info;
 
         /// <param name="levelCounts">levels per layer; null -> the default 4 each</param>
-        public unsafe CharacterType(Asset asset, uint[] levelCounts = null)
+        /// <param name="compactSkinning">MLOD_TYPE_COMPACT_SKINNING: compact CPU skinning streams</param>
+        public unsafe CharacterType(Asset asset, uint[] levelCounts = null, bool compactSkinning = false)
         {
             var desc = Native.Init<Native.mlod_character_type_desc>();
             for (int l = 0; levelCounts != null && l < Native.LayerCount; ++l) desc.level_count[l] = levelCounts[l];
+            desc.flags = compactSkinning ? Native.TypeCompactSkinning : 0u;
             desc.logger = Calls.Logger();
             bool added = false;
             asset.Handle.DangerousAddRef(ref added);

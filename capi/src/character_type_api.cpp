@@ -8,8 +8,9 @@
 namespace mlod::capi {
 
 Result readCharacterTypeOptions(const uint32_t level_count[MLOD_LAYER_COUNT], const mlod_mesh_lod_desc* mesh,
-                                const char* function, const char* context, const Logger& log,
+                                bool compact_streams, const char* function, const char* context, const Logger& log,
                                 CharacterTypeOptions& out) {
+    out.compact_streams = compact_streams;
     if (level_count[MLOD_LAYER_SKELETON] != 0u) out.skeleton_levels = level_count[MLOD_LAYER_SKELETON];
     if (level_count[MLOD_LAYER_MESH] != 0u) out.mesh_levels = level_count[MLOD_LAYER_MESH];
     if (level_count[MLOD_LAYER_MOTION] != 0u) out.motion_levels = level_count[MLOD_LAYER_MOTION];
@@ -46,8 +47,12 @@ Result createType(const mlod_asset& asset, const mlod_character_type_desc* in, m
     mlod_character_type_desc desc;
     Result r = readDesc(log, kCreate, "desc", in, sizeof(uint32_t), desc);
     if (!ok(r)) return r;
+    if ((desc.flags & ~MLOD_TYPE_COMPACT_SKINNING) != 0u)
+        return fail(log, Result::InvalidArgument, "%s: %s: flags 0x%x has unknown bits (MLOD_TYPE_COMPACT_SKINNING only)",
+                    kCreate, asset.context(), desc.flags);
     CharacterTypeOptions options;
-    r = readCharacterTypeOptions(desc.level_count, desc.mesh, kCreate, asset.context(), log, options);
+    r = readCharacterTypeOptions(desc.level_count, desc.mesh, (desc.flags & MLOD_TYPE_COMPACT_SKINNING) != 0u, kCreate,
+                                 asset.context(), log, options);
     if (!ok(r)) return r;
     Result failure = Result::Ok;
     HandleGuard<mlod_character_type> handle(newLayerHandle<mlod_character_type>(

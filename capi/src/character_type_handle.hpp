@@ -43,9 +43,10 @@ mlod_result typeCall(const mlod_character_type* type, const char* function, Body
 }
 
 // mlod_character_type_desc / mlod_context_desc build fields -> CharacterTypeOptions: zero
-// keeps the option's own default; ranges are checked by the build.
+// keeps the option's own default; ranges are checked by the build. compact_streams:
+// MLOD_TYPE_COMPACT_SKINNING (mlod_context_create's own type: float streams).
 Result readCharacterTypeOptions(const uint32_t level_count[MLOD_LAYER_COUNT], const mlod_mesh_lod_desc* mesh,
-                                const char* function, const char* context, const Logger& log,
+                                bool compact_streams, const char* function, const char* context, const Logger& log,
                                 CharacterTypeOptions& out);
 
 // The type's vertex buffer (positions, normals, uv0, 4 joints, 4 weights per vertex; any

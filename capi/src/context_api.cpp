@@ -67,7 +67,7 @@ Result createContext(const mlod_asset& asset, const mlod_context_desc* in, mlod_
     CrowdContextOptions options;
     r = readContextOptions(desc, kCreate, asset.context(), log, options);
     if (!ok(r)) return r;
-    r = readCharacterTypeOptions(desc.level_count, desc.mesh, kCreate, asset.context(), log, build);
+    r = readCharacterTypeOptions(desc.level_count, desc.mesh, false, kCreate, asset.context(), log, build);
     if (!ok(r)) return r;
     r = CrowdContext::checkOptions(options, log);  // a bad desc is refused before the build
     if (!ok(r)) return r;

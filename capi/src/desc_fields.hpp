@@ -219,7 +219,8 @@ struct DescFields<mlod_character_type_desc> {
         MLOD_FIELD(mlod_character_type_desc, level_count),
         MLOD_FIELD(mlod_character_type_desc, mesh),
         MLOD_FIELD(mlod_character_type_desc, allocator),
-        MLOD_FIELD(mlod_character_type_desc, logger)};
+        MLOD_FIELD(mlod_character_type_desc, logger),
+        MLOD_FIELD(mlod_character_type_desc, flags)};
 };
 
 template <>

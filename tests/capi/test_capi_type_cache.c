@@ -10,16 +10,19 @@
 
 #define CACHE_PATH MLOD_TEST_TMP_DIR "/type_cache_test.mlod"
 
-static mlod_character_type* build(test_state* t, const char* path) {
+static mlod_character_type* build_with(test_state* t, const char* path, uint32_t flags) {
     mlod_asset* asset = load_plain(t, path);
     mlod_character_type_desc desc;
     mlod_character_type* type = NULL;
     if (!asset) return NULL;
     MLOD_INIT(&desc);
+    desc.flags = flags;
     CHECK_RESULT(t, mlod_character_type_create(asset, &desc, MLOD_HEADER_VERSION, &type), MLOD_OK);
     mlod_asset_destroy(asset); /* the type is self-contained */
     return type;
 }
+
+static mlod_character_type* build(test_state* t, const char* path) { return build_with(t, path, 0u); }
 
 static unsigned char* save(test_state* t, const mlod_character_type* type, size_t* out_size) {
     unsigned char* bytes;
@@ -241,9 +244,88 @@ static void test_type_cache_out_of_memory(test_state* t) {
     mlod_character_type_destroy(built);
 }
 
+/* One character at full detail (near the eye), skinned: positions into out (vertex_buffer_size * 3). */
+static void skin_near(test_state* t, const mlod_character_type* type, float* out, uint32_t vertex_count) {
+    mlod_context_desc desc;
+    mlod_context_info info;
+    mlod_context* ctx = NULL;
+    mlod_character_desc d;
+    mlod_character_id id;
+    mlod_frame_desc frame;
+    void* scratch;
+    MLOD_INIT(&desc);
+    desc.max_characters = 1;
+    CHECK_RESULT(t, mlod_context_create_for_types(&type, 1, &desc, MLOD_HEADER_VERSION, &ctx), MLOD_OK);
+    if (!ctx) return;
+    MLOD_INIT(&info);
+    CHECK_RESULT(t, mlod_context_get_info(ctx, &info), MLOD_OK);
+    scratch = malloc(info.scratch_size);
+    MLOD_INIT(&d);
+    d.position[2] = 2.0f;
+    d.time = 0.3f;
+    CHECK_RESULT(t, mlod_character_create(ctx, &d, &id), MLOD_OK);
+    MLOD_INIT(&frame);
+    frame.eye[1] = 1.0f;
+    frame.dt = 1.0f / 30.0f;
+    CHECK_RESULT(t, mlod_context_begin_frame(ctx, &frame), MLOD_OK);
+    CHECK_RESULT(t, mlod_context_update_range(ctx, 0, info.max_characters, scratch, info.scratch_size), MLOD_OK);
+    CHECK_RESULT(t, mlod_character_skin(ctx, id, scratch, info.scratch_size, out, 12, NULL, 0, vertex_count), MLOD_OK);
+    free(scratch);
+    mlod_context_destroy(ctx);
+}
+
+/* MLOD_TYPE_COMPACT_SKINNING: fewer cache bytes, a round trip with the same outputs, skinned
+ * positions near the float type's (docs/skinning.md "Compact stream": under a millimetre on
+ * RiggedFigure; 5 mm allowed) but not the same bits (the switch took effect); unknown type
+ * flag bits refused. */
+static void test_type_cache_compact_skinning(test_state* t) {
+    mlod_character_type *floats = build(t, RIGGED_FIGURE), *compact = build_with(t, RIGGED_FIGURE, MLOD_TYPE_COMPACT_SKINNING);
+    mlod_character_type *loaded = NULL, *bad = NULL;
+    mlod_character_type_info info;
+    mlod_asset* asset = load_plain(t, RIGGED_FIGURE);
+    mlod_character_type_desc type_desc;
+    unsigned char *float_bytes, *compact_bytes;
+    size_t float_size = 0, compact_size = 0;
+    float *pf, *pc, worst = 0.0f;
+    uint32_t i, n;
+    if (!floats || !compact || !asset) return;
+    float_bytes = save(t, floats, &float_size);
+    compact_bytes = save(t, compact, &compact_size);
+    CHECK(t, compact_size < float_size);
+    CHECK_RESULT(t, load(NULL, compact_bytes, compact_size, NULL, NULL, NULL, &loaded), MLOD_OK);
+    if (loaded) CHECK(t, crowd_hash(t, loaded) == crowd_hash(t, compact));
+    CHECK(t, crowd_hash(t, compact) != crowd_hash(t, floats));
+    MLOD_INIT(&info);
+    CHECK_RESULT(t, mlod_character_type_get_info(floats, &info), MLOD_OK);
+    n = info.vertex_buffer_size;
+    pf = (float*)calloc(3 * (size_t)n, sizeof(float));
+    pc = (float*)calloc(3 * (size_t)n, sizeof(float));
+    skin_near(t, floats, pf, n);
+    skin_near(t, compact, pc, n);
+    for (i = 0; i < 3 * n; ++i) {
+        const float d = pf[i] > pc[i] ? pf[i] - pc[i] : pc[i] - pf[i];
+        worst = d > worst || d != d ? d : worst;
+    }
+    CHECK(t, worst > 0.0f && worst < 0.005f);
+
+    MLOD_INIT(&type_desc);
+    type_desc.flags = 0x2u;
+    CHECK_RESULT(t, mlod_character_type_create(asset, &type_desc, MLOD_HEADER_VERSION, &bad), MLOD_ERROR_INVALID_ARGUMENT);
+    CHECK(t, bad == NULL);
+    free(pf);
+    free(pc);
+    free(float_bytes);
+    free(compact_bytes);
+    mlod_asset_destroy(asset);
+    mlod_character_type_destroy(loaded);
+    mlod_character_type_destroy(compact);
+    mlod_character_type_destroy(floats);
+}
+
 int main(int argc, char** argv) {
     static const test_case kTests[] = {{"type_cache_round_trip", test_type_cache_round_trip},
                                        {"type_cache_bad", test_type_cache_bad},
-                                       {"type_cache_out_of_memory", test_type_cache_out_of_memory}};
+                                       {"type_cache_out_of_memory", test_type_cache_out_of_memory},
+                                       {"type_cache_compact_skinning", test_type_cache_compact_skinning}};
     return run_tests(argc, argv, kTests, sizeof(kTests) / sizeof(kTests[0]), NULL);
 }

@@ -81,6 +81,9 @@ class SampleFlags(enum.IntFlag):
     SKIN_UNIT_NORMALS = 0x8  # mlod_context_desc.flags only: unit skinned normals (default blended)
 
 
+TYPE_COMPACT_SKINNING = 0x1  # mlod_character_type_desc.flags: compact skinning streams (docs/skinning.md)
+
+
 class RecordStatus(enum.IntFlag):
     APPLIED = 0x1
     CAN_APPLY = 0x2
@@ -157,7 +160,7 @@ MeshSharedLevel = _struct("mlod_mesh_shared_level", [
     ("struct_size", u32), ("triangle_count", u32), ("record_level", u32), ("max_error_m", f32), ("rms_error_m", f32)])
 CharacterTypeDesc = _struct("mlod_character_type_desc", [
     ("struct_size", u32), ("level_count", u32 * L3), ("mesh", ctypes.POINTER(MeshLodDesc)), ("allocator", Allocator),
-    ("logger", Logger)])
+    ("logger", Logger), ("flags", u32)])
 CharacterTypeInfo = _struct("mlod_character_type_info", [
     ("struct_size", u32), ("joint_count", u32), ("clip_count", u32), ("vertex_buffer_size", u32),
     ("max_index_count", u32), ("level_count", u32 * L3)])

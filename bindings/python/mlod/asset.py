@@ -187,11 +187,12 @@ class Asset(Handle):
         from .context import Context
         return Context._create(self, **options)
 
-    def create_character_type(self, level_counts=(0, 0, 0), mesh: Optional["MeshOptions"] = None) -> "CharacterType":
+    def create_character_type(self, level_counts=(0, 0, 0), mesh: Optional["MeshOptions"] = None,
+                              compact_skinning: bool = False) -> "CharacterType":
         """Every layer of this asset built once (mlod_character_type_create), for contexts
-        made with Context.for_types."""
+        made with Context.for_types. compact_skinning: MLOD_TYPE_COMPACT_SKINNING."""
         from .character_type import CharacterType
-        return CharacterType._create(self, level_counts, mesh)
+        return CharacterType._create(self, level_counts, mesh, compact_skinning)
 
     def create_skeleton_lod(self) -> "SkeletonLod":
         from .skeleton import SkeletonLod

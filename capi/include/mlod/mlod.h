@@ -1222,6 +1222,13 @@ typedef struct mlod_character_type mlod_character_type;
 #define MLOD_LAYER_MOTION 2u
 #define MLOD_LAYER_COUNT 3u
 
+/* mlod_character_type_desc.flags */
+#define MLOD_TYPE_COMPACT_SKINNING 0x1u /* the type's CPU skinning streams in the compact form: 10 + 3C
+                                           bytes a vertex for C influences instead of 24 + 6C (16-bit
+                                           positions in the bind box, octahedral normals, 8-bit weights;
+                                           error and speed in docs/skinning.md "Compact stream"); it is
+                                           kept in the type's cache file */
+
 typedef struct mlod_character_type_desc {
     uint32_t struct_size;                   /* MLOD_INIT; minimal prefix: struct_size */
     uint32_t level_count[MLOD_LAYER_COUNT]; /* discrete levels per layer, 1..255; 0 -> the defaults (every
@@ -1231,6 +1238,7 @@ typedef struct mlod_character_type_desc {
                                                shared_level_count are unused (level_count[MLOD_LAYER_MESH]) */
     mlod_allocator allocator;               /* all zero -> malloc/free */
     mlod_logger logger;                     /* all zero -> the asset's logger */
+    uint32_t flags;                         /* appended: MLOD_TYPE_COMPACT_SKINNING; 0 -> float streams */
 } mlod_character_type_desc;
 
 typedef struct mlod_character_type_info {

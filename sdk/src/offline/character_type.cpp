@@ -188,6 +188,7 @@ Result CharacterType::build(const Asset& asset, const CharacterTypeOptions& opti
             levelVertices(shared_, l, mesh_.vertexCount(), used, subset);
             SkinningStreamOptions stream_options;
             stream_options.influence_limit = options.influence_limit;
+            stream_options.compact = options.compact_streams;
             stream_options.vertex_subset = subset.data();
             stream_options.vertex_subset_count = static_cast<uint32_t>(subset.size());
             if (m > 0) {
@@ -203,6 +204,7 @@ Result CharacterType::build(const Asset& asset, const CharacterTypeOptions& opti
     for (uint32_t m = 0; m < merge_count; ++m) {
         SkinningStreamOptions stream_options;
         stream_options.influence_limit = options.influence_limit;
+        stream_options.compact = options.compact_streams;
         if (m > 0) {
             stream_options.joint_remap = &merges[static_cast<size_t>(m) * joints];
             stream_options.joint_remap_size = joints;

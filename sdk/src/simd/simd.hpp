@@ -156,7 +156,9 @@ struct ColumnVertex {
 // it: a load that spans two stores, or part of one wider store it does not line up with,
 // cannot take its bytes from the store buffer and waits for the stores to reach the cache
 // (the default stream's 6-float stride made every vertex wait here).
-constexpr uint32_t kCompactChunk = 32;
+// 128 measured 4-8% faster than 32 (fewer chunk loop exits); the stage is 4 KB, plus 128 C
+// weights, on the stack.
+constexpr uint32_t kCompactChunk = 128;
 constexpr uint32_t kCompactStageFloats = 8;
 
 // The compact decode, W vertices at a time in the lanes of `L` (each ISA's `Ops::Decode`;

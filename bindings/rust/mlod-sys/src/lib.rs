@@ -56,6 +56,7 @@ pub const MLOD_SAMPLE_LOOP: u32 = 0x1;
 pub const MLOD_SAMPLE_CLAMP: u32 = 0x2;
 pub const MLOD_SAMPLE_NLERP: u32 = 0x4;
 pub const MLOD_SKIN_UNIT_NORMALS: u32 = 0x8;
+pub const MLOD_TYPE_COMPACT_SKINNING: u32 = 0x1;
 
 pub type mlod_log_fn = Option<unsafe extern "C" fn(level: i32, message: *const c_char, user_data: *mut c_void)>;
 pub type mlod_alloc_fn = Option<unsafe extern "C" fn(size: usize, alignment: usize, user_data: *mut c_void) -> *mut c_void>;
@@ -160,7 +161,7 @@ c_struct!(desc mlod_mesh_view = "mlod_mesh_view" { flags: u32, eye: [f32; 3], pl
 c_struct!(desc mlod_mesh_shared_level = "mlod_mesh_shared_level" {
     triangle_count: u32, record_level: u32, max_error_m: f32, rms_error_m: f32 });
 c_struct!(desc mlod_character_type_desc = "mlod_character_type_desc" {
-    level_count: L3u, mesh: *const mlod_mesh_lod_desc, allocator: mlod_allocator, logger: mlod_logger });
+    level_count: L3u, mesh: *const mlod_mesh_lod_desc, allocator: mlod_allocator, logger: mlod_logger, flags: u32 });
 c_struct!(desc mlod_character_type_info = "mlod_character_type_info" {
     joint_count: u32, clip_count: u32, vertex_buffer_size: u32, max_index_count: u32, level_count: L3u });
 c_struct!(desc mlod_character_type_load_desc = "mlod_character_type_load_desc" {

@@ -27,8 +27,14 @@ unsafe impl<'a> Sync for CharacterType<'a> {}
 impl<'a> CharacterType<'a> {
     /// Build every layer of `asset` with `level_counts` levels per layer (0: the default 4).
     pub fn new(asset: &'a Asset, level_counts: [u32; sys::MLOD_LAYER_COUNT]) -> Result<CharacterType<'a>> {
+        CharacterType::with_flags(asset, level_counts, 0)
+    }
+
+    /// `new` with `mlod_character_type_desc.flags` (`sys::MLOD_TYPE_COMPACT_SKINNING`).
+    pub fn with_flags(asset: &'a Asset, level_counts: [u32; sys::MLOD_LAYER_COUNT], flags: u32) -> Result<CharacterType<'a>> {
         let mut desc = sys::mlod_character_type_desc::init();
         desc.level_count = level_counts;
+        desc.flags = flags;
         desc.logger = logger();
         let mut raw = std::ptr::null_mut();
         check("mlod_character_type_create", || unsafe {

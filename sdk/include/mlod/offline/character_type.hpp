@@ -42,6 +42,7 @@ struct CharacterTypeOptions {
     uint32_t motion_levels = 0;    // 0: geometric key counts to 2 keys; n: materialized at alpha i / (n - 1)
     uint32_t mesh_levels = 0;      // 0: geometric ratios to the floor; n: ratios spaced evenly to the floor
     uint32_t influence_limit = kDefaultInfluenceLimit;  // K of the CPU skinning streams
+    bool compact_streams = false;  // the CPU skinning streams in the compact form (docs/skinning.md "Compact stream")
     MotionTreeOptions motion_tree;
     MeshLodOptions mesh;
 };
