@@ -12,7 +12,7 @@
 //        each layer's own gain against BM_Crowd/full/1000.
 //   BM_CrowdPose/<full|lod|skeleton|motion>/1000  the GPU-skinning host's frame: the same
 //        without CPU skinning (motion, reduced skeleton, palette, mesh level only).
-//   BM_CrowdError/<full|distance|0.5px|1px|2px|4px>/1000 and BM_CrowdErrorPose/...: the
+//   BM_CrowdError/<full|distance|0.5px|1px|1px-extrapolated|2px|4px>/1000 and BM_CrowdErrorPose/...: the
 //        screen-error metric at each pixel tolerance beside the distance metric (BM_Crowd's
 //        frame, and its GPU-skinning variant); max_px is the largest error of a sampled frame
 //        measured independently (crowd_error_measure.hpp), ctrl_max_px the controller's own.
@@ -74,8 +74,10 @@ struct CrowdRun {
 
     // Characters take the types in turn.
     bool setUp(const std::vector<const CharacterType*>& types, uint32_t count, uint32_t layers,
-               LodMetric metric = LodMetric::ScreenError, float tolerance_px = kDefaultPixelTolerance) {
+               LodMetric metric = LodMetric::ScreenError, float tolerance_px = kDefaultPixelTolerance,
+               PoseHold hold = PoseHold::Frozen) {
         CrowdContextOptions& o = options;
+        o.pose_hold = hold;
         o.max_characters = count;
         o.lod_layers = layers;
         o.metric = metric;
@@ -120,12 +122,13 @@ struct CrowdRun {
 
 inline void crowdFrames(benchmark::State& state, uint32_t count, uint32_t layers, uint32_t threads, bool skin = true,
                         bool mixed = false, LodMetric metric = LodMetric::ScreenError,
-                        float tolerance_px = kDefaultPixelTolerance, bool measure = false) {
+                        float tolerance_px = kDefaultPixelTolerance, bool measure = false,
+                        PoseHold hold = PoseHold::Frozen) {
     CharacterTypeFixture* fx = crowdAsset();
     auto run = std::make_unique<CrowdRun>();
     const std::vector<const CharacterType*> types =
         mixed ? mixedTypes() : (fx->ok ? std::vector<const CharacterType*>{&fx->crowd} : std::vector<const CharacterType*>{});
-    if (!run->setUp(types, count, layers, metric, tolerance_px)) {
+    if (!run->setUp(types, count, layers, metric, tolerance_px, hold)) {
         state.SkipWithError(mixed ? "mixed crowd set-up failed" : "CesiumMan crowd set-up failed");
         return;
     }
@@ -147,11 +150,12 @@ inline void crowdFrames(benchmark::State& state, uint32_t count, uint32_t layers
     state.counters["joints%"] = 100.0 * static_cast<double>(st.joints) / static_cast<double>(st.full_joints);
     state.counters["tris%"] = 100.0 * static_cast<double>(st.triangles) / static_cast<double>(st.full_triangles);
     state.counters["verts%"] = 100.0 * static_cast<double>(st.vertices) / static_cast<double>(st.full_vertices);
+    state.counters["reposed%"] = 100.0 * static_cast<double>(st.updated) / static_cast<double>(st.characters);
     state.counters["chars/s"] =
         benchmark::Counter(static_cast<double>(count) * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
     if (measure) {
         state.counters["ctrl_max_px"] = st.max_error_px;
-        state.counters["max_px"] = measureShownErrorPx(run->ctx, run->ids, run->frame, run->options);
+        state.counters["max_px"] = measureShownErrorPx(run->ctx, run->ids, run->frame, run->options, 8, 4, !skin);
     }
 }
 
@@ -192,18 +196,23 @@ inline void registerCrowdBenchmarks() {
         uint32_t layers;
         LodMetric metric;
         float tolerance;
+        PoseHold hold;
     };
-    const ErrorMode error_modes[] = {{"full", 0u, LodMetric::ScreenError, 1.0f},
-                                     {"distance", kLodLayerMaskAll, LodMetric::Distance, 1.0f},
-                                     {"0.5px", kLodLayerMaskAll, LodMetric::ScreenError, 0.5f},
-                                     {"1px", kLodLayerMaskAll, LodMetric::ScreenError, 1.0f},
-                                     {"2px", kLodLayerMaskAll, LodMetric::ScreenError, 2.0f},
-                                     {"4px", kLodLayerMaskAll, LodMetric::ScreenError, 4.0f}};
+    constexpr PoseHold kX = PoseHold::Extrapolated, kF = PoseHold::Frozen;  // kF: the default
+    const ErrorMode error_modes[] = {{"full", 0u, LodMetric::ScreenError, 1.0f, kF},
+                                     {"distance", kLodLayerMaskAll, LodMetric::Distance, 1.0f, kF},
+                                     {"0.5px", kLodLayerMaskAll, LodMetric::ScreenError, 0.5f, kF},
+                                     {"1px", kLodLayerMaskAll, LodMetric::ScreenError, 1.0f, kF},
+                                     {"1px-extrapolated", kLodLayerMaskAll, LodMetric::ScreenError, 1.0f, kX},
+                                     {"2px", kLodLayerMaskAll, LodMetric::ScreenError, 2.0f, kF},
+                                     {"4px", kLodLayerMaskAll, LodMetric::ScreenError, 4.0f, kF}};
     for (const bool skin : {true, false})
         for (const ErrorMode& m : error_modes)
             benchmark::RegisterBenchmark(
                 (std::string(skin ? "BM_CrowdError/" : "BM_CrowdErrorPose/") + m.name + "/1000").c_str(),
-                [m, skin](benchmark::State& s) { crowdFrames(s, 1000, m.layers, 1, skin, false, m.metric, m.tolerance, skin); })
+                [m, skin](benchmark::State& s) {
+                    crowdFrames(s, 1000, m.layers, 1, skin, false, m.metric, m.tolerance, true, m.hold);
+                })
                 ->Unit(benchmark::kMillisecond)
                 ->UseRealTime();
     const std::pair<const char*, uint32_t> pose_modes[] = {

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <vector>
 
+#include "mlod/core/pose.hpp"
 #include "mlod/fidelity/surface_distance.hpp"
 #include "mlod/runtime/crowd_context.hpp"
 
@@ -31,6 +32,21 @@ inline void showCharacter(const CrowdContext& ctx, CharacterId id, std::vector<u
     m.indices.resize(written);
 }
 
+// A GPU-skinning host's view: the type's vertex buffer skinned (reference linear blend) with the
+// character's current palette (extrapolated while held), at its current index buffer. Reads the
+// palette only, so the context's CPU-skinned mark (skin) is not touched.
+inline void showPalette(const CrowdContext& ctx, CharacterId id, ShownMesh& m) {
+    const SkinnedMesh& mesh = ctx.asset()->mesh().vertices;
+    m.positions.resize(static_cast<size_t>(mesh.vertexCount()) * 3);
+    const Mat4* palette = nullptr;
+    ctx.palette(id, &palette);
+    skinMesh(mesh, palette, reinterpret_cast<Vec3*>(m.positions.data()), nullptr);
+    m.indices.resize(static_cast<size_t>(ctx.asset()->mesh().source_triangle_count) * 3);
+    size_t written = 0;
+    ctx.writeIndices(id, m.indices.data(), m.indices.size(), &written);
+    m.indices.resize(written);
+}
+
 inline PosedMesh posedOf(const ShownMesh& m) {
     PosedMesh p;
     p.positions = reinterpret_cast<const Vec3*>(m.positions.data());
@@ -44,7 +60,8 @@ inline PosedMesh posedOf(const ShownMesh& m) {
 // then returns the largest projected error in pixels over every `stride`-th character (slots
 // are in golden-ratio order of distance, so any stride samples the whole range; -1 on failure).
 inline double measureShownErrorPx(CrowdContext& ctx, const std::vector<CharacterId>& ids, const CrowdFrame& frame,
-                                  const CrowdContextOptions& options, uint32_t frames = 8, uint32_t stride = 4) {
+                                  const CrowdContextOptions& options, uint32_t frames = 8, uint32_t stride = 4,
+                                  bool gpu_host = false) {
     std::vector<unsigned char> scratch(ctx.scratchBytes());
     std::vector<ShownMesh> shown(ids.size());
     for (uint32_t f = 0; f < frames; ++f) {
@@ -53,7 +70,11 @@ inline double measureShownErrorPx(CrowdContext& ctx, const std::vector<Character
         for (size_t i = 0; i < ids.size(); ++i) {
             CharacterLod lod;
             ctx.characterLod(ids[i], &lod);
-            if (lod.updated || f == 0) showCharacter(ctx, ids[i], scratch, shown[i]);
+            if (gpu_host) {
+                if (f + 1 == frames && i % stride == 0) showPalette(ctx, ids[i], shown[i]);
+            } else if (lod.updated || f == 0) {
+                showCharacter(ctx, ids[i], scratch, shown[i]);
+            }
         }
     }
     CrowdContextOptions full_options = options;
@@ -79,7 +100,8 @@ inline double measureShownErrorPx(CrowdContext& ctx, const std::vector<Character
     double worst = 0.0;
     ShownMesh reference;
     for (size_t i = 0; i < ids.size(); i += stride) {
-        showCharacter(full, full_ids[i], full_scratch, reference);
+        if (gpu_host) showPalette(full, full_ids[i], reference);
+        else showCharacter(full, full_ids[i], full_scratch, reference);
         SurfaceDistance sd;
         if (!ok(symmetricDistance(posedOf(shown[i]), posedOf(reference), sampling, Logger{}, distance_scratch, sd)))
             return -1.0;

@@ -163,6 +163,7 @@ TEST_CASE("cache: out-of-range indices and broken trees are refused as invalid d
         {&t.mesh().vertices.joints, 0xFFFFu, "mesh joints[0]"},
         {&t.skeletonLod().graph().subChains(), 0xFFFFu, "sub-chain"},
         {&t.driftProfiles(), 0x3F800000u, "drift profile of clip 0 is not a prefix sum"},  // 1.0f first
+        {&t.velocityChangeProfiles(), 0x3F800000u, "velocity-change profile of clip 0 is not a prefix sum"},
     };
     for (const Case& c : cases) {
         test::CapturedLog log;

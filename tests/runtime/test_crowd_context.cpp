@@ -217,6 +217,14 @@ TEST_CASE("crowd per-character state: within 512 bytes with shared levels, 40 KB
     o.mesh_mode = CrowdMeshMode::Incremental;
     REQUIRE(incremental.create(fx.crowd, o, Logger{}) == Result::Ok);
     CHECK(shared.stateBytesPerCharacter() <= 512);
+    // The extrapolated hold adds two palettes: the last posed one and its velocity.
+    CrowdContextOptions x = smallOptions(2);
+    x.metric = LodMetric::ScreenError;
+    x.pose_hold = PoseHold::Extrapolated;
+    CrowdContext extrapolated;
+    REQUIRE(extrapolated.create(fx.crowd, x, Logger{}) == Result::Ok);
+    CHECK(extrapolated.stateBytesPerCharacter() ==
+          shared.stateBytesPerCharacter() + 2 * shared.paletteBytesPerCharacter());
     CHECK(shared.paletteBytesPerCharacter() == fx.asset.skeleton.jointCount() * sizeof(Mat4));
     // Incremental (issue 13): one bit per record, per triangle of any level and per vertex
     // of the build's buffer (docs/mesh_lod.md, "Per-character state"), besides the slot.

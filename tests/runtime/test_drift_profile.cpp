@@ -78,3 +78,87 @@ TEST_CASE("drift profile bounds CesiumMan's skinned displacement between clip ti
         CHECK(whole < speed * duration);
     }
 }
+
+TEST_CASE("velocity-change profile: jumps per bin, the extrapolation bound weighted toward the last posing",
+          "[screen_error][drift]") {
+    // A 1-D path over [0, 2]: velocity 1 until t = 1, then 3 (one jump of 2 at t = 1).
+    VelocityChangeProfileBuilder b(0.0f, 2.0f);
+    b.addJump(0.0f, 0.0f, 1.0);  // starts moving at the first key
+    b.addJump(1.0f, 1.0f, 2.0);
+    b.addJump(2.0f, 2.0f, 3.0);  // stops at the last
+    float q[kDriftProfileSize];
+    b.finish(q);
+    CHECK(q[0] == 0.0f);
+    for (uint32_t k = 0; k < kDriftBins; ++k) CHECK(q[k + 1] >= q[k]);
+    // 1 + 2 + 3, the jump at t = 1 on a bin edge counted in both bins (float times near an edge).
+    CHECK(velocityChangeBetween(q, 0.0f, 2.0f, 0.0f, 2.0f) == Approx(8.0f));
+    CHECK(velocityChangeBetween(q, 0.0f, 2.0f, 0.3f, 0.9f) == 0.0f);  // no jump there: straight extrapolation is exact
+    CHECK(extrapolationBound(q, 0.0f, 2.0f, 0.3f, 0.6f, 0.9f) == 0.0f);
+    auto x = [](double t) { return t <= 1.0 ? t : 1.0 + 3.0 * (t - 1.0); };
+    // Posed at t0, t1, shown at t across the jump: the true error is within the bound, which is
+    // at most the unweighted total variation over the bins (|t - t1| * velocityChangeBetween).
+    const float cases[][3] = {{0.90f, 0.95f, 1.05f}, {0.80f, 0.98f, 1.10f}, {0.95f, 1.02f, 1.06f}, {0.7f, 0.9f, 1.3f}};
+    for (const auto& c : cases) {
+        const double t0 = c[0], t1 = c[1], t = c[2];
+        const double shown = x(t1) + (t - t1) * (x(t1) - x(t0)) / (t1 - t0);
+        const double error = std::fabs(x(t) - shown);
+        const float bound = extrapolationBound(q, 0.0f, 2.0f, c[0], c[1], c[2]);
+        INFO(t0 << " " << t1 << " " << t << ": error " << error << " bound " << bound);
+        CHECK(error <= bound * 1.0001 + 1e-6);
+        CHECK(bound <= std::fabs(t - t1) * velocityChangeBetween(q, 0.0f, 2.0f, c[0], c[2]) * 1.0001 + 1e-6);
+    }
+    // Time went back past t1 (a reversed speed): the unweighted bound over the hull.
+    CHECK(extrapolationBound(q, 0.0f, 2.0f, 0.9f, 1.1f, 0.95f) ==
+          Approx(0.15f * velocityChangeBetween(q, 0.0f, 2.0f, 0.9f, 1.1f)));
+    // A jump spread over [0.5, 1.5] puts a quarter of it in [0.5, 0.75].
+    VelocityChangeProfileBuilder spread(0.0f, 2.0f);
+    spread.addJump(0.5f, 1.5f, 4.0);
+    spread.finish(q);
+    CHECK(velocityChangeBetween(q, 0.0f, 2.0f, 0.5f, 0.7499f) == Approx(1.0f).epsilon(1e-4));
+    CHECK(velocityChangeBetween(q, 0.0f, 2.0f, 0.0f, 2.0f) == Approx(4.0f).epsilon(1e-4));
+}
+
+TEST_CASE("velocity-change profile bounds CesiumMan's linearly extrapolated skinned vertices, second order",
+          "[screen_error][drift]") {
+    const auto& fx = test::cesiumCrowd();
+    const Asset& a = fx.asset;
+    const CharacterType& type = fx.crowd;
+    const uint32_t nj = a.skeleton.jointCount(), nv = a.mesh.vertexCount();
+    std::vector<Transform> locals(nj);
+    std::vector<Mat4> model(nj), palette(nj);
+    auto skin = [&](const Clip& clip, float t, std::vector<Vec3>& out) {
+        out.resize(nv);
+        sampleClip(clip, nj, t, false, locals.data());
+        localToModel(a.skeleton, locals.data(), model.data());
+        skinningPalette(a.skeleton, model.data(), palette.data());
+        skinMesh(a.mesh, palette.data(), out.data(), nullptr);
+    };
+    std::vector<Vec3> p0, p1, pt;
+    const float frame = 1.0f / 60.0f;
+    for (uint32_t c = 0; c < type.clipCount(); ++c) {
+        const Clip& clip = a.clips[c];
+        const float duration = type.clip(c).duration;
+        uint32_t tighter = 0, checked = 0;
+        for (uint32_t i = 0; i < 48; ++i) {
+            // Posings 1-4 frames apart, shown 1-4 frames later, spread over the clip.
+            const float h = frame * static_cast<float>(1 + i % 4), held = frame * static_cast<float>(1 + (i / 4) % 4);
+            const float t0 = (duration - h - held) * std::fmod(0.6180339f * static_cast<float>(i), 1.0f);
+            const float t1 = t0 + h, t = t1 + held;
+            skin(clip, t0, p0);
+            skin(clip, t1, p1);
+            skin(clip, t, pt);
+            float error = 0.0f;
+            for (uint32_t v = 0; v < nv; ++v)
+                error = std::max(error, glm::length(pt[v] - (p1[v] + (p1[v] - p0[v]) * ((t - t1) / (t1 - t0)))));
+            const float bound = type.extrapolationDrift(c, 0, t0, t1, t);
+            INFO("clip " << c << " posed " << t0 << ", " << t1 << " shown " << t << ": error " << error << " bound "
+                         << bound);
+            // The sampled chords stand for the path between samples (as for the drift profile).
+            CHECK(error <= bound * 1.001f + 1e-5f);
+            ++checked;
+            if (bound < type.driftBetween(c, t1, t)) ++tighter;
+        }
+        // Second order: tighter than the frozen hold's bound on most of these short holds.
+        CHECK(tighter * 2 > checked);
+    }
+}

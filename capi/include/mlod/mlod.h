@@ -1447,6 +1447,13 @@ typedef uint32_t mlod_budget_kind;
 /* mlod_context_desc.flags (besides MLOD_SAMPLE_NLERP) */
 #define MLOD_SKIN_UNIT_NORMALS 0x8u /* mlod_character_skin writes unit normals; default: the blended
                                        normal, for hosts that normalize in the shader */
+#define MLOD_HOLD_EXTRAPOLATED 0x10u /* MLOD_LOD_SCREEN_ERROR: once a held pose's frozen bound no longer fits,
+                                       its palette moves on at the velocity of the last two posings while
+                                       that (second-order) bound fits: fewer re-posings, and
+                                       mlod_character_lod.updated is 1 on those frames (fetch the palette
+                                       again); a character CPU-skinned since its last posing stays frozen.
+                                       Default: the pose stays as posed (the paper's hold; measured faster,
+                                       docs/lod_control.md "Held poses") */
 
 typedef struct mlod_context_desc {
     uint32_t struct_size;                     /* MLOD_INIT; minimal prefix: struct_size */
@@ -1460,7 +1467,7 @@ typedef struct mlod_context_desc {
     float hysteresis;                         /* alpha margin (margin * levels < 0.5); 0 -> 0.02, < 0 -> none */
     uint32_t full_detail_layers;              /* bit (1 << MLOD_LAYER_*): held at full detail; 0 -> none */
     uint32_t flags;                           /* MLOD_SAMPLE_NLERP for cheaper rotations (0 -> slerp),
-                                                 MLOD_SKIN_UNIT_NORMALS */
+                                                 MLOD_SKIN_UNIT_NORMALS, MLOD_HOLD_EXTRAPOLATED */
     uint32_t isa;                             /* MLOD_ISA_*; 0 -> the fastest this CPU runs */
     uint32_t max_update_interval;             /* update-rate LoD: frames between re-posings at the coarsest
                                                  motion level, 1..255 (1 = every frame); 0 -> 4 */
@@ -1536,8 +1543,9 @@ typedef struct mlod_character_lod {
     uint32_t motion_keys;              /* keys of the motion level sampled */
     uint32_t mesh_records;             /* collapses applied */
     uint32_t update_interval;          /* frames between re-posings (update-rate LoD) */
-    uint32_t updated;                  /* 1: re-posed by the last update; 0: its palette and mesh are
-                                          last time's, so the host may keep its skinned output */
+    uint32_t updated;                  /* 1: re-posed by the last update, or its held palette extrapolated
+                                          (fetch the palette again); 0: its palette and mesh are last
+                                          time's, so the host may keep its skinned output */
     float error_px;                    /* projected error of what it shows: its levels' measured errors
                                           plus a held pose's drift bound, pixels at the frame's camera */
 } mlod_character_lod;

@@ -281,6 +281,7 @@ struct CacheAccess {
         a(t.max_errors_);
         a(t.vertex_speed_);
         a(t.drift_prefix_);
+        a(t.velocity_change_prefix_);
         a(t.costs_);
     }
 

@@ -430,7 +430,10 @@ Result CacheAccess::validate(const CharacterType& type, const InputLimits& limit
     if (!c.size(t.vertex_speed_.size(), clips, "vertex speeds") ||
         !c.finite(t.vertex_speed_.data(), t.vertex_speed_.size(), "vertex speeds") ||
         !c.size(t.drift_prefix_.size(), static_cast<size_t>(clips) * kDriftProfileSize, "drift profiles") ||
-        !c.finite(t.drift_prefix_.data(), t.drift_prefix_.size(), "drift profiles"))
+        !c.finite(t.drift_prefix_.data(), t.drift_prefix_.size(), "drift profiles") ||
+        !c.size(t.velocity_change_prefix_.size(), static_cast<size_t>(clips) * t.level_count_[2] * kDriftProfileSize,
+                "velocity-change profiles") ||
+        !c.finite(t.velocity_change_prefix_.data(), t.velocity_change_prefix_.size(), "velocity-change profiles"))
         return c.result();
     // A drift profile is a prefix sum: 0 first, never decreasing (the runtime's bound relies on it).
     for (size_t clip = 0; clip < clips; ++clip) {
@@ -438,6 +441,12 @@ Result CacheAccess::validate(const CharacterType& type, const InputLimits& limit
         bool monotone = p[0] == 0.0f;
         for (uint32_t k = 0; k < kDriftBins; ++k) monotone = monotone && p[k + 1] >= p[k];
         if (!monotone) return c.bad(Result::InvalidData, "drift profile of clip %zu is not a prefix sum (0 first, non-decreasing)", clip), c.result();
+        for (uint32_t l = 0; l < t.level_count_[2] && monotone; ++l) {
+            const float* q = t.velocity_change_prefix_.data() + (clip * t.level_count_[2] + l) * kDriftProfileSize;
+            monotone = q[0] == 0.0f;
+            for (uint32_t k = 0; k < kDriftBins; ++k) monotone = monotone && q[k + 1] >= q[k];
+        }
+        if (!monotone) return c.bad(Result::InvalidData, "velocity-change profile of clip %zu is not a prefix sum (0 first, non-decreasing)", clip), c.result();
     }
     // Level costs (skeleton per clip, mesh once): relative to full detail, in [0, 1].
     for (uint32_t layer = 0; layer < 2; ++layer) {

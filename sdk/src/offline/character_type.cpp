@@ -2,6 +2,7 @@
 #include "mlod/offline/character_type.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "mlod/motion/motion_level_error.hpp"
 #include "mlod/offline/default_levels.hpp"
@@ -43,7 +44,7 @@ CharacterType::CharacterType(MemoryResource* r)
     : name_(r), source_(r), skeleton_data_(r), clips_(r), skeleton_(r), reduced_(r), motion_(r), motion_map_(r), mesh_(r),
       shared_(r), streams_(r), stream_merge_(r), vertex_streams_(r),
       errors_{Array<LevelError>(r), Array<LevelError>(r), Array<LevelError>(r)},
-      max_errors_{Array<float>(r), Array<float>(r), Array<float>(r)}, vertex_speed_(r), drift_prefix_(r),
+      max_errors_{Array<float>(r), Array<float>(r), Array<float>(r)}, vertex_speed_(r), drift_prefix_(r), velocity_change_prefix_(r),
       costs_{Array<float>(r), Array<float>(r)}, compact_indices_(r), compact_offset_(r) {}
 
 Result CharacterType::build(const Asset& asset, const CharacterTypeOptions& options, const char* context,
@@ -231,6 +232,7 @@ Result CharacterType::measureLevelErrors(const Asset& asset, const Logger& log) 
     errors_[kM].assign(level_count_[kM], LevelError{});
     vertex_speed_.assign(clips, 0.0f);
     drift_prefix_.assign(static_cast<size_t>(clips) * kDriftProfileSize, 0.0f);
+    velocity_change_prefix_.assign(static_cast<size_t>(clips) * level_count_[kK] * kDriftProfileSize, 0.0f);
     MotionLevelErrors motion(r);
     const bool clipless = asset.clips.empty();  // one bind-pose level per layer: nothing to measure
     for (uint32_t c = 0; c < clips; ++c) {
@@ -245,6 +247,12 @@ Result CharacterType::measureLevelErrors(const Asset& asset, const Logger& log) 
         vertex_speed_[c] = motion.vertex_speed;
         std::copy(motion.drift_prefix, motion.drift_prefix + kDriftProfileSize,
                   drift_prefix_.data() + static_cast<size_t>(c) * kDriftProfileSize);
+        for (uint32_t l = 0; l < level_count_[kK]; ++l) {
+            const float* from = motion.velocity_change.data() +
+                                size_t{motion_map_[static_cast<size_t>(c) * level_count_[kK] + l]} * kDriftProfileSize;
+            std::copy(from, from + kDriftProfileSize,
+                      velocity_change_prefix_.data() + (static_cast<size_t>(c) * level_count_[kK] + l) * kDriftProfileSize);
+        }
     }
     const Result mesh_res = measureMeshSurfaceErrors(mesh_, shared_, log, errors_[kM]);
     if (!ok(mesh_res)) return mesh_res;
@@ -275,6 +283,13 @@ float CharacterType::driftBetween(uint32_t clip, float a, float b) const noexcep
     const float start = c.first_key_time;
     const float end = c.key_count > 1 ? start + static_cast<float>(c.key_count - 1) / c.sample_rate : start;
     return mlod::driftBetween(driftProfile(clip), start, end, a, b);
+}
+
+float CharacterType::extrapolationDrift(uint32_t clip, uint32_t level, float t0, float t1, float t) const noexcept {
+    const ClipInfo& c = clips_[clip];
+    const float start = c.first_key_time;
+    const float end = c.key_count > 1 ? start + static_cast<float>(c.key_count - 1) / c.sample_rate : start;
+    return extrapolationBound(velocityChangeProfile(clip, level), start, end, t0, t1, t);
 }
 
 }  // namespace mlod

@@ -55,6 +55,9 @@ Result CrowdContext::checkOptions(const CrowdContextOptions& options, const Logg
     if (options.max_update_interval < 1 || options.max_update_interval > 255)
         return fail(log, Result::InvalidArgument, "crowd context: max_update_interval %u outside 1..255",
                     options.max_update_interval);
+    if (options.pose_hold != PoseHold::Extrapolated && options.pose_hold != PoseHold::Frozen)
+        return fail(log, Result::InvalidArgument, "crowd context: unknown pose hold %u",
+                    static_cast<uint32_t>(options.pose_hold));
     if (options.rotation != RotationBlend::Slerp && options.rotation != RotationBlend::Nlerp)
         return fail(log, Result::InvalidArgument, "crowd context: unknown rotation blend %u",
                     static_cast<uint32_t>(options.rotation));
@@ -113,6 +116,14 @@ Result CrowdContext::create(const CharacterType* const* types, uint32_t type_cou
     const uintptr_t storage = reinterpret_cast<uintptr_t>(palette_storage_.data());
     palettes_ = reinterpret_cast<Mat4*>((storage + kPaletteAlignment - 1) & ~uintptr_t{kPaletteAlignment - 1});
     std::fill_n(palettes_, static_cast<size_t>(n) * joint_count_, Mat4(1.0f));
+    hold_storage_.clear();
+    hold_palettes_ = nullptr;
+    if (options.metric == LodMetric::ScreenError && options.pose_hold == PoseHold::Extrapolated) {
+        // The last posed palette and its velocity per slot, reserved here: a held frame allocates nothing.
+        hold_storage_.assign(static_cast<size_t>(n) * 2 * joint_count_ * sizeof(Mat4) + kPaletteAlignment - 1, 0);
+        const uintptr_t hold = reinterpret_cast<uintptr_t>(hold_storage_.data());
+        hold_palettes_ = reinterpret_cast<Mat4*>((hold + kPaletteAlignment - 1) & ~uintptr_t{kPaletteAlignment - 1});
+    }
     mesh_states_.clear();
     if (options.mesh_mode == CrowdMeshMode::Incremental) {
         mesh_states_.reserve(n);
@@ -143,6 +154,7 @@ Result CrowdContext::create(const CharacterType* const* types, uint32_t type_cou
 size_t CrowdContext::stateBytesPerCharacter() const noexcept {
     size_t bytes = sizeof(Slot) + sizeof(uint32_t);  // the slot and its free-stack entry
     if (!mesh_states_.empty()) bytes += sizeof(MeshLodState) + mesh_states_[0].arrayBytes();
+    if (hold_palettes_) bytes += 2 * paletteBytesPerCharacter();  // the extrapolated hold's posed palette and velocity
     return bytes;
 }
 

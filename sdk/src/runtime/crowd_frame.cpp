@@ -185,21 +185,24 @@ Result CrowdContext::updateRange(uint32_t first, uint32_t count, void* scratch, 
     for (uint32_t slot = first; slot < first + count; ++slot) {
         Slot& s = slots_[slot];
         if (!s.alive) continue;
-        s.updated = dueForPosing(slot);
+        HoldBounds bounds;
+        bounds.frozen = -1.0f;  // not computed
+        s.updated = dueForPosing(slot, &bounds);
         s.visited_frame = frame_index_;
         if (s.updated) updateCharacter(slot, locals, model);
+        else if (hold_palettes_) showHeldPose(slot, bounds.frozen >= 0.0f ? bounds : holdBounds(s, s.stale_allowance));
     }
     frame_phase_.store(kFrameUpdated, std::memory_order_relaxed);
     return Result::Ok;
 }
 
-bool CrowdContext::dueForPosing(uint32_t slot) const noexcept {
+bool CrowdContext::dueForPosing(uint32_t slot, HoldBounds* out_bounds) const noexcept {
     const Slot& s = slots_[slot];
     // Update-rate LoD: re-pose on the character's stagger frame, or at once when its
     // levels or desc changed (so outputs never mix levels).
     const bool relevelled = std::memcmp(s.level, s.posed_level, sizeof(s.level)) != 0;
     const bool turn =
-        settings_.metric == LodMetric::ScreenError ? heldPoseExpired(s) : (frame_index_ + slot) % s.interval == 0;
+        settings_.metric == LodMetric::ScreenError ? heldPoseExpired(s, out_bounds) : (frame_index_ + slot) % s.interval == 0;
     return s.needs_update || relevelled || turn;
 }
 
@@ -210,6 +213,11 @@ bool CrowdContext::posedThisFrame(uint32_t slot) const noexcept {
 
 void CrowdContext::updateCharacter(uint32_t slot, Transform* locals, Mat4* model) noexcept {
     Slot& s = slots_[slot];
+    // The last two posings make a velocity when nothing but playback moved between them (the
+    // first posing, a desc change or time jump, a wrap, a clip or pose-level change break it).
+    const bool consistent = !s.needs_update && !s.wrapped && s.posed_clip == s.clip &&
+                            s.posed_level[kSkeleton] == s.level[kSkeleton] && s.posed_level[kMotion] == s.level[kMotion];
+    if (hold_palettes_) keepPreviousPose(slot, consistent);
     std::memcpy(s.posed_level, s.level, sizeof(s.level));
     s.posed_clip = s.clip;
     s.needs_update = 0;

@@ -46,7 +46,8 @@ Result CrowdContext::characterLod(CharacterId id, CharacterLod* out) const noexc
     out->vertices = s.vertices;
     out->mesh_records = s.mesh_records;
     out->update_interval = s.interval;
-    out->updated = s.updated != 0;
+    out->extrapolated = s.extrapolated != 0 && s.updated == 0;
+    out->updated = s.updated != 0 || out->extrapolated;  // the palette changed either way: fetch or skin it again
     out->error_px = projectedErrorPx(s);
     return Result::Ok;
 }
@@ -135,6 +136,7 @@ Result CrowdContext::skinLevelStream(uint32_t slot, void* scratch, size_t scratc
     job.palette_size = type.jointCount();
     job.output = output;
     job.output.unit_normals = options_.unit_normals;
+    s.skinned.set(true);  // the host keeps this output while the pose is held: the hold stays frozen
     return skinWith(kernels_, job, log_);
 }
 
@@ -179,6 +181,7 @@ Result CrowdContext::skin(CharacterId id, void* scratch, size_t scratch_bytes, c
         job.palette_size = type.jointCount();
         job.output = output;
         job.output.unit_normals = options_.unit_normals;
+        s.skinned.set(true);
         return skinSelectedWith(kernels_, job, mesh_states_[slot].activeVertexBits(), log_);
     }
     return skinLevelStream(slot, scratch, scratch_bytes, output);

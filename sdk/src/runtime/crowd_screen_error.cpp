@@ -45,18 +45,23 @@ void CrowdContext::chooseScreenErrorLevels(Slot& s, const CrowdFrame& frame, con
     const float allowed = options_.screen_error.pixel_tolerance * units_per_pixel * d;
     const CharacterType& type = typeOf(s);
     const uint32_t max_interval = std::max(1u, std::min(options_.max_update_interval, 255u));
-    const float step = driftPerFrame(type, s, frame.dt * s.speed, max_interval);
     s.pixels_per_unit = 1.0f / (units_per_pixel * std::max(d, kMinErrorDistance));
     const bool keep = s.choice_allowed >= 0.0f && allowed >= s.choice_allowed &&
                       allowed * (1.0f - options_.screen_error.margin) <= s.choice_allowed;
     if (!keep) {
+        // The drift plan (a kept choice reuses it: only the reported interval reads it then). It is
+        // the frozen hold's: planning with the extrapolated bound (screen-error 1 px, 1000
+        // CesiumMan) chose longer intervals and coarser levels, then re-posed more (58% against
+        // 34% a frame); an extrapolated hold only lengthens holds the frozen plan sized.
+        const float step = driftPerFrame(type, s, frame.dt * s.speed, max_interval);
+        s.choice_step = std::isfinite(step) ? step : 0.0f;
         ScreenErrorLayers layers;
         for (uint32_t l = 0; l < kLodLayerCount; ++l) {
             layers.errors[l] = type.levelMaxErrors(l, s.clip);
             layers.count[l] = type.levelCount(l);
             layers.cost[l] = type.levelCosts(l, s.clip);
         }
-        layers.drift_per_frame = std::isfinite(step) ? step : 0.0f;
+        layers.drift_per_frame = s.choice_step;
         layers.max_interval = max_interval;
         layers.previous_interval = s.interval;
         const ScreenErrorChoice c =
@@ -64,6 +69,12 @@ void CrowdContext::chooseScreenErrorLevels(Slot& s, const CrowdFrame& frame, con
         for (uint32_t l = 0; l < kLodLayerCount; ++l) s.hysteresis.level[l] = c.level[l];
         s.choice_allowed = allowed;
         s.choice_staleness = c.staleness;
+        // The interval this drift allowance gives with the choice's plans (reported, and the next
+        // choice's hysteresis; the re-posing rule itself is heldPoseExpired).
+        const double frames = s.choice_step > 0.0f
+                                  ? 1.0 + std::floor(static_cast<double>(s.choice_staleness) / s.choice_step)
+                                  : max_interval;
+        s.interval = static_cast<uint8_t>(std::min<double>(frames, max_interval));
     }
     for (uint32_t l = 0; l < kLodLayerCount; ++l) {
         const uint32_t n = type.levelCount(l);
@@ -71,11 +82,6 @@ void CrowdContext::chooseScreenErrorLevels(Slot& s, const CrowdFrame& frame, con
         s.alpha[l] = n > 1 ? static_cast<float>(s.level[l]) / static_cast<float>(n - 1) : 0.0f;
     }
     s.stale_allowance = s.choice_staleness;
-    // The interval this drift allowance gives at this frame's step (reported; the re-posing
-    // rule itself is heldPoseExpired).
-    const double frames =
-        step > 0.0f ? 1.0 + std::floor(static_cast<double>(s.choice_staleness) / step) : max_interval;
-    s.interval = static_cast<uint8_t>(std::min<double>(frames, max_interval));
 }
 
 void CrowdContext::applyErrorBudget(const CrowdFrame& frame, uint32_t layer, uint32_t live) noexcept {
@@ -125,19 +131,6 @@ void CrowdContext::projectErrors(const CrowdFrame& frame) noexcept {
         const float d = projection.distance(s.position, s.radius, s.bias);
         s.pixels_per_unit = projects ? pixelsForUnits(1.0f, std::max(d, kMinErrorDistance), frame.camera) : 0.0f;
     }
-}
-
-float CrowdContext::heldDrift(const Slot& s) const noexcept {
-    // The held pose is the clip at posed_time; the pose it stands for is the clip at time (no
-    // wrap in between: a wrap re-poses). The profile bounds that, tighter than speed * time.
-    if (s.stale_time == 0.0f) return 0.0f;
-    return typeOf(s).driftBetween(s.posed_clip, s.posed_time, s.time);
-}
-
-bool CrowdContext::heldPoseExpired(const Slot& s) const noexcept {
-    if (s.stale_frames >= std::max(1u, std::min(options_.max_update_interval, 255u))) return true;
-    if (s.wrapped || !((options_.lod_layers >> static_cast<uint32_t>(LodLayer::Motion)) & 1u)) return true;
-    return heldDrift(s) > s.stale_allowance;
 }
 
 float CrowdContext::projectedErrorPx(const Slot& s) const noexcept {

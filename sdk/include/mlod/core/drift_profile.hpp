@@ -27,6 +27,47 @@ struct DriftProfileBuilder {
     double speed[kDriftBins] = {};
 };
 
+// How far a held pose EXTRAPOLATED at its velocity can drift (docs/lod_control.md, "Held poses"):
+// a per-clip profile of how much the skinned vertices' velocity changes over clip time, as a
+// prefix sum Q over the same kDriftBins bins. From the sampled poses (keys and midpoints) a
+// vertex's velocity over each sampled step is its chord velocity, and it changes across a sample
+// by the jump between the two steps' chords (the first and last samples count their step's
+// chord: the pose holds before the first key and after the last). The clip does not turn at the
+// sample only (a slerp between keys curves all along), so each sample's largest jump (over the
+// vertices) is spread evenly over its neighbourhood, from the middle of the step before it to the
+// middle of the step after; bin k holds the sum of what falls in it.
+//
+// The bound. Let a vertex be x(t), posed at t0 and t1 (t0 != t1) and shown at t as the linear
+// extrapolation L(t) = x(t1) + (t - t1) (x(t1) - x(t0)) / (t1 - t0). With the mean velocity
+// m[a, b] = (x(b) - x(a)) / (b - a):
+//     x(t) - L(t) = (t - t1) (m[t1, t] - m[t0, t1]).
+// Write the velocity as v(t1) minus the jumps between (each jump J_i at s_i). When t1 lies
+// between t0 and t (say t0 < t1 < t; the reverse is the mirror image), the mean over [t0, t1]
+// misses a jump at s_i by the share (s_i - t0) / (t1 - t0) of it, and the mean over [t1, t] takes
+// the share (t - s_i) / (t - t1); so
+//     |m[t1, t] - m[t0, t1]| <= sum_i |J_i| w(s_i),  w rising from 0 at t0 to 1 at t1, falling to 0 at t.
+// Summed over the bins the hull touches, each bin's largest jump (covering every vertex) times
+// the largest w over the bin, for every vertex:
+//     |x(t) - L(t)| <= |t - t1| * sum_bins change[k] * max w over bin k   (extrapolationBound).
+// When t1 is not between the two (t went back past t1), w <= 1 over the hull (the total
+// variation). It is second order: about |t - t1| (|t - t1| + |t1 - t0|) / 2 times the velocity
+// change per second.
+struct VelocityChangeProfileBuilder {
+    VelocityChangeProfileBuilder(float start, float end) noexcept;
+    // The velocity of every vertex changes by at most `jump` (units per second) over clip times
+    // [lo, hi], evenly (lo == hi: at that time).
+    void addJump(float lo, float hi, double jump) noexcept;
+    // Writes kDriftProfileSize non-decreasing prefix values, the first 0.
+    void finish(float* out_prefix) const noexcept;
+
+    double start, end;
+    double change[kDriftBins] = {};
+};
+// The total velocity change over the bins [a, b] touches (a, b in any order, clamped to [start, end]).
+float velocityChangeBetween(const float* prefix, float start, float end, float a, float b) noexcept;
+// The bound above on |x(t) - L(t)| (t0 != t1). O(bins the hull touches), at most kDriftBins.
+float extrapolationBound(const float* prefix, float start, float end, float t0, float t1, float t) noexcept;
+
 // P(t) of a profile over [start, end]; t clamped to that range.
 float driftPrefixAt(const float* prefix, float start, float end, float t) noexcept;
 // The bound on any vertex's displacement between clip times a and b.

@@ -15,10 +15,12 @@
 namespace mlod {
 
 struct MotionLevelErrors {
-    explicit MotionLevelErrors(MemoryResource* r = std::pmr::get_default_resource()) : levels(r) {}
+    explicit MotionLevelErrors(MemoryResource* r = std::pmr::get_default_resource()) : levels(r), velocity_change(r) {}
     Array<LevelError> levels;  // one per lod.levels entry; levels[0] is zero
     float vertex_speed = 0.0f; // units per second of clip time, full detail
     float drift_prefix[kDriftProfileSize] = {};  // full detail's drift profile (core/drift_profile.hpp)
+    // Per level (as `levels`), its velocity-change profile (core/drift_profile.hpp): kDriftProfileSize each.
+    Array<float> velocity_change;
 };
 
 // `lod` must have been built from asset.clips[clip]. Sampled clamped (no wrap), rotations as
@@ -29,6 +31,7 @@ Result measureMotionLevelErrors(const Asset& asset, uint32_t clip, const ClipMot
 // The same over any `count` levels of the clip; levels[0] is the reference (the full clip).
 Result measureMotionKeyErrors(const Asset& asset, uint32_t clip, const MotionKeys* levels, uint32_t count,
                               RotationBlend rotation, const Logger& log, LevelError* out_errors,
-                              float* out_vertex_speed, float* out_drift_prefix = nullptr);
+                              float* out_vertex_speed, float* out_drift_prefix = nullptr,
+                              float* out_velocity_change_prefix = nullptr);  // count profiles
 
 }  // namespace mlod

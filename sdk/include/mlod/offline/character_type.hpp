@@ -148,6 +148,16 @@ public:
     float driftBetween(uint32_t clip, float a, float b) const noexcept;
     const float* driftProfile(uint32_t clip) const noexcept { return drift_prefix_.data() + size_t{clip} * kDriftProfileSize; }
     const Array<float>& driftProfiles() const noexcept { return drift_prefix_; }  // every clip's, clip-major
+    // Bound on any skinned vertex's distance at clip time t from the pose EXTRAPOLATED linearly
+    // through the poses at t0 and t1 (t0 != t1) of `clip` at motion level `level` (full
+    // skeleton): |t - t1| times the velocity change around t1, weighted (the level's
+    // velocity-change profile, core/drift_profile.hpp, which proves it). No allocation; O(bins
+    // the three times span).
+    float extrapolationDrift(uint32_t clip, uint32_t level, float t0, float t1, float t) const noexcept;
+    const float* velocityChangeProfile(uint32_t clip, uint32_t level) const noexcept {
+        return velocity_change_prefix_.data() + (size_t{clip} * level_count_[2] + level) * kDriftProfileSize;
+    }
+    const Array<float>& velocityChangeProfiles() const noexcept { return velocity_change_prefix_; }  // clip-major
 
 private:
     friend struct CacheAccess;  // the cache file (sdk/src/offline/cache_fields.hpp): every member
@@ -172,6 +182,7 @@ private:
     Array<float> max_errors_[3];   // the same rows, max_m non-decreasing
     Array<float> vertex_speed_;    // per clip
     Array<float> drift_prefix_;    // per clip: kDriftProfileSize prefix values (driftBetween)
+    Array<float> velocity_change_prefix_;  // per clip and motion level: kDriftProfileSize prefix values (extrapolationDrift)
     Array<float> costs_[2];        // skeleton, mesh: the rows of errors_ (levelCosts)
     Array<uint32_t> compact_indices_;  // every shared level's compact index buffer, level after level
     Array<size_t> compact_offset_;     // per mesh level: its first entry in compact_indices_

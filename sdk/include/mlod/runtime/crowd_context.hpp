@@ -49,6 +49,19 @@ enum class CrowdBudget : uint32_t {
     SkinnedVertices = 3,  // vertices of the current mesh levels (demotes mesh levels)
 };
 
+// What a held pose (update-rate LoD, screen-error metric) shows between re-posings
+// (docs/lod_control.md, "Held poses").
+enum class PoseHold : uint32_t {
+    // The paper's and earlier releases' hold: the palette and outputs stay as posed. The default
+    // (measured faster: docs/benchmarks.md, "Extrapolated hold").
+    Frozen = 0,
+    // Once the frozen bound no longer fits, the palette moves on at the velocity of the last two
+    // posings (a linear extrapolation of every skinned vertex, second-order error) while that
+    // bound fits: fewer re-posings. A character whose outputs were CPU-skinned since its last
+    // posing (skin, skinCompact) stays frozen, since the host keeps that output.
+    Extrapolated = 1,
+};
+
 constexpr uint32_t kLodLayerMaskAll = 7u;  // bit (1 << LodLayer): the controller drives that layer
 
 // jobRanges(): which work of a frame a job's cost counts (a mask).
@@ -87,6 +100,8 @@ struct CrowdContextOptions {
     // once its held pose could drift (clip vertex speed x clip time held) past what its
     // tolerance leaves, and at least every max_update_interval frames.
     uint32_t max_update_interval = 4;
+    // What a held pose shows (screen-error metric only; the range metrics hold frozen).
+    PoseHold pose_hold = PoseHold::Frozen;
 };
 
 struct CharacterDesc {
@@ -119,7 +134,10 @@ struct CharacterLod {
     uint32_t motion_keys = 0;  // keys of the motion level sampled
     uint32_t mesh_records = 0; // collapses applied
     uint32_t update_interval = 1;  // frames between re-posings (update-rate LoD)
-    bool updated = false;      // re-posed by the last updateRange: skin it again (else its last output holds)
+    // Re-posed by the last updateRange, or its held palette extrapolated (extrapolated below):
+    // fetch the palette or skin it again (else its last output holds).
+    bool updated = false;
+    bool extrapolated = false; // held, its palette extrapolated by the last updateRange (PoseHold::Extrapolated)
     float error_px = 0.0f;     // projected error of what it shows (levels' errors + staleness), pixels
 };
 
@@ -237,6 +255,20 @@ public:
     size_t stateBytesPerCharacter() const noexcept;
     size_t paletteBytesPerCharacter() const noexcept { return static_cast<size_t>(joint_count_) * sizeof(Mat4); }
 
+    // Set by skin() / skinCompact() (const, any thread): the host keeps that CPU output while
+    // the pose is held, so the hold stays frozen. Copyable for the slot array.
+    struct SkinnedMark {
+        mutable std::atomic<uint8_t> value{0};
+        SkinnedMark() = default;
+        SkinnedMark(const SkinnedMark& o) noexcept : value(o.value.load(std::memory_order_relaxed)) {}
+        SkinnedMark& operator=(const SkinnedMark& o) noexcept {
+            value.store(o.value.load(std::memory_order_relaxed), std::memory_order_relaxed);
+            return *this;
+        }
+        bool get() const noexcept { return value.load(std::memory_order_relaxed) != 0; }
+        void set(bool on) const noexcept { value.store(on ? 1 : 0, std::memory_order_relaxed); }
+    };
+
     // The per-slot record (public for the state-size test; well under the 512-byte bound).
     struct Slot {
         uint32_t generation = 1;
@@ -276,9 +308,25 @@ public:
         float choice_allowed = -1.0f;
         float choice_staleness = 0.0f;
         uint32_t visited_frame = 0;              // the frame whose updateRange last covered it (jobRanges)
+        // PoseHold::Extrapolated: the clip time of the posing before the last one (t0), whether the
+        // last two posings make a velocity (same clip and skeleton/motion levels, no wrap, jump or
+        // desc change between), whether the palette shown is extrapolated, and the CPU-skinned mark.
+        float base_time = 0.0f;
+        float shown_time = 0.0f;                 // the clip time the extrapolated palette shows
+        uint8_t has_velocity = 0;
+        uint8_t velocity_ready = 0;              // the velocity is in the hold storage (P1 kept beside it)
+        uint8_t extrapolated = 0;
+        SkinnedMark skinned;
+        float choice_step = 0.0f;                // the drift per frame the kept choice was planned with
     };
 
 private:
+    // The bounds of the two holds at the slot's time (scene units; extrapolated: infinite when it
+    // cannot be shown), and the rule that picks what a held frame shows.
+    struct HoldBounds {
+        float frozen = 0.0f;
+        float extrapolated = 0.0f;
+    };
     Result slotOf(CharacterId id, uint32_t* out_slot) const noexcept;
     Result checkJobRanges(uint32_t phases, uint32_t job_count, bool has_output) const noexcept;
     Result checkDesc(const CharacterDesc& desc) const noexcept;
@@ -295,15 +343,23 @@ private:
                                  float units_per_pixel) noexcept;
     void applyErrorBudget(const CrowdFrame& frame, uint32_t layer, uint32_t live) noexcept;
     void projectErrors(const CrowdFrame& frame) noexcept;
-    bool heldPoseExpired(const Slot& s) const noexcept;
-    float heldDrift(const Slot& s) const noexcept;  // bound on the held pose's drift (scene units)
+    // out_bounds (may be null): the hold bounds it computed (left 0 when it decided without them).
+    bool heldPoseExpired(const Slot& s, HoldBounds* out_bounds = nullptr) const noexcept;
+    float heldDrift(const Slot& s) const noexcept;  // bound on the shown held pose's drift (scene units)
+    // frozen_enough: a frozen bound at most this skips the extrapolated one (infinite then).
+    HoldBounds holdBounds(const Slot& s, float frozen_enough = -1.0f) const noexcept;
+    bool canExtrapolate(const Slot& s) const noexcept;
+    // updateRange of a held slot: writes the extrapolated palette or restores the posed one.
+    void showHeldPose(uint32_t slot, const HoldBounds& bounds) noexcept;
+    // updateCharacter, before the new posing: keeps the last posed palette (P0 of the next hold).
+    void keepPreviousPose(uint32_t slot, bool consistent) noexcept;
     float projectedErrorPx(const Slot& s) const noexcept;
     void updateCharacter(uint32_t slot, Transform* locals, Mat4* model) noexcept;
     // The SIMD skinning of a shared-level character's level stream (skin, skinCompact).
     Result skinLevelStream(uint32_t slot, void* scratch, size_t scratch_bytes, const SkinningOutput& output) const noexcept;
     Result sharedLevelSlot(CharacterId id, const char* what, uint32_t* out_slot) const noexcept;
     // updateRange's rule: the character is re-posed this frame (levels or desc changed, or its turn).
-    bool dueForPosing(uint32_t slot) const noexcept;
+    bool dueForPosing(uint32_t slot, HoldBounds* out_bounds = nullptr) const noexcept;
     // Re-posed in this frame: updateRange's decision once it covered the slot, else dueForPosing.
     bool posedThisFrame(uint32_t slot) const noexcept;
     template <typename Index>
@@ -336,6 +392,10 @@ private:
     // skinning kernels load palette matrices 32 or 64 bytes at a time (docs/skinning.md).
     Array<unsigned char> palette_storage_;
     Mat4* palettes_ = nullptr;
+    // PoseHold::Extrapolated in screen-error mode: per slot, 2 * joint_count_ matrices from a
+    // 64-byte boundary: the last posed palette, then its velocity (per second of clip time).
+    Array<unsigned char> hold_storage_;
+    Mat4* hold_palettes_ = nullptr;
     Array<MeshLodState> mesh_states_;  // Incremental mode only, one per slot
     // beginFrame's budget scratch, sized at create.
     Array<uint32_t> budget_live_;
