@@ -121,6 +121,7 @@ HoldRun run(const CharacterType& type, PoseHold hold, bool measure) {
 }
 
 void checkExtrapolatedHold(const char* file) {
+    if (!test::swept(file)) return;  // the release run covers the files a sanitizer run skips
     const CharacterType& type = test::bundledType(file).crowd;
     const HoldRun x = run(type, PoseHold::Extrapolated, true);
     const HoldRun frozen = run(type, PoseHold::Frozen, false);
