@@ -5,6 +5,7 @@
 //   BM_SkinningUnitNormals/<isa>/<a>   the same as BM_Skinning with unit normals
 //   BM_SkinningGrouped/<isa>/<asset>   the same, written in stream order (host remaps)
 //   BM_SkinningCompact/<isa>/<asset>   BM_Skinning on the compact stream (SkinningStreamOptions::compact)
+//   BM_SkinningByInfluence/<isa>/<a>   BM_Skinning on a stream in influence order (SkinningStreamOptions::influence_order)
 //   BM_SkinningCrowd/<isa>|yardstick   many copies of CesiumMan's stream, out of cache
 //   BM_SkinningCrowd/compact-<isa>     the same with compact streams
 //   BM_StreamBandwidth                 read+write of buffers larger than the LLC, plain stores
@@ -62,7 +63,7 @@ constexpr SkinningAsset kSkinningAssets[] = {
 // output buffers.
 struct SkinningFixture {
     Asset asset;
-    SkinningStream stream, compact_stream;
+    SkinningStream stream, compact_stream, influence_stream;
     std::unique_ptr<bench::YardstickSkinning> yardstick;
     std::vector<Mat4> palette_storage;
     Mat4* palette = nullptr;  // kPaletteAlignment-aligned inside palette_storage, as the crowd's palettes
@@ -79,6 +80,10 @@ struct SkinningFixture {
         SkinningStreamOptions compact;
         compact.compact = true;
         if (!ok(compact_stream.build(asset.mesh, asset.skeleton.jointCount(), compact, path.c_str(), Logger{}))) std::abort();
+        SkinningStreamOptions by_influence;
+        by_influence.influence_order = true;
+        if (!ok(influence_stream.build(asset.mesh, asset.skeleton.jointCount(), by_influence, path.c_str(), Logger{})))
+            std::abort();
         yardstick = std::make_unique<bench::YardstickSkinning>(asset.mesh);
         const uint32_t n = asset.skeleton.jointCount();
         std::vector<Transform> locals(asset.skeleton.bind_local.begin(), asset.skeleton.bind_local.end());
@@ -95,9 +100,10 @@ struct SkinningFixture {
         normals.resize(stream.hasNormals() ? positions.size() : 0);
     }
 
-    SkinningJob job(SkinOutputOrder order, bool unit_normals = false, bool use_compact = false) {
+    SkinningJob job(SkinOutputOrder order, bool unit_normals = false, bool use_compact = false,
+                    bool by_influence = false) {
         SkinningJob j;
-        j.stream = use_compact ? &compact_stream : &stream;
+        j.stream = use_compact ? &compact_stream : by_influence ? &influence_stream : &stream;
         j.palette = palette;
         j.palette_size = joints;
         j.output.positions = positions.data();
@@ -122,8 +128,8 @@ void reportSkinning(benchmark::State& state, double vertices, double stream_byte
 }
 
 void skinResident(benchmark::State& state, SkinningFixture* f, SkinningKernels kernels, SkinOutputOrder order,
-                  bool unit_normals, bool use_compact = false) {
-    const SkinningJob job = f->job(order, unit_normals, use_compact);
+                  bool unit_normals, bool use_compact = false, bool by_influence = false) {
+    const SkinningJob job = f->job(order, unit_normals, use_compact, by_influence);
     if (!ok(validateSkinningJob(job, Logger{}))) {
         state.SkipWithError("invalid skinning job");
         return;
@@ -132,10 +138,10 @@ void skinResident(benchmark::State& state, SkinningFixture* f, SkinningKernels k
         kernels.skin(job);
         benchmark::ClobberMemory();
     }
-    state.counters["spans"] = f->stream.spanCount();
-    state.counters["slots_per_vertex"] = static_cast<double>(f->stream.slotCount()) / f->stream.vertexCount();
+    state.counters["spans"] = job.stream->spanCount();
+    state.counters["slots_per_vertex"] = static_cast<double>(job.stream->slotCount()) / job.stream->vertexCount();
     reportSkinning(state, f->stream.vertexCount(), static_cast<double>(job.stream->streamBytes()),
-                   static_cast<double>(f->bytesPerCall(use_compact)));
+                   static_cast<double>(job.stream->streamBytes() + f->outputBytes()));
 }
 
 void skinYardstick(benchmark::State& state, SkinningFixture* f) {
@@ -264,18 +270,20 @@ void registerSkinningBenchmarks() {
         for (const SkinningKernels& k : tables) {
             const std::string isa = isaName(k.isa);
             benchmark::RegisterBenchmark(("BM_Skinning/" + isa + "/" + a.name).c_str(), skinResident, f, k,
-                                         SkinOutputOrder::Original, false, false);
+                                         SkinOutputOrder::Original, false, false, false);
             benchmark::RegisterBenchmark(("BM_SkinningCompact/" + isa + "/" + a.name).c_str(), skinResident, f, k,
-                                         SkinOutputOrder::Original, false, true);
+                                         SkinOutputOrder::Original, false, true, false);
+            benchmark::RegisterBenchmark(("BM_SkinningByInfluence/" + isa + "/" + a.name).c_str(), skinResident, f, k,
+                                         SkinOutputOrder::Original, false, false, true);
         }
     }
     for (size_t i = 0; i < 2; ++i) {  // CesiumMan and RiggedFigure: unit normals, and grouped order
         for (const SkinningKernels& k : tables) {
             const std::string suffix = std::string(isaName(k.isa)) + "/" + kSkinningAssets[i].name;
             benchmark::RegisterBenchmark(("BM_SkinningUnitNormals/" + suffix).c_str(), skinResident,
-                                         fixtures[i].get(), k, SkinOutputOrder::Original, true, false);
+                                         fixtures[i].get(), k, SkinOutputOrder::Original, true, false, false);
             benchmark::RegisterBenchmark(("BM_SkinningGrouped/" + suffix).c_str(), skinResident, fixtures[i].get(), k,
-                                         SkinOutputOrder::Grouped, false, false);
+                                         SkinOutputOrder::Grouped, false, false, false);
         }
     }
     benchmark::RegisterBenchmark("BM_SkinningCrowd/yardstick", BM_SkinningCrowdYardstick)->Unit(benchmark::kMillisecond);

@@ -217,6 +217,69 @@ TEST_CASE("skinning: two runs are bit-identical and grouped order is the origina
     }
 }
 
+TEST_CASE("skinning: influence order pads fewer slots and writes the mesh-order stream's values, every ISA",
+          "[simd][skinning]") {
+    for (const char* relative : {"fox/Fox.glb", "male-base-mesh/male_base_mesh.glb", "cesium-man/CesiumMan.glb"}) {
+        INFO(relative);
+        Asset a;
+        REQUIRE(test::loadSkinningAsset(relative, a));
+        const std::vector<Mat4> palette = test::posedPalette(a);
+        SkinningStream mesh_order, by_influence;
+        SkinningStreamOptions options;
+        REQUIRE(ok(mesh_order.build(a.mesh, a.skeleton.jointCount(), options, relative, Logger{})));
+        options.influence_order = true;
+        REQUIRE(ok(by_influence.build(a.mesh, a.skeleton.jointCount(), options, relative, Logger{})));
+        const uint32_t n = by_influence.vertexCount();
+        REQUIRE(n == mesh_order.vertexCount());
+        // A permutation of the mesh vertices, counts never falling, and no padding slot
+        // (weight 0) in any span, where the mesh-order stream pads.
+        std::vector<uint8_t> seen(n, 0);
+        for (uint32_t g = 0; g < n; ++g) {
+            const uint32_t v = by_influence.groupedToOriginal()[g];
+            REQUIRE(v < n);
+            CHECK(seen[v] == 0);
+            seen[v] = 1;
+        }
+        // Padding slots (weight 0 in a span's last slot): the cut may still pad a small count
+        // group into the next one (cheaper than a span), but far less than in mesh order.
+        auto paddedSlots = [](const SkinningStream& st, bool check_order) {
+            uint32_t padded = 0, previous = 0;
+            for (uint32_t i = 0; i < st.spanCount(); ++i) {
+                const SkinningSpan& sp = st.spans()[i];
+                if (check_order) CHECK(sp.influences >= previous);
+                previous = sp.influences;
+                if (sp.influences < 2) continue;
+                for (uint32_t k = 0; k < sp.vertex_count; ++k)
+                    padded += st.weights()[sp.weight_offset + static_cast<size_t>(k) * sp.influences + sp.influences - 1] == 0.0f;
+            }
+            return padded;
+        };
+        const uint32_t padded = paddedSlots(by_influence, true), mesh_padded = paddedSlots(mesh_order, false);
+        INFO("padded vertices " << padded << " (mesh order " << mesh_padded << ")");
+        CHECK(2 * padded < mesh_padded);
+        CHECK(by_influence.slotCount() < mesh_order.slotCount());
+        for (Isa isa : test::availableIsas()) {
+            INFO("isa " << isaName(isa));
+            const SkinningKernels kernels = test::forcedKernels(isa);
+            test::SkinnedResult expected, got, grouped;
+            REQUIRE(ok(test::runSkinning(kernels, mesh_order, palette, expected)));
+            REQUIRE(ok(test::runSkinning(kernels, by_influence, palette, got)));
+            REQUIRE(ok(test::runSkinning(kernels, by_influence, palette, grouped, SkinOutputOrder::Grouped)));
+            uint32_t mismatches = 0;
+            for (uint32_t v = 0; v < n; ++v) {
+                mismatches += !(got.positions[v] == expected.positions[v]);  // == : a weight-0 slot may flip a zero's sign
+                if (a.mesh.hasNormals()) mismatches += !(got.normals[v] == expected.normals[v]);
+            }
+            for (uint32_t g = 0; g < n; ++g) {
+                const uint32_t v = by_influence.groupedToOriginal()[g];
+                mismatches += std::memcmp(&grouped.positions[g], &got.positions[v], sizeof(Vec3)) != 0;
+                if (a.mesh.hasNormals()) mismatches += std::memcmp(&grouped.normals[g], &got.normals[v], sizeof(Vec3)) != 0;
+            }
+            CHECK(mismatches == 0);
+        }
+    }
+}
+
 TEST_CASE("skinning: odd vertex counts and interleaved strides touch exactly the vertex fields",
           "[simd][skinning]") {
     Asset tube;

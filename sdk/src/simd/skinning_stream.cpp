@@ -279,7 +279,7 @@ Result SkinningStream::build(const SkinnedMesh& mesh, uint32_t joint_count, cons
     if (!ok(checked)) return checked;
 
     // Stream order: the mesh vertices (or the subset) ascending, so original-order
-    // outputs of neighbours are neighbours.
+    // outputs of neighbours are neighbours (or, with influence_order, grouped by count below).
     const uint32_t n = options.vertex_subset ? options.vertex_subset_count : mesh.vertexCount();
     const uint32_t k = options.influence_limit;
     MemoryResource* r = attributes_.get_allocator().resource();
@@ -297,6 +297,24 @@ Result SkinningStream::build(const SkinnedMesh& mesh, uint32_t joint_count, cons
         }
     }
 
+    if (options.influence_order) {
+        // Stable: mesh order within each count, so runs of neighbours stay contiguous spans.
+        Array<uint32_t> order(n, r), ids(n, r);
+        for (uint32_t i = 0; i < n; ++i) order[i] = i;
+        std::stable_sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) { return counts[a] < counts[b]; });
+        Array<uint8_t> sorted_counts(n, r);
+        Array<Influence> sorted_kept(kept.size(), r);
+        for (uint32_t i = 0; i < n; ++i) {
+            const uint32_t o = order[i];
+            ids[i] = grouped_to_original_[o];
+            sorted_counts[i] = counts[o];
+            std::copy_n(&kept[static_cast<size_t>(o) * kMaxInfluences], kMaxInfluences,
+                        &sorted_kept[static_cast<size_t>(i) * kMaxInfluences]);
+        }
+        std::copy_n(ids.begin(), n, grouped_to_original_.begin());
+        counts.swap(sorted_counts);
+        kept.swap(sorted_kept);
+    }
     Array<uint8_t> state(r), starts(r);
     cutSpans(grouped_to_original_.data(), counts.data(), n, k, r, state, starts);
     size_t joint_total = 0, weight_total = 0, index_total = 0;

@@ -52,6 +52,14 @@ struct SkinningStreamOptions {
     // bind box, the bind normal octahedral in 2 x int16, and C uint8 weights summing to 255;
     // 10 + 2C + C bytes instead of 24 + 2C + 4C. The kernels decode it; outputs are floats.
     bool compact = false;
+    // Optional stream order grouped by influence count (fewest first; mesh order within a
+    // count), as the yardstick's layout: spans pad far fewer slots of weight 0 (the cut may
+    // still pad a small count group into the next), and outputs are listed (4 bytes a
+    // vertex) where stream neighbours are not mesh neighbours.
+    // Original-order output is the same values as the mesh-order stream's; Grouped output
+    // and skinSelectedWith's bits follow the stream order (groupedToOriginal()). Off: stream
+    // index = ascending mesh vertex (the crowd's streams rely on it). docs/skinning.md.
+    bool influence_order = false;
 };
 
 // The compact stream's quantization (SkinningStream::decodeBox and the kernels' decode).
