@@ -43,3 +43,17 @@ TEST_CASE("cache round trip: Wizard", "[cache]") { checkRoundTrip("quaternius-wi
 TEST_CASE("cache round trip: male base mesh (no clip: bind pose)", "[cache]") {
     checkRoundTrip("male-base-mesh/male_base_mesh.glb");
 }
+
+// The options come back as built: a compact type loaded from its cache is still a compact type
+// (its options are what a re-cook or a derived build starts from).
+TEST_CASE("cache round trip: a compact type's options say compact", "[cache]") {
+    CharacterTypeOptions options = test::quickOptions();
+    options.compact_streams = true;
+    const auto built = test::buildAndCook("rigged-simple/RiggedSimple.glb", options);
+    REQUIRE(built->type.options().compact_streams);
+    CharacterType loaded;
+    REQUIRE(loadTypeCache(built->bytes.data(), built->bytes.size(), InputLimits{}, "compact", Logger{}, loaded) ==
+            Result::Ok);
+    CHECK(loaded.options().compact_streams);
+    CHECK(loaded.options().influence_limit == options.influence_limit);
+}

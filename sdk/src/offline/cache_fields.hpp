@@ -257,6 +257,7 @@ struct CacheAccess {
         a(o.motion_levels);
         a(o.mesh_levels);
         a(o.influence_limit);
+        a(o.compact_streams);
         a(o.motion_tree);
         a(o.mesh);
     }
