@@ -229,72 +229,110 @@ TEST_CASE("compact stream: every ISA skins its decoded inputs within the kernels
     }
 }
 
+namespace {
+
+// Palette of the weight pass: no linear part, translation (1, 2^-(j % 13), 2^((7 j) % 11 - 5))
+// for joint j. Each influence then contributes w * t exactly (a power of two times w), so a
+// multiply-add rounds as a multiply and an add: every ISA, FMA or not, sums the decoded
+// weights in slot order to the same bits, and the sum names which weight went to which joint.
+std::vector<Mat4> translationPalette(uint32_t joints) {
+    std::vector<Mat4> p(joints, Mat4(0.0f));
+    for (uint32_t j = 0; j < joints; ++j)
+        p[j][3] = glm::vec4(1.0f, std::ldexp(1.0f, -static_cast<int>(j % 13)),
+                            std::ldexp(1.0f, static_cast<int>((7 * j) % 11) - 5), 1.0f);
+    return p;
+}
+
+}  // namespace
+
 // docs/skinning.md "Compact stream": the decode is one sequence of correctly rounded
-// operations in every ISA's lanes (no FMA), so every ISA decodes the same bits. Rigid
-// vertices (influence limit 1) under identity matrices write their decoded inputs exactly
-// (1 * x + 0 * y + 0 * z + 0 is exact in any order), so the outputs are the decode itself.
+// operations in every ISA's lanes (no FMA), so every ISA decodes the same bits. Two passes:
+// - attributes: rigid vertices (influence limit 1) under identity matrices write their
+//   decoded inputs exactly (1 * x + 0 * y + 0 * z + 0 is exact in any order), so the
+//   outputs are the decode itself;
+// - weights: up to 4 influences (the vectorized uint8 weight decode runs) under
+//   translationPalette, so the outputs are the decoded weights' slot-order sums.
 // Also through the gather form (every third vertex selected), which decodes one at a time.
 TEST_CASE("compact stream: every ISA decodes the same bits, spans and gathers", "[simd][skinning]") {
-    for (const std::string& rel : test::skinningAssets()) {
-        Asset a;
-        REQUIRE(test::loadSkinningAsset(rel, a));
-        INFO(rel);
-        SkinningStream s;
-        SkinningStreamOptions opt;
-        opt.compact = true;
-        opt.influence_limit = 1;
-        REQUIRE(ok(s.build(a.mesh, a.skeleton.jointCount(), opt, rel.c_str(), Logger{})));
-        const std::vector<Mat4> identity(a.skeleton.jointCount(), Mat4(1.0f));
-        const uint32_t n = s.vertexCount();
-        // The decode as documented, in float, one operation at a time.
-        const float* box = s.decodeBox();
-        uint32_t position_mismatch = 0;
-        test::SkinnedResult scalar;
-        REQUIRE(ok(test::runSkinning(selectKernels(IsaPreference::Scalar), s, identity, scalar)));
-        for (uint32_t g = 0; g < n; ++g) {
-            const uint32_t v = s.groupedToOriginal()[g];
-            const uint16_t* q = s.compactAttributes() + static_cast<size_t>(g) * kCompactAttributeShorts;
-            for (int c = 0; c < 3; ++c) {
-                volatile float step = static_cast<float>(q[c]) * box[3 + c];  // no contraction into an FMA
-                position_mismatch += scalar.positions[v][c] != box[c] + step;
-            }
-        }
-        CHECK(position_mismatch == 0);
-        std::vector<uint64_t> every_third((n + 63) / 64, 0);
-        for (uint32_t g = 0; g < n; g += 3) every_third[g / 64] |= uint64_t{1} << (g % 64);
-        for (Isa isa : test::availableIsas()) {
-            INFO(isaName(isa));
-            SkinningKernels k;
-            REQUIRE(ok(resolveKernels(static_cast<IsaPreference>(static_cast<uint32_t>(isa) + 1), availableIsaMask(), &k, Logger{})));
-            test::SkinnedResult out;
-            REQUIRE(ok(test::runSkinning(k, s, identity, out)));
-            uint32_t differ = 0;
-            for (uint32_t v = 0; v < n; ++v) {
-                differ += out.positions[v] != scalar.positions[v];
-                if (a.mesh.hasNormals()) differ += out.normals[v] != scalar.normals[v];
-            }
-            CHECK(differ == 0);
-            // The gather: the selected vertices exactly as above, nothing else written.
-            std::vector<Vec3> pos(n, Vec3(NAN)), nrm(a.mesh.hasNormals() ? n : 0, Vec3(NAN));
-            SkinningJob job;
-            job.stream = &s;
-            job.palette = identity.data();
-            job.palette_size = static_cast<uint32_t>(identity.size());
-            job.output.positions = &pos[0][0];
-            job.output.normals = nrm.empty() ? nullptr : &nrm[0][0];
-            REQUIRE(ok(skinSelectedWith(k, job, every_third.data(), Logger{})));
-            uint32_t gather_differ = 0, written_outside = 0;
-            for (uint32_t g = 0; g < n; ++g) {
-                const uint32_t v = s.groupedToOriginal()[g];
-                if (g % 3 != 0) {
-                    written_outside += !std::isnan(pos[v].x);
-                    continue;
+    for (const std::string& rel : test::skinningAssets())
+        for (const uint32_t limit : {1u, 4u}) {
+            Asset a;
+            REQUIRE(test::loadSkinningAsset(rel, a));
+            INFO(rel << ", influence limit " << limit);
+            SkinningStream s;
+            SkinningStreamOptions opt;
+            opt.compact = true;
+            opt.influence_limit = limit;
+            REQUIRE(ok(s.build(a.mesh, a.skeleton.jointCount(), opt, rel.c_str(), Logger{})));
+            const std::vector<Mat4> palette =
+                limit == 1 ? std::vector<Mat4>(a.skeleton.jointCount(), Mat4(1.0f)) : translationPalette(a.skeleton.jointCount());
+            const uint32_t n = s.vertexCount();
+            // The decode as documented, in float, one operation at a time.
+            const float* box = s.decodeBox();
+            uint32_t position_mismatch = 0, multi_influence = 0;
+            test::SkinnedResult scalar;
+            REQUIRE(ok(test::runSkinning(selectKernels(IsaPreference::Scalar), s, palette, scalar)));
+            for (uint32_t span = 0; span < s.spanCount(); ++span) {
+                const SkinningSpan& sp = s.spans()[span];
+                for (uint32_t i = 0; i < sp.vertex_count; ++i) {
+                    const uint32_t g = sp.first_vertex + i, v = s.groupedToOriginal()[g];
+                    const uint16_t* q = s.compactAttributes() + static_cast<size_t>(g) * kCompactAttributeShorts;
+                    volatile float expect[3];
+                    if (limit == 1) {
+                        for (int c = 0; c < 3; ++c) {
+                            volatile float step = static_cast<float>(q[c]) * box[3 + c];  // no contraction into an FMA
+                            expect[c] = box[c] + step;
+                        }
+                    } else {
+                        const uint16_t* j = s.joints() + sp.joint_offset + static_cast<size_t>(i) * sp.influences;
+                        const uint8_t* qw = s.compactWeights() + sp.weight_offset + static_cast<size_t>(i) * sp.influences;
+                        multi_influence += sp.influences > 1;
+                        for (int c = 0; c < 3; ++c) expect[c] = 0.0f;
+                        for (uint32_t k = 0; k < sp.influences; ++k) {
+                            const float w = sp.influences == 1 ? 1.0f : static_cast<float>(qw[k]) * (1.0f / kCompactWeightSteps);
+                            for (int c = 0; c < 3; ++c) expect[c] = expect[c] + w * palette[j[k]][3][c];  // w * t exact
+                        }
+                    }
+                    for (int c = 0; c < 3; ++c) position_mismatch += scalar.positions[v][c] != expect[c];
                 }
-                gather_differ += pos[v] != scalar.positions[v];
-                if (!nrm.empty()) gather_differ += nrm[v] != scalar.normals[v];
             }
-            CHECK(gather_differ == 0);
-            CHECK(written_outside == 0);
+            CHECK(position_mismatch == 0);
+            if (limit > 1) CHECK(multi_influence > 0);
+            std::vector<uint64_t> every_third((n + 63) / 64, 0);
+            for (uint32_t g = 0; g < n; g += 3) every_third[g / 64] |= uint64_t{1} << (g % 64);
+            for (Isa isa : test::availableIsas()) {
+                INFO(isaName(isa));
+                SkinningKernels k;
+                REQUIRE(ok(resolveKernels(static_cast<IsaPreference>(static_cast<uint32_t>(isa) + 1), availableIsaMask(), &k, Logger{})));
+                test::SkinnedResult out;
+                REQUIRE(ok(test::runSkinning(k, s, palette, out)));
+                uint32_t differ = 0;
+                for (uint32_t v = 0; v < n; ++v) {
+                    differ += out.positions[v] != scalar.positions[v];
+                    if (a.mesh.hasNormals()) differ += out.normals[v] != scalar.normals[v];
+                }
+                CHECK(differ == 0);
+                // The gather: the selected vertices exactly as above, nothing else written.
+                std::vector<Vec3> pos(n, Vec3(NAN)), nrm(a.mesh.hasNormals() ? n : 0, Vec3(NAN));
+                SkinningJob job;
+                job.stream = &s;
+                job.palette = palette.data();
+                job.palette_size = static_cast<uint32_t>(palette.size());
+                job.output.positions = &pos[0][0];
+                job.output.normals = nrm.empty() ? nullptr : &nrm[0][0];
+                REQUIRE(ok(skinSelectedWith(k, job, every_third.data(), Logger{})));
+                uint32_t gather_differ = 0, written_outside = 0;
+                for (uint32_t g = 0; g < n; ++g) {
+                    const uint32_t v = s.groupedToOriginal()[g];
+                    if (g % 3 != 0) {
+                        written_outside += !std::isnan(pos[v].x);
+                        continue;
+                    }
+                    gather_differ += pos[v] != scalar.positions[v];
+                    if (!nrm.empty()) gather_differ += nrm[v] != scalar.normals[v];
+                }
+                CHECK(gather_differ == 0);
+                CHECK(written_outside == 0);
+            }
         }
-    }
 }
