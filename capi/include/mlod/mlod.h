@@ -1227,7 +1227,9 @@ typedef struct mlod_character_type mlod_character_type;
                                            bytes a vertex for C influences instead of 24 + 6C (16-bit
                                            positions in the bind box, octahedral normals, 8-bit weights;
                                            error and speed in docs/skinning.md "Compact stream"); it is
-                                           kept in the type's cache file */
+                                           kept in the type's cache file. CPU skinning calls take up to
+                                           11 KB of stack (kernel frame measured 7.9 KB at 4 influences,
+                                           11.1 KB at 8; float streams too: docs/skinning.md "Stack") */
 
 typedef struct mlod_character_type_desc {
     uint32_t struct_size;                   /* MLOD_INIT; minimal prefix: struct_size */
