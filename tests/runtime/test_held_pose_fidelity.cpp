@@ -6,7 +6,9 @@
 // skinned asset with a clip. The frozen hold in the same crowd must re-pose more often somewhere.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <cstdio>
 #include <cstdlib>
 #include <vector>
@@ -209,4 +211,53 @@ TEST_CASE("an unknown pose hold is refused, naming it", "[screen_error][hold]") 
     test::CapturedLog log;
     CHECK(CrowdContext::checkOptions(options, log.logger()) == Result::InvalidArgument);
     CHECK(log.contains("unknown pose hold 7"));
+}
+
+// The host contract: a host that fetches a character's palette only when `updated` is set always
+// holds the palette the context shows. An extrapolated hold that falls back to the frozen pose
+// (its allowance grew as the camera moved) changes the palette too (found in review: it was
+// reported as not updated, and the host kept an extrapolated palette nothing bounded).
+TEST_CASE("a host that fetches the palette only when updated holds what the context shows", "[screen_error][hold]") {
+    const CharacterType& type = test::cesiumCrowd().crowd;
+    CrowdContextOptions options;
+    options.max_characters = 32;
+    options.pose_hold = PoseHold::Extrapolated;
+    CrowdContext ctx;
+    REQUIRE(ctx.create(type, options, Logger{}) == Result::Ok);
+    std::vector<CharacterId> ids;
+    for (uint32_t i = 0; i < 32; ++i) {
+        CharacterDesc d;
+        d.position = Vec3(3.0f * static_cast<float>(i % 8), 0.0f, 5.0f + 4.0f * static_cast<float>(i));
+        d.time = 0.173f * static_cast<float>(i);
+        CharacterId id = kNoCharacter;
+        REQUIRE(ctx.spawn(d, &id) == Result::Ok);
+        ids.push_back(id);
+    }
+    const size_t joints = type.jointCount();
+    std::vector<Mat4> host(ids.size() * joints);
+    std::vector<unsigned char> scratch(ctx.scratchBytes());
+    CrowdFrame frame;
+    frame.dt = 1.0f / 60.0f;
+    uint32_t stale = 0, extrapolated = 0, fetched = 0;
+    for (uint32_t f = 0; f < 800; ++f) {
+        frame.camera.eye = Vec3(0.0f, 1.5f, -static_cast<float>(f));  // walking away 1 m a frame: allowances grow
+        REQUIRE(ctx.beginFrame(frame) == Result::Ok);
+        REQUIRE(ctx.updateRange(0, ctx.slotCount(), scratch.data(), scratch.size()) == Result::Ok);
+        for (size_t i = 0; i < ids.size(); ++i) {
+            CharacterLod l;
+            REQUIRE(ctx.characterLod(ids[i], &l) == Result::Ok);
+            const Mat4* palette = nullptr;
+            REQUIRE(ctx.palette(ids[i], &palette) == Result::Ok);
+            extrapolated += l.extrapolated ? 1 : 0;
+            if (l.updated || f == 0) {
+                std::copy(palette, palette + joints, host.begin() + static_cast<std::ptrdiff_t>(i * joints));
+                ++fetched;
+            } else if (std::memcmp(palette, &host[i * joints], joints * sizeof(Mat4)) != 0) {
+                ++stale;
+            }
+        }
+    }
+    INFO(extrapolated << " extrapolated frames, " << fetched << " fetches");
+    CHECK(extrapolated > 0);
+    CHECK(stale == 0);
 }

@@ -1546,8 +1546,9 @@ typedef struct mlod_character_lod {
     uint32_t mesh_records;             /* collapses applied */
     uint32_t update_interval;          /* frames between re-posings (update-rate LoD) */
     uint32_t updated;                  /* 1: re-posed by the last update, or its held palette extrapolated
-                                          (fetch the palette again); 0: its palette and mesh are last
-                                          time's, so the host may keep its skinned output */
+                                          or put back to the posed one (fetch the palette again); 0: its
+                                          palette and mesh are last time's, so the host may keep its
+                                          skinned output */
     float error_px;                    /* projected error of what it shows: its levels' measured errors
                                           plus a held pose's drift bound, pixels at the frame's camera */
 } mlod_character_lod;

@@ -188,6 +188,7 @@ Result CrowdContext::updateRange(uint32_t first, uint32_t count, void* scratch, 
         HoldBounds bounds;
         bounds.frozen = -1.0f;  // not computed
         s.updated = dueForPosing(slot, &bounds);
+        s.restored = 0;
         s.visited_frame = frame_index_;
         if (s.updated) updateCharacter(slot, locals, model);
         else if (hold_palettes_) showHeldPose(slot, bounds.frozen >= 0.0f ? bounds : holdBounds(s, s.stale_allowance));

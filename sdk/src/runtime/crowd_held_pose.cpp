@@ -89,7 +89,10 @@ void CrowdContext::showHeldPose(uint32_t slot, const HoldBounds& b) noexcept {
     // The frozen pose while it is within the allowance (nothing to write); the extrapolated one
     // once only it is (not expired: one of the two fits).
     if (b.frozen <= s.stale_allowance || !(b.extrapolated < b.frozen)) {
-        if (s.extrapolated) std::memcpy(shown, kept, n * sizeof(float));  // back to the posed palette
+        if (s.extrapolated) {  // back to the posed palette: it changed, so the host must fetch it
+            std::memcpy(shown, kept, n * sizeof(float));
+            s.restored = 1;
+        }
         s.extrapolated = 0;
         return;
     }

@@ -47,7 +47,8 @@ Result CrowdContext::characterLod(CharacterId id, CharacterLod* out) const noexc
     out->mesh_records = s.mesh_records;
     out->update_interval = s.interval;
     out->extrapolated = s.extrapolated != 0 && s.updated == 0;
-    out->updated = s.updated != 0 || out->extrapolated;  // the palette changed either way: fetch or skin it again
+    // The palette changed (re-posed, extrapolated, or put back to the posed one): fetch or skin it again.
+    out->updated = s.updated != 0 || out->extrapolated || s.restored != 0;
     out->error_px = projectedErrorPx(s);
     return Result::Ok;
 }

@@ -134,8 +134,8 @@ struct CharacterLod {
     uint32_t motion_keys = 0;  // keys of the motion level sampled
     uint32_t mesh_records = 0; // collapses applied
     uint32_t update_interval = 1;  // frames between re-posings (update-rate LoD)
-    // Re-posed by the last updateRange, or its held palette extrapolated (extrapolated below):
-    // fetch the palette or skin it again (else its last output holds).
+    // Re-posed by the last updateRange, or its held palette extrapolated (extrapolated below) or
+    // put back to the posed one: fetch the palette or skin it again (else its last output holds).
     bool updated = false;
     bool extrapolated = false; // held, its palette extrapolated by the last updateRange (PoseHold::Extrapolated)
     float error_px = 0.0f;     // projected error of what it shows (levels' errors + staleness), pixels
@@ -316,6 +316,7 @@ public:
         uint8_t has_velocity = 0;
         uint8_t velocity_ready = 0;              // the velocity is in the hold storage (P1 kept beside it)
         uint8_t extrapolated = 0;
+        uint8_t restored = 0;                    // the last updateRange put the posed palette back (an extrapolated hold ended)
         SkinnedMark skinned;
         float choice_step = 0.0f;                // the drift per frame the kept choice was planned with
     };
