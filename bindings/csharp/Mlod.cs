@@ -50,7 +50,7 @@ namespace Mlod
         public const uint HeaderVersion = (VersionMajor << 22) | (VersionMinor << 12) | VersionPatch;
         public const int LayerCount = 3;
         public const uint LodDefault = 0, LodScreenSize = 1, LodScreenError = 2, LodDistance = 3; // MLOD_LOD_*
-        public const uint SampleNlerp = 0x4, SkinUnitNormals = 0x8; // mlod_context_desc.flags
+        public const uint SampleNlerp = 0x4, SkinUnitNormals = 0x8, HoldExtrapolated = 0x10; // mlod_context_desc.flags
         public const uint TypeCompactSkinning = 0x1; // mlod_character_type_desc.flags
 
         [UnmanagedFunctionPointer(CallingConvention.Cdecl)]

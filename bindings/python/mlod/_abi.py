@@ -79,6 +79,7 @@ class SampleFlags(enum.IntFlag):
     CLAMP = 0x2
     NLERP = 0x4
     SKIN_UNIT_NORMALS = 0x8  # mlod_context_desc.flags only: unit skinned normals (default blended)
+    HOLD_EXTRAPOLATED = 0x10  # mlod_context_desc.flags only: held poses extrapolated (default frozen)
 
 
 TYPE_COMPACT_SKINNING = 0x1  # mlod_character_type_desc.flags: compact skinning streams (docs/skinning.md)

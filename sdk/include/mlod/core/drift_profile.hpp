@@ -32,10 +32,16 @@ struct DriftProfileBuilder {
 // prefix sum Q over the same kDriftBins bins. From the sampled poses (keys and midpoints) a
 // vertex's velocity over each sampled step is its chord velocity, and it changes across a sample
 // by the jump between the two steps' chords (the first and last samples count their step's
-// chord: the pose holds before the first key and after the last). The clip does not turn at the
-// sample only (a slerp between keys curves all along), so each sample's largest jump (over the
-// vertices) is spread evenly over its neighbourhood, from the middle of the step before it to the
-// middle of the step after; bin k holds the sum of what falls in it.
+// chord: the pose holds before the first key and after the last). Each sample's largest jump
+// (over the vertices) is added at the sample's time (addJump(t, t, ...)); bin k holds the sum of
+// what falls in it.
+//
+// A sampled bound, not a proof for the real path: the argument below is exact for the
+// piecewise-linear path through the samples, whose velocity jumps only there. The skinned path
+// curves between samples (a slerp turns all along), and chord jumps under-count that turning; the
+// callers sample sub-steps at most half a bin apart to keep the gap small, and the tests measure
+// it (test_drift_profile.cpp, test_held_pose_fidelity.cpp). The `P += V dt` rounding of the shown
+// palette is outside it too (about 1e-5 of the palette over 255 frames).
 //
 // The bound. Let a vertex be x(t), posed at t0 and t1 (t0 != t1) and shown at t as the linear
 // extrapolation L(t) = x(t1) + (t - t1) (x(t1) - x(t0)) / (t1 - t0). With the mean velocity
