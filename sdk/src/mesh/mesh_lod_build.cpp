@@ -1200,13 +1200,13 @@ double CollapseBuilder::stepSurfaceError(uint32_t t, uint32_t i, const EdgeChoic
     tie_removed_.resize(poses * nr * 3);
     tie_added_.resize(poses * na * 3);
     for (uint32_t p = 0; p < poses; ++p) {
-        Vec3* removed = &tie_removed_[p * nr * 3];
+        Vec3* removed = tie_removed_.data() + p * nr * 3;  // not &v[i]: a patch may add no triangle (na = 0)
         for (size_t k = 0; k < nr; ++k)
             for (uint32_t j = 0; j < 3; ++j) {
                 const uint32_t x = tri(patch_[k])[j];
                 removed[k * 3 + j] = quadrics_.sourcePosition(x, v.positions[x], p);
             }
-        Vec3* added = &tie_added_[p * na * 3];
+        Vec3* added = tie_added_.data() + p * na * 3;
         for (size_t r = 0; r < na; ++r) {
             const uint32_t slot = remapped_slot_[r];
             for (uint32_t j = 0; j < 3; ++j)
