@@ -12,6 +12,27 @@
 
 using namespace mlod;
 
+
+namespace {
+
+// The asset's mesh skinned at full detail at a clip time (the reference the profiles bound).
+struct ClipSkinner {
+    explicit ClipSkinner(const Asset& asset)
+        : a(asset), locals(asset.skeleton.jointCount()), model(locals.size()), palette(locals.size()) {}
+    void operator()(const Clip& clip, float t, std::vector<Vec3>& out) {
+        out.resize(a.mesh.vertexCount());
+        sampleClip(clip, a.skeleton.jointCount(), t, false, locals.data());
+        localToModel(a.skeleton, locals.data(), model.data());
+        skinningPalette(a.skeleton, model.data(), palette.data());
+        skinMesh(a.mesh, palette.data(), out.data(), nullptr);
+    }
+    const Asset& a;
+    std::vector<Transform> locals;
+    std::vector<Mat4> model, palette;
+};
+
+}  // namespace
+
 TEST_CASE("drift profile: prefix sums of the steps' speeds, flat outside the keys", "[screen_error][drift]") {
     DriftProfileBuilder b(1.0f, 3.0f);
     b.addStep(1.0f, 2.0f, 0.5);   // 0.5 units per second over the first half
@@ -41,16 +62,8 @@ TEST_CASE("drift profile bounds CesiumMan's skinned displacement between clip ti
     const auto& fx = test::cesiumCrowd();
     const Asset& a = fx.asset;
     const CharacterType& type = fx.crowd;
-    const uint32_t nj = a.skeleton.jointCount(), nv = a.mesh.vertexCount();
-    std::vector<Transform> locals(nj);
-    std::vector<Mat4> model(nj), palette(nj);
-    auto skin = [&](const Clip& clip, float t, std::vector<Vec3>& out) {
-        out.resize(nv);
-        sampleClip(clip, nj, t, false, locals.data());
-        localToModel(a.skeleton, locals.data(), model.data());
-        skinningPalette(a.skeleton, model.data(), palette.data());
-        skinMesh(a.mesh, palette.data(), out.data(), nullptr);
-    };
+    const uint32_t nv = a.mesh.vertexCount();
+    ClipSkinner skin(a);
     std::vector<Vec3> pa, pb;
     for (uint32_t c = 0; c < type.clipCount(); ++c) {
         const Clip& clip = a.clips[c];
@@ -123,16 +136,8 @@ TEST_CASE("velocity-change profile bounds CesiumMan's linearly extrapolated skin
     const auto& fx = test::cesiumCrowd();
     const Asset& a = fx.asset;
     const CharacterType& type = fx.crowd;
-    const uint32_t nj = a.skeleton.jointCount(), nv = a.mesh.vertexCount();
-    std::vector<Transform> locals(nj);
-    std::vector<Mat4> model(nj), palette(nj);
-    auto skin = [&](const Clip& clip, float t, std::vector<Vec3>& out) {
-        out.resize(nv);
-        sampleClip(clip, nj, t, false, locals.data());
-        localToModel(a.skeleton, locals.data(), model.data());
-        skinningPalette(a.skeleton, model.data(), palette.data());
-        skinMesh(a.mesh, palette.data(), out.data(), nullptr);
-    };
+    const uint32_t nv = a.mesh.vertexCount();
+    ClipSkinner skin(a);
     std::vector<Vec3> p0, p1, pt;
     const float frame = 1.0f / 60.0f;
     for (uint32_t c = 0; c < type.clipCount(); ++c) {

@@ -64,7 +64,6 @@ float worstRatio(const CharacterType& type, float tolerance_px, float* out_max_p
     lod_options.metric = LodMetric::ScreenError;
     lod_options.screen_error.pixel_tolerance = tolerance_px;
     if (const char* m = std::getenv("MLOD_TEST_LAYERS")) lod_options.lod_layers = static_cast<uint32_t>(std::atoi(m));
-    if (const char* m = std::getenv("MLOD_TEST_LAYERS")) lod_options.lod_layers = static_cast<uint32_t>(std::atoi(m));
     CrowdContextOptions full_options = lod_options;
     full_options.lod_layers = 0;
     full_options.max_update_interval = 1;
