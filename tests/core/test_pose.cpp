@@ -2,6 +2,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <cstring>
 #include <vector>
 
 #include "mlod/core/pose.hpp"
@@ -195,4 +196,37 @@ TEST_CASE("clipSamplePoint snaps key times and splits the rest", "[core][pose]")
     CHECK(clipSamplePoint(c, 1e9f, false).k0 == 399);
     CHECK(clipSamplePoint(c, -3.0f, false).k0 == 0);
     CHECK(clipSamplePoint(c, c.duration, true).k0 == 0);
+}
+
+TEST_CASE("mul4 and skinningPalette are glm's product bit for bit, signed zeros included", "[core][pose]") {
+    // Entries of mixed sign and magnitude, with exact zeros of both signs (the w rows of
+    // affine matrices), so a reordered or fused sum would change some result's bits.
+    uint32_t state = 12345u;
+    auto next = [&state]() {
+        state = state * 1664525u + 1013904223u;
+        const uint32_t kind = (state >> 28) & 7u;
+        const float x = static_cast<float>((state >> 8) & 0xFFFFu) / 65536.0f - 0.5f;
+        if (kind == 0) return 0.0f;
+        if (kind == 1) return -0.0f;
+        return x * (kind == 2 ? 1000.0f : kind == 3 ? 1e-3f : 3.0f);
+    };
+    Skeleton s;
+    std::vector<Mat4> model;
+    for (uint32_t j = 0; j < 64; ++j) {
+        Mat4 a, b;
+        for (int c = 0; c < 4; ++c)
+            for (int r = 0; r < 4; ++r) a[c][r] = next(), b[c][r] = next();
+        if (j % 2) a[0][3] = -0.0f, a[1][3] = 0.0f, a[2][3] = -0.0f, a[3][3] = 1.0f;  // affine, as model matrices are
+        s.addJoint("j", j == 0 ? -1 : 0, Transform{}, b);
+        model.push_back(a);
+        const Mat4 want = a * b;
+        const Mat4 got = mul4(a, b);
+        CHECK(std::memcmp(&want, &got, sizeof(Mat4)) == 0);
+    }
+    std::vector<Mat4> palette(64);
+    skinningPalette(s, model.data(), palette.data());
+    for (uint32_t j = 0; j < 64; ++j) {
+        const Mat4 want = model[j] * s.inverse_bind[j];
+        CHECK(std::memcmp(&want, &palette[j], sizeof(Mat4)) == 0);
+    }
 }

@@ -98,16 +98,7 @@ void toMatrices4(const Transform* const t[4], Mat4 out[4]) noexcept {
 
 Mat4 mul4(const Mat4& a, const Mat4& b) noexcept {
     Mat4 r;
-    const float* pa = &a[0][0];
-    const float* pb = &b[0][0];
-    float* pr = &r[0][0];
-    for (int c = 0; c < 4; ++c) {
-        const float* bc = pb + 4 * c;
-        float col[4];
-        for (int e = 0; e < 4; ++e)  // ((a0 b0 + a1 b1) + a2 b2) + a3 b3: glm's order
-            col[e] = pa[e] * bc[0] + pa[4 + e] * bc[1] + pa[8 + e] * bc[2] + pa[12 + e] * bc[3];
-        for (int e = 0; e < 4; ++e) pr[4 * c + e] = col[e];
-    }
+    lanes::mul4(&a[0][0], &b[0][0], &r[0][0]);
     return r;
 }
 
@@ -130,7 +121,8 @@ void localToModel(const Skeleton& skeleton, const Transform* locals, Mat4* out_m
 }
 
 void skinningPalette(const Skeleton& skeleton, const Mat4* model, Mat4* out_palette) noexcept {
-    for (uint32_t j = 0; j < skeleton.jointCount(); ++j) out_palette[j] = mul4(model[j], skeleton.inverse_bind[j]);
+    for (uint32_t j = 0; j < skeleton.jointCount(); ++j)
+        lanes::mul4(&model[j][0][0], &skeleton.inverse_bind[j][0][0], &out_palette[j][0][0]);
 }
 
 void skinVertex(const SkinnedMesh& mesh, uint32_t v, const Mat4* palette, Vec3* out_position, Vec3* out_normal,

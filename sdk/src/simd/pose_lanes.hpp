@@ -3,7 +3,8 @@
 // operation per step, rotation and scale transposed in, nothing transposed out), and each
 // joint's model matrix is its parent's 4-float columns times broadcasts of its own lane:
 // an affine product, 12 multiplies and 9 adds on 4-float columns (a 4x4 product takes 16
-// and 12). Used by core localToModel and skeleton reducedLocalToModel.
+// and 12). Used by core localToModel and skeleton reducedLocalToModel; mul4 and affineMul
+// are the palettes' products (core skinningPalette, the reduced palettes).
 //
 // Baseline flags only (SSE2 is part of x86-64; NEON of AArch64), so unlike the skinning
 // kernels nothing here needs a per-file ISA flag or a run-time dispatch: every TU that
@@ -33,8 +34,12 @@ struct Lanes {
     static V add(V a, V b) noexcept { return _mm_add_ps(a, b); }
     static V sub(V a, V b) noexcept { return _mm_sub_ps(a, b); }
     static V mul(V a, V b) noexcept { return _mm_mul_ps(a, b); }
+    // pshufd, not shufps: one instruction with its own destination (shufps overwrites its
+    // source, so each splat of a live value cost a copy too); the bits are only moved.
     template <int I>
-    static V splat(V v) noexcept { return _mm_shuffle_ps(v, v, _MM_SHUFFLE(I, I, I, I)); }
+    static V splat(V v) noexcept {
+        return _mm_castsi128_ps(_mm_shuffle_epi32(_mm_castps_si128(v), _MM_SHUFFLE(I, I, I, I)));
+    }
     static void transpose(V& a, V& b, V& c, V& d) noexcept { _MM_TRANSPOSE4_PS(a, b, c, d); }
 };
 #else
@@ -136,6 +141,21 @@ inline void localToModel4(const float* const trs[4], const float* const parent[4
 
 // out = a * b for affine a and b (the fold of a removed parent into its kept parent).
 inline void affineMul(const float* a, const float* b, float* out) noexcept;
+
+// out = a * b, 4x4, each element in glm's order ((a0 b0 + a1 b1) + a2 b2) + a3 b3: the same
+// bits as glm's product and core mul4 (which is this). Written straight into `out` (the
+// palette entry), with no temporary to copy. out may alias a or b (a is read whole
+// first, and column c of b before column c of out is written).
+inline void mul4(const float* a, const float* b, float* out) noexcept {
+    using L = Lanes;
+    const V a0 = L::load(a), a1 = L::load(a + 4), a2 = L::load(a + 8), a3 = L::load(a + 12);
+    for (int c = 0; c < 4; ++c) {
+        const V bc = L::load(b + 4 * c);
+        L::store(out + 4 * c, L::add(L::add(L::add(L::mul(a0, L::splat<0>(bc)), L::mul(a1, L::splat<1>(bc))),
+                                            L::mul(a2, L::splat<2>(bc))),
+                                     L::mul(a3, L::splat<3>(bc))));
+    }
+}
 
 // One lane of localToModel4 with a fold: out = (parent * fold) * local(lane I), the fold
 // product first into `folded` (fold null: no fold; parent null: the fold itself).

@@ -92,7 +92,7 @@ inline void keptEntries(const Skeleton& skeleton, const ReducedSkeleton& reduced
                         Mat4* out_palette) noexcept {
     for (uint32_t k = 0; k < reduced.kept_count; ++k) {
         const uint32_t j = reduced.kept[k];
-        out_palette[j] = mul4(model[k], skeleton.inverse_bind[j]);
+        lanes::mul4(&model[k][0][0], &skeleton.inverse_bind[j][0][0], &out_palette[j][0][0]);
     }
 }
 
@@ -102,9 +102,9 @@ inline void keptEntries(const Skeleton& skeleton, const ReducedSkeleton& reduced
 inline void heldEntry(const ReducedSkeleton& reduced, const Mat4* model, uint32_t r, Mat4* out_palette) noexcept {
     const float* b = &reduced.removed_bind[r][0][0];
     if (b[3] == 0.0f && b[7] == 0.0f && b[11] == 0.0f && b[15] == 1.0f)
-        simd::pose_lanes::affineMul(&model[reduced.compact[r]][0][0], b, &out_palette[r][0][0]);
+        lanes::affineMul(&model[reduced.compact[r]][0][0], b, &out_palette[r][0][0]);
     else
-        out_palette[r] = mul4(model[reduced.compact[r]], reduced.removed_bind[r]);
+        lanes::mul4(&model[reduced.compact[r]][0][0], b, &out_palette[r][0][0]);
 }
 
 }  // namespace
