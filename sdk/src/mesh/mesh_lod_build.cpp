@@ -30,14 +30,18 @@ constexpr uint32_t kNone = 0xFFFFFFFFu;
 size_t triangleRoom(uint32_t source_triangles) { return static_cast<size_t>(source_triangles) * 7 / 2; }
 
 // Bytes the build's scratch (the BindGraphMesh and the builder's arrays) reserves, so that
-// one block holds all of it: a single upstream allocation, no regrowth.
-size_t scratchBytes(uint32_t source_vertices, uint32_t source_triangles) {
-    const size_t nv = source_vertices, nt = source_triangles, records = nt / 2;
+// one block holds all of it: a single upstream allocation, no regrowth. The per-edge arrays
+// exist for the edge step only: the triangle step's block is a third of the size (Tube100k:
+// 17 MB against 70 MB; a block under the allocator's mmap ceiling is reused across builds
+// instead of being mapped and faulted in afresh each time).
+size_t scratchBytes(uint32_t source_vertices, uint32_t source_triangles, bool edge_step) {
+    const size_t nv = source_vertices, nt = source_triangles, records = edge_step ? nt / 2 : nt / 4;
     const size_t nodes = nv + records + 1, triangles = triangleRoom(source_triangles);
     const size_t bind_graph = nv * (4 + 4 + 4 + 12 + 1 + 4) + nt * (12 + 4 + 12);
     const size_t per_node = nodes * (sizeof(Vec3) + 1 + 4 + 8 + 12 + 4);  // + 4: quadric version
     // 3 * 9: per edge key; 3 * 36: per edge cached cost parts (EdgeCostCache); 16: plane
-    const size_t per_triangle = triangles * (12 + 1 + 1 + 4 + 8 + 4 + 3 * 9 + 3 * 36 + 16) + nt * 12;
+    const size_t per_edge_step_triangle = edge_step ? 3 * 9 + 3 * 36 + 16 : 0;
+    const size_t per_triangle = triangles * (12 + 1 + 1 + 4 + 8 + 4 + per_edge_step_triangle) + nt * 12;
     const size_t per_vertex = (nv + records * 2) * 8 + nv;
     constexpr size_t kSmallScratch = 16 * 1024;  // patch lists, wedge groups, alignment
     return bind_graph + per_node + per_triangle + per_vertex + records * 16 + kSmallScratch;
@@ -127,6 +131,20 @@ private:
     void enterEdge(uint32_t id, uint32_t bits, uint32_t refused);
     void pushEdgesAround(uint32_t node);
     bool tryEdge(uint32_t t, uint32_t i, uint32_t popped_bits);
+    // Pops the heap's top edge entry: false for a stale one (its triangle died or its key was
+    // superseded); a live one is returned with its key and has no entry until pushed again.
+    bool popLiveEdge(uint32_t* id, uint32_t* bits) {
+        const Candidate e = heap_.pop();
+        *id = static_cast<uint32_t>(e);
+        *bits = static_cast<uint32_t>(e >> 32);
+        --edge_entries_[*id];
+        if (!alive_[*id / 3] || *bits != edge_key_[*id]) {
+            stale_keys_ -= stale_keys_ > 0;
+            return false;
+        }
+        edge_key_[*id] = kNoKey;
+        return true;
+    }
     void tryTiedEdges(uint32_t id, uint32_t popped_bits);
     bool tryHalfEdge(uint32_t from, uint32_t to);
     bool tryFullEdge(uint32_t t, uint32_t i, const Vec3& p);
@@ -1228,15 +1246,8 @@ void CollapseBuilder::tryTiedEdges(uint32_t id, uint32_t popped_bits) {
     ties_.clear();
     ties_.push_back(id);
     while (ties_.size() < kTieCandidates && !heap_.empty() && static_cast<uint32_t>(heap_.top() >> 32) <= limit) {
-        const Candidate e = heap_.pop();
-        const uint32_t eid = static_cast<uint32_t>(e), bits = static_cast<uint32_t>(e >> 32);
-        --edge_entries_[eid];
-        if (!alive_[eid / 3] || bits != edge_key_[eid]) {
-            stale_keys_ -= stale_keys_ > 0;
-            continue;
-        }
-        edge_key_[eid] = kNoKey;
-        ties_.push_back(eid);
+        uint32_t eid, bits;
+        if (popLiveEdge(&eid, &bits)) ties_.push_back(eid);
     }
     if (ties_.size() == 1) {
         tryEdge(id / 3, id % 3, popped_bits);
@@ -1476,14 +1487,8 @@ void CollapseBuilder::run() {
     // The safe stage, then (where it runs dry above the floor) the aggressive one.
     while (edge_step_) {
         while (!heap_.empty() && out_.recordCount() < max_records && above()) {
-            const Candidate e = heap_.pop();
-            const uint32_t id = static_cast<uint32_t>(e), bits = static_cast<uint32_t>(e >> 32);
-            --edge_entries_[id];
-            if (!alive_[id / 3] || bits != edge_key_[id]) {
-                stale_keys_ -= stale_keys_ > 0;
-                continue;
-            }
-            edge_key_[id] = kNoKey;  // popped: the edge has no entry until pushed again
+            uint32_t id, bits;
+            if (!popLiveEdge(&id, &bits)) continue;
             if (triangles_left_ <= kTieRuleTriangles) tryTiedEdges(id, bits);
             else tryEdge(id / 3, id % 3, bits);
             if (stale_keys_ * 2 > heap_.size() && heap_.size() > 256) {
@@ -1555,7 +1560,8 @@ Result buildMeshLod(const Asset& asset, const MeshLodOptions& options, const cha
     const SkinnedMesh& mesh = asset.mesh;
     MemoryResource* res = out.records.get_allocator().resource();
     // One block of the caller's resource for all the scratch, released at once on return.
-    std::pmr::monotonic_buffer_resource scratch(scratchBytes(mesh.vertexCount(), mesh.triangleCount()), res);
+    std::pmr::monotonic_buffer_resource scratch(
+        scratchBytes(mesh.vertexCount(), mesh.triangleCount(), options.step == CollapseStep::Edge), res);
     BindGraphMesh bgm(&scratch);
     r = buildBindGraphMeshParts(mesh, context, log, false, bgm);  // no dual graph: never read here
     if (!ok(r)) return r;

@@ -37,23 +37,28 @@ void indexMeshLodTopology(MeshLod& lod) {
     for (uint32_t v = 0; v < nv; ++v) lod.vertex_triangle_first[v + 1] += lod.vertex_triangle_first[v];
     lod.vertex_triangles.resize(lod.triangles.size());
     Array<uint32_t> cursor(lod.vertex_triangle_first.begin(), lod.vertex_triangle_first.end() - 1, r);
+    size_t repeated = 0;
     for (uint32_t t = 0; t < nt; ++t)
         for (uint32_t k = 0; k < 3; ++k) {
             const uint32_t v = lod.triangles[static_cast<size_t>(t) * 3 + k];
             // A triangle with a repeated vertex (a degenerate source one) is listed once.
-            if (k > 0 && lod.triangles[static_cast<size_t>(t) * 3 + k - 1] == v) continue;
-            if (k == 2 && lod.triangles[static_cast<size_t>(t) * 3] == v) continue;
-            lod.vertex_triangles[cursor[v]++] = t;
+            const bool again = (k > 0 && lod.triangles[static_cast<size_t>(t) * 3 + k - 1] == v) ||
+                               (k == 2 && lod.triangles[static_cast<size_t>(t) * 3] == v);
+            repeated += again;
+            if (!again) lod.vertex_triangles[cursor[v]++] = t;
         }
-    // Repeated corners left slots unused: close the gaps (each list keeps its order).
-    uint32_t at = 0;
-    for (uint32_t v = 0; v < nv; ++v) {
-        const uint32_t first = lod.vertex_triangle_first[v];
-        lod.vertex_triangle_first[v] = at;
-        for (uint32_t i = first; i < cursor[v]; ++i) lod.vertex_triangles[at++] = lod.vertex_triangles[i];
+    // Repeated corners left slots unused: close the gaps (each list keeps its order). Without
+    // any (the common case) every list already ends where the next begins.
+    if (repeated) {
+        uint32_t at = 0;
+        for (uint32_t v = 0; v < nv; ++v) {
+            const uint32_t first = lod.vertex_triangle_first[v];
+            lod.vertex_triangle_first[v] = at;
+            for (uint32_t i = first; i < cursor[v]; ++i) lod.vertex_triangles[at++] = lod.vertex_triangles[i];
+        }
+        lod.vertex_triangle_first[nv] = at;
+        lod.vertex_triangles.resize(at);
     }
-    lod.vertex_triangle_first[nv] = at;
-    lod.vertex_triangles.resize(at);
 
     const uint32_t nr = lod.recordCount();
     lod.record_vertex_first.assign(2 * static_cast<size_t>(nr) + 1, 0);
