@@ -2,6 +2,11 @@
 include(Catch)
 
 add_library(mlod_catch_main OBJECT support/catch_main.cpp)
+# Catch2's runner is third-party code: the sanitizer trees build it uninstrumented (a third of
+# its compile; the tests' own code stays instrumented).
+if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=" AND CMAKE_CXX_COMPILER_ID MATCHES "Clang|GNU")
+  target_compile_options(mlod_catch_main PRIVATE -fno-sanitize=all)
+endif()
 target_link_libraries(mlod_catch_main PUBLIC Catch2::Catch2)
 
 file(GLOB support_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)

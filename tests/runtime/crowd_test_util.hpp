@@ -4,6 +4,7 @@
 #pragma once
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <utility>
@@ -54,6 +55,63 @@ inline std::vector<CharacterId> spawnRow(CrowdContext& ctx, uint32_t count, floa
 inline void runFrame(CrowdContext& ctx, const CrowdFrame& frame, std::vector<unsigned char>& scratch) {
     REQUIRE(ctx.beginFrame(frame) == Result::Ok);
     REQUIRE(ctx.updateRange(0, ctx.slotCount(), scratch.data(), scratch.size()) == Result::Ok);
+}
+
+// The fidelity tests' view: 1080p, 60 degrees vertical.
+constexpr float kTestFov = 1.0471976f;
+constexpr float kTestViewportHeight = 1080.0f;
+
+// What `tolerance_px` pixels measure in model units at `distance` from the eye (on axis).
+inline double allowedError(float tolerance_px, float distance) {
+    return tolerance_px * 2.0 * std::tan(0.5 * kTestFov) * distance / kTestViewportHeight;
+}
+
+// A crowd beside its full-detail copy (every layer off, re-posed every frame), the same
+// characters spawned in both: `count` from 1 to 200 m, geometric (every decade of distance gets
+// characters), around the camera at the origin.
+struct PairedCrowd {
+    CrowdContext lod, full;
+    std::vector<CharacterId> lod_ids, full_ids;
+    std::vector<float> distance;
+    std::vector<unsigned char> scratch;
+    CrowdFrame frame;  // kTestFov, kTestViewportHeight, 60 Hz
+};
+
+inline void makePairedCrowd(const CharacterType& type, const CrowdContextOptions& options, uint32_t count,
+                            PairedCrowd& out) {
+    CrowdContextOptions lod_options = options;
+    lod_options.max_characters = count;
+    CrowdContextOptions full_options = lod_options;
+    full_options.lod_layers = 0;
+    full_options.max_update_interval = 1;
+    REQUIRE(out.lod.create(type, lod_options, Logger{}) == Result::Ok);
+    REQUIRE(out.full.create(type, full_options, Logger{}) == Result::Ok);
+    for (uint32_t i = 0; i < count; ++i) {
+        const float d = std::pow(200.0f, static_cast<float>(i) / static_cast<float>(count - 1));
+        const float a = 2.39996f * static_cast<float>(i);
+        CharacterDesc desc;
+        desc.clip = i % type.clipCount();
+        desc.time = 0.173f * static_cast<float>(i);
+        desc.position = Vec3(d * std::cos(a), 0.0f, d * std::sin(a));
+        CharacterId x = kNoCharacter, y = kNoCharacter;
+        REQUIRE(out.lod.spawn(desc, &x) == Result::Ok);
+        REQUIRE(out.full.spawn(desc, &y) == Result::Ok);
+        out.lod_ids.push_back(x);
+        out.full_ids.push_back(y);
+        out.distance.push_back(d);
+    }
+    out.scratch.resize(std::max(out.lod.scratchBytes(), out.full.scratchBytes()));
+    out.frame.camera.vertical_fov = kTestFov;
+    out.frame.camera.viewport_height = kTestViewportHeight;
+    out.frame.dt = 1.0f / 60.0f;
+}
+
+// One frame of both contexts.
+inline void stepPaired(PairedCrowd& c) {
+    for (CrowdContext* ctx : {&c.lod, &c.full}) {
+        REQUIRE(ctx->beginFrame(c.frame) == Result::Ok);
+        REQUIRE(ctx->updateRange(0, ctx->slotCount(), c.scratch.data(), c.scratch.size()) == Result::Ok);
+    }
 }
 
 inline float bindDiagonal(const SkinnedMesh& mesh) {

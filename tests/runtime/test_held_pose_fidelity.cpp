@@ -23,8 +23,6 @@ using namespace mlod;
 
 namespace {
 
-constexpr float kFov = 1.0471976f;  // 60 degrees vertical
-constexpr float kHeight = 1080.0f;
 constexpr uint32_t kCharacters = 16;
 constexpr uint32_t kFrames = MLOD_TEST_UNDER_ASAN ? 8 : 16;
 
@@ -64,58 +62,30 @@ struct HoldRun {
 
 HoldRun run(const CharacterType& type, PoseHold hold, bool measure) {
     CrowdContextOptions options;
-    options.max_characters = kCharacters;
     options.metric = LodMetric::ScreenError;
     options.pose_hold = hold;
-    CrowdContextOptions full_options = options;
-    full_options.lod_layers = 0;
-    full_options.max_update_interval = 1;
-    CrowdContext lod, full;
-    REQUIRE(lod.create(type, options, Logger{}) == Result::Ok);
-    REQUIRE(full.create(type, full_options, Logger{}) == Result::Ok);
-    std::vector<CharacterId> lod_ids, full_ids;
-    std::vector<float> distance;
-    for (uint32_t i = 0; i < kCharacters; ++i) {
-        const float d = std::pow(200.0f, static_cast<float>(i) / (kCharacters - 1));
-        const float a = 2.39996f * static_cast<float>(i);
-        CharacterDesc desc;
-        desc.clip = i % type.clipCount();
-        desc.time = 0.173f * static_cast<float>(i);
-        desc.position = Vec3(d * std::cos(a), 0.0f, d * std::sin(a));
-        CharacterId x = kNoCharacter, y = kNoCharacter;
-        REQUIRE(lod.spawn(desc, &x) == Result::Ok);
-        REQUIRE(full.spawn(desc, &y) == Result::Ok);
-        lod_ids.push_back(x);
-        full_ids.push_back(y);
-        distance.push_back(d);
-    }
-    std::vector<unsigned char> scratch(std::max(lod.scratchBytes(), full.scratchBytes()));
+    test::PairedCrowd c;
+    test::makePairedCrowd(type, options, kCharacters, c);
+    CrowdContext &lod = c.lod, &full = c.full;
     SurfaceDistanceScratch distance_scratch;
     SamplingOptions sampling;
     sampling.samples = 512;
-    CrowdFrame frame;
-    frame.camera.vertical_fov = kFov;
-    frame.camera.viewport_height = kHeight;
-    frame.dt = 1.0f / 60.0f;
     HoldRun out;
     Shown shown, reference;
     for (uint32_t f = 0; f < kFrames; ++f) {
-        for (CrowdContext* ctx : {&lod, &full}) {
-            REQUIRE(ctx->beginFrame(frame) == Result::Ok);
-            REQUIRE(ctx->updateRange(0, ctx->slotCount(), scratch.data(), scratch.size()) == Result::Ok);
-        }
+        test::stepPaired(c);
         if (f > 0) out.reposed += lod.stats().updated;
         for (uint32_t i = 0; i < kCharacters; ++i) {
             CharacterLod l;
-            REQUIRE(lod.characterLod(lod_ids[i], &l) == Result::Ok);
+            REQUIRE(lod.characterLod(c.lod_ids[i], &l) == Result::Ok);
             out.extrapolated += l.extrapolated ? 1 : 0;
             if (!measure || f % 4 != 3) continue;  // every 4th frame: held poses in between count
-            showPalette(lod, lod_ids[i], shown);
-            showPalette(full, full_ids[i], reference);
+            showPalette(lod, c.lod_ids[i], shown);
+            showPalette(full, c.full_ids[i], reference);
             SurfaceDistance sd;
             REQUIRE(symmetricDistance(posed(shown), posed(reference), sampling, Logger{}, distance_scratch, sd) ==
                     Result::Ok);
-            const double allowed = 2.0 * std::tan(0.5 * kFov) * distance[i] / kHeight;  // 1 px
+            const double allowed = test::allowedError(1.0f, c.distance[i]);
             out.worst = std::max(out.worst, static_cast<float>(sd.max / allowed));
         }
     }

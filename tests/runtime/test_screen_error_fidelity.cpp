@@ -23,8 +23,6 @@ using namespace mlod;
 
 namespace {
 
-constexpr float kFov = 1.0471976f;  // 60 degrees vertical
-constexpr float kHeight = 1080.0f;
 constexpr uint32_t kCharacters = 16;
 constexpr uint32_t kFrames = 6;
 
@@ -60,58 +58,28 @@ PosedMesh posed(const Displayed& d) {
 // Worst measured error / allowed error over every character and measured frame.
 float worstRatio(const CharacterType& type, float tolerance_px, float* out_max_px) {
     CrowdContextOptions lod_options;
-    lod_options.max_characters = kCharacters;
     lod_options.metric = LodMetric::ScreenError;
     lod_options.screen_error.pixel_tolerance = tolerance_px;
     if (const char* m = std::getenv("MLOD_TEST_LAYERS")) lod_options.lod_layers = static_cast<uint32_t>(std::atoi(m));
-    CrowdContextOptions full_options = lod_options;
-    full_options.lod_layers = 0;
-    full_options.max_update_interval = 1;
-    CrowdContext lod, full;
-    REQUIRE(lod.create(type, lod_options, Logger{}) == Result::Ok);
-    REQUIRE(full.create(type, full_options, Logger{}) == Result::Ok);
-    std::vector<CharacterId> lod_ids, full_ids;
-    std::vector<float> distance;
-    for (uint32_t i = 0; i < kCharacters; ++i) {
-        // 1 to 200 m, geometric (every decade of distance gets characters), around the camera.
-        const float d = std::pow(200.0f, static_cast<float>(i) / (kCharacters - 1));
-        const float a = 2.39996f * static_cast<float>(i);
-        CharacterDesc desc;
-        desc.clip = i % type.clipCount();
-        desc.time = 0.173f * static_cast<float>(i);
-        desc.position = Vec3(d * std::cos(a), 0.0f, d * std::sin(a));
-        CharacterId a_id = kNoCharacter, b_id = kNoCharacter;
-        REQUIRE(lod.spawn(desc, &a_id) == Result::Ok);
-        REQUIRE(full.spawn(desc, &b_id) == Result::Ok);
-        lod_ids.push_back(a_id);
-        full_ids.push_back(b_id);
-        distance.push_back(d);
-    }
-    std::vector<unsigned char> scratch(std::max(lod.scratchBytes(), full.scratchBytes()));
+    test::PairedCrowd c;
+    test::makePairedCrowd(type, lod_options, kCharacters, c);
     std::vector<Displayed> shown(kCharacters), reference(kCharacters);
     SurfaceDistanceScratch distance_scratch;
     SamplingOptions sampling;
     sampling.samples = 1024;
     float worst = 0.0f, max_px = 0.0f;
-    CrowdFrame frame;
-    frame.camera.vertical_fov = kFov;
-    frame.camera.viewport_height = kHeight;
-    frame.dt = 1.0f / 60.0f;
     for (uint32_t f = 0; f < kFrames; ++f) {
-        for (CrowdContext* ctx : {&lod, &full}) {
-            REQUIRE(ctx->beginFrame(frame) == Result::Ok);
-            REQUIRE(ctx->updateRange(0, ctx->slotCount(), scratch.data(), scratch.size()) == Result::Ok);
-        }
+        test::stepPaired(c);
         for (uint32_t i = 0; i < kCharacters; ++i) {
-            display(lod, lod_ids[i], scratch, shown[i], f == 0);
-            display(full, full_ids[i], scratch, reference[i], true);
+            display(c.lod, c.lod_ids[i], c.scratch, shown[i], f == 0);
+            display(c.full, c.full_ids[i], c.scratch, reference[i], true);
         }
         if (f % 2 == 0) continue;  // measure every other frame (held poses in between count)
         for (uint32_t i = 0; i < kCharacters; ++i) {
             SurfaceDistance sd;
             REQUIRE(symmetricDistance(posed(shown[i]), posed(reference[i]), sampling, Logger{}, distance_scratch, sd) ==
                     Result::Ok);
-            const double allowed = tolerance_px * 2.0 * std::tan(0.5 * kFov) * distance[i] / kHeight;
+            const double allowed = test::allowedError(tolerance_px, c.distance[i]);
             worst = std::max(worst, static_cast<float>(sd.max / allowed));
             max_px = std::max(max_px, static_cast<float>(sd.max / allowed * tolerance_px));
         }

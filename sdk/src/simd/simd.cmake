@@ -14,6 +14,12 @@ if(_mlod_simd_type STREQUAL "STATIC_LIBRARY")
   else()
     set(_mlod_no_contract "")
   endif()
+  # Under UBSan the kernel files skip its pointer-overflow check alone: on their many template
+  # instances it triples the compile (skin_avx2.cpp: 85 s against 31 s, clang-14 -O1 with ASan),
+  # the test command's longest step, and ASan still checks every access the kernels make.
+  if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=[^ ]*undefined")
+    list(APPEND _mlod_no_contract "-fno-sanitize=pointer-overflow")
+  endif()
   set_source_files_properties(${_mlod_simd_dir}/skin_scalar.cpp PROPERTIES COMPILE_OPTIONS "${_mlod_no_contract}")
   if(MLOD_FORCE_SCALAR)
     target_compile_definitions(mlod_simd PRIVATE MLOD_FORCE_SCALAR=1)
