@@ -217,7 +217,7 @@ TEST_CASE("skinning: two runs are bit-identical and grouped order is the origina
     }
 }
 
-TEST_CASE("skinning: influence order pads fewer slots and writes the mesh-order stream's values, every ISA",
+TEST_CASE("skinning: influence order pads fewer slots, sorts a count by joints and writes the mesh-order stream's values, every ISA",
           "[simd][skinning]") {
     for (const char* relative : {"fox/Fox.glb", "male-base-mesh/male_base_mesh.glb", "cesium-man/CesiumMan.glb"}) {
         INFO(relative);
@@ -254,6 +254,41 @@ TEST_CASE("skinning: influence order pads fewer slots and writes the mesh-order 
             }
             return padded;
         };
+        // Within a span, vertices of one real count (weights > 0): without normals and with at
+        // most two influences sorted by their joints, largest weight first (the runs of one
+        // joint tuple the kernels hold in registers); otherwise in mesh order.
+        const bool by_joints = !a.mesh.hasNormals();
+        uint32_t unsorted = 0, runs = 0, vertices_in_runs = 0;
+        for (uint32_t i = 0; i < by_influence.spanCount(); ++i) {
+            const SkinningSpan& sp = by_influence.spans()[i];
+            const uint32_t c = sp.influences;
+            auto realCount = [&](uint32_t k) {
+                if (c == 1) return 1u;
+                uint32_t r = 0;
+                while (r < c && by_influence.weights()[sp.weight_offset + static_cast<size_t>(k) * c + r] > 0.0f) ++r;
+                return r;
+            };
+            const uint16_t* j = by_influence.joints() + sp.joint_offset;
+            const uint32_t* ids = by_influence.groupedToOriginal() + sp.first_vertex;
+            for (uint32_t k = 1; k < sp.vertex_count; ++k) {
+                const uint32_t r = realCount(k);
+                if (r != realCount(k - 1)) continue;
+                const bool tuples = by_joints && r <= 2;
+                const bool same = std::equal(j + k * c, j + k * c + r, j + (k - 1) * c);
+                const bool less = tuples ? std::lexicographical_compare(j + k * c, j + k * c + r, j + (k - 1) * c,
+                                                                        j + (k - 1) * c + r)
+                                         : ids[k] < ids[k - 1];
+                unsorted += less || (tuples && same && ids[k] < ids[k - 1]);
+                if (tuples) {
+                    ++vertices_in_runs;
+                    runs += !same;
+                }
+            }
+        }
+        INFO("one- and two-influence vertices sorted by joints " << vertices_in_runs << ", tuple changes " << runs);
+        CHECK(unsorted == 0);
+        CHECK(runs * 4 <= vertices_in_runs);  // long runs (mesh order gives Fox 1.9 vertices a run)
+        if (by_joints) CHECK(vertices_in_runs > n / 2);
         const uint32_t padded = paddedSlots(by_influence, true), mesh_padded = paddedSlots(mesh_order, false);
         INFO("padded vertices " << padded << " (mesh order " << mesh_padded << ")");
         CHECK(2 * padded < mesh_padded);

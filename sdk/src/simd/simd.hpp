@@ -272,11 +272,12 @@ inline void skinRun(const float* palette, const KernelSpan& s, unsigned char* po
     unsigned char* po = positions + static_cast<size_t>(s.first_output) * position_stride;
     unsigned char* no = normals ? normals + static_cast<size_t>(s.first_output) * normal_stride : nullptr;
     uint32_t i = 0;
+    Vx vx;  // may hold state across the span's vertices (skin_x86.hpp PairVertex: held joints)
     // Two vertices per iteration (half the loop overhead; Vx may skin them together). Packed:
     // all but the last vertex (its store is exactly 12 bytes).
     for (; i + (kPacked ? 2 : 1) < count; i += 2) {
         V p0, n0, p1, n1;
-        Vx::template run2<C, N>(palette, j, w, a, j + C, C > 1 ? w + C : w, a + kStride, p0, n0, p1, n1);
+        vx.template run2<C, N>(palette, j, w, a, j + C, C > 1 ? w + C : w, a + kStride, p0, n0, p1, n1);
         j += 2 * C;
         if (C > 1) w += 2 * C;
         a += 2 * kStride;
@@ -345,10 +346,11 @@ inline void skinGather(const float* palette, const KernelSpan& s, unsigned char*
     const uint32_t count = s.vertex_count;
     const size_t first = s.first_output;
     uint32_t k = 0;
+    Vx vx;
     for (; k + 1 < count; k += 2) {
         const size_t i0 = inputs[k], i1 = inputs[k + 1];
         V p0, n0, p1, n1;
-        Vx::template run2<C, N>(palette, j + i0 * C, C > 1 ? w + i0 * C : w, a + i0 * kStride, j + i1 * C,
+        vx.template run2<C, N>(palette, j + i0 * C, C > 1 ? w + i0 * C : w, a + i0 * kStride, j + i1 * C,
                                 C > 1 ? w + i1 * C : w, a + i1 * kStride, p0, n0, p1, n1);
         const size_t o0 = outputs ? outputs[i0] : first + i0, o1 = outputs ? outputs[i1] : first + i1;
         Ops::store3(reinterpret_cast<float*>(positions + o0 * position_stride), p0);

@@ -1,7 +1,7 @@
 // AVX2+FMA kernel: each vertex's matrix blended as two 8-float registers (columns 0|1
 // and 2|3: two FMAs per influence, no transpose), then position and normal together in
-// 8-float registers (skin_x86.hpp PairVertex); positions alone take the 4-float
-// transform (ColumnVertex).
+// 8-float registers (skin_x86.hpp PairVertex); positions alone (no normals) are
+// transformed, then blended, two vertices at a time, with held joints (PairVertex).
 #include "simd/compact_x86.hpp"
 #include "simd/skin_x86.hpp"
 

@@ -1,7 +1,8 @@
 // AVX-512F+VL kernel: each vertex's whole 4x4 palette matrix blended in one 16-float
 // register (one load and one FMA per influence), then position and normal together in
 // 8-float registers (skin_x86.hpp PairVertex; two vertices share their column shuffles);
-// positions alone take the 4-float transform.
+// positions alone (no normals) are transformed, then blended, two vertices at a time, with
+// held joints, as with AVX2.
 #include "simd/skin_x86.hpp"
 
 #if MLOD_SIMD_X86
@@ -61,7 +62,7 @@ struct Avx512Ops : X86Ops4 {
 
 }  // namespace
 
-void skinAvx512(const KernelArgs& args) noexcept { skinSpans<Avx512Ops, PairVertex<Avx512Ops, Avx512Blend, false, true>>(args); }
+void skinAvx512(const KernelArgs& args) noexcept { skinSpans<Avx512Ops, PairVertex<Avx512Ops, Avx512Blend, true, true>>(args); }
 
 }  // namespace mlod::simd
 

@@ -83,8 +83,62 @@ struct X86Ops4 {
 // bit. Otherwise positions alone blend the matrix and take the 4-float transform.
 // kPairNormals (AVX-512: measured 4-6% faster there, 1-3% slower with AVX2's 16 registers):
 // two blended vertices with normals share their column shuffles (run2).
+//
+// Held joints (kTransformPositions, C <= 2): a pair whose two vertices have the same joints
+// takes the matrices' columns from registers filled when the joints last changed (runs of
+// one joint tuple: SkinningStreamOptions::influence_order sorts a count's vertices by their
+// joints), so it loads no matrix and shuffles no column. The same operations per lane as
+// the loaded form (the same bits); a pair that spans two tuples takes the loaded form.
 template <class Ops, class Blend, bool kTransformPositions = false, bool kPairNormals = false>
 struct PairVertex {
+    // The held matrices ([c|c] per column, up to two joints) and their joint tuple
+    // (kNoTuple: none yet). One PairVertex per span loop (simd.hpp skinRun).
+    static constexpr uint64_t kNoTuple = ~uint64_t{0};
+    uint64_t tuple_ = kNoTuple;
+    __m256 held_[2][4] = {};  // zeros (never read before the first fill; keeps GCC from warning)
+
+    template <uint32_t C>
+    MLOD_SIMD_INLINE static uint64_t tupleOf(const uint16_t* j) noexcept {
+        return C == 1 ? j[0] : static_cast<uint64_t>(j[0]) | static_cast<uint64_t>(j[1]) << 16;
+    }
+    // Both vertices' positions from the held matrices (the joints are `tuple`'s).
+    template <uint32_t C>
+    MLOD_SIMD_INLINE void heldTransformBlend2(const float* palette, const uint16_t* ja, uint64_t tuple, const float* wa,
+                                              const float* aa, const float* wb, const float* ab, __m128& pa,
+                                              __m128& pb) noexcept {
+        if (tuple != tuple_) {
+            for (uint32_t s = 0; s < C; ++s) {
+                const float* m = matrixAt(palette, ja[s]);
+                for (int c = 0; c < 4; ++c) held_[s][c] = _mm256_broadcast_ps(reinterpret_cast<const __m128*>(m + 4 * c));
+            }
+            tuple_ = tuple;
+        }
+        const __m256 at = _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_loadu_ps(aa)), _mm_loadu_ps(ab), 1);
+        const __m256 x = _mm256_permute_ps(at, 0x00), y = _mm256_permute_ps(at, 0x55), z = _mm256_permute_ps(at, 0xAA);
+        // Two influences with B's weights right after A's (a span's pairs): [wa0 wa1 wb0 wb1]
+        // in one load, spread by two permutes (the same floats as the broadcasts).
+        __m256 w2[2] = {};
+        const bool packed_weights = C == 2 && wb == wa + 2;
+        if (packed_weights) {
+            const __m256 w4 = _mm256_castps128_ps256(_mm_loadu_ps(wa));
+            w2[0] = _mm256_permutevar8x32_ps(w4, _mm256_setr_epi32(0, 0, 0, 0, 2, 2, 2, 2));
+            w2[1] = _mm256_permutevar8x32_ps(w4, _mm256_setr_epi32(1, 1, 1, 1, 3, 3, 3, 3));
+        }
+        __m256 acc = _mm256_setzero_ps();
+        for (uint32_t s = 0; s < C; ++s) {
+            const __m256* h = held_[s];
+            const __m256 ps = _mm256_fmadd_ps(h[0], x, _mm256_fmadd_ps(h[1], y, _mm256_fmadd_ps(h[2], z, h[3])));
+            if (C == 1) {
+                acc = ps;
+                break;
+            }
+            const __m256 ws = packed_weights ? w2[s]
+                                             : _mm256_blend_ps(_mm256_broadcast_ss(wa + s), _mm256_broadcast_ss(wb + s), 0xF0);
+            acc = s == 0 ? _mm256_mul_ps(ps, ws) : _mm256_fmadd_ps(ps, ws, acc);
+        }
+        pa = _mm256_castps256_ps128(acc);
+        pb = _mm256_extractf128_ps(acc, 1);
+    }
     // Position of one vertex, transform then blend (kTransformPositions).
     template <uint32_t C>
     MLOD_SIMD_INLINE static __m128 transformBlend(const float* palette, const uint16_t* j, const float* w,
@@ -128,10 +182,16 @@ struct PairVertex {
         pb = _mm256_extractf128_ps(acc, 1);
     }
     template <uint32_t C, NormalMode N>
-    MLOD_SIMD_INLINE static void run2(const float* palette, const uint16_t* ja, const float* wa, const float* aa,
-                                      const uint16_t* jb, const float* wb, const float* ab, __m128& pa, __m128& na,
-                                      __m128& pb, __m128& nb) noexcept {
-        if (kTransformPositions && N == NormalMode::Absent) return transformBlend2<C>(palette, ja, wa, aa, jb, wb, ab, pa, pb);
+    MLOD_SIMD_INLINE void run2(const float* palette, const uint16_t* ja, const float* wa, const float* aa,
+                               const uint16_t* jb, const float* wb, const float* ab, __m128& pa, __m128& na,
+                               __m128& pb, __m128& nb) noexcept {
+        if (kTransformPositions && N == NormalMode::Absent) {
+            if (C <= 2) {
+                const uint64_t t = tupleOf<C>(ja);
+                if (t == tupleOf<C>(jb)) return heldTransformBlend2<C>(palette, ja, t, wa, aa, wb, ab, pa, pb);
+            }
+            return transformBlend2<C>(palette, ja, wa, aa, jb, wb, ab, pa, pb);
+        }
         if (kPairNormals && writesNormals(N) && C > 1) {
             // Two blended vertices in [A | B] lanes: the column pairs come from one
             // vperm2f128 each for both vertices (the single form duplicates 4 columns per

@@ -99,6 +99,9 @@ Result checkInputs(const SkinnedMesh& mesh, uint32_t joint_count, const Skinning
 // an indexed output, and starting a span (its dispatch and loop exit mispredict: 96 was
 // measured, docs/skinning.md). Only the cut depends on it, never a result.
 constexpr uint64_t kVertexCost = 6;
+// Influence counts whose runs of one joint tuple the positions-only kernels skin from
+// registers (skin_x86.hpp PairVertex held joints): influence_order sorts them by joints.
+constexpr uint32_t kHeldJointInfluences = 2;
 constexpr uint64_t kIndexedCost = 2;
 constexpr uint64_t kSpanCost = 96;
 constexpr uint64_t influenceCost(uint32_t c) { return c == 1 ? 1 : 2 * static_cast<uint64_t>(c); }
@@ -298,10 +301,23 @@ Result SkinningStream::build(const SkinnedMesh& mesh, uint32_t joint_count, cons
     }
 
     if (options.influence_order) {
-        // Stable: mesh order within each count, so runs of neighbours stay contiguous spans.
+        // By count, then mesh order (stable). Where the kernels hold a run's joints in
+        // registers (positions only, one or two influences: skin_x86.hpp PairVertex), a
+        // count's vertices are first sorted by their joints (largest weight first), so the
+        // vertices that share them are one run; elsewhere the sort would only scatter the
+        // outputs. A mesh whose joints own contiguous vertex ranges keeps contiguous spans.
+        const bool by_joints = !mesh.hasNormals();
         Array<uint32_t> order(n, r), ids(n, r);
         for (uint32_t i = 0; i < n; ++i) order[i] = i;
-        std::stable_sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) { return counts[a] < counts[b]; });
+        std::stable_sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) {
+            if (counts[a] != counts[b]) return counts[a] < counts[b];
+            if (!by_joints || counts[a] > kHeldJointInfluences) return false;
+            const Influence* ia = &kept[static_cast<size_t>(a) * kMaxInfluences];
+            const Influence* ib = &kept[static_cast<size_t>(b) * kMaxInfluences];
+            for (uint32_t s = 0; s < counts[a]; ++s)
+                if (ia[s].joint != ib[s].joint) return ia[s].joint < ib[s].joint;
+            return false;
+        });
         Array<uint8_t> sorted_counts(n, r);
         Array<Influence> sorted_kept(kept.size(), r);
         for (uint32_t i = 0; i < n; ++i) {
