@@ -22,6 +22,13 @@ function(mlod_add_module name)
     PRIVATE ${PROJECT_SOURCE_DIR}/sdk/src)
   target_link_libraries(mlod_${name} PUBLIC ${M_DEPS} PRIVATE ${M_PRIVATE_DEPS})
   mlod_warnings(mlod_${name})
+  # Floating point as written: the compiler may not fuse a multiply and an add the code keeps
+  # apart, so a build with FMA enabled (-march=x86-64-v3, AArch64) makes the baseline build's
+  # bits (the kernels' fused steps are explicit FMA intrinsics; the compact decode relies on
+  # its separate multiplies and adds, simd.hpp decodeGroup).
+  if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+    target_compile_options(mlod_${name} PRIVATE -ffp-contract=off)
+  endif()
   # Heavy third-party headers (tinygltf pulls in nlohmann/json) are parsed once per module.
   if(M_PRECOMPILE)
     target_precompile_headers(mlod_${name} PRIVATE ${M_PRECOMPILE})

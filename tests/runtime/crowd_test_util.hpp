@@ -79,6 +79,7 @@ struct PairedCrowd {
 
 inline void makePairedCrowd(const CharacterType& type, const CrowdContextOptions& options, uint32_t count,
                             PairedCrowd& out) {
+    REQUIRE(count >= 2);  // the nearest at 1 m, the farthest at 200 m
     CrowdContextOptions lod_options = options;
     lod_options.max_characters = count;
     CrowdContextOptions full_options = lod_options;

@@ -31,9 +31,8 @@ size_t triangleRoom(uint32_t source_triangles) { return static_cast<size_t>(sour
 
 // Bytes the build's scratch (the BindGraphMesh and the builder's arrays) reserves, so that
 // one block holds all of it: a single upstream allocation, no regrowth. The per-edge arrays
-// exist for the edge step only: the triangle step's block is a third of the size (Tube100k:
-// 17 MB against 70 MB; a block under the allocator's mmap ceiling is reused across builds
-// instead of being mapped and faulted in afresh each time).
+// exist for the edge step only: the triangle step's block is under a third of the size
+// (Tube100k: 20 MB against 70 MB).
 size_t scratchBytes(uint32_t source_vertices, uint32_t source_triangles, bool edge_step) {
     const size_t nv = source_vertices, nt = source_triangles, records = edge_step ? nt / 2 : nt / 4;
     const size_t nodes = nv + records + 1, triangles = triangleRoom(source_triangles);

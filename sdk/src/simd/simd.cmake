@@ -6,27 +6,21 @@ if(TARGET mlod_simd)
   get_target_property(_mlod_simd_type mlod_simd TYPE)
 endif()
 if(_mlod_simd_type STREQUAL "STATIC_LIBRARY")
-  # -ffp-contract=off: every multiply-add the kernels fuse is an explicit FMA intrinsic; the
-  # compact decode's separate multiplies and adds must stay separate in every ISA so they
-  # decode the same bits (simd.hpp decodeGroup).
-  if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
-    set(_mlod_no_contract "-ffp-contract=off")
-  else()
-    set(_mlod_no_contract "")
-  endif()
-  # Under UBSan the kernel files skip its pointer-overflow check alone: on their many template
-  # instances it triples the compile (skin_avx2.cpp: 85 s against 31 s, clang-14 -O1 with ASan),
-  # the test command's longest step, and ASan still checks every access the kernels make.
+  # -ffp-contract=off is every module's (MlodModule.cmake). Under UBSan the kernel files skip
+  # its pointer-overflow check alone: on their many template instances it triples the compile
+  # (skin_avx2.cpp: 85 s against 31 s, clang-14 -O1 with ASan), the test command's longest step,
+  # and ASan still checks every access the kernels make.
+  set(_mlod_kernel_options "")
   if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=[^ ]*undefined")
-    list(APPEND _mlod_no_contract "-fno-sanitize=pointer-overflow")
+    set(_mlod_kernel_options "-fno-sanitize=pointer-overflow")
   endif()
-  set_source_files_properties(${_mlod_simd_dir}/skin_scalar.cpp PROPERTIES COMPILE_OPTIONS "${_mlod_no_contract}")
+  set_source_files_properties(${_mlod_simd_dir}/skin_scalar.cpp PROPERTIES COMPILE_OPTIONS "${_mlod_kernel_options}")
   if(MLOD_FORCE_SCALAR)
     target_compile_definitions(mlod_simd PRIVATE MLOD_FORCE_SCALAR=1)
   elseif(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64|i.86)$" AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
-    set_source_files_properties(${_mlod_simd_dir}/skin_sse41.cpp PROPERTIES COMPILE_OPTIONS "-msse4.1;${_mlod_no_contract}")
-    set_source_files_properties(${_mlod_simd_dir}/skin_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma;${_mlod_no_contract}")
-    set_source_files_properties(${_mlod_simd_dir}/skin_avx512.cpp PROPERTIES COMPILE_OPTIONS "-mavx512f;-mavx512vl;-mavx2;-mfma;${_mlod_no_contract}")
+    set_source_files_properties(${_mlod_simd_dir}/skin_sse41.cpp PROPERTIES COMPILE_OPTIONS "-msse4.1;${_mlod_kernel_options}")
+    set_source_files_properties(${_mlod_simd_dir}/skin_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma;${_mlod_kernel_options}")
+    set_source_files_properties(${_mlod_simd_dir}/skin_avx512.cpp PROPERTIES COMPILE_OPTIONS "-mavx512f;-mavx512vl;-mavx2;-mfma;${_mlod_kernel_options}")
     target_compile_definitions(mlod_simd PRIVATE MLOD_SIMD_X86_KERNELS=1)
   endif()
 endif()

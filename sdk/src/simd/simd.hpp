@@ -46,6 +46,9 @@ constexpr uint32_t kAttributeFloats = 6;  // kSkinAttributeFloats: px py pz nx n
 constexpr uint32_t kAttributePadFloats = 2;  // kSkinAttributePadFloats: a vertex's 6 floats read as 8
 constexpr uint32_t kMatrixFloats = 16;    // one column-major 4x4 palette matrix
 constexpr uint32_t kMaxInfluenceCount = 8;
+// Influence counts whose runs of one joint tuple the positions-only kernels skin from
+// registers (skin_x86.hpp PairVertex held joints); influence_order sorts them by joints.
+constexpr uint32_t kHeldJointInfluences = 2;
 
 // None: normals not written (the stream has them, and positions come out with the same bits
 // as when they are written); Absent: the stream has no normals (positions only, in whatever
@@ -173,8 +176,9 @@ constexpr uint32_t kCompactStageFloats = 8;
 //   F weights(const uint8_t* q); void storeWeights(float* w, F x)   W weights (uint8 -> float)
 //   and lane-wise set1, cvt (int32 -> float), add, sub, mul, div, sqrt, max, abs, neg,
 //   foldAdd(x, t) = x + (x >= 0 ? -t : t).
-// Every ISA runs this one sequence of correctly rounded operations (no FMA: the kernel files
-// are compiled with -ffp-contract=off), so every ISA decodes the same bits as the scalar W = 1.
+// Every ISA runs this one sequence of correctly rounded operations (no FMA: every module,
+// the kernel files too, is compiled with -ffp-contract=off, MlodModule.cmake), so every ISA
+// decodes the same bits as the scalar W = 1.
 template <class L, bool kSafe, bool kNormals>
 MLOD_SIMD_INLINE void decodeGroup(const uint16_t* q, uint32_t n, const float* d, float* a) noexcept {
     using F = typename L::F;

@@ -84,7 +84,7 @@ struct X86Ops4 {
 // kPairNormals (AVX-512: measured 4-6% faster there, 1-3% slower with AVX2's 16 registers):
 // two blended vertices with normals share their column shuffles (run2).
 //
-// Held joints (kTransformPositions, C <= 2): a pair whose two vertices have the same joints
+// Held joints (kTransformPositions, C <= kHeldJointInfluences): a pair whose two vertices have the same joints
 // takes the matrices' columns from registers filled when the joints last changed (runs of
 // one joint tuple: SkinningStreamOptions::influence_order sorts a count's vertices by their
 // joints), so it loads no matrix and shuffles no column. The same operations per lane as
@@ -186,7 +186,7 @@ struct PairVertex {
                                const uint16_t* jb, const float* wb, const float* ab, __m128& pa, __m128& na,
                                __m128& pb, __m128& nb) noexcept {
         if (kTransformPositions && N == NormalMode::Absent) {
-            if (C <= 2) {
+            if (C <= kHeldJointInfluences) {
                 const uint64_t t = tupleOf<C>(ja);
                 if (t == tupleOf<C>(jb)) return heldTransformBlend2<C>(palette, ja, t, wa, aa, wb, ab, pa, pb);
             }

@@ -1,5 +1,7 @@
 #include "mlod/simd/skinning_stream.hpp"
 
+#include "simd/simd.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -99,9 +101,6 @@ Result checkInputs(const SkinnedMesh& mesh, uint32_t joint_count, const Skinning
 // an indexed output, and starting a span (its dispatch and loop exit mispredict: 96 was
 // measured, docs/skinning.md). Only the cut depends on it, never a result.
 constexpr uint64_t kVertexCost = 6;
-// Influence counts whose runs of one joint tuple the positions-only kernels skin from
-// registers (skin_x86.hpp PairVertex held joints): influence_order sorts them by joints.
-constexpr uint32_t kHeldJointInfluences = 2;
 constexpr uint64_t kIndexedCost = 2;
 constexpr uint64_t kSpanCost = 96;
 constexpr uint64_t influenceCost(uint32_t c) { return c == 1 ? 1 : 2 * static_cast<uint64_t>(c); }
@@ -311,7 +310,7 @@ Result SkinningStream::build(const SkinnedMesh& mesh, uint32_t joint_count, cons
         for (uint32_t i = 0; i < n; ++i) order[i] = i;
         std::stable_sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) {
             if (counts[a] != counts[b]) return counts[a] < counts[b];
-            if (!by_joints || counts[a] > kHeldJointInfluences) return false;
+            if (!by_joints || counts[a] > simd::kHeldJointInfluences) return false;
             const Influence* ia = &kept[static_cast<size_t>(a) * kMaxInfluences];
             const Influence* ib = &kept[static_cast<size_t>(b) * kMaxInfluences];
             for (uint32_t s = 0; s < counts[a]; ++s)

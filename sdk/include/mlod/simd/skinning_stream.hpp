@@ -52,10 +52,12 @@ struct SkinningStreamOptions {
     // bind box, the bind normal octahedral in 2 x int16, and C uint8 weights summing to 255;
     // 10 + 2C + C bytes instead of 24 + 2C + 4C. The kernels decode it; outputs are floats.
     bool compact = false;
-    // Optional stream order grouped by influence count (fewest first; mesh order within a
-    // count), as the yardstick's layout: spans pad far fewer slots of weight 0 (the cut may
-    // still pad a small count group into the next), and outputs are listed (4 bytes a
-    // vertex) where stream neighbours are not mesh neighbours.
+    // Optional stream order grouped by influence count (fewest first), as the yardstick's
+    // layout: spans pad far fewer slots of weight 0 (the cut may still pad a small count
+    // group into the next), and outputs are listed (4 bytes a vertex) where stream neighbours
+    // are not mesh neighbours. Within a count, mesh order; but in a stream without normals
+    // the one- and two-influence vertices are sorted by their joints first (largest weight
+    // first, then mesh order), so the kernels can hold a run's matrices in registers.
     // Original-order output is the same values as the mesh-order stream's; Grouped output
     // and skinSelectedWith's bits follow the stream order (groupedToOriginal()). Off: stream
     // index = ascending mesh vertex (the crowd's streams rely on it). docs/skinning.md.
