@@ -95,8 +95,10 @@ struct PairVertex {
     // (kNoTuple: none yet). One PairVertex per span loop (simd.hpp skinRun).
     static constexpr uint64_t kNoTuple = ~uint64_t{0};
     uint64_t tuple_ = kNoTuple;
-    __m256 held_[2][4] = {};  // zeros (never read before the first fill; keeps GCC from warning)
+    __m256 held_[kHeldJointInfluences][4] = {};  // zeros (never read before the first fill; keeps GCC from warning)
 
+    // A tuple packs up to two 16-bit joints, so the held counts stop at two.
+    static_assert(kHeldJointInfluences <= 2, "tupleOf packs at most two joints");
     template <uint32_t C>
     MLOD_SIMD_INLINE static uint64_t tupleOf(const uint16_t* j) noexcept {
         return C == 1 ? j[0] : static_cast<uint64_t>(j[0]) | static_cast<uint64_t>(j[1]) << 16;
