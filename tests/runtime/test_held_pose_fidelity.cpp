@@ -108,6 +108,14 @@ void checkExtrapolatedHold(const char* file) {
     CHECK(x.reposed <= frozen.reposed);
 }
 
+// A CesiumMan crowd with the extrapolated hold and room for `characters`.
+void createExtrapolated(CrowdContext& ctx, uint32_t characters) {
+    CrowdContextOptions options;
+    options.max_characters = characters;
+    options.pose_hold = PoseHold::Extrapolated;
+    REQUIRE(ctx.create(test::cesiumCrowd().crowd, options, Logger{}) == Result::Ok);
+}
+
 }  // namespace
 
 #define MLOD_EXTRAPOLATED_HOLD_CASE(file)                                                                     \
@@ -134,12 +142,8 @@ TEST_CASE("the frozen hold re-poses a walking crowd more often than the extrapol
 
 TEST_CASE("a character CPU-skinned since its posing holds frozen; skinning an extrapolated one re-poses it",
           "[screen_error][hold]") {
-    const CharacterType& type = test::cesiumCrowd().crowd;
-    CrowdContextOptions options;
-    options.max_characters = 2;
-    options.pose_hold = PoseHold::Extrapolated;
     CrowdContext ctx;
-    REQUIRE(ctx.create(type, options, Logger{}) == Result::Ok);
+    createExtrapolated(ctx, 2);
     CharacterDesc d;
     d.position = Vec3(0.0f, 0.0f, 150.0f);  // far: holds several frames at 1 px
     CharacterId gpu = kNoCharacter, cpu = kNoCharacter;
@@ -189,11 +193,8 @@ TEST_CASE("an unknown pose hold is refused, naming it", "[screen_error][hold]") 
 // reported as not updated, and the host kept an extrapolated palette nothing bounded).
 TEST_CASE("a host that fetches the palette only when updated holds what the context shows", "[screen_error][hold]") {
     const CharacterType& type = test::cesiumCrowd().crowd;
-    CrowdContextOptions options;
-    options.max_characters = 32;
-    options.pose_hold = PoseHold::Extrapolated;
     CrowdContext ctx;
-    REQUIRE(ctx.create(type, options, Logger{}) == Result::Ok);
+    createExtrapolated(ctx, 32);
     std::vector<CharacterId> ids;
     for (uint32_t i = 0; i < 32; ++i) {
         CharacterDesc d;
