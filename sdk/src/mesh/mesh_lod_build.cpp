@@ -29,12 +29,15 @@ constexpr uint32_t kNone = 0xFFFFFFFFu;
 // on the bundled assets with the default options. Reserved once, so nothing regrows.
 size_t triangleRoom(uint32_t source_triangles) { return static_cast<size_t>(source_triangles) * 7 / 2; }
 
+// Records (and new nodes) reserved for: a step removes 2 triangles (edge) or 4 (triangle).
+uint32_t recordRoom(uint32_t source_triangles, bool edge_step) { return source_triangles / (edge_step ? 2 : 4); }
+
 // Bytes the build's scratch (the BindGraphMesh and the builder's arrays) reserves, so that
 // one block holds all of it: a single upstream allocation, no regrowth. The per-edge arrays
 // exist for the edge step only: the triangle step's block is under a third of the size
 // (Tube100k: 20 MB against 70 MB).
 size_t scratchBytes(uint32_t source_vertices, uint32_t source_triangles, bool edge_step) {
-    const size_t nv = source_vertices, nt = source_triangles, records = edge_step ? nt / 2 : nt / 4;
+    const size_t nv = source_vertices, nt = source_triangles, records = recordRoom(source_triangles, edge_step);
     const size_t nodes = nv + records + 1, triangles = triangleRoom(source_triangles);
     const size_t bind_graph = nv * (4 + 4 + 4 + 12 + 1 + 4) + nt * (12 + 4 + 12);
     const size_t per_node = nodes * (sizeof(Vec3) + 1 + 4 + 8 + 12 + 4);  // + 4: quadric version
@@ -1420,7 +1423,7 @@ void CollapseBuilder::run() {
     // from full-edge (2) and triangle (4) steps only.
     const uint32_t most = edge_step_ ? nt : nt / 4;
     const uint32_t max_records = options_.max_records ? std::min(options_.max_records, most) : most;
-    const uint32_t max_new_nodes = std::min(max_records, edge_step_ ? nt / 2 : nt / 4);
+    const uint32_t max_new_nodes = std::min(max_records, recordRoom(nt, edge_step_));
     // Reserved before setupNodes() fills them: in the scratch block, a regrown array would
     // leave its first copy behind.
     const uint32_t node_capacity = nw + max_new_nodes + 1;
@@ -1572,7 +1575,7 @@ Result buildMeshLod(const Asset& asset, const MeshLodOptions& options, const cha
     out.stats.non_manifold_edges = bgm.non_manifold_edges;
     out.source_vertex_count = mesh.vertexCount();
     out.source_triangle_count = mesh.triangleCount();
-    const uint32_t reserve_records = mesh.triangleCount() / (options.step == CollapseStep::Edge ? 2 : 4);
+    const uint32_t reserve_records = recordRoom(mesh.triangleCount(), options.step == CollapseStep::Edge);
     SkinnedMesh& v = out.vertices;
     // Room reserved before filling, so nothing is copied again as it grows: a record adds
     // one vertex per chart, about two on the bundled assets.
