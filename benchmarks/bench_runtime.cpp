@@ -8,6 +8,11 @@
 //   BM_SkinningByInfluence/<isa>/<a>   BM_Skinning on a stream in influence order (SkinningStreamOptions::influence_order)
 //   BM_SkinningCrowd/<isa>|yardstick   many copies of CesiumMan's stream, out of cache
 //   BM_SkinningCrowd/compact-<isa>     the same with compact streams
+//   BM_SkinningCrowdShare/<isa>        the share of bandwidth, paired: each iteration runs the
+//                                      bandwidth probe (bandwidth_probe.hpp: as many bytes read and
+//                                      written as the kernel, in its ratio) and BM_SkinningCrowd's
+//                                      kernel back to back; counters: the pairs' median share and spread
+//   BM_SkinningCrowdShare/<isa>/2M     the same with the crowd in 2 MB pages (huge_page_arena.hpp)
 //   BM_StreamBandwidth                 read+write of buffers larger than the LLC, plain stores
 //                                      like the kernels': the ceiling for BM_SkinningCrowd's bytes/s
 //   BM_StreamBandwidth/nt              the same with non-temporal stores (no read for ownership
@@ -17,6 +22,7 @@
 // Crowd frames: crowd_benchmarks.hpp (BM_Crowd, BM_CrowdLayer), registered from main().
 #include <benchmark/benchmark.h>
 
+#include <time.h>
 #include <unistd.h>
 
 #if defined(__SSE2__)
@@ -27,6 +33,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
+#include <memory_resource>
 #include <string>
 #include <vector>
 
@@ -34,7 +41,9 @@
 #include "mlod/io/import.hpp"
 #include "mlod/simd/skinning_kernels.hpp"
 #include "support/test_support.hpp"
+#include "bandwidth_probe.hpp"
 #include "crowd_benchmarks.hpp"
+#include "huge_page_arena.hpp"
 #include "skinning_yardstick.hpp"
 
 using namespace mlod;
@@ -163,24 +172,34 @@ size_t outOfCacheBytes() {
 }
 
 // Copies of CesiumMan's stream (or the yardstick's), each with its own output, until
-// outOfCacheBytes() is covered.
+// outOfCacheBytes() is covered. huge_pages: the streams and outputs in one arena advised for
+// 2 MB pages (huge_page_arena.hpp), else each in its own heap allocation (4 KB pages).
 struct SkinningCrowd {
     SkinningFixture source{"cesium-man/CesiumMan.glb"};
+    std::unique_ptr<bench::HugePageArena> arena;  // before the containers: outlives them
     std::vector<std::unique_ptr<SkinningStream>> streams;
     std::vector<std::unique_ptr<bench::YardstickSkinning>> yardsticks;
-    std::vector<std::vector<float>> outputs;  // positions then normals, per character
+    std::vector<std::pmr::vector<float>> outputs;  // positions then normals, per character
     std::vector<SkinningJob> jobs;
+    std::unique_ptr<bench::BandwidthProbe> probe;  // BM_SkinningCrowdShare's, made on first use (in the same memory)
     size_t bytes = 0, stream_bytes = 0;
 
-    explicit SkinningCrowd(bool yardstick, bool use_compact = false) {
+    explicit SkinningCrowd(bool yardstick, bool use_compact = false, bool huge_pages = false) {
         const size_t target = outOfCacheBytes();
         const size_t per = yardstick ? source.yardstickBytesPerCall() : source.bytesPerCall(use_compact);
         const size_t count = (target + per - 1) / per;
         const size_t floats = 3 * static_cast<size_t>(source.stream.vertexCount());
+        // Room for each copy's bytes, the arrays the kernels do not read (groupedToOriginal),
+        // alignment, and the bandwidth probe's two buffers (as many bytes again).
+        if (huge_pages) arena = std::make_unique<bench::HugePageArena>(count * (2 * per + 4 * floats + 4096));
+        std::pmr::memory_resource* r = arena ? arena.get() : std::pmr::get_default_resource();
         for (size_t c = 0; c < count; ++c) {
             if (yardstick) yardsticks.push_back(std::make_unique<bench::YardstickSkinning>(*source.yardstick));
-            else streams.push_back(std::make_unique<SkinningStream>(use_compact ? source.compact_stream : source.stream));
-            outputs.emplace_back(2 * floats, 0.0f);
+            else {
+                streams.push_back(std::make_unique<SkinningStream>(r));
+                *streams.back() = use_compact ? source.compact_stream : source.stream;  // keeps r (pmr copy assignment)
+            }
+            outputs.emplace_back(2 * floats, 0.0f, r);
         }
         for (size_t c = 0; c < count && !yardstick; ++c) {
             SkinningJob j = source.job(SkinOutputOrder::Original);
@@ -197,10 +216,22 @@ struct SkinningCrowd {
     size_t characters() const { return outputs.size(); }
 };
 
+// Built on first use (about 2x LLC each), shared by the ISAs and the paired share.
+SkinningCrowd& kernelCrowd(bool use_compact, bool huge_pages = false) {
+    if (huge_pages) {
+        static SkinningCrowd huge_float_crowd(false, false, true);
+        return huge_float_crowd;
+    }
+    if (use_compact) {
+        static SkinningCrowd compact_crowd(false, true);
+        return compact_crowd;
+    }
+    static SkinningCrowd float_crowd(false);
+    return float_crowd;
+}
+
 void BM_SkinningCrowd(benchmark::State& state, SkinningKernels kernels, bool use_compact) {
-    static SkinningCrowd float_crowd(false);  // built on first use (about 2x LLC), shared by the ISAs
-    static SkinningCrowd compact_crowd(false, true);
-    SkinningCrowd& crowd = use_compact ? compact_crowd : float_crowd;
+    SkinningCrowd& crowd = kernelCrowd(use_compact);
     for (auto _ : state) {
         for (const SkinningJob& j : crowd.jobs) kernels.skin(j);
         benchmark::ClobberMemory();
@@ -209,6 +240,84 @@ void BM_SkinningCrowd(benchmark::State& state, SkinningKernels kernels, bool use
     state.counters["characters"] = static_cast<double>(crowd.characters());
     state.counters["MiB"] = static_cast<double>(crowd.bytes) / (1 << 20);
     reportSkinning(state, vertices, static_cast<double>(crowd.stream_bytes), static_cast<double>(crowd.bytes));
+}
+
+double threadSeconds() {
+    timespec t{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+double quantile(std::vector<double> v, double q) {
+    std::sort(v.begin(), v.end());
+    return v.empty() ? 0.0 : v[static_cast<size_t>(q * static_cast<double>(v.size() - 1) + 0.5)];
+}
+
+// The share of bandwidth measured in pairs, for a loaded machine where the bandwidth itself
+// moves between runs: each iteration runs the probe (bandwidth_probe.hpp: the kernel's bytes
+// read and written, in its ratio, in the same kind of memory) and the kernel over the crowd
+// back to back, alternating which goes first; the pair's share is the kernel's bytes/s over
+// the probe's. Thread CPU time, so a preempted pair is not charged for the wait. Also per
+// pair: the kernel's in-cache time for the same calls (cached_ms) and how much of the
+// shorter of memory and compute time the kernel hides (overlap).
+// huge_pages: the crowd in a 2 MB-page arena (the float stream only).
+void BM_SkinningCrowdShare(benchmark::State& state, SkinningKernels kernels, bool use_compact, bool huge_pages) {
+    SkinningCrowd& crowd = kernelCrowd(use_compact, huge_pages);
+    if (!crowd.probe)
+        crowd.probe = std::make_unique<bench::BandwidthProbe>(
+            crowd.stream_bytes, crowd.bytes - crowd.stream_bytes,
+            crowd.arena ? static_cast<std::pmr::memory_resource*>(crowd.arena.get()) : std::pmr::get_default_resource());
+    std::vector<double> shares, probe_s, kernel_s;
+    uint32_t sink = 0;
+    float seed = 1.0f;
+    const auto runProbe = [&] {
+        const double t0 = threadSeconds();
+        sink ^= crowd.probe->run(seed);
+        benchmark::ClobberMemory();
+        seed += 1.0f;
+        return threadSeconds() - t0;
+    };
+    const auto runKernel = [&] {
+        const double t0 = threadSeconds();
+        for (const SkinningJob& j : crowd.jobs) kernels.skin(j);
+        benchmark::ClobberMemory();
+        return threadSeconds() - t0;
+    };
+    // The same calls on the first character only, its bytes in cache: the kernel's compute
+    // time for the crowd with no memory wait (what perfect overlap would leave).
+    const auto runCached = [&] {
+        const double t0 = threadSeconds();
+        for (size_t c = 0; c < crowd.jobs.size(); ++c) kernels.skin(crowd.jobs[0]);
+        benchmark::ClobberMemory();
+        return threadSeconds() - t0;
+    };
+    std::vector<double> cached_s, overlaps;
+    for (auto _ : state) {
+        const bool probe_first = shares.size() % 2 == 0;
+        const double p1 = probe_first ? runProbe() : 0.0;
+        const double k = runKernel();
+        const double p = probe_first ? p1 : runProbe();
+        const double c = runCached();
+        probe_s.push_back(p);
+        kernel_s.push_back(k);
+        cached_s.push_back(c);
+        shares.push_back(p / k * static_cast<double>(crowd.bytes) / static_cast<double>(crowd.probe->bytes()));
+        overlaps.push_back((p + c - k) / std::min(p, c));  // 1: all of the shorter hidden, 0: none
+    }
+    benchmark::DoNotOptimize(sink);
+    state.counters["pairs"] = static_cast<double>(shares.size());
+    state.counters["share"] = quantile(shares, 0.5);
+    state.counters["share_min"] = quantile(shares, 0.0);
+    state.counters["share_max"] = quantile(shares, 1.0);
+    state.counters["probe_ms"] = 1e3 * quantile(probe_s, 0.5);
+    state.counters["kernel_ms"] = 1e3 * quantile(kernel_s, 0.5);
+    state.counters["cached_ms"] = 1e3 * quantile(cached_s, 0.5);
+    state.counters["overlap"] = quantile(overlaps, 0.5);
+    state.counters["probe_GBps"] = 1e-9 * static_cast<double>(crowd.probe->bytes()) / quantile(probe_s, 0.5);
+    if (crowd.arena) state.counters["huge_MiB"] = bench::HugePageArena::processHugeMiB();
+    if (crowd.arena) state.counters["huge_MiB"] = bench::HugePageArena::processHugeMiB();
+    state.counters["moved_B_per_vertex"] =
+        static_cast<double>(crowd.bytes) / (static_cast<double>(crowd.characters()) * crowd.source.stream.vertexCount());
 }
 
 void BM_SkinningCrowdYardstick(benchmark::State& state) {
@@ -292,6 +401,17 @@ void registerSkinningBenchmarks() {
             benchmark::RegisterBenchmark(("BM_SkinningCrowd/" + std::string(c ? "compact-" : "") + isaName(k.isa)).c_str(),
                                          BM_SkinningCrowd, k, c)
                 ->Unit(benchmark::kMillisecond);
+    for (const SkinningKernels& k : tables) {  // 8 pairs a repetition, whatever --benchmark_min_time says
+        const std::string isa = isaName(k.isa);
+        for (bool c : {false, true})
+            benchmark::RegisterBenchmark(("BM_SkinningCrowdShare/" + std::string(c ? "compact-" : "") + isa).c_str(),
+                                         BM_SkinningCrowdShare, k, c, false)
+                ->Iterations(8)
+                ->Unit(benchmark::kMillisecond);
+        benchmark::RegisterBenchmark(("BM_SkinningCrowdShare/" + isa + "/2M").c_str(), BM_SkinningCrowdShare, k, false, true)
+            ->Iterations(8)
+            ->Unit(benchmark::kMillisecond);
+    }
     benchmark::RegisterBenchmark("BM_StreamBandwidth", BM_StreamBandwidth, false)->Unit(benchmark::kMillisecond);
     benchmark::RegisterBenchmark("BM_StreamBandwidth/nt", BM_StreamBandwidth, true)->Unit(benchmark::kMillisecond);
 }
