@@ -19,6 +19,7 @@
 #include "mlod/skeleton/skeleton_error.hpp"
 #include "mlod/skeleton/skeleton_lod.hpp"
 #include "mlod/skeleton/skeleton_pose.hpp"
+#include "support/generated_rigs.hpp"
 #include "support/test_support.hpp"
 
 using namespace mlod;
@@ -181,6 +182,25 @@ test::PoseError independentError(const Asset& a, const SkeletonLod& lod, uint32_
     return e;
 }
 
+// The same for the order for every clip (kAllClips): RMS over every key of every clip pooled.
+test::PoseError allClipsError(const Asset& a, const SkeletonLod& lod, uint32_t level) {
+    ReducedSkeleton r;
+    r.resize(a.skeleton.jointCount());
+    lod.extractLevel(kAllClips, level, r);
+    test::PoseError e;
+    double sum = 0.0, keys = 0.0;
+    for (const Clip& clip : a.clips) {
+        const test::PoseError c = test::skeletonPoseError(a, lod.graph(), r, clip);
+        sum += c.rms * c.rms * clip.key_count;
+        keys += clip.key_count;
+        e.max = std::max(e.max, c.max);
+    }
+    const double diag = test::bindDiagonal(a.mesh);
+    e.rms = keys > 0.0 ? std::sqrt(sum / keys) * diag : 0.0;
+    e.max *= diag;
+    return e;
+}
+
 uint32_t keptAt(const SkeletonLod& lod, int32_t clip, uint32_t level, uint32_t joints) {
     return joints - lod.dropOrder(clip).removedCount(level);
 }
@@ -205,6 +225,17 @@ TEST_CASE("held pose and measured order against the paper at half the joints, ev
         const uint32_t n = a.skeleton.jointCount();
         for (uint32_t c = 0; c < a.clips.size(); ++c) {
             const int32_t clip = static_cast<int32_t>(c);
+            if (report && c == 0 && a.clips.size() > 1) {  // the order for every clip (report only: it skins every clip again)
+                uint32_t h = held.levelCount(kAllClips) - 1, p = paper.levelCount(kAllClips) - 1;
+                for (uint32_t l = held.levelCount(kAllClips); l-- > 0;)
+                    if (2 * keptAt(held, kAllClips, l, n) <= n) h = l;
+                for (uint32_t l = paper.levelCount(kAllClips); l-- > 0;)
+                    if (keptAt(paper, kAllClips, l, n) <= keptAt(held, kAllClips, h, n)) p = l;
+                const test::PoseError eh = allClipsError(a, held, h), ep = allClipsError(a, paper, p);
+                std::printf("| %s | (every clip, one order) | %u | %u | %.4g | %.4g | %u | %.4g | %.4g | %.3f |\n", file, n,
+                            keptAt(held, kAllClips, h, n), eh.rms, eh.max, keptAt(paper, kAllClips, p, n), ep.rms, ep.max,
+                            ep.rms > 0 ? eh.rms / ep.rms : 0.0);
+            }
             INFO("clip " << a.clips[c].name);
             // The held level keeping half the joints (the first at or below n / 2), or its coarsest.
             uint32_t h = held.levelCount(clip) - 1;
@@ -286,4 +317,47 @@ TEST_CASE("skeleton levels do not depend on how the file splits its vertices", "
             }
         }
     }
+}
+
+namespace {
+
+// A clip of `keys` keys in which only `joint` swings about Z through a full period (+-angle).
+Clip swingClip(const Asset& a, const char* name, uint32_t keys, uint32_t joint, float angle) {
+    const uint32_t n = a.skeleton.jointCount();
+    Clip clip;
+    clip.name = name;
+    clip.sample_rate = 30.0f;
+    clip.key_count = keys;
+    clip.duration = static_cast<float>(keys - 1) / clip.sample_rate;
+    clip.keys.resize(static_cast<size_t>(keys) * n);
+    for (uint32_t k = 0; k < keys; ++k)
+        for (uint32_t j = 0; j < n; ++j) {
+            Transform key = a.skeleton.bind_local[j];
+            const float phase = 2.0f * 3.14159265f * static_cast<float>(k) / static_cast<float>(keys - 1);
+            if (j == joint) key.rotation = glm::angleAxis(angle * std::sin(phase), Vec3(0.0f, 0.0f, 1.0f));
+            clip.keys[static_cast<size_t>(k) * n + j] = key;
+        }
+    return clip;
+}
+
+}  // namespace
+
+TEST_CASE("the order for every clip weighs each clip by its keys, not by the keys the greedy samples",
+          "[skeleton][level_error]") {
+    // A 3-joint tube: in "long" (320 keys, of which the greedy samples 32) only the tip swings;
+    // in "short" (8 keys, all sampled) only the middle joint, harder. Per key, removing the middle
+    // costs about 12x removing the tip: over every key the tip costs more (320 vs 8 x 12), over
+    // the sampled keys less (32 vs 8 x 12). The order for every clip must remove the middle first.
+    Asset a;
+    test::makeTube(a, 3, 400, 2);
+    a.clips.clear();
+    a.clips.push_back(swingClip(a, "long", 320, 2, 0.4f));
+    a.clips.push_back(swingClip(a, "short", 8, 1, 0.5f));
+    SkeletonLod lod;
+    REQUIRE(lod.build(a, Logger{}) == Result::Ok);
+    REQUIRE(lod.dropOrder(kAllClips).order().size() == 2);
+    CHECK(lod.dropOrder(kAllClips).order()[0] == 1);
+    // Each clip alone removes the joint that does not move in it first.
+    CHECK(lod.dropOrder(0).order()[0] == 1);
+    CHECK(lod.dropOrder(1).order()[0] == 2);
 }

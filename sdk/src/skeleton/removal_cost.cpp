@@ -53,12 +53,22 @@ void computeRemovalScores(const Asset& asset, const ErrorPoints& points, Transfo
     const uint64_t per_clip =
         std::max<uint64_t>(2, kGreedyBudget / ((greedy ? candidates : 1) * walk * clip_count * passes));
     Array<uint32_t> sample_clip(res), sample_key(res);
+    // Each sampled key stands for key_count / m keys of its clip, so over several clips the score
+    // estimates the error summed over every key of every clip (a clip counts by its length, not by
+    // how many of its keys the budget leaves). Relative to the first clip's: 1.0 exactly for one clip.
+    Array<double> sample_weight(res);
+    double weight_sum = 0.0;
+    double first_per_key = 0.0;
     uint32_t keys[kMaxErrorKeysPerClip];
     const uint64_t influences = static_cast<uint64_t>(points.count()) * points.slots;
     for (uint32_t c = clip_first; c < clip_first + clip_count; ++c) {
         const uint32_t total = errorSampleKeys(asset.clips[c], 1, nj, influences, clip_count, keys);
         const uint32_t m = static_cast<uint32_t>(std::min<uint64_t>({total, per_clip, uint64_t{kGreedyKeysPerClip}}));
+        const double per_key = m == 0 ? 0.0 : static_cast<double>(asset.clips[c].key_count) / m;
+        if (first_per_key == 0.0) first_per_key = per_key;
         for (uint32_t i = 0; i < m; ++i) {  // evenly among the error keys
+            sample_weight.push_back(per_key / first_per_key);
+            weight_sum += sample_weight.back();
             sample_clip.push_back(c);
             sample_key.push_back(keys[m == 1 ? 0 : static_cast<uint64_t>(i) * (total - 1) / (m - 1)]);
         }
@@ -174,7 +184,7 @@ void computeRemovalScores(const Asset& asset, const ErrorPoints& points, Transfo
                         const glm::dvec3 from = glm::dvec3(to_joint[j] * glm::dvec4(acc[j] / w, 1.0)) *
                                                 glm::dvec3(held_trs[j].scale);
                         const glm::dvec3 to = glm::dvec3(to_parent[j] * glm::dvec4((goal - now + acc[j]) / w, 1.0));
-                        sums[j].add(w * w * parent_scale2[j], from, to);
+                        sums[j].add(sample_weight[s] * w * w * parent_scale2[j], from, to);
                     });
             }
             for (uint32_t j = 0; j < nj; ++j) {
@@ -208,10 +218,10 @@ void computeRemovalScores(const Asset& asset, const ErrorPoints& points, Transfo
             for (uint32_t i = 0; i < np; ++i)
                 walkPoint(s, i, [&](uint32_t j, const glm::dvec3& now, const glm::dvec3& goal, double before) {
                     const glm::dvec3 moved = now + delta_a[j] * acc[j] + acc_w[j] * delta_b[j];
-                    added[j] += glm::dot(moved - goal, moved - goal) - before;
+                    added[j] += sample_weight[s] * (glm::dot(moved - goal, moved - goal) - before);
                     if (!has_fit[j]) return;
                     const glm::dvec3 fit = now + fit_a[j] * acc[j] + acc_w[j] * fit_b[j];
-                    added_fit[j] += glm::dot(fit - goal, fit - goal) - before;
+                    added_fit[j] += sample_weight[s] * (glm::dot(fit - goal, fit - goal) - before);
                 });
         }
         for (uint32_t j = 0; j < nj; ++j)  // the fitted hold where it measures better
@@ -229,7 +239,7 @@ void computeRemovalScores(const Asset& asset, const ErrorPoints& points, Transfo
         if (!greedy) {  // every joint against full detail, alone
             for (uint32_t j = 0; j < nj; ++j)
                 if (removable[j]) {
-                    out_score[j] = static_cast<float>(std::max(added[j], 0.0) / samples);
+                    out_score[j] = static_cast<float>(std::max(added[j], 0.0) / weight_sum);
                     hold(j);
                 }
             return;
@@ -241,7 +251,7 @@ void computeRemovalScores(const Asset& asset, const ErrorPoints& points, Transfo
                 if (removable[j] && !removed[j] && (best == nj || added[j] < added[best])) best = j;
         removed[best] = 1;
         hold(best);
-        total += added[best] / samples;
+        total += added[best] / weight_sum;
         score = std::max(score, total);  // a removal that helps (counter-rotation) joins the previous level
         out_score[best] = static_cast<float>(score);
     }

@@ -6,7 +6,9 @@
 // share of every point skinned through j's subtree by the rigid delta
 // E = M_parent * H_j * M_j^-1 of the S-reduced pose. Its added error is measured exactly on
 // the skinned points (at most kGreedyPoints of them, an even stride): the sum over points of
-// |p_after - p_full|^2 - |p_now - p_full|^2, over the sampled keys. Each step removes the
+// |p_after - p_full|^2 - |p_now - p_full|^2, over the sampled keys (over several clips each
+// sampled key weighted by its clip's key count / its sampled keys, so every clip counts by its
+// length: the estimate of the sum over every key). Each step removes the
 // joint adding least (ties: lowest index); its score is the running total (non-decreasing),
 // which the DropOrder ranks by.
 // Cost: per step and sampled key, O(joints + point influences * depth). The greedy runs when
@@ -42,7 +44,7 @@ struct RemovalOptions {
 };
 
 // out_score[j] for every joint with removable[j] != 0: non-decreasing in the greedy removal
-// order (mean over sampled keys of the summed squared displacement, square metres); 0 for the
+// order (weighted mean over sampled keys of the summed squared displacement, square metres); 0 for the
 // others. Clips [clip_first, clip_first + clip_count); no clip: all 0. Allocates scratch.
 // held_trs / held_local: the held local of every joint (as a Transform and a matrix); with
 // options.fit_hold the removed joints' are replaced by their fitted holds.
