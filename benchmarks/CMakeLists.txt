@@ -14,3 +14,5 @@ foreach(src IN LISTS bench_sources)
 endforeach()
 # The host method's crowd frames go through the C ABI only (the shared library).
 target_link_libraries(bench_crowd_host PRIVATE mlod::mlod)
+# bench_skeleton's per-ISA pose rows name the pose products (sdk/src/simd/pose, internal).
+target_include_directories(bench_skeleton PRIVATE ${PROJECT_SOURCE_DIR}/sdk/src)

@@ -13,6 +13,8 @@
 #include "mlod/io/import.hpp"
 #include "mlod/skeleton/skeleton_lod.hpp"
 #include "mlod/skeleton/skeleton_pose.hpp"
+#include "core/pose_palette.hpp"
+#include "skeleton/reduced_palette.hpp"
 #include "support/test_support.hpp"
 
 using namespace mlod;
@@ -122,7 +124,8 @@ void BM_SkeletonExtract(benchmark::State& state) {
 }
 BENCHMARK(BM_SkeletonExtract)->Unit(benchmark::kNanosecond);
 
-void BM_PoseFull(benchmark::State& state) {
+// Sampling, local-to-model, palette, on one ISA's palette products (simd/pose/pose_products.hpp).
+void poseFull(benchmark::State& state, const simd::PoseProducts& products) {
     const Fixture& f = fixture();
     const Skeleton& s = f.asset.skeleton;
     const Clip& clip = f.asset.clips[0];
@@ -132,13 +135,15 @@ void BM_PoseFull(benchmark::State& state) {
     for (auto _ : state) {
         sampleClip(clip, s.jointCount(), time, true, locals.data());
         localToModel(s, locals.data(), model.data());
-        skinningPalette(s, model.data(), palette.data());
+        skinningPaletteWith(products, s, model.data(), palette.data());
         benchmark::DoNotOptimize(palette.data());
         benchmark::ClobberMemory();
         time += 1.0f / 60.0f;
     }
     state.counters["joints"] = s.jointCount();
 }
+// What core skinningPalette runs: the best ISA's products (AVX-512 where the CPU has it).
+void BM_PoseFull(benchmark::State& state) { poseFull(state, simd::bestPoseProducts()); }
 BENCHMARK(BM_PoseFull)->Unit(benchmark::kNanosecond);
 
 // Local-to-model alone: core localToModel against the loop it replaced (frozen here as
@@ -178,12 +183,14 @@ enum class PaletteKind {
 // The kept joints' entries alone. Which consumer can use this depends on the level: at the
 // default level here every removed joint keeps an influence of its own (`held_read`), so no
 // skinning path could; it times what skipping every removed joint's entry would give.
-void keptOnlyPalette(const Skeleton& s, const ReducedSkeleton& reduced, const Mat4* model, Mat4* palette) {
-    for (uint32_t k = 0; k < reduced.kept_count; ++k)
-        palette[reduced.kept[k]] = mul4(model[k], s.inverse_bind[reduced.kept[k]]);
+void keptOnlyPalette(const simd::PoseProducts& products, const Skeleton& s, const ReducedSkeleton& reduced,
+                     const Mat4* model, Mat4* palette) {
+    products.palette(&model[0][0][0], &s.inverse_bind[0][0][0], reduced.kept.data(), reduced.kept_count,
+                     &palette[0][0][0]);
 }
 
-void poseReduced(benchmark::State& state, const SkeletonLod& lod, const ReducedSkeleton& reduced, PaletteKind kind) {
+void poseReduced(benchmark::State& state, const SkeletonLod& lod, const ReducedSkeleton& reduced, PaletteKind kind,
+                 const simd::PoseProducts& products = simd::bestPoseProducts()) {
     const Fixture& f = fixture();
     const Skeleton& s = f.asset.skeleton;
     const Clip& clip = f.asset.clips[0];
@@ -193,9 +200,8 @@ void poseReduced(benchmark::State& state, const SkeletonLod& lod, const ReducedS
     for (auto _ : state) {
         sampleKeptJoints(clip, reduced, time, true, locals.data());
         reducedLocalToModel(lod.graph(), reduced, locals.data(), model.data());
-        if (kind == PaletteKind::FullSize) reducedSkinningPalette(s, reduced, model.data(), palette.data());
-        else if (kind == PaletteKind::Merged) reducedMergedPalette(s, reduced, model.data(), palette.data());
-        else keptOnlyPalette(s, reduced, model.data(), palette.data());
+        if (kind == PaletteKind::KeptOnly) keptOnlyPalette(products, s, reduced, model.data(), palette.data());
+        else reducedPaletteWith(products, s, reduced, model.data(), palette.data(), kind == PaletteKind::FullSize);
         benchmark::DoNotOptimize(palette.data());
         benchmark::ClobberMemory();
         time += 1.0f / 60.0f;
@@ -245,6 +251,24 @@ void BM_PoseReducedPaperMerged(benchmark::State& state) {
     poseReduced(state, fixture().paper_lod, fixture().paper40, PaletteKind::Merged);
 }
 BENCHMARK(BM_PoseReducedPaperMerged)->Arg(40)->Unit(benchmark::kNanosecond);
+
+// The full and reduced (40%, full-size palette) poses on each ISA's palette products: the
+// rows above take the best one, these name it (AVX2 is the machine; skipped where
+// the CPU lacks it).
+void BM_PoseFullIsa(benchmark::State& state, simd::PoseIsa isa) {
+    if (!simd::poseIsaAvailable(isa)) return state.SkipWithError("ISA not available on this CPU");
+    poseFull(state, simd::poseProducts(isa));
+}
+void BM_PoseReducedIsa(benchmark::State& state, simd::PoseIsa isa) {
+    if (!simd::poseIsaAvailable(isa)) return state.SkipWithError("ISA not available on this CPU");
+    poseReduced(state, fixture().lod, fixture().reduced[1], PaletteKind::FullSize, simd::poseProducts(isa));
+}
+BENCHMARK_CAPTURE(BM_PoseFullIsa, baseline, simd::PoseIsa::Baseline)->Unit(benchmark::kNanosecond);
+BENCHMARK_CAPTURE(BM_PoseFullIsa, avx2, simd::PoseIsa::Avx2)->Unit(benchmark::kNanosecond);
+BENCHMARK_CAPTURE(BM_PoseFullIsa, avx512, simd::PoseIsa::Avx512)->Unit(benchmark::kNanosecond);
+BENCHMARK_CAPTURE(BM_PoseReducedIsa, baseline_40, simd::PoseIsa::Baseline)->Unit(benchmark::kNanosecond);
+BENCHMARK_CAPTURE(BM_PoseReducedIsa, avx2_40, simd::PoseIsa::Avx2)->Unit(benchmark::kNanosecond);
+BENCHMARK_CAPTURE(BM_PoseReducedIsa, avx512_40, simd::PoseIsa::Avx512)->Unit(benchmark::kNanosecond);
 
 }  // namespace
 

@@ -1,6 +1,6 @@
 # The SDK: one static module per folder (cmake/MlodModule.cmake); mlod::core gathers
 # them for the C ABI, the CLI, the tests and the benchmarks.
-#   base      model, arena, logging, math, reference pose and skinning (sdk/src/core)
+#   base      model, arena, logging, math, reference pose and skinning (sdk/src/core, src/simd/pose)
 #   gltf/bvh  importers; io dispatches on the extension
 #   skeleton  labeling, joint energy, multiresolution skeletal graph, reduced skeletons
 #   mesh      BindGraphMesh, collapse records, Power Skinning, per-character mesh state
@@ -10,7 +10,9 @@
 #   offline   the offline side: a character type (every layer's run-time data, built once)
 #   runtime   LoD control and the crowd context (per frame: no allocation)
 
-mlod_add_module(base DIRS src/core DEPS glm::glm)
+# src/simd/pose: the pose path's palette products per ISA (simd.cmake gives their flags); in
+# base because core's skinningPalette calls them.
+mlod_add_module(base DIRS src/core src/simd/pose DEPS glm::glm)
 mlod_add_module(gltf FUZZ_COVERAGE DIRS src/io/gltf DEPS mlod::base PRIVATE_DEPS TinyGLTF::TinyGLTF PRECOMPILE <tiny_gltf.h>)
 mlod_add_module(bvh FUZZ_COVERAGE DIRS src/io/bvh DEPS mlod::base)
 mlod_add_module(io FUZZ_COVERAGE DIRS src/io DEPS mlod::gltf mlod::bvh)

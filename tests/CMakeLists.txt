@@ -57,6 +57,11 @@ if(TARGET mlod_tests_mesh)
   target_include_directories(mlod_tests_mesh PRIVATE ${PROJECT_SOURCE_DIR}/sdk/src)
 endif()
 
+# The pose products' per-ISA tables are internal to the base module (sdk/src/simd/pose).
+if(TARGET mlod_tests_core)
+  target_include_directories(mlod_tests_core PRIVATE ${PROJECT_SOURCE_DIR}/sdk/src)
+endif()
+
 # The glTF importer tests read raw node transforms and positions through tinygltf as an
 # independent reference for rigid-attachment placement.
 if(TARGET mlod_tests_io)

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstddef>
 
+#include "core/pose_palette.hpp"
 #include "simd/pose_lanes.hpp"
 
 namespace mlod {
@@ -120,9 +121,16 @@ void localToModel(const Skeleton& skeleton, const Transform* locals, Mat4* out_m
     }
 }
 
+void skinningPaletteWith(const simd::PoseProducts& products, const Skeleton& skeleton, const Mat4* model,
+                         Mat4* out_palette) noexcept {
+    if (skeleton.jointCount() == 0) return;
+    products.palette(&model[0][0][0], &skeleton.inverse_bind[0][0][0], nullptr, skeleton.jointCount(),
+                     &out_palette[0][0][0]);
+}
+
 void skinningPalette(const Skeleton& skeleton, const Mat4* model, Mat4* out_palette) noexcept {
-    for (uint32_t j = 0; j < skeleton.jointCount(); ++j)
-        lanes::mul4(&model[j][0][0], &skeleton.inverse_bind[j][0][0], &out_palette[j][0][0]);
+    // The best ISA's products (simd/pose/pose_products.hpp): mul4's bits on every ISA.
+    skinningPaletteWith(simd::bestPoseProducts(), skeleton, model, out_palette);
 }
 
 void skinVertex(const SkinnedMesh& mesh, uint32_t v, const Mat4* palette, Vec3* out_position, Vec3* out_normal,

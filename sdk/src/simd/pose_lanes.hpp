@@ -139,23 +139,45 @@ inline void localToModel4(const float* const trs[4], const float* const parent[4
     if (count > 3) modelLane<3>(l, parent[3], out[3]);
 }
 
-// out = a * b for affine a and b (the fold of a removed parent into its kept parent).
-inline void affineMul(const float* a, const float* b, float* out) noexcept;
+// The left factor of a palette product, its four columns in registers: loaded once and
+// reused for every right factor that shares it (pose/pose_loops.hpp batches the held
+// entries of one kept ancestor this way).
+struct Left {
+    V c[4];
+};
+inline Left left(const float* a) noexcept {
+    return Left{{Lanes::load(a), Lanes::load(a + 4), Lanes::load(a + 8), Lanes::load(a + 12)}};
+}
 
 // out = a * b, 4x4, each element in glm's order ((a0 b0 + a1 b1) + a2 b2) + a3 b3: the same
 // bits as glm's product and core mul4 (which is this). Written straight into `out` (the
-// palette entry), with no temporary to copy. out may alias a or b (a is read whole
-// first, and column c of b before column c of out is written).
-inline void mul4(const float* a, const float* b, float* out) noexcept {
+// palette entry), with no temporary to copy. out may alias b (column c of b is read
+// before column c of out is written).
+inline void mul4(const Left& a, const float* b, float* out) noexcept {
     using L = Lanes;
-    const V a0 = L::load(a), a1 = L::load(a + 4), a2 = L::load(a + 8), a3 = L::load(a + 12);
     for (int c = 0; c < 4; ++c) {
         const V bc = L::load(b + 4 * c);
-        L::store(out + 4 * c, L::add(L::add(L::add(L::mul(a0, L::splat<0>(bc)), L::mul(a1, L::splat<1>(bc))),
-                                            L::mul(a2, L::splat<2>(bc))),
-                                     L::mul(a3, L::splat<3>(bc))));
+        L::store(out + 4 * c, L::add(L::add(L::add(L::mul(a.c[0], L::splat<0>(bc)), L::mul(a.c[1], L::splat<1>(bc))),
+                                            L::mul(a.c[2], L::splat<2>(bc))),
+                                     L::mul(a.c[3], L::splat<3>(bc))));
     }
 }
+inline void mul4(const float* a, const float* b, float* out) noexcept { mul4(left(a), b, out); }
+
+// out = a * b for affine a and b (the fold of a removed parent into its kept parent, a held
+// entry): columns ((a0 b0c + a1 b1c) + a2 b2c), the translation's plus a3; mul4's bits but
+// for the sign of zeros.
+inline void affineMul(const Left& a, const float* b, float* out) noexcept {
+    using L = Lanes;
+    for (int c = 0; c < 4; ++c) {
+        const V bc = L::load(b + 4 * c);
+        V r = L::add(L::add(L::mul(a.c[0], L::splat<0>(bc)), L::mul(a.c[1], L::splat<1>(bc))),
+                     L::mul(a.c[2], L::splat<2>(bc)));
+        if (c == 3) r = L::add(r, a.c[3]);
+        L::store(out + 4 * c, r);
+    }
+}
+inline void affineMul(const float* a, const float* b, float* out) noexcept { affineMul(left(a), b, out); }
 
 // One lane of localToModel4 with a fold: out = (parent * fold) * local(lane I), the fold
 // product first into `folded` (fold null: no fold; parent null: the fold itself).
@@ -181,17 +203,6 @@ inline void localToModel4Folded(const float* const trs[4], const float* const pa
     if (count > 1) foldedLane<1>(l, parent[1], fold[1], folded[1], out[1]);
     if (count > 2) foldedLane<2>(l, parent[2], fold[2], folded[2], out[2]);
     if (count > 3) foldedLane<3>(l, parent[3], fold[3], folded[3], out[3]);
-}
-
-inline void affineMul(const float* a, const float* b, float* out) noexcept {
-    using L = Lanes;
-    const V a0 = L::load(a), a1 = L::load(a + 4), a2 = L::load(a + 8), a3 = L::load(a + 12);
-    for (int c = 0; c < 4; ++c) {
-        const V bc = L::load(b + 4 * c);
-        V r = L::add(L::add(L::mul(a0, L::splat<0>(bc)), L::mul(a1, L::splat<1>(bc))), L::mul(a2, L::splat<2>(bc)));
-        if (c == 3) r = L::add(r, a3);
-        L::store(out + 4 * c, r);
-    }
 }
 
 }  // namespace pose_lanes

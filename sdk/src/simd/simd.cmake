@@ -24,3 +24,12 @@ if(_mlod_simd_type STREQUAL "STATIC_LIBRARY")
     target_compile_definitions(mlod_simd PRIVATE MLOD_SIMD_X86_KERNELS=1)
   endif()
 endif()
+
+# The pose products (src/simd/pose, compiled into mlod_base): AVX2 without FMA and AVX-512,
+# picked by cpuid per call; the baseline's bits on every ISA (-ffp-contract=off, MlodModule.cmake).
+if(NOT MLOD_FORCE_SCALAR AND CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64|i.86)$"
+   AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  set_source_files_properties(${_mlod_simd_dir}/pose/pose_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2")
+  set_source_files_properties(${_mlod_simd_dir}/pose/pose_avx512.cpp PROPERTIES COMPILE_OPTIONS "-mavx512f;-mavx2")
+  target_compile_definitions(mlod_base PRIVATE MLOD_POSE_X86_KERNELS=1)
+endif()

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "mlod/core/pose.hpp"
+#include "skeleton/reduced_palette.hpp"
 #include "simd/pose_lanes.hpp"
 
 namespace mlod {
@@ -85,50 +86,35 @@ void reducedLocalToModel(const SkeletalGraph& /*graph*/, const ReducedSkeleton& 
     }
 }
 
-namespace {
-
-// The kept joints' entries: model[k] * invBind.
-inline void keptEntries(const Skeleton& skeleton, const ReducedSkeleton& reduced, const Mat4* model,
-                        Mat4* out_palette) noexcept {
-    for (uint32_t k = 0; k < reduced.kept_count; ++k) {
-        const uint32_t j = reduced.kept[k];
-        lanes::mul4(&model[k][0][0], &skeleton.inverse_bind[j][0][0], &out_palette[j][0][0]);
-    }
+// Kept entries model[k] * invBind (mul4, as in the full pose: same bits), then each removed
+// joint's: its held entry M_A * (F_R invBind(R)) (the affine product when F_R invBind(R)'s
+// last row is exact, 12 multiplies instead of 16; equal to mul4 but for the sign of zeros),
+// or, merged into A and full_size, A's entry bitwise. The same bits on each ISA.
+void reducedPaletteWith(const simd::PoseProducts& products, const Skeleton& skeleton, const ReducedSkeleton& reduced,
+                        const Mat4* model, Mat4* out_palette, bool full_size) noexcept {
+    if (reduced.kept_count == 0) return;
+    products.palette(&model[0][0][0], &skeleton.inverse_bind[0][0][0], reduced.kept.data(), reduced.kept_count,
+                     &out_palette[0][0][0]);
+    simd::HeldEntries h;
+    h.model = &model[0][0][0];
+    h.removed_bind = &reduced.removed_bind[0][0][0];
+    h.removed = reduced.removed.data();
+    h.compact = reduced.compact.data();
+    h.merge = reduced.merge.data();
+    h.count = reduced.joint_count - reduced.kept_count;
+    h.copy_merged = full_size;
+    h.palette = &out_palette[0][0][0];
+    products.held(h);
 }
-
-// A removed joint's own entry at its held pose: M_A * (F_R * invBind(R)). Both factors
-// affine (M_A always; F_R invBind(R) when its last row is exact): the affine product, 12
-// multiplies instead of 16; equal to mul4 but for the sign of zeros.
-inline void heldEntry(const ReducedSkeleton& reduced, const Mat4* model, uint32_t r, Mat4* out_palette) noexcept {
-    const float* b = &reduced.removed_bind[r][0][0];
-    if (b[3] == 0.0f && b[7] == 0.0f && b[11] == 0.0f && b[15] == 1.0f)
-        lanes::affineMul(&model[reduced.compact[r]][0][0], b, &out_palette[r][0][0]);
-    else
-        lanes::mul4(&model[reduced.compact[r]][0][0], b, &out_palette[r][0][0]);
-}
-
-}  // namespace
 
 void reducedSkinningPalette(const Skeleton& skeleton, const ReducedSkeleton& reduced, const Mat4* model,
                             Mat4* out_palette) noexcept {
-    keptEntries(skeleton, reduced, model, out_palette);
-    const uint32_t gone = reduced.joint_count - reduced.kept_count;
-    for (uint32_t i = 0; i < gone; ++i) {
-        const uint32_t r = reduced.removed[i];
-        // Where the held entry is A's own (merge), A's, bitwise.
-        if (reduced.merge[r] != r) out_palette[r] = out_palette[reduced.merge[r]];
-        else heldEntry(reduced, model, r, out_palette);
-    }
+    reducedPaletteWith(simd::bestPoseProducts(), skeleton, reduced, model, out_palette, true);
 }
 
 void reducedMergedPalette(const Skeleton& skeleton, const ReducedSkeleton& reduced, const Mat4* model,
                           Mat4* out_palette) noexcept {
-    keptEntries(skeleton, reduced, model, out_palette);
-    const uint32_t gone = reduced.joint_count - reduced.kept_count;
-    for (uint32_t i = 0; i < gone; ++i) {
-        const uint32_t r = reduced.removed[i];
-        if (reduced.merge[r] == r) heldEntry(reduced, model, r, out_palette);  // merged: never read
-    }
+    reducedPaletteWith(simd::bestPoseProducts(), skeleton, reduced, model, out_palette, false);  // merged entries: never read
 }
 
 uint32_t remapInfluences(const ReducedSkeleton& reduced, const uint16_t* joints, const float* weights,
