@@ -37,6 +37,13 @@ struct Avx2Ops {
             _mm256_storeu_ps(out + 8 * h, r);
         }
     }
+    // One compare per half (elements 3 and 7 of each), not four scalar ones and eight branches.
+    static bool affine(const float* b) noexcept {
+        const __m256 zero = _mm256_setzero_ps(), last = _mm256_setr_ps(0, 0, 0, 0, 0, 0, 0, 1);
+        const int lo = _mm256_movemask_ps(_mm256_cmp_ps(_mm256_loadu_ps(b), zero, _CMP_EQ_OQ));
+        const int hi = _mm256_movemask_ps(_mm256_cmp_ps(_mm256_loadu_ps(b + 8), last, _CMP_EQ_OQ));
+        return (lo & hi & 0x88) == 0x88;
+    }
     static void affineMul(const Left& a, const float* b, float* out) noexcept {
         for (int h = 0; h < 2; ++h) {
             const __m256 bc = _mm256_loadu_ps(b + 8 * h);

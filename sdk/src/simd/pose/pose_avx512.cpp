@@ -35,6 +35,11 @@ struct Avx512Ops {
         const __m512 bc = _mm512_loadu_ps(b);
         _mm512_storeu_ps(out, _mm512_add_ps(sum3(a, bc), _mm512_mul_ps(a.c[3], splat<3>(bc))));
     }
+    // One compare of elements 3, 7, 11 and 15.
+    static bool affine(const float* b) noexcept {
+        const __m512 last = _mm512_setr_ps(0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1);
+        return (_mm512_cmp_ps_mask(_mm512_loadu_ps(b), last, _CMP_EQ_OQ) & 0x8888) == 0x8888;
+    }
     static void affineMul(const Left& a, const float* b, float* out) noexcept {
         const __m512 r = sum3(a, _mm512_loadu_ps(b));
         _mm512_storeu_ps(out, _mm512_mask_add_ps(r, 0xF000, r, a.c[3]));  // column 3 only

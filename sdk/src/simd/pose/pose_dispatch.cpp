@@ -13,6 +13,9 @@ struct BaselineOps {
     static Left left(const float* a) noexcept { return pose_lanes::left(a); }
     static void mul4(const Left& a, const float* b, float* out) noexcept { pose_lanes::mul4(a, b, out); }
     static void affineMul(const Left& a, const float* b, float* out) noexcept { pose_lanes::affineMul(a, b, out); }
+    static bool affine(const float* b) noexcept {
+        return b[3] == 0.0f && b[7] == 0.0f && b[11] == 0.0f && b[15] == 1.0f;
+    }
 };
 
 constexpr PoseProducts kBaseline = pose_loops::table<BaselineOps>();

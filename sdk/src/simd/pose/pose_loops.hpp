@@ -2,6 +2,7 @@
 //   Ops::Left left(const float* a)                       a's columns in registers
 //   void mul4(const Left&, const float* b, float* out)   mul4's order: ((a0 b0 + a1 b1) + a2 b2) + a3 b3
 //   void affineMul(const Left&, const float* b, float* out)  ((a0 b0 + a1 b1) + a2 b2), + a3 in column 3
+//   bool affine(const float* b)                          b's last row is exactly 0 0 0 1 (== on floats)
 // Included once per ISA file, with that file's flags.
 #pragma once
 #include <cstdint>
@@ -30,10 +31,6 @@ void palette(const float* a, const float* b, const uint16_t* index, uint32_t n, 
     else paletteRun<Ops, false>(a, b, nullptr, n, out);
 }
 
-inline bool affineRow(const float* m) noexcept {
-    return m[3] == 0.0f && m[7] == 0.0f && m[11] == 0.0f && m[15] == 1.0f;
-}
-
 // Batched by ancestor: consecutive held entries under the same kept A (a removed subtree's
 // joints are consecutive in `removed`, which ascends) reuse M_A's registers.
 template <class Ops>
@@ -59,7 +56,7 @@ void held(const HeldEntries& h) noexcept {
         const uint32_t a = compact[r];
         if (a != loaded) m = Ops::left(model + kFloats * a), loaded = a;
         const float* b = removed_bind + kFloats * r;
-        if (affineRow(b)) Ops::affineMul(m, b, out);
+        if (Ops::affine(b)) Ops::affineMul(m, b, out);
         else Ops::mul4(m, b, out);
     }
 }
