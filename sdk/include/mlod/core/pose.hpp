@@ -34,7 +34,8 @@ void toMatrices4(const Transform* const t[4], Mat4 out[4]) noexcept;
 // a * b with glm's operation order (the same bits as operator*), on 4-float columns.
 Mat4 mul4(const Mat4& a, const Mat4& b) noexcept;
 
-// palette[j] = model[j] * inverse_bind[j].
+// palette[j] = model[j] * inverse_bind[j], mul4's bits, on the best ISA the CPU has
+// (sdk/src/simd/pose: AVX-512, AVX2 or the baseline; the same bits on each).
 void skinningPalette(const Skeleton& skeleton, const Mat4* model, Mat4* out_palette) noexcept;
 
 // The reference linear-blend skinning of vertex `v`: the weighted sum of its influences'
