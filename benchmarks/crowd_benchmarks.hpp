@@ -16,6 +16,11 @@
 //        screen-error metric at each pixel tolerance beside the distance metric (BM_Crowd's
 //        frame, and its GPU-skinning variant); max_px is the largest error of a sampled frame
 //        measured independently (crowd_error_measure.hpp), ctrl_max_px the controller's own.
+//        The "-unbaked" variants turn the baked palettes off (CrowdContextOptions::baked_palettes),
+//        side by side with the default; baked% is the share of characters shown from them.
+//   BM_PosePath/<exact|baked>  one full-detail CesiumMan re-pose (motion sampling, local to model,
+//        palette) against one from the baked palettes, at times spread over the clip: the ratio
+//        is the controller's kBakedPoseCost.
 #pragma once
 #include <benchmark/benchmark.h>
 
@@ -29,6 +34,7 @@
 #include "mlod/io/import.hpp"
 #include "crowd_error_measure.hpp"
 #include "mlod/runtime/crowd_context.hpp"
+#include "mlod/skeleton/skeleton_pose.hpp"
 #include "step_worker.hpp"
 #include "support/test_support.hpp"
 
@@ -75,9 +81,10 @@ struct CrowdRun {
     // Characters take the types in turn.
     bool setUp(const std::vector<const CharacterType*>& types, uint32_t count, uint32_t layers,
                LodMetric metric = LodMetric::ScreenError, float tolerance_px = kDefaultPixelTolerance,
-               PoseHold hold = PoseHold::Frozen) {
+               PoseHold hold = PoseHold::Frozen, bool baked = true) {
         CrowdContextOptions& o = options;
         o.pose_hold = hold;
+        o.baked_palettes = baked;
         o.max_characters = count;
         o.lod_layers = layers;
         o.metric = metric;
@@ -123,12 +130,12 @@ struct CrowdRun {
 inline void crowdFrames(benchmark::State& state, uint32_t count, uint32_t layers, uint32_t threads, bool skin = true,
                         bool mixed = false, LodMetric metric = LodMetric::ScreenError,
                         float tolerance_px = kDefaultPixelTolerance, bool measure = false,
-                        PoseHold hold = PoseHold::Frozen) {
+                        PoseHold hold = PoseHold::Frozen, bool baked = true) {
     CharacterTypeFixture* fx = crowdAsset();
     auto run = std::make_unique<CrowdRun>();
     const std::vector<const CharacterType*> types =
         mixed ? mixedTypes() : (fx->ok ? std::vector<const CharacterType*>{&fx->crowd} : std::vector<const CharacterType*>{});
-    if (!run->setUp(types, count, layers, metric, tolerance_px, hold)) {
+    if (!run->setUp(types, count, layers, metric, tolerance_px, hold, baked)) {
         state.SkipWithError(mixed ? "mixed crowd set-up failed" : "CesiumMan crowd set-up failed");
         return;
     }
@@ -151,12 +158,51 @@ inline void crowdFrames(benchmark::State& state, uint32_t count, uint32_t layers
     state.counters["tris%"] = 100.0 * static_cast<double>(st.triangles) / static_cast<double>(st.full_triangles);
     state.counters["verts%"] = 100.0 * static_cast<double>(st.vertices) / static_cast<double>(st.full_vertices);
     state.counters["reposed%"] = 100.0 * static_cast<double>(st.updated) / static_cast<double>(st.characters);
+    uint32_t baked_count = 0;
+    for (CharacterId id : run->ids) {
+        CharacterLod lod;
+        if (ok(run->ctx.characterLod(id, &lod)) && lod.baked) ++baked_count;
+    }
+    state.counters["baked%"] = 100.0 * baked_count / static_cast<double>(count);
     state.counters["chars/s"] =
         benchmark::Counter(static_cast<double>(count) * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
     if (measure) {
         state.counters["ctrl_max_px"] = st.max_error_px;
         state.counters["max_px"] = measureShownErrorPx(run->ctx, run->ids, run->frame, run->options, 8, 4, !skin);
     }
+}
+
+// One full-detail re-pose of CesiumMan: the pose path at level 0 (what an unbaked character's
+// re-pose costs) or the baked palettes, 64 times spread over the clip per iteration.
+inline void posePath(benchmark::State& state, bool baked) {
+    CharacterTypeFixture* fx = crowdAsset();
+    if (!fx->ok || !fx->crowd.baked(0)) {
+        state.SkipWithError("CesiumMan type not built or not baked");
+        return;
+    }
+    const CharacterType& type = fx->crowd;
+    const uint32_t joints = type.jointCount();
+    std::vector<Transform> locals(joints);
+    std::vector<Mat4> model(joints), palette(joints);
+    const ReducedSkeleton& full = type.reducedSkeleton(0, 0);
+    const MotionKeys& keys = type.motionKeys(0, 0);
+    const float duration = type.clip(0).duration;
+    MotionCursor cursor;
+    for (auto _ : state) {
+        for (uint32_t i = 0; i < 64; ++i) {
+            const float t = duration * static_cast<float>(i) / 64.0f + 0.003f;
+            if (baked) {
+                type.bakedPalette(0, t, true, palette.data());
+            } else {  // the crowd's updateCharacter at skeleton and motion level 0
+                sampleMotionJoints(keys, t, MotionSampleOptions{}, &cursor, full.kept.data(), full.kept_count, locals.data());
+                reducedLocalToModel(type.skeletonLod().graph(), full, locals.data(), model.data());
+                reducedSkinningPalette(type.skeleton(), full, model.data(), palette.data());
+            }
+            benchmark::DoNotOptimize(palette.data());
+            benchmark::ClobberMemory();
+        }
+    }
+    state.counters["poses/s"] = benchmark::Counter(64.0 * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 
 inline void registerCrowdBenchmarks() {
@@ -197,6 +243,7 @@ inline void registerCrowdBenchmarks() {
         LodMetric metric;
         float tolerance;
         PoseHold hold;
+        bool baked = true;
     };
     constexpr PoseHold kX = PoseHold::Extrapolated, kF = PoseHold::Frozen;  // kF: the default
     const ErrorMode error_modes[] = {{"full", 0u, LodMetric::ScreenError, 1.0f, kF},
@@ -205,16 +252,24 @@ inline void registerCrowdBenchmarks() {
                                      {"1px", kLodLayerMaskAll, LodMetric::ScreenError, 1.0f, kF},
                                      {"1px-extrapolated", kLodLayerMaskAll, LodMetric::ScreenError, 1.0f, kX},
                                      {"2px", kLodLayerMaskAll, LodMetric::ScreenError, 2.0f, kF},
-                                     {"4px", kLodLayerMaskAll, LodMetric::ScreenError, 4.0f, kF}};
+                                     {"4px", kLodLayerMaskAll, LodMetric::ScreenError, 4.0f, kF},
+                                     {"0.5px-unbaked", kLodLayerMaskAll, LodMetric::ScreenError, 0.5f, kF, false},
+                                     {"1px-unbaked", kLodLayerMaskAll, LodMetric::ScreenError, 1.0f, kF, false},
+                                     {"2px-unbaked", kLodLayerMaskAll, LodMetric::ScreenError, 2.0f, kF, false},
+                                     {"4px-unbaked", kLodLayerMaskAll, LodMetric::ScreenError, 4.0f, kF, false}};
     for (const bool skin : {true, false})
         for (const ErrorMode& m : error_modes)
             benchmark::RegisterBenchmark(
                 (std::string(skin ? "BM_CrowdError/" : "BM_CrowdErrorPose/") + m.name + "/1000").c_str(),
                 [m, skin](benchmark::State& s) {
-                    crowdFrames(s, 1000, m.layers, 1, skin, false, m.metric, m.tolerance, true, m.hold);
+                    crowdFrames(s, 1000, m.layers, 1, skin, false, m.metric, m.tolerance, true, m.hold, m.baked);
                 })
                 ->Unit(benchmark::kMillisecond)
                 ->UseRealTime();
+    for (const bool baked : {false, true})
+        benchmark::RegisterBenchmark(baked ? "BM_PosePath/baked" : "BM_PosePath/exact", [baked](benchmark::State& s) {
+            posePath(s, baked);
+        });
     const std::pair<const char*, uint32_t> pose_modes[] = {
         {"full", 0u}, {"lod", kLodLayerMaskAll}, {"skeleton", 1u << 0}, {"motion", 1u << 2}};
     for (const auto& [name, layers] : pose_modes)

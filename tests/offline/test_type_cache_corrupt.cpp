@@ -164,6 +164,7 @@ TEST_CASE("cache: out-of-range indices and broken trees are refused as invalid d
         {&t.skeletonLod().graph().subChains(), 0xFFFFu, "sub-chain"},
         {&t.driftProfiles(), 0x3F800000u, "drift profile of clip 0 is not a prefix sum"},  // 1.0f first
         {&t.velocityChangeProfiles(), 0x3F800000u, "velocity-change profile of clip 0 is not a prefix sum"},
+        {&t.bakedClips(), 7, "baked clip 0: samples [7,"},  // first_sample past the rows' order
     };
     for (const Case& c : cases) {
         test::CapturedLog log;

@@ -21,6 +21,7 @@ MLOD_CACHE_BLOB(LevelError, 4, 8);
 MLOD_CACHE_BLOB(MaterialRange, 4, 12);
 MLOD_CACHE_BLOB(CollapseRecord, 4, 40);
 MLOD_CACHE_BLOB(RecordBounds, 4, 32);
+MLOD_CACHE_BLOB(BakedClip, 4, 24);
 
 struct CacheAccess {
     // ---- core
@@ -258,6 +259,7 @@ struct CacheAccess {
         a(o.mesh_levels);
         a(o.influence_limit);
         a(o.compact_streams);
+        a(o.baked_bytes_limit);
         a(o.motion_tree);
         a(o.mesh);
     }
@@ -284,6 +286,8 @@ struct CacheAccess {
         a(t.drift_prefix_);
         a(t.velocity_change_prefix_);
         a(t.costs_);
+        a(t.baked_clips_);
+        a(t.baked_rows_);
     }
 
     // Checks of the loaded type (cache_validate.cpp); private members need this access.

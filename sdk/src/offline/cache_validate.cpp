@@ -459,6 +459,30 @@ Result CacheAccess::validate(const CharacterType& type, const InputLimits& limit
             if (!(x >= 0.0f && x <= 1.0f))
                 return c.bad(Result::InvalidData, "a level cost %g outside [0, 1]", static_cast<double>(x)), c.result();
     }
+    // Baked palettes: each baked clip's samples inside the rows, in order, within the byte limit.
+    if (!c.size(t.baked_clips_.size(), clips, "baked clips")) return c.result();
+    const size_t row_floats = size_t{joints} * kBakedFloatsPerJoint;
+    uint64_t samples = 0;
+    for (size_t clip = 0; clip < clips; ++clip) {
+        const BakedClip& b = t.baked_clips_[clip];
+        if (b.sample_count == 0) continue;
+        const uint32_t keys = std::max(1u, t.clips_[clip].key_count);
+        const uint32_t want = b.key_stride == 0 || b.key_stride > keys || b.key_count != keys ? 0u
+                              : keys <= 1 ? 1u : (keys - 1 + b.key_stride - 1) / b.key_stride + 1;
+        if (b.first_sample != samples || b.sample_count != want || !std::isfinite(b.error.max_m) ||
+            !std::isfinite(b.error.rms_m) || !(b.error.max_m >= 0.0f) || !(b.error.rms_m >= 0.0f))
+            return c.bad(Result::InvalidData, "baked clip %zu: samples [%u, +%u) stride %u of %u keys, error %g", clip,
+                         b.first_sample, b.sample_count, b.key_stride, b.key_count, static_cast<double>(b.error.max_m)),
+                   c.result();
+        samples += b.sample_count;
+    }
+    if (!c.size(t.baked_rows_.size(), static_cast<size_t>(samples) * row_floats, "baked palette rows") ||
+        !c.finite(t.baked_rows_.data(), t.baked_rows_.size(), "baked palette rows"))
+        return c.result();
+    if (t.baked_rows_.size() * sizeof(float) > t.options_.baked_bytes_limit)
+        return c.bad(Result::InvalidData, "baked palettes of %zu bytes, past the type's limit of %llu",
+                     t.baked_rows_.size() * sizeof(float), static_cast<unsigned long long>(t.options_.baked_bytes_limit)),
+               c.result();
     return Result::Ok;
 }
 

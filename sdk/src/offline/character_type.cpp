@@ -45,7 +45,7 @@ CharacterType::CharacterType(MemoryResource* r)
       shared_(r), streams_(r), stream_merge_(r), vertex_streams_(r),
       errors_{Array<LevelError>(r), Array<LevelError>(r), Array<LevelError>(r)},
       max_errors_{Array<float>(r), Array<float>(r), Array<float>(r)}, vertex_speed_(r), drift_prefix_(r), velocity_change_prefix_(r),
-      costs_{Array<float>(r), Array<float>(r)}, compact_indices_(r), compact_offset_(r) {}
+      costs_{Array<float>(r), Array<float>(r)}, compact_indices_(r), compact_offset_(r), baked_clips_(r), baked_rows_(r) {}
 
 Result CharacterType::build(const Asset& asset, const CharacterTypeOptions& options, const char* context,
                          const Logger& log) {
@@ -216,6 +216,8 @@ Result CharacterType::build(const Asset& asset, const CharacterTypeOptions& opti
     }
     buildCompactIndices();
     res = measureLevelErrors(asset, log);
+    if (!ok(res)) return res;
+    res = bakePalettes(log);
     if (!ok(res)) return res;
     built_ = true;
     return Result::Ok;

@@ -201,7 +201,7 @@ bool CrowdContext::dueForPosing(uint32_t slot, HoldBounds* out_bounds) const noe
     const Slot& s = slots_[slot];
     // Update-rate LoD: re-pose on the character's stagger frame, or at once when its
     // levels or desc changed (so outputs never mix levels).
-    const bool relevelled = std::memcmp(s.level, s.posed_level, sizeof(s.level)) != 0;
+    const bool relevelled = std::memcmp(s.level, s.posed_level, sizeof(s.level)) != 0 || s.baked != s.posed_baked;
     const bool turn =
         settings_.metric == LodMetric::ScreenError ? heldPoseExpired(s, out_bounds) : (frame_index_ + slot) % s.interval == 0;
     return s.needs_update || relevelled || turn;
@@ -216,7 +216,8 @@ void CrowdContext::updateCharacter(uint32_t slot, Transform* locals, Mat4* model
     Slot& s = slots_[slot];
     // The last two posings make a velocity when nothing but playback moved between them (the
     // first posing, a desc change or time jump, a wrap, a clip or pose-level change break it).
-    const bool consistent = !s.needs_update && !s.wrapped && s.posed_clip == s.clip &&
+    // A baked pose holds frozen: the velocity-change profiles bound the pose path's extrapolation.
+    const bool consistent = !s.needs_update && !s.wrapped && s.posed_clip == s.clip && !s.baked && !s.posed_baked &&
                             s.posed_level[kSkeleton] == s.level[kSkeleton] && s.posed_level[kMotion] == s.level[kMotion];
     if (hold_palettes_) keepPreviousPose(slot, consistent);
     std::memcpy(s.posed_level, s.level, sizeof(s.level));
@@ -226,16 +227,21 @@ void CrowdContext::updateCharacter(uint32_t slot, Transform* locals, Mat4* model
     s.posed_time = s.time;
     s.stale_frames = 0;
     s.wrapped = 0;
+    s.posed_baked = s.baked;
     const CharacterType& type = typeOf(s);
-    const ReducedSkeleton& reduced = type.reducedSkeleton(s.clip, s.level[kSkeleton]);
-    const MotionKeys& keys = type.motionKeys(s.clip, s.level[kMotion]);
-    MotionSampleOptions sample;
-    sample.loop = s.loop != 0;
-    sample.rotation = options_.rotation;
-    sampleMotionJoints(keys, s.time, sample, &s.cursor, reduced.kept.data(), reduced.kept_count, locals);
-    reducedLocalToModel(type.skeletonLod().graph(), reduced, locals, model);
-    reducedSkinningPalette(type.skeleton(), reduced, model,
-                           &palettes_[static_cast<size_t>(slot) * joint_count_]);
+    Mat4* palette = &palettes_[static_cast<size_t>(slot) * joint_count_];
+    if (s.baked) {  // the baked level: one lerp of two samples per joint (chosen at skeleton level 0)
+        type.bakedPalette(s.clip, s.time, s.loop != 0, palette);
+    } else {
+        const ReducedSkeleton& reduced = type.reducedSkeleton(s.clip, s.level[kSkeleton]);
+        const MotionKeys& keys = type.motionKeys(s.clip, s.level[kMotion]);
+        MotionSampleOptions sample;
+        sample.loop = s.loop != 0;
+        sample.rotation = options_.rotation;
+        sampleMotionJoints(keys, s.time, sample, &s.cursor, reduced.kept.data(), reduced.kept_count, locals);
+        reducedLocalToModel(type.skeletonLod().graph(), reduced, locals, model);
+        reducedSkinningPalette(type.skeleton(), reduced, model, palette);
+    }
 
     const SharedMeshLevels& shared = type.sharedLevels();
     const uint32_t mesh_level = s.level[kMesh];

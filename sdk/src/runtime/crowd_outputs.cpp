@@ -47,6 +47,7 @@ Result CrowdContext::characterLod(CharacterId id, CharacterLod* out) const noexc
     out->mesh_records = s.mesh_records;
     out->update_interval = s.interval;
     out->extrapolated = s.extrapolated != 0 && s.updated == 0;
+    out->baked = s.posed_baked != 0;
     // The palette changed (re-posed, extrapolated, or put back to the posed one): fetch or skin it again.
     out->updated = s.updated != 0 || out->extrapolated || s.restored != 0;
     out->error_px = projectedErrorPx(s);

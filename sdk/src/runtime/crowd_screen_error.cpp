@@ -64,9 +64,17 @@ void CrowdContext::chooseScreenErrorLevels(Slot& s, const CrowdFrame& frame, con
         layers.drift_per_frame = s.choice_step;
         layers.max_interval = max_interval;
         layers.previous_interval = s.interval;
+        // Frozen holds only: the extrapolated hold's bound (velocity-change profiles) is the pose
+        // path's; a baked pose holds as posed.
+        if (options_.baked_palettes && options_.pose_hold == PoseHold::Frozen && type.baked(s.clip)) {
+            layers.baked_error = type.bakedClip(s.clip).error.max_m;
+            layers.baked_cost = kBakedPoseCost;
+            layers.previous_baked = s.baked != 0;
+        }
         const ScreenErrorChoice c =
             mlod::chooseScreenErrorLevels(options_.screen_error, layers, allowed, options_.lod_layers, s.hysteresis);
         for (uint32_t l = 0; l < kLodLayerCount; ++l) s.hysteresis.level[l] = c.level[l];
+        s.baked = c.baked ? 1 : 0;
         s.choice_allowed = allowed;
         s.choice_staleness = c.staleness;
         // The interval this drift allowance gives with the choice's plans (reported, and the next
@@ -120,6 +128,9 @@ void CrowdContext::applyErrorBudget(const CrowdFrame& frame, uint32_t layer, uin
         const float added = errors[level] - errors[s.level[layer]];
         s.stale_allowance = std::max(0.0f, s.stale_allowance - added);  // the demotion eats the drift first
         s.level[layer] = static_cast<uint8_t>(level);
+        // A baked pose is the full skeleton: a demoted skeleton poses through the pose path at
+        // motion level 0 (exact, so the baked error it gives back only lowers the sum).
+        if (layer == static_cast<uint32_t>(LodLayer::Skeleton) && level > 0) s.baked = 0;
     }
 }
 
@@ -136,6 +147,7 @@ void CrowdContext::projectErrors(const CrowdFrame& frame) noexcept {
 float CrowdContext::projectedErrorPx(const Slot& s) const noexcept {
     float units = heldDrift(s);
     for (uint32_t l = 0; l < kLodLayerCount; ++l) units += typeOf(s).levelMaxErrors(l, s.posed_clip)[s.posed_level[l]];
+    if (s.posed_baked) units += typeOf(s).bakedClip(s.posed_clip).error.max_m;
     return units > 0.0f ? units * s.pixels_per_unit : 0.0f;
 }
 

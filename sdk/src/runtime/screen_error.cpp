@@ -76,14 +76,28 @@ bool consumerActive(uint32_t c, uint32_t layer_mask) noexcept {
 
 // The layers' levels within `budget`, handed out in order by their shares (`weights_left`:
 // the active consumers' weights still to come, the staleness' included when it follows).
+// baked: the skeleton stays at level 0 (leaving its part to the later layers) and the motion
+// layer takes layers.baked_error if it fits its part; *fits is false when it does not.
 ScreenErrorChoice splitLayers(const ScreenErrorSettings& settings, const ScreenErrorLayers& layers, float budget,
-                              float weights_left, uint32_t layer_mask, const LodState& previous) noexcept {
+                              float weights_left, uint32_t layer_mask, const LodState& previous, bool baked = false,
+                              bool* fits = nullptr) noexcept {
     ScreenErrorChoice out;
+    out.baked = baked;
     float remaining = budget > 0.0f ? budget : 0.0f;
+    constexpr uint32_t kSkeleton = static_cast<uint32_t>(LodLayer::Skeleton);
+    constexpr uint32_t kMotion = static_cast<uint32_t>(LodLayer::Motion);
     for (uint32_t l = 0; l < kLodLayerCount; ++l) {
         if (!((layer_mask >> l) & 1u)) continue;
         const float part = weights_left > 0.0f ? remaining * (settings.share[l] / weights_left) : 0.0f;
         weights_left -= settings.share[l];
+        if (baked && l == kSkeleton) continue;  // full skeleton: no error
+        if (baked && l == kMotion) {
+            const float need = layers.previous_baked ? part : part * (1.0f - settings.margin);
+            if (fits) *fits = layers.baked_error <= need;
+            out.error += layers.baked_error;
+            remaining = remaining > layers.baked_error ? remaining - layers.baked_error : 0.0f;
+            continue;
+        }
         const uint32_t level =
             screenErrorLevel(layers.errors[l], layers.count[l], part, settings.margin, previous.level[l]);
         out.level[l] = static_cast<uint8_t>(level);
@@ -96,9 +110,25 @@ ScreenErrorChoice splitLayers(const ScreenErrorSettings& settings, const ScreenE
 
 float choiceCost(const ScreenErrorLayers& layers, const ScreenErrorChoice& c) noexcept {
     float cost = 0.0f;
-    for (uint32_t l = 0; l < kLodLayerCount; ++l)
-        if (layers.cost[l]) cost += layers.cost[l][c.level[l]];
+    for (uint32_t l = 0; l < kLodLayerCount; ++l) {
+        if (c.baked && l == static_cast<uint32_t>(LodLayer::Skeleton)) cost += layers.baked_cost;  // the pose work
+        else if (layers.cost[l]) cost += layers.cost[l][c.level[l]];
+    }
     return cost / static_cast<float>(c.interval);
+}
+
+// The baked variant of a choice within `budget` (the interval as `regular`'s; the caller sets
+// the staleness), when the type offers it, the motion layer is driven, it fits and it costs no
+// more; else `regular`.
+ScreenErrorChoice withBaked(const ScreenErrorSettings& settings, const ScreenErrorLayers& layers, float budget,
+                            float weights_left, uint32_t layer_mask, const LodState& previous,
+                            const ScreenErrorChoice& regular) noexcept {
+    if (!(layers.baked_error >= 0.0f) || !((layer_mask >> static_cast<uint32_t>(LodLayer::Motion)) & 1u)) return regular;
+    bool fits = false;
+    ScreenErrorChoice b = splitLayers(settings, layers, budget, weights_left, layer_mask, previous, true, &fits);
+    if (!fits) return regular;
+    b.interval = regular.interval;
+    return choiceCost(layers, b) <= choiceCost(layers, regular) ? b : regular;
 }
 
 }  // namespace
@@ -115,7 +145,10 @@ ScreenErrorChoice chooseScreenErrorLevels(const ScreenErrorSettings& settings, c
         // The plain split: the staleness takes whatever the layers leave.
         ScreenErrorChoice out = splitLayers(settings, layers, allowed, weights, layer_mask, previous);
         out.staleness = stale && allowed > out.error ? allowed - out.error : 0.0f;
-        return out;
+        if (!costed) return out;  // nothing to compare a baked pose with
+        ScreenErrorChoice b = withBaked(settings, layers, allowed, weights, layer_mask, previous, out);
+        b.staleness = stale && allowed > b.error ? allowed - b.error : 0.0f;
+        return b;
     }
     // Cost-aware: holding a pose n frames divides every cost of the character by n, so the
     // drift of the interval is reserved first ((n - 1) frames of drift) and the layers share
@@ -132,6 +165,8 @@ ScreenErrorChoice chooseScreenErrorLevels(const ScreenErrorSettings& settings, c
         const float reserved = static_cast<float>(n - 1) * layers.drift_per_frame;
         ScreenErrorChoice c = splitLayers(settings, layers, allowed - reserved, layer_weights, layer_mask, previous);
         c.interval = n;
+        c.staleness = allowed > c.error ? allowed - c.error : 0.0f;
+        c = withBaked(settings, layers, allowed - reserved, layer_weights, layer_mask, previous, c);
         c.staleness = allowed > c.error ? allowed - c.error : 0.0f;
         const float cost = choiceCost(layers, c);
         if (!have || cost < best_cost || (cost == best_cost && n > best.interval)) {

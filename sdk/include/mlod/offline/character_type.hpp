@@ -14,6 +14,7 @@
 #include "mlod/core/model.hpp"
 #include "mlod/mesh/mesh_lod.hpp"
 #include "mlod/mesh/shared_mesh_levels.hpp"
+#include "mlod/offline/baked_palettes.hpp"
 #include "mlod/motion/motion_level.hpp"
 #include "mlod/simd/skinning_stream.hpp"
 #include "mlod/skeleton/skeleton_lod.hpp"
@@ -43,6 +44,10 @@ struct CharacterTypeOptions {
     uint32_t mesh_levels = 0;      // 0: geometric ratios to the floor; n: ratios spaced evenly to the floor
     uint32_t influence_limit = kDefaultInfluenceLimit;  // K of the CPU skinning streams
     bool compact_streams = false;  // the CPU skinning streams in the compact form (docs/skinning.md "Compact stream")
+    // Baked palettes (baked_palettes.hpp): the bytes the type keeps at most over its clips, in
+    // clip order (a clip past it is not baked: its characters re-pose through the pose path);
+    // 0 bakes none.
+    uint64_t baked_bytes_limit = kDefaultBakedBytesLimit;
     MotionTreeOptions motion_tree;
     MeshLodOptions mesh;
 };
@@ -159,6 +164,28 @@ public:
     }
     const Array<float>& velocityChangeProfiles() const noexcept { return velocity_change_prefix_; }  // clip-major
 
+    // Baked palettes of `clip` (baked_palettes.hpp; sample_count 0: not baked) and their bytes
+    // over every clip. The baked level is the full skeleton at the clip's full keys: its error
+    // (BakedClip::error) replaces the skeleton and motion layers' (docs/lod_control.md).
+    const BakedClip& bakedClip(uint32_t clip) const noexcept { return baked_clips_[clip]; }
+    bool baked(uint32_t clip) const noexcept { return baked_clips_[clip].sample_count > 0; }
+    const Array<BakedClip>& bakedClips() const noexcept { return baked_clips_; }  // per clip
+    uint64_t bakedBytes() const noexcept { return uint64_t{baked_rows_.size()} * sizeof(float); }
+    uint64_t bakedBytes(uint32_t clip) const noexcept {
+        return uint64_t{baked_clips_[clip].sample_count} * jointCount() * kBakedFloatsPerJoint * sizeof(float);
+    }
+    const float* bakedRows(uint32_t clip, uint32_t sample) const noexcept {
+        return baked_rows_.data() +
+               (size_t{baked_clips_[clip].first_sample} + sample) * jointCount() * kBakedFloatsPerJoint;
+    }
+    // The baked palette of a baked `clip` at playback `time` (wrapped as the pose path wraps it
+    // when `loop`): jointCount() matrices. At a sample's key it is that sample's palette, bit for
+    // bit. No allocation.
+    void bakedPalette(uint32_t clip, float time, bool loop, Mat4* out) const noexcept;
+    // The exact full-detail palette at `time` (level 0 of both layers, slerp: what the pose path
+    // writes); `locals` and `model` are jointCount() scratch entries each. No allocation.
+    void exactPalette(uint32_t clip, float time, bool loop, Transform* locals, Mat4* model, Mat4* out) const noexcept;
+
 private:
     friend struct CacheAccess;  // the cache file (sdk/src/offline/cache_fields.hpp): every member
 
@@ -186,6 +213,8 @@ private:
     Array<float> costs_[2];        // skeleton, mesh: the rows of errors_ (levelCosts)
     Array<uint32_t> compact_indices_;  // every shared level's compact index buffer, level after level
     Array<size_t> compact_offset_;     // per mesh level: its first entry in compact_indices_
+    Array<BakedClip> baked_clips_;     // per clip
+    Array<float> baked_rows_;          // every baked clip's samples, sample-major, joints x 12 floats each
     bool built_ = false;
 
     size_t errorRow(uint32_t layer, uint32_t clip) const noexcept {
@@ -196,6 +225,8 @@ private:
     // recomputed by CacheAccess::markLoaded), after the check that every index of a shared
     // level is a vertex of its stream (cache_validate.cpp asks it of a loaded file).
     void buildCompactIndices();
+    // baked_palettes.cpp: the baked palettes and their measured error (after measureLevelErrors).
+    Result bakePalettes(const Logger& log);
     bool sharedLevelsMatchStreams() const;
 };
 

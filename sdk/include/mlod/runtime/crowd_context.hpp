@@ -102,6 +102,11 @@ struct CrowdContextOptions {
     uint32_t max_update_interval = 4;
     // What a held pose shows (screen-error metric only; the range metrics hold frozen).
     PoseHold pose_hold = PoseHold::Frozen;
+    // Screen-error metric: a character whose type baked its clip may re-pose from the baked
+    // palettes where their measured error fits the motion layer's part and it costs less
+    // (docs/lod_control.md "Baked palettes"); with PoseHold::Frozen only (the extrapolated hold's
+    // bound is the pose path's). false: always the pose path.
+    bool baked_palettes = true;
 };
 
 struct CharacterDesc {
@@ -138,6 +143,7 @@ struct CharacterLod {
     // put back to the posed one: fetch the palette or skin it again (else its last output holds).
     bool updated = false;
     bool extrapolated = false; // held, its palette extrapolated by the last updateRange (PoseHold::Extrapolated)
+    bool baked = false;        // its palette is the baked level's (full skeleton, the clip's baked samples)
     float error_px = 0.0f;     // projected error of what it shows (levels' errors + staleness), pixels
 };
 
@@ -319,6 +325,8 @@ public:
         uint8_t restored = 0;                    // the last updateRange put the posed palette back (an extrapolated hold ended)
         SkinnedMark skinned;
         float choice_step = 0.0f;                // the drift per frame the kept choice was planned with
+        uint8_t baked = 0;                       // ScreenError: pose from the type's baked palettes
+        uint8_t posed_baked = 0;                 // the palette shown was made from them
     };
 
 private:

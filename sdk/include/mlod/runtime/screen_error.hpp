@@ -57,6 +57,11 @@ struct ErrorProjection {
     float cos_corner = 1.0f;   // cos of the frustum corner's angle to the axis
 };
 
+// A baked re-pose's cost relative to a full-detail pose (the controller's cost-aware choice):
+// bench_runtime BM_PosePath/baked against BM_PosePath/exact on CesiumMan measured 0.175 (CPU
+// medians of 5, docs/benchmarks.md "Baked palettes").
+constexpr float kBakedPoseCost = 0.18f;
+
 // Coarsest level in [0, count) with errors[level] <= allowed, errors non-decreasing (0 when
 // none is; errors[0] is 0). Binary search: at most 8 steps for 255 levels.
 uint32_t coarsestLevelWithin(const float* errors, uint32_t count, float allowed) noexcept;
@@ -75,8 +80,18 @@ struct ScreenErrorLayers {
     float drift_per_frame = 0.0f;
     uint32_t max_interval = 1;
     uint32_t previous_interval = 0;  // the interval chosen last frame (hysteresis), 0: none
+    // Baked palettes (docs/lod_control.md "Baked palettes"): with baked_error >= 0 the motion
+    // layer may pose from the type's baked palettes instead: the full skeleton (skeleton level 0,
+    // error 0) at the clip's full keys, with baked_error (scene units) in place of the motion
+    // level's, used only where it fits the motion layer's part (hysteresis as a level: entered
+    // within 1 - margin of it). baked_cost is its pose cost relative to full detail, in place of
+    // the skeleton level's cost; the cheaper of the two choices wins (with level costs only).
+    float baked_error = -1.0f;
+    float baked_cost = 0.0f;
+    bool previous_baked = false;
 };
 struct ScreenErrorChoice {
+    bool baked = false;      // pose from the baked palettes (level[] then 0 on skeleton and motion)
     uint8_t level[kLodLayerCount] = {};
     float error = 0.0f;      // sum of the chosen levels' errors, scene units
     float staleness = 0.0f;  // what update-rate LoD may still add, scene units (>= 0)
