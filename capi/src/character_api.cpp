@@ -143,6 +143,7 @@ MLOD_API mlod_result MLOD_CALL mlod_character_get_lod(const mlod_context* contex
         out.update_interval = lod.update_interval;
         out.updated = lod.updated ? 1u : 0u;
         out.error_px = lod.error_px;
+        out.baked = lod.baked ? 1u : 0u;
         return writeOutput(c.log, fn, "out_lod", out_lod, MLOD_PREFIX_END(mlod_character_lod, level), out);
     });
 }

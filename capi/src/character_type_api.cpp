@@ -1,5 +1,7 @@
 // Character types behind the C ABI: built once from an asset (every layer), immutable and
 // shared by any number of contexts; destruction, info and the type's vertex buffer.
+#include <algorithm>
+
 #include "character_type_handle.hpp"
 #include "influence_copy.hpp"
 #include "layer_common.hpp"
@@ -47,13 +49,15 @@ Result createType(const mlod_asset& asset, const mlod_character_type_desc* in, m
     mlod_character_type_desc desc;
     Result r = readDesc(log, kCreate, "desc", in, sizeof(uint32_t), desc);
     if (!ok(r)) return r;
-    if ((desc.flags & ~MLOD_TYPE_COMPACT_SKINNING) != 0u)
-        return fail(log, Result::InvalidArgument, "%s: %s: flags 0x%x has unknown bits (MLOD_TYPE_COMPACT_SKINNING only)",
+    if ((desc.flags & ~(MLOD_TYPE_COMPACT_SKINNING | MLOD_TYPE_NO_BAKED_PALETTES)) != 0u)
+        return fail(log, Result::InvalidArgument,
+                    "%s: %s: flags 0x%x has unknown bits (MLOD_TYPE_COMPACT_SKINNING, MLOD_TYPE_NO_BAKED_PALETTES only)",
                     kCreate, asset.context(), desc.flags);
     CharacterTypeOptions options;
     r = readCharacterTypeOptions(desc.level_count, desc.mesh, (desc.flags & MLOD_TYPE_COMPACT_SKINNING) != 0u, kCreate,
                                  asset.context(), log, options);
     if (!ok(r)) return r;
+    if ((desc.flags & MLOD_TYPE_NO_BAKED_PALETTES) != 0u) options.baked_bytes_limit = 0;
     Result failure = Result::Ok;
     HandleGuard<mlod_character_type> handle(newLayerHandle<mlod_character_type>(
         asset, desc.allocator, desc.logger, log, kCreate, "character type", failure));
@@ -97,6 +101,7 @@ MLOD_API mlod_result MLOD_CALL mlod_character_type_get_info(const mlod_character
         for (uint32_t l = 0; l < MLOD_LAYER_COUNT; ++l) info.level_count[l] = ct.levelCount(l);
         info.flags = MLOD_ASSET_HAS_MESH | (ct.mesh().vertices.hasNormals() ? MLOD_ASSET_HAS_NORMALS : 0u) |
                      (ct.mesh().vertices.hasUv0() ? MLOD_ASSET_HAS_UV0 : 0u);
+        info.baked_palette_bytes = static_cast<uint32_t>(std::min<uint64_t>(ct.bakedBytes(), UINT32_MAX));
         return writeOutput(t.log, fn, "out_info", out_info, MLOD_PREFIX_END(mlod_character_type_info, level_count), info);
     });
 }
@@ -130,6 +135,11 @@ MLOD_API mlod_result MLOD_CALL mlod_character_type_get_level_error(const mlod_ch
         mlod_level_error error{};
         error.max_error_m = ct.levelMaxErrors(layer, clip)[level];
         error.rms_error_m = ct.levelError(layer, clip, level).rms_m;
+        if (layer == MLOD_LAYER_MOTION && ct.baked(clip)) {
+            error.baked_max_error_m = ct.bakedClip(clip).error.max_m;
+            error.baked_rms_error_m = ct.bakedClip(clip).error.rms_m;
+            error.baked_bytes = static_cast<uint32_t>(std::min<uint64_t>(ct.bakedBytes(clip), UINT32_MAX));
+        }
         return writeOutput(t.log, fn, "out_error", out_error, kMinimal, error);
     });
 }

@@ -26,9 +26,10 @@ Result readContextOptions(const mlod_context_desc& d, const char* function, cons
     if (d.metric > MLOD_LOD_DISTANCE)
         return fail(log, Result::InvalidArgument, "%s: %s: metric %u is not an MLOD_LOD_* value", function, context,
                     d.metric);
-    if ((d.flags & ~(MLOD_SAMPLE_NLERP | MLOD_SKIN_UNIT_NORMALS | MLOD_HOLD_EXTRAPOLATED)) != 0u)
+    if ((d.flags & ~(MLOD_SAMPLE_NLERP | MLOD_SKIN_UNIT_NORMALS | MLOD_HOLD_EXTRAPOLATED | MLOD_UNBAKED_POSES)) != 0u)
         return fail(log, Result::InvalidArgument,
-                    "%s: %s: flags 0x%x has unknown bits (MLOD_SAMPLE_NLERP, MLOD_SKIN_UNIT_NORMALS, MLOD_HOLD_EXTRAPOLATED only)",
+                    "%s: %s: flags 0x%x has unknown bits (MLOD_SAMPLE_NLERP, MLOD_SKIN_UNIT_NORMALS, MLOD_HOLD_EXTRAPOLATED, "
+                    "MLOD_UNBAKED_POSES only)",
                     function, context, d.flags);
     if (d.isa > MLOD_ISA_AVX512)
         return fail(log, Result::InvalidArgument, "%s: %s: isa %u is not an MLOD_ISA_* value", function, context,
@@ -56,6 +57,7 @@ Result readContextOptions(const mlod_context_desc& d, const char* function, cons
     options.isa = static_cast<IsaPreference>(d.isa);
     options.unit_normals = (d.flags & MLOD_SKIN_UNIT_NORMALS) != 0u;
     options.pose_hold = (d.flags & MLOD_HOLD_EXTRAPOLATED) != 0u ? PoseHold::Extrapolated : PoseHold::Frozen;
+    options.baked_palettes = (d.flags & MLOD_UNBAKED_POSES) == 0u;
     if (d.max_update_interval != 0u) options.max_update_interval = d.max_update_interval;
     return Result::Ok;
 }

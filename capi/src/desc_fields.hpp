@@ -232,7 +232,8 @@ struct DescFields<mlod_character_type_info> {
         MLOD_FIELD(mlod_character_type_info, vertex_buffer_size),
         MLOD_FIELD(mlod_character_type_info, max_index_count),
         MLOD_FIELD(mlod_character_type_info, level_count),
-        MLOD_FIELD(mlod_character_type_info, flags)};
+        MLOD_FIELD(mlod_character_type_info, flags),
+        MLOD_FIELD(mlod_character_type_info, baked_palette_bytes)};
 };
 
 template <>
@@ -252,7 +253,10 @@ struct DescFields<mlod_level_error> {
     static constexpr FieldSpan list[] = {
         MLOD_FIELD(mlod_level_error, struct_size),
         MLOD_FIELD(mlod_level_error, max_error_m),
-        MLOD_FIELD(mlod_level_error, rms_error_m)};
+        MLOD_FIELD(mlod_level_error, rms_error_m),
+        MLOD_FIELD(mlod_level_error, baked_max_error_m),
+        MLOD_FIELD(mlod_level_error, baked_rms_error_m),
+        MLOD_FIELD(mlod_level_error, baked_bytes)};
 };
 
 template <>
@@ -336,7 +340,8 @@ struct DescFields<mlod_character_lod> {
         MLOD_FIELD(mlod_character_lod, mesh_records),
         MLOD_FIELD(mlod_character_lod, update_interval),
         MLOD_FIELD(mlod_character_lod, updated),
-        MLOD_FIELD(mlod_character_lod, error_px)};
+        MLOD_FIELD(mlod_character_lod, error_px),
+        MLOD_FIELD(mlod_character_lod, baked)};
 };
 
 template <>

@@ -48,7 +48,7 @@ endforeach()
 mlod_add_c99_executable(mlod_test_capi_type_cache test_capi_type_cache.c capi_test_util.c)
 target_compile_definitions(mlod_test_capi_type_cache PRIVATE MLOD_TEST_ASSET_DIR="${PROJECT_SOURCE_DIR}/samples/assets"
   MLOD_TEST_TMP_DIR="${capi_tmp_dir}")
-foreach(name type_cache_round_trip type_cache_bad type_cache_out_of_memory type_cache_compact_skinning)
+foreach(name type_cache_round_trip type_cache_bad type_cache_out_of_memory type_cache_compact_skinning type_cache_no_baked_palettes)
   add_test(NAME "capi: ${name}" COMMAND mlod_test_capi_type_cache ${name})
 endforeach()
 

@@ -71,6 +71,7 @@ int run_tests(int argc, char** argv, const test_case* tests, size_t count, void 
 #define CESIUM_MAN MLOD_TEST_ASSET_DIR "/cesium-man/CesiumMan.glb"
 #define CMU_BVH MLOD_TEST_ASSET_DIR "/mocap-cmu-bvh/131_01.bvh"
 #define RIGGED_FIGURE MLOD_TEST_ASSET_DIR "/rigged-figure/RiggedFigure.glb"
+#define SIMPLE_SKIN MLOD_TEST_ASSET_DIR "/simple-skin/SimpleSkin.gltf"
 
 /* Loads `path` with default hooks, counting a check that it loads; NULL on failure. */
 mlod_asset* load_plain(test_state* t, const char* path);

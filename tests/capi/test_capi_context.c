@@ -562,11 +562,12 @@ static void test_context_screen_error(test_state* t) {
     enum { kCount = 24 };
     mlod_asset* asset = load_plain(t, CESIUM_MAN);
     mlod_context_desc desc;
-    mlod_context *ctx = NULL, *old = NULL, *distance = NULL;
+    mlod_context *ctx = NULL, *old = NULL, *distance = NULL, *unbaked = NULL;
     mlod_context_info info;
     mlod_frame_desc frame;
     mlod_frame_stats stats;
-    mlod_character_id ids[kCount], old_ids[kCount], distance_ids[kCount];
+    mlod_character_id ids[kCount], old_ids[kCount], distance_ids[kCount], unbaked_ids[kCount];
+    uint32_t baked_count = 0;
     mlod_character_type_desc tdesc;
     mlod_character_type* type = NULL;
     mlod_level_error error;
@@ -587,7 +588,13 @@ static void test_context_screen_error(test_state* t) {
     desc.metric = MLOD_LOD_DISTANCE;
     CHECK_RESULT(t, mlod_context_create_for_types(cesium_type(t, asset), 1, &desc, MLOD_HEADER_VERSION, &distance),
                  MLOD_OK);
-    if (!ctx || !old || !distance) goto done;
+    MLOD_INIT(&desc);
+    desc.max_characters = kCount;
+    desc.pixel_tolerance = 2.0f;
+    desc.flags = MLOD_UNBAKED_POSES;
+    CHECK_RESULT(t, mlod_context_create_for_types(cesium_type(t, asset), 1, &desc, MLOD_HEADER_VERSION, &unbaked),
+                 MLOD_OK);
+    if (!ctx || !old || !distance || !unbaked) goto done;
     MLOD_INIT(&info);
     CHECK_RESULT(t, mlod_context_get_info(ctx, &info), MLOD_OK);
     scratch = malloc(info.scratch_size);
@@ -599,6 +606,7 @@ static void test_context_screen_error(test_state* t) {
         CHECK_RESULT(t, mlod_character_create(ctx, &d, &ids[i]), MLOD_OK);
         CHECK_RESULT(t, mlod_character_create(old, &d, &old_ids[i]), MLOD_OK);
         CHECK_RESULT(t, mlod_character_create(distance, &d, &distance_ids[i]), MLOD_OK);
+        CHECK_RESULT(t, mlod_character_create(unbaked, &d, &unbaked_ids[i]), MLOD_OK);
     }
     for (f = 0; f < 10; ++f) {
         frame_at(&frame, 0.0f, 1.7f, 0.0f, 1.0f / 60.0f);
@@ -614,6 +622,8 @@ static void test_context_screen_error(test_state* t) {
         CHECK_RESULT(t, mlod_context_update_range(old, 0, kCount, scratch, info.scratch_size), MLOD_OK);
         CHECK_RESULT(t, mlod_context_begin_frame(distance, &frame), MLOD_OK);
         CHECK_RESULT(t, mlod_context_update_range(distance, 0, kCount, scratch, info.scratch_size), MLOD_OK);
+        CHECK_RESULT(t, mlod_context_begin_frame(unbaked, &frame), MLOD_OK);
+        CHECK_RESULT(t, mlod_context_update_range(unbaked, 0, kCount, scratch, info.scratch_size), MLOD_OK);
         MLOD_INIT(&stats);
         CHECK_RESULT(t, mlod_context_get_stats(ctx, &stats), MLOD_OK);
         CHECK(t, stats.max_error_px <= 2.0f * 1.0001f && stats.mean_error_px <= stats.max_error_px);
@@ -628,9 +638,19 @@ static void test_context_screen_error(test_state* t) {
         CHECK_RESULT(t, mlod_character_get_lod(distance, distance_ids[i], &c), MLOD_OK);
         CHECK(t, a.error_px >= 0.0f && a.error_px <= 2.0f * 1.0001f);
         any_coarse |= a.level[0] + a.level[1] + a.level[2] > 0;
+        baked_count += a.baked;
+        CHECK(t, !a.baked || a.level[0] == 0); /* a baked palette is the full skeleton's */
+        CHECK(t, b.baked == 0 && c.baked == 0); /* the distance metric never bakes */
+        {
+            mlod_character_lod u;
+            MLOD_INIT(&u);
+            CHECK_RESULT(t, mlod_character_get_lod(unbaked, unbaked_ids[i], &u), MLOD_OK);
+            CHECK(t, u.baked == 0 && u.error_px <= 2.0f * 1.0001f);
+        }
         same_as_distance &= b.level[0] == c.level[0] && b.level[1] == c.level[1] && b.level[2] == c.level[2];
     }
     CHECK(t, any_coarse);
+    CHECK(t, baked_count > 0 && baked_count < kCount); /* far ones baked, the 1 m one exact */
     CHECK(t, same_as_distance); /* the short desc's metric 0 is the distance metric */
     /* The type's level errors: zero at full detail, non-decreasing, refused out of range. */
     MLOD_INIT(&tdesc);
@@ -648,6 +668,12 @@ static void test_context_screen_error(test_state* t) {
                 CHECK_RESULT(t, mlod_character_type_get_level_error(type, layer, 0, l, &error), MLOD_OK);
                 CHECK(t, l > 0 || (error.max_error_m == 0.0f && error.rms_error_m == 0.0f));
                 CHECK(t, error.max_error_m >= previous && error.rms_error_m <= error.max_error_m);
+                /* the clip's baked level: on the motion layer only, the same at every level */
+                if (layer == MLOD_LAYER_MOTION)
+                    CHECK(t, error.baked_max_error_m > 0.0f && error.baked_rms_error_m <= error.baked_max_error_m &&
+                                 error.baked_bytes > 0 && error.baked_bytes <= tinfo.baked_palette_bytes);
+                else
+                    CHECK(t, error.baked_max_error_m == 0.0f && error.baked_bytes == 0);
                 previous = error.max_error_m;
             }
             CHECK(t, previous > 0.0f);
@@ -680,6 +706,7 @@ done:
     mlod_context_destroy(ctx);
     mlod_context_destroy(old);
     mlod_context_destroy(distance);
+    mlod_context_destroy(unbaked);
     mlod_asset_destroy(asset);
 }
 

@@ -292,6 +292,9 @@ static void test_type_cache_compact_skinning(test_state* t) {
     float_bytes = save(t, floats, &float_size);
     compact_bytes = save(t, compact, &compact_size);
     CHECK(t, compact_size < float_size);
+    MLOD_INIT(&info);
+    CHECK_RESULT(t, mlod_character_type_get_info(floats, &info), MLOD_OK);
+    CHECK(t, info.baked_palette_bytes > 0); /* baked by default */
     CHECK_RESULT(t, load(NULL, compact_bytes, compact_size, NULL, NULL, NULL, &loaded), MLOD_OK);
     if (loaded) CHECK(t, crowd_hash(t, loaded) == crowd_hash(t, compact));
     CHECK(t, crowd_hash(t, compact) != crowd_hash(t, floats));
@@ -309,7 +312,7 @@ static void test_type_cache_compact_skinning(test_state* t) {
     CHECK(t, worst > 0.0f && worst < 0.005f);
 
     MLOD_INIT(&type_desc);
-    type_desc.flags = 0x2u;
+    type_desc.flags = 0x4u;
     CHECK_RESULT(t, mlod_character_type_create(asset, &type_desc, MLOD_HEADER_VERSION, &bad), MLOD_ERROR_INVALID_ARGUMENT);
     CHECK(t, bad == NULL);
     free(pf);
@@ -322,10 +325,34 @@ static void test_type_cache_compact_skinning(test_state* t) {
     mlod_character_type_destroy(floats);
 }
 
+/* MLOD_TYPE_NO_BAKED_PALETTES: the type bakes nothing (0 bytes, 0 baked error), and a cache
+ * round trip keeps the baked bytes of a default type (SimpleSkin: a small build). */
+static void test_type_cache_no_baked_palettes(test_state* t) {
+    mlod_character_type *baked = build(t, SIMPLE_SKIN), *none = build_with(t, SIMPLE_SKIN, MLOD_TYPE_NO_BAKED_PALETTES);
+    mlod_character_type_info a, b;
+    mlod_level_error e;
+    if (baked && none) {
+        MLOD_INIT(&a);
+        MLOD_INIT(&b);
+        CHECK_RESULT(t, mlod_character_type_get_info(baked, &a), MLOD_OK);
+        CHECK_RESULT(t, mlod_character_type_get_info(none, &b), MLOD_OK);
+        CHECK(t, a.baked_palette_bytes > 0 && b.baked_palette_bytes == 0);
+        MLOD_INIT(&e);
+        CHECK_RESULT(t, mlod_character_type_get_level_error(none, MLOD_LAYER_MOTION, 0, 0, &e), MLOD_OK);
+        CHECK(t, e.baked_bytes == 0 && e.baked_max_error_m == 0.0f);
+        MLOD_INIT(&e);
+        CHECK_RESULT(t, mlod_character_type_get_level_error(baked, MLOD_LAYER_MOTION, 0, 0, &e), MLOD_OK);
+        CHECK(t, e.baked_bytes == a.baked_palette_bytes); /* one clip */
+    }
+    mlod_character_type_destroy(baked);
+    mlod_character_type_destroy(none);
+}
+
 int main(int argc, char** argv) {
     static const test_case kTests[] = {{"type_cache_round_trip", test_type_cache_round_trip},
                                        {"type_cache_bad", test_type_cache_bad},
                                        {"type_cache_out_of_memory", test_type_cache_out_of_memory},
-                                       {"type_cache_compact_skinning", test_type_cache_compact_skinning}};
+                                       {"type_cache_compact_skinning", test_type_cache_compact_skinning},
+                                       {"type_cache_no_baked_palettes", test_type_cache_no_baked_palettes}};
     return run_tests(argc, argv, kTests, sizeof(kTests) / sizeof(kTests[0]), NULL);
 }

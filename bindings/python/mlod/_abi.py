@@ -80,9 +80,11 @@ class SampleFlags(enum.IntFlag):
     NLERP = 0x4
     SKIN_UNIT_NORMALS = 0x8  # mlod_context_desc.flags only: unit skinned normals (default blended)
     HOLD_EXTRAPOLATED = 0x10  # mlod_context_desc.flags only: held poses extrapolated (default frozen)
+    UNBAKED_POSES = 0x20  # mlod_context_desc.flags only: never pose from baked palettes (default: where they fit)
 
 
 TYPE_COMPACT_SKINNING = 0x1  # mlod_character_type_desc.flags: compact skinning streams (docs/skinning.md)
+TYPE_NO_BAKED_PALETTES = 0x2  # mlod_character_type_desc.flags: bake no palettes (docs/lod_control.md)
 
 
 class RecordStatus(enum.IntFlag):

@@ -1230,6 +1230,10 @@ typedef struct mlod_character_type mlod_character_type;
                                            kept in the type's cache file. CPU skinning calls take up to
                                            11 KB of stack (kernel frame measured 7.9 KB at 4 influences,
                                            11.1 KB at 8; float streams too: docs/skinning.md "Stack") */
+#define MLOD_TYPE_NO_BAKED_PALETTES 0x2u /* bake no palettes (docs/lod_control.md "Baked palettes"); default:
+                                            each clip's full-detail palette at its key rate (at most 60 Hz),
+                                            up to 16 MiB a type, clips in order (one past it is not baked),
+                                            used by screen-error contexts where its error fits */
 
 typedef struct mlod_character_type_desc {
     uint32_t struct_size;                   /* MLOD_INIT; minimal prefix: struct_size */
@@ -1240,7 +1244,8 @@ typedef struct mlod_character_type_desc {
                                                shared_level_count are unused (level_count[MLOD_LAYER_MESH]) */
     mlod_allocator allocator;               /* all zero -> malloc/free */
     mlod_logger logger;                     /* all zero -> the asset's logger */
-    uint32_t flags;                         /* appended: MLOD_TYPE_COMPACT_SKINNING; 0 -> float streams */
+    uint32_t flags;                         /* appended: MLOD_TYPE_COMPACT_SKINNING, MLOD_TYPE_NO_BAKED_PALETTES;
+                                               0 -> float streams, baked palettes */
 } mlod_character_type_desc;
 
 typedef struct mlod_character_type_info {
@@ -1251,6 +1256,8 @@ typedef struct mlod_character_type_info {
     uint32_t max_index_count;               /* an index buffer of any level fits this many indices */
     uint32_t level_count[MLOD_LAYER_COUNT];
     uint32_t flags;                         /* MLOD_ASSET_HAS_* of the type's mesh (a loaded type has no asset to ask) */
+    uint32_t baked_palette_bytes;           /* appended: bytes of the type's baked palettes over its clips
+                                               (saturates at 2^32 - 1) */
 } mlod_character_type_info;
 
 /**
@@ -1304,6 +1311,13 @@ typedef struct mlod_level_error {
     uint32_t struct_size; /* MLOD_INIT; minimal prefix: through rms_error_m */
     float max_error_m;    /* what the screen-error controller projects (made non-decreasing with the level) */
     float rms_error_m;
+    /* Appended, MLOD_LAYER_MOTION only (0 for the other layers, and when the clip is not baked):
+       the clip's baked level (docs/lod_control.md "Baked palettes"), the same for every level:
+       the lerp's skinned displacement against the exact pose at the midpoints between samples,
+       max and RMS, model-space units, and the bytes its samples take (saturates at 2^32 - 1). */
+    float baked_max_error_m;
+    float baked_rms_error_m;
+    uint32_t baked_bytes;
 } mlod_level_error;
 
 /**
@@ -1449,6 +1463,9 @@ typedef uint32_t mlod_budget_kind;
 /* mlod_context_desc.flags (besides MLOD_SAMPLE_NLERP) */
 #define MLOD_SKIN_UNIT_NORMALS 0x8u /* mlod_character_skin writes unit normals; default: the blended
                                        normal, for hosts that normalize in the shader */
+#define MLOD_UNBAKED_POSES 0x20u /* MLOD_LOD_SCREEN_ERROR: never pose from the types' baked palettes (default:
+                                    a character whose clip is baked is posed from them where their measured
+                                    error fits its motion share and it costs less; frozen holds only) */
 #define MLOD_HOLD_EXTRAPOLATED 0x10u /* MLOD_LOD_SCREEN_ERROR: once a held pose's frozen bound no longer fits,
                                        its palette moves on at the velocity of the last two posings while
                                        that (second-order) bound fits: fewer re-posings, and
@@ -1469,7 +1486,7 @@ typedef struct mlod_context_desc {
     float hysteresis;                         /* alpha margin (margin * levels < 0.5); 0 -> 0.02, < 0 -> none */
     uint32_t full_detail_layers;              /* bit (1 << MLOD_LAYER_*): held at full detail; 0 -> none */
     uint32_t flags;                           /* MLOD_SAMPLE_NLERP for cheaper rotations (0 -> slerp),
-                                                 MLOD_SKIN_UNIT_NORMALS, MLOD_HOLD_EXTRAPOLATED */
+                                                 MLOD_SKIN_UNIT_NORMALS, MLOD_HOLD_EXTRAPOLATED, MLOD_UNBAKED_POSES */
     uint32_t isa;                             /* MLOD_ISA_*; 0 -> the fastest this CPU runs */
     uint32_t max_update_interval;             /* update-rate LoD: frames between re-posings at the coarsest
                                                  motion level, 1..255 (1 = every frame); 0 -> 4 */
@@ -1551,6 +1568,8 @@ typedef struct mlod_character_lod {
                                           skinned output */
     float error_px;                    /* projected error of what it shows: its levels' measured errors
                                           plus a held pose's drift bound, pixels at the frame's camera */
+    uint32_t baked;                    /* appended: 1 when its palette is from its type's baked palettes
+                                          (full skeleton: level[MLOD_LAYER_SKELETON] 0) */
 } mlod_character_lod;
 
 typedef struct mlod_frame_stats {
