@@ -43,6 +43,10 @@ struct ClipLevels {
     std::string name;
     std::vector<Level> layers[kLodLayerCount];  // an empty layer: not available for this file
     float vertex_speed = 0.0f;
+    bool baked = false;  // the clip's baked level (docs/lod_control.md "Baked palettes"): error and bytes
+    LevelError baked_error;
+    uint64_t baked_bytes = 0;
+    uint32_t baked_samples = 0;
 };
 
 void finish(std::vector<Level>& levels) {
@@ -91,6 +95,10 @@ void typeLevels(const CharacterType& type, std::vector<ClipLevels>& out) {
             }
         }
         cl.vertex_speed = type.vertexSpeed(c);
+        cl.baked = type.baked(c);
+        cl.baked_error = type.bakedClip(c).error;
+        cl.baked_bytes = type.bakedBytes(c);
+        cl.baked_samples = type.bakedClip(c).sample_count;
     }
 }
 
@@ -167,6 +175,17 @@ void printJson(const char* path, double unit, const std::vector<ClipLevels>& cli
         w.beginObject();
         w.key("clip"); w.value(c.name);
         w.key("vertex_speed_m_per_s"); w.value(unit * c.vertex_speed);
+        w.key("baked");
+        if (!c.baked) {
+            w.null();
+        } else {
+            w.beginObject();
+            w.key("samples"); w.value(c.baked_samples);
+            w.key("bytes"); w.value(static_cast<int64_t>(c.baked_bytes));
+            w.key("max_error_m"); w.value(unit * c.baked_error.max_m);
+            w.key("rms_error_m"); w.value(unit * c.baked_error.rms_m);
+            w.endObject();
+        }
         for (uint32_t l = 0; l < kLodLayerCount; ++l) {
             w.key(kLayerNames[l]);
             w.beginArray();
@@ -199,6 +218,10 @@ void printText(const char* path, double unit, const std::vector<ClipLevels>& cli
                 static_cast<double>(radius));
     for (const ClipLevels& c : clips) {
         std::printf("clip '%s' (vertex speed %.3f m/s)\n", c.name.c_str(), unit * c.vertex_speed);
+        if (c.baked)
+            std::printf("  baked    %u samples, %llu bytes, max %.3f rms %.3f (the full skeleton's palette, lerped)\n",
+                        c.baked_samples, static_cast<unsigned long long>(c.baked_bytes),
+                        unit * c.baked_error.max_m * 1000.0, unit * c.baked_error.rms_m * 1000.0);
         for (uint32_t l = 0; l < kLodLayerCount; ++l) {
             if (c.layers[l].empty()) continue;
             std::printf("  %-8s %5s %9s %10s %10s %10s\n", kLayerNames[l], "level", kCostNames[l], "max", "rms", "from");

@@ -27,6 +27,10 @@ def check(failures, label, report):
     if not clips:
         failures.append(f"{label}: no clips")
     for c in clips:
+        baked = c.get("baked")
+        if baked is not None and not (baked["samples"] >= 1 and baked["bytes"] > 0 and
+                                      0 <= baked["rms_error_m"] <= baked["max_error_m"] + 1e-12):
+            failures.append(f"{label}: baked level {baked}")
         layers = [c[name] for name in ("skeleton", "mesh", "motion")]
         if not any(layers):
             failures.append(f"{label}: no layer has levels")
