@@ -13,6 +13,7 @@
 //                                      written as the kernel, in its ratio) and BM_SkinningCrowd's
 //                                      kernel back to back; counters: the pairs' median share and spread
 //   BM_SkinningCrowdShare/<isa>/2M     the same with the crowd in 2 MB pages (huge_page_arena.hpp)
+//   BM_SkinningCrowdShare/<isa>/Fox    the same with copies of Fox (positions only, no normals)
 //   BM_StreamBandwidth                 read+write of buffers larger than the LLC, plain stores
 //                                      like the kernels': the ceiling for BM_SkinningCrowd's bytes/s
 //   BM_StreamBandwidth/nt              the same with non-temporal stores (no read for ownership
@@ -175,7 +176,7 @@ size_t outOfCacheBytes() {
 // outOfCacheBytes() is covered. huge_pages: the streams and outputs in one arena advised for
 // 2 MB pages (huge_page_arena.hpp), else each in its own heap allocation (4 KB pages).
 struct SkinningCrowd {
-    SkinningFixture source{"cesium-man/CesiumMan.glb"};
+    SkinningFixture source;
     std::unique_ptr<bench::HugePageArena> arena;  // before the containers: outlives them
     std::vector<std::unique_ptr<SkinningStream>> streams;
     std::vector<std::unique_ptr<bench::YardstickSkinning>> yardsticks;
@@ -184,7 +185,9 @@ struct SkinningCrowd {
     std::unique_ptr<bench::BandwidthProbe> probe;  // BM_SkinningCrowdShare's, made on first use (in the same memory)
     size_t bytes = 0, stream_bytes = 0;
 
-    explicit SkinningCrowd(bool yardstick, bool use_compact = false, bool huge_pages = false) {
+    explicit SkinningCrowd(bool yardstick, bool use_compact = false, bool huge_pages = false,
+                           const char* asset = "cesium-man/CesiumMan.glb")
+        : source(asset) {
         const size_t target = outOfCacheBytes();
         const size_t per = yardstick ? source.yardstickBytesPerCall() : source.bytesPerCall(use_compact);
         const size_t count = (target + per - 1) / per;
@@ -205,7 +208,7 @@ struct SkinningCrowd {
             SkinningJob j = source.job(SkinOutputOrder::Original);
             j.stream = streams[c].get();
             j.output.positions = outputs[c].data();
-            j.output.normals = outputs[c].data() + floats;
+            j.output.normals = source.normals.empty() ? nullptr : outputs[c].data() + floats;
             jobs.push_back(j);
         }
         bytes = count * per;
@@ -217,7 +220,12 @@ struct SkinningCrowd {
 };
 
 // Built on first use (about 2x LLC each), shared by the ISAs and the paired share.
-SkinningCrowd& kernelCrowd(bool use_compact, bool huge_pages = false) {
+// positions_only: copies of Fox (no normals) instead of CesiumMan.
+SkinningCrowd& kernelCrowd(bool use_compact, bool huge_pages = false, bool positions_only = false) {
+    if (positions_only) {
+        static SkinningCrowd fox_crowd(false, false, false, "fox/Fox.glb");
+        return fox_crowd;
+    }
     if (huge_pages) {
         static SkinningCrowd huge_float_crowd(false, false, true);
         return huge_float_crowd;
@@ -260,9 +268,11 @@ double quantile(std::vector<double> v, double q) {
 // the probe's. Thread CPU time, so a preempted pair is not charged for the wait. Also per
 // pair: the kernel's in-cache time for the same calls (cached_ms) and how much of the
 // shorter of memory and compute time the kernel hides (overlap).
-// huge_pages: the crowd in a 2 MB-page arena (the float stream only).
-void BM_SkinningCrowdShare(benchmark::State& state, SkinningKernels kernels, bool use_compact, bool huge_pages) {
-    SkinningCrowd& crowd = kernelCrowd(use_compact, huge_pages);
+// huge_pages: the crowd in a 2 MB-page arena (the float stream only); positions_only: Fox's
+// crowd (no normals).
+void BM_SkinningCrowdShare(benchmark::State& state, SkinningKernels kernels, bool use_compact, bool huge_pages,
+                           bool positions_only) {
+    SkinningCrowd& crowd = kernelCrowd(use_compact, huge_pages, positions_only);
     if (!crowd.probe)
         crowd.probe = std::make_unique<bench::BandwidthProbe>(
             crowd.stream_bytes, crowd.bytes - crowd.stream_bytes,
@@ -405,10 +415,13 @@ void registerSkinningBenchmarks() {
         const std::string isa = isaName(k.isa);
         for (bool c : {false, true})
             benchmark::RegisterBenchmark(("BM_SkinningCrowdShare/" + std::string(c ? "compact-" : "") + isa).c_str(),
-                                         BM_SkinningCrowdShare, k, c, false)
+                                         BM_SkinningCrowdShare, k, c, false, false)
                 ->Iterations(8)
                 ->Unit(benchmark::kMillisecond);
-        benchmark::RegisterBenchmark(("BM_SkinningCrowdShare/" + isa + "/2M").c_str(), BM_SkinningCrowdShare, k, false, true)
+        benchmark::RegisterBenchmark(("BM_SkinningCrowdShare/" + isa + "/2M").c_str(), BM_SkinningCrowdShare, k, false, true, false)
+            ->Iterations(8)
+            ->Unit(benchmark::kMillisecond);
+        benchmark::RegisterBenchmark(("BM_SkinningCrowdShare/" + isa + "/Fox").c_str(), BM_SkinningCrowdShare, k, false, false, true)
             ->Iterations(8)
             ->Unit(benchmark::kMillisecond);
     }
