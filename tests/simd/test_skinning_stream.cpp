@@ -43,6 +43,9 @@ TEST_CASE("skinning stream: spans cover every vertex once, in mesh order, with c
                 const uint32_t n = use_subset ? static_cast<uint32_t>(subset.size()) : nv;
                 REQUIRE(s.vertexCount() == n);
                 CHECK(s.hasNormals() == a.mesh.hasNormals());
+                // Positions only: 3 floats a vertex (no 3 zeros for normals).
+                const uint32_t floats = a.mesh.hasNormals() ? 6u : 3u;
+                CHECK(s.attributeFloats() == floats);
                 uint32_t next = 0, bad_weights = 0, bad_outputs = 0, bad_attributes = 0, previous_output = 0;
                 size_t slots = 0, weights = 0, indices = 0;
                 for (uint32_t si = 0; si < s.spanCount(); ++si) {
@@ -60,7 +63,7 @@ TEST_CASE("skinning stream: spans cover every vertex once, in mesh order, with c
                         const uint32_t out = sp.indexed ? s.outputIndices()[sp.index_offset + i] : sp.first_output + i;
                         bad_outputs += out != v || (g > 0 && v <= previous_output);  // ascending mesh ids
                         previous_output = v;
-                        const float* attr = s.attributes() + static_cast<size_t>(g) * kSkinAttributeFloats;
+                        const float* attr = s.attributes() + static_cast<size_t>(g) * floats;
                         bad_attributes += attr[0] != a.mesh.positions[v].x || attr[1] != a.mesh.positions[v].y ||
                                           attr[2] != a.mesh.positions[v].z;
                         if (a.mesh.hasNormals()) bad_attributes += attr[5] != a.mesh.normals[v].z;
@@ -99,7 +102,7 @@ TEST_CASE("skinning stream: spans cover every vertex once, in mesh order, with c
                 CHECK(bad_attributes == 0);
                 // Without gaps every span is contiguous; the byte count is what the layout says.
                 if (!use_subset) CHECK(indices == 0);
-                CHECK(s.streamBytes() == (static_cast<size_t>(n) * kSkinAttributeFloats + kSkinAttributePadFloats) * sizeof(float) +
+                CHECK(s.streamBytes() == (static_cast<size_t>(n) * floats + kSkinAttributePadFloats) * sizeof(float) +
                                              slots * sizeof(uint16_t) + weights * sizeof(float) +
                                              indices * sizeof(uint32_t) + s.spanCount() * sizeof(SkinningSpan));
             }

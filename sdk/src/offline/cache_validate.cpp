@@ -380,9 +380,10 @@ Result CacheAccess::validate(const CharacterType& type, const InputLimits& limit
             return c.bad(Result::InvalidData, "skinning stream %zu: %u joints, limit %u, %zu vertices", i, s.joint_count_,
                          s.influence_limit_, n),
                    c.result();
-        // Float streams: 6 floats per vertex and the kernels' padding; compact ones: 5 uint16
+        // Float streams: 6 floats per vertex (3 without normals) and the kernels' padding; compact ones: 5 uint16
         // per vertex, uint8 weights where float ones would be, a finite decode box.
-        const size_t attribute_floats = s.compact_ ? 0 : n * kSkinAttributeFloats + kSkinAttributePadFloats;
+        const size_t attribute_floats =
+            s.compact_ ? 0 : n * (s.has_normals_ ? kSkinAttributeFloats : kSkinPositionFloats) + kSkinAttributePadFloats;
         if (!c.size(s.attributes_.size(), attribute_floats, "stream attributes") ||
             !c.size(s.compact_attributes_.size(), s.compact_ ? n * kCompactAttributeShorts : 0, "compact stream attributes") ||
             !c.finite(s.decode_box_, 6, "compact stream decode box") ||

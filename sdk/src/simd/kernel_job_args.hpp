@@ -34,7 +34,7 @@ inline void setStreamKernelSpan(KernelSpan& k, const SkinningStream& s, const Sk
     const bool compact = s.compact();
     k.influences = sp.influences;
     k.vertex_count = sp.vertex_count;
-    k.attributes = compact ? nullptr : s.attributes() + static_cast<size_t>(sp.first_vertex) * kSkinAttributeFloats;
+    k.attributes = compact ? nullptr : s.attributes() + static_cast<size_t>(sp.first_vertex) * s.attributeFloats();
     k.joints = s.joints() + sp.joint_offset;
     k.weights = compact ? nullptr : s.weights() + sp.weight_offset;
     k.first_output = grouped ? sp.first_vertex : sp.first_output;

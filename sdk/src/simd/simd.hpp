@@ -44,6 +44,7 @@ namespace mlod::simd {
 // Mirrors of the public layout constants (dispatch checks they agree).
 constexpr uint32_t kAttributeFloats = 6;  // kSkinAttributeFloats: px py pz nx ny nz
 constexpr uint32_t kAttributePadFloats = 2;  // kSkinAttributePadFloats: a vertex's 6 floats read as 8
+constexpr uint32_t kPositionFloats = 3;   // kSkinPositionFloats: px py pz (a stream without normals)
 constexpr uint32_t kMatrixFloats = 16;    // one column-major 4x4 palette matrix
 constexpr uint32_t kMaxInfluenceCount = 8;
 // Influence counts whose runs of one joint tuple the positions-only kernels skin from
@@ -56,8 +57,9 @@ constexpr uint32_t kHeldJointInfluences = 2;
 enum class NormalMode : uint32_t { None = 0, Blended = 1, Unit = 2, Absent = 3 };
 constexpr bool writesNormals(NormalMode n) { return n == NormalMode::Blended || n == NormalMode::Unit; }
 
-// One span, flattened to raw pointers: vertex i reads attributes + 6 i, joints + C i,
-// weights + C i (C > 1), and writes to output (contiguous) or to outputs[i] (indexed).
+// One span, flattened to raw pointers: vertex i reads attributes + 6 i (3 i in a stream
+// without normals: NormalMode::Absent), joints + C i, weights + C i (C > 1), and writes to
+// output (contiguous) or to outputs[i] (indexed).
 // The 8-float kernels read 8 floats at attributes + 6 i: the 2 after the last vertex must
 // be readable (SkinningStream pads its attributes by kAttributePadFloats).
 // No default member initializers: create one with `{}` (every field zero). A batch array on
@@ -375,8 +377,10 @@ inline void skinGather(const float* palette, const KernelSpan& s, unsigned char*
 }
 
 // kStride: floats from one vertex's attributes to the next (kAttributeFloats in a float
-// stream, kCompactStageFloats in a compact span's decoded stage).
-template <class Ops, class Vx, uint32_t C, NormalMode N, uint32_t kStride = kAttributeFloats>
+// stream, kPositionFloats in one without normals, kCompactStageFloats in a compact span's
+// decoded stage).
+template <class Ops, class Vx, uint32_t C, NormalMode N,
+          uint32_t kStride = N == NormalMode::Absent ? kPositionFloats : kAttributeFloats>
 inline void skinFloatSpan(const KernelArgs& args, const KernelSpan& s) noexcept {
     unsigned char* normals = writesNormals(N) ? args.normals : nullptr;
     const size_t ps = args.position_stride, ns = args.normal_stride;

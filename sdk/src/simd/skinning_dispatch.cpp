@@ -7,7 +7,8 @@
 
 namespace mlod {
 
-static_assert(simd::kAttributeFloats == kSkinAttributeFloats && simd::kAttributePadFloats == kSkinAttributePadFloats &&
+static_assert(simd::kAttributeFloats == kSkinAttributeFloats && simd::kPositionFloats == kSkinPositionFloats &&
+              simd::kAttributePadFloats == kSkinAttributePadFloats &&
                   simd::kMaxInfluenceCount == kMaxInfluences,
               "kernel layout constants out of step with the public ones");
 static_assert(simd::kCompactAttributeShorts == kCompactAttributeShorts &&

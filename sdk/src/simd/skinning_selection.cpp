@@ -101,7 +101,7 @@ Result skinSelectedWith(const SkinningKernels& kernels, const SkinningJob& job, 
         const uint32_t c = whole.influences;
         simd::KernelSpan piece = whole;
         piece.vertex_count = run_end - run_first;
-        if (piece.attributes) piece.attributes += static_cast<size_t>(run_first) * kSkinAttributeFloats;
+        if (piece.attributes) piece.attributes += static_cast<size_t>(run_first) * s.attributeFloats();
         if (piece.compact_attributes) piece.compact_attributes += static_cast<size_t>(run_first) * kCompactAttributeShorts;
         piece.joints += static_cast<size_t>(run_first) * c;
         if (c > 1 && piece.weights) piece.weights += static_cast<size_t>(run_first) * c;

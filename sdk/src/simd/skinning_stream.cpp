@@ -377,6 +377,17 @@ Result SkinningStream::build(const SkinnedMesh& mesh, uint32_t joint_count, cons
         if (c > 1) wo += c;
         if (state[i] % 2u) output_indices_[io++] = v;
     }
+    if (!has_normals_ && !options.compact) {
+        // Positions only: 3 floats a vertex, not 6 with 3 zeros (12 bytes a vertex fewer to
+        // read). In place: vertex i moves down from 6 i to 3 i.
+        for (uint32_t i = 0; i < n; ++i)
+            for (uint32_t a = 0; a < kSkinPositionFloats; ++a)
+                attributes_[static_cast<size_t>(i) * kSkinPositionFloats + a] =
+                    attributes_[static_cast<size_t>(i) * kSkinAttributeFloats + a];
+        attributes_.resize(static_cast<size_t>(n) * kSkinPositionFloats);
+        attributes_.resize(attributes_.size() + kSkinAttributePadFloats, 0.0f);
+        attributes_.shrink_to_fit();
+    }
     if (options.compact) {
         compactify(attributes_, weights_, spans_, n, decode_box_, compact_attributes_, compact_weights_);
         attributes_.clear();

@@ -13,8 +13,10 @@
 namespace mlod {
 
 constexpr uint32_t kDefaultInfluenceLimit = 4;
-// Floats per streamed vertex in attributes(): px py pz nx ny nz (normals zero without).
+// Floats per streamed vertex in attributes(): px py pz nx ny nz, or px py pz in a stream
+// without normals (SkinningStream::attributeFloats()).
 constexpr uint32_t kSkinAttributeFloats = 6;
+constexpr uint32_t kSkinPositionFloats = 3;
 // attributes() holds this many zero floats after the last vertex: the 8-float kernels load
 // a vertex's 6 floats as one 8-float register.
 constexpr uint32_t kSkinAttributePadFloats = 2;
@@ -104,8 +106,10 @@ public:
     const SkinningSpan* spans() const noexcept { return spans_.data(); }
     uint32_t spanCount() const noexcept { return static_cast<uint32_t>(spans_.size()); }
 
-    // kSkinAttributeFloats per vertex, then kSkinAttributePadFloats zeros.
+    // attributeFloats() per vertex, then kSkinAttributePadFloats zeros.
     const float* attributes() const noexcept { return attributes_.data(); }
+    // kSkinAttributeFloats with normals, kSkinPositionFloats without (no 12 bytes of zeros).
+    uint32_t attributeFloats() const noexcept { return has_normals_ ? kSkinAttributeFloats : kSkinPositionFloats; }
     const uint16_t* joints() const noexcept { return joints_.data(); }
     const float* weights() const noexcept { return weights_.data(); }
     const uint32_t* outputIndices() const noexcept { return output_indices_.data(); }  // of indexed spans
