@@ -1,7 +1,7 @@
 // The skinning input, prepared once per mesh at build time for the CPU kernels: the
 // streamed vertices in ascending mesh order, cut into spans of one influence count whose
 // outputs are consecutive (or, where a level's subset leaves gaps, listed). Per vertex:
-// bind position and normal (6 floats), C joint indices (uint16), C weights (float; none
+// bind position and normal (6 floats; 3, the position, in a mesh without normals), C joint indices (uint16), C weights (float; none
 // when C == 1). No per-vertex padding and no per-vertex output index in contiguous spans.
 // Immutable once built; shareable between characters and threads. docs/skinning.md.
 #pragma once
