@@ -19,6 +19,13 @@ list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(MlodModule)
 
 find_package(glm REQUIRED)
+# The sanitizer trees build at -O1, where clang leaves GLM's small templates out of line: a mat4
+# product became a call plus a 128-byte checked memcpy of its result, half of the ASan+UBSan
+# tests' time. GLM_FORCE_INLINE marks them always_inline (4.6-6.5x faster skeleton tests there,
+# the same compile time); the instrumentation of every access is unchanged.
+if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=")
+  add_compile_definitions(GLM_FORCE_INLINE)
+endif()
 find_package(TinyGLTF REQUIRED)
 
 add_subdirectory(sdk)
