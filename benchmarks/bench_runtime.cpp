@@ -325,7 +325,6 @@ void BM_SkinningCrowdShare(benchmark::State& state, SkinningKernels kernels, boo
     state.counters["overlap"] = quantile(overlaps, 0.5);
     state.counters["probe_GBps"] = 1e-9 * static_cast<double>(crowd.probe->bytes()) / quantile(probe_s, 0.5);
     if (crowd.arena) state.counters["huge_MiB"] = bench::HugePageArena::processHugeMiB();
-    if (crowd.arena) state.counters["huge_MiB"] = bench::HugePageArena::processHugeMiB();
     state.counters["moved_B_per_vertex"] =
         static_cast<double>(crowd.bytes) / (static_cast<double>(crowd.characters()) * crowd.source.stream.vertexCount());
 }

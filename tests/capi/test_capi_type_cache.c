@@ -343,6 +343,25 @@ static void test_type_cache_no_baked_palettes(test_state* t) {
         MLOD_INIT(&e);
         CHECK_RESULT(t, mlod_character_type_get_level_error(baked, MLOD_LAYER_MOTION, 0, 0, &e), MLOD_OK);
         CHECK(t, e.baked_bytes == a.baked_palette_bytes); /* one clip */
+        {
+            size_t size = 0;
+            unsigned char* bytes = save(t, baked, &size);
+            mlod_character_type* back = NULL;
+            mlod_character_type_info c;
+            mlod_level_error f;
+            CHECK_RESULT(t, load(NULL, bytes, size, NULL, NULL, NULL, &back), MLOD_OK);
+            if (back) {
+                MLOD_INIT(&c);
+                MLOD_INIT(&f);
+                CHECK_RESULT(t, mlod_character_type_get_info(back, &c), MLOD_OK);
+                CHECK_RESULT(t, mlod_character_type_get_level_error(back, MLOD_LAYER_MOTION, 0, 0, &f), MLOD_OK);
+                CHECK(t, c.baked_palette_bytes == a.baked_palette_bytes);
+                CHECK(t, f.baked_bytes == e.baked_bytes && f.baked_max_error_m == e.baked_max_error_m &&
+                             f.baked_rms_error_m == e.baked_rms_error_m);
+            }
+            mlod_character_type_destroy(back);
+            free(bytes);
+        }
     }
     mlod_character_type_destroy(baked);
     mlod_character_type_destroy(none);

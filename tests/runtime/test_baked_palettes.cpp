@@ -12,7 +12,9 @@
 
 #include "crowd_test_util.hpp"
 #include "mlod/core/pose.hpp"
+#include "mlod/offline/type_cache.hpp"
 #include "mlod/runtime/screen_error.hpp"
+#include "support/generated_rigs.hpp"
 
 using namespace mlod;
 
@@ -208,4 +210,101 @@ TEST_CASE("the baked byte limit leaves clips past it unbaked, and the type still
         REQUIRE(ctx.characterLod(id, &lod) == Result::Ok);
         CHECK_FALSE(lod.baked);
     }
+}
+
+TEST_CASE("a short clip keyed above the bake rate keeps its ends as samples and its type's cache loads", "[baked]") {
+    // A 3-key clip at 200 Hz asked for a stride of 4 keys (past its last key), and a one-key
+    // pose above 60 Hz for 2: the bake wrote them, the cache refused them on load.
+    for (const float rate : {30.0f, 100.0f, 200.0f, 1000.0f}) {
+        for (const uint32_t keys : {1u, 2u, 3u}) {
+            Asset a;
+            test::makeTube(a, 4, 200, keys);
+            for (Clip& c : a.clips) {
+                c.sample_rate = rate;
+                c.duration = static_cast<float>(c.key_count - 1) / rate;
+            }
+            CharacterType t;
+            REQUIRE(t.build(a, CharacterTypeOptions{}, "tube", Logger{}) == Result::Ok);
+            REQUIRE(t.baked(0));
+            const BakedClip& b = t.bakedClip(0);
+            CHECK(b.key_stride >= 1);
+            CHECK(b.key_stride <= std::max(1u, b.key_count - 1));
+            CHECK(b.sample_count >= (b.key_count <= 1 ? 1u : 2u));  // first and last key
+            std::vector<unsigned char> bytes(typeCacheSize(t));
+            REQUIRE(writeTypeCache(t, bytes.data(), bytes.size(), Logger{}) == Result::Ok);
+            CharacterType back;
+            test::CapturedLog log;
+            INFO("rate " << rate << " keys " << keys << ": " << log.joined());
+            CHECK(loadTypeCache(bytes.data(), bytes.size(), InputLimits{}, "tube", log.logger(), back) == Result::Ok);
+        }
+    }
+}
+
+TEST_CASE("a budget frame that un-bakes characters does not keep them unbaked once it ends", "[baked]") {
+    const CharacterType& type = test::cesiumCrowd().crowd;
+    test::PairedCrowd c;
+    test::makePairedCrowd(type, CrowdContextOptions{}, 12, c);
+    const auto bakedCount = [&] {
+        int n = 0;
+        for (CharacterId id : c.lod_ids) {
+            CharacterLod l;
+            REQUIRE(c.lod.characterLod(id, &l) == Result::Ok);
+            n += l.baked ? 1 : 0;
+        }
+        return n;
+    };
+    for (int f = 0; f < 5; ++f) test::stepPaired(c);
+    const int before = bakedCount();
+    REQUIRE(before > 0);
+    c.frame.budget = CrowdBudget::Joints;  // half the crowd's joints: skeletons are demoted
+    c.frame.budget_limit = 12 * type.jointCount() / 2;
+    test::stepPaired(c);
+    CHECK(bakedCount() < before);
+    c.frame.budget = CrowdBudget::None;
+    c.frame.budget_limit = 0;
+    for (int f = 0; f < 5; ++f) test::stepPaired(c);  // the camera did not move: the kept choices
+    CHECK(bakedCount() == before);
+}
+
+TEST_CASE("a clip change between begin and update poses a baked character from its new clip", "[baked]") {
+    const test::CrowdFixture& fx = test::bundledType("fox/Fox.glb");
+    REQUIRE(fx.crowd.clipCount() >= 2);
+    CharacterTypeOptions o;
+    o.baked_bytes_limit = fx.crowd.bakedBytes(0);  // clip 0 baked, clip 1 not
+    CharacterType t;
+    REQUIRE(t.build(fx.asset, o, "Fox", Logger{}) == Result::Ok);
+    REQUIRE(t.baked(0));
+    REQUIRE_FALSE(t.baked(1));
+    CrowdContextOptions co;
+    co.max_characters = 1;
+    CrowdContext ctx;
+    REQUIRE(ctx.create(t, co, Logger{}) == Result::Ok);
+    CharacterDesc d;
+    d.position = Vec3(300.0f, 0.0f, 0.0f);
+    CharacterId id = kNoCharacter;
+    REQUIRE(ctx.spawn(d, &id) == Result::Ok);
+    std::vector<unsigned char> scratch(ctx.scratchBytes());
+    CrowdFrame frame;
+    frame.camera.vertical_fov = test::kTestFov;
+    frame.camera.viewport_height = test::kTestViewportHeight;
+    frame.dt = 1.0f / 60.0f;
+    for (int f = 0; f < 4; ++f) test::runFrame(ctx, frame, scratch);
+    CharacterLod lod;
+    REQUIRE(ctx.characterLod(id, &lod) == Result::Ok);
+    REQUIRE(lod.baked);
+    REQUIRE(ctx.beginFrame(frame) == Result::Ok);
+    REQUIRE(ctx.character(id, &d) == Result::Ok);
+    d.clip = 1;
+    d.time = 0.3f;
+    REQUIRE(ctx.setCharacter(id, d) == Result::Ok);
+    REQUIRE(ctx.updateRange(0, ctx.slotCount(), scratch.data(), scratch.size()) == Result::Ok);
+    REQUIRE(ctx.characterLod(id, &lod) == Result::Ok);
+    CHECK_FALSE(lod.baked);
+    const Mat4* shown = nullptr;
+    REQUIRE(ctx.palette(id, &shown) == Result::Ok);
+    const uint32_t joints = t.jointCount();
+    std::vector<Transform> locals(joints);
+    std::vector<Mat4> model(joints), exact(joints);
+    t.exactPalette(1, 0.3f, true, locals.data(), model.data(), exact.data());
+    CHECK(skinnedDistance(t, shown, exact.data()) == 0.0);  // skeleton and motion level 0: exact
 }

@@ -1458,7 +1458,9 @@ typedef uint32_t mlod_budget_kind;
 #define MLOD_ISA_AVX512 4u
 /* A forced MLOD_ISA_* this CPU (or build) does not run makes mlod_context_create fail with
  * MLOD_ERROR_UNSUPPORTED (logged with the best available); mlod_context_info.isa says what runs.
- * ISAs agree within the bound docs/skinning.md states (bit-identical only within one ISA). */
+ * ISAs agree within the bound docs/skinning.md states (bit-identical only within one ISA).
+ * The ISA governs the skinning kernels; the pose path's palette products always take the best
+ * the CPU has, with the same bits on every ISA (docs/skinning.md, src/simd/pose). */
 
 /* mlod_context_desc.flags (besides MLOD_SAMPLE_NLERP) */
 #define MLOD_SKIN_UNIT_NORMALS 0x8u /* mlod_character_skin writes unit normals; default: the blended

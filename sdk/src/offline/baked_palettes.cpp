@@ -22,6 +22,18 @@ void CharacterType::exactPalette(uint32_t clip, float time, bool loop, Transform
     reducedSkinningPalette(skeleton_data_, full, model, out);
 }
 
+uint32_t bakedKeyStride(float key_rate, uint32_t key_count) noexcept {
+    const uint32_t most = key_count > 2 ? key_count - 1 : 1u;
+    if (!(key_rate > kMaxBakeRate)) return 1u;
+    const float k = std::ceil(key_rate / kMaxBakeRate);
+    return k >= static_cast<float>(most) ? most : static_cast<uint32_t>(k);
+}
+
+uint32_t bakedSampleCount(uint32_t key_count, uint32_t key_stride) noexcept {
+    if (key_count <= 1 || key_stride == 0) return 1u;
+    return (key_count - 1 + key_stride - 1) / key_stride + 1;
+}
+
 void CharacterType::bakedPalette(uint32_t clip, float time, bool loop, Mat4* out) const noexcept {
     MLOD_ASSERT(baked(clip));
     const MotionKeys& keys = motionKeys(clip, 0);  // the timing the pose path samples with
@@ -45,9 +57,8 @@ Result CharacterType::bakePalettes(const Logger& log) {
         const MotionKeys& keys = motionKeys(c, 0);
         BakedClip& b = baked_clips_[c];
         b.key_count = std::max(1u, clips_[c].key_count);
-        const float rate = keys.sample_rate;
-        b.key_stride = rate > kMaxBakeRate ? static_cast<uint32_t>(std::ceil(rate / kMaxBakeRate)) : 1u;
-        const uint32_t samples = b.key_count <= 1 ? 1u : (b.key_count - 1 + b.key_stride - 1) / b.key_stride + 1;
+        b.key_stride = bakedKeyStride(keys.sample_rate, b.key_count);
+        const uint32_t samples = bakedSampleCount(b.key_count, b.key_stride);
         const uint64_t bytes = (total_samples + samples) * row_floats * sizeof(float);
         if (bytes > options_.baked_bytes_limit || total_samples + samples > UINT32_MAX) continue;
         b.first_sample = static_cast<uint32_t>(total_samples);

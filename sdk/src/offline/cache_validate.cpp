@@ -466,10 +466,17 @@ Result CacheAccess::validate(const CharacterType& type, const InputLimits& limit
     uint64_t samples = 0;
     for (size_t clip = 0; clip < clips; ++clip) {
         const BakedClip& b = t.baked_clips_[clip];
-        if (b.sample_count == 0) continue;
+        if (b.sample_count == 0) {  // not baked: nothing in the rows is its
+            if (b.first_sample != 0)
+                return c.bad(Result::InvalidData, "baked clip %zu: not baked but starts at sample %u", clip,
+                             b.first_sample),
+                       c.result();
+            continue;
+        }
         const uint32_t keys = std::max(1u, t.clips_[clip].key_count);
-        const uint32_t want = b.key_stride == 0 || b.key_stride > keys || b.key_count != keys ? 0u
-                              : keys <= 1 ? 1u : (keys - 1 + b.key_stride - 1) / b.key_stride + 1;
+        const uint32_t want = b.key_stride == 0 || b.key_stride > std::max(1u, keys - 1) || b.key_count != keys
+                                  ? 0u
+                                  : bakedSampleCount(keys, b.key_stride);
         if (b.first_sample != samples || b.sample_count != want || !std::isfinite(b.error.max_m) ||
             !std::isfinite(b.error.rms_m) || !(b.error.max_m >= 0.0f) || !(b.error.rms_m >= 0.0f))
             return c.bad(Result::InvalidData, "baked clip %zu: samples [%u, +%u) stride %u of %u keys, error %g", clip,

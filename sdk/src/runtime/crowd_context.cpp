@@ -202,6 +202,7 @@ void CrowdContext::storeDesc(Slot& s, const CharacterDesc& d) noexcept {
     if (s.clip != d.clip) {
         s.cursor = MotionCursor{};
         s.choice_allowed = -1.0f;  // another clip's levels and errors
+        s.baked = s.choice_baked = 0;  // and its baked palettes
     }
     s.clip = d.clip;
     s.time = d.time;

@@ -74,7 +74,7 @@ void CrowdContext::chooseScreenErrorLevels(Slot& s, const CrowdFrame& frame, con
         const ScreenErrorChoice c =
             mlod::chooseScreenErrorLevels(options_.screen_error, layers, allowed, options_.lod_layers, s.hysteresis);
         for (uint32_t l = 0; l < kLodLayerCount; ++l) s.hysteresis.level[l] = c.level[l];
-        s.baked = c.baked ? 1 : 0;
+        s.choice_baked = c.baked ? 1 : 0;
         s.choice_allowed = allowed;
         s.choice_staleness = c.staleness;
         // The interval this drift allowance gives with the choice's plans (reported, and the next
@@ -89,6 +89,7 @@ void CrowdContext::chooseScreenErrorLevels(Slot& s, const CrowdFrame& frame, con
         s.level[l] = s.hysteresis.level[l];
         s.alpha[l] = n > 1 ? static_cast<float>(s.level[l]) / static_cast<float>(n - 1) : 0.0f;
     }
+    s.baked = s.choice_baked;
     s.stale_allowance = s.choice_staleness;
 }
 

@@ -60,7 +60,7 @@ constexpr bool writesNormals(NormalMode n) { return n == NormalMode::Blended || 
 // One span, flattened to raw pointers: vertex i reads attributes + 6 i (3 i in a stream
 // without normals: NormalMode::Absent), joints + C i, weights + C i (C > 1), and writes to
 // output (contiguous) or to outputs[i] (indexed).
-// The 8-float kernels read 8 floats at attributes + 6 i: the 2 after the last vertex must
+// The 8-float kernels read 8 floats at attributes + 6 i (+ 3 i): the floats after the last vertex must
 // be readable (SkinningStream pads its attributes by kAttributePadFloats).
 // No default member initializers: create one with `{}` (every field zero). A batch array on
 // the stack then constructs nothing (with initializers, every call wrote all 64 entries of

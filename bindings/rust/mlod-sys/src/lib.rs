@@ -57,7 +57,9 @@ pub const MLOD_SAMPLE_CLAMP: u32 = 0x2;
 pub const MLOD_SAMPLE_NLERP: u32 = 0x4;
 pub const MLOD_SKIN_UNIT_NORMALS: u32 = 0x8;
 pub const MLOD_HOLD_EXTRAPOLATED: u32 = 0x10;
+pub const MLOD_UNBAKED_POSES: u32 = 0x20;
 pub const MLOD_TYPE_COMPACT_SKINNING: u32 = 0x1;
+pub const MLOD_TYPE_NO_BAKED_PALETTES: u32 = 0x2;
 
 pub type mlod_log_fn = Option<unsafe extern "C" fn(level: i32, message: *const c_char, user_data: *mut c_void)>;
 pub type mlod_alloc_fn = Option<unsafe extern "C" fn(size: usize, alignment: usize, user_data: *mut c_void) -> *mut c_void>;

@@ -31,6 +31,12 @@ struct BakedClip {
     LevelError error;           // skinned displacement of the lerp against the exact pose, midpoints
 };
 
+// The sample layout of a clip of key_count keys at key_rate (one rule for the bake and the
+// cache's validation): every k-th key, k = ceil(rate / kMaxBakeRate) clamped to [1, keys - 1]
+// so a short clip keyed fast still has its first and last key as two samples.
+uint32_t bakedKeyStride(float key_rate, uint32_t key_count) noexcept;
+uint32_t bakedSampleCount(uint32_t key_count, uint32_t key_stride) noexcept;
+
 // One sample's rows from a palette matrix (affine: the last row is 0 0 0 1), and back.
 void packBakedRows(const Mat4& m, float* out12) noexcept;
 // palette[j] = lerp(a[j], b[j], t) for j < joints, written as full matrices (last row 0 0 0 1).

@@ -326,6 +326,7 @@ public:
         SkinnedMark skinned;
         float choice_step = 0.0f;                // the drift per frame the kept choice was planned with
         uint8_t baked = 0;                       // ScreenError: pose from the type's baked palettes
+        uint8_t choice_baked = 0;                // the kept choice's (a budget frame clears baked alone)
         uint8_t posed_baked = 0;                 // the palette shown was made from them
     };
 

@@ -1,7 +1,7 @@
 // The pose path's palette products behind a run-time ISA choice: the full palette and the
 // kept entries (model * invBind), and the removed joints' held entries (M_A * F_R invBind(R)).
 // Every ISA gives the baseline's bits (the same multiplies and adds in the same order, no
-// fusing: -ffp-contract=off); tests/core/test_pose.cpp compares each ISA the CPU has.
+// fusing: -ffp-contract=off); tests/core/test_pose_products.cpp compares each ISA the CPU has.
 //
 // These files sit beside the skinning kernels but are compiled into the base module (core's
 // skinningPalette calls them; the simd module depends on base). One file per ISA holds its
