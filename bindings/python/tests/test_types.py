@@ -58,7 +58,7 @@ class Types(unittest.TestCase):
     def test_corrupt_cache_files_are_refused(self):
         data = bytearray(self.coarse.to_bytes())
         for forged, code in ((data[: len(data) // 3], mlod.Result.INVALID_FORMAT),
-                             (data[:8] + b"\x09" + data[9:], mlod.Result.VERSION_MISMATCH),
+                             (data[:8] + bytes([data[8] + 1]) + data[9:], mlod.Result.VERSION_MISMATCH),
                              (b"glTF" + data[4:], mlod.Result.INVALID_FORMAT)):
             with self.assertRaises(mlod.Error) as caught:
                 mlod.load_character_type(data=bytes(forged), library=library())
