@@ -7,6 +7,7 @@
 
 #include "mlod/core/pose.hpp"
 #include "support/generated_rigs.hpp"
+#include "support/signed_zero_values.hpp"
 
 using namespace mlod;
 
@@ -199,17 +200,9 @@ TEST_CASE("clipSamplePoint snaps key times and splits the rest", "[core][pose]")
 }
 
 TEST_CASE("mul4 and skinningPalette are glm's product bit for bit, signed zeros included", "[core][pose]") {
-    // Entries of mixed sign and magnitude, with exact zeros of both signs (the w rows of
-    // affine matrices), so a reordered or fused sum would change some result's bits.
-    uint32_t state = 12345u;
-    auto next = [&state]() {
-        state = state * 1664525u + 1013904223u;
-        const uint32_t kind = (state >> 28) & 7u;
-        const float x = static_cast<float>((state >> 8) & 0xFFFFu) / 65536.0f - 0.5f;
-        if (kind == 0) return 0.0f;
-        if (kind == 1) return -0.0f;
-        return x * (kind == 2 ? 1000.0f : kind == 3 ? 1e-3f : 3.0f);
-    };
+    test::SignedZeroValues values;  // signed zeros: a reordered or fused sum changes some bits
+    values.state = 12345u;
+    auto next = [&values]() { return values.next(); };
     Skeleton s;
     std::vector<Mat4> model;
     for (uint32_t j = 0; j < 64; ++j) {
