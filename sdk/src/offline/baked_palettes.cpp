@@ -42,8 +42,7 @@ void CharacterType::bakedPalette(uint32_t clip, float time, bool loop, Mat4* out
     lerpBakedRows(bakedRows(clip, at.sample), bakedRows(clip, at.next), at.t, jointCount(), out);
 }
 
-Result CharacterType::bakePalettes(const Logger& log) {
-    (void)log;
+Result CharacterType::bakePalettes() {
     MemoryResource* r = baked_rows_.get_allocator().resource();
     const uint32_t clips = clipCount();
     const uint32_t joints = jointCount();
@@ -77,8 +76,8 @@ Result CharacterType::bakePalettes(const Logger& log) {
         if (b.sample_count == 0) continue;
         const MotionKeys& keys = motionKeys(c, 0);
         for (uint32_t i = 0; i < b.sample_count; ++i) {
-            const uint32_t key = std::min(i * b.key_stride, b.key_count - 1);
-            exactPalette(c, keys.first_key_time + static_cast<float>(key) / keys.sample_rate, false, locals.data(),
+            const float key = static_cast<float>(bakedSampleKey(b, i));
+            exactPalette(c, keys.first_key_time + key / keys.sample_rate, false, locals.data(),
                          model.data(), exact.data());
             float* rows = baked_rows_.data() + (size_t{b.first_sample} + i) * row_floats;
             for (uint32_t j = 0; j < joints; ++j) packBakedRows(exact[j], rows + size_t{j} * kBakedFloatsPerJoint);
@@ -97,9 +96,7 @@ Result CharacterType::bakePalettes(const Logger& log) {
         const MotionKeys& keys = motionKeys(c, 0);
         double max_d = 0.0, sum_sq = 0.0;
         for (uint32_t i = 0; i + 1 < b.sample_count; ++i) {
-            const float k0 = static_cast<float>(i * b.key_stride);
-            const float k1 = static_cast<float>(std::min((i + 1) * b.key_stride, b.key_count - 1));
-            const float u = 0.5f * (k0 + k1);
+            const float u = 0.5f * static_cast<float>(bakedSampleKey(b, i) + bakedSampleKey(b, i + 1));
             const float time = keys.first_key_time + u / keys.sample_rate;
             exactPalette(c, time, false, locals.data(), model.data(), exact.data());
             bakedPalette(c, time, false, lerped.data());  // as the run time looks it up

@@ -46,6 +46,10 @@ void lerpBakedRows(const float* a, const float* b, float t, uint32_t joints, Mat
 #endif
 }
 
+uint32_t bakedSampleKey(const BakedClip& clip, uint32_t sample) noexcept {
+    return std::min(sample * clip.key_stride, clip.key_count - 1);
+}
+
 BakedSample locateBakedSample(const BakedClip& clip, float u) noexcept {
     BakedSample s;
     if (clip.sample_count < 2 || !(u > 0.0f)) return s;  // before the first key: the first sample
@@ -55,8 +59,8 @@ BakedSample locateBakedSample(const BakedClip& clip, float u) noexcept {
     }
     uint32_t i = static_cast<uint32_t>(u / static_cast<float>(clip.key_stride));
     i = std::min(i, clip.sample_count - 2);
-    const float k0 = static_cast<float>(i * clip.key_stride);
-    const float k1 = static_cast<float>(std::min((i + 1) * clip.key_stride, clip.key_count - 1));
+    const float k0 = static_cast<float>(bakedSampleKey(clip, i));
+    const float k1 = static_cast<float>(bakedSampleKey(clip, i + 1));
     s.sample = i;
     s.next = i + 1;
     s.t = std::min(1.0f, std::max(0.0f, (u - k0) / (k1 - k0)));

@@ -217,7 +217,7 @@ Result CharacterType::build(const Asset& asset, const CharacterTypeOptions& opti
     buildCompactIndices();
     res = measureLevelErrors(asset, log);
     if (!ok(res)) return res;
-    res = bakePalettes(log);
+    res = bakePalettes();
     if (!ok(res)) return res;
     built_ = true;
     return Result::Ok;

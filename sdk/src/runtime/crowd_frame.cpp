@@ -228,7 +228,6 @@ void CrowdContext::updateCharacter(uint32_t slot, Transform* locals, Mat4* model
     s.stale_frames = 0;
     s.wrapped = 0;
     const CharacterType& type = typeOf(s);
-    if (s.baked && !type.baked(s.clip)) s.baked = 0;  // chosen for another clip (storeDesc clears it too)
     s.posed_baked = s.baked;
     Mat4* palette = &palettes_[static_cast<size_t>(slot) * joint_count_];
     if (s.baked) {  // the baked level: one lerp of two samples per joint (chosen at skeleton level 0)

@@ -36,6 +36,8 @@ struct BakedClip {
 // so a short clip keyed fast still has its first and last key as two samples.
 uint32_t bakedKeyStride(float key_rate, uint32_t key_count) noexcept;
 uint32_t bakedSampleCount(uint32_t key_count, uint32_t key_stride) noexcept;
+// The source key sample i sits on (BakedClip's rule), for the bake, its error and the lookup.
+uint32_t bakedSampleKey(const BakedClip& clip, uint32_t sample) noexcept;
 
 // One sample's rows from a palette matrix (affine: the last row is 0 0 0 1), and back.
 void packBakedRows(const Mat4& m, float* out12) noexcept;

@@ -226,7 +226,7 @@ private:
     // level is a vertex of its stream (cache_validate.cpp asks it of a loaded file).
     void buildCompactIndices();
     // baked_palettes.cpp: the baked palettes and their measured error (after measureLevelErrors).
-    Result bakePalettes(const Logger& log);
+    Result bakePalettes();
     bool sharedLevelsMatchStreams() const;
 };
 
