@@ -50,8 +50,10 @@ namespace Mlod
         public const uint HeaderVersion = (VersionMajor << 22) | (VersionMinor << 12) | VersionPatch;
         public const int LayerCount = 3;
         public const uint LodDefault = 0, LodScreenSize = 1, LodScreenError = 2, LodDistance = 3; // MLOD_LOD_*
-        public const uint SampleNlerp = 0x4, SkinUnitNormals = 0x8, HoldExtrapolated = 0x10; // mlod_context_desc.flags
-        public const uint TypeCompactSkinning = 0x1; // mlod_character_type_desc.flags
+        public const uint SampleNlerp = 0x4, SkinUnitNormals = 0x8, HoldExtrapolated = 0x10, UnbakedPoses = 0x20; // mlod_context_desc.flags
+        public const uint TypeCompactSkinning = 0x1, TypeNoBakedPalettes = 0x2; // mlod_character_type_desc.flags
+        public const uint SkeletonHoldClipMean = 0, SkeletonHoldBind = 1, SkeletonHoldFit = 2; // mlod_skeleton_lod_desc.hold
+        public const uint SkeletonOrderMeasured = 0, SkeletonOrderEnergy = 1; // mlod_skeleton_lod_desc.order
 
         [UnmanagedFunctionPointer(CallingConvention.Cdecl)]
         public delegate void LogFn(int level, IntPtr message, IntPtr userData);
@@ -85,12 +87,15 @@ namespace Mlod
         [StructLayout(LayoutKind.Sequential)] public struct mlod_clip_info {
             public uint struct_size; public uint key_count; public IntPtr name; public float duration;
             public float sample_rate; public float first_key_time; }
-        [StructLayout(LayoutKind.Sequential)] public struct mlod_skeleton_lod_desc { public uint struct_size; public mlod_allocator allocator; public mlod_logger logger; }
+        [StructLayout(LayoutKind.Sequential)] public struct mlod_skeleton_lod_desc {
+            public uint struct_size; public mlod_allocator allocator; public mlod_logger logger; public uint hold; public uint order; }
         [StructLayout(LayoutKind.Sequential)] public struct mlod_motion_lod_desc {
             public uint struct_size; public uint clip_index; public uint cost; public float point_distance;
             public uint materialized_levels; public mlod_allocator allocator; public mlod_logger logger; }
         [StructLayout(LayoutKind.Sequential)] public struct mlod_motion_level_info { public uint struct_size; public uint key_count; public uint tree_level; public float max_error_m; public float rms_error_m; }
-        [StructLayout(LayoutKind.Sequential)] public struct mlod_level_error { public uint struct_size; public float max_error_m; public float rms_error_m; }
+        [StructLayout(LayoutKind.Sequential)] public struct mlod_level_error {
+            public uint struct_size; public float max_error_m; public float rms_error_m; public float baked_max_error_m;
+            public float baked_rms_error_m; public uint baked_bytes; }
         [StructLayout(LayoutKind.Sequential)] public struct mlod_mesh_lod_desc {
             public uint struct_size; public uint cost; public uint eligibility; public float tau; public uint max_influences;
             public float max_normal_change_degrees; public uint max_valence; public uint flags; public uint pose_samples;
@@ -112,7 +117,8 @@ namespace Mlod
             public mlod_allocator allocator; public mlod_logger logger; public uint flags; }
         [StructLayout(LayoutKind.Sequential)] public struct mlod_character_type_info {
             public uint struct_size; public uint joint_count; public uint clip_count; public uint vertex_buffer_size;
-            public uint max_index_count; public fixed uint level_count[LayerCount]; }
+            public uint max_index_count; public fixed uint level_count[LayerCount]; public uint flags;
+            public uint baked_palette_bytes; }
         [StructLayout(LayoutKind.Sequential)] public struct mlod_character_type_load_desc {
             public uint struct_size; public IntPtr path; public IntPtr data; public UIntPtr size;
             public mlod_allocator allocator; public mlod_logger logger; public IntPtr limits; }
@@ -137,7 +143,8 @@ namespace Mlod
         [StructLayout(LayoutKind.Sequential)] public struct mlod_character_lod {
             public uint struct_size; public fixed uint level[LayerCount]; public fixed float alpha[LayerCount];
             public uint kept_joints; public uint triangles; public uint vertices; public uint motion_keys;
-            public uint mesh_records; public uint update_interval; public uint updated; public float error_px; }
+            public uint mesh_records; public uint update_interval; public uint updated; public float error_px;
+            public uint baked; }
         [StructLayout(LayoutKind.Sequential)] public struct mlod_frame_stats {
             public uint struct_size; public uint characters; public uint updated; public uint reserved; public ulong joints;
             public ulong full_joints; public ulong triangles; public ulong full_triangles; public ulong vertices;
@@ -291,11 +298,13 @@ namespace Mlod
 
         /// <param name="levelCounts">levels per layer; null -> the default 4 each</param>
         /// <param name="compactSkinning">MLOD_TYPE_COMPACT_SKINNING: compact CPU skinning streams</param>
-        public unsafe CharacterType(Asset asset, uint[] levelCounts = null, bool compactSkinning = false)
+        /// <param name="bakedPalettes">false: MLOD_TYPE_NO_BAKED_PALETTES</param>
+        public unsafe CharacterType(Asset asset, uint[] levelCounts = null, bool compactSkinning = false,
+                                    bool bakedPalettes = true)
         {
             var desc = Native.Init<Native.mlod_character_type_desc>();
             for (int l = 0; levelCounts != null && l < Native.LayerCount; ++l) desc.level_count[l] = levelCounts[l];
-            desc.flags = compactSkinning ? Native.TypeCompactSkinning : 0u;
+            desc.flags = (compactSkinning ? Native.TypeCompactSkinning : 0u) | (bakedPalettes ? 0u : Native.TypeNoBakedPalettes);
             desc.logger = Calls.Logger();
             bool added = false;
             asset.Handle.DangerousAddRef(ref added);

@@ -177,6 +177,24 @@ public static class CrowdTest
             }
             Check(fine.GetLevelError(1, 0, 0).max_error_m == 0 && fine.GetLevelError(1, 0, 3).max_error_m > 0,
                   "types: measured level errors, 0 at full detail");
+            // Baked palettes (the types' default): reported by the type and its motion levels, and
+            // at 40 m the default controller poses CesiumMan from them; a type without them has none.
+            var motion = fine.GetLevelError(2, 0, 0);
+            Check(fine.Info.baked_palette_bytes > 0 && motion.baked_bytes > 0 && motion.baked_max_error_m >= motion.baked_rms_error_m,
+                  "types: baked palettes reported");
+            using (var plain = new CharacterType(asset, new uint[] { 2, 2, 2 }, bakedPalettes: false))
+            {
+                Check(plain.Info.baked_palette_bytes == 0 && plain.GetLevelError(2, 0, 0).baked_bytes == 0,
+                      "types: bakedPalettes false bakes none");
+                foreach (var kind in new[] { fine, plain })
+                    using (var at40 = new Context(new[] { kind }, new ContextOptions { MaxCharacters = 1 }))
+                    {
+                        ulong id = at40.Spawn(new Character { Position = new Float3(40, 0, 0) });
+                        at40.BeginFrame(new Frame { Dt = 0.1f });
+                        at40.UpdateAll();
+                        Check(at40.GetLod(id).baked == (kind == fine ? 1u : 0u), "types: posed from baked palettes only when the type has them");
+                    }
+            }
             // The view reaches the library (screen-error metric, the default): a non-unit forward
             // is refused, a unit one taken.
             using (var viewed = new Context(new[] { fine }, new ContextOptions { MaxCharacters = 1 }))

@@ -15,7 +15,7 @@ The library is found through MLOD_LIBRARY, next to this package, in the reposito
 tree, or by the system loader (mlod.library.candidates()); a failing call raises mlod.Error
 with .code (a Result) and the library's message. docs/bindings.md has the rules.
 """
-from ._abi import (ALL_CLIPS, HEADER_VERSION, AssetFlags, Budget, CharacterFlags, Eligibility, Isa, Label,
+from ._abi import (ALL_CLIPS, HEADER_VERSION, AssetFlags, Budget, CharacterFlags, Eligibility, Isa, Label, SkeletonHold, SkeletonOrder,
                    Layer, MeshCost, MeshMode, Metric, MotionCost, RecordStatus, SampleFlags)
 from .asset import Asset, create_asset, load_asset
 from .character_type import CharacterType, load_character_type
@@ -27,7 +27,7 @@ from .motion import MotionLod
 from .skeleton import ReducedSkeleton, SkeletonLod
 
 __version__ = "0.1.0"
-__all__ = ["ALL_CLIPS", "HEADER_VERSION", "Asset", "AssetFlags", "Budget", "CharacterFlags", "CharacterType", "load_character_type", "Context", "Eligibility",
+__all__ = ["ALL_CLIPS", "HEADER_VERSION", "Asset", "AssetFlags", "Budget", "CharacterFlags", "CharacterType", "load_character_type", "Context", "Eligibility", "SkeletonHold", "SkeletonOrder",
            "Error", "Isa", "Label", "Layer", "Library", "LibraryNotFoundError", "MeshCost", "MeshLod", "MeshMode",
            "MeshOptions", "MeshState", "Metric", "MotionCost", "MotionLod", "RecordStatus", "ReducedSkeleton", "Result",
            "SampleFlags", "SkeletonLod", "Skinned", "candidates", "create_asset", "default_library", "load_asset"]

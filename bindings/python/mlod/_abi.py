@@ -62,6 +62,19 @@ class MeshCost(enum.IntEnum):
     COMPACTNESS = 1
 
 
+class SkeletonHold(enum.IntEnum):
+    """mlod_skeleton_lod_desc.hold: what a removed joint holds (docs/skeleton_lod.md)."""
+    CLIP_MEAN = 0
+    BIND = 1  # the paper's freeze
+    FIT = 2  # character types' hold
+
+
+class SkeletonOrder(enum.IntEnum):
+    """mlod_skeleton_lod_desc.order: the order joints drop in."""
+    MEASURED = 0
+    ENERGY = 1  # the paper's
+
+
 class Eligibility(enum.IntEnum):
     BLEND_ZONE_LOCK = 0
     PAPER_LITERAL = 1
@@ -138,13 +151,16 @@ AssetInfo = _struct("mlod_asset_info", [
 ClipInfo = _struct("mlod_clip_info", [
     ("struct_size", u32), ("key_count", u32), ("name", cp), ("duration", f32), ("sample_rate", f32),
     ("first_key_time", f32)])
-SkeletonLodDesc = _struct("mlod_skeleton_lod_desc", [("struct_size", u32), ("allocator", Allocator), ("logger", Logger)])
+SkeletonLodDesc = _struct("mlod_skeleton_lod_desc", [
+    ("struct_size", u32), ("allocator", Allocator), ("logger", Logger), ("hold", u32), ("order", u32)])
 MotionLodDesc = _struct("mlod_motion_lod_desc", [
     ("struct_size", u32), ("clip_index", u32), ("cost", u32), ("point_distance", f32), ("materialized_levels", u32),
     ("allocator", Allocator), ("logger", Logger)])
 MotionLevelInfo = _struct("mlod_motion_level_info", [
     ("struct_size", u32), ("key_count", u32), ("tree_level", u32), ("max_error_m", f32), ("rms_error_m", f32)])
-LevelError = _struct("mlod_level_error", [("struct_size", u32), ("max_error_m", f32), ("rms_error_m", f32)])
+LevelError = _struct("mlod_level_error", [
+    ("struct_size", u32), ("max_error_m", f32), ("rms_error_m", f32), ("baked_max_error_m", f32),
+    ("baked_rms_error_m", f32), ("baked_bytes", u32)])
 MeshLodDesc = _struct("mlod_mesh_lod_desc", [
     ("struct_size", u32), ("cost", u32), ("eligibility", u32), ("tau", f32), ("max_influences", u32),
     ("max_normal_change_degrees", f32), ("max_valence", u32), ("flags", u32), ("pose_samples", u32),
@@ -166,7 +182,7 @@ CharacterTypeDesc = _struct("mlod_character_type_desc", [
     ("logger", Logger), ("flags", u32)])
 CharacterTypeInfo = _struct("mlod_character_type_info", [
     ("struct_size", u32), ("joint_count", u32), ("clip_count", u32), ("vertex_buffer_size", u32),
-    ("max_index_count", u32), ("level_count", u32 * L3)])
+    ("max_index_count", u32), ("level_count", u32 * L3), ("flags", u32), ("baked_palette_bytes", u32)])
 CharacterTypeLoadDesc = _struct("mlod_character_type_load_desc", [
     ("struct_size", u32), ("path", cp), ("data", vp), ("size", ctypes.c_size_t), ("allocator", Allocator),
     ("logger", Logger), ("limits", ctypes.POINTER(Limits))])
@@ -187,7 +203,8 @@ FrameDesc = _struct("mlod_frame_desc", [
     ("budget", u32), ("reserved", u32 * 2), ("budget_limit", u64), ("forward", f32 * 3), ("viewport_width", f32)])
 CharacterLod = _struct("mlod_character_lod", [
     ("struct_size", u32), ("level", u32 * L3), ("alpha", f32 * L3), ("kept_joints", u32), ("triangles", u32),
-    ("vertices", u32), ("motion_keys", u32), ("mesh_records", u32), ("update_interval", u32), ("updated", u32), ("error_px", f32)])
+    ("vertices", u32), ("motion_keys", u32), ("mesh_records", u32), ("update_interval", u32), ("updated", u32), ("error_px", f32),
+    ("baked", u32)])
 FrameStats = _struct("mlod_frame_stats", [
     ("struct_size", u32), ("characters", u32), ("updated", u32), ("reserved", u32), ("joints", u64),
     ("full_joints", u64), ("triangles", u64), ("full_triangles", u64), ("vertices", u64), ("full_vertices", u64),

@@ -188,15 +188,17 @@ class Asset(Handle):
         return Context._create(self, **options)
 
     def create_character_type(self, level_counts=(0, 0, 0), mesh: Optional["MeshOptions"] = None,
-                              compact_skinning: bool = False) -> "CharacterType":
+                              compact_skinning: bool = False, baked_palettes: bool = True) -> "CharacterType":
         """Every layer of this asset built once (mlod_character_type_create), for contexts
-        made with Context.for_types. compact_skinning: MLOD_TYPE_COMPACT_SKINNING."""
+        made with Context.for_types. compact_skinning: MLOD_TYPE_COMPACT_SKINNING;
+        baked_palettes=False: MLOD_TYPE_NO_BAKED_PALETTES."""
         from .character_type import CharacterType
-        return CharacterType._create(self, level_counts, mesh, compact_skinning)
+        return CharacterType._create(self, level_counts, mesh, compact_skinning, baked_palettes)
 
-    def create_skeleton_lod(self) -> "SkeletonLod":
+    def create_skeleton_lod(self, hold: int = 0, order: int = 0) -> "SkeletonLod":
+        """hold: SkeletonHold (C default CLIP_MEAN; character types use FIT); order: SkeletonOrder."""
         from .skeleton import SkeletonLod
-        return SkeletonLod._create(self)
+        return SkeletonLod._create(self, hold, order)
 
     def create_motion_lod(self, clip: int = 0, **options) -> "MotionLod":
         from .motion import MotionLod

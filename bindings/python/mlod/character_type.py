@@ -60,13 +60,15 @@ class CharacterType(Handle):
 
     @classmethod
     def _create(cls, asset, level_counts: Sequence[int] = (0, 0, 0),
-                mesh: Optional[MeshOptions] = None, compact_skinning: bool = False) -> "CharacterType":
+                mesh: Optional[MeshOptions] = None, compact_skinning: bool = False,
+                baked_palettes: bool = True) -> "CharacterType":
         lib = asset._lib
         if len(level_counts) != _abi.LAYER_COUNT:
             raise ValueError("level_counts: expected %d values, got %d" % (_abi.LAYER_COUNT, len(level_counts)))
         desc = _abi.new(_abi.CharacterTypeDesc, logger=lib.logger())
         desc.level_count[:] = [int(n) for n in level_counts]
-        desc.flags = _abi.TYPE_COMPACT_SKINNING if compact_skinning else 0
+        desc.flags = ((_abi.TYPE_COMPACT_SKINNING if compact_skinning else 0) |
+                      (0 if baked_palettes else _abi.TYPE_NO_BAKED_PALETTES))
         mesh_desc = mesh.to_c(lib) if mesh is not None else None
         if mesh_desc is not None:
             desc.mesh = ctypes.pointer(mesh_desc)

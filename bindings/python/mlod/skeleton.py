@@ -14,9 +14,9 @@ class SkeletonLod(Handle):
     _destroy = "mlod_skeleton_lod_destroy"
 
     @classmethod
-    def _create(cls, asset) -> "SkeletonLod":
+    def _create(cls, asset, hold: int = 0, order: int = 0) -> "SkeletonLod":
         lib = asset._lib
-        desc = _abi.new(_abi.SkeletonLodDesc, logger=lib.logger())
+        desc = _abi.new(_abi.SkeletonLodDesc, logger=lib.logger(), hold=int(hold), order=int(order))
         handle = ctypes.c_void_p()
         lib.call("mlod_skeleton_lod_create", asset._handle, ctypes.byref(desc), _abi.HEADER_VERSION,
                  ctypes.byref(handle))

@@ -77,6 +77,25 @@ class Layers(unittest.TestCase):
                 reduced.extract(0, 1.5)
             self.assertEqual(caught.exception.code, mlod.Result.INVALID_ARGUMENT)
 
+    def test_skeleton_hold_and_order_options(self):
+        # The paper's bind freeze: a removed joint's palette entry is its kept ancestor's, bit for
+        # bit (docs/skeleton_lod.md); the default clip-mean hold keeps the clip's bend instead.
+        def coarse(hold, order):
+            with self.asset.create_skeleton_lod(hold=hold, order=order) as lod, lod.create_reduced() as reduced:
+                reduced.extract(0, 1.0)
+                return reduced.joints()["remap"], reduced.evaluate_palette(0, 0.5)
+        remap, paper = coarse(mlod.SkeletonHold.BIND, mlod.SkeletonOrder.ENERGY)
+        removed = [j for j in range(len(remap)) if remap[j] != j]
+        self.assertTrue(removed)
+        for j in removed:
+            self.assertTrue((paper[j] == paper[remap[j]]).all(), j)
+        remap, mean = coarse(mlod.SkeletonHold.CLIP_MEAN, mlod.SkeletonOrder.MEASURED)
+        self.assertTrue(any(not (mean[j] == mean[remap[j]]).all() for j in range(len(remap)) if remap[j] != j))
+        with self.assertRaises(mlod.Error) as caught:
+            self.asset.create_skeleton_lod(hold=99)
+        self.assertEqual(caught.exception.code, mlod.Result.INVALID_ARGUMENT)
+        self.assertIn("hold", caught.exception.message)
+
     def test_mesh_layer_records_apply_undo(self):
         with self.asset.create_mesh_lod(mlod.MeshOptions(shared_level_count=4)) as lod, lod.create_state() as state:
             source = state.indices().copy()

@@ -33,6 +33,28 @@ class Types(unittest.TestCase):
         self.assertEqual(vb["positions"].shape, (self.fine.vertex_buffer_size, 3))
         self.assertTrue(np.allclose(vb["weights"].sum(axis=1), 1.0, atol=1e-5))
 
+    def test_baked_palettes_are_reported(self):
+        # Types bake their clips' palettes by default: the type, its motion levels and its
+        # characters say so; a type built without them reports none.
+        self.assertGreater(self.fine.info["baked_palette_bytes"], 0)
+        motion = self.fine.level_error(mlod.Layer.MOTION, 0, 0)
+        self.assertGreater(motion["baked_bytes"], 0)
+        self.assertGreaterEqual(motion["baked_max_error_m"], motion["baked_rms_error_m"])
+        self.assertEqual(self.fine.level_error(mlod.Layer.MESH, 0, 1)["baked_bytes"], 0)
+        def baked_at_40m(character_type):
+            # At 40 m the default controller keeps CesiumMan's skeleton whole and poses it from
+            # the baked samples when the type has them (their error is far below a pixel there).
+            with mlod.Context.for_types([character_type], max_characters=1) as crowd:
+                c = crowd.spawn(position=(40.0, 0.0, 0.0))
+                crowd.begin_frame(eye=(0.0, 0.0, 0.0), dt=0.1)
+                crowd.update()
+                return crowd.lod(c)["baked"]
+        self.assertEqual(baked_at_40m(self.fine), 1)
+        with self.asset.create_character_type(level_counts=(2, 2, 2), baked_palettes=False) as plain:
+            self.assertEqual(plain.info["baked_palette_bytes"], 0)
+            self.assertEqual(plain.level_error(mlod.Layer.MOTION, 0, 0)["baked_bytes"], 0)
+            self.assertEqual(baked_at_40m(plain), 0)
+
     def test_cache_file_round_trip(self):
         data = self.coarse.to_bytes()
         self.assertEqual(data[:8], b"MLODTYPE")

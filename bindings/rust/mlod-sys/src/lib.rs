@@ -60,6 +60,11 @@ pub const MLOD_HOLD_EXTRAPOLATED: u32 = 0x10;
 pub const MLOD_UNBAKED_POSES: u32 = 0x20;
 pub const MLOD_TYPE_COMPACT_SKINNING: u32 = 0x1;
 pub const MLOD_TYPE_NO_BAKED_PALETTES: u32 = 0x2;
+pub const MLOD_SKELETON_HOLD_CLIP_MEAN: u32 = 0;
+pub const MLOD_SKELETON_HOLD_BIND: u32 = 1;
+pub const MLOD_SKELETON_HOLD_FIT: u32 = 2;
+pub const MLOD_SKELETON_ORDER_MEASURED: u32 = 0;
+pub const MLOD_SKELETON_ORDER_ENERGY: u32 = 1;
 
 pub type mlod_log_fn = Option<unsafe extern "C" fn(level: i32, message: *const c_char, user_data: *mut c_void)>;
 pub type mlod_alloc_fn = Option<unsafe extern "C" fn(size: usize, alignment: usize, user_data: *mut c_void) -> *mut c_void>;
@@ -141,13 +146,15 @@ c_struct!(desc mlod_asset_info = "mlod_asset_info" {
     flags: u32, unit_metres: f32 });
 c_struct!(desc mlod_clip_info = "mlod_clip_info" {
     key_count: u32, name: *const c_char, duration: f32, sample_rate: f32, first_key_time: f32 });
-c_struct!(desc mlod_skeleton_lod_desc = "mlod_skeleton_lod_desc" { allocator: mlod_allocator, logger: mlod_logger });
+c_struct!(desc mlod_skeleton_lod_desc = "mlod_skeleton_lod_desc" {
+    allocator: mlod_allocator, logger: mlod_logger, hold: u32, order: u32 });
 c_struct!(desc mlod_motion_lod_desc = "mlod_motion_lod_desc" {
     clip_index: u32, cost: u32, point_distance: f32, materialized_levels: u32, allocator: mlod_allocator,
     logger: mlod_logger });
 c_struct!(desc mlod_motion_level_info = "mlod_motion_level_info" {
     key_count: u32, tree_level: u32, max_error_m: f32, rms_error_m: f32 });
-c_struct!(desc mlod_level_error = "mlod_level_error" { max_error_m: f32, rms_error_m: f32 });
+c_struct!(desc mlod_level_error = "mlod_level_error" {
+    max_error_m: f32, rms_error_m: f32, baked_max_error_m: f32, baked_rms_error_m: f32, baked_bytes: u32 });
 c_struct!(desc mlod_mesh_lod_desc = "mlod_mesh_lod_desc" {
     cost: u32, eligibility: u32, tau: f32, max_influences: u32, max_normal_change_degrees: f32, max_valence: u32,
     flags: u32, pose_samples: u32, max_records: u32, allocator: mlod_allocator, logger: mlod_logger,
@@ -166,7 +173,8 @@ c_struct!(desc mlod_mesh_shared_level = "mlod_mesh_shared_level" {
 c_struct!(desc mlod_character_type_desc = "mlod_character_type_desc" {
     level_count: L3u, mesh: *const mlod_mesh_lod_desc, allocator: mlod_allocator, logger: mlod_logger, flags: u32 });
 c_struct!(desc mlod_character_type_info = "mlod_character_type_info" {
-    joint_count: u32, clip_count: u32, vertex_buffer_size: u32, max_index_count: u32, level_count: L3u });
+    joint_count: u32, clip_count: u32, vertex_buffer_size: u32, max_index_count: u32, level_count: L3u, flags: u32,
+    baked_palette_bytes: u32 });
 c_struct!(desc mlod_character_type_load_desc = "mlod_character_type_load_desc" {
     path: *const c_char, data: *const c_void, size: usize, allocator: mlod_allocator, logger: mlod_logger,
     limits: *const mlod_limits });
@@ -186,7 +194,7 @@ c_struct!(desc mlod_frame_desc = "mlod_frame_desc" {
     budget_limit: u64, forward: [f32; 3], viewport_width: f32 });
 c_struct!(desc mlod_character_lod = "mlod_character_lod" {
     level: L3u, alpha: L3f, kept_joints: u32, triangles: u32, vertices: u32, motion_keys: u32, mesh_records: u32,
-    update_interval: u32, updated: u32, error_px: f32 });
+    update_interval: u32, updated: u32, error_px: f32, baked: u32 });
 c_struct!(desc mlod_frame_stats = "mlod_frame_stats" {
     characters: u32, updated: u32, reserved: u32, joints: u64, full_joints: u64, triangles: u64,
     full_triangles: u64, vertices: u64, full_vertices: u64, budget_feasible: u32, budget_demoted: u32,

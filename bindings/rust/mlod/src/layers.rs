@@ -38,8 +38,16 @@ handle!(SkeletonLod, sys::mlod_skeleton_lod, sys::mlod_skeleton_lod_destroy);
 
 impl<'a> SkeletonLod<'a> {
     pub fn new(asset: &'a Asset) -> Result<SkeletonLod<'a>> {
+        SkeletonLod::with_options(asset, sys::MLOD_SKELETON_HOLD_CLIP_MEAN, sys::MLOD_SKELETON_ORDER_MEASURED)
+    }
+
+    /// `new` with `mlod_skeleton_lod_desc.hold` and `.order` (`sys::MLOD_SKELETON_HOLD_*`,
+    /// `sys::MLOD_SKELETON_ORDER_*`; the paper's mode is BIND with ENERGY).
+    pub fn with_options(asset: &'a Asset, hold: u32, order: u32) -> Result<SkeletonLod<'a>> {
         let mut desc = sys::mlod_skeleton_lod_desc::init();
         desc.logger = logger();
+        desc.hold = hold;
+        desc.order = order;
         let mut raw = std::ptr::null_mut();
         check("mlod_skeleton_lod_create", || unsafe {
             sys::mlod_skeleton_lod_create(asset.raw(), &desc, sys::MLOD_HEADER_VERSION, &mut raw)

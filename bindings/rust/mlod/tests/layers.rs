@@ -131,3 +131,45 @@ fn the_view_reaches_the_library() {
     crowd.begin_frame(&Frame { dt: 0.1, forward: [0.0, 0.0, -1.0], viewport_width: 1920.0, ..Default::default() }).unwrap();
     crowd.update_all().unwrap();
 }
+
+#[test]
+fn skeleton_hold_and_order_options() {
+    // The paper's bind freeze: every removed joint's entry is its kept ancestor's, bit for bit
+    // (docs/skeleton_lod.md); the default clip-mean hold keeps the clip's bend instead.
+    let asset = Asset::load(cesium()).unwrap();
+    let coarse = |hold: u32, order: u32| {
+        let skeleton = SkeletonLod::with_options(&asset, hold, order).unwrap();
+        let mut reduced = skeleton.reduced().unwrap();
+        reduced.extract(0, 1.0).unwrap();
+        let mut palette = vec![0f32; 16 * 19];
+        reduced.evaluate_palette(0, 0.5, 0, &mut palette).unwrap();
+        let kept = reduced.kept_joints().unwrap();
+        let entry = |j: usize| palette[16 * j..16 * (j + 1)].to_vec();
+        let removed: Vec<bool> = (0..19u16)
+            .filter(|j| !kept.contains(j))
+            .map(|j| kept.iter().any(|&k| entry(k as usize) == entry(j as usize)))
+            .collect();
+        removed
+    };
+    let paper = coarse(mlod::sys::MLOD_SKELETON_HOLD_BIND, mlod::sys::MLOD_SKELETON_ORDER_ENERGY);
+    assert!(!paper.is_empty() && paper.iter().all(|&same| same));
+    let mean = coarse(mlod::sys::MLOD_SKELETON_HOLD_CLIP_MEAN, mlod::sys::MLOD_SKELETON_ORDER_MEASURED);
+    assert!(mean.iter().any(|&same| !same));
+    let err = SkeletonLod::with_options(&asset, 99, 0).err().unwrap();
+    assert_eq!(err.kind, ErrorKind::InvalidArgument);
+}
+
+#[test]
+fn baked_palettes_are_reported() {
+    // Types bake their clips' palettes by default; at 40 m the default controller keeps
+    // CesiumMan's skeleton whole and poses it from them (their error is far below a pixel).
+    let fine = cesium_type();
+    assert!(fine.info().baked_palette_bytes > 0);
+    let motion = fine.level_error(mlod::sys::MLOD_LAYER_MOTION, 0, 0).unwrap();
+    assert!(motion.baked_bytes > 0 && motion.baked_max_error_m >= motion.baked_rms_error_m);
+    let mut crowd = Context::for_types(&[fine], &ContextOptions { max_characters: 1, ..Default::default() }).unwrap();
+    let a = crowd.spawn(&Character { position: [40.0, 0.0, 0.0], ..Default::default() }).unwrap();
+    crowd.begin_frame(&Frame { dt: 0.1, ..Default::default() }).unwrap();
+    crowd.update_all().unwrap();
+    assert_eq!(crowd.lod(a).unwrap().baked, 1);
+}
