@@ -296,6 +296,10 @@ struct CacheAccess {
     static void markLoaded(CharacterType& type, const char* name) {
         indexMeshLodTopology(type.mesh_);
         type.buildCompactIndices();
+        for (ReducedSkeleton& r : type.reduced_) {  // the group plan is derived, not stored
+            r.resizeGroups();
+            r.planGroups();
+        }
         type.name_ = name;
         type.built_ = true;
     }

@@ -107,12 +107,12 @@ inline void localLanes(const float* const trs[4], LocalLanes& out) noexcept {
 // out = parent * local(lane I), both affine (row w = 0 0 0 1; out's w row is exact), in
 // glm's order with its zero terms dropped: column c = ((a0 b0c + a1 b1c) + a2 b2c) (+ a3 for
 // the translation). Equal to glm's product but for the sign of zero results. parent null:
-// the local matrix itself (the identity's columns).
-template <int I>
+// the local matrix itself (the identity's columns); MaybeRoot false: parent is never null.
+template <int I, bool MaybeRoot = true>
 inline void modelLane(const LocalLanes& l, const float* parent, float* out) noexcept {
     using L = Lanes;
     V a0, a1, a2, a3;
-    if (parent) {
+    if (!MaybeRoot || parent) {
         a0 = L::load(parent), a1 = L::load(parent + 4), a2 = L::load(parent + 8), a3 = L::load(parent + 12);
     } else {
         a0 = L::setr(1, 0, 0, 0), a1 = L::setr(0, 1, 0, 0), a2 = L::setr(0, 0, 1, 0), a3 = L::setr(0, 0, 0, 1);
@@ -137,6 +137,18 @@ inline void localToModel4(const float* const trs[4], const float* const parent[4
     if (count > 1) modelLane<1>(l, parent[1], out[1]);
     if (count > 2) modelLane<2>(l, parent[2], out[2]);
     if (count > 3) modelLane<3>(l, parent[3], out[3]);
+}
+
+// localToModel4 for four lanes none of which is a root (a level's plain group, planned at
+// extraction): no count or null test per lane.
+inline void localToModel4Parented(const float* const trs[4], const float* const parent[4],
+                                  float* const out[4]) noexcept {
+    LocalLanes l;
+    localLanes(trs, l);
+    modelLane<0, false>(l, parent[0], out[0]);
+    modelLane<1, false>(l, parent[1], out[1]);
+    modelLane<2, false>(l, parent[2], out[2]);
+    modelLane<3, false>(l, parent[3], out[3]);
 }
 
 // The left factor of a palette product, its four columns in registers: loaded once and

@@ -36,6 +36,48 @@ void ReducedSkeleton::resize(uint32_t joints) {
     fold_trs.assign(joints, Transform{});
     fold_similar.assign(joints, 1);
     removed_bind.assign(joints, Mat4(1.0f));
+    resizeGroups();
+}
+
+void ReducedSkeleton::resizeGroups() {
+    slot_compact.assign(joint_count, 0);
+    slot_joint.assign(joint_count, 0);
+    slot_parent.assign(joint_count, kNoParent);
+    slot_depth.assign(joint_count, 0);
+    kept_group.assign((static_cast<size_t>(joint_count) + 3) / 4, kGroupRoot);
+}
+
+void ReducedSkeleton::planGroups() noexcept {
+    // A counting sort by depth, stable (compact index within a depth), O(kept): slot_parent
+    // holds the counts until the slots are placed.
+    uint16_t* const depth = slot_depth.data();
+    int32_t* const first = slot_parent.data();
+    uint32_t deepest = 0;
+    for (uint32_t k = 0; k < kept_count; ++k) {  // parents come first in compact order
+        const int32_t p = kept_parent[k];
+        depth[k] = p == kNoParent ? 0 : static_cast<uint16_t>(depth[p] + 1);
+        deepest = std::max<uint32_t>(deepest, depth[k]);
+    }
+    std::fill(first, first + deepest + 1, 0);  // depth < kept_count <= joint_count
+    for (uint32_t k = 0; k < kept_count; ++k) ++first[depth[k]];
+    for (uint32_t d = 0, at = 0; d <= deepest; ++d) {
+        const int32_t n = first[d];
+        first[d] = static_cast<int32_t>(at);
+        at += static_cast<uint32_t>(n);
+    }
+    for (uint32_t k = 0; k < kept_count; ++k) slot_compact[first[depth[k]]++] = static_cast<uint16_t>(k);
+    for (uint32_t s = 0; s < kept_count; ++s) {
+        slot_joint[s] = kept[slot_compact[s]];
+        slot_parent[s] = kept_parent[slot_compact[s]];
+    }
+    for (uint32_t s0 = 0; s0 < kept_count; s0 += 4) {
+        uint8_t kind = kept_count - s0 < 4 ? kGroupRoot : kGroupPlain;  // a short last group takes the tested path
+        for (uint32_t s = s0; s < s0 + 4 && s < kept_count; ++s) {
+            if (kept_fold[slot_compact[s]] >= 0) kind = kGroupFold;
+            else if (slot_parent[s] == kNoParent && kind == kGroupPlain) kind = kGroupRoot;
+        }
+        kept_group[s0 / 4] = kind;
+    }
 }
 
 void extractReducedSkeleton(const SkeletalGraph& graph, const DropOrder& order, const HeldPose& held, uint32_t level,
@@ -90,6 +132,7 @@ void extractReducedSkeleton(const SkeletalGraph& graph, const DropOrder& order, 
     }
     out.kept_count = kept_count;
     out.level = level;
+    out.planGroups();
 }
 
 Result extractReducedSkeleton(const SkeletalGraph& graph, const DropOrder& order, const HeldPose& held,

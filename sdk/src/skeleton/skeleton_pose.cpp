@@ -44,15 +44,17 @@ namespace {
 
 namespace lanes = simd::pose_lanes;
 
+const float* floats(const Transform& t) noexcept { return reinterpret_cast<const float*>(&t); }
+
 // A group of four kept joints with a fold in some lane: the local lanes built once, each
 // folded lane's parent M_parent F made just before it (kept out of line so the common,
 // fold-free group keeps one inlined call).
-[[gnu::noinline]] void foldedGroup(const ReducedSkeleton& reduced, uint32_t k0, uint32_t count,
+[[gnu::noinline]] void foldedGroup(const ReducedSkeleton& reduced, uint32_t s0, uint32_t count,
                                    const float* const trs[4], const float* const parent[4],
                                    float* const out[4]) noexcept {
     const float* fold[4] = {nullptr, nullptr, nullptr, nullptr};
     for (uint32_t i = 0; i < count; ++i) {
-        const int32_t f = reduced.kept_fold[k0 + i];
+        const int32_t f = reduced.kept_fold[reduced.slot_compact[s0 + i]];
         if (f >= 0) fold[i] = &reduced.fold(static_cast<uint32_t>(f))[0][0];
     }
     float folded[4][16];
@@ -63,25 +65,43 @@ namespace lanes = simd::pose_lanes;
 
 void reducedLocalToModel(const SkeletalGraph& /*graph*/, const ReducedSkeleton& reduced, const Transform* locals,
                          Mat4* out_model) noexcept {
-    // Four kept joints at a time through core's lanes (simd/pose_lanes.hpp). A kept joint
-    // under removed ones takes its kept parent's model matrix times the fold F of the
-    // removed chain: model = (M_parent F) * local, the fold product first (affine).
+    // Four kept joints at a time through core's lanes (simd/pose_lanes.hpp), in the level's
+    // slot order (by depth: reduced_skeleton.hpp), each written at its compact index. A kept
+    // joint under removed ones takes its kept parent's model matrix times the fold F of the
+    // removed chain: model = (M_parent F) * local, the fold product first (affine). A plain
+    // group (kept_group: four lanes, no root, no fold) tests nothing per lane.
     const uint32_t kc = reduced.kept_count;
-    for (uint32_t k0 = 0; k0 < kc; k0 += 4) {
-        const uint32_t count = kc - k0 < 4 ? kc - k0 : 4;
+    const uint16_t* const slot_compact = reduced.slot_compact.data();
+    const uint16_t* const slot_joint = reduced.slot_joint.data();
+    const int32_t* const slot_parent = reduced.slot_parent.data();
+    for (uint32_t s0 = 0; s0 < kc; s0 += 4) {
+        if (reduced.kept_group[s0 / 4] == ReducedSkeleton::kGroupPlain) {
+            const uint16_t* const c = slot_compact + s0;
+            const uint16_t* const j = slot_joint + s0;
+            const int32_t* const p = slot_parent + s0;
+            const float* const trs[4] = {floats(locals[j[0]]), floats(locals[j[1]]), floats(locals[j[2]]),
+                                         floats(locals[j[3]])};
+            const float* const parent[4] = {&out_model[p[0]][0][0], &out_model[p[1]][0][0], &out_model[p[2]][0][0],
+                                            &out_model[p[3]][0][0]};
+            float* const out[4] = {&out_model[c[0]][0][0], &out_model[c[1]][0][0], &out_model[c[2]][0][0],
+                                   &out_model[c[3]][0][0]};
+            lanes::localToModel4Parented(trs, parent, out);
+            continue;
+        }
+        const uint32_t count = kc - s0 < 4 ? kc - s0 : 4;
         const float* trs[4];
         const float* parent[4];
         float* out[4];
         int32_t any_fold = -1;
         for (uint32_t i = 0; i < 4; ++i) {
-            const uint32_t k = k0 + (i < count ? i : 0);
-            trs[i] = reinterpret_cast<const float*>(&locals[reduced.kept[k]]);
-            const int32_t p = reduced.kept_parent[k];
+            const uint32_t s = s0 + (i < count ? i : 0);
+            trs[i] = floats(locals[slot_joint[s]]);
+            const int32_t p = slot_parent[s];
             parent[i] = p == kNoParent ? nullptr : &out_model[p][0][0];
-            out[i] = &out_model[k][0][0];
-            any_fold &= reduced.kept_fold[k];  // stays negative only when every lane is -1
+            out[i] = &out_model[slot_compact[s]][0][0];
+            any_fold &= reduced.kept_fold[slot_compact[s]];  // stays negative only when every lane is -1
         }
-        if (any_fold != -1) foldedGroup(reduced, k0, count, trs, parent, out);
+        if (any_fold != -1) foldedGroup(reduced, s0, count, trs, parent, out);
         else lanes::localToModel4(trs, parent, out, count);
     }
 }

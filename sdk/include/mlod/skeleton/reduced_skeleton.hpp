@@ -24,7 +24,7 @@ namespace mlod {
 struct ReducedSkeleton {
     explicit ReducedSkeleton(MemoryResource* r = std::pmr::get_default_resource())
         : kept(r), kept_parent(r), kept_fold(r), removed(r), remap(r), compact(r), merge(r), fold_matrix(r),
-          fold_trs(r), fold_similar(r), removed_bind(r) {}
+          fold_trs(r), fold_similar(r), removed_bind(r), slot_compact(r), slot_joint(r), slot_parent(r), slot_depth(r), kept_group(r) {}
 
     uint32_t joint_count = 0;   // of the original skeleton
     uint32_t kept_count = 0;
@@ -42,9 +42,28 @@ struct ReducedSkeleton {
     Array<Transform> fold_trs;
     Array<uint8_t> fold_similar;
     Array<Mat4> removed_bind;   // [joint_count]: F_j * invBind(j) for removed j (palette = M_A * this)
+    // Local-to-model's schedule, derived from kept, kept_parent and kept_fold by every
+    // extraction and by a cache load (the cache does not store it): the kept joints in slots,
+    // four a group, ordered by depth below their root, then compact index. A parent is in an
+    // earlier slot, and a group's lanes seldom depend on each other, so the parent-to-child
+    // chains of four lanes overlap instead of waiting on each other (in compact order a
+    // chain's joints sit side by side). 11 bytes a joint and one a group of four.
+    Array<uint16_t> slot_compact;  // [joint_count]: the compact index slot s computes
+    Array<uint16_t> slot_joint;    // [joint_count]: kept[slot_compact[s]] (its local's index)
+    Array<int32_t> slot_parent;    // [joint_count]: kept_parent[slot_compact[s]]
+    Array<uint16_t> slot_depth;    // [joint_count]: the plan's scratch, depth of compact k
+    // Per group of four slots, what local-to-model must handle: kGroupPlain (four lanes, no
+    // root, no fold: no per-lane test), kGroupRoot (a root or a short group), kGroupFold.
+    Array<uint8_t> kept_group;  // [(joint_count + 3) / 4]
+    static constexpr uint8_t kGroupPlain = 0, kGroupRoot = 1, kGroupFold = 2;
 
     // Sizes every array for a skeleton of `joints` joints (the only allocation).
     void resize(uint32_t joints);
+    // Sizes the schedule's arrays alone (resize() does; so does a cache load, whose other arrays come from the file).
+    void resizeGroups();
+    // Fills the schedule from kept_count, kept, kept_parent and kept_fold (no allocation;
+    // O(kept log kept)).
+    void planGroups() noexcept;
     bool isKept(uint32_t joint) const noexcept { return remap[joint] == joint; }
     int32_t parentOriginal(uint32_t k) const noexcept {  // new parent of kept[k] as an original index
         return kept_parent[k] == kNoParent ? kNoParent : static_cast<int32_t>(kept[kept_parent[k]]);
