@@ -219,9 +219,12 @@ TEST_CASE("held pose and measured order against the paper at half the joints, ev
         INFO(file);
         Asset a;
         REQUIRE(loadAsset(test::assetPath(file).c_str(), ImportOptions{}, Logger{}, a) == Result::Ok);
-        SkeletonLod held, paper;
+        SkeletonLod held, paper, curve;
         REQUIRE(held.build(a, Logger{}) == Result::Ok);
         REQUIRE(paper.build(a, test::paperMode(), Logger{}) == Result::Ok);
+        SkeletonLodOptions curve_options;
+        curve_options.hold = SkeletonHold::Curve;
+        REQUIRE(curve.build(a, curve_options, Logger{}) == Result::Ok);
         const uint32_t n = a.skeleton.jointCount();
         for (uint32_t c = 0; c < a.clips.size(); ++c) {
             const int32_t clip = static_cast<int32_t>(c);
@@ -256,15 +259,45 @@ TEST_CASE("held pose and measured order against the paper at half the joints, ev
             const test::PoseError ep = independentError(a, paper, c, p);
             const bool same_count = keptAt(paper, clip, p, n) == kept;  // the paper reaches it (not on 2-joint rigs)
             const double diag = test::bindDiagonal(a.mesh);
+            // The Curve hold (a step curve per removed joint and clip) at its own half level.
+            uint32_t hc = curve.levelCount(clip) - 1;
+            for (uint32_t l = 0; l < curve.levelCount(clip); ++l)
+                if (2 * keptAt(curve, clip, l, n) <= n) {
+                    hc = l;
+                    break;
+                }
+            const uint32_t kept_c = keptAt(curve, clip, hc, n);
+            uint32_t pc = paper.levelCount(clip) - 1;
+            for (uint32_t l = 0; l < paper.levelCount(clip); ++l)
+                if (keptAt(paper, clip, l, n) <= kept_c) {
+                    pc = l;
+                    break;
+                }
+            test::PoseError ec = test::skeletonLevelPoseError(a, curve, c, hc);
+            ec.rms *= diag;
+            ec.max *= diag;
+            const test::PoseError epc = pc == p ? ep : independentError(a, paper, c, pc);
+            const bool same_count_c = keptAt(paper, clip, pc, n) == kept_c;
             if (report)
-                std::printf("| %s | %s | %u | %u | %.4g (%.2f%%) | %.4g | %s%u | %.4g (%.2f%%) | %.4g | %s |\n", file,
-                            a.clips[c].name.c_str(), n, kept, eh.rms, 100.0 * eh.rms / diag, eh.max, same_count ? "" : "n/a: ",
-                            keptAt(paper, clip, p, n), ep.rms, 100.0 * ep.rms / diag, ep.max,
-                            same_count && ep.rms > 0 ? std::to_string(eh.rms / ep.rms).substr(0, 5).c_str() : "-");
-            // Issue 10 asks for at most 1/4 of the paper's RMS: met on every clip but Fox Walk (0.277), see
-            // docs/skeleton_lod.md. What is asserted here holds on every bundled clip.
+                std::printf("| %s | %s | %u | %u | %.4g (%.2f%%) | %.4g | %s%u | %.4g (%.2f%%) | %.4g | %s | %u | %.4g | %.4g | %s |\n",
+                            file, a.clips[c].name.c_str(), n, kept, eh.rms, 100.0 * eh.rms / diag, eh.max,
+                            same_count ? "" : "n/a: ", keptAt(paper, clip, p, n), ep.rms, 100.0 * ep.rms / diag, ep.max,
+                            same_count && ep.rms > 0 ? std::to_string(eh.rms / ep.rms).substr(0, 5).c_str() : "-", kept_c,
+                            ec.rms, ec.max,
+                            same_count_c && epc.rms > 0 ? std::to_string(ec.rms / epc.rms).substr(0, 5).c_str() : "-");
+            // Issue 10 asks for at most 1/4 of the paper's RMS: with the fitted (constant) hold met on every
+            // clip but Fox Walk (0.277), with the Curve hold on every clip (docs/skeleton_lod.md).
             if (same_count) CHECK(eh.rms <= 0.3 * ep.rms + 1e-9);
             if (!same_count) CHECK(keptAt(paper, clip, p, n) > kept);  // the paper cannot go as far
+            if (same_count_c) CHECK(ec.rms <= 0.25 * epc.rms + 1e-9);
+            // No level of the Curve hold measures worse than the fitted hold's level with as many joints
+            // (build-time errors; a float-noise margin).
+            for (uint32_t l = 1; l < curve.levelCount(clip); ++l)
+                for (uint32_t f = 1; f < held.levelCount(clip); ++f)
+                    if (keptAt(held, clip, f, n) == keptAt(curve, clip, l, n)) {
+                        INFO("curve level " << l << ", fitted level " << f);
+                        CHECK(curve.levelError(clip, l).rms_m <= held.levelError(clip, f).rms_m * 1.001 + 1e-5 * diag);
+                    }
         }
     }
 }

@@ -128,7 +128,10 @@ void extractReducedSkeleton(const SkeletalGraph& graph, const DropOrder& order, 
         }
         out.removed_bind[j] = out.fold_matrix[j] * graph.inverseBind(j);
         const uint32_t a = remap[j];
-        out.merge[j] = static_cast<uint16_t>(sameMatrix(out.removed_bind[j], graph.inverseBind(a)) ? a : j);
+        // A hold that varies between windows (Curve) never merges, nor anything held under a joint
+        // that does not merge (by induction its fold may vary): the merge then holds in every window.
+        const bool may_merge = !held.varies || (!held.varies[j] && (remap[p] == p || out.merge[p] != p));
+        out.merge[j] = static_cast<uint16_t>(may_merge && sameMatrix(out.removed_bind[j], graph.inverseBind(a)) ? a : j);
     }
     out.kept_count = kept_count;
     out.level = level;

@@ -75,14 +75,27 @@ void computeRemovalScores(const Asset& asset, const ErrorPoints& points, Transfo
     }
     const uint32_t samples = static_cast<uint32_t>(sample_key.size());
     if (samples == 0) return;
+    // Curve holds: the window of each sampled key (one clip), holdWindow's rule at a key.
+    const uint32_t windows = options.fit_hold && clip_count == 1 && !options.sequence ? std::max(1u, options.windows) : 1u;
+    Array<uint32_t> sample_window(samples, 0u, res);
+    for (uint32_t s = 0; s < samples && windows > 1; ++s)
+        sample_window[s] = static_cast<uint32_t>(static_cast<uint64_t>(sample_key[s]) * windows /
+                                                 std::max(1u, asset.clips[sample_clip[s]].key_count));
+    if (options.varies) std::fill(options.varies, options.varies + nj, uint8_t{0});
 
     // Full-detail locals and skinned subset points of every sample.
     const uint32_t np = static_cast<uint32_t>(subset.size());
     Array<glm::dmat4> local(static_cast<size_t>(samples) * nj, res);
     Array<glm::dvec3> target(static_cast<size_t>(samples) * np, res);
-    Array<glm::dmat4> model(nj, res), palette(nj, res), held(nj, res), fitted(nj, res);
-    for (uint32_t j = 0; j < nj; ++j) held[j] = glm::dmat4(held_local[j]);
+    Array<glm::dmat4> model(nj, res), palette(nj, res), held(static_cast<size_t>(windows) * nj, res), fitted(nj, res);
+    for (size_t i = 0; i < held.size(); ++i) held[i] = glm::dmat4(held_local[i]);  // per window
     Array<Transform> fitted_trs(nj, res);
+    // Curve candidates: per joint and window, the fit's sums, the held local and its matrix.
+    const size_t curve_slots = windows > 1 ? static_cast<size_t>(windows) * nj : 0;
+    Array<RigidFitSums> window_sums(curve_slots, res);
+    Array<Transform> curve_trs(curve_slots, res);
+    Array<glm::dmat4> curve(curve_slots, res);
+    Array<uint8_t> has_curve(nj, 0, res);
     auto skin = [&](uint32_t p) {
         glm::dvec3 sum(0.0);
         const glm::dvec4 v(glm::dvec3(points.positions[p]), 1.0);
@@ -106,10 +119,10 @@ void computeRemovalScores(const Asset& asset, const ErrorPoints& points, Transfo
             for (uint32_t i = 0; i < np; ++i) target[static_cast<size_t>(s) * np + i] = skin(subset[i]);
         }
     }
-    Array<glm::dmat3> delta_a(nj, res), fit_a(nj, res);  // per candidate at this sample: E - I and E's translation
-    Array<glm::dvec3> delta_b(nj, res), fit_b(nj, res), acc(nj, res);
+    Array<glm::dmat3> delta_a(nj, res), fit_a(nj, res), curve_a(nj, res);  // per candidate at this sample: E - I and E's translation
+    Array<glm::dvec3> delta_b(nj, res), fit_b(nj, res), curve_b(nj, res), acc(nj, res);
     Array<glm::dmat4> to_joint(nj, res), to_parent(nj, res);  // fit pass: inverse model of j and of its parent
-    Array<double> acc_w(nj, 0.0, res), added(nj, res), added_fit(nj, res), parent_scale2(nj, res);
+    Array<double> acc_w(nj, 0.0, res), added(nj, res), added_fit(nj, res), added_curve(nj, res), parent_scale2(nj, res);
     Array<RigidFitSums> sums(nj, res);
     Array<uint8_t> has_fit(nj, 0, res);
     Array<uint32_t> stamp(nj, 0u, res), touched(res);
@@ -120,11 +133,12 @@ void computeRemovalScores(const Asset& asset, const ErrorPoints& points, Transfo
     auto active = [&](uint32_t j) {
         return options.sequence ? j == static_cast<uint32_t>(options.sequence[step]) : removable[j] && !removed[j];
     };
-    auto reducedPose = [&](uint32_t s) {  // the S-reduced pose, removed joints at their held local
+    auto reducedPose = [&](uint32_t s) {  // the S-reduced pose, removed joints at their (window's) held local
         const glm::dmat4* l = local.data() + static_cast<size_t>(s) * nj;
+        const glm::dmat4* h = held.data() + static_cast<size_t>(sample_window[s]) * nj;
         for (uint32_t j = 0; j < nj; ++j) {
-            model[j] = parents[j] == kNoParent ? (removed[j] ? held[j] : l[j])
-                                               : model[parents[j]] * (removed[j] ? held[j] : l[j]);
+            model[j] = parents[j] == kNoParent ? (removed[j] ? h[j] : l[j])
+                                               : model[parents[j]] * (removed[j] ? h[j] : l[j]);
             palette[j] = model[j] * glm::dmat4(sk.inverse_bind[j]);
         }
     };
@@ -169,6 +183,7 @@ void computeRemovalScores(const Asset& asset, const ErrorPoints& points, Transfo
             // squared weight times the parent's squared scale (exact for similarity parents; the
             // measuring pass below keeps the fit only where it measures better).
             std::fill(sums.begin(), sums.end(), RigidFitSums{});
+            std::fill(window_sums.begin(), window_sums.end(), RigidFitSums{});
             for (uint32_t s = 0; s < samples; ++s) {
                 reducedPose(s);
                 for (uint32_t j = 0; j < nj; ++j) {
@@ -185,6 +200,9 @@ void computeRemovalScores(const Asset& asset, const ErrorPoints& points, Transfo
                                                 glm::dvec3(held_trs[j].scale);
                         const glm::dvec3 to = glm::dvec3(to_parent[j] * glm::dvec4((goal - now + acc[j]) / w, 1.0));
                         sums[j].add(sample_weight[s] * w * w * parent_scale2[j], from, to);
+                        if (windows > 1)
+                            window_sums[static_cast<size_t>(j) * windows + sample_window[s]].add(
+                                sample_weight[s] * w * w * parent_scale2[j], from, to);
                     });
             }
             for (uint32_t j = 0; j < nj; ++j) {
@@ -200,13 +218,37 @@ void computeRemovalScores(const Asset& asset, const ErrorPoints& points, Transfo
                 fitted[j] = glm::dmat4(toMatrix(h));
                 has_fit[j] = 1;
             }
+            // The step curve: each window fitted alone (a window without sampled keys, or a
+            // degenerate fit, keeps the constant).
+            std::fill(has_curve.begin(), has_curve.end(), uint8_t{0});
+            for (uint32_t j = 0; j < nj && windows > 1; ++j) {
+                if (!active(j)) continue;
+                const Transform base = has_fit[j] ? fitted_trs[j] : held_trs[j];
+                for (uint32_t w = 0; w < windows; ++w) {
+                    const size_t i = static_cast<size_t>(j) * windows + w;
+                    Transform h = base;
+                    glm::dquat r;
+                    glm::dvec3 t;
+                    if (fitRigid(window_sums[i], r, t)) {
+                        h.rotation = glm::normalize(Quat(static_cast<float>(r.w), static_cast<float>(r.x),
+                                                         static_cast<float>(r.y), static_cast<float>(r.z)));
+                        h.translation = Vec3(t);
+                        if (!isFinite(h)) h = base;
+                    }
+                    curve_trs[i] = h;
+                    curve[i] = glm::dmat4(toMatrix(h));
+                }
+                has_curve[j] = 1;
+            }
         }
         std::fill(added.begin(), added.end(), 0.0);
         std::fill(added_fit.begin(), added_fit.end(), 0.0);
+        std::fill(added_curve.begin(), added_curve.end(), 0.0);
         for (uint32_t s = 0; s < samples; ++s) {
             reducedPose(s);
             for (uint32_t j = 0; j < nj; ++j) {
                 if (!active(j)) continue;
+                // A candidate's own hold is still the same in every window.
                 const glm::dmat4 e = model[parents[j]] * held[j] * glm::affineInverse(model[j]);
                 delta_a[j] = glm::dmat3(e) - glm::dmat3(1.0);
                 delta_b[j] = glm::dvec3(e[3]);
@@ -215,6 +257,13 @@ void computeRemovalScores(const Asset& asset, const ErrorPoints& points, Transfo
                 fit_a[j] = glm::dmat3(f) - glm::dmat3(1.0);
                 fit_b[j] = glm::dvec3(f[3]);
             }
+            for (uint32_t j = 0; j < nj && windows > 1; ++j) {
+                if (!active(j) || !has_curve[j]) continue;
+                const glm::dmat4 c =
+                    model[parents[j]] * curve[static_cast<size_t>(j) * windows + sample_window[s]] * glm::affineInverse(model[j]);
+                curve_a[j] = glm::dmat3(c) - glm::dmat3(1.0);
+                curve_b[j] = glm::dvec3(c[3]);
+            }
             for (uint32_t i = 0; i < np; ++i)
                 walkPoint(s, i, [&](uint32_t j, const glm::dvec3& now, const glm::dvec3& goal, double before) {
                     const glm::dvec3 moved = now + delta_a[j] * acc[j] + acc_w[j] * delta_b[j];
@@ -222,19 +271,35 @@ void computeRemovalScores(const Asset& asset, const ErrorPoints& points, Transfo
                     if (!has_fit[j]) return;
                     const glm::dvec3 fit = now + fit_a[j] * acc[j] + acc_w[j] * fit_b[j];
                     added_fit[j] += sample_weight[s] * (glm::dot(fit - goal, fit - goal) - before);
+                    if (!has_curve[j]) return;
+                    const glm::dvec3 stepped = now + curve_a[j] * acc[j] + acc_w[j] * curve_b[j];
+                    added_curve[j] += sample_weight[s] * (glm::dot(stepped - goal, stepped - goal) - before);
                 });
         }
         for (uint32_t j = 0; j < nj; ++j)  // the fitted hold where it measures better
             if (has_fit[j] && added_fit[j] < added[j]) added[j] = added_fit[j];
             else has_fit[j] = 0;
+        for (uint32_t j = 0; j < nj; ++j)  // the curve where it measures better still
+            if (has_curve[j] && added_curve[j] < added[j]) added[j] = added_curve[j];
+            else has_curve[j] = 0;
     };
     for (; step < steps; ++step) {
         evaluate();
-        auto hold = [&](uint32_t j) {
-            if (!has_fit[j]) return;
-            held[j] = fitted[j];
-            held_trs[j] = fitted_trs[j];
-            held_local[j] = toMatrix(fitted_trs[j]);
+        auto hold = [&](uint32_t j) {  // every window's entry of j
+            for (uint32_t w = 0; w < windows; ++w) {
+                const size_t at = static_cast<size_t>(w) * nj + j;
+                if (has_curve[j]) {
+                    const size_t i = static_cast<size_t>(j) * windows + w;
+                    held[at] = curve[i];
+                    held_trs[at] = curve_trs[i];
+                    held_local[at] = toMatrix(curve_trs[i]);
+                } else if (has_fit[j]) {
+                    held[at] = fitted[j];
+                    held_trs[at] = fitted_trs[j];
+                    held_local[at] = toMatrix(fitted_trs[j]);
+                }
+            }
+            if (has_curve[j] && options.varies) options.varies[j] = 1;
         };
         if (!greedy) {  // every joint against full detail, alone
             for (uint32_t j = 0; j < nj; ++j)

@@ -10,6 +10,7 @@
 #include <glm/gtc/matrix_inverse.hpp>
 
 #include "mlod/core/pose.hpp"
+#include "mlod/skeleton/held_pose.hpp"
 #include "mlod/skeleton/skeleton_pose.hpp"
 
 namespace mlod {
@@ -119,7 +120,7 @@ uint32_t errorSampleKeys(const Clip& clip, uint32_t levels, uint32_t joints, uin
 
 void measureLevelErrors(const Asset& asset, const SkeletalGraph& graph, const ErrorPoints& points,
                         uint32_t level_count, uint32_t clip_first, uint32_t clip_count, ExtractLevelFn extract,
-                        const void* extract_context, MemoryResource* scratch, LevelError* out) {
+                        const void* extract_context, MemoryResource* scratch, LevelError* out, uint32_t windows) {
     const Skeleton& sk = asset.skeleton;
     const uint32_t nj = sk.jointCount(), np = points.count();
     Array<Transform> locals(nj, scratch), reduced_locals(sk.bind_local.begin(), sk.bind_local.end(),
@@ -143,8 +144,9 @@ void measureLevelErrors(const Asset& asset, const SkeletalGraph& graph, const Er
             localToModel(sk, locals.data(), model.data());
             skinningPalette(sk, model.data(), palette.data());
             for (uint32_t p = 0; p < np; ++p) full[p] = skinPoint(points, p, palette.data());
+            const uint32_t window = holdWindow(clip, time, false, windows);
             for (uint32_t level = 1; level < level_count; ++level) {  // level 0 is full detail: zero
-                extract(extract_context, level, reduced);
+                extract(extract_context, level, window, reduced);
                 sampleKeptJoints(clip, reduced, time, false, reduced_locals.data());
                 reducedLocalToModel(graph, reduced, reduced_locals.data(), model.data());
                 reducedSkinningPalette(sk, reduced, model.data(), reduced_palette.data());

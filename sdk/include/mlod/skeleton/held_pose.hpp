@@ -10,6 +10,10 @@
 // BindPose (the paper's freeze): the bind local implied by the inverse binds,
 // invBind(parent) * bindModel(j), so a removed joint's skinning matrix is exactly its kept
 // ancestor's and the CPU path can merge its weights onto it.
+// Curve: the fitted hold made per window of the clip: kHoldCurveKeys equal parts of its keys,
+// each fitted over the sampled keys in it, taken per joint where it measures better than the
+// constant fit (a step curve; the all-clips order keeps one constant, a phase is a clip's own).
+// A reduced skeleton is extracted per (level, window); the pose path is unchanged.
 // The folds of kept children of removed joints compose these held locals.
 #pragma once
 #include <cstdint>
@@ -18,13 +22,25 @@
 
 namespace mlod {
 
-enum class SkeletonHold : uint8_t { ClipMean = 0, BindPose = 1, Fitted = 2 };
+enum class SkeletonHold : uint8_t { ClipMean = 0, BindPose = 1, Fitted = 2, Curve = 3 };
+constexpr uint32_t kSkeletonHoldCount = 4;  // values of SkeletonHold
+
+// Windows (keys) of a Curve hold per clip; every other hold has 1. A type-level limit: per clip
+// and joint at most this many held locals (Fox: 24 joints x 3 clips x 4 x 108 B = 31 KB).
+constexpr uint32_t kHoldCurveKeys = 4;
+
+// The window of `clip` that `time` falls in, of `windows` equal parts of its keys: key k is in
+// window floor(k * windows / key_count) (integer arithmetic at a key, to 1e-3 of a key; between keys
+// the same rule on the key position). Times wrap into [0, duration) when `loop`, clamp otherwise;
+// NaN, a clip without keys and windows <= 1 give 0. O(1).
+uint32_t holdWindow(const Clip& clip, float time, bool loop, uint32_t windows) noexcept;
 
 // A held local per joint, read-only view of storage owned by SkeletonLod.
 struct HeldPose {
     const Transform* trs = nullptr;    // per joint
     const Mat4* matrix = nullptr;      // per joint: the held local as a matrix
     const uint8_t* similar = nullptr;  // per joint: 1 when matrix == toMatrix(trs) with a uniform positive scale
+    const uint8_t* varies = nullptr;   // per joint, or null (no Curve): 1 when the hold differs between windows
 };
 
 // True when m = T * R * (s I) with s > 0 (to float precision), returning that as a Transform.

@@ -35,7 +35,8 @@ struct ReducedSkeleton {
     Array<uint16_t> removed;    // [joint_count - kept_count]: original index, ascending
     Array<uint16_t> remap;      // [joint_count]: original joint -> its nearest kept ancestor (itself when kept)
     Array<uint16_t> compact;    // [joint_count]: original joint -> compact index of remap[j]
-    Array<uint16_t> merge;      // [joint_count]: the joint whose palette entry equals j's (remap[j] or j itself)
+    Array<uint16_t> merge;      // [joint_count]: the joint whose palette entry equals j's (remap[j] or j itself);
+                                // under a Curve hold, in every window (a varying hold keeps its own entry)
     // Per original joint, meaningful for removed ones: F_j (held locals from the nearest kept
     // ancestor down to j) as a matrix and, when every factor is a similarity, as TRS.
     Array<Mat4> fold_matrix;

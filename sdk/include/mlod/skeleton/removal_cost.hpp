@@ -41,13 +41,20 @@ struct RemovalOptions {
     // fitted hold) instead of the greedy choice; scores are still written.
     const uint16_t* sequence = nullptr;
     uint32_t sequence_length = 0;
+    // SkeletonHold::Curve (with fit_hold, one clip): windows > 1 equal parts of the clip's keys
+    // (holdWindow). Each candidate is also fitted per window (the sampled keys in it) and takes
+    // that step curve where it measures better than the constant; held_trs / held_local then
+    // hold `windows` arrays of jointCount() (window-major) and `varies` (per joint, if non-null)
+    // is 1 where the windows differ.
+    uint32_t windows = 1;
+    uint8_t* varies = nullptr;
 };
 
 // out_score[j] for every joint with removable[j] != 0: non-decreasing in the greedy removal
 // order (weighted mean over sampled keys of the summed squared displacement, square metres); 0 for the
 // others. Clips [clip_first, clip_first + clip_count); no clip: all 0. Allocates scratch.
-// held_trs / held_local: the held local of every joint (as a Transform and a matrix); with
-// options.fit_hold the removed joints' are replaced by their fitted holds.
+// held_trs / held_local: the held local of every joint (as a Transform and a matrix), per window
+// (options.windows); with options.fit_hold the removed joints' are replaced by their fitted holds.
 void computeRemovalScores(const Asset& asset, const ErrorPoints& points, Transform* held_trs, Mat4* held_local,
                           const uint8_t* removable, uint32_t clip_first, uint32_t clip_count,
                           const RemovalOptions& options, MemoryResource* scratch, float* out_score);

@@ -48,11 +48,12 @@ uint32_t errorSampleKeys(const Clip& clip, uint32_t levels, uint32_t joints, uin
 // Fills one entry per level (reduced skeletons from `extract`), over the
 // clips [clip_first, clip_first + clip_count) of the asset. out[level] is the error of that
 // level alone (not yet made monotone). Allocates scratch.
-// extract(context, level, out) fills `out` (sized for the skeleton) with that level.
-using ExtractLevelFn = void (*)(const void* context, uint32_t level, ReducedSkeleton& out);
+// extract(context, level, window, out) fills `out` (sized for the skeleton) with that level in
+// the hold window of the measured key (holdWindow with `windows`, 1 for a constant hold).
+using ExtractLevelFn = void (*)(const void* context, uint32_t level, uint32_t window, ReducedSkeleton& out);
 void measureLevelErrors(const Asset& asset, const SkeletalGraph& graph, const ErrorPoints& points,
                         uint32_t level_count, uint32_t clip_first, uint32_t clip_count, ExtractLevelFn extract,
-                        const void* extract_context, MemoryResource* scratch, LevelError* out);
+                        const void* extract_context, MemoryResource* scratch, LevelError* out, uint32_t windows = 1);
 
 // Makes errors non-decreasing with the level (each becomes the max of itself and every finer
 // level's): a conservative bound, so a coarser level never reports less than a finer one.

@@ -55,8 +55,11 @@ public:
     // What the drop order of `clip` ranks by: the energies, or the measured removal costs
     // (mean squared metres summed over the points a joint moves).
     const float* removalCosts(int32_t clip) const noexcept;
-    // The locals removed joints hold for `clip`.
-    HeldPose heldPose(int32_t clip) const noexcept;
+    // The locals removed joints hold for `clip` (in `window` of holdWindows(): the Curve hold's
+    // windows, holdWindow(); 0 for every other hold and for kAllClips, whose windows are equal).
+    HeldPose heldPose(int32_t clip, uint32_t window = 0) const noexcept;
+    // kHoldCurveKeys under SkeletonHold::Curve, else 1.
+    uint32_t holdWindows() const noexcept { return options_.hold == SkeletonHold::Curve ? kHoldCurveKeys : 1u; }
 
     // Levels of a clip's drop order; level 0 keeps every joint.
     uint32_t levelCount(int32_t clip) const noexcept { return dropOrder(clip).levelCount(); }
@@ -69,10 +72,12 @@ public:
     static Result findClip(const Asset& asset, const char* name, const Logger& log, int32_t& out_clip);
 
     // Validating extraction: InvalidArgument for a clip index out of range, a threshold
-    // outside [0, 1] or NaN, or an unsized `out`. No allocation.
-    Result extract(int32_t clip, float threshold, ReducedSkeleton& out, const Logger& log) const noexcept;
-    // Unchecked: `clip` valid, level < levelCount(clip), `out` resized. No allocation.
-    void extractLevel(int32_t clip, uint32_t level, ReducedSkeleton& out) const noexcept;
+    // outside [0, 1] or NaN, a window not below holdWindows(), or an unsized `out`. No allocation.
+    // Under Curve extract again when the window of the playing time changes (holdWindow).
+    Result extract(int32_t clip, float threshold, ReducedSkeleton& out, const Logger& log,
+                   uint32_t window = 0) const noexcept;
+    // Unchecked: `clip` valid, level < levelCount(clip), window < holdWindows(), `out` resized. No allocation.
+    void extractLevel(int32_t clip, uint32_t level, ReducedSkeleton& out, uint32_t window = 0) const noexcept;
 
 private:
     friend struct CacheAccess;  // the type cache file (sdk/src/offline/cache_fields.hpp)
@@ -84,9 +89,10 @@ private:
     SkeletalGraph graph_;
     Array<DropOrder> orders_;       // [0]: all clips, [1 + c]: clip c
     Array<float> costs_;            // per order, jointCount() each: what it ranks by
-    Array<Transform> held_trs_;     // per order, jointCount() each
+    Array<Transform> held_trs_;     // per order and window (holdWindows()), jointCount() each
     Array<Mat4> held_matrix_;
     Array<uint8_t> held_similar_;
+    Array<uint8_t> held_varies_;    // Curve only (else empty): per order, jointCount() each
     Array<LevelError> errors_;      // per order, its levels in a row
     Array<uint32_t> error_first_;   // per order: index of its level 0 in errors_
 };
