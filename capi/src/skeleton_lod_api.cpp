@@ -41,6 +41,7 @@ struct mlod_reduced_skeleton {
     const mlod_skeleton_lod* lod;
     mlod::capi::HostMemoryResource resource;
     mlod::ReducedSkeleton reduced;
+    int32_t clip = 0;                      // of the last extraction (a Curve hold re-extracts per window)
     mlod::Array<mlod::Transform> locals;  // per original joint
     mlod::Array<mlod::Mat4> model;        // per kept joint (sized for all)
     mlod::Array<mlod::Mat4> palette;      // per original joint (the caller's floats may be unaligned)
@@ -98,13 +99,14 @@ Result createLod(const mlod_asset& asset, const mlod_skeleton_lod_desc* in, mlod
     mlod_skeleton_lod_desc desc;
     const Result read = readDesc(log, kCreate, "desc", in, sizeof(uint32_t), desc);
     if (!ok(read)) return read;
-    if (desc.hold > MLOD_SKELETON_HOLD_FIT || desc.order > MLOD_SKELETON_ORDER_ENERGY)
+    if (desc.hold > MLOD_SKELETON_HOLD_CURVE || desc.order > MLOD_SKELETON_ORDER_ENERGY)
         return fail(log, Result::InvalidArgument, "%s: %s: unknown skeleton hold %u or order %u", kCreate,
                     asset.context(), desc.hold, desc.order);
     SkeletonLodOptions options;
-    options.hold = desc.hold == MLOD_SKELETON_HOLD_BIND ? SkeletonHold::BindPose
-                   : desc.hold == MLOD_SKELETON_HOLD_FIT ? SkeletonHold::Fitted
-                                                         : SkeletonHold::ClipMean;
+    options.hold = desc.hold == MLOD_SKELETON_HOLD_BIND    ? SkeletonHold::BindPose
+                   : desc.hold == MLOD_SKELETON_HOLD_FIT   ? SkeletonHold::Fitted
+                   : desc.hold == MLOD_SKELETON_HOLD_CURVE ? SkeletonHold::Curve
+                                                           : SkeletonHold::ClipMean;
     options.order = desc.order == MLOD_SKELETON_ORDER_ENERGY ? SkeletonOrder::Energy : SkeletonOrder::MeasuredCost;
     Result failure = Result::Ok;
     HandleGuard<mlod_skeleton_lod> handle(
@@ -228,7 +230,9 @@ MLOD_API mlod_result MLOD_CALL mlod_reduced_skeleton_extract(mlod_reduced_skelet
     return reducedCall(reduced, fn, [&](mlod_reduced_skeleton& h, const mlod_skeleton_lod& l) -> Result {
         const Result r = checkClip(l, fn, clip);
         if (!ok(r)) return r;
-        return l.lod.extract(clip, threshold, h.reduced, l.log);  // validates the threshold, logs
+        const Result e = l.lod.extract(clip, threshold, h.reduced, l.log);  // validates the threshold, logs
+        if (ok(e)) h.clip = clip;
+        return e;
     });
 }
 
@@ -268,6 +272,9 @@ MLOD_API mlod_result MLOD_CALL mlod_reduced_skeleton_evaluate_palette(mlod_reduc
         if (!parseSampleFlags(flags, false, l.log, fn, loop, nlerp)) return Result::InvalidArgument;
         const Result r = checkCapacity(l, fn, out_palette, joint_capacity);
         if (!ok(r)) return r;
+        if (l.lod.holdWindows() > 1)  // a Curve hold: the extracted level in the window of this time
+            l.lod.extractLevel(h.clip, h.reduced.level, h.reduced,
+                               holdWindow(asset.clips[clip_index], time, loop, l.lod.holdWindows()));
         sampleKeptJoints(asset.clips[clip_index], h.reduced, time, loop, h.locals.data());
         reducedLocalToModel(l.lod.graph(), h.reduced, h.locals.data(), h.model.data());
         reducedSkinningPalette(asset.skeleton, h.reduced, h.model.data(), h.palette.data());

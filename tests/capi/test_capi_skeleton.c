@@ -202,7 +202,7 @@ void test_skeleton_level_info(test_state* t) {
     desc.hold = 7;
     CHECK_RESULT(t, mlod_skeleton_lod_create(asset, &desc, MLOD_HEADER_VERSION, &none), MLOD_ERROR_INVALID_ARGUMENT);
     CHECK(t, none == NULL && captured_log_contains(&log, "hold"));
-    desc.hold = MLOD_SKELETON_HOLD_FIT + 1;
+    desc.hold = MLOD_SKELETON_HOLD_CURVE + 1;
     CHECK_RESULT(t, mlod_skeleton_lod_create(asset, &desc, MLOD_HEADER_VERSION, &none), MLOD_ERROR_INVALID_ARGUMENT);
     CHECK(t, none == NULL);
     /* The fitted hold builds and reports its levels' errors. */
@@ -211,6 +211,41 @@ void test_skeleton_level_info(test_state* t) {
     MLOD_INIT(&info);
     CHECK_RESULT(t, mlod_skeleton_lod_get_level_info(none, 0, 1, &info), MLOD_OK);
     CHECK(t, info.kept_count > 0 && info.rms_error_m >= 0.0f && info.max_error_m >= info.rms_error_m);
+    {
+        /* The curve hold: its coarsest level measures no more than the fitted hold's with as many
+           joints. */
+        mlod_skeleton_lod* curve = NULL;
+        mlod_skeleton_level_info fit_last, curve_last;
+        uint32_t fit_levels = 0, curve_levels = 0;
+        desc.hold = MLOD_SKELETON_HOLD_CURVE;
+        CHECK_RESULT(t, mlod_skeleton_lod_create(asset, &desc, MLOD_HEADER_VERSION, &curve), MLOD_OK);
+        CHECK_RESULT(t, mlod_skeleton_lod_get_level_count(none, 0, &fit_levels), MLOD_OK);
+        CHECK_RESULT(t, mlod_skeleton_lod_get_level_count(curve, 0, &curve_levels), MLOD_OK);
+        MLOD_INIT(&fit_last);
+        MLOD_INIT(&curve_last);
+        CHECK_RESULT(t, mlod_skeleton_lod_get_level_info(none, 0, fit_levels - 1, &fit_last), MLOD_OK);
+        CHECK_RESULT(t, mlod_skeleton_lod_get_level_info(curve, 0, curve_levels - 1, &curve_last), MLOD_OK);
+        if (curve_last.kept_count == fit_last.kept_count)
+            CHECK(t, curve_last.rms_error_m <= fit_last.rms_error_m * 1.001f + 1e-6f);
+        {
+            /* Evaluating at a time in another quarter re-extracts in that window at the same level. */
+            mlod_reduced_skeleton* r = NULL;
+            uint32_t before = 0, after = 0, kept_before = 0, kept_after = 0;
+            float palette[16 * 64];
+            const uint32_t n = joint_count_of(asset);
+            CHECK_RESULT(t, mlod_reduced_skeleton_create(curve, MLOD_HEADER_VERSION, &r), MLOD_OK);
+            CHECK_RESULT(t, mlod_reduced_skeleton_extract(r, 0, 1.0f), MLOD_OK);
+            CHECK_RESULT(t, mlod_reduced_skeleton_get_joints(r, 0, NULL, NULL, NULL, &kept_before, &before), MLOD_OK);
+            if (n <= 64) {
+                CHECK_RESULT(t, mlod_reduced_skeleton_evaluate_palette(r, 0, 1e9f, MLOD_SAMPLE_CLAMP, palette, n), MLOD_OK);
+                CHECK(t, palette[0] == palette[0]);
+            }
+            CHECK_RESULT(t, mlod_reduced_skeleton_get_joints(r, 0, NULL, NULL, NULL, &kept_after, &after), MLOD_OK);
+            CHECK(t, after == before && kept_after == kept_before);
+            CHECK_RESULT(t, mlod_reduced_skeleton_destroy(r), MLOD_OK);
+        }
+        CHECK_RESULT(t, mlod_skeleton_lod_destroy(curve), MLOD_OK);
+    }
     CHECK_RESULT(t, mlod_skeleton_lod_destroy(none), MLOD_OK);
     none = NULL;
     desc.hold = 0;

@@ -513,6 +513,9 @@ typedef uint32_t mlod_joint_label;
 #define MLOD_SKELETON_HOLD_BIND 1u      /* its bind pose (the paper's freeze) */
 #define MLOD_SKELETON_HOLD_FIT 2u       /* from the clip mean, rotation and translation fitted by weighted
                                            least squares to the skinned vertices it moves (character types' hold) */
+#define MLOD_SKELETON_HOLD_CURVE 3u     /* the fitted hold per quarter of the clip's keys (a step curve), per joint
+                                           where it measures better; mlod_reduced_skeleton_evaluate_palette
+                                           takes the quarter of its time */
 /* The order joints drop in (mlod_skeleton_lod_desc.order). */
 #define MLOD_SKELETON_ORDER_MEASURED 0u /* least skinned displacement first, greedy (default) */
 #define MLOD_SKELETON_ORDER_ENERGY 1u   /* MINOR joints by normalized energy (the paper) */
