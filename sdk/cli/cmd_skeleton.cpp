@@ -1,4 +1,4 @@
-// `mlod skeleton FILE [--clip NAME] [--threshold T] [--hold fit|mean|bind] [--order measured|energy]
+// `mlod skeleton FILE [--clip NAME] [--threshold T] [--hold fit|mean|bind|curve] [--order measured|energy]
 // [--json]`: the skeleton LoD at one threshold: every joint's label, energy, kept flag and new
 // parent (a dropped joint: the kept joint that carries it), and every level's measured error.
 #include <cerrno>
@@ -33,7 +33,8 @@ void printJson(const Asset& a, const SkeletonLod& lod, int32_t clip, const Reduc
     w.key("max_error_m"); w.value(unit * e.max_m);
     w.key("rms_error_m"); w.value(unit * e.rms_m);
     w.key("hold"); w.value(lod.options().hold == SkeletonHold::BindPose ? "bind"
-                                : lod.options().hold == SkeletonHold::ClipMean ? "mean" : "fit");
+                                : lod.options().hold == SkeletonHold::ClipMean ? "mean"
+                                : lod.options().hold == SkeletonHold::Curve ? "curve" : "fit");
     w.key("order"); w.value(lod.options().order == SkeletonOrder::Energy ? "energy" : "measured");
     w.key("levels");
     w.beginArray();
@@ -89,10 +90,10 @@ int runSkeleton(const Args& args) {
     ImportOptions import_options;
     int hold = 0, order = 0;  // the defaults: fitted hold, measured order
     if (!optionFloat(args, "--threshold", 0.0f, 1.0f, threshold) || !importOptions(args, import_options) ||
-        !optionChoice(args, "--hold", {"fit", "mean", "bind"}, hold) || !optionChoice(args, "--order", {"measured", "energy"}, order))
+        !optionChoice(args, "--hold", {"fit", "mean", "bind", "curve"}, hold) || !optionChoice(args, "--order", {"measured", "energy"}, order))
         return kExitUsage;
     SkeletonLodOptions options;
-    const SkeletonHold holds[] = {SkeletonHold::Fitted, SkeletonHold::ClipMean, SkeletonHold::BindPose};
+    const SkeletonHold holds[] = {SkeletonHold::Fitted, SkeletonHold::ClipMean, SkeletonHold::BindPose, SkeletonHold::Curve};
     options.hold = holds[hold];
     options.order = order == 1 ? SkeletonOrder::Energy : SkeletonOrder::MeasuredCost;
     Asset asset;

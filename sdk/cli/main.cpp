@@ -16,7 +16,7 @@ constexpr OptionKind kFlag = OptionKind::Flag, kValue = OptionKind::Value, kRepe
 const CommandSpec kCommands[] = {
     {"info", "info FILE [--unit U] [--json]            joints, mesh and clips as the file stores them (glTF, BVH or an .mlod cache file)",
      {{"--json", kFlag}, kUnitOption}, mlod::cli::runInfo},
-    {"skeleton", "skeleton FILE [--clip NAME] [--threshold T] [--hold fit|mean|bind] [--order measured|energy] [--unit U] [--json]  skeleton LoD: labels, energies, kept joints, level errors",
+    {"skeleton", "skeleton FILE [--clip NAME] [--threshold T] [--hold fit|mean|bind|curve] [--order measured|energy] [--unit U] [--json]  skeleton LoD: labels, energies, kept joints, level errors",
      {{"--clip", kValue}, {"--threshold", kValue}, {"--hold", kValue}, {"--order", kValue}, {"--json", kFlag}, kUnitOption},
      mlod::cli::runSkeleton},
     {"eval", "eval ORIGINAL CANDIDATE [--clip NAME] [--mesh N] [--frames N] [--samples N] [--unit U] [--json]  pose-space error",

@@ -94,6 +94,13 @@ def main():
             check(all(j["kept"] and j["label"] == "root" for j in roots), f"{name}: a null parent that is not a kept root")
 
     some = os.path.join(asset_dir, "rigged-figure", "RiggedFigure.glb")  # small: a clip check builds the layer
+    # The curve hold (a step curve per quarter of the clip): named in the JSON, levels as measured.
+    r = run(exe, some, "--hold", "curve", "--json")
+    check(r.returncode == 0, f"--hold curve: exit {r.returncode}: {r.stderr.strip()}")
+    if r.returncode == 0:
+        doc = json.loads(r.stdout)
+        check(doc["hold"] == "curve", f"--hold curve reports {doc['hold']!r}")
+        check(doc["levels"][0]["rms_error_m"] == 0 and len(doc["levels"]) > 1, f"--hold curve levels {doc['levels'][:2]}")
     # A bad value is a usage error (1); a clip the file lacks is bad input (2).
     for bad, code in ((["--threshold", "1.5"], 1), (["--threshold", "-0.1"], 1), (["--threshold", "nan"], 1),
                       (["--clip", "NoSuchClip"], 2), (["--hold", "frozen"], 1), (["--order", "random"], 1)):
