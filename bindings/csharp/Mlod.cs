@@ -52,7 +52,7 @@ namespace Mlod
         public const uint LodDefault = 0, LodScreenSize = 1, LodScreenError = 2, LodDistance = 3; // MLOD_LOD_*
         public const uint SampleNlerp = 0x4, SkinUnitNormals = 0x8, HoldExtrapolated = 0x10, UnbakedPoses = 0x20; // mlod_context_desc.flags
         public const uint TypeCompactSkinning = 0x1, TypeNoBakedPalettes = 0x2; // mlod_character_type_desc.flags
-        public const uint SkeletonHoldClipMean = 0, SkeletonHoldBind = 1, SkeletonHoldFit = 2; // mlod_skeleton_lod_desc.hold
+        public const uint SkeletonHoldClipMean = 0, SkeletonHoldBind = 1, SkeletonHoldFit = 2, SkeletonHoldCurve = 3; // mlod_skeleton_lod_desc.hold
         public const uint SkeletonOrderMeasured = 0, SkeletonOrderEnergy = 1; // mlod_skeleton_lod_desc.order
 
         [UnmanagedFunctionPointer(CallingConvention.Cdecl)]

@@ -67,6 +67,7 @@ class SkeletonHold(enum.IntEnum):
     CLIP_MEAN = 0
     BIND = 1  # the paper's freeze
     FIT = 2  # character types' hold
+    CURVE = 3  # the fitted hold per quarter of the clip (a step curve)
 
 
 class SkeletonOrder(enum.IntEnum):
