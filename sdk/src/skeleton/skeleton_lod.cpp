@@ -57,7 +57,10 @@ Result SkeletonLod::build(const Asset& asset, const SkeletonLodOptions& options,
             RemovalOptions removal;
             removal.fit_hold = fit;
             // A phase is a clip's own: the order for every clip keeps one constant (its windows equal).
-            removal.windows = count == 1 && options.order == SkeletonOrder::MeasuredCost ? windows : 1;
+            removal.windows = count == 1 && options.order == SkeletonOrder::MeasuredCost &&
+                                      asset.clips[first].key_count >= windows * kMinKeysPerHoldWindow
+                                  ? windows
+                                  : 1;
             removal.varies = windows > 1 ? held_varies_.data() + base : nullptr;
             const uint8_t* mask = nullptr;
             if (options.order == SkeletonOrder::MeasuredCost) {

@@ -28,6 +28,10 @@ constexpr uint32_t kSkeletonHoldCount = 4;  // values of SkeletonHold
 // Windows (keys) of a Curve hold per clip; every other hold has 1. A type-level limit: per clip
 // and joint at most this many held locals (Fox: 24 joints x 3 clips x 4 x 108 B = 31 KB).
 constexpr uint32_t kHoldCurveKeys = 4;
+// A clip with fewer than kHoldCurveKeys * this many keys keeps one constant in every window: the
+// level errors are measured at keys, so a window must hold several of them (a 2-key clip's middle
+// windows would hold none, and its held pose between the keys would be unmeasured).
+constexpr uint32_t kMinKeysPerHoldWindow = 4;
 
 // The window of `clip` that `time` falls in, of `windows` equal parts of its keys: key k is in
 // window floor(k * windows / key_count) (integer arithmetic at a key, to 1e-3 of a key; between keys
