@@ -260,6 +260,7 @@ struct CacheAccess {
         a(o.influence_limit);
         a(o.compact_streams);
         a(o.baked_bytes_limit);
+        a(o.skeleton_hold);
         a(o.motion_tree);
         a(o.mesh);
     }
@@ -272,6 +273,7 @@ struct CacheAccess {
         a(t.clips_);
         a(t.skeleton_);
         a(t.reduced_);
+        a(t.window_reduced_);
         a(t.motion_);
         a(t.motion_map_);
         a(t.mesh_);

@@ -262,6 +262,9 @@ Result CacheAccess::validate(const CharacterType& type, const InputLimits& limit
     const SkeletalGraph& g = sk.graph_;
     const uint32_t energy_clips = sk.energies_.clip_count;
     const size_t orders = sk.orders_.size();
+    if (static_cast<uint32_t>(o.skeleton_hold) >= kSkeletonHoldCount)
+        return c.bad(Result::InvalidData, "unknown skeleton hold %u", static_cast<unsigned>(o.skeleton_hold)), c.result();
+    const size_t windows = o.skeleton_hold == SkeletonHold::Curve ? kHoldCurveKeys : 1;  // held poses per order
     if (!(energy_clips == clips || (energy_clips == 0 && clips == 1)) || sk.energies_.joint_count != joints ||
         orders != energy_clips + size_t(1))
         return c.bad(Result::InvalidData, "skeleton layer of %u clips, %u joints, %zu orders", energy_clips,
@@ -275,14 +278,14 @@ Result CacheAccess::validate(const CharacterType& type, const InputLimits& limit
         !c.size(g.stats_.children.size(), joints, "graph children") ||
         !c.size(g.stats_.neighbors.size(), joints, "graph neighbors") ||
         !c.size(sk.costs_.size(), orders * joints, "removal costs") ||
-        !c.size(sk.held_trs_.size(), orders * joints, "held poses") ||
-        !c.size(sk.held_matrix_.size(), orders * joints, "held matrices") ||
-        !c.size(sk.held_similar_.size(), orders * joints, "held similar") ||
+        !c.size(sk.held_trs_.size(), orders * windows * joints, "held poses") ||
+        !c.size(sk.held_matrix_.size(), orders * windows * joints, "held matrices") ||
+        !c.size(sk.held_similar_.size(), orders * windows * joints, "held similar") ||
         !c.size(sk.error_first_.size(), orders, "skeleton error rows") ||
         !c.below(g.labels_, static_cast<uint32_t>(JointLabel::Minor) + 1, "graph labels") ||
         !c.below(sk.held_similar_, 2, "held similar"))
         return c.result();
-    if (static_cast<uint32_t>(sk.options_.hold) > 2 || static_cast<uint32_t>(sk.options_.order) > 1)
+    if (sk.options_.hold != o.skeleton_hold || static_cast<uint32_t>(sk.options_.order) > 1)
         return c.bad(Result::InvalidData, "unknown skeleton hold or order"), c.result();
     for (uint32_t j = 0; j < joints; ++j) {
         if (g.parents_[j] != t.skeleton_data_.parents[j])
@@ -308,16 +311,28 @@ Result CacheAccess::validate(const CharacterType& type, const InputLimits& limit
                 return c.bad(Result::InvalidData, "drop order %zu: level %zu removes %u", k, l, d.level_removed_[l]), c.result();
         if (!c.range(sk.error_first_[k], d.levelCount(), sk.errors_.size(), "skeleton error row", k)) return c.result();
     }
-    if (!c.size(t.reduced_.size(), static_cast<size_t>(clips) * o.skeleton_levels, "reduced skeletons")) return c.result();
-    for (size_t i = 0; i < t.reduced_.size(); ++i) {
-        const ReducedSkeleton& r = t.reduced_[i];
-        const size_t order = energy_clips == 0 ? 0 : i / o.skeleton_levels + 1;
+    if (!c.size(t.reduced_.size(), static_cast<size_t>(clips) * o.skeleton_levels, "reduced skeletons") ||
+        !c.size(t.window_reduced_.size(), t.reduced_.size() * (windows - 1), "reduced skeletons of the hold windows"))
+        return c.result();
+    for (size_t i = 0; i < t.reduced_.size() + t.window_reduced_.size(); ++i) {
+        const bool first = i < t.reduced_.size();
+        const ReducedSkeleton& r = first ? t.reduced_[i] : t.window_reduced_[i - t.reduced_.size()];
+        const size_t slot = first ? i : (i - t.reduced_.size()) / (windows - 1);  // its (clip, level)
+        const size_t order = energy_clips == 0 ? 0 : slot / o.skeleton_levels + 1;
         if (r.joint_count != joints || r.kept_count < 1 || r.kept_count > joints ||
             r.level >= sk.orders_[order].levelCount())
             return c.bad(Result::InvalidData, "reduced skeleton %zu: %u of %u joints kept, level %u", i, r.kept_count,
                          r.joint_count, r.level),
                    c.result();
         const uint32_t kept = r.kept_count;
+        if (!first) {  // a hold window of (clip, level): the same joints, parents and merge as window 0
+            const ReducedSkeleton& w0 = t.reduced_[slot];
+            if (r.kept_count != w0.kept_count || r.level != w0.level || r.merge.size() != w0.merge.size() ||
+                !std::equal(r.merge.begin(), r.merge.end(), w0.merge.begin()) ||
+                r.remap.size() != w0.remap.size() || !std::equal(r.remap.begin(), r.remap.end(), w0.remap.begin()))
+                return c.bad(Result::InvalidData, "reduced skeleton %zu: a hold window differs from its level's joints", i),
+                       c.result();
+        }
         // Every array is sized for the whole skeleton (resize()); the first kept_count of
         // kept/kept_parent/kept_fold and joints - kept_count of removed are meaningful.
         if (!c.size(r.kept.size(), joints, "kept") || !c.size(r.kept_parent.size(), joints, "kept_parent") ||

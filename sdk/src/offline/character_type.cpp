@@ -21,6 +21,9 @@ Result checkCharacterTypeOptions(const CharacterTypeOptions& o, const char* cont
     if (o.influence_limit < 1 || o.influence_limit > kMaxInfluences)
         return fail(log, Result::InvalidArgument, "%s: crowd: influence limit %u outside 1..%u", context,
                     o.influence_limit, kMaxInfluences);
+    if (static_cast<uint32_t>(o.skeleton_hold) >= kSkeletonHoldCount)
+        return fail(log, Result::InvalidArgument, "%s: crowd: unknown skeleton hold %u", context,
+                    static_cast<unsigned>(o.skeleton_hold));
     return Result::Ok;
 }
 
@@ -41,7 +44,7 @@ void levelVertices(const SharedMeshLevels& shared, uint32_t level, uint32_t vert
 }  // namespace
 
 CharacterType::CharacterType(MemoryResource* r)
-    : name_(r), source_(r), skeleton_data_(r), clips_(r), skeleton_(r), reduced_(r), motion_(r), motion_map_(r), mesh_(r),
+    : name_(r), source_(r), skeleton_data_(r), clips_(r), skeleton_(r), reduced_(r), window_reduced_(r), motion_(r), motion_map_(r), mesh_(r),
       shared_(r), streams_(r), stream_merge_(r), vertex_streams_(r),
       errors_{Array<LevelError>(r), Array<LevelError>(r), Array<LevelError>(r)},
       max_errors_{Array<float>(r), Array<float>(r), Array<float>(r)}, vertex_speed_(r), drift_prefix_(r), velocity_change_prefix_(r),
@@ -87,7 +90,9 @@ Result CharacterType::build(const Asset& asset, const CharacterTypeOptions& opti
         info.key_count = from.key_count;
     }
 
-    res = skeleton_.build(asset, log);
+    SkeletonLodOptions skeleton_options;
+    skeleton_options.hold = options.skeleton_hold;
+    res = skeleton_.build(asset, skeleton_options, log);
     if (!ok(res)) return res;
     constexpr uint32_t kS = static_cast<uint32_t>(LodLayer::Skeleton);
     constexpr uint32_t kM = static_cast<uint32_t>(LodLayer::Mesh);
@@ -110,12 +115,18 @@ Result CharacterType::build(const Asset& asset, const CharacterTypeOptions& opti
     }
     reduced_.clear();
     reduced_.reserve(static_cast<size_t>(clips) * skeleton_levels);
+    window_reduced_.clear();
+    const uint32_t windows = skeleton_.holdWindows();
+    window_reduced_.reserve(static_cast<size_t>(clips) * skeleton_levels * (windows - 1));
     for (uint32_t c = 0; c < clips; ++c)
         for (uint32_t l = 0; l < skeleton_levels; ++l) {
-            reduced_.emplace_back(r);
-            reduced_.back().resize(joints);
             const uint32_t level = drop_levels[static_cast<size_t>(c) * per_clip + std::min(l, drop_count[c] - 1)];
-            skeleton_.extractLevel(clipless ? kAllClips : static_cast<int32_t>(c), level, reduced_.back());
+            for (uint32_t w = 0; w < windows; ++w) {  // window 0 in reduced_, the others after it
+                Array<ReducedSkeleton>& into = w == 0 ? reduced_ : window_reduced_;
+                into.emplace_back(r);
+                into.back().resize(joints);
+                skeleton_.extractLevel(clipless ? kAllClips : static_cast<int32_t>(c), level, into.back(), w);
+            }
         }
 
     // Motion: each clip's materialized levels; an explicit count maps controller level l to

@@ -233,7 +233,9 @@ void CrowdContext::updateCharacter(uint32_t slot, Transform* locals, Mat4* model
     if (s.baked) {  // the baked level: one lerp of two samples per joint (chosen at skeleton level 0)
         type.bakedPalette(s.clip, s.time, s.loop != 0, palette);
     } else {
-        const ReducedSkeleton& reduced = type.reducedSkeleton(s.clip, s.level[kSkeleton]);
+        // A Curve hold: the level's reduced skeleton in the hold window of this time.
+        const ReducedSkeleton& reduced =
+            type.reducedSkeleton(s.clip, s.level[kSkeleton], type.holdWindowAt(s.clip, s.time, s.loop != 0));
         const MotionKeys& keys = type.motionKeys(s.clip, s.level[kMotion]);
         MotionSampleOptions sample;
         sample.loop = s.loop != 0;

@@ -21,19 +21,25 @@ void bindLocal(const Skeleton& skeleton, uint32_t j, Transform& trs, Mat4& matri
 
 }  // namespace
 
-uint32_t holdWindow(const Clip& clip, float time, bool loop, uint32_t windows) noexcept {
-    if (windows <= 1 || clip.key_count == 0 || !(time == time)) return 0;
+uint32_t holdWindow(float first_key_time, float sample_rate, uint32_t key_count, float duration, float time, bool loop,
+                    uint32_t windows) noexcept {
+    if (windows <= 1 || key_count == 0 || !(time == time)) return 0;
     double t = static_cast<double>(time);
-    if (loop && clip.duration > 0.0f) {
-        t = std::fmod(t, static_cast<double>(clip.duration));
-        if (t < 0.0) t += clip.duration;
+    if (loop && duration > 0.0f) {
+        t = std::fmod(t, static_cast<double>(duration));
+        if (t < 0.0) t += duration;
     }
-    double x = (t - clip.first_key_time) * clip.sample_rate;  // key position
+    double x = (t - first_key_time) * sample_rate;  // key position
     const double nearest = std::round(x);
     if (std::fabs(x - nearest) < 1e-3) x = nearest;  // keyTime(k) lands on key k
-    x = std::min(std::max(x, 0.0), static_cast<double>(clip.key_count - 1));
-    const uint64_t w = static_cast<uint64_t>(std::floor(x * windows / clip.key_count));
+    x = std::min(std::max(x, 0.0), static_cast<double>(key_count - 1));
+    if (!(x == x)) return 0;  // an infinite time
+    const uint64_t w = static_cast<uint64_t>(std::floor(x * windows / key_count));
     return static_cast<uint32_t>(std::min<uint64_t>(w, windows - 1));
+}
+
+uint32_t holdWindow(const Clip& clip, float time, bool loop, uint32_t windows) noexcept {
+    return holdWindow(clip.first_key_time, clip.sample_rate, clip.key_count, clip.duration, time, loop, windows);
 }
 
 bool asSimilarity(const Mat4& m, Transform& out) noexcept {

@@ -48,6 +48,10 @@ struct CharacterTypeOptions {
     // clip order (a clip past it is not baked: its characters re-pose through the pose path);
     // 0 bakes none.
     uint64_t baked_bytes_limit = kDefaultBakedBytesLimit;
+    // What removed joints hold (held_pose.hpp): by default a step curve per quarter of the clip
+    // (Curve: a reduced skeleton per level and window, the crowd takes its time's window);
+    // Fitted is the constant of earlier versions, BindPose the paper's freeze.
+    SkeletonHold skeleton_hold = SkeletonHold::Curve;
     MotionTreeOptions motion_tree;
     MeshLodOptions mesh;
 };
@@ -85,9 +89,18 @@ public:
     const ClipInfo& clip(uint32_t c) const noexcept { return clips_[c]; }
 
     const SkeletonLod& skeletonLod() const noexcept { return skeleton_; }
-    const ReducedSkeleton& reducedSkeleton(uint32_t clip, uint32_t level) const noexcept {
-        MLOD_ASSERT(clip < clipCount() && level < options_.skeleton_levels);
-        return reduced_[static_cast<size_t>(clip) * options_.skeleton_levels + level];
+    // The reduced skeleton of (clip, level) in hold window `window` (< holdWindows(); its kept
+    // joints, parents and merge are the same in every window, only the held locals differ).
+    const ReducedSkeleton& reducedSkeleton(uint32_t clip, uint32_t level, uint32_t window = 0) const noexcept {
+        MLOD_ASSERT(clip < clipCount() && level < options_.skeleton_levels && window < holdWindows());
+        const size_t at = static_cast<size_t>(clip) * options_.skeleton_levels + level;
+        return window == 0 ? reduced_[at] : window_reduced_[at * (holdWindows() - 1) + window - 1];
+    }
+    uint32_t holdWindows() const noexcept { return skeleton_.holdWindows(); }
+    // The hold window of `time` in `clip` (holdWindow).
+    uint32_t holdWindowAt(uint32_t clip, float time, bool loop) const noexcept {
+        const ClipInfo& c = clips_[clip];
+        return holdWindow(c.first_key_time, c.sample_rate, c.key_count, c.duration, time, loop, holdWindows());
     }
     const ClipMotionLod& motion(uint32_t clip) const noexcept { return motion_[clip]; }
     // The materialized keys of controller motion level `level` (0 .. levelCount(Motion) - 1)
@@ -196,7 +209,8 @@ private:
     Skeleton skeleton_data_;
     Array<ClipInfo> clips_;
     SkeletonLod skeleton_;
-    Array<ReducedSkeleton> reduced_;  // clip-major: [clip * skeleton_levels + level]
+    Array<ReducedSkeleton> reduced_;  // clip-major: [clip * skeleton_levels + level], hold window 0
+    Array<ReducedSkeleton> window_reduced_;  // the other hold windows: [(clip * skeleton_levels + level) * (windows - 1) + window - 1]
     Array<ClipMotionLod> motion_;
     Array<uint8_t> motion_map_;       // clip-major: controller level -> index into motion_[clip].levels
     MeshLod mesh_;

@@ -38,6 +38,9 @@ constexpr uint32_t kMinKeysPerHoldWindow = 4;
 // the same rule on the key position). Times wrap into [0, duration) when `loop`, clamp otherwise;
 // NaN, a clip without keys and windows <= 1 give 0. O(1).
 uint32_t holdWindow(const Clip& clip, float time, bool loop, uint32_t windows) noexcept;
+// The same from a clip's timing alone (a character type keeps no keys of removed joints).
+uint32_t holdWindow(float first_key_time, float sample_rate, uint32_t key_count, float duration, float time, bool loop,
+                    uint32_t windows) noexcept;
 
 // A held local per joint, read-only view of storage owned by SkeletonLod.
 struct HeldPose {
