@@ -65,6 +65,8 @@ struct Fixture {
     ReducedSkeleton reduced[3];  // about 20%, 40% and 60% of the joints removed
     SkeletonLod paper_lod;       // the paper's mode (bind freeze, energy order): every removed joint merges
     ReducedSkeleton paper40;
+    SkeletonLod curve_lod;       // the Curve hold (character types' default): a reduced skeleton per hold window
+    ReducedSkeleton curve40[kHoldCurveKeys];
     Fixture() {
         makeRig56(asset);
         if (!ok(lod.build(asset, Logger{}))) std::abort();
@@ -75,6 +77,14 @@ struct Fixture {
         paper.order = SkeletonOrder::Energy;
         if (!ok(paper_lod.build(asset, paper, Logger{}))) std::abort();
         extractNearest(paper_lod, asset.skeleton.jointCount(), 0.4, paper40);
+        SkeletonLodOptions curve;
+        curve.hold = SkeletonHold::Curve;
+        if (!ok(curve_lod.build(asset, curve, Logger{}))) std::abort();
+        extractNearest(curve_lod, asset.skeleton.jointCount(), 0.4, curve40[0]);
+        for (uint32_t w = 1; w < kHoldCurveKeys; ++w) {
+            curve40[w].resize(asset.skeleton.jointCount());
+            curve_lod.extractLevel(0, curve40[0].level, curve40[w], w);
+        }
     }
 };
 
@@ -232,6 +242,33 @@ void BM_PoseReduced(benchmark::State& state) {
     poseReduced(state, f.lod, f.reduced[state.range(0) / 20 - 1], PaletteKind::FullSize);
 }
 BENCHMARK(BM_PoseReduced)->Arg(40)->Arg(20)->Arg(60)->Unit(benchmark::kNanosecond);  // Arg: % removed (target)
+
+// The Curve hold at its level nearest 40% removed: per frame the hold window of the time picks
+// the reduced skeleton (what the crowd does), then the same pose path.
+void BM_PoseReducedCurve(benchmark::State& state) {
+    const Fixture& f = fixture();
+    const Skeleton& s = f.asset.skeleton;
+    const Clip& clip = f.asset.clips[0];
+    std::vector<Transform> locals(s.bind_local.begin(), s.bind_local.end());
+    std::vector<Mat4> model(s.jointCount()), palette(s.jointCount());
+    const simd::PoseProducts& products = simd::bestPoseProducts();
+    float time = 0.0f;
+    for (auto _ : state) {
+        const ReducedSkeleton& reduced = f.curve40[holdWindow(clip, time, true, f.curve_lod.holdWindows())];
+        sampleKeptJoints(clip, reduced, time, true, locals.data());
+        reducedLocalToModel(f.curve_lod.graph(), reduced, locals.data(), model.data());
+        reducedPaletteWith(products, s, reduced, model.data(), palette.data(), true);
+        benchmark::DoNotOptimize(palette.data());
+        benchmark::ClobberMemory();
+        time += 1.0f / 60.0f;
+    }
+    state.counters["kept"] = f.curve40[0].kept_count;
+    uint32_t merged = 0;
+    for (uint32_t i = 0; i < s.jointCount() - f.curve40[0].kept_count; ++i)
+        merged += f.curve40[0].merge[f.curve40[0].removed[i]] != f.curve40[0].removed[i];
+    state.counters["merged"] = merged;
+}
+BENCHMARK(BM_PoseReducedCurve)->Arg(40)->Unit(benchmark::kNanosecond);
 
 // The same level with the merged palette (no merged joint there: the same entries) and the
 // kept-only bound; then the paper's mode, where the merged palette is the kept joints'.
