@@ -42,6 +42,7 @@ struct mlod_reduced_skeleton {
     mlod::capi::HostMemoryResource resource;
     mlod::ReducedSkeleton reduced;
     int32_t clip = 0;                      // of the last extraction (a Curve hold re-extracts per window)
+    uint32_t window = 0;                   // the hold window `reduced` holds
     mlod::Array<mlod::Transform> locals;  // per original joint
     mlod::Array<mlod::Mat4> model;        // per kept joint (sized for all)
     mlod::Array<mlod::Mat4> palette;      // per original joint (the caller's floats may be unaligned)
@@ -215,6 +216,7 @@ MLOD_API mlod_result MLOD_CALL mlod_reduced_skeleton_create(const mlod_skeleton_
         h.palette.resize(n);
         const Result r = l.lod.extract(kAllClips, 0.0f, h.reduced, l.log);  // level 0: every joint
         if (!ok(r)) return r;
+        h.clip = kAllClips;
         *out_reduced = handle.release();
         return Result::Ok;
     });
@@ -231,7 +233,10 @@ MLOD_API mlod_result MLOD_CALL mlod_reduced_skeleton_extract(mlod_reduced_skelet
         const Result r = checkClip(l, fn, clip);
         if (!ok(r)) return r;
         const Result e = l.lod.extract(clip, threshold, h.reduced, l.log);  // validates the threshold, logs
-        if (ok(e)) h.clip = clip;
+        if (ok(e)) {
+            h.clip = clip;
+            h.window = 0;
+        }
         return e;
     });
 }
@@ -272,9 +277,15 @@ MLOD_API mlod_result MLOD_CALL mlod_reduced_skeleton_evaluate_palette(mlod_reduc
         if (!parseSampleFlags(flags, false, l.log, fn, loop, nlerp)) return Result::InvalidArgument;
         const Result r = checkCapacity(l, fn, out_palette, joint_capacity);
         if (!ok(r)) return r;
-        if (l.lod.holdWindows() > 1)  // a Curve hold: the extracted level in the window of this time
-            l.lod.extractLevel(h.clip, h.reduced.level, h.reduced,
-                               holdWindow(asset.clips[clip_index], time, loop, l.lod.holdWindows()));
+        // A Curve hold: the extracted level in the window of this time, by the extraction clip's
+        // timing (its holds; kAllClips holds one constant); extracted again only when it changes.
+        if (l.lod.holdWindows() > 1 && h.clip != kAllClips) {
+            const uint32_t w = holdWindow(asset.clips[static_cast<uint32_t>(h.clip)], time, loop, l.lod.holdWindows());
+            if (w != h.window) {
+                l.lod.extractLevel(h.clip, h.reduced.level, h.reduced, w);
+                h.window = w;
+            }
+        }
         sampleKeptJoints(asset.clips[clip_index], h.reduced, time, loop, h.locals.data());
         reducedLocalToModel(l.lod.graph(), h.reduced, h.locals.data(), h.model.data());
         reducedSkinningPalette(asset.skeleton, h.reduced, h.model.data(), h.palette.data());

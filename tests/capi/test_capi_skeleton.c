@@ -228,21 +228,33 @@ void test_skeleton_level_info(test_state* t) {
         if (curve_last.kept_count == fit_last.kept_count)
             CHECK(t, curve_last.rms_error_m <= fit_last.rms_error_m * 1.001f + 1e-6f);
         {
-            /* Evaluating at a time in another quarter re-extracts in that window at the same level. */
-            mlod_reduced_skeleton* r = NULL;
-            uint32_t before = 0, after = 0, kept_before = 0, kept_after = 0;
-            float palette[16 * 64];
+            /* Evaluating follows the hold window of the time: a reduced skeleton walked through every
+               quarter gives, in each, the palette of one freshly extracted (window 0) and evaluated
+               there, bit for bit, at the same level (a stale cached window would differ). */
+            mlod_clip_info clip;
+            mlod_reduced_skeleton *walk = NULL, *fresh = NULL;
+            static float pw[16 * 64], pf[16 * 64];
             const uint32_t n = joint_count_of(asset);
-            CHECK_RESULT(t, mlod_reduced_skeleton_create(curve, MLOD_HEADER_VERSION, &r), MLOD_OK);
-            CHECK_RESULT(t, mlod_reduced_skeleton_extract(r, 0, 1.0f), MLOD_OK);
-            CHECK_RESULT(t, mlod_reduced_skeleton_get_joints(r, 0, NULL, NULL, NULL, &kept_before, &before), MLOD_OK);
-            if (n <= 64) {
-                CHECK_RESULT(t, mlod_reduced_skeleton_evaluate_palette(r, 0, 1e9f, MLOD_SAMPLE_CLAMP, palette, n), MLOD_OK);
-                CHECK(t, palette[0] == palette[0]);
+            uint32_t q, level_walk = 0, level_fresh = 0;
+            CHECK(t, n <= 64);
+            MLOD_INIT(&clip);
+            CHECK_RESULT(t, mlod_asset_get_clip_info(asset, 0, &clip), MLOD_OK);
+            CHECK(t, clip.key_count >= 16); /* the curve applies (4 keys a window at least) */
+            CHECK_RESULT(t, mlod_reduced_skeleton_create(curve, MLOD_HEADER_VERSION, &walk), MLOD_OK);
+            CHECK_RESULT(t, mlod_reduced_skeleton_create(curve, MLOD_HEADER_VERSION, &fresh), MLOD_OK);
+            CHECK_RESULT(t, mlod_reduced_skeleton_extract(walk, 0, 1.0f), MLOD_OK);
+            for (q = 0; q < 4 && n <= 64; ++q) {
+                const float time = clip.first_key_time + clip.duration * ((float)q + 0.5f) / 4.0f;
+                CHECK_RESULT(t, mlod_reduced_skeleton_extract(fresh, 0, 1.0f), MLOD_OK);
+                CHECK_RESULT(t, mlod_reduced_skeleton_evaluate_palette(walk, 0, time, MLOD_SAMPLE_CLAMP, pw, n), MLOD_OK);
+                CHECK_RESULT(t, mlod_reduced_skeleton_evaluate_palette(fresh, 0, time, MLOD_SAMPLE_CLAMP, pf, n), MLOD_OK);
+                CHECK(t, memcmp(pw, pf, sizeof(float) * 16 * n) == 0);
+                CHECK_RESULT(t, mlod_reduced_skeleton_get_joints(walk, 0, NULL, NULL, NULL, NULL, &level_walk), MLOD_OK);
+                CHECK_RESULT(t, mlod_reduced_skeleton_get_joints(fresh, 0, NULL, NULL, NULL, NULL, &level_fresh), MLOD_OK);
+                CHECK(t, level_walk == level_fresh && level_walk == curve_levels - 1);
             }
-            CHECK_RESULT(t, mlod_reduced_skeleton_get_joints(r, 0, NULL, NULL, NULL, &kept_after, &after), MLOD_OK);
-            CHECK(t, after == before && kept_after == kept_before);
-            CHECK_RESULT(t, mlod_reduced_skeleton_destroy(r), MLOD_OK);
+            CHECK_RESULT(t, mlod_reduced_skeleton_destroy(walk), MLOD_OK);
+            CHECK_RESULT(t, mlod_reduced_skeleton_destroy(fresh), MLOD_OK);
         }
         CHECK_RESULT(t, mlod_skeleton_lod_destroy(curve), MLOD_OK);
     }

@@ -201,6 +201,15 @@ test::PoseError allClipsError(const Asset& a, const SkeletonLod& lod, uint32_t l
     return e;
 }
 
+uint32_t keptAt(const SkeletonLod& lod, int32_t clip, uint32_t level, uint32_t joints);
+
+// The first level of `clip` keeping at most `kept` joints, or its coarsest.
+uint32_t levelKeeping(const SkeletonLod& lod, int32_t clip, uint32_t kept, uint32_t joints) {
+    for (uint32_t l = 0; l < lod.levelCount(clip); ++l)
+        if (keptAt(lod, clip, l, joints) <= kept) return l;
+    return lod.levelCount(clip) - 1;
+}
+
 uint32_t keptAt(const SkeletonLod& lod, int32_t clip, uint32_t level, uint32_t joints) {
     return joints - lod.dropOrder(clip).removedCount(level);
 }
@@ -222,9 +231,12 @@ TEST_CASE("held pose and measured order against the paper at half the joints, ev
         SkeletonLod held, paper, curve;
         REQUIRE(held.build(a, Logger{}) == Result::Ok);
         REQUIRE(paper.build(a, test::paperMode(), Logger{}) == Result::Ok);
+        // The Curve hold: on Fox and CesiumMan (the clips it changes; the others are at float noise
+        // either way), on every asset in the report (test time: each build costs seconds).
+        const bool with_curve = report || std::strstr(file, "Fox") || std::strstr(file, "CesiumMan");
         SkeletonLodOptions curve_options;
         curve_options.hold = SkeletonHold::Curve;
-        REQUIRE(curve.build(a, curve_options, Logger{}) == Result::Ok);
+        if (with_curve) REQUIRE(curve.build(a, curve_options, Logger{}) == Result::Ok);
         const uint32_t n = a.skeleton.jointCount();
         for (uint32_t c = 0; c < a.clips.size(); ++c) {
             const int32_t clip = static_cast<int32_t>(c);
@@ -240,44 +252,24 @@ TEST_CASE("held pose and measured order against the paper at half the joints, ev
                             ep.rms > 0 ? eh.rms / ep.rms : 0.0);
             }
             INFO("clip " << a.clips[c].name);
-            // The held level keeping half the joints (the first at or below n / 2), or its coarsest.
-            uint32_t h = held.levelCount(clip) - 1;
-            for (uint32_t l = 0; l < held.levelCount(clip); ++l)
-                if (2 * keptAt(held, clip, l, n) <= n) {
-                    h = l;
-                    break;
-                }
+            // The held level keeping half the joints, and the paper's at the same joint count.
+            const uint32_t h = levelKeeping(held, clip, n / 2, n);
             const uint32_t kept = keptAt(held, clip, h, n);
-            // The paper's level at the same joint count: the first keeping no more (or its coarsest).
-            uint32_t p = paper.levelCount(clip) - 1;
-            for (uint32_t l = 0; l < paper.levelCount(clip); ++l)
-                if (keptAt(paper, clip, l, n) <= kept) {
-                    p = l;
-                    break;
-                }
+            const uint32_t p = levelKeeping(paper, clip, kept, n);
             const test::PoseError eh = independentError(a, held, c, h);
             const test::PoseError ep = independentError(a, paper, c, p);
             const bool same_count = keptAt(paper, clip, p, n) == kept;  // the paper reaches it (not on 2-joint rigs)
             const double diag = test::bindDiagonal(a.mesh);
             // The Curve hold (a step curve per removed joint and clip) at its own half level.
-            uint32_t hc = curve.levelCount(clip) - 1;
-            for (uint32_t l = 0; l < curve.levelCount(clip); ++l)
-                if (2 * keptAt(curve, clip, l, n) <= n) {
-                    hc = l;
-                    break;
-                }
-            const uint32_t kept_c = keptAt(curve, clip, hc, n);
-            uint32_t pc = paper.levelCount(clip) - 1;
-            for (uint32_t l = 0; l < paper.levelCount(clip); ++l)
-                if (keptAt(paper, clip, l, n) <= kept_c) {
-                    pc = l;
-                    break;
-                }
-            test::PoseError ec = test::skeletonLevelPoseError(a, curve, c, hc);
+            const uint32_t hc = with_curve ? levelKeeping(curve, clip, n / 2, n) : 0;
+            const uint32_t kept_c = with_curve ? keptAt(curve, clip, hc, n) : 0;
+            const uint32_t pc = with_curve ? levelKeeping(paper, clip, kept_c, n) : p;
+            test::PoseError ec;
+            if (with_curve) ec = test::skeletonLevelPoseError(a, curve, c, hc);
             ec.rms *= diag;
             ec.max *= diag;
             const test::PoseError epc = pc == p ? ep : independentError(a, paper, c, pc);
-            const bool same_count_c = keptAt(paper, clip, pc, n) == kept_c;
+            const bool same_count_c = with_curve && keptAt(paper, clip, pc, n) == kept_c;
             if (report)
                 std::printf("| %s | %s | %u | %u | %.4g (%.2f%%) | %.4g | %s%u | %.4g (%.2f%%) | %.4g | %s | %u | %.4g | %.4g | %s |\n",
                             file, a.clips[c].name.c_str(), n, kept, eh.rms, 100.0 * eh.rms / diag, eh.max,
@@ -292,7 +284,7 @@ TEST_CASE("held pose and measured order against the paper at half the joints, ev
             if (same_count_c) CHECK(ec.rms <= 0.25 * epc.rms + 1e-9);
             // No level of the Curve hold measures worse than the fitted hold's level with as many joints
             // (build-time errors; a float-noise margin).
-            for (uint32_t l = 1; l < curve.levelCount(clip); ++l)
+            for (uint32_t l = 1; with_curve && l < curve.levelCount(clip); ++l)
                 for (uint32_t f = 1; f < held.levelCount(clip); ++f)
                     if (keptAt(held, clip, f, n) == keptAt(curve, clip, l, n)) {
                         INFO("curve level " << l << ", fitted level " << f);

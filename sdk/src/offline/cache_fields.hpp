@@ -100,6 +100,7 @@ struct CacheAccess {
         a(s.held_trs_);
         a(s.held_matrix_);
         a(s.held_similar_);
+        a(s.held_varies_);
         a(s.errors_);
         a(s.error_first_);
     }

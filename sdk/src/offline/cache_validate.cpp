@@ -281,6 +281,8 @@ Result CacheAccess::validate(const CharacterType& type, const InputLimits& limit
         !c.size(sk.held_trs_.size(), orders * windows * joints, "held poses") ||
         !c.size(sk.held_matrix_.size(), orders * windows * joints, "held matrices") ||
         !c.size(sk.held_similar_.size(), orders * windows * joints, "held similar") ||
+        !c.size(sk.held_varies_.size(), windows > 1 ? orders * joints : 0, "held varies") ||
+        !c.below(sk.held_varies_, 2, "held varies") ||
         !c.size(sk.error_first_.size(), orders, "skeleton error rows") ||
         !c.below(g.labels_, static_cast<uint32_t>(JointLabel::Minor) + 1, "graph labels") ||
         !c.below(sk.held_similar_, 2, "held similar"))

@@ -268,12 +268,14 @@ void computeRemovalScores(const Asset& asset, const ErrorPoints& points, Transfo
                 walkPoint(s, i, [&](uint32_t j, const glm::dvec3& now, const glm::dvec3& goal, double before) {
                     const glm::dvec3 moved = now + delta_a[j] * acc[j] + acc_w[j] * delta_b[j];
                     added[j] += sample_weight[s] * (glm::dot(moved - goal, moved - goal) - before);
-                    if (!has_fit[j]) return;
-                    const glm::dvec3 fit = now + fit_a[j] * acc[j] + acc_w[j] * fit_b[j];
-                    added_fit[j] += sample_weight[s] * (glm::dot(fit - goal, fit - goal) - before);
-                    if (!has_curve[j]) return;
-                    const glm::dvec3 stepped = now + curve_a[j] * acc[j] + acc_w[j] * curve_b[j];
-                    added_curve[j] += sample_weight[s] * (glm::dot(stepped - goal, stepped - goal) - before);
+                    if (has_fit[j]) {
+                        const glm::dvec3 fit = now + fit_a[j] * acc[j] + acc_w[j] * fit_b[j];
+                        added_fit[j] += sample_weight[s] * (glm::dot(fit - goal, fit - goal) - before);
+                    }
+                    if (has_curve[j]) {  // measured whether or not the constant fit held
+                        const glm::dvec3 stepped = now + curve_a[j] * acc[j] + acc_w[j] * curve_b[j];
+                        added_curve[j] += sample_weight[s] * (glm::dot(stepped - goal, stepped - goal) - before);
+                    }
                 });
         }
         for (uint32_t j = 0; j < nj; ++j)  // the fitted hold where it measures better

@@ -25,8 +25,8 @@ namespace mlod {
 enum class SkeletonHold : uint8_t { ClipMean = 0, BindPose = 1, Fitted = 2, Curve = 3 };
 constexpr uint32_t kSkeletonHoldCount = 4;  // values of SkeletonHold
 
-// Windows (keys) of a Curve hold per clip; every other hold has 1. A type-level limit: per clip
-// and joint at most this many held locals (Fox: 24 joints x 3 clips x 4 x 108 B = 31 KB).
+// Windows (keys) of a Curve hold per clip; every other hold has 1. A type-level limit: per order
+// (clips + 1) and joint at most this many held locals (Fox: 4 orders x 24 joints x 4 x 105 B = 39 KiB).
 constexpr uint32_t kHoldCurveKeys = 4;
 // A clip with fewer than kHoldCurveKeys * this many keys keeps one constant in every window: the
 // level errors are measured at keys, so a window must hold several of them (a 2-key clip's middle
