@@ -25,7 +25,7 @@ uint32_t holdWindow(float first_key_time, float sample_rate, uint32_t key_count,
                     uint32_t windows) noexcept {
     if (windows <= 1 || key_count == 0 || !(time == time)) return 0;
     double t = static_cast<double>(time);
-    if (loop && duration > 0.0f) {
+    if (loop && duration > 0.0f && (t < 0.0 || t >= duration)) {  // fmod only off the clip (a crowd's time is on it)
         t = std::fmod(t, static_cast<double>(duration));
         if (t < 0.0) t += duration;
     }
