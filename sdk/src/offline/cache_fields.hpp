@@ -299,10 +299,11 @@ struct CacheAccess {
     static void markLoaded(CharacterType& type, const char* name) {
         indexMeshLodTopology(type.mesh_);
         type.buildCompactIndices();
-        for (ReducedSkeleton& r : type.reduced_) {  // the group plan is derived, not stored
-            r.resizeGroups();
-            r.planGroups();
-        }
+        for (Array<ReducedSkeleton>* levels : {&type.reduced_, &type.window_reduced_})
+            for (ReducedSkeleton& r : *levels) {  // the group plan is derived, not stored
+                r.resizeGroups();
+                r.planGroups();
+            }
         type.name_ = name;
         type.built_ = true;
     }
