@@ -9,6 +9,7 @@
 
 #include "mlod/core/pose.hpp"
 #include "mlod/offline/character_type.hpp"
+#include "mlod/offline/type_cache.hpp"
 #include "mlod/skeleton/skeleton_pose.hpp"
 #include "support/generated_rigs.hpp"
 #include "support/test_support.hpp"
@@ -90,6 +91,30 @@ TEST_CASE("character type: the curve hold by default, a reduced skeleton per hol
     CHECK(coarsestError(a, curve) < 1e-5 * diag);
     CHECK(coarsestError(a, fitted) > 1e-2 * diag);
     CHECK(curve.levelError(0u, 0, last).max_m < fitted.levelError(0u, 0, last).max_m);
+    // Through the type cache: the loaded type poses every window as the built one (bit for bit).
+    std::vector<unsigned char> bytes(typeCacheSize(curve));
+    REQUIRE(writeTypeCache(curve, bytes.data(), bytes.size(), Logger{}) == Result::Ok);
+    CharacterType loaded;
+    REQUIRE(loadTypeCache(bytes.data(), bytes.size(), InputLimits{}, "stepped.mlod", Logger{}, loaded) == Result::Ok);
+    REQUIRE(loaded.holdWindows() == kHoldCurveKeys);
+    CHECK(coarsestError(a, loaded) == coarsestError(a, curve));
+    {
+        const uint32_t nj = a.skeleton.jointCount();
+        std::vector<Transform> la(a.skeleton.bind_local.begin(), a.skeleton.bind_local.end()), lb = la;
+        std::vector<Mat4> ma(nj), mb(nj), pa(nj), pb(nj);
+        for (uint32_t w = 0; w < kHoldCurveKeys; ++w) {
+            const float time = a.clips[0].keyTime(w * a.clips[0].key_count / kHoldCurveKeys);
+            const ReducedSkeleton& ra = curve.reducedSkeleton(0, last, w);
+            const ReducedSkeleton& rb = loaded.reducedSkeleton(0, last, w);
+            sampleKeptJoints(a.clips[0], ra, time, false, la.data());
+            sampleKeptJoints(a.clips[0], rb, time, false, lb.data());
+            reducedLocalToModel(curve.skeletonLod().graph(), ra, la.data(), ma.data());
+            reducedLocalToModel(loaded.skeletonLod().graph(), rb, lb.data(), mb.data());
+            reducedSkinningPalette(a.skeleton, ra, ma.data(), pa.data());
+            reducedSkinningPalette(a.skeleton, rb, mb.data(), pb.data());
+            CHECK(std::memcmp(pa.data(), pb.data(), sizeof(Mat4) * nj) == 0);
+        }
+    }
     // An unknown hold is refused, named.
     test::CapturedLog log;
     CharacterTypeOptions bad;
