@@ -39,28 +39,33 @@ public:
 
     size_t bytes() const noexcept { return (read_lines_ + write_lines_) * kLine; }
 
-    // One pass; returns a value derived from every byte read (the caller sinks it). The
-    // stored values change every store (a loop storing one value could become a memset,
-    // which may stream past the cache).
-    uint32_t run(float seed) const noexcept {
-        const unsigned char* in = src_;
-        float* out = dst_;
+    // One pass (or part `part` of `parts`: its share of the written lines and the read lines
+    // the interleave gives them, so the parts on their own threads make one pass); returns a
+    // value derived from every byte read (the caller sinks it). The stored values change
+    // every store (a loop storing one value could become a memset, which may stream past the
+    // cache).
+    uint32_t run(float seed, size_t part = 0, size_t parts = 1) const noexcept {
+        const size_t w0 = write_lines_ * part / parts, w1 = write_lines_ * (part + 1) / parts;
+        // Bresenham's state after w0 written lines: floor(w0 R / W) lines read, the rest owed.
+        size_t read = w0 * read_lines_ / write_lines_, owed = w0 * read_lines_ - read * write_lines_;
+        const size_t read_end = part + 1 == parts ? read_lines_ : w1 * read_lines_ / write_lines_;
+        const unsigned char* in = src_ + read * kLine;
+        float* out = dst_ + w0 * (kLine / sizeof(float));
         __m128i acc = _mm_setzero_si128();
         __m128 v = _mm_set1_ps(seed);
         const __m128 step = _mm_set1_ps(1.0f / 64.0f);
-        size_t owed = 0, read = 0;  // Bresenham: read lines owed per written line, in write_lines_ units
-        for (size_t w = 0; w < write_lines_; ++w) {
+        for (size_t w = w0; w < w1; ++w) {
             for (int k = 0; k < 4; ++k) {
                 _mm_storeu_ps(out + 4 * k, v);
                 v = _mm_add_ps(v, step);
             }
             out += kLine / sizeof(float);
-            for (owed += read_lines_; owed >= write_lines_ && read < read_lines_; owed -= write_lines_, ++read) {
+            for (owed += read_lines_; owed >= write_lines_ && read < read_end; owed -= write_lines_, ++read) {
                 acc = readLine(in, acc);
                 in += kLine;
             }
         }
-        for (; read < read_lines_; ++read, in += kLine) acc = readLine(in, acc);  // no writes: all reads
+        for (; read < read_end; ++read, in += kLine) acc = readLine(in, acc);  // no writes left: the rest are reads
         return static_cast<uint32_t>(_mm_cvtsi128_si32(acc)) ^ static_cast<uint32_t>(_mm_cvtss_si32(v));
     }
 

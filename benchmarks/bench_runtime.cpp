@@ -14,6 +14,8 @@
 //                                      kernel back to back; counters: the pairs' median share and spread
 //   BM_SkinningCrowdShare/<isa>/2M     the same with the crowd in 2 MB pages (huge_page_arena.hpp)
 //   BM_SkinningCrowdShare/<isa>/Fox    the same with copies of Fox (positions only, no normals)
+//   BM_SkinningCrowdShare/<isa>/2T     the same on two threads (probe, kernel and cached calls
+//                                      each over halves), a host using every core
 //   BM_StreamBandwidth                 read+write of buffers larger than the LLC, plain stores
 //                                      like the kernels': the ceiling for BM_SkinningCrowd's bytes/s
 //   BM_StreamBandwidth/nt              the same with non-temporal stores (no read for ownership
@@ -46,6 +48,7 @@
 #include "crowd_benchmarks.hpp"
 #include "huge_page_arena.hpp"
 #include "skinning_yardstick.hpp"
+#include "step_worker.hpp"
 
 using namespace mlod;
 
@@ -269,52 +272,65 @@ double quantile(std::vector<double> v, double q) {
 // pair: the kernel's in-cache time for the same calls (cached_ms) and how much of the
 // shorter of memory and compute time the kernel hides (overlap).
 // huge_pages: the crowd in a 2 MB-page arena (the float stream only); positions_only: Fox's
-// crowd (no normals).
+// crowd (no normals). threads 2: probe, kernel and cached calls each split in halves over
+// the benchmark's thread and one worker (StepWorker: the benchmark's threads, the SDK has
+// none), a host skinning its crowd on every core; each part's time is the longer of the two
+// threads' CPU times.
 void BM_SkinningCrowdShare(benchmark::State& state, SkinningKernels kernels, bool use_compact, bool huge_pages,
-                           bool positions_only) {
+                           bool positions_only, unsigned threads) {
     SkinningCrowd& crowd = kernelCrowd(use_compact, huge_pages, positions_only);
     if (!crowd.probe)
         crowd.probe = std::make_unique<bench::BandwidthProbe>(
             crowd.stream_bytes, crowd.bytes - crowd.stream_bytes,
             crowd.arena ? static_cast<std::pmr::memory_resource*>(crowd.arena.get()) : std::pmr::get_default_resource());
     std::vector<double> shares, probe_s, kernel_s;
-    uint32_t sink = 0;
+    uint32_t sinks[2] = {0, 0};
     float seed = 1.0f;
-    const auto runProbe = [&] {
+    const size_t n = crowd.jobs.size();
+    // Part `t` of `threads`: the probe's part t, the jobs [n t / threads, n (t + 1) / threads),
+    // and as many calls on the part's first character (its bytes in cache: the kernel's
+    // compute time with no memory wait, what perfect overlap would leave).
+    enum class Phase { Probe, Kernel, Cached };
+    Phase phase = Phase::Probe;
+    const auto part = [&](unsigned t) {
         const double t0 = threadSeconds();
-        sink ^= crowd.probe->run(seed);
+        const size_t first = n * t / threads, last = n * (t + 1) / threads;
+        if (phase == Phase::Probe) sinks[t] ^= crowd.probe->run(seed, t, threads);
+        else
+            for (size_t c = first; c < last; ++c) kernels.skin(crowd.jobs[phase == Phase::Kernel ? c : first]);
         benchmark::ClobberMemory();
-        seed += 1.0f;
         return threadSeconds() - t0;
     };
-    const auto runKernel = [&] {
-        const double t0 = threadSeconds();
-        for (const SkinningJob& j : crowd.jobs) kernels.skin(j);
-        benchmark::ClobberMemory();
-        return threadSeconds() - t0;
-    };
-    // The same calls on the first character only, its bytes in cache: the kernel's compute
-    // time for the crowd with no memory wait (what perfect overlap would leave).
-    const auto runCached = [&] {
-        const double t0 = threadSeconds();
-        for (size_t c = 0; c < crowd.jobs.size(); ++c) kernels.skin(crowd.jobs[0]);
-        benchmark::ClobberMemory();
-        return threadSeconds() - t0;
+    double worker_s = 0.0;
+    std::unique_ptr<bench::StepWorker> worker;
+    if (threads > 1) worker = std::make_unique<bench::StepWorker>([&] { worker_s = part(1); });
+    const auto run = [&](Phase p) {
+        phase = p;
+        if (worker) worker->start();
+        double s = part(0);
+        if (worker) {
+            worker->wait();
+            s = std::max(s, worker_s);
+        }
+        if (p == Phase::Probe) seed += 1.0f;
+        return s;
     };
     std::vector<double> cached_s, overlaps;
     for (auto _ : state) {
         const bool probe_first = shares.size() % 2 == 0;
-        const double p1 = probe_first ? runProbe() : 0.0;
-        const double k = runKernel();
-        const double p = probe_first ? p1 : runProbe();
-        const double c = runCached();
+        const double p1 = probe_first ? run(Phase::Probe) : 0.0;
+        const double k = run(Phase::Kernel);
+        const double p = probe_first ? p1 : run(Phase::Probe);
+        const double c = run(Phase::Cached);
         probe_s.push_back(p);
         kernel_s.push_back(k);
         cached_s.push_back(c);
         shares.push_back(p / k * static_cast<double>(crowd.bytes) / static_cast<double>(crowd.probe->bytes()));
         overlaps.push_back((p + c - k) / std::min(p, c));  // 1: all of the shorter hidden, 0: none
     }
-    benchmark::DoNotOptimize(sink);
+    worker.reset();
+    benchmark::DoNotOptimize(sinks[0] ^ sinks[1]);
+    state.counters["threads"] = threads;
     state.counters["pairs"] = static_cast<double>(shares.size());
     state.counters["share"] = quantile(shares, 0.5);
     state.counters["share_min"] = quantile(shares, 0.0);
@@ -414,13 +430,16 @@ void registerSkinningBenchmarks() {
         const std::string isa = isaName(k.isa);
         for (bool c : {false, true})
             benchmark::RegisterBenchmark(("BM_SkinningCrowdShare/" + std::string(c ? "compact-" : "") + isa).c_str(),
-                                         BM_SkinningCrowdShare, k, c, false, false)
+                                         BM_SkinningCrowdShare, k, c, false, false, 1u)
                 ->Iterations(8)
                 ->Unit(benchmark::kMillisecond);
-        benchmark::RegisterBenchmark(("BM_SkinningCrowdShare/" + isa + "/2M").c_str(), BM_SkinningCrowdShare, k, false, true, false)
+        benchmark::RegisterBenchmark(("BM_SkinningCrowdShare/" + isa + "/2T").c_str(), BM_SkinningCrowdShare, k, false, false, false, 2u)
             ->Iterations(8)
             ->Unit(benchmark::kMillisecond);
-        benchmark::RegisterBenchmark(("BM_SkinningCrowdShare/" + isa + "/Fox").c_str(), BM_SkinningCrowdShare, k, false, false, true)
+        benchmark::RegisterBenchmark(("BM_SkinningCrowdShare/" + isa + "/2M").c_str(), BM_SkinningCrowdShare, k, false, true, false, 1u)
+            ->Iterations(8)
+            ->Unit(benchmark::kMillisecond);
+        benchmark::RegisterBenchmark(("BM_SkinningCrowdShare/" + isa + "/Fox").c_str(), BM_SkinningCrowdShare, k, false, false, true, 1u)
             ->Iterations(8)
             ->Unit(benchmark::kMillisecond);
     }
