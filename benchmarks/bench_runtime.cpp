@@ -16,6 +16,8 @@
 //   BM_SkinningCrowdShare/<isa>/Fox    the same with copies of Fox (positions only, no normals)
 //   BM_SkinningCrowdShare/<isa>/2T     the same on two threads (probe, kernel and cached calls
 //                                      each over halves), a host using every core
+//   BM_SkinningCrowdShare/pattern-<p>  the same pairs with the kernel replaced by its memory access
+//                                      pattern alone (crowd_access_pattern.hpp): the pattern's ceiling
 //   BM_StreamBandwidth                 read+write of buffers larger than the LLC, plain stores
 //                                      like the kernels': the ceiling for BM_SkinningCrowd's bytes/s
 //   BM_StreamBandwidth/nt              the same with non-temporal stores (no read for ownership
@@ -45,6 +47,7 @@
 #include "mlod/simd/skinning_kernels.hpp"
 #include "support/test_support.hpp"
 #include "bandwidth_probe.hpp"
+#include "crowd_access_pattern.hpp"
 #include "crowd_benchmarks.hpp"
 #include "huge_page_arena.hpp"
 #include "skinning_yardstick.hpp"
@@ -272,12 +275,13 @@ double quantile(std::vector<double> v, double q) {
 // pair: the kernel's in-cache time for the same calls (cached_ms) and how much of the
 // shorter of memory and compute time the kernel hides (overlap).
 // huge_pages: the crowd in a 2 MB-page arena (the float stream only); positions_only: Fox's
-// crowd (no normals). threads 2: probe, kernel and cached calls each split in halves over
+// crowd (no normals). pattern >= 0: the kernel replaced by its access pattern alone
+// (crowd_access_pattern.hpp, AccessPattern(pattern)): the ceiling of that pattern. threads 2: probe, kernel and cached calls each split in halves over
 // the benchmark's thread and one worker (StepWorker: the benchmark's threads, the SDK has
 // none), a host skinning its crowd on every core; each part's time is the longer of the two
 // threads' CPU times.
 void BM_SkinningCrowdShare(benchmark::State& state, SkinningKernels kernels, bool use_compact, bool huge_pages,
-                           bool positions_only, unsigned threads) {
+                           bool positions_only, unsigned threads, int pattern) {
     SkinningCrowd& crowd = kernelCrowd(use_compact, huge_pages, positions_only);
     if (!crowd.probe)
         crowd.probe = std::make_unique<bench::BandwidthProbe>(
@@ -297,7 +301,11 @@ void BM_SkinningCrowdShare(benchmark::State& state, SkinningKernels kernels, boo
         const size_t first = n * t / threads, last = n * (t + 1) / threads;
         if (phase == Phase::Probe) sinks[t] ^= crowd.probe->run(seed, t, threads);
         else
-            for (size_t c = first; c < last; ++c) kernels.skin(crowd.jobs[phase == Phase::Kernel ? c : first]);
+            for (size_t c = first; c < last; ++c) {
+                const SkinningJob& j = crowd.jobs[phase == Phase::Kernel ? c : first];
+                if (pattern < 0) kernels.skin(j);
+                else sinks[t] ^= bench::walkAccessPattern(static_cast<bench::AccessPattern>(pattern), j);
+            }
         benchmark::ClobberMemory();
         return threadSeconds() - t0;
     };
@@ -339,6 +347,7 @@ void BM_SkinningCrowdShare(benchmark::State& state, SkinningKernels kernels, boo
     state.counters["kernel_ms"] = 1e3 * quantile(kernel_s, 0.5);
     state.counters["cached_ms"] = 1e3 * quantile(cached_s, 0.5);
     state.counters["overlap"] = quantile(overlaps, 0.5);
+    state.counters["kernel_over_probe"] = quantile(kernel_s, 0.5) / quantile(probe_s, 0.5);
     state.counters["probe_GBps"] = 1e-9 * static_cast<double>(crowd.probe->bytes()) / quantile(probe_s, 0.5);
     if (crowd.arena) state.counters["huge_MiB"] = bench::HugePageArena::processHugeMiB();
     state.counters["moved_B_per_vertex"] =
@@ -430,19 +439,25 @@ void registerSkinningBenchmarks() {
         const std::string isa = isaName(k.isa);
         for (bool c : {false, true})
             benchmark::RegisterBenchmark(("BM_SkinningCrowdShare/" + std::string(c ? "compact-" : "") + isa).c_str(),
-                                         BM_SkinningCrowdShare, k, c, false, false, 1u)
+                                         BM_SkinningCrowdShare, k, c, false, false, 1u, -1)
                 ->Iterations(8)
                 ->Unit(benchmark::kMillisecond);
-        benchmark::RegisterBenchmark(("BM_SkinningCrowdShare/" + isa + "/2T").c_str(), BM_SkinningCrowdShare, k, false, false, false, 2u)
+        benchmark::RegisterBenchmark(("BM_SkinningCrowdShare/" + isa + "/2T").c_str(), BM_SkinningCrowdShare, k, false, false, false, 2u, -1)
             ->Iterations(8)
             ->Unit(benchmark::kMillisecond);
-        benchmark::RegisterBenchmark(("BM_SkinningCrowdShare/" + isa + "/2M").c_str(), BM_SkinningCrowdShare, k, false, true, false, 1u)
+        benchmark::RegisterBenchmark(("BM_SkinningCrowdShare/" + isa + "/2M").c_str(), BM_SkinningCrowdShare, k, false, true, false, 1u, -1)
             ->Iterations(8)
             ->Unit(benchmark::kMillisecond);
-        benchmark::RegisterBenchmark(("BM_SkinningCrowdShare/" + isa + "/Fox").c_str(), BM_SkinningCrowdShare, k, false, false, true, 1u)
+        benchmark::RegisterBenchmark(("BM_SkinningCrowdShare/" + isa + "/Fox").c_str(), BM_SkinningCrowdShare, k, false, false, true, 1u, -1)
             ->Iterations(8)
             ->Unit(benchmark::kMillisecond);
     }
+    for (int p = 0; p <= static_cast<int>(bench::AccessPattern::StoresOnly); ++p)  // ISA-free: the first table's
+        benchmark::RegisterBenchmark(
+            ("BM_SkinningCrowdShare/pattern-" + std::string(bench::accessPatternName(static_cast<bench::AccessPattern>(p)))).c_str(),
+            BM_SkinningCrowdShare, tables[0], false, false, false, 1u, p)
+            ->Iterations(8)
+            ->Unit(benchmark::kMillisecond);
     benchmark::RegisterBenchmark("BM_StreamBandwidth", BM_StreamBandwidth, false)->Unit(benchmark::kMillisecond);
     benchmark::RegisterBenchmark("BM_StreamBandwidth/nt", BM_StreamBandwidth, true)->Unit(benchmark::kMillisecond);
 }
