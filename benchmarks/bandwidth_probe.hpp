@@ -46,9 +46,13 @@ public:
     // cache).
     uint32_t run(float seed, size_t part = 0, size_t parts = 1) const noexcept {
         const size_t w0 = write_lines_ * part / parts, w1 = write_lines_ * (part + 1) / parts;
-        // Bresenham's state after w0 written lines: floor(w0 R / W) lines read, the rest owed.
-        size_t read = w0 * read_lines_ / write_lines_, owed = w0 * read_lines_ - read * write_lines_;
-        const size_t read_end = part + 1 == parts ? read_lines_ : w1 * read_lines_ / write_lines_;
+        // Bresenham's state after w0 written lines: floor(w0 R / W) lines read, the rest owed
+        // (no writes: the part's share of the reads).
+        size_t read = write_lines_ ? w0 * read_lines_ / write_lines_ : read_lines_ * part / parts;
+        size_t owed = write_lines_ ? w0 * read_lines_ - read * write_lines_ : 0;
+        const size_t read_end = part + 1 == parts ? read_lines_
+                                : write_lines_   ? w1 * read_lines_ / write_lines_
+                                                 : read_lines_ * (part + 1) / parts;
         const unsigned char* in = src_ + read * kLine;
         float* out = dst_ + w0 * (kLine / sizeof(float));
         __m128i acc = _mm_setzero_si128();

@@ -35,6 +35,7 @@
 #endif
 
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
@@ -296,7 +297,12 @@ void BM_SkinningCrowdShare(benchmark::State& state, SkinningKernels kernels, boo
     // compute time with no memory wait, what perfect overlap would leave).
     enum class Phase { Probe, Kernel, Cached };
     Phase phase = Phase::Probe;
+    double wall[2][2] = {};  // each thread's wall start and end of the last part (steady clock, s)
+    const auto wallNow = [] {
+        return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+    };
     const auto part = [&](unsigned t) {
+        wall[t][0] = wallNow();
         const double t0 = threadSeconds();
         const size_t first = n * t / threads, last = n * (t + 1) / threads;
         if (phase == Phase::Probe) sinks[t] ^= crowd.probe->run(seed, t, threads);
@@ -307,11 +313,17 @@ void BM_SkinningCrowdShare(benchmark::State& state, SkinningKernels kernels, boo
                 else sinks[t] ^= bench::walkAccessPattern(static_cast<bench::AccessPattern>(pattern), j);
             }
         benchmark::ClobberMemory();
-        return threadSeconds() - t0;
+        const double cpu = threadSeconds() - t0;
+        wall[t][1] = wallNow();
+        return cpu;
     };
     double worker_s = 0.0;
     std::unique_ptr<bench::StepWorker> worker;
     if (threads > 1) worker = std::make_unique<bench::StepWorker>([&] { worker_s = part(1); });
+    // Two threads: how much of the two parts' wall spans ran at the same time (intersection
+    // over union: 1 fully concurrent, 0 one after the other; CPU times alone cannot show it),
+    // and the part's wall span (the union).
+    std::vector<double> concurrent_probe, concurrent_kernel, probe_wall, kernel_wall;
     const auto run = [&](Phase p) {
         phase = p;
         if (worker) worker->start();
@@ -319,6 +331,11 @@ void BM_SkinningCrowdShare(benchmark::State& state, SkinningKernels kernels, boo
         if (worker) {
             worker->wait();
             s = std::max(s, worker_s);
+            const double lo = std::max(wall[0][0], wall[1][0]), hi = std::min(wall[0][1], wall[1][1]);
+            const double span = std::max(wall[0][1], wall[1][1]) - std::min(wall[0][0], wall[1][0]);
+            const double both = span > 0.0 ? std::max(0.0, hi - lo) / span : 0.0;
+            if (p == Phase::Probe) concurrent_probe.push_back(both), probe_wall.push_back(span);
+            if (p == Phase::Kernel) concurrent_kernel.push_back(both), kernel_wall.push_back(span);
         }
         if (p == Phase::Probe) seed += 1.0f;
         return s;
@@ -339,6 +356,15 @@ void BM_SkinningCrowdShare(benchmark::State& state, SkinningKernels kernels, boo
     worker.reset();
     benchmark::DoNotOptimize(sinks[0] ^ sinks[1]);
     state.counters["threads"] = threads;
+    if (threads > 1) {
+        state.counters["concurrent_probe"] = quantile(concurrent_probe, 0.5);
+        state.counters["concurrent_kernel"] = quantile(concurrent_kernel, 0.5);
+        std::vector<double> wall_shares;  // the pairs' share from wall spans
+        for (size_t i = 0; i < probe_wall.size(); ++i)
+            wall_shares.push_back(probe_wall[i] / kernel_wall[i] * static_cast<double>(crowd.bytes) /
+                                  static_cast<double>(crowd.probe->bytes()));
+        state.counters["share_wall"] = quantile(wall_shares, 0.5);
+    }
     state.counters["pairs"] = static_cast<double>(shares.size());
     state.counters["share"] = quantile(shares, 0.5);
     state.counters["share_min"] = quantile(shares, 0.0);

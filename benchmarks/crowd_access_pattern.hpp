@@ -43,11 +43,12 @@ inline unsigned char* lineCeil(const void* p) {
     return reinterpret_cast<unsigned char*>((reinterpret_cast<uintptr_t>(p) + 63) & ~uintptr_t{63});
 }
 
-// One load per input line, each line once, up to `end`.
+// One load per input line, each line once, up to `end`: the array's first byte, then the
+// start of each following line (never a byte outside the array).
 struct LineReader {
     const unsigned char* next;
     void upTo(const void* end, uint32_t& acc) noexcept {
-        for (; next < static_cast<const unsigned char*>(end); next += 64) acc += *next;
+        for (; next < static_cast<const unsigned char*>(end); next = lineFloor(next) + 64) acc += *next;
     }
 };
 
@@ -76,7 +77,8 @@ uint32_t walk(const SkinningJob& job) noexcept {
     float* const positions = job.output.positions;
     float* const normals = job.output.normals;
     uint32_t acc = 0;
-    LineReader ra{lineFloor(s.attributes())}, rj{lineFloor(s.joints())}, rw{lineFloor(s.weights())};
+    LineReader ra{reinterpret_cast<const unsigned char*>(s.attributes())},
+        rj{reinterpret_cast<const unsigned char*>(s.joints())}, rw{reinterpret_cast<const unsigned char*>(s.weights())};
     LineWriter<P == AccessPattern::StreamLines> wp{lineCeil(positions)}, wn{lineCeil(normals ? normals : positions)};
     float v = 1.0f;
     for (uint32_t si = 0; si < s.spanCount(); ++si) {
