@@ -154,6 +154,8 @@ ClipInfo = _struct("mlod_clip_info", [
     ("first_key_time", f32)])
 SkeletonLodDesc = _struct("mlod_skeleton_lod_desc", [
     ("struct_size", u32), ("allocator", Allocator), ("logger", Logger), ("hold", u32), ("order", u32)])
+SkeletonLevelInfo = _struct("mlod_skeleton_level_info", [
+    ("struct_size", u32), ("kept_count", u32), ("threshold", f32), ("max_error_m", f32), ("rms_error_m", f32)])
 MotionLodDesc = _struct("mlod_motion_lod_desc", [
     ("struct_size", u32), ("clip_index", u32), ("cost", u32), ("point_distance", f32), ("materialized_levels", u32),
     ("allocator", Allocator), ("logger", Logger)])
@@ -212,7 +214,7 @@ FrameStats = _struct("mlod_frame_stats", [
     ("budget_feasible", u32), ("budget_demoted", u32), ("max_error_px", f32), ("mean_error_px", f32)])
 
 STRUCTS = [Allocator, Logger, Limits, AssetLoadDesc, MaterialRange, ClipData, AssetCreateDesc, AssetInfo, ClipInfo,
-           SkeletonLodDesc, MotionLodDesc, MotionLevelInfo, LevelError, MeshLodDesc, MeshLodInfo, MeshRecordInfo, MeshStateLevel,
+           SkeletonLodDesc, SkeletonLevelInfo, MotionLodDesc, MotionLevelInfo, LevelError, MeshLodDesc, MeshLodInfo, MeshRecordInfo, MeshStateLevel,
            MeshView, MeshSharedLevel, CharacterTypeDesc, CharacterTypeInfo, CharacterTypeLoadDesc, ContextDesc, ContextInfo, CharacterDesc, FrameDesc, CharacterLod, FrameStats]
 
 
@@ -278,6 +280,7 @@ SIGNATURES = {
     "mlod_skeleton_lod_get_labels": (R, [vp, vp, u32]),
     "mlod_skeleton_lod_get_energies": (R, [vp, i32, vp, u32]),
     "mlod_skeleton_lod_get_level_count": (R, [vp, i32, P(u32)]),
+    "mlod_skeleton_lod_get_level_info": (R, [vp, i32, u32, P(SkeletonLevelInfo)]),
     "mlod_reduced_skeleton_create": (R, [vp, u32, P(vp)]),
     "mlod_reduced_skeleton_destroy": (R, [vp]),
     "mlod_reduced_skeleton_extract": (R, [vp, i32, f32]),

@@ -40,6 +40,12 @@ class SkeletonLod(Handle):
         self._lib.call("mlod_skeleton_lod_get_level_count", self._handle, clip, ctypes.byref(out))
         return out.value
 
+    def level_info(self, clip: int, level: int) -> Dict[str, float]:
+        """kept_count, threshold and the measured max_error_m / rms_error_m of one level."""
+        out = _abi.new(_abi.SkeletonLevelInfo)
+        self._lib.call("mlod_skeleton_lod_get_level_info", self._handle, clip, level, ctypes.byref(out))
+        return _abi.as_dict(out)
+
     def create_reduced(self) -> "ReducedSkeleton":
         handle = ctypes.c_void_p()
         self._lib.call("mlod_reduced_skeleton_create", self._handle, _abi.HEADER_VERSION, ctypes.byref(handle))

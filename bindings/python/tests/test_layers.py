@@ -91,6 +91,16 @@ class Layers(unittest.TestCase):
             self.assertTrue((paper[j] == paper[remap[j]]).all(), j)
         remap, mean = coarse(mlod.SkeletonHold.CLIP_MEAN, mlod.SkeletonOrder.MEASURED)
         self.assertTrue(any(not (mean[j] == mean[remap[j]]).all() for j in range(len(remap)) if remap[j] != j))
+        with self.asset.create_skeleton_lod() as lod:
+            levels = [lod.level_info(0, level) for level in range(lod.level_count(0))]
+            self.assertEqual((levels[0]["max_error_m"], levels[0]["kept_count"]), (0.0, len(remap)))
+            for finer, coarser in zip(levels, levels[1:]):
+                self.assertLess(coarser["kept_count"], finer["kept_count"])
+                self.assertGreaterEqual(coarser["max_error_m"], finer["max_error_m"])
+                self.assertGreaterEqual(coarser["max_error_m"], coarser["rms_error_m"])
+            with self.assertRaises(mlod.Error) as caught:
+                lod.level_info(0, len(levels))
+            self.assertEqual(caught.exception.code, mlod.Result.NOT_FOUND)
         with self.assertRaises(mlod.Error) as caught:
             self.asset.create_skeleton_lod(hold=99)
         self.assertEqual(caught.exception.code, mlod.Result.INVALID_ARGUMENT)

@@ -149,6 +149,8 @@ c_struct!(desc mlod_clip_info = "mlod_clip_info" {
     key_count: u32, name: *const c_char, duration: f32, sample_rate: f32, first_key_time: f32 });
 c_struct!(desc mlod_skeleton_lod_desc = "mlod_skeleton_lod_desc" {
     allocator: mlod_allocator, logger: mlod_logger, hold: u32, order: u32 });
+c_struct!(desc mlod_skeleton_level_info = "mlod_skeleton_level_info" {
+    kept_count: u32, threshold: f32, max_error_m: f32, rms_error_m: f32 });
 c_struct!(desc mlod_motion_lod_desc = "mlod_motion_lod_desc" {
     clip_index: u32, cost: u32, point_distance: f32, materialized_levels: u32, allocator: mlod_allocator,
     logger: mlod_logger });
@@ -209,7 +211,7 @@ pub fn layouts() -> Vec<(&'static str, usize, Vec<(&'static str, usize)>)> {
     vec![
         one::<mlod_allocator>(), one::<mlod_logger>(), one::<mlod_limits>(), one::<mlod_asset_load_desc>(), one::<mlod_material_range>(),
         one::<mlod_clip_data>(), one::<mlod_asset_create_desc>(), one::<mlod_asset_info>(), one::<mlod_clip_info>(),
-        one::<mlod_skeleton_lod_desc>(), one::<mlod_motion_lod_desc>(), one::<mlod_motion_level_info>(), one::<mlod_level_error>(),
+        one::<mlod_skeleton_lod_desc>(), one::<mlod_skeleton_level_info>(), one::<mlod_motion_lod_desc>(), one::<mlod_motion_level_info>(), one::<mlod_level_error>(),
         one::<mlod_mesh_lod_desc>(), one::<mlod_mesh_lod_info>(), one::<mlod_mesh_record_info>(),
         one::<mlod_mesh_state_level>(), one::<mlod_mesh_view>(), one::<mlod_mesh_shared_level>(),
         one::<mlod_character_type_desc>(), one::<mlod_character_type_info>(), one::<mlod_character_type_load_desc>(),
@@ -290,6 +292,8 @@ extern "C" {
     pub fn mlod_skeleton_lod_get_energies(lod: *const mlod_skeleton_lod, clip: i32, out: *mut f32, capacity: u32)
         -> mlod_result;
     pub fn mlod_skeleton_lod_get_level_count(lod: *const mlod_skeleton_lod, clip: i32, out: *mut u32) -> mlod_result;
+    pub fn mlod_skeleton_lod_get_level_info(lod: *const mlod_skeleton_lod, clip: i32, level: u32,
+                                            out: *mut mlod_skeleton_level_info) -> mlod_result;
     pub fn mlod_reduced_skeleton_create(lod: *const mlod_skeleton_lod, header_version: u32,
                                         out: *mut *mut mlod_reduced_skeleton) -> mlod_result;
     pub fn mlod_reduced_skeleton_destroy(reduced: *mut mlod_reduced_skeleton) -> mlod_result;

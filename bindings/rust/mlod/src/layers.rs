@@ -73,6 +73,15 @@ impl<'a> SkeletonLod<'a> {
         Ok(n)
     }
 
+    /// Kept count, threshold and measured error of one level of `clip`'s drop order.
+    pub fn level_info(&self, clip: i32, level: u32) -> Result<sys::mlod_skeleton_level_info> {
+        let mut out = sys::mlod_skeleton_level_info::init();
+        check("mlod_skeleton_lod_get_level_info", || unsafe {
+            sys::mlod_skeleton_lod_get_level_info(self.raw.as_ptr(), clip, level, &mut out)
+        })?;
+        Ok(out)
+    }
+
     pub fn reduced(&self) -> Result<ReducedSkeleton<'_>> {
         let mut raw = std::ptr::null_mut();
         check("mlod_reduced_skeleton_create", || unsafe {

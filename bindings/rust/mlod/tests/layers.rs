@@ -155,6 +155,15 @@ fn skeleton_hold_and_order_options() {
     assert!(!paper.is_empty() && paper.iter().all(|&same| same));
     let mean = coarse(mlod::sys::MLOD_SKELETON_HOLD_CLIP_MEAN, mlod::sys::MLOD_SKELETON_ORDER_MEASURED);
     assert!(mean.iter().any(|&same| !same));
+    let skeleton = SkeletonLod::new(&asset).unwrap();
+    let count = skeleton.level_count(0).unwrap();
+    let levels: Vec<_> = (0..count).map(|l| skeleton.level_info(0, l).unwrap()).collect();
+    assert_eq!((levels[0].kept_count, levels[0].max_error_m), (19, 0.0));
+    for pair in levels.windows(2) {
+        assert!(pair[1].kept_count < pair[0].kept_count && pair[1].max_error_m >= pair[0].max_error_m);
+        assert!(pair[1].max_error_m >= pair[1].rms_error_m);
+    }
+    assert_eq!(skeleton.level_info(0, count).unwrap_err().kind, ErrorKind::NotFound);
     let err = SkeletonLod::with_options(&asset, 99, 0).err().unwrap();
     assert_eq!(err.kind, ErrorKind::InvalidArgument);
 }
