@@ -295,15 +295,22 @@ struct CacheAccess {
 
     // Checks of the loaded type (cache_validate.cpp); private members need this access.
     static Result validate(const CharacterType& type, const InputLimits& limits, const char* context, const Logger& log);
+    // Every ReducedSkeleton the type holds gets its local-to-model slot schedule (derived from
+    // the checked kept, kept_parent and kept_fold; not stored): a type array of reduced
+    // skeletons added later must be planned here too, or reducedLocalToModel reads an empty
+    // kept_group.
+    static void planSchedules(CharacterType& type) {
+        for (Array<ReducedSkeleton>* levels : {&type.reduced_, &type.window_reduced_})
+            for (ReducedSkeleton& r : *levels) {
+                r.resizeGroups();
+                r.planGroups();
+            }
+    }
     // After validate(): the derived arrays are recomputed, the type named and marked built.
     static void markLoaded(CharacterType& type, const char* name) {
         indexMeshLodTopology(type.mesh_);
         type.buildCompactIndices();
-        for (Array<ReducedSkeleton>* levels : {&type.reduced_, &type.window_reduced_})
-            for (ReducedSkeleton& r : *levels) {  // the group plan is derived, not stored
-                r.resizeGroups();
-                r.planGroups();
-            }
+        planSchedules(type);
         type.name_ = name;
         type.built_ = true;
     }

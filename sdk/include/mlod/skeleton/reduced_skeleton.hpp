@@ -48,7 +48,7 @@ struct ReducedSkeleton {
     // four a group, ordered by depth below their root, then compact index. A parent is in an
     // earlier slot, and a group's lanes seldom depend on each other, so the parent-to-child
     // chains of four lanes overlap instead of waiting on each other (in compact order a
-    // chain's joints sit side by side). 11 bytes a joint and one a group of four.
+    // chain's joints sit side by side). 10 bytes a joint and one a group of four.
     Array<uint16_t> slot_compact;  // [joint_count]: the compact index slot s computes
     Array<uint16_t> slot_joint;    // [joint_count]: kept[slot_compact[s]] (its local's index)
     Array<int32_t> slot_parent;    // [joint_count]: kept_parent[slot_compact[s]]
@@ -63,7 +63,7 @@ struct ReducedSkeleton {
     // Sizes the schedule's arrays alone (resize() does; so does a cache load, whose other arrays come from the file).
     void resizeGroups();
     // Fills the schedule from kept_count, kept, kept_parent and kept_fold (no allocation;
-    // O(kept log kept)).
+    // a counting sort, O(kept)).
     void planGroups() noexcept;
     bool isKept(uint32_t joint) const noexcept { return remap[joint] == joint; }
     int32_t parentOriginal(uint32_t k) const noexcept {  // new parent of kept[k] as an original index
