@@ -71,7 +71,7 @@ Result createLod(const mlod_asset& asset, const mlod_motion_lod_desc* in, mlod_m
         return fail(log, Result::InvalidArgument, "%s: %s: cost %u is not an MLOD_MOTION_COST_* value", kCreate,
                     asset.context(), desc.cost);
     if (!isFinite(desc.point_distance) || desc.point_distance < 0.0f)
-        return fail(log, Result::InvalidArgument, "%s: %s: point_distance %g is not a distance (>= 0; 0 -> 0.03)",
+        return fail(log, Result::InvalidArgument, "%s: %s: point_distance %g is not a distance (>= 0; 0 -> 1/50 of the bind extent)",
                     kCreate, asset.context(), static_cast<double>(desc.point_distance));
     Result failure = Result::Ok;
     HandleGuard<mlod_motion_lod> handle(

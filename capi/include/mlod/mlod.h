@@ -696,7 +696,7 @@ typedef struct mlod_motion_lod_desc {
     uint32_t struct_size;          /* MLOD_INIT; minimal prefix: through clip_index */
     uint32_t clip_index;           /* the asset's clip */
     mlod_motion_cost cost;         /* MLOD_MOTION_COST_*; 0 -> model space */
-    float point_distance;          /* model-space cost: virtual-vertex distance in the asset's units; 0 -> 0.03 */
+    float point_distance;          /* model-space cost: virtual-vertex distance in the asset's units; 0 -> 1/50 of the joints' bind extent */
     uint32_t materialized_levels;  /* levels kept as key arrays; 0 -> 6 */
     mlod_allocator allocator;      /* all zero -> malloc/free */
     mlod_logger logger;            /* all zero -> the asset's logger */

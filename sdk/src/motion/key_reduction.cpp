@@ -1,7 +1,12 @@
 #include "motion/key_reduction.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <queue>
+#include <vector>
+
+#include "mlod/core/pose.hpp"
+#include "mlod/motion/motion_error.hpp"
 
 namespace mlod::motion_detail {
 namespace {
@@ -136,6 +141,19 @@ private:
 void reduceKeys(const FrameDistance& distance, bool per_track, MergeCost cost, MemoryResource* r,
                 Array<Removal>& out) {
     Reducer(distance, per_track, cost, r).run(out);
+}
+
+float mergePointDistance(const MotionTreeOptions& options, const Skeleton& skeleton) {
+    if (options.point_distance > 0.0f) return options.point_distance;
+    // The diagonal of the joints' bind positions' box: a size every skeleton has in its own units.
+    const uint32_t n = skeleton.jointCount();
+    std::vector<Mat4> model(n);
+    if (n) localToModel(skeleton, skeleton.bind_local.data(), model.data());
+    Vec3 lo(INFINITY), hi(-INFINITY);
+    for (const Mat4& m : model) lo = glm::min(lo, Vec3(m[3])), hi = glm::max(hi, Vec3(m[3]));
+    const float extent = n ? glm::length(hi - lo) : 0.0f;
+    // One joint, or all at one point: no size to scale by, the metre default.
+    return extent > 0.0f && isFinite(extent) ? extent * kPointDistanceOfExtent : kVirtualVertexMetres;
 }
 
 Result validateMergeOptions(const MotionTreeOptions& options, const Clip& clip, const char* what, const Logger& log) {

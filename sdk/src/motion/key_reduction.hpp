@@ -24,9 +24,9 @@ void reduceKeys(const FrameDistance& distance, bool per_track, MergeCost cost, M
 // message ("motion tree", "track keys").
 Result validateMergeOptions(const MotionTreeOptions& options, const Clip& clip, const char* what, const Logger& log);
 
-// The virtual-point distance the model-space cost uses (0 means the 3 cm default).
-inline float mergePointDistance(const MotionTreeOptions& options) {
-    return options.point_distance > 0.0f ? options.point_distance : 0.03f;
-}
+// The virtual-point distance the model-space cost uses: the option, or for 0 (the default)
+// kPointDistanceOfExtent of the skeleton's bind extent, so a rig stored in centimetres or a BVH
+// in its own units orders its keys as the same rig in metres does (3 cm on a 1.5 m span).
+float mergePointDistance(const MotionTreeOptions& options, const Skeleton& skeleton);
 
 }  // namespace mlod::motion_detail

@@ -20,7 +20,7 @@ Result buildMotionTree(const Skeleton& skeleton, const Clip& clip, const MotionT
     const Result built = distance.build(skeleton, clip, log);
     if (!ok(built)) return built;
     if (options.cost == MergeCost::ModelSpace)
-        distance.buildModelPoints(skeleton, clip, motion_detail::mergePointDistance(options));
+        distance.buildModelPoints(skeleton, clip, motion_detail::mergePointDistance(options, skeleton));
     Array<motion_detail::Removal> removals(r);
     motion_detail::reduceKeys(distance, false, options.cost, r, removals);
 

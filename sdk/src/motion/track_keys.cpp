@@ -20,7 +20,7 @@ Result buildTrackKeyTree(const Skeleton& skeleton, const Clip& clip, const Motio
     const Result built = distance.build(skeleton, clip, log);
     if (!ok(built)) return built;
     if (options.cost == MergeCost::ModelSpace)
-        distance.buildLocalPoints(skeleton, clip, motion_detail::mergePointDistance(options));
+        distance.buildLocalPoints(skeleton, clip, motion_detail::mergePointDistance(options, skeleton));
     Array<motion_detail::Removal> removals(r);
     motion_detail::reduceKeys(distance, true, options.cost, r, removals);
     out.key_count = clip.key_count;

@@ -32,11 +32,16 @@ enum class MergeCost : uint32_t {
 
 struct MotionTreeOptions {
     MergeCost cost = MergeCost::ModelSpace;
-    // ModelSpace only: the virtual-vertex distance, in the skeleton's units (3 cm in metres;
-    // kVirtualVertexMetres / assetUnitMetres(asset) in motion_error.hpp). 0 reads as 0.03;
+    // ModelSpace only: the virtual-vertex distance, in the skeleton's units. 0 (the default):
+    // kPointDistanceOfExtent of the diagonal of the joints' bind positions (3 cm on a 1.5 m
+    // span), so the key order does not depend on the units a rig is stored in (before 0.03
+    // units, which on a centimetre rig or a CMU BVH is a fraction of a millimetre);
     // negative or non-finite is InvalidArgument.
-    float point_distance = 0.03f;
+    float point_distance = 0.0f;
 };
+
+// The default virtual-vertex distance as a fraction of the skeleton's bind extent.
+constexpr float kPointDistanceOfExtent = 1.0f / 50.0f;
 
 constexpr uint32_t kKeyNeverRemoved = std::numeric_limits<uint32_t>::max();
 
