@@ -55,7 +55,8 @@ LevelError measureMeshLevelError(const MeshLod& lod, uint32_t level) {
         if (at == n) continue;  // still at full detail: no displacement in any pose
         const uint32_t from = node_vertex[n], to = node_vertex[at];
         for (uint32_t p = 0; p < lod.pose_count; ++p) {
-            const Mat4* palette = p ? &lod.pose_palettes[static_cast<size_t>(p) * lod.pose_joint_count] : nullptr;
+            const Mat4* palette = lod.pose_palettes.empty() ? nullptr  // pose 0 too: the bind pose skinned
+                                                            : &lod.pose_palettes[static_cast<size_t>(p) * lod.pose_joint_count];
             const Vec3 d = skinnedPosition(lod.vertices, to, palette) - skinnedPosition(lod.vertices, from, palette);
             const float d2 = glm::dot(d, d);
             sum += d2;

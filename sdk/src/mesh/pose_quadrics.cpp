@@ -13,9 +13,16 @@ void samplePosePalettes(const Asset& asset, uint32_t pose_samples, Array<Mat4>& 
     const uint32_t clip_count = static_cast<uint32_t>(asset.clips.size());
     const uint32_t pose_count = 1 + (clip_count ? pose_samples : 0);  // pose_samples 0: the bind pose only
     out_palettes.assign(static_cast<size_t>(pose_count) * joint_count, Mat4(1.0f));
-    // Poses: sample s goes to clip s % clip_count, spread evenly over that clip's duration.
     std::vector<Transform> locals(joint_count);
     std::vector<Mat4> model(joint_count);
+    // Pose 0: the skeleton's bind pose skinned, which is the stored bind shape only when the
+    // inverse binds invert the bind pose; a file may store its bind shape scaled (inverse binds
+    // that carry a scale, RobotExpressive's 1/100), and the errors must be in what is shown.
+    if (joint_count) {
+        localToModel(asset.skeleton, asset.skeleton.bind_local.data(), model.data());
+        skinningPalette(asset.skeleton, model.data(), out_palettes.data());
+    }
+    // Poses: sample s goes to clip s % clip_count, spread evenly over that clip's duration.
     for (uint32_t s = 0; s + 1 < pose_count; ++s) {
         const Clip& clip = asset.clips[s % clip_count];
         const uint32_t per_clip = (pose_samples + clip_count - 1 - s % clip_count) / clip_count;

@@ -21,7 +21,8 @@
 
 namespace mlod {
 
-// The poses the mesh build samples: the bind pose (identity palette: positions as stored),
+// The poses the mesh build samples: the bind pose (the skeleton's, skinned; the quadrics
+// read pose 0 as the stored bind shape),
 // then `pose_samples` poses spread over every clip of the asset (none when it has no clip).
 // Writes pose-major skinning palettes, skeleton.jointCount() matrices per pose.
 void samplePosePalettes(const Asset& asset, uint32_t pose_samples, Array<Mat4>& out_palettes);

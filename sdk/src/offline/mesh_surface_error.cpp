@@ -31,7 +31,7 @@ Result measureMeshSurfaceErrors(const MeshLod& lod, const SharedMeshLevels& shar
     TriangleBvh full_bvh, level_bvh;
     const uint32_t poses = std::max(1u, lod.pose_count);
     for (uint32_t p = 0; p < poses; ++p) {
-        if (p == 0 || lod.pose_palettes.empty()) {  // pose 0: the bind pose, positions as stored
+        if (lod.pose_palettes.empty()) {  // no skeleton: positions as stored
             std::copy(lod.vertices.positions.begin(), lod.vertices.positions.begin() + nv, positions.begin());
         } else {
             skinMesh(lod.vertices, &lod.pose_palettes[static_cast<size_t>(p) * lod.pose_joint_count], positions.data(),

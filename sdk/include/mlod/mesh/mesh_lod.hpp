@@ -138,7 +138,8 @@ struct MeshLod {
     Array<uint32_t> node_successor;
     Array<uint32_t> node_merge_record;
     // The poses the build sampled (samplePosePalettes): pose-major skinning palettes,
-    // pose_joint_count matrices each; pose 0 is the bind pose (identity: positions as stored).
+    // pose_joint_count matrices each; pose 0 is the skeleton's bind pose (the stored bind shape
+    // skinned: inverse binds may scale it); the simplifier's quadrics read it as stored.
     Array<Mat4> pose_palettes;
     uint32_t pose_count = 0;
     uint32_t pose_joint_count = 0;
