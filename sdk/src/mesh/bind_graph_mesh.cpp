@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <map>
 #include <vector>
 
 namespace mlod {
@@ -99,6 +100,11 @@ Result buildBindGraphMeshParts(const SkinnedMesh& mesh, const char* context, con
     for (uint32_t r = 0; r < mesh.materials.size(); ++r)
         for (uint32_t t = 0; t < mesh.materials[r].triangle_count; ++t)
             out.triangle_material[mesh.materials[r].first_triangle + t] = r;
+    out.range_material_key.assign(std::max<size_t>(1, mesh.materials.size()), 0);
+    std::map<int32_t, uint32_t> first_of_material;  // O(ranges log ranges)
+    for (uint32_t r = 0; r < mesh.materials.size(); ++r)
+        out.range_material_key[r] = first_of_material.emplace(mesh.materials[r].material, r).first->second;
+    const uint32_t* key = out.range_material_key.data();
 
     out.welded_indices.resize(static_cast<size_t>(nt) * 3);
     out.vertex_flags.assign(nw, 0);
@@ -165,7 +171,7 @@ Result buildBindGraphMeshParts(const SkinnedMesh& mesh, const char* context, con
         bool mixed_material = false;
         for (uint32_t e = f0; e < f1; ++e) {
             const uint32_t t = out.fan[e], i = fan_corner[e], q = fan_next[e];
-            mixed_material |= out.triangle_material[t] != out.triangle_material[out.fan[f0]];
+            mixed_material |= key[out.triangle_material[t]] != key[out.triangle_material[out.fan[f0]]];
             const uint32_t matches = neighbour[q].count - 1;  // t itself holds q once
             uint8_t flags = 0;
             if (matches == 0) {
@@ -197,7 +203,7 @@ Result buildBindGraphMeshParts(const SkinnedMesh& mesh, const char* context, con
                         flags |= kEdgeSeam;
                         out.seam_edges += t < other;
                     }
-                    if (out.triangle_material[t] != out.triangle_material[other]) {
+                    if (key[out.triangle_material[t]] != key[out.triangle_material[other]]) {
                         flags |= kEdgeMaterialBorder;
                         out.material_border_edges += t < other;
                     }

@@ -865,7 +865,7 @@ bool CollapseBuilder::onMaterialBorder(uint32_t from, uint32_t to) const {
     uint32_t first = kNone, second = kNone, on_edge[2] = {kNone, kNone}, n = 0;
     for (uint32_t j = f.first; j < f.first + f.count; ++j) {
         const uint32_t u = fan_pool_[j];
-        const uint32_t m = out_.triangle_material[u];
+        const uint32_t m = bgm_.range_material_key[out_.triangle_material[u]];
         if (first == kNone || m == first) first = m;
         else if (second == kNone || m == second) second = m;
         else return false;

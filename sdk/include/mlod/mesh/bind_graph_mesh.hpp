@@ -33,7 +33,7 @@ enum VertexFlag : uint8_t {
 struct BindGraphMesh {
     explicit BindGraphMesh(MemoryResource* r = std::pmr::get_default_resource())
         : welded_of_source(r), wedge_first(r), wedges(r), positions(r), welded_indices(r), adjacency(r),
-          edge_flags(r), vertex_flags(r), triangle_material(r), fan_first(r), fan(r), influence_first(r),
+          edge_flags(r), vertex_flags(r), triangle_material(r), range_material_key(r), fan_first(r), fan(r), influence_first(r),
           influence_joints(r), influence_weights(r) {}
 
     Array<uint32_t> welded_of_source;   // source vertex -> welded vertex
@@ -45,6 +45,9 @@ struct BindGraphMesh {
     Array<uint8_t> edge_flags;          // 3 per triangle, EdgeFlag bits
     Array<uint8_t> vertex_flags;        // per welded vertex, VertexFlag bits
     Array<uint32_t> triangle_material;  // material range index per triangle (0 when the mesh has no ranges)
+    // Per material range: the first range with the same source material. Ranges of one material
+    // (a file's several primitives or meshes on one skin) are one surface: no border between them.
+    Array<uint32_t> range_material_key;
     Array<uint32_t> fan_first;          // welded w's triangles: fan[fan_first[w] .. fan_first[w + 1])
     Array<uint32_t> fan;
     // Influence set per welded vertex (its first wedge's non-zero influences, largest first).
