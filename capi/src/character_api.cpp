@@ -27,7 +27,7 @@ Result readCharacterDesc(const mlod_context& c, const mlod_character_desc* in, c
     out.loop = (d.flags & MLOD_CHARACTER_CLAMP) == 0u;
     out.position = Vec3(d.position[0], d.position[1], d.position[2]);
     out.yaw = d.yaw;
-    out.radius = d.radius == 0.0f ? 1.0f : d.radius;
+    out.radius = d.radius;  // 0: the type's bounding radius (CrowdContext), not 1 unit: a centimetre rig's is ~100
     out.bias = d.lod_bias;
     out.view_dependent = (d.flags & MLOD_CHARACTER_VIEW_DEPENDENT) != 0u;
     return Result::Ok;

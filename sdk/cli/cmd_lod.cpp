@@ -2,8 +2,9 @@
 // every layer's levels with their measured errors (LevelError: skinned displacement against
 // full detail, model-space units) and, for the given camera and pixel tolerance, the first
 // distance at which the screen-error controller (default split, no hysteresis) picks each
-// level for a character of bounding radius R. A file with a mesh and clips is built exactly
-// as a crowd context builds it (CharacterType, default options); a file without a mesh gets
+// level for a character of bounding radius R (default: the character's own reach,
+// skinned_reach.hpp). A file with a mesh and clips is built exactly as a crowd context builds
+// it (CharacterType, default options); a file without a mesh gets
 // its skeleton and motion levels measured on its joints, one without clips its mesh levels.
 // An LoD cache file (mlod cook; told by its magic) reports the type it holds, as built.
 #include <algorithm>
@@ -19,6 +20,7 @@
 #include "mlod/offline/character_type.hpp"
 #include "mlod/offline/default_levels.hpp"
 #include "mlod/offline/mesh_surface_error.hpp"
+#include "mlod/offline/skinned_reach.hpp"
 #include "mlod/offline/type_cache.hpp"
 #include "mlod/io/import.hpp"
 #include "mlod/motion/motion_level_error.hpp"
@@ -57,7 +59,8 @@ void finish(std::vector<Level>& levels) {
     }
 }
 
-// The first distance on a 1% geometric grid from 1 cm to 100 km at which each level is picked.
+// The first distance on a 1% geometric grid from 1/100 to 100000 radii at which each level is
+// picked (relative to the character's size: a centimetre rig's grid is 100x a metre rig's).
 void distances(ClipLevels& c, const LodCamera& camera, float tolerance, float radius) {
     ScreenErrorSettings settings;
     settings.pixel_tolerance = tolerance;
@@ -71,7 +74,7 @@ void distances(ClipLevels& c, const LodCamera& camera, float tolerance, float ra
         layers.count[l] = errors[l].empty() ? 1u : static_cast<uint32_t>(errors[l].size());
         if (!errors[l].empty()) mask |= 1u << l;
     }
-    for (double d = 0.01; d <= 1.0e5; d *= 1.01) {
+    for (double d = 0.01 * radius; d <= 1.0e5 * radius; d *= 1.01) {
         const float allowed = unitsForPixels(tolerance, errorDistance(static_cast<float>(d), radius, 0.0f), camera);
         const ScreenErrorChoice choice = chooseScreenErrorLevels(settings, layers, allowed, mask, LodState{});
         for (uint32_t l = 0; l < kLodLayerCount; ++l)
@@ -102,11 +105,13 @@ void typeLevels(const CharacterType& type, std::vector<ClipLevels>& out) {
     }
 }
 
-Result fromCharacterType(const Asset& asset, const char* path, const Logger& log, std::vector<ClipLevels>& out) {
+Result fromCharacterType(const Asset& asset, const char* path, const Logger& log, std::vector<ClipLevels>& out,
+                         float& reach) {
     CharacterType type;
     Result r = type.build(asset, CharacterTypeOptions{}, path, log);
     if (!ok(r)) return r;
     typeLevels(type, out);
+    reach = type.boundingRadius();
     return Result::Ok;
 }
 
@@ -144,7 +149,7 @@ Result jointsOnly(const Asset& asset, const Logger& log, std::vector<ClipLevels>
 }
 
 // Without clips: the mesh layer's shared levels (errors over the bind pose the build samples).
-Result meshOnly(const Asset& asset, const char* path, const Logger& log, ClipLevels& out) {
+Result meshOnly(const Asset& asset, const char* path, const Logger& log, ClipLevels& out, float& reach) {
     const CharacterTypeOptions defaults;
     MeshLod mesh;
     Result r = buildMeshLod(asset, defaults.mesh, path, log, mesh);
@@ -155,6 +160,7 @@ Result meshOnly(const Asset& asset, const char* path, const Logger& log, ClipLev
     if (!ok(r)) return r;
     for (uint32_t l = 0; l < shared.levelCount(); ++l)
         out.layers[1].push_back(Level{shared.levelTriangleCount(l), errors[l]});
+    reach = skinnedReach(mesh);
     return Result::Ok;
 }
 
@@ -244,7 +250,8 @@ int runLod(const Args& args) {
         std::fputs(kUsage, stderr);
         return kExitUsage;
     }
-    float fov_deg = 60.0f, height = 1080.0f, tolerance = kDefaultPixelTolerance, radius = 1.0f;
+    // --radius defaults to the character's own reach (skinned_reach.hpp), in its units.
+    float fov_deg = 60.0f, height = 1080.0f, tolerance = kDefaultPixelTolerance, radius = 0.0f;
     if (!parsePositive(args, "--fov", fov_deg) || !parsePositive(args, "--height", height) ||
         !parsePositive(args, "--tolerance", tolerance) || !parsePositive(args, "--radius", radius))
         return kExitUsage;
@@ -258,10 +265,12 @@ int runLod(const Args& args) {
     const Logger log = stderrLogger();
     std::vector<ClipLevels> clips;
     double unit = 1.0;
+    float reach = 1.0f;
     if (isCacheFile(path)) {
         CharacterType type;
         if (!ok(loadTypeCacheFile(path, InputLimits{}, log, type))) return kExitInput;
         typeLevels(type, clips);
+        reach = type.boundingRadius();
         for (uint32_t c = 0; c < type.clipCount(); ++c) clips[c].name = type.clip(c).name.c_str();
         unit = type.unitMetres();
     } else {
@@ -272,10 +281,11 @@ int runLod(const Args& args) {
             return kExitInput;
         }
         clips.resize(asset.clips.empty() ? 1 : asset.clips.size());
-        Result r = asset.clips.empty() ? meshOnly(asset, path, log, clips[0])
-                   : asset.hasMesh()   ? fromCharacterType(asset, path, log, clips)
+        Result r = asset.clips.empty() ? meshOnly(asset, path, log, clips[0], reach)
+                   : asset.hasMesh()   ? fromCharacterType(asset, path, log, clips, reach)
                                        : jointsOnly(asset, log, clips);
         if (!ok(r)) return kExitInput;
+        if (!asset.hasMesh()) reach = jointReach(asset);
         for (size_t c = 0; c < asset.clips.size(); ++c) clips[c].name = asset.clips[c].name.c_str();
         unit = assetUnitMetres(asset);
     }
@@ -288,6 +298,7 @@ int runLod(const Args& args) {
         }
         clips = {clips[only]};
     }
+    if (!args.has("--radius")) radius = reach;
     LodCamera camera;
     camera.vertical_fov = fov_deg * 3.14159265f / 180.0f;
     camera.viewport_height = height;

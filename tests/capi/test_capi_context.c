@@ -270,7 +270,8 @@ static void test_context_ids(test_state* t) {
         CHECK_RESULT(t, mlod_character_set(ctx, b, &d), MLOD_OK);
         CHECK_RESULT(t, mlod_character_get(ctx, b, &got), MLOD_OK);
         CHECK(t, got.position[0] == 12.5f && got.lod_bias == -1.0f && got.flags == MLOD_CHARACTER_CLAMP);
-        CHECK(t, got.speed == 1.0f && got.radius == 1.0f && got.clip == 0);
+        /* radius 0 reads back as the type's reach from its origin (CesiumMan: about its height), not 1 */
+        CHECK(t, got.speed == 1.0f && got.radius > 1.2f && got.radius < 2.5f && got.clip == 0);
         moved = got;
         moved.position[2] = 3.0f;
         CHECK_RESULT(t, mlod_character_set(ctx, b, &moved), MLOD_OK);

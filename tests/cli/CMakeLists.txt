@@ -30,6 +30,9 @@ if(Python3_Interpreter_FOUND)
   add_test(NAME "cli: mlod lod reports every layer's levels, errors and distances on every bundled asset"
     COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/test_cli_lod.py
       $<TARGET_FILE:mlod_cli> ${PROJECT_SOURCE_DIR}/samples/assets)
+  add_test(NAME "cli: mlod lod of a rig x128 and x1/128 reports the same levels, errors and distances x128 (x1/128)"
+    COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/test_cli_lod_units.py
+      $<TARGET_FILE:mlod_cli> ${PROJECT_SOURCE_DIR}/samples/assets ${CMAKE_CURRENT_BINARY_DIR}/tmp_lod_units)
 endif()
 if(Python3_Interpreter_FOUND)
   add_test(NAME "cli: mlod cook writes a cache file that info and lod read as the glTF; refusals"

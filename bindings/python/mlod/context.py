@@ -118,7 +118,7 @@ class Context(Handle):
 
     def spawn(self, clip: int = 0, time: float = 0.0, speed: float = 0.0, position: Sequence[float] = (0, 0, 0),
               yaw: float = 0.0, radius: float = 0.0, lod_bias: float = 0.0, flags: int = 0, type: int = 0) -> int:
-        """Add a character of type `type` (mlod_character_create); returns its id. speed/radius 0 -> 1."""
+        """Add a character of type `type` (mlod_character_create); returns its id. speed 0 -> 1; radius 0 -> the type's reach."""
         desc = self._character_desc(clip, time, speed, position, yaw, radius, lod_bias, flags)
         desc.type = type
         out = ctypes.c_uint64()

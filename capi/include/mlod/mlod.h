@@ -1531,7 +1531,7 @@ typedef struct mlod_character_desc {
     float speed;          /* playback rate, |speed| <= 1000; 0 -> 1 (MLOD_CHARACTER_PAUSED holds the pose) */
     float position[3];    /* world position of the character's model-space origin (LoD distance from here) */
     float yaw;            /* radians about +Y from model space to world (view-dependent selection) */
-    float radius;         /* bounding sphere (screen-error and screen-size metrics), > 0; 0 -> 1 */
+    float radius;         /* bounding sphere (screen-error and screen-size metrics), > 0; 0 -> the type's bounding radius, in its units */
     float lod_bias;       /* distance * 2^bias; |bias| <= 16 */
     uint32_t flags;       /* MLOD_CHARACTER_* */
     uint32_t type;        /* index into the context's types (fixed at creation: set may not change it) */

@@ -286,6 +286,7 @@ struct CacheAccess {
         a(t.errors_);
         a(t.max_errors_);
         a(t.vertex_speed_);
+        a(t.bounding_radius_);
         a(t.drift_prefix_);
         a(t.velocity_change_prefix_);
         a(t.costs_);

@@ -7,6 +7,7 @@
 #include "mlod/motion/motion_level_error.hpp"
 #include "mlod/offline/default_levels.hpp"
 #include "mlod/offline/mesh_surface_error.hpp"
+#include "mlod/offline/skinned_reach.hpp"
 #include "mlod/runtime/lod_control.hpp"
 
 namespace mlod {
@@ -269,6 +270,7 @@ Result CharacterType::measureLevelErrors(const Asset& asset, const Logger& log) 
     }
     const Result mesh_res = measureMeshSurfaceErrors(mesh_, shared_, log, errors_[kM]);
     if (!ok(mesh_res)) return mesh_res;
+    bounding_radius_ = skinnedReach(mesh_);
     costs_[kS].resize(errors_[kS].size());
     for (uint32_t c = 0; c < clips; ++c)
         for (uint32_t l = 0; l < level_count_[kS]; ++l)

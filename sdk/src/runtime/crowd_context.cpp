@@ -184,8 +184,8 @@ Result CrowdContext::checkDesc(const CharacterDesc& d) const noexcept {
         return fail(log_, Result::InvalidArgument, "crowd context: character speed %g outside [-%g, %g]",
                     static_cast<double>(d.speed), static_cast<double>(kMaxPlaybackSpeed),
                     static_cast<double>(kMaxPlaybackSpeed));
-    if (!(d.radius > 0.0f))
-        return fail(log_, Result::InvalidArgument, "crowd context: character radius %g must be positive",
+    if (!(d.radius >= 0.0f))
+        return fail(log_, Result::InvalidArgument, "crowd context: character radius %g must be positive (0: the type's)",
                     static_cast<double>(d.radius));
     if (std::fabs(d.bias) > kMaxLodBias)
         return fail(log_, Result::InvalidArgument, "crowd context: character bias %g outside [-%g, %g]",
@@ -210,7 +210,7 @@ void CrowdContext::storeDesc(Slot& s, const CharacterDesc& d) noexcept {
     s.loop = d.loop ? 1 : 0;
     s.position = d.position;
     s.yaw = d.yaw;
-    s.radius = d.radius;
+    s.radius = d.radius > 0.0f ? d.radius : types_[d.type]->boundingRadius();  // 0: the type's, in its units
     s.bias = d.bias;
     s.view_dependent = d.view_dependent ? 1 : 0;
 }

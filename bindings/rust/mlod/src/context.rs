@@ -58,7 +58,7 @@ impl ContextOptions {
     }
 }
 
-/// mlod_character_desc (speed and radius 0 mean 1).
+/// mlod_character_desc (speed 0 means 1; radius 0 the type's bounding radius, in its units).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Character {
     pub clip: u32,

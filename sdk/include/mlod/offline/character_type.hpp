@@ -160,6 +160,10 @@ public:
     }
     // Largest skinned vertex speed of `clip` at full detail (scene units per second of clip time).
     float vertexSpeed(uint32_t clip) const noexcept { return vertex_speed_[clip]; }
+    // Distance from the model-space origin of the farthest skinned vertex in any pose the mesh
+    // build sampled (the bind pose and every clip's): the radius of a sphere about a character's
+    // position that holds it, in the type's own units (what a host's radius 0 stands for).
+    float boundingRadius() const noexcept { return bounding_radius_; }
     // Bound on any skinned vertex's displacement at full detail between clip times a and b of
     // `clip` (scene units; the clip's drift profile, core/drift_profile.hpp): never more than
     // vertexSpeed(clip) * |b - a|, much less where the clip moves slowly. O(1), no allocation.
@@ -222,6 +226,7 @@ private:
     Array<LevelError> errors_[3];  // per layer: [clip * levels + level] (mesh: [level])
     Array<float> max_errors_[3];   // the same rows, max_m non-decreasing
     Array<float> vertex_speed_;    // per clip
+    float bounding_radius_ = 1.0f; // boundingRadius()
     Array<float> drift_prefix_;    // per clip: kDriftProfileSize prefix values (driftBetween)
     Array<float> velocity_change_prefix_;  // per clip and motion level: kDriftProfileSize prefix values (extrapolationDrift)
     Array<float> costs_[2];        // skeleton, mesh: the rows of errors_ (levelCosts)

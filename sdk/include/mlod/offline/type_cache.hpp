@@ -14,7 +14,7 @@ namespace mlod {
 
 constexpr char kTypeCacheMagic[8] = {'M', 'L', 'O', 'D', 'T', 'Y', 'P', 'E'};
 // Bump on any change of what the file holds (a field added to cache_fields.hpp).
-constexpr uint32_t kTypeCacheFormatVersion = 11;  // 11: the mesh's pose 0 palette is the bind pose skinned (was identity); 10: options.skeleton_hold, window_reduced_ (Curve holds); 9: a baked clip's key stride at most keys - 1; 7: baked palettes (baked_clips_, baked_rows_, options.baked_bytes_limit); 2: level costs, compact skinning input and attribute padding; 3: mesh reach stages (aggressive, removed_components, safe_record_count); 4: drift profiles; 5: velocity-change profiles; 6: options.compact_streams; 8: 3-float attributes in streams without normals
+constexpr uint32_t kTypeCacheFormatVersion = 11;  // 11: the mesh's pose 0 palette is the bind pose skinned (was identity), bounding_radius_; 10: options.skeleton_hold, window_reduced_ (Curve holds); 9: a baked clip's key stride at most keys - 1; 7: baked palettes (baked_clips_, baked_rows_, options.baked_bytes_limit); 2: level costs, compact skinning input and attribute padding; 3: mesh reach stages (aggressive, removed_components, safe_record_count); 4: drift profiles; 5: velocity-change profiles; 6: options.compact_streams; 8: 3-float attributes in streams without normals
 constexpr size_t kTypeCacheHeaderBytes = 64;
 
 // True when `data` starts with the cache file's magic (needs 8 bytes).

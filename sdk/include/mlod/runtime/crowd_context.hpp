@@ -117,7 +117,7 @@ struct CharacterDesc {
     bool loop = true;
     Vec3 position{0.0f};  // world position of the character's model-space origin (where distance is measured)
     float yaw = 0.0f;     // radians about +Y from model space to world, for view-dependent mesh selection
-    float radius = 1.0f;  // bounding sphere, > 0 (screen-size mode)
+    float radius = 1.0f;  // bounding sphere, >= 0: 0 is the type's boundingRadius() (its own units)
     float bias = 0.0f;    // LoD bias, |bias| <= 16: distance * 2^bias
     bool view_dependent = false;  // Incremental mode: patches facing away collapse first
 };
