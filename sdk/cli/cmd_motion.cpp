@@ -141,7 +141,8 @@ int runMotion(const Args& args) {
     }
     MotionErrorOptions error_options;
     error_options.virtual_vertex_distance = kVirtualVertexMetres / assetUnitMetres(asset);
-    tree_options.point_distance = error_options.virtual_vertex_distance;
+    // The tree's points: its own default (1/50 of the bind extent, motion_tree.hpp), the rule a
+    // character type builds with, so `mlod motion` shows the tree the type uses.
 
     const size_t first = only < 0 ? 0 : static_cast<size_t>(only);
     const size_t last = only < 0 ? asset.clips.size() : first + 1;
