@@ -8,6 +8,7 @@
 
 #include "mlod/core/pose.hpp"
 #include "mlod/io/import.hpp"
+#include "mlod/mesh/mesh_level_error.hpp"
 #include "mlod/mesh/mesh_lod.hpp"
 #include "mlod/offline/default_levels.hpp"
 #include "mlod/offline/mesh_surface_error.hpp"
@@ -67,5 +68,31 @@ TEST_CASE("scaled bind shape: pose 0 skins the stored shape to the character sho
     for (uint32_t l = 1; l < shared.levelCount(); ++l) {
         INFO("level " << l << " of " << shared.levelCount() << ": " << errors[l].max_m << " against diagonal " << diag);
         CHECK(errors[l].max_m <= diag);
+    }
+}
+
+TEST_CASE("scaled bind shape: the simplifier weighs the sampled poses as for the plain file", "[offline]") {
+    // x128 (a power of two: every stored product scales exactly). The bind pose's quadric reads
+    // the stored shape, the sampled poses the skinned one; unscaled, the bind pose outweighed them
+    // by 128^2 and the build was the clip-less one (RiggedSimple x100: rms 0.0417 at half the
+    // records against 0.0386 plain; the Fox 35.6 against 18.2 max).
+    for (const char* file : {"rigged-simple/RiggedSimple.glb", "fox/Fox.glb"}) {
+        if (!test::swept(file)) continue;
+        Asset plain, scaled;
+        const std::string path = test::assetPath(file);
+        REQUIRE(ok(loadAsset(path.c_str(), ImportOptions{}, Logger{}, plain)));
+        REQUIRE(ok(loadAsset(path.c_str(), ImportOptions{}, Logger{}, scaled)));
+        scaleBindShape(scaled, 128.0f);
+        MeshLod a, b;
+        REQUIRE(ok(buildMeshLod(plain, MeshLodOptions{}, "plain", Logger{}, a)));
+        REQUIRE(ok(buildMeshLod(scaled, MeshLodOptions{}, "x128", Logger{}, b)));
+        REQUIRE(a.recordCount() > 4);
+        for (uint32_t level : {a.recordCount() / 2, a.recordCount() * 3 / 4}) {
+            const LevelError ea = measureMeshLevelError(a, level), eb = measureMeshLevelError(b, level);
+            INFO(file << " level " << level << ": plain max " << ea.max_m << " rms " << ea.rms_m << ", x128 stored max "
+                      << eb.max_m << " rms " << eb.rms_m);
+            CHECK(eb.rms_m == Approx(ea.rms_m).epsilon(0.01));
+            CHECK(eb.max_m == Approx(ea.max_m).epsilon(0.01));
+        }
     }
 }

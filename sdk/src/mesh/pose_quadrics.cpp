@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "mesh/pose_quadric_lanes.hpp"
 #include "mlod/core/pose.hpp"
@@ -42,6 +43,22 @@ inline double evaluate(const double* q, double x, double y, double z) noexcept {
            2.0 * (q[6] * x + q[7] * y + q[8] * z) + q[9];
 }
 
+// The uniform scale from the skinned bind pose back to the stored bind shape: the median over the
+// joints of det(bind palette)^(-1/3) (1 for a bind shape stored as shown; a palette that only
+// rotates and moves has det 1). Within 0.1% of 1 it is 1, so such files build as before.
+float storedShapeScale(const Array<Mat4>& palettes, uint32_t joints) {
+    if (joints == 0 || palettes.size() < joints) return 1.0f;
+    std::vector<float> scales;
+    for (uint32_t j = 0; j < joints; ++j) {
+        const double det = std::fabs(static_cast<double>(glm::determinant(glm::mat3(palettes[j]))));
+        if (det > 0.0 && std::isfinite(det)) scales.push_back(static_cast<float>(std::cbrt(1.0 / det)));
+    }
+    if (scales.empty()) return 1.0f;
+    std::nth_element(scales.begin(), scales.begin() + static_cast<std::ptrdiff_t>(scales.size() / 2), scales.end());
+    const float s = scales[scales.size() / 2];
+    return std::fabs(s - 1.0f) <= 1e-3f ? 1.0f : s;
+}
+
 }  // namespace
 
 void PoseQuadrics::init(const Asset& asset, const BindGraphMesh& bgm, const Array<Mat4>& palettes,
@@ -63,6 +80,13 @@ void PoseQuadrics::init(const Asset& asset, const BindGraphMesh& bgm, const Arra
     const float diag = glm::length(hi - lo);
     inv_scale_ = diag > 0.0f ? 1.0f / diag : 1.0f;
 
+    // The bind pose's quadric reads the shape as stored, the sampled poses as skinned. A file may
+    // store its bind shape scaled (inverse binds carrying the scale back: RobotExpressive's class),
+    // and then one side would outweigh the other by the scale squared (a x100 file built from its
+    // bind pose alone): the sampled poses are scaled back into the stored units.
+    const float stored_scale = storedShapeScale(palettes, joint_count_);
+    const Mat4 to_stored = glm::scale(Mat4(1.0f), Vec3(stored_scale));
+
     // Sampled poses' matrices side by side; padded lanes take the identity (finite positions
     // that zero quadrics turn into zero cost).
     lane_palettes_.assign(static_cast<size_t>(joint_count_) * blocks_ * 12 * kLanes, 0.0f);
@@ -71,7 +95,8 @@ void PoseQuadrics::init(const Asset& asset, const BindGraphMesh& bgm, const Arra
             float* dst = &lane_palettes_[(static_cast<size_t>(j) * blocks_ + b) * 12 * kLanes];
             for (uint32_t l = 0; l < kLanes; ++l) {
                 const uint32_t pose = 1 + b * kLanes + l;
-                const Mat4 m = pose < pose_count_ ? palettes[static_cast<size_t>(pose) * joint_count_ + j] : Mat4(1.0f);
+                Mat4 m = pose < pose_count_ ? palettes[static_cast<size_t>(pose) * joint_count_ + j] : Mat4(1.0f);
+                if (stored_scale != 1.0f && pose < pose_count_) m = to_stored * m;
                 for (uint32_t r = 0; r < 3; ++r)
                     for (uint32_t c = 0; c < 4; ++c) dst[(r * 4 + c) * kLanes + l] = m[c][r];
             }
