@@ -317,8 +317,9 @@ TEST_CASE("crowd bad input gets a clear error and changes nothing", "[control]")
     d.time = std::nanf("");
     CHECK(ctx.spawn(d, &id) == Result::InvalidArgument);
     d = CharacterDesc{};
-    d.radius = 0.0f;
+    d.radius = -1.0f;  // 0 is valid: the type's bounding radius
     CHECK(ctx.spawn(d, &id) == Result::InvalidArgument);
+    CHECK(log.contains("radius"));
     d = CharacterDesc{};
     d.bias = 40.0f;
     CHECK(ctx.spawn(d, &id) == Result::InvalidArgument);
