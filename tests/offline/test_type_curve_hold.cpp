@@ -12,29 +12,12 @@
 #include "mlod/offline/type_cache.hpp"
 #include "mlod/skeleton/skeleton_pose.hpp"
 #include "support/generated_rigs.hpp"
+#include "support/stepped_tube.hpp"
 #include "support/test_support.hpp"
 
 using namespace mlod;
 
 namespace {
-
-constexpr float kWindowAngle[kHoldCurveKeys] = {0.6f, -0.4f, 0.9f, -0.7f};
-
-// A 3-joint tube whose tip holds a different bend in each quarter of its 48 keys.
-void makeSteppedTube(Asset& a) {
-    test::makeTube(a, 3, 400, 2);
-    const uint32_t n = a.skeleton.jointCount(), keys = 48;
-    Clip& clip = a.clips[0];
-    clip.key_count = keys;
-    clip.duration = static_cast<float>(keys - 1) / clip.sample_rate;
-    clip.keys.resize(static_cast<size_t>(keys) * n);
-    for (uint32_t k = 0; k < keys; ++k)
-        for (uint32_t j = 0; j < n; ++j) {
-            Transform key = a.skeleton.bind_local[j];
-            if (j == 2) key.rotation = glm::angleAxis(kWindowAngle[k * kHoldCurveKeys / keys], Vec3(0.0f, 0.0f, 1.0f));
-            clip.keys[static_cast<size_t>(k) * n + j] = key;
-        }
-}
 
 // Largest skinned displacement, over every key, of the type's coarsest skeleton level posed as
 // the crowd poses it (the reduced skeleton of each key's hold window) against full detail.
@@ -66,7 +49,7 @@ double coarsestError(const Asset& a, const CharacterType& type) {
 
 TEST_CASE("character type: the curve hold by default, a reduced skeleton per hold window", "[offline][curve_hold]") {
     Asset a;
-    makeSteppedTube(a);
+    test::makeSteppedTube(a, 48);
     CharacterType curve, fitted;
     REQUIRE(curve.build(a, CharacterTypeOptions{}, "stepped tube", Logger{}) == Result::Ok);
     CharacterTypeOptions fit_options;

@@ -8,6 +8,7 @@
 #include "skeleton/skeleton_pose_error.hpp"
 #include "mlod/skeleton/skeleton_lod.hpp"
 #include "support/generated_rigs.hpp"
+#include "support/stepped_tube.hpp"
 #include "support/test_support.hpp"
 
 using namespace mlod;
@@ -18,26 +19,6 @@ SkeletonLodOptions curveOptions() {
     SkeletonLodOptions o;
     o.hold = SkeletonHold::Curve;
     return o;
-}
-
-// The tip angle of each window of the piecewise-constant clip below.
-constexpr float kWindowAngle[kHoldCurveKeys] = {0.6f, -0.4f, 0.9f, -0.7f};
-
-// A 3-joint tube whose tip (joint 2) holds a different bend about Z in each window of its keys
-// (constant within a window); the other joints stay at bind.
-void makeSteppedTube(Asset& a, uint32_t keys) {
-    test::makeTube(a, 3, 400, 2);
-    const uint32_t n = a.skeleton.jointCount();
-    Clip& clip = a.clips[0];
-    clip.key_count = keys;
-    clip.duration = static_cast<float>(keys - 1) / clip.sample_rate;
-    clip.keys.resize(static_cast<size_t>(keys) * n);
-    for (uint32_t k = 0; k < keys; ++k)
-        for (uint32_t j = 0; j < n; ++j) {
-            Transform key = a.skeleton.bind_local[j];
-            if (j == 2) key.rotation = glm::angleAxis(kWindowAngle[k * kHoldCurveKeys / keys], Vec3(0.0f, 0.0f, 1.0f));
-            clip.keys[static_cast<size_t>(k) * n + j] = key;
-        }
 }
 
 }  // namespace
@@ -62,7 +43,7 @@ TEST_CASE("hold window: key k is in window floor(k K / keys), clamped, wrapped, 
 TEST_CASE("curve hold: each window holds the clip's value there and beats the constant on a stepped joint",
           "[skeleton][curve_hold]") {
     Asset a;
-    makeSteppedTube(a, 48);
+    test::makeSteppedTube(a, 48);
     SkeletonLod fitted, curve;
     REQUIRE(fitted.build(a, Logger{}) == Result::Ok);
     REQUIRE(curve.build(a, curveOptions(), Logger{}) == Result::Ok);
@@ -74,7 +55,7 @@ TEST_CASE("curve hold: each window holds the clip's value there and beats the co
     // The curve's value at its keys: window w holds the tip's rotation of the keys in w.
     for (uint32_t w = 0; w < kHoldCurveKeys; ++w) {
         INFO("window " << w);
-        const Quat want = glm::angleAxis(kWindowAngle[w], Vec3(0.0f, 0.0f, 1.0f));
+        const Quat want = glm::angleAxis(test::kSteppedTubeAngle[w], Vec3(0.0f, 0.0f, 1.0f));
         CHECK(std::fabs(glm::dot(curve.heldPose(0, w).trs[2].rotation, want)) > 1.0f - 1e-5f);
         CHECK(curve.heldPose(0, w).varies[2] == 1);
         ReducedSkeleton r;
@@ -95,7 +76,7 @@ TEST_CASE("curve hold: each window holds the clip's value there and beats the co
 
 TEST_CASE("curve hold: bad input refused", "[skeleton][curve_hold]") {
     Asset a;
-    makeSteppedTube(a, 16);
+    test::makeSteppedTube(a, 16);
     test::CapturedLog log;
     SkeletonLodOptions bad;
     bad.hold = static_cast<SkeletonHold>(kSkeletonHoldCount);
