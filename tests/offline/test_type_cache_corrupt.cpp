@@ -2,6 +2,7 @@
 // truncated at many lengths, flipped bytes, another version, magic or layout, and (with the
 // checksums recomputed so the structural checks are reached) truncated payloads, huge counts
 // and out-of-range indices. No input crashes (the asan preset runs these too).
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <string>
@@ -183,6 +184,25 @@ TEST_CASE("cache: out-of-range indices and broken trees are refused as invalid d
         INFO(log.joined());
         CHECK(log.contains(c.message));
         CHECK(log.contains("forged.mlod: cache file:"));
+    }
+}
+
+TEST_CASE("cache: a bounding radius that is not finite and positive is refused", "[cache]") {
+    // The float serialized just before the drift profiles' count (cache_fields.hpp), checked
+    // to be the type's radius before it is forged.
+    const size_t at = countOffset(&small().type.driftProfiles()) - 8;
+    float stored = 0.0f;
+    std::memcpy(&stored, small().bytes.data() + at, 4);
+    REQUIRE(stored == small().type.boundingRadius());
+    for (float forged : {std::nanf(""), 0.0f, -1.0f, INFINITY}) {
+        std::vector<unsigned char> b = small().bytes;
+        uint32_t bits = 0;
+        std::memcpy(&bits, &forged, 4);
+        put32(b, at, bits);
+        REQUIRE(resealTypeCache(b.data(), b.size()));
+        test::CapturedLog log;
+        CHECK(load(b, &log) == Result::InvalidData);
+        CHECK(log.contains("forged.mlod: cache file: bounding radius"));
     }
 }
 

@@ -245,6 +245,9 @@ Result CacheAccess::validate(const CharacterType& type, const InputLimits& limit
     if (!ok(checkCharacterTypeOptions(t.options_, context, log))) return Result::InvalidData;
     if (!(t.unit_metres_ > 0.0f) || !std::isfinite(t.unit_metres_))
         return c.bad(Result::InvalidData, "unit of %g metres", static_cast<double>(t.unit_metres_)), c.result();
+    // The radius of every character spawned with radius 0 (skinnedReach: finite and > 0).
+    if (!(t.bounding_radius_ > 0.0f) || !std::isfinite(t.bounding_radius_))
+        return c.bad(Result::InvalidData, "bounding radius %g", static_cast<double>(t.bounding_radius_)), c.result();
     if (!checkSkeleton(c, t.skeleton_data_, limits)) return c.result();
     const uint32_t joints = t.jointCount();
     const uint32_t clips = static_cast<uint32_t>(t.clips_.size());
