@@ -348,20 +348,12 @@ namespace {
 
 // A clip of `keys` keys in which only `joint` swings about Z through a full period (+-angle).
 Clip swingClip(const Asset& a, const char* name, uint32_t keys, uint32_t joint, float angle) {
-    const uint32_t n = a.skeleton.jointCount();
     Clip clip;
     clip.name = name;
     clip.sample_rate = 30.0f;
-    clip.key_count = keys;
-    clip.duration = static_cast<float>(keys - 1) / clip.sample_rate;
-    clip.keys.resize(static_cast<size_t>(keys) * n);
-    for (uint32_t k = 0; k < keys; ++k)
-        for (uint32_t j = 0; j < n; ++j) {
-            Transform key = a.skeleton.bind_local[j];
-            const float phase = 2.0f * 3.14159265f * static_cast<float>(k) / static_cast<float>(keys - 1);
-            if (j == joint) key.rotation = glm::angleAxis(angle * std::sin(phase), Vec3(0.0f, 0.0f, 1.0f));
-            clip.keys[static_cast<size_t>(k) * n + j] = key;
-        }
+    test::setZTurnKeys(a.skeleton, clip, keys, joint, [=](uint32_t k) {
+        return angle * std::sin(2.0f * 3.14159265f * static_cast<float>(k) / static_cast<float>(keys - 1));
+    });
     return clip;
 }
 

@@ -34,4 +34,21 @@ void makeBiped(Asset& out, const BipedOptions& options = {});
 // clip_keys 0 as 1; the smallest tube has 32 triangles. The clip plays at 30 keys per second.
 void makeTube(Asset& out, uint32_t joint_count, uint32_t target_triangles, uint32_t clip_keys = 48);
 
+// `clip`'s keys, `keys` of them at its sample rate (30 when not positive): the bind pose, but for
+// `joint` turned about Z by angle(k) radians at key k (the one-joint clips of the layer tests).
+template <class AngleOfKey>
+void setZTurnKeys(const Skeleton& skeleton, Clip& clip, uint32_t keys, uint32_t joint, AngleOfKey angle) {
+    const uint32_t n = skeleton.jointCount();
+    if (!(clip.sample_rate > 0.0f)) clip.sample_rate = 30.0f;
+    clip.key_count = keys;
+    clip.duration = static_cast<float>(keys - 1) / clip.sample_rate;
+    clip.keys.resize(static_cast<size_t>(keys) * n);
+    for (uint32_t k = 0; k < keys; ++k)
+        for (uint32_t j = 0; j < n; ++j) {
+            Transform key = skeleton.bind_local[j];
+            if (j == joint) key.rotation = glm::angleAxis(angle(k), Vec3(0.0f, 0.0f, 1.0f));
+            clip.keys[static_cast<size_t>(k) * n + j] = key;
+        }
+}
+
 }  // namespace mlod::test

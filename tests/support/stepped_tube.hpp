@@ -15,17 +15,7 @@ constexpr float kSteppedTubeAngle[kHoldCurveKeys] = {0.6f, -0.4f, 0.9f, -0.7f};
 
 inline void makeSteppedTube(Asset& a, uint32_t keys) {
     makeTube(a, 3, 400, 2);
-    const uint32_t n = a.skeleton.jointCount();
-    Clip& clip = a.clips[0];
-    clip.key_count = keys;
-    clip.duration = static_cast<float>(keys - 1) / clip.sample_rate;
-    clip.keys.resize(static_cast<size_t>(keys) * n);
-    for (uint32_t k = 0; k < keys; ++k)
-        for (uint32_t j = 0; j < n; ++j) {
-            Transform key = a.skeleton.bind_local[j];
-            if (j == 2) key.rotation = glm::angleAxis(kSteppedTubeAngle[k * kHoldCurveKeys / keys], Vec3(0.0f, 0.0f, 1.0f));
-            clip.keys[static_cast<size_t>(k) * n + j] = key;
-        }
+    setZTurnKeys(a.skeleton, a.clips[0], keys, 2, [keys](uint32_t k) { return kSteppedTubeAngle[k * kHoldCurveKeys / keys]; });
 }
 
 }  // namespace mlod::test
