@@ -13,7 +13,7 @@ namespace mlod::motion_detail {
 // A position within 4 float epsilons (relative) of a whole key snaps to it, so that
 // clip.keyTime(k) lands exactly on key k despite the rounding of k / rate.
 inline float keyPosition(float time, float first_key_time, float sample_rate, float duration, bool loop) noexcept {
-    if (loop && duration > 0.0f) {
+    if (loop && duration > 0.0f && !(time >= 0.0f && time < duration)) {  // fmod is exact on the clip: skip it
         time = std::fmod(time, duration);
         if (time < 0.0f) time += duration;
     }

@@ -5,6 +5,8 @@
 
 #include <glm/gtc/matrix_inverse.hpp>
 
+#include "motion/timeline.hpp"
+
 namespace mlod {
 namespace {
 
@@ -23,17 +25,11 @@ void bindLocal(const Skeleton& skeleton, uint32_t j, Transform& trs, Mat4& matri
 
 uint32_t holdWindow(float first_key_time, float sample_rate, uint32_t key_count, float duration, float time, bool loop,
                     uint32_t windows) noexcept {
-    if (windows <= 1 || key_count == 0 || !(time == time)) return 0;
-    double t = static_cast<double>(time);
-    if (loop && duration > 0.0f && (t < 0.0 || t >= duration)) {  // fmod only off the clip (a crowd's time is on it)
-        t = std::fmod(t, static_cast<double>(duration));
-        if (t < 0.0) t += duration;
-    }
-    double x = (t - first_key_time) * sample_rate;  // key position
-    const double nearest = std::round(x);
-    if (std::fabs(x - nearest) < 1e-3) x = nearest;  // keyTime(k) lands on key k
-    x = std::min(std::max(x, 0.0), static_cast<double>(key_count - 1));
-    if (!(x == x)) return 0;  // an infinite time
+    if (windows <= 1 || key_count == 0) return 0;
+    // The samplers' key position (the same wrap and key snap), so a pose and its window agree.
+    const float u = motion_detail::keyPosition(time, first_key_time, sample_rate, duration, loop);
+    if (!(u > 0.0f)) return 0;  // before the first key, or NaN (an infinite looping time)
+    const double x = std::min(static_cast<double>(u), static_cast<double>(key_count - 1));
     const uint64_t w = static_cast<uint64_t>(std::floor(x * windows / key_count));
     return static_cast<uint32_t>(std::min<uint64_t>(w, windows - 1));
 }
