@@ -13,14 +13,6 @@ using namespace mlod;
 
 namespace {
 
-// Every length of the skeleton and its clips times s (a centimetre rig for s = 100).
-void scaleLengths(Asset& a, float s) {
-    for (Transform& t : a.skeleton.bind_local) t.translation *= s;
-    for (Mat4& m : a.skeleton.inverse_bind) m[3] = Vec4(Vec3(m[3]) * s, 1.0f);
-    for (Clip& c : a.clips)
-        for (Transform& t : c.keys) t.translation *= s;
-}
-
 std::vector<uint32_t> removalOrder(const Asset& a, uint32_t clip) {
     MotionTree tree;
     REQUIRE(buildMotionTree(a.skeleton, a.clips[clip], MotionTreeOptions{}, Logger{}, tree) == Result::Ok);
@@ -38,7 +30,7 @@ TEST_CASE("motion tree: a rig x100 or x0.01 drops its keys in the same order (de
         Asset b;
         test::makeChain(b, 6);
         test::addSwingClip(b, 90);
-        scaleLengths(b, s);
+        test::scaleLengths(b, s);
         CHECK(removalOrder(b, 0) == metres);
     }
 }
@@ -47,7 +39,7 @@ TEST_CASE("motion tree: CesiumMan in centimetres keeps the keys it keeps in metr
     Asset a, b;
     REQUIRE(ok(loadAsset(test::assetPath("cesium-man/CesiumMan.glb").c_str(), ImportOptions{}, Logger{}, a)));
     REQUIRE(ok(loadAsset(test::assetPath("cesium-man/CesiumMan.glb").c_str(), ImportOptions{}, Logger{}, b)));
-    scaleLengths(b, 100.0f);
+    test::scaleLengths(b, 100.0f);
     // Before the default followed the size, the centimetre rig's order differed (its 3 cm points
     // sat a fraction of a millimetre from the joints: the root's translation decided alone).
     CHECK(removalOrder(b, 0) == removalOrder(a, 0));

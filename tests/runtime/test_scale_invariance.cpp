@@ -18,14 +18,6 @@ using namespace mlod;
 
 namespace {
 
-void scaleLengths(Asset& a, float s) {
-    for (Vec3& p : a.mesh.positions) p *= s;
-    for (Transform& t : a.skeleton.bind_local) t.translation *= s;
-    for (Mat4& m : a.skeleton.inverse_bind) m[3] = Vec4(Vec3(m[3]) * s, 1.0f);
-    for (Clip& c : a.clips)
-        for (Transform& t : c.keys) t.translation *= s;
-}
-
 struct Levels {
     std::vector<uint32_t> level[3];
 };
@@ -67,7 +59,7 @@ TEST_CASE("scale invariance: a rig x128 at 128x the distance picks the same leve
     const std::string path = test::assetPath("rigged-simple/RiggedSimple.glb");
     REQUIRE(ok(loadAsset(path.c_str(), ImportOptions{}, Logger{}, metres)));
     REQUIRE(ok(loadAsset(path.c_str(), ImportOptions{}, Logger{}, scaled)));
-    scaleLengths(scaled, 128.0f);
+    test::scaleLengths(scaled, 128.0f);
     CharacterType a, b;
     REQUIRE(ok(a.build(metres, CharacterTypeOptions{}, "metres", Logger{})));
     REQUIRE(ok(b.build(scaled, CharacterTypeOptions{}, "x128", Logger{})));

@@ -53,4 +53,12 @@ std::string CapturedLog::joined() const {
     return all;
 }
 
+void scaleLengths(Asset& a, float s) {
+    for (Vec3& p : a.mesh.positions) p *= s;
+    for (Transform& t : a.skeleton.bind_local) t.translation *= s;
+    for (Mat4& m : a.skeleton.inverse_bind) m[3] = Vec4(Vec3(m[3]) * s, 1.0f);
+    for (Clip& c : a.clips)
+        for (Transform& t : c.keys) t.translation *= s;
+}
+
 }  // namespace mlod::test

@@ -17,6 +17,10 @@ std::string dataPath(const std::string& relative);
 // which visits the files listed in tests/data/sanitizer_sweep.txt.
 bool swept(const std::string& relative);
 
+// Every length of `a` times s (a centimetre rig for s = 100): mesh positions, bind translations,
+// the inverse binds' translations and every clip key's translation.
+void scaleLengths(Asset& a, float s);
+
 // Collects every message; `logger()` hands out a Logger bound to this object.
 struct CapturedLog {
     struct Entry {
